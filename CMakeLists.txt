@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(slasim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SLASIM_BUILD_TESTS "Build the tests" ON)
+option(SLASIM_BUILD_BENCH "Build the benchmark executable" ON)
+
+find_package(Ceres REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+# The core: templated kinematics and metrics, no I/O.
+add_library(slasim_core
+  src/core/names.cpp
+  src/core/design_check.cpp
+  src/core/travel_solver.cpp
+  src/core/sweep.cpp
+  src/core/statistics.cpp
+  src/core/analysis.cpp
+)
+add_library(slasim::core ALIAS slasim_core)
+target_include_directories(slasim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Only ceres' header-only Jet is used by the core; Ceres::ceres brings its include path.
+target_link_libraries(slasim_core PUBLIC Ceres::ceres PRIVATE fmt::fmt)
+
+# I/O: design files, result files (JSON, CSV). Depends on the core, never the reverse.
+add_library(slasim_io
+  src/io/input_error.cpp
+  src/io/design_reader.cpp
+  src/io/analysis_writer.cpp
+  src/io/output_file.cpp
+)
+add_library(slasim::io ALIAS slasim_io)
+target_include_directories(slasim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(slasim_io PUBLIC slasim_core nlohmann_json::nlohmann_json fmt::fmt)
+
+add_executable(slasim
+  src/cli/main.cpp
+  src/cli/analyze_command.cpp
+  src/cli/console.cpp
+)
+target_link_libraries(slasim PRIVATE slasim_io CLI11::CLI11 fmt::fmt)
+
+if(SLASIM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(SLASIM_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(slasim_bench bench/bench_main.cpp)
+  target_link_libraries(slasim_bench PRIVATE slasim_io benchmark::benchmark)
+endif()

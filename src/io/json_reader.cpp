@@ -1,0 +1,145 @@
+#include "io/json_reader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include <fmt/format.h>
+
+namespace slasim::io {
+
+std::string typeName(const json& j) {
+  if (j.is_number()) return "a number";
+  if (j.is_string()) return "a string";
+  if (j.is_boolean()) return "a boolean";
+  if (j.is_null()) return "null";
+  if (j.is_array()) return "an array";
+  return "an object";
+}
+
+json parseJsonText(const std::string& text, const std::string& path) {
+  // Track the keys of each open object to reject duplicates, which nlohmann silently merges.
+  std::vector<std::set<std::string>> open_objects;
+  std::vector<std::string> key_path;
+  std::string duplicate;
+  auto callback = [&](int /*depth*/, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start: open_objects.emplace_back(); break;
+      case json::parse_event_t::object_end: open_objects.pop_back(); break;
+      case json::parse_event_t::key:
+        if (!open_objects.back().insert(parsed.get<std::string>()).second && duplicate.empty())
+          duplicate = parsed.get<std::string>();
+        break;
+      default: break;
+    }
+    return true;
+  };
+  json j;
+  try {
+    j = json::parse(text, callback, /*allow_exceptions=*/true, /*ignore_comments=*/false);
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    if (pos != std::string::npos) what = what.substr(pos + 2);
+    throw InputError(path, "", "malformed JSON: " + what);
+  }
+  if (!duplicate.empty()) throw InputError(path, duplicate, "key given twice");
+  return j;
+}
+
+json parseJsonFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open the file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw InputError(path, "", "cannot read the file");
+  return parseJsonText(buffer.str(), path);
+}
+
+std::string Field::child(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+void Field::requireObject() const {
+  if (!value_->is_object()) fail("must be an object, not " + typeName(*value_));
+}
+
+void Field::allowOnly(std::initializer_list<std::string_view> keys) const {
+  requireObject();
+  for (const auto& [key, v] : value_->items()) {
+    bool known = false;
+    for (std::string_view k : keys) known = known || k == key;
+    if (!known) {
+      std::string list;
+      for (std::string_view k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
+      throw InputError(*file_, child(key), "unknown key (expected one of: " + list + ")");
+    }
+  }
+}
+
+bool Field::has(std::string_view key) const {
+  requireObject();
+  return value_->contains(key);
+}
+
+Field Field::operator[](std::string_view key) const {
+  requireObject();
+  const auto it = value_->find(key);
+  if (it == value_->end()) throw InputError(*file_, child(key), "missing");
+  return Field(*file_, *it, child(key));
+}
+
+std::optional<Field> Field::optional(std::string_view key) const {
+  requireObject();
+  const auto it = value_->find(key);
+  if (it == value_->end()) return std::nullopt;
+  return Field(*file_, *it, child(key));
+}
+
+std::size_t Field::arraySize() const {
+  if (!value_->is_array()) fail("must be an array, not " + typeName(*value_));
+  return value_->size();
+}
+
+Field Field::at(std::size_t index) const {
+  arraySize();
+  return Field(*file_, (*value_)[index], fmt::format("{}[{}]", path_, index));
+}
+
+double Field::number() const {
+  if (!value_->is_number()) fail("must be a number, not " + typeName(*value_));
+  const double v = value_->get<double>();
+  if (!std::isfinite(v)) fail("must be a finite number");
+  return v;
+}
+
+double Field::positiveNumber() const {
+  const double v = number();
+  if (!(v > 0.0)) fail(fmt::format("must be positive, not {:g}", v));
+  return v;
+}
+
+int Field::integer() const {
+  const double v = number();
+  if (v != std::floor(v) || std::abs(v) > 2e9) fail(fmt::format("must be a whole number, not {:g}", v));
+  return static_cast<int>(v);
+}
+
+std::string Field::string() const {
+  if (!value_->is_string()) fail("must be a string, not " + typeName(*value_));
+  return value_->get<std::string>();
+}
+
+std::string Field::word(std::initializer_list<std::string_view> words) const {
+  const std::string s = string();
+  std::string list;
+  for (std::string_view w : words) {
+    if (w == s) return s;
+    list += (list.empty() ? "\"" : ", \"") + std::string(w) + "\"";
+  }
+  fail("\"" + s + "\" is not one of " + list);
+}
+
+}  // namespace slasim::io
