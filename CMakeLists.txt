@@ -39,6 +39,7 @@ add_library(slasim_io
   src/io/design_reader.cpp
   src/io/analysis_writer.cpp
   src/io/output_file.cpp
+  src/io/json_reader.cpp
 )
 add_library(slasim::io ALIAS slasim_io)
 target_include_directories(slasim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -47,7 +48,7 @@ target_link_libraries(slasim_io PUBLIC slasim_core nlohmann_json::nlohmann_json 
 add_executable(slasim
   src/cli/main.cpp
   src/cli/analyze_command.cpp
-  src/cli/console.cpp
+  src/cli/summary_printer.cpp
 )
 target_link_libraries(slasim PRIVATE slasim_io CLI11::CLI11 fmt::fmt)
 
@@ -60,4 +61,5 @@ if(SLASIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(slasim_bench bench/bench_main.cpp)
   target_link_libraries(slasim_bench PRIVATE slasim_io benchmark::benchmark)
+  target_compile_definitions(slasim_bench PRIVATE SLASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -16,12 +16,19 @@ template <typename T>
 struct KnuckleFrame {
   Vec3<T> origin, e1, e2, e3;
 
-  KnuckleFrame(const Vec3<T>& lower_outer, const Vec3<T>& upper_outer, const Vec3<T>& tie_rod_outer)
-      : origin(lower_outer) {
-    e1 = normalized(upper_outer - lower_outer);
+  static KnuckleFrame through(const Vec3<T>& lower_outer, const Vec3<T>& upper_outer, const Vec3<T>& tie_rod_outer) {
+    return withAxis(lower_outer, normalized(upper_outer - lower_outer), tie_rod_outer);
+  }
+
+  // With the steering-axis direction (unit, lower -> upper outer joint) already known.
+  static KnuckleFrame withAxis(const Vec3<T>& lower_outer, const Vec3<T>& axis, const Vec3<T>& tie_rod_outer) {
+    KnuckleFrame f;
+    f.origin = lower_outer;
+    f.e1 = axis;
     const Vec3<T> t = tie_rod_outer - lower_outer;
-    e2 = normalized(t - e1 * dot(t, e1));
-    e3 = cross(e1, e2);
+    f.e2 = normalized(t - axis * dot(t, axis));
+    f.e3 = cross(f.e1, f.e2);
+    return f;
   }
 
   Vec3<T> toLocal(const Vec3<T>& p) const {
@@ -79,7 +86,7 @@ Corner<T> makeCorner(const HardPoints<T>& hp) {
   const Vec3<T> radius_vector = hp[P::WheelCenter] - hp[P::ContactPatch];
   c.tyre_radius = norm(radius_vector);
   c.ride_spin_axis = normalized(cross(radius_vector, Vec3<T>::of(0, 0, 1)));
-  const KnuckleFrame<T> frame(lower_outer, upper_outer, tie_rod_outer);
+  const KnuckleFrame<T> frame = KnuckleFrame<T>::through(lower_outer, upper_outer, tie_rod_outer);
   c.wheel_center_local = frame.toLocal(hp[P::WheelCenter]);
   c.spin_axis_local = {dot(c.ride_spin_axis, frame.e1), dot(c.ride_spin_axis, frame.e2),
                        dot(c.ride_spin_axis, frame.e3)};

@@ -89,10 +89,12 @@ struct Trilateration {
   Vec3<T> origin, ex, ey, ez;
   T d, i, j;  // |b - a|, and c's coordinates along ex and ey
 
-  Trilateration(const Vec3<T>& a, const Vec3<T>& b, const Vec3<T>& c) : origin(a) {
-    const Vec3<T> ab = b - a;
-    d = norm(ab);
-    ex = ab / d;
+  Trilateration(const Vec3<T>& a, const Vec3<T>& b, const Vec3<T>& c) : Trilateration(a, b, c, norm(b - a)) {}
+
+  // With the distance |b - a| known (a rigid body's fixed length).
+  Trilateration(const Vec3<T>& a, const Vec3<T>& b, const Vec3<T>& c, const T& ab_length) : origin(a) {
+    d = ab_length;
+    ex = (b - a) / d;
     const Vec3<T> ac = c - a;
     i = dot(ex, ac);
     const Vec3<T> perp = ac - ex * i;

@@ -35,11 +35,11 @@ Assembly poseAtAngle(const Corner<T>& c, const T& angle, Pose<T>& pose) {
   pose.lower_outer = c.lower_circle.at(angle);
   if (!circleSphere(c.upper_circle, pose.lower_outer, c.kingpin_length, c.upper_branch, pose.upper_outer))
     return Assembly::UpperArmCannotReach;
-  const Trilateration<T> tri(pose.lower_outer, pose.upper_outer, c.design[HardPoint::TieRodInner]);
+  const Trilateration<T> tri(pose.lower_outer, pose.upper_outer, c.design[HardPoint::TieRodInner], c.kingpin_length);
   if (!tri.solve(c.lower_to_tie_rod_outer, c.upper_to_tie_rod_outer, c.tie_rod_length, c.tie_rod_branch,
                  pose.tie_rod_outer))
     return Assembly::TieRodCannotReach;
-  const KnuckleFrame<T> frame(pose.lower_outer, pose.upper_outer, pose.tie_rod_outer);
+  const KnuckleFrame<T> frame = KnuckleFrame<T>::withAxis(pose.lower_outer, tri.ex, pose.tie_rod_outer);
   pose.wheel_center = frame.pointFromLocal(c.wheel_center_local);
   pose.spin_axis = frame.directionFromLocal(c.spin_axis_local);
   // Lowest point of the wheel circle: from W along the wheel plane's steepest-descent direction.

@@ -21,7 +21,10 @@ struct Vec3 {
   Vec3 operator-(const Vec3& o) const { return {x - o.x, y - o.y, z - o.z}; }
   Vec3 operator-() const { return {-x, -y, -z}; }
   Vec3 operator*(const T& s) const { return {x * s, y * s, z * s}; }
-  Vec3 operator/(const T& s) const { return {x / s, y / s, z / s}; }
+  Vec3 operator/(const T& s) const {
+    const T inverse = constant<T>(1) / s;  // one division, three products
+    return {x * inverse, y * inverse, z * inverse};
+  }
   Vec3& operator+=(const Vec3& o) { x += o.x; y += o.y; z += o.z; return *this; }
 
   T& operator[](int i) { return i == 0 ? x : (i == 1 ? y : z); }

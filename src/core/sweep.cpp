@@ -15,27 +15,36 @@ std::vector<double> sweepTravels(double total_travel, int steps) {
 
 namespace {
 
-// Solves one direction (sign +1 jounce, -1 rebound) outward from ride height.
-void sweepDirection(const TravelSolver& solver, const Corner<double>& corner, const Vehicle& vehicle,
-                    const SweepPosition& ride, double half_travel, int steps, int sign,
-                    std::vector<SweepPosition>& out, std::optional<SweepLimit>& limit) {
-  const SweepPosition* previous = &ride;
-  SweepPosition current;
+// Solves one direction (sign +1 jounce, -1 rebound) outward from ride height, writing position
+// k of that direction to positions[ride + sign * k]. Returns how many positions it solved.
+int sweepDirection(const TravelSolver& solver, const Corner<double>& corner, const Vehicle& vehicle,
+                   std::vector<SweepPosition>& positions, int ride, double half_travel, int steps, int sign,
+                   std::optional<SweepLimit>& limit) {
   for (int k = 1; k <= steps; ++k) {
     const double target = sign * half_travel * k / steps;
-    const double guess = previous->solution.angle + (target - previous->travel) / previous->solution.slope;
-    const TravelSolution s = solver.solve(target, previous->solution.angle, guess);
+    // Predict the angle from the inverse function angle(travel): its slope at the previous
+    // position, and its curvature from the change of that slope since the one before.
+    const TravelSolution& p = positions[ride + sign * (k - 1)].solution;
+    const double dh = target - p.travel;
+    double curvature = 0.0;
+    if (k >= 2) {
+      const TravelSolution& pp = positions[ride + sign * (k - 2)].solution;
+      curvature = (1.0 / p.slope - 1.0 / pp.slope) / (p.travel - pp.travel);
+    }
+    TravelSolution from = p;
+    from.slope = 1.0 / (1.0 / p.slope + curvature * dh);  // predicted slope near the target
+    const double guess = p.angle + dh / p.slope + 0.5 * curvature * dh * dh;
+    SweepPosition& current = positions[ride + sign * k];
+    const TravelSolution s = solver.solve(target, from, guess, &current.pose);
     if (s.reach != Reach::Ok) {
       limit = SweepLimit{target, s};
-      return;
+      return k - 1;
     }
     current.travel = target;
     current.solution = s;
-    poseAtAngle(corner, s.angle, current.pose);
     current.metrics = computeMetrics(corner, vehicle, current.pose);
-    out.push_back(current);
-    previous = &out.back();
   }
+  return steps;
 }
 
 }  // namespace
@@ -43,23 +52,21 @@ void sweepDirection(const TravelSolver& solver, const Corner<double>& corner, co
 Sweep runSweep(const Corner<double>& corner, const Vehicle& vehicle, double total_travel, int steps) {
   const TravelSolver solver(corner);
   Sweep sweep;
-  SweepPosition ride;
+  // Solve in place: rebound positions below the ride-height slot, jounce above it.
+  std::vector<SweepPosition>& positions = sweep.positions;
+  positions.resize(2 * static_cast<std::size_t>(steps) + 1);
+  SweepPosition& ride = positions[steps];
   ride.travel = 0.0;
-  ride.solution = solver.solve(0.0, 0.0, 0.0);
-  poseAtAngle(corner, ride.solution.angle, ride.pose);
+  ride.solution = solver.rideHeight();
+  poseAtAngle(corner, 0.0, ride.pose);
   ride.metrics = computeMetrics(corner, vehicle, ride.pose);
 
-  std::vector<SweepPosition> rebound, jounce;
-  rebound.reserve(steps);
-  jounce.reserve(steps);
-  sweepDirection(solver, corner, vehicle, ride, 0.5 * total_travel, steps, -1, rebound, sweep.rebound_limit);
-  sweepDirection(solver, corner, vehicle, ride, 0.5 * total_travel, steps, +1, jounce, sweep.jounce_limit);
-
-  sweep.positions.reserve(rebound.size() + 1 + jounce.size());
-  sweep.positions.insert(sweep.positions.end(), rebound.rbegin(), rebound.rend());
-  sweep.ride_index = sweep.positions.size();
-  sweep.positions.push_back(ride);
-  sweep.positions.insert(sweep.positions.end(), jounce.begin(), jounce.end());
+  const double half = 0.5 * total_travel;
+  const int rebound = sweepDirection(solver, corner, vehicle, positions, steps, half, steps, -1, sweep.rebound_limit);
+  const int jounce = sweepDirection(solver, corner, vehicle, positions, steps, half, steps, +1, sweep.jounce_limit);
+  positions.erase(positions.begin() + steps + jounce + 1, positions.end());
+  positions.erase(positions.begin(), positions.begin() + (steps - rebound));
+  sweep.ride_index = rebound;
   return sweep;
 }
 

@@ -1,5 +1,6 @@
 #include "io/json_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -18,6 +19,25 @@ std::string typeName(const json& j) {
   if (j.is_array()) return "an array";
   return "an object";
 }
+
+namespace {
+
+std::string withoutPrefix(const std::string& what) {
+  const auto pos = what.find("] ");
+  return pos == std::string::npos ? what : what.substr(pos + 2);
+}
+
+// "line L, column C" of the first occurrence of `token` in `text`.
+std::string locate(const std::string& text, const std::string& token) {
+  const auto at = token.empty() ? std::string::npos : text.find(token);
+  if (at == std::string::npos) return "";
+  const auto line_start = text.rfind('\n', at);
+  const long line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+  const auto column = at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+  return fmt::format("line {}, column {}", line, column);
+}
+
+}  // namespace
 
 json parseJsonText(const std::string& text, const std::string& path) {
   // Track the keys of each open object to reject duplicates, which nlohmann silently merges.
@@ -40,10 +60,13 @@ json parseJsonText(const std::string& text, const std::string& path) {
   try {
     j = json::parse(text, callback, /*allow_exceptions=*/true, /*ignore_comments=*/false);
   } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    const auto pos = what.find("] ");
-    if (pos != std::string::npos) what = what.substr(pos + 2);
-    throw InputError(path, "", "malformed JSON: " + what);
+    throw InputError(path, "", "malformed JSON: " + withoutPrefix(e.what()));
+  } catch (const json::out_of_range& e) {
+    // A number too large for a double (1e999): nlohmann names the token but not its place.
+    std::string what = withoutPrefix(e.what());
+    const auto quote = what.find('\'');
+    const std::string token = quote == std::string::npos ? "" : what.substr(quote + 1, what.rfind('\'') - quote - 1);
+    throw InputError(path, locate(text, token), what + " (not a finite number)");
   }
   if (!duplicate.empty()) throw InputError(path, duplicate, "key given twice");
   return j;

@@ -1,0 +1,89 @@
+// slasim_bench: speed of the kinematics core. Figures go in the README with the machine.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "io/design_reader.hpp"
+#include "slasim/analysis.hpp"
+#include "slasim/gains.hpp"
+
+namespace {
+
+using namespace slasim;
+
+const Design& baseline() {
+  static const Design d = io::readDesign(std::string(SLASIM_SOURCE_DIR) + "/examples/fsae_baseline.json");
+  return d;
+}
+
+// A full 51-position sweep with every metric, the exact ride-height gains and the cornering
+// roll centre: everything `slasim analyze` computes.
+void BM_AnalyzeBaseline51(benchmark::State& state) {
+  const Design& d = baseline();
+  for (auto _ : state) {
+    Analysis a = analyze(d.hardpoints, d.vehicle, d.analysis);
+    benchmark::DoNotOptimize(a.sweep.positions.data());
+  }
+}
+BENCHMARK(BM_AnalyzeBaseline51)->Unit(benchmark::kMicrosecond);
+
+// The parts of an analysis: the sweep alone, the exact gains alone.
+void BM_SweepOnly51(benchmark::State& state) {
+  const Design& d = baseline();
+  const Corner<double> c = makeCorner(d.hardpoints);
+  for (auto _ : state) {
+    Sweep s = runSweep(c, d.vehicle, d.analysis.travel, d.analysis.steps);
+    benchmark::DoNotOptimize(s.positions.data());
+  }
+}
+BENCHMARK(BM_SweepOnly51)->Unit(benchmark::kMicrosecond);
+
+void BM_RideHeightGains(benchmark::State& state) {
+  const Design& d = baseline();
+  for (auto _ : state) {
+    Metrics<double> g = rideHeightGains(d.hardpoints, d.vehicle);
+    benchmark::DoNotOptimize(g.values.data());
+  }
+}
+BENCHMARK(BM_RideHeightGains)->Unit(benchmark::kMicrosecond);
+
+// One exact pose at a given lower-arm angle (no travel inversion).
+void BM_PoseAtAngle(benchmark::State& state) {
+  const Corner<double> c = makeCorner(baseline().hardpoints);
+  Pose<double> p;
+  double angle = 0.01;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(poseAtAngle(c, angle, p));
+    benchmark::DoNotOptimize(p.contact.y);
+  }
+}
+BENCHMARK(BM_PoseAtAngle)->Unit(benchmark::kNanosecond);
+
+// One position at an exact travel (Newton from the neighbouring position's solution).
+void BM_SolveTravel(benchmark::State& state) {
+  const Corner<double> c = makeCorner(baseline().hardpoints);
+  const TravelSolver solver(c);
+  const TravelSolution near = solver.solve(1.0, solver.rideHeight(), 0.0);
+  Pose<double> pose;
+  for (auto _ : state) {
+    const TravelSolution s = solver.solve(1.08, near, near.angle + 0.08 / near.slope, &pose);
+    benchmark::DoNotOptimize(s.angle);
+  }
+}
+BENCHMARK(BM_SolveTravel)->Unit(benchmark::kNanosecond);
+
+// The metrics of SPEC §4 at one solved pose.
+void BM_MetricsAtPose(benchmark::State& state) {
+  const Corner<double> c = makeCorner(baseline().hardpoints);
+  Pose<double> p;
+  poseAtAngle(c, 0.01, p);
+  for (auto _ : state) {
+    Metrics<double> m = computeMetrics(c, baseline().vehicle, p);
+    benchmark::DoNotOptimize(m.values.data());
+  }
+}
+BENCHMARK(BM_MetricsAtPose)->Unit(benchmark::kNanosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

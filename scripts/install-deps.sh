@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Installs slasim's build and test dependencies from Debian packages (run as root).
+set -euo pipefail
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends \
+  build-essential cmake \
+  libeigen3-dev libceres-dev libnlopt-cxx-dev nlohmann-json3-dev \
+  libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev >/dev/null

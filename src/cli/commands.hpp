@@ -1,0 +1,25 @@
+// The subcommands of the slasim executable: each registers its options on the CLI11 app and
+// returns the action to run once the arguments are parsed.
+#pragma once
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace slasim::cli {
+
+using Action = std::function<int()>;
+
+struct Command {
+  CLI::App* app;  // the subcommand
+  Action run;     // runs it once the arguments are parsed; returns the exit code
+};
+
+// Exit codes.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitUnmet = 1;     // ran, but the result falls short (targets unmet, binding)
+inline constexpr int kExitBadInput = 2;  // bad input or arguments: nothing was written
+
+Command addAnalyzeCommand(CLI::App& app);
+
+}  // namespace slasim::cli

@@ -1,0 +1,19 @@
+// Console presentation of results: readable tables with units.
+#pragma once
+
+#include <cstdio>
+
+#include "slasim/analysis.hpp"
+#include "slasim/design.hpp"
+
+namespace slasim::cli {
+
+void printAnalysisSummary(std::FILE* out, const Design& design, const Analysis& analysis);
+
+// "+2.000 in of jounce" / "-1.500 in of rebound".
+std::string describeTravel(double travel, Units units);
+
+// One line explaining why a sweep stopped short, or empty when it is complete.
+std::string describeSweepLimits(const Sweep& sweep, double total_travel, Units units);
+
+}  // namespace slasim::cli

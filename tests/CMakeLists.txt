@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(slasim_tests
+  reference_values_test.cpp
+  kinematics_invariants_test.cpp
+  analytic_cases_test.cpp
+  frames_units_test.cpp
+  derivatives_test.cpp
+  design_reader_test.cpp
+)
+target_link_libraries(slasim_tests PRIVATE slasim_io GTest::gtest_main)
+target_compile_definitions(slasim_tests PRIVATE SLASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(slasim_tests DISCOVERY_TIMEOUT 60)
+
+# The command line, end to end: every shipped example analyses; bad input fails cleanly.
+set(SLASIM_EXE $<TARGET_FILE:slasim>)
+foreach(example fsae_baseline fsae_improved fsae_baseline_iso_mm rear_inboard_drive)
+  add_test(NAME cli.analyze.${example}
+           COMMAND ${SLASIM_EXE} analyze ${PROJECT_SOURCE_DIR}/examples/${example}.json)
+endforeach()
+add_test(NAME cli.bad_input
+         COMMAND ${CMAKE_COMMAND} -DSLASIM=${SLASIM_EXE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_bad_input -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.cmake)
+add_test(NAME cli.outputs
+         COMMAND ${CMAKE_COMMAND} -DSLASIM=${SLASIM_EXE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs.cmake)

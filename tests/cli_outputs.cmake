@@ -1,0 +1,63 @@
+# Outputs of `slasim analyze`: JSON per SPEC §7 that parses, CSV with units in the header,
+# inputs never overwritten.
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+set(design "${WORK_DIR}/baseline.json")
+file(COPY_FILE "${SOURCE_DIR}/examples/fsae_baseline.json" "${design}")
+file(READ "${design}" original)
+
+execute_process(COMMAND "${SLASIM}" analyze "${design}" --json "${WORK_DIR}/r.json" --csv "${WORK_DIR}/r.csv"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "analyze failed: ${err}")
+endif()
+foreach(expected "caster angle                 5.336 deg" "mechanical trail             0.467 in"
+                 "kingpin inclination          3.891 deg" "scrub radius                 0.590 in"
+                 "spindle length               1.253 in" "camber gain                 -1.221 deg/in")
+  string(FIND "${out}" "${expected}" found)
+  if(found EQUAL -1)
+    message(SEND_ERROR "summary lacks '${expected}':\n${out}")
+  endif()
+endforeach()
+
+file(READ "${WORK_DIR}/r.json" j)
+string(JSON n LENGTH "${j}" sweep)
+string(JSON caster GET "${j}" static caster)
+string(JSON svic TYPE "${j}" static svic)
+string(JSON first_travel GET "${j}" sweep 0 travel)
+string(JSON units GET "${j}" units)
+string(JSON rc_height GET "${j}" cornering_roll_center 25 height)
+if(NOT n EQUAL 51 OR NOT svic STREQUAL "NULL" OR NOT first_travel EQUAL -2 OR NOT units STREQUAL "in")
+  message(SEND_ERROR "JSON: ${n} positions, svic ${svic}, first travel ${first_travel}, units ${units}")
+endif()
+string(SUBSTRING "${caster}" 0 5 caster5)
+if(NOT caster5 STREQUAL "5.336")
+  message(SEND_ERROR "JSON static caster ${caster}")
+endif()
+string(FIND "${j}" "NaN" nan)
+if(NOT nan EQUAL -1)
+  message(SEND_ERROR "NaN in the JSON")
+endif()
+
+file(STRINGS "${WORK_DIR}/r.csv" rows)
+list(LENGTH rows nrows)
+list(GET rows 0 header)
+if(NOT nrows EQUAL 52 OR NOT header MATCHES "^travel \\[in\\],camber \\[deg\\],toe \\[deg\\],.*anti_dive \\[%\\]")
+  message(SEND_ERROR "CSV: ${nrows} rows, header ${header}")
+endif()
+
+# Never overwrite an input, under its own name or another.
+execute_process(COMMAND "${SLASIM}" analyze "${design}" --json "${design}" RESULT_VARIABLE rc ERROR_VARIABLE err)
+execute_process(COMMAND "${SLASIM}" analyze "${design}" --csv "${WORK_DIR}/../cli_outputs/baseline.json" RESULT_VARIABLE rc2)
+file(READ "${design}" after)
+if(rc EQUAL 0 OR rc2 EQUAL 0 OR NOT after STREQUAL original OR NOT err MATCHES "refusing to overwrite")
+  message(SEND_ERROR "input overwritten or not refused: rc=${rc} ${rc2} ${err}")
+endif()
+
+# Help on every command.
+foreach(args "--help" "analyze;--help")
+  execute_process(COMMAND "${SLASIM}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE help)
+  if(NOT rc EQUAL 0 OR NOT help MATCHES "analyze")
+    message(SEND_ERROR "help for '${args}': rc=${rc}")
+  endif()
+endforeach()

@@ -1,0 +1,181 @@
+// Bad design input: one clear line naming the file, the field path and the problem.
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "io/design_reader.hpp"
+#include "io/input_error.hpp"
+#include "test_support.hpp"
+
+namespace slasim {
+namespace {
+
+using nlohmann::json;
+
+std::string baselineText() {
+  std::ifstream in(test::examplePath("fsae_baseline"));
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The error message of parsing `text` as file "bad.json"; fails the test if it parses.
+std::string errorOf(const std::string& text) {
+  try {
+    io::parseDesign(text, "bad.json");
+  } catch (const io::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.find('\n'), std::string::npos) << "one line: " << m;
+    EXPECT_EQ(m.rfind("bad.json: ", 0), 0u) << m;
+    return m;
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return "";
+}
+
+std::string errorOfEdit(const std::function<void(json&)>& edit) {
+  json j = json::parse(baselineText());
+  edit(j);
+  return errorOf(j.dump());
+}
+
+#define EXPECT_CONTAINS(haystack, needle) EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
+
+TEST(DesignReader, ReadsTheBaseline) {
+  const Design d = io::parseDesign(baselineText(), "x.json");
+  EXPECT_EQ(d.units, Units::Inch);
+  EXPECT_EQ(d.hardpoints[HardPoint::UpperOuter].y, 14.85);
+  EXPECT_EQ(d.vehicle.brakes, Reaction::Outboard);
+  EXPECT_EQ(d.analysis.steps, 25);
+}
+
+Design designOfEdit(const std::function<void(json&)>& edit) {
+  json j = json::parse(baselineText());
+  edit(j);
+  return io::parseDesign(j.dump(), "edited.json");
+}
+
+TEST(DesignReader, DefaultsAsStated) {
+  const Design front = designOfEdit([](json& j) {
+    j.erase("analysis");
+    j.erase("units");
+    j.erase("frame");
+    j.erase("name");
+    for (const char* k : {"brakes", "drive", "brake_bias_front"}) j["vehicle"].erase(k);
+  });
+  EXPECT_EQ(front.name, "edited");
+  EXPECT_EQ(front.units, Units::Inch);
+  EXPECT_EQ(front.frame, Frame::Slasim);
+  EXPECT_EQ(front.vehicle.brakes, Reaction::Outboard);
+  EXPECT_EQ(front.vehicle.drive, Reaction::None);
+  EXPECT_EQ(front.vehicle.brake_bias_front, 60.0);
+  EXPECT_EQ(front.analysis.travel, 4.0);
+  EXPECT_EQ(front.analysis.steps, 25);
+  const Design rear = designOfEdit([](json& j) {
+    j["vehicle"]["axle"] = "rear";
+    j["vehicle"].erase("drive");
+    j["units"] = "mm";
+    j.erase("analysis");
+  });
+  EXPECT_EQ(rear.vehicle.drive, Reaction::Inboard);
+  EXPECT_NEAR(rear.analysis.travel, 101.6, 1e-12);
+}
+
+TEST(DesignReader, MalformedJsonNamesLineAndColumn) {
+  const std::string m = errorOf("{\n  \"name\": \"x\",\n  oops\n}");
+  EXPECT_CONTAINS(m, "malformed JSON");
+  EXPECT_CONTAINS(m, "line 3, column 3");
+  EXPECT_CONTAINS(errorOf(""), "malformed JSON");
+  EXPECT_CONTAINS(errorOf("[1, 2]"), "must be an object, not an array");
+}
+
+TEST(DesignReader, MissingUnknownAndDuplicateFields) {
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"].erase("tie_rod_outer"); }), "bad.json: hardpoints.tie_rod_outer: missing");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j.erase("vehicle"); }), "bad.json: vehicle: missing");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["vehicle"].erase("wheelbase"); }), "vehicle.wheelbase: missing");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["vehicel"] = 1; }), "bad.json: vehicel: unknown key");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["analysis"]["stpes"] = 3; }), "analysis.stpes: unknown key");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["tie_rod_outr"] = {1, 2, 3}; }),
+                  "hardpoints.tie_rod_outr: unknown hard point");
+  std::string text = baselineText();
+  text.replace(text.find("\"units\": \"in\","), 14, "\"units\": \"in\", \"units\": \"mm\",");
+  EXPECT_CONTAINS(errorOf(text), "bad.json: units: key given twice");
+}
+
+TEST(DesignReader, WrongTypesAndNonFiniteNumbers) {
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["vehicle"]["wheelbase"] = "75"; }), "vehicle.wheelbase: must be a number, not a string");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["name"] = 3; }), "name: must be a string, not a number");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"] = json::array(); }), "hardpoints: must be an object");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["upper_outer"] = "23.4, 14.85, -0.92"; }),
+                  "hardpoints.upper_outer: must be an array");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["upper_outer"][1] = nullptr; }),
+                  "hardpoints.upper_outer[1]: must be a number, not null");
+  std::string text = baselineText();
+  text.replace(text.find("[23.40, 14.85, -0.92]"), 21, "[23.40, 1e999, -0.92]");
+  EXPECT_CONTAINS(errorOf(text), "bad.json: line 8, column 34: number overflow parsing '1e999' (not a finite number)");
+}
+
+TEST(DesignReader, HardPointsNeedThreeCoordinates) {
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["lower_outer"] = {24.07, 5.0}; }),
+                  "hardpoints.lower_outer: must have 3 coordinates [x, y, z], not 2");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["lower_outer"] = {24.07, 5.0, 0.0, 1.0}; }),
+                  "hardpoints.lower_outer: must have 3 coordinates [x, y, z], not 4");
+}
+
+TEST(DesignReader, DegenerateGeometry) {
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["upper_rear_inner"] = j["hardpoints"]["upper_front_inner"]; }),
+                  "hardpoints.upper_rear_inner: coincides with upper_front_inner");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["lower_rear_inner"] = j["hardpoints"]["lower_front_inner"]; }),
+                  "hardpoints.lower_rear_inner: coincides with lower_front_inner");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["upper_outer"] = j["hardpoints"]["lower_outer"]; }),
+                  "hardpoints.upper_outer: coincides with lower_outer");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["contact_patch"][1] = 0.3; }),
+                  "hardpoints.contact_patch: is 0.3 off the ground plane");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["contact_patch"][2] = 0.5; }),
+                  "hardpoints.contact_patch: must lie directly below wheel_center");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["tie_rod_outer"] = j["hardpoints"]["tie_rod_inner"]; }),
+                  "hardpoints.tie_rod_outer: coincides with tie_rod_inner (a tie rod of zero length)");
+  // Tie rod outer joint on the steering axis: a steering arm of zero length.
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["tie_rod_outer"] = {23.735, 9.925, -0.46}; }),
+                  "hardpoints.tie_rod_outer: lies on the steering axis");
+  // Outer joint on its own pivot axis: an arm of zero length.
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["upper_outer"] = {8.27, 11.75, 0.0}; }),
+                  "hardpoints.upper_outer: lies on the upper arm's pivot axis");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["upper_outer"][1] = 5.0; }),
+                  "hardpoints.upper_outer: is level with lower_outer");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["wheel_center"][1] = 0.0; }),
+                  "hardpoints.wheel_center: must lie above contact_patch");
+}
+
+TEST(DesignReader, ValuesOutsideTheirMeaning) {
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["analysis"]["travel"] = 0; }), "analysis.travel: must be positive, not 0");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["analysis"]["travel"] = -4; }), "analysis.travel: must be positive, not -4");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["analysis"]["steps"] = 0; }), "analysis.steps: must be a whole number from 1");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["analysis"]["steps"] = 2.5; }), "analysis.steps: must be a whole number, not 2.5");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["vehicle"]["axle"] = "middle"; }),
+                  "vehicle.axle: \"middle\" is not one of \"front\", \"rear\"");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["units"] = "cm"; }), "units: \"cm\" is not one of \"in\", \"mm\"");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["frame"] = "sae"; }), "frame: \"sae\" is not one of");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["vehicle"]["brakes"] = "yes"; }), "vehicle.brakes: \"yes\" is not one of");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["vehicle"]["drive"] = "rear"; }), "vehicle.drive: \"rear\" is not one of");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["vehicle"]["brake_bias_front"] = 160; }),
+                  "vehicle.brake_bias_front: is a percentage and must lie in 0-100, not 160");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["vehicle"]["brake_bias_front"] = -1; }), "must lie in 0-100, not -1");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["vehicle"]["cg_height"] = -12; }), "vehicle.cg_height: must be positive, not -12");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["vehicle"]["wheelbase"] = 0; }), "vehicle.wheelbase: must be positive, not 0");
+}
+
+TEST(DesignReader, MissingFileIsAClearError) {
+  try {
+    io::readDesign("/nonexistent/design.json");
+    FAIL();
+  } catch (const io::InputError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/design.json: cannot open the file");
+  }
+}
+
+}  // namespace
+}  // namespace slasim

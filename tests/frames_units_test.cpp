@@ -1,0 +1,68 @@
+// The same corner in millimetres and the ISO 8855 frame gives the same angles, lengths scaled
+// by 25.4, and gains scaled by the unit of travel.
+#include <gtest/gtest.h>
+
+#include "io/analysis_writer.hpp"
+#include "test_support.hpp"
+
+namespace slasim {
+namespace {
+
+TEST(FramesAndUnits, IsoMillimetreCornerMatchesTheInchCorner) {
+  const Analysis in = test::analyzeDesign(test::example("fsae_baseline"));
+  const Analysis mm = test::analyzeDesign(test::example("fsae_baseline_iso_mm"));
+  ASSERT_EQ(in.sweep.positions.size(), mm.sweep.positions.size());
+  for (std::size_t k = 0; k < in.sweep.positions.size(); ++k) {
+    const SweepPosition& a = in.sweep.positions[k];
+    const SweepPosition& b = mm.sweep.positions[k];
+    EXPECT_NEAR(b.travel, 25.4 * a.travel, 1e-9);
+    for (int i = 0; i < kMetricCount; ++i) {
+      ASSERT_EQ(a.metrics.defined[i], b.metrics.defined[i]);
+      if (!a.metrics.defined[i]) continue;
+      const double scale = kMetricInfo[i].quantity == Quantity::Length ? 25.4 : 1.0;
+      EXPECT_NEAR(b.metrics.values[i], scale * a.metrics.values[i], 1e-8 * scale) << kMetricInfo[i].name;
+    }
+  }
+  for (int i = 0; i < kMetricCount; ++i) {
+    if (!in.gains.defined[i]) continue;
+    // Angle and percent gains are per unit of travel: per mm = per in / 25.4.
+    const double scale = kMetricInfo[i].quantity == Quantity::Length ? 1.0 : 1.0 / 25.4;
+    EXPECT_NEAR(mm.gains.values[i], scale * in.gains.values[i], 1e-9) << kMetricInfo[i].name;
+  }
+  for (std::size_t k = 0; k < in.cornering.size(); ++k) {
+    EXPECT_NEAR(mm.cornering[k].roll_angle, in.cornering[k].roll_angle, 1e-9);
+    EXPECT_NEAR(mm.cornering[k].lateral, 25.4 * in.cornering[k].lateral, 1e-7);
+    EXPECT_NEAR(mm.cornering[k].height, 25.4 * in.cornering[k].height, 1e-7);
+  }
+}
+
+TEST(FramesAndUnits, OutputPointsAreInTheInputFrame) {
+  const Design d = test::example("fsae_baseline_iso_mm");
+  const Analysis a = test::analyzeDesign(d);
+  const auto j = io::analysisToJson(d, a);
+  EXPECT_EQ(j["frame"], "iso8855");
+  EXPECT_EQ(j["units"], "mm");
+  // Ride-height wheel centre: slasim (25, 9.75, 0) in  ->  iso (0, 635, 247.65) mm.
+  const auto& w = j["sweep"][25]["points"]["wheel_center"];
+  EXPECT_NEAR(w[0].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(w[1].get<double>(), 635.0, 1e-9);
+  EXPECT_NEAR(w[2].get<double>(), 247.65, 1e-9);
+  // At full jounce the contact patch is 50.8 mm up: iso z.
+  EXPECT_NEAR(j["sweep"][50]["points"]["contact_patch"][2].get<double>(), 50.8, 1e-9);
+}
+
+TEST(FramesAndUnits, FrameConversionRoundTrips) {
+  const Vec3<double> iso{1.0, 2.0, 3.0};
+  const Vec3<double> s = toSlasim(Frame::Iso8855, iso);
+  EXPECT_EQ(s.x, 2.0);  // iso y (left)  = slasim x
+  EXPECT_EQ(s.y, 3.0);  // iso z (up)    = slasim y
+  EXPECT_EQ(s.z, 1.0);  // iso x (fwd)   = slasim z
+  const Vec3<double> back = fromSlasim(Frame::Iso8855, s);
+  EXPECT_EQ(back.x, 1.0);
+  EXPECT_EQ(back.y, 2.0);
+  EXPECT_EQ(back.z, 3.0);
+  for (int axis = 0; axis < 3; ++axis) EXPECT_EQ(s[slasimAxis(Frame::Iso8855, axis)], iso[axis]);
+}
+
+}  // namespace
+}  // namespace slasim

@@ -1,0 +1,117 @@
+// Invariants of the exact solve: every rigid-link length and every knuckle-fixed distance holds
+// at every position to 1e-9, every position sits at its travel exactly, and the branch is
+// continuous. Unreachable travel ends the sweep with the binding travel, never NaN.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+
+namespace slasim {
+namespace {
+
+using P = HardPoint;
+using V = Vec3<double>;
+
+double dist(const V& a, const V& b) { return norm(a - b); }
+
+class Invariants : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Invariants, RigidLinksAndKnuckleHoldAtEveryPosition) {
+  const Design d = test::example(GetParam());
+  const Analysis a = test::analyzeDesign(d);
+  const HardPoints<double>& h = d.hardpoints;
+  const double tol = 1e-9 * (d.units == Units::Millimetre ? 25.4 : 1.0);
+  ASSERT_TRUE(a.sweep.complete());
+  for (const SweepPosition& s : a.sweep.positions) {
+    const Pose<double>& p = s.pose;
+    SCOPED_TRACE(s.travel);
+    // Arms: outer joints keep their distances to both inner pivots.
+    EXPECT_NEAR(dist(p.upper_outer, h[P::UpperFrontInner]), dist(h[P::UpperOuter], h[P::UpperFrontInner]), tol);
+    EXPECT_NEAR(dist(p.upper_outer, h[P::UpperRearInner]), dist(h[P::UpperOuter], h[P::UpperRearInner]), tol);
+    EXPECT_NEAR(dist(p.lower_outer, h[P::LowerFrontInner]), dist(h[P::LowerOuter], h[P::LowerFrontInner]), tol);
+    EXPECT_NEAR(dist(p.lower_outer, h[P::LowerRearInner]), dist(h[P::LowerOuter], h[P::LowerRearInner]), tol);
+    EXPECT_NEAR(dist(p.tie_rod_outer, h[P::TieRodInner]), dist(h[P::TieRodOuter], h[P::TieRodInner]), tol);
+    // Knuckle: rigid body through the three outer joints, carrying the wheel centre.
+    EXPECT_NEAR(dist(p.upper_outer, p.lower_outer), dist(h[P::UpperOuter], h[P::LowerOuter]), tol);
+    EXPECT_NEAR(dist(p.tie_rod_outer, p.lower_outer), dist(h[P::TieRodOuter], h[P::LowerOuter]), tol);
+    EXPECT_NEAR(dist(p.tie_rod_outer, p.upper_outer), dist(h[P::TieRodOuter], h[P::UpperOuter]), tol);
+    for (P joint : {P::LowerOuter, P::UpperOuter, P::TieRodOuter}) {
+      const V& now = joint == P::LowerOuter ? p.lower_outer : joint == P::UpperOuter ? p.upper_outer : p.tie_rod_outer;
+      EXPECT_NEAR(dist(p.wheel_center, now), dist(h[P::WheelCenter], h[joint]), tol);
+      // The spin axis turns with the knuckle: its angle to each knuckle direction is fixed.
+      EXPECT_NEAR(dot(p.spin_axis, now - p.wheel_center), dot(a.corner.ride_spin_axis, h[joint] - h[P::WheelCenter]), tol);
+    }
+    EXPECT_NEAR(norm(p.spin_axis), 1.0, 1e-12);
+    // The contact point is on the wheel's centre-plane circle, at its lowest point.
+    EXPECT_NEAR(dist(p.contact, p.wheel_center), dist(h[P::ContactPatch], h[P::WheelCenter]), tol);
+    EXPECT_NEAR(dot(p.contact - p.wheel_center, p.spin_axis), 0.0, tol);
+    // Lowest point: the circle's tangent there is horizontal.
+    const V tangent = cross(p.spin_axis, normalized(p.contact - p.wheel_center));
+    EXPECT_NEAR(tangent.y, 0.0, 1e-12);
+    // Exactly at its travel.
+    EXPECT_NEAR(p.contact.y - h[P::ContactPatch].y, s.travel, tol);
+    EXPECT_NEAR(p.travel, s.travel, tol);
+    for (int i = 0; i < kMetricCount; ++i)
+      if (s.metrics.defined[i]) {
+        EXPECT_TRUE(std::isfinite(s.metrics.values[i]));
+      }
+  }
+}
+
+TEST_P(Invariants, BranchIsContinuousWithTheDesign) {
+  const Analysis a = test::analyzeDesign(test::example(GetParam()));
+  const auto& ps = a.sweep.positions;
+  const double step = ps[1].travel - ps[0].travel;
+  for (std::size_t i = 1; i < ps.size(); ++i) {
+    EXPECT_LT(dist(ps[i].pose.upper_outer, ps[i - 1].pose.upper_outer), 3.0 * step);
+    EXPECT_LT(dist(ps[i].pose.tie_rod_outer, ps[i - 1].pose.tie_rod_outer), 3.0 * step);
+  }
+  EXPECT_NEAR(dist(ps[a.sweep.ride_index].pose.upper_outer, a.corner.design[P::UpperOuter]), 0.0, 1e-12 * 600);
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, Invariants,
+                         ::testing::Values("fsae_baseline", "fsae_improved", "fsae_baseline_iso_mm", "rear_inboard_drive"));
+
+TEST(Binding, UnreachableTravelEndsTheSweepAtTheBindingTravel) {
+  Design d = test::example("fsae_baseline");
+  d.analysis.travel = 20000.0;  // the seed's "10,000 inches of travel" each way
+  d.analysis.steps = 25;
+  const Analysis a = test::analyzeDesign(d);
+  ASSERT_FALSE(a.sweep.complete());
+  ASSERT_TRUE(a.sweep.jounce_limit && a.sweep.rebound_limit);
+  const SweepLimit& up = *a.sweep.jounce_limit;
+  const SweepLimit& down = *a.sweep.rebound_limit;
+  EXPECT_EQ(up.requested, 400.0);
+  EXPECT_EQ(down.requested, -400.0);
+  EXPECT_NE(up.solution.reach, Reach::Ok);
+  // The binding travels are real numbers of sensible size, beyond every position kept.
+  EXPECT_TRUE(std::isfinite(up.solution.travel));
+  EXPECT_TRUE(std::isfinite(down.solution.travel));
+  EXPECT_GT(up.solution.travel, 0.5);
+  EXPECT_LT(up.solution.travel, 30.0);
+  EXPECT_LT(down.solution.travel, -0.5);
+  EXPECT_GT(down.solution.travel, -30.0);
+  EXPECT_EQ(a.sweep.positions.size(), 1u);  // the first step (400 in) is already out of reach
+  // Just short of the binding travel the linkage still assembles; just beyond it does not.
+  const TravelSolver solver(a.corner);
+  const double limit = up.solution.travel;
+  EXPECT_EQ(solver.solve(limit - 1e-3, solver.rideHeight(), 0.0).reach, Reach::Ok);
+  EXPECT_NE(solver.solve(limit + 1e-3, solver.rideHeight(), 0.0).reach, Reach::Ok);
+}
+
+TEST(Binding, ASweepThatBindsPartWayKeepsThePositionsThatAssemble) {
+  Design d = test::example("fsae_baseline");
+  const TravelSolver solver(makeCorner(d.hardpoints));
+  const double limit = solver.solve(1000.0, solver.rideHeight(), 0.0).travel;
+  d.analysis.travel = 2.0 * (limit + 0.5);
+  d.analysis.steps = 40;
+  const Analysis a = test::analyzeDesign(d);
+  ASSERT_TRUE(a.sweep.jounce_limit);
+  EXPECT_NEAR(a.sweep.jounce_limit->solution.travel, limit, 1e-6);
+  EXPECT_GT(a.sweep.positions.size(), 41u);
+  EXPECT_LE(a.sweep.positions.back().travel, limit);
+}
+
+}  // namespace
+}  // namespace slasim
