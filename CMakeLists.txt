@@ -27,11 +27,21 @@ add_library(slasim_core
   src/core/sweep.cpp
   src/core/statistics.cpp
   src/core/analysis.cpp
+  src/core/targets.cpp
 )
 add_library(slasim::core ALIAS slasim_core)
 target_include_directories(slasim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Only ceres' header-only Jet is used by the core; Ceres::ceres brings its include path.
 target_link_libraries(slasim_core PUBLIC Ceres::ceres PRIVATE fmt::fmt)
+
+# The optimizer: NLopt global and local stages, Ceres refinement, on the core's evaluator.
+add_library(slasim_optimize
+  src/optimize/constraint_plan.cpp
+  src/optimize/optimize.cpp
+)
+add_library(slasim::optimize ALIAS slasim_optimize)
+target_include_directories(slasim_optimize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(slasim_optimize PUBLIC slasim_core PRIVATE Ceres::ceres NLopt::nlopt)
 
 # I/O: design files, result files (JSON, CSV). Depends on the core, never the reverse.
 add_library(slasim_io
@@ -40,14 +50,18 @@ add_library(slasim_io
   src/io/analysis_writer.cpp
   src/io/output_file.cpp
   src/io/json_reader.cpp
+  src/io/targets_reader.cpp
+  src/io/optimize_writer.cpp
 )
 add_library(slasim::io ALIAS slasim_io)
 target_include_directories(slasim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(slasim_io PUBLIC slasim_core nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(slasim_io PUBLIC slasim_core slasim_optimize nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(slasim
   src/cli/main.cpp
   src/cli/analyze_command.cpp
+  src/cli/optimize_command.cpp
+  src/cli/progress.cpp
   src/cli/summary_printer.cpp
 )
 target_link_libraries(slasim PRIVATE slasim_io CLI11::CLI11 fmt::fmt)

@@ -21,5 +21,6 @@ inline constexpr int kExitUnmet = 1;     // ran, but the result falls short (tar
 inline constexpr int kExitBadInput = 2;  // bad input or arguments: nothing was written
 
 Command addAnalyzeCommand(CLI::App& app);
+Command addOptimizeCommand(CLI::App& app);
 
 }  // namespace slasim::cli

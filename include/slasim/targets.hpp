@@ -1,0 +1,67 @@
+// Design targets and the hard-point coordinates an optimisation may move (SPEC §6).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "slasim/design.hpp"
+#include "slasim/statistics.hpp"
+
+namespace slasim {
+
+// One free coordinate: axis `axis` (0 = x, 1 = y, 2 = z, slasim frame) of `point`.
+struct Variable {
+  HardPoint point;
+  int axis = 0;
+  double lower = 0.0;  // bounds, slasim frame, design unit
+  double upper = 0.0;
+  std::string label;   // "upper_front_inner.y", in the design file's frame
+
+  double halfRange() const { return 0.5 * (upper - lower); }
+};
+
+// value +- tolerance (equality), or min and/or max (inequality), on metric.statistic.
+struct Target {
+  Metric metric = Metric::Camber;
+  Statistic statistic = Statistic::Static;
+  std::optional<TravelWindow> window;  // default: the whole sweep
+  std::optional<double> value;
+  double tolerance = 0.0;
+  std::optional<double> min;
+  std::optional<double> max;
+  double weight = 1.0;
+
+  bool isEquality() const { return value.has_value(); }
+  std::string label() const;          // "camber.gain", "toe.max_abs_change [-1, 1]"
+  std::string desired() const;        // "-1.5 +- 0.02", "<= 0.05", "in [1, 2]"
+  bool met(double achieved) const;
+  // How far outside its band `achieved` lies (0 when met), in the statistic's unit.
+  double shortfall(double achieved) const;
+};
+
+// Everything an optimisation needs: the starting design, what may move, what to hit.
+struct Problem {
+  Design design;
+  std::vector<Variable> variables;
+  std::vector<Target> targets;
+
+  std::vector<double> start() const;                            // the design's values of the variables
+  HardPoints<double> hardpointsAt(const std::vector<double>& x) const;  // the design moved to x
+  Design designAt(const std::vector<double>& x) const;
+};
+
+// Moves `hardpoints` to x. Keeps the contact patch directly below the wheel centre when the
+// wheel centre moves fore and aft.
+template <typename T>
+HardPoints<T> applyVariables(const HardPoints<T>& base, const std::vector<Variable>& variables, const T* x) {
+  HardPoints<T> h = base;
+  for (std::size_t i = 0; i < variables.size(); ++i) {
+    h.coordinate(variables[i].point, variables[i].axis) = x[i];
+    if (variables[i].point == HardPoint::WheelCenter && variables[i].axis == 2)
+      h.coordinate(HardPoint::ContactPatch, 2) = x[i];
+  }
+  return h;
+}
+
+}  // namespace slasim

@@ -1,0 +1,125 @@
+// slasim optimize DESIGN.json TARGETS.json --out NEW.json [--json RESULT.json] [--seed N]
+//                 [--max-evals N] [--mode smallest-change|least-squares]
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "cli/progress.hpp"
+#include "io/analysis_writer.hpp"
+#include "io/design_reader.hpp"
+#include "io/optimize_writer.hpp"
+#include "io/output_file.hpp"
+#include "io/targets_reader.hpp"
+#include "slasim/optimize.hpp"
+
+namespace slasim::cli {
+
+namespace {
+
+struct OptimizeArgs {
+  std::string design, targets, out, json, mode = "smallest-change";
+  unsigned seed = 1;
+  int max_evals = 3000;
+};
+
+std::string cell(double v, int decimals = 3) {
+  if (!std::isfinite(v)) return "n/a";
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;
+  return fmt::format("{:.{}f}", v, decimals);
+}
+
+void printTables(const Problem& p, const OptimizeResult& r) {
+  const Units u = p.design.units;
+  fmt::print("\n{:<28} {:>16} {:>10} {:>10}  {:<8} {}\n", "target", "desired", "start", "result", "unit", "met");
+  for (std::size_t j = 0; j < p.targets.size(); ++j) {
+    const Target& t = p.targets[j];
+    fmt::print("{:<28} {:>16} {:>10} {:>10}  {:<8} {}\n", t.label(), t.desired(), cell(r.start_statistics[j], 4),
+               cell(r.result_statistics[j], 4), io::unitOf(info(t.metric).quantity, t.statistic, u),
+               r.met[j] ? "yes" : fmt::format("NO (short by {:.4g})", t.shortfall(r.result_statistics[j])));
+  }
+  const std::vector<double> x0 = p.start();
+  fmt::print("\n{:<24} {:>10} {:>10} {:>10} {:>12}   [{}]\n", "coordinate", "start", "result", "change", "of range", name(u));
+  for (std::size_t i = 0; i < p.variables.size(); ++i) {
+    const Variable& v = p.variables[i];
+    const double change = r.x[i] - x0[i];
+    fmt::print("{:<24} {:>10} {:>10} {:>+10.3f} {:>11.1f}%\n", v.label, cell(x0[i]), cell(r.x[i]), change,
+               100.0 * change / v.halfRange());
+  }
+  fmt::print("movement: {:.3f} {} (L2 norm of the changes), {:.3f} of the allowed ranges\n", r.movement_length, name(u),
+             r.movement);
+  fmt::print("{} evaluations in {:.2f} s\n", r.evaluations, r.seconds);
+}
+
+int runOptimize(const OptimizeArgs& a) {
+  const Design design = io::readDesign(a.design);
+  const Problem problem = io::readProblem(design, a.targets);
+  io::refuseToOverwriteInputs(a.out, {a.design, a.targets});
+  if (!a.json.empty()) io::refuseToOverwriteInputs(a.json, {a.design, a.targets});
+  if (!a.json.empty() && a.json == a.out) throw io::OutputError(a.out + ": given for both --out and --json");
+
+  OptimizeOptions options;
+  options.mode = a.mode == "least-squares" ? OptimizeMode::LeastSquares : OptimizeMode::SmallestChange;
+  options.seed = a.seed;
+  options.max_evaluations = a.max_evals;
+  Progress progress;
+  options.progress = [&](const OptimizeProgress& p) {
+    progress.show(fmt::format("optimize: {:<28} {:>6} evaluations, best merit {:.3e}, {:.2f} s", p.stage, p.evaluations,
+                              p.best_merit, p.seconds));
+  };
+  const OptimizeResult result = optimize(problem, options);
+  progress.finish();
+
+  Design out = problem.designAt(result.x);
+  out.name = design.name + " (optimized by slasim)";
+  std::string out_text = io::designToJson(out).dump(2) + "\n";
+  io::writeFileAtomically(a.out, out_text);
+  if (!a.json.empty()) io::writeFileAtomically(a.json, io::optimizeResultJson(problem, result, a.mode, a.seed));
+
+  fmt::print("{}\nmode {}, seed {}; targets judged by re-analysis of the result\n", design.name, a.mode, a.seed);
+  printTables(problem, result);
+  fmt::print("\nwrote {}{}\n", a.out, a.json.empty() ? "" : " and " + a.json);
+  if (!result.result_assembles) {
+    fmt::print(stderr, "error: no design found that assembles over the travel; wrote the start design\n");
+    return kExitUnmet;
+  }
+  if (!result.all_met) {
+    std::string unmet;
+    for (std::size_t j = 0; j < problem.targets.size(); ++j) {
+      if (result.met[j]) continue;
+      const Target& t = problem.targets[j];
+      unmet += fmt::format("{}{} short by {:.4g} {}", unmet.empty() ? "" : "; ", t.label(),
+                           t.shortfall(result.result_statistics[j]),
+                           io::unitOf(info(t.metric).quantity, t.statistic, design.units));
+    }
+    fmt::print(stderr, "not met (these targets conflict within the bounds; the best compromise was written): {}\n", unmet);
+    return kExitUnmet;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command addOptimizeCommand(CLI::App& app) {
+  auto a = std::make_shared<OptimizeArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "optimize",
+      "Move the hard-point coordinates listed in TARGETS, within their bounds, to meet its targets (SPEC §6).\n"
+      "Default mode smallest-change: meet every target while moving the points least (movement relative\n"
+      "to each variable's allowed range). least-squares: minimise the weighted, tolerance-scaled misses.\n"
+      "Stages: NLopt GN_CRS2_LM global search, NLopt LD_SLSQP with exact gradients, Ceres refinement.\n"
+      "Exit status 0 only when every target is met by re-analysis of the result.");
+  sub->add_option("DESIGN", a->design, "starting design file (SPEC §2)")->required();
+  sub->add_option("TARGETS", a->targets, "targets file (SPEC §6; see targets/)")->required();
+  sub->add_option("--out", a->out, "write the new design here (design-file format)")->required();
+  sub->add_option("--json", a->json, "write the result (targets, movement) as JSON here");
+  sub->add_option("--seed", a->seed, "seed of the global search (same seed, same result)");
+  sub->add_option("--max-evals", a->max_evals, "evaluation budget of the global stage")->check(CLI::Range(1, 10000000));
+  sub->add_option("--mode", a->mode, "smallest-change (default) or least-squares")
+      ->check(CLI::IsMember({"smallest-change", "least-squares"}));
+  return {sub, [a] { return runOptimize(*a); }};
+}
+
+}  // namespace slasim::cli

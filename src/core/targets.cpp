@@ -1,0 +1,50 @@
+#include "slasim/targets.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace slasim {
+
+std::string Target::label() const {
+  std::string s = std::string(info(metric).name) + "." + std::string(name(statistic));
+  if (window) s += fmt::format(" [{:g}, {:g}]", window->from, window->to);
+  return s;
+}
+
+std::string Target::desired() const {
+  if (value) return fmt::format("{:g} ± {:g}", *value, tolerance);
+  if (min && max) return fmt::format("in [{:g}, {:g}]", *min, *max);
+  if (min) return fmt::format("≥ {:g}", *min);
+  return fmt::format("≤ {:g}", *max);
+}
+
+double Target::shortfall(double achieved) const {
+  if (!std::isfinite(achieved)) return INFINITY;
+  if (value) return std::max(0.0, std::abs(achieved - *value) - tolerance);
+  double s = 0.0;
+  if (min) s = std::max(s, *min - achieved);
+  if (max) s = std::max(s, achieved - *max);
+  return s;
+}
+
+bool Target::met(double achieved) const { return std::isfinite(achieved) && shortfall(achieved) <= 0.0; }
+
+std::vector<double> Problem::start() const {
+  std::vector<double> x;
+  for (const Variable& v : variables) x.push_back(design.hardpoints[v.point][v.axis]);
+  return x;
+}
+
+HardPoints<double> Problem::hardpointsAt(const std::vector<double>& x) const {
+  return applyVariables(design.hardpoints, variables, x.data());
+}
+
+Design Problem::designAt(const std::vector<double>& x) const {
+  Design d = design;
+  d.hardpoints = hardpointsAt(x);
+  return d;
+}
+
+}  // namespace slasim

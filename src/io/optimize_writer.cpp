@@ -1,0 +1,57 @@
+#include "io/optimize_writer.hpp"
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "io/analysis_writer.hpp"
+
+namespace slasim::io {
+
+using json = nlohmann::ordered_json;
+
+namespace {
+json number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+}  // namespace
+
+std::string optimizeResultJson(const Problem& p, const OptimizeResult& r, const std::string& mode, unsigned seed) {
+  json out;
+  out["mode"] = mode;
+  out["seed"] = seed;
+  out["units"] = std::string(name(p.design.units));
+  out["frame"] = std::string(name(p.design.frame));
+  out["all_met"] = r.all_met;
+  out["evaluations"] = r.evaluations;
+  out["seconds"] = r.seconds;
+  out["movement"] = {{"normalized", r.movement}, {"length", r.movement_length}};
+  json targets = json::array();
+  for (std::size_t j = 0; j < p.targets.size(); ++j) {
+    const Target& t = p.targets[j];
+    json e = {{"metric", std::string(info(t.metric).name)},
+              {"statistic", std::string(name(t.statistic))},
+              {"unit", unitOf(info(t.metric).quantity, t.statistic, p.design.units)},
+              {"desired", t.desired()},
+              {"start", number(r.start_statistics[j])},
+              {"result", number(r.result_statistics[j])},
+              {"met", bool(r.met[j])},
+              {"shortfall", number(t.shortfall(r.result_statistics[j]))}};
+    if (t.window) e["window"] = {t.window->from, t.window->to};
+    targets.push_back(e);
+  }
+  out["targets"] = targets;
+  json variables = json::array();
+  const std::vector<double> x0 = p.start();
+  for (std::size_t i = 0; i < p.variables.size(); ++i) {
+    const Variable& v = p.variables[i];
+    variables.push_back({{"coordinate", v.label},
+                         {"start", x0[i]},
+                         {"result", r.x[i]},
+                         {"change", r.x[i] - x0[i]},
+                         {"min", v.lower},
+                         {"max", v.upper}});
+  }
+  out["variables"] = variables;
+  return out.dump(2) + "\n";
+}
+
+}  // namespace slasim::io

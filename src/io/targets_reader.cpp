@@ -1,0 +1,127 @@
+#include "io/targets_reader.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "io/json_reader.hpp"
+
+namespace slasim::io {
+
+namespace {
+
+Variable variableFrom(const Field& f, const Design& design, const std::vector<Variable>& earlier) {
+  f.allowOnly({"point", "axis", "min", "max", "range"});
+  Variable v;
+  const Field point = f["point"];
+  const std::string point_name = point.string();
+  const auto p = hardPointFromName(point_name);
+  if (!p) point.fail(fmt::format("unknown hard point \"{}\"", point_name));
+  const std::string axis_name = f["axis"].word({"x", "y", "z"});
+  const int file_axis = axis_name == "x" ? 0 : axis_name == "y" ? 1 : 2;
+  v.point = *p;
+  v.axis = slasimAxis(design.frame, file_axis);
+  v.label = point_name + "." + axis_name;
+  if ((v.point == HardPoint::ContactPatch && v.axis != 0))
+    f.fail(fmt::format("{} cannot move: the contact patch stays on the ground below the wheel centre "
+                       "(move wheel_center instead)", v.label));
+  for (const Variable& e : earlier)
+    if (e.point == v.point && e.axis == v.axis) f.fail(fmt::format("{} is listed twice", v.label));
+
+  const double start = design.hardpoints[v.point][v.axis];
+  const auto range = f.optional("range");
+  const auto min = f.optional("min");
+  const auto max = f.optional("max");
+  if (range && (min || max)) f.fail("give either range or min and max, not both");
+  if (range) {
+    const double r = range->positiveNumber();
+    v.lower = start - r;
+    v.upper = start + r;
+  } else {
+    if (!min || !max) f.fail("needs min and max, or range");
+    v.lower = min->number();
+    v.upper = max->number();
+    if (!(v.lower < v.upper)) f.fail(fmt::format("min {:g} must be less than max {:g}", v.lower, v.upper));
+    if (start < v.lower || start > v.upper)
+      f.fail(fmt::format("the design's value {:g} lies outside [{:g}, {:g}]: the start must be within the bounds",
+                         start, v.lower, v.upper));
+  }
+  return v;
+}
+
+Target targetFrom(const Field& f, const Design& design) {
+  f.allowOnly({"metric", "statistic", "value", "tolerance", "min", "max", "weight", "window"});
+  Target t;
+  const Field metric = f["metric"];
+  const std::string metric_name = metric.string();
+  const auto m = metricFromName(metric_name);
+  if (!m) {
+    std::string list;
+    for (const MetricInfo& i : kMetricInfo) list += (list.empty() ? "" : ", ") + std::string(i.name);
+    metric.fail(fmt::format("unknown metric \"{}\" (expected one of: {})", metric_name, list));
+  }
+  t.metric = *m;
+  if (!applies(t.metric, design.vehicle))
+    metric.fail(fmt::format("{} does not apply to this design ({} axle, brakes {}, drive {})", metric_name,
+                            name(design.vehicle.axle), name(design.vehicle.brakes), name(design.vehicle.drive)));
+  const Field statistic = f["statistic"];
+  t.statistic = *statisticFromName(statistic.word({"static", "gain", "slope", "max_abs_change", "min", "max"}));
+
+  if (auto v = f.optional("value")) {
+    if (f.has("min") || f.has("max")) f.fail("give either value (with tolerance) or min and/or max, not both");
+    t.value = v->number();
+    t.tolerance = f["tolerance"].positiveNumber();
+  } else {
+    if (auto mn = f.optional("min")) t.min = mn->number();
+    if (auto mx = f.optional("max")) t.max = mx->number();
+    if (!t.min && !t.max) f.fail("needs value and tolerance, or min and/or max");
+    if (t.min && t.max && *t.min > *t.max) f.fail(fmt::format("min {:g} is greater than max {:g}", *t.min, *t.max));
+    if (auto tol = f.optional("tolerance")) t.tolerance = tol->positiveNumber();
+  }
+  if (auto w = f.optional("weight")) t.weight = w->positiveNumber();
+  if (auto w = f.optional("window")) {
+    if (w->arraySize() != 2) w->fail("must be [from, to]");
+    t.window = TravelWindow{w->at(0).number(), w->at(1).number()};
+    const double half = 0.5 * design.analysis.travel;
+    if (t.window->from >= t.window->to) w->fail(fmt::format("from {:g} must be less than to {:g}", t.window->from, t.window->to));
+    if (t.window->from < -half - 1e-9 || t.window->to > half + 1e-9)
+      w->fail(fmt::format("[{:g}, {:g}] lies outside the travel [{:g}, {:g}] {}", t.window->from, t.window->to, -half, half,
+                          name(design.units)));
+    if (t.statistic == Statistic::Static || t.statistic == Statistic::Gain)
+      w->fail(fmt::format("a window has no meaning for the {} statistic", name(t.statistic)));
+    int in = 0;
+    for (double h : sweepTravels(design.analysis.travel, design.analysis.steps)) in += t.window->contains(h) ? 1 : 0;
+    if (in < (t.statistic == Statistic::Slope ? 2 : 1)) w->fail("holds too few sweep positions");
+  }
+  return t;
+}
+
+Problem problemFrom(const Design& design, const Field& root) {
+  root.allowOnly({"description", "variables", "targets"});
+  if (auto d = root.optional("description")) d->string();
+  Problem p;
+  p.design = design;
+  const Field vars = root["variables"];
+  const std::size_t nv = vars.arraySize();
+  if (nv == 0) vars.fail("lists no variables");
+  for (std::size_t i = 0; i < nv; ++i) p.variables.push_back(variableFrom(vars.at(i), design, p.variables));
+  const Field targets = root["targets"];
+  const std::size_t nt = targets.arraySize();
+  if (nt == 0) targets.fail("lists no targets");
+  for (std::size_t i = 0; i < nt; ++i) p.targets.push_back(targetFrom(targets.at(i), design));
+  return p;
+}
+
+}  // namespace
+
+Problem parseProblem(const Design& design, const std::string& text, const std::string& path) {
+  const json j = parseJsonText(text, path);
+  return problemFrom(design, Field(path, j));
+}
+
+Problem readProblem(const Design& design, const std::string& path) {
+  const json j = parseJsonFile(path);
+  return problemFrom(design, Field(path, j));
+}
+
+}  // namespace slasim::io
