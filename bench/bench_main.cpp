@@ -6,6 +6,10 @@
 #include "io/design_reader.hpp"
 #include "slasim/analysis.hpp"
 #include "slasim/gains.hpp"
+#include "slasim/jet.hpp"
+#include "slasim/objective.hpp"
+#include "slasim/optimize.hpp"
+#include "io/targets_reader.hpp"
 
 namespace {
 
@@ -83,6 +87,50 @@ void BM_MetricsAtPose(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MetricsAtPose)->Unit(benchmark::kNanosecond);
+
+const Problem& fsaeProblem() {
+  static const Problem p = io::readProblem(baseline(), std::string(SLASIM_SOURCE_DIR) + "/targets/fsae_improved.json");
+  return p;
+}
+
+// One objective evaluation of the optimizer: the five targets of targets/fsae_improved.json
+// (a full sweep, the exact camber gain, the toe curve) at the start design.
+void BM_ObjectiveEvaluation(benchmark::State& state) {
+  const Problem& p = fsaeProblem();
+  const std::vector<double> x = p.start();
+  TargetValues<double> v;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(evaluateTargets(p, x.data(), v));
+    benchmark::DoNotOptimize(v.statistics.data());
+  }
+}
+BENCHMARK(BM_ObjectiveEvaluation)->Unit(benchmark::kMicrosecond);
+
+// The same with exact derivatives with respect to all 11 variables (Jet<double, 11>): the
+// Jacobian of every target value and every per-position toe value.
+void BM_ObjectiveJacobian(benchmark::State& state) {
+  const Problem& p = fsaeProblem();
+  const std::vector<double> x = p.start();
+  using J = ceres::Jet<double, 11>;
+  std::vector<J> xj(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) xj[i] = J(x[i], static_cast<int>(i));
+  TargetValues<J> v;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(evaluateTargets(p, xj.data(), v));
+    benchmark::DoNotOptimize(v.statistics.data());
+  }
+}
+BENCHMARK(BM_ObjectiveJacobian)->Unit(benchmark::kMicrosecond);
+
+// The whole `slasim optimize examples/fsae_baseline.json targets/fsae_improved.json` search.
+void BM_OptimizeFsaeImproved(benchmark::State& state) {
+  const Problem& p = fsaeProblem();
+  for (auto _ : state) {
+    OptimizeResult r = optimize(p, {});
+    benchmark::DoNotOptimize(r.x.data());
+  }
+}
+BENCHMARK(BM_OptimizeFsaeImproved)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 }  // namespace
 

@@ -8,6 +8,8 @@ add_executable(slasim_tests
   frames_units_test.cpp
   derivatives_test.cpp
   design_reader_test.cpp
+  optimize_test.cpp
+  targets_reader_test.cpp
 )
 target_link_libraries(slasim_tests PRIVATE slasim_io GTest::gtest_main)
 target_compile_definitions(slasim_tests PRIVATE SLASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -25,3 +27,6 @@ add_test(NAME cli.bad_input
 add_test(NAME cli.outputs
          COMMAND ${CMAKE_COMMAND} -DSLASIM=${SLASIM_EXE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs.cmake)
+add_test(NAME cli.optimize
+         COMMAND ${CMAKE_COMMAND} -DSLASIM=${SLASIM_EXE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_optimize -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_optimize.cmake)

@@ -1,6 +1,7 @@
 // slasim optimize DESIGN.json TARGETS.json --out NEW.json [--json RESULT.json] [--seed N]
 //                 [--max-evals N] [--mode smallest-change|least-squares]
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -81,6 +82,7 @@ int runOptimize(const OptimizeArgs& a) {
   fmt::print("{}\nmode {}, seed {}; targets judged by re-analysis of the result\n", design.name, a.mode, a.seed);
   printTables(problem, result);
   fmt::print("\nwrote {}{}\n", a.out, a.json.empty() ? "" : " and " + a.json);
+  std::fflush(stdout);  // the verdict on stderr comes after the tables
   if (!result.result_assembles) {
     fmt::print(stderr, "error: no design found that assembles over the travel; wrote the start design\n");
     return kExitUnmet;

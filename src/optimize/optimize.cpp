@@ -178,9 +178,25 @@ class Search {
           for (unsigned j = 0; j < n; ++j) grad[i * n + j] = s.cache_ok_ ? s.cache_j_[(offset + i) * n + j] : 0.0;
       }
     };
+    // SLSQP needs no more equalities than variables: with more, the targets conflict anyway,
+    // and each equality becomes the band |c| <= 1/2 (half its tolerance) instead.
+    auto band = [](unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+      Search& s = *static_cast<Search*>(data);
+      s.cachedConstraints(x, n);
+      const unsigned e = m / 2;
+      for (unsigned i = 0; i < e; ++i)
+        for (unsigned side = 0; side < 2; ++side) {
+          const double sign = side == 0 ? 1.0 : -1.0;
+          result[2 * i + side] = s.cache_ok_ ? sign * s.cache_c_[i] - 0.5 : 1e3;
+          if (grad)
+            for (unsigned j = 0; j < n; ++j) grad[(2 * i + side) * n + j] = s.cache_ok_ ? sign * s.cache_j_[i * n + j] : 0.0;
+        }
+    };
     std::pair<Search*, bool> equalities{this, true}, inequalities{this, false};
-    if (plan_.equalities > 0)
+    if (plan_.equalities > 0 && plan_.equalities <= static_cast<int>(n))
       opt.add_equality_mconstraint(constraint, &equalities, std::vector<double>(plan_.equalities, 1e-9));
+    else if (plan_.equalities > 0)
+      opt.add_inequality_mconstraint(band, this, std::vector<double>(2 * plan_.equalities, 1e-9));
     if (plan_.inequalities > 0)
       opt.add_inequality_mconstraint(constraint, &inequalities, std::vector<double>(plan_.inequalities, 1e-9));
     std::vector<double> x = from;

@@ -1,0 +1,65 @@
+# `slasim optimize` end to end: the seed's goals met, judged by `slasim analyze` of the written
+# design; bad targets rejected with nothing written; conflicting targets exit 1 with the best
+# compromise written.
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+set(new "${WORK_DIR}/new.json")
+execute_process(COMMAND "${SLASIM}" optimize "${SOURCE_DIR}/examples/fsae_baseline.json"
+                        "${SOURCE_DIR}/targets/fsae_improved.json" --out "${new}" --json "${WORK_DIR}/result.json"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "optimize failed (${rc}): ${out} ${err}")
+endif()
+execute_process(COMMAND "${SLASIM}" analyze "${new}" --json "${WORK_DIR}/new.analysis.json" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "analyze of the optimized design failed")
+endif()
+file(READ "${WORK_DIR}/new.analysis.json" j)
+string(JSON camber GET "${j}" static camber)
+string(JSON gain GET "${j}" summary camber_gain)
+string(JSON toe GET "${j}" summary toe_max_abs_change)
+string(JSON rch GET "${j}" static roll_center_height)
+string(JSON ad GET "${j}" static anti_dive)
+# if(LESS/GREATER) compares numbers as doubles.
+foreach(check "camber;-1.52;-1.48" "gain;-2.02;-1.98" "rch;4.98;5.02" "ad;29.5;30.5" "toe;0;0.05")
+  list(GET check 0 name)
+  list(GET check 1 low)
+  list(GET check 2 high)
+  set(value "${${name}}")
+  if(value LESS low OR value GREATER high)
+    message(SEND_ERROR "${name} = ${value}, wanted within [${low}, ${high}]")
+  endif()
+endforeach()
+file(READ "${WORK_DIR}/result.json" r)
+string(JSON all_met GET "${r}" all_met)
+string(JSON moved GET "${r}" movement length)
+if(NOT all_met STREQUAL "ON")
+  message(SEND_ERROR "result.json: all_met ${all_met}")
+endif()
+if(NOT moved LESS 5.16)
+  message(SEND_ERROR "movement ${moved} in is not smaller than the seed's 5.16 in")
+endif()
+
+# Bad targets: exit 2, one line, nothing written.
+file(WRITE "${WORK_DIR}/bad.json" "{ \"variables\": [ { \"point\": \"upper_outer\", \"axis\": \"q\", \"range\": 1 } ], \"targets\": [] }")
+execute_process(COMMAND "${SLASIM}" optimize "${SOURCE_DIR}/examples/fsae_baseline.json" "${WORK_DIR}/bad.json"
+                        --out "${WORK_DIR}/bad.out.json" RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "bad.json: variables\\[0\\].axis: \"q\" is not one of" OR EXISTS "${WORK_DIR}/bad.out.json")
+  message(SEND_ERROR "bad targets: rc=${rc} ${err}")
+endif()
+# --out naming an input is refused.
+execute_process(COMMAND "${SLASIM}" optimize "${new}" "${SOURCE_DIR}/targets/fsae_improved.json" --out "${new}"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "refusing to overwrite")
+  message(SEND_ERROR "--out over the input: rc=${rc} ${err}")
+endif()
+
+# Conflicting targets: exit 1, the unmet target named, the best compromise written.
+file(WRITE "${WORK_DIR}/conflict.json" "{ \"variables\": [ { \"point\": \"contact_patch\", \"axis\": \"x\", \"range\": 0.5 } ],
+  \"targets\": [ { \"metric\": \"camber\", \"statistic\": \"static\", \"value\": -1.0, \"tolerance\": 0.01 },
+                 { \"metric\": \"camber\", \"statistic\": \"static\", \"value\": 1.0, \"tolerance\": 0.01 } ] }")
+execute_process(COMMAND "${SLASIM}" optimize "${SOURCE_DIR}/examples/fsae_baseline.json" "${WORK_DIR}/conflict.json"
+                        --out "${WORK_DIR}/compromise.json" RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "camber.static short by" OR NOT EXISTS "${WORK_DIR}/compromise.json")
+  message(SEND_ERROR "conflicting targets: rc=${rc} ${err}")
+endif()

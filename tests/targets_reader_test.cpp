@@ -1,0 +1,97 @@
+// Bad targets input: one clear line naming the file, the field path and the problem.
+#include <functional>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "io/input_error.hpp"
+#include "io/targets_reader.hpp"
+#include "test_support.hpp"
+
+namespace slasim {
+namespace {
+
+using nlohmann::json;
+
+json goodTargets() {
+  return json::parse(R"({
+    "variables": [ { "point": "upper_outer", "axis": "y", "range": 1.0 },
+                   { "point": "tie_rod_inner", "axis": "x", "min": 5.0, "max": 7.0 } ],
+    "targets": [ { "metric": "camber", "statistic": "gain", "value": -2.0, "tolerance": 0.02 },
+                 { "metric": "toe", "statistic": "max_abs_change", "max": 0.05, "window": [-1.0, 1.0] } ] })");
+}
+
+std::string errorOf(const std::function<void(json&)>& edit, const char* design = "fsae_baseline") {
+  json j = goodTargets();
+  edit(j);
+  try {
+    io::parseProblem(test::example(design), j.dump(), "t.json");
+  } catch (const io::InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("t.json: ", 0), 0u) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    return m;
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return "";
+}
+
+#define EXPECT_CONTAINS(haystack, needle) EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
+
+TEST(TargetsReader, ReadsVariablesAndTargets) {
+  const Problem p = io::parseProblem(test::example("fsae_baseline"), goodTargets().dump(), "t.json");
+  ASSERT_EQ(p.variables.size(), 2u);
+  EXPECT_EQ(p.variables[0].lower, 13.85);
+  EXPECT_EQ(p.variables[0].upper, 15.85);
+  EXPECT_EQ(p.variables[0].label, "upper_outer.y");
+  ASSERT_EQ(p.targets.size(), 2u);
+  EXPECT_EQ(p.targets[1].statistic, Statistic::MaxAbsChange);
+  EXPECT_EQ(p.targets[1].window->to, 1.0);
+}
+
+TEST(TargetsReader, AxesFollowTheDesignsFrame) {
+  json j = goodTargets();
+  j["variables"][0]["axis"] = "z";  // iso z (up) = slasim y
+  const Problem p = io::parseProblem(test::example("fsae_baseline_iso_mm"), j.dump(), "t.json");
+  EXPECT_EQ(p.variables[0].axis, 1);
+  EXPECT_NEAR(p.variables[0].lower, 14.85 * 25.4 - 1.0, 1e-9);
+}
+
+TEST(TargetsReader, UnknownNames) {
+  EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][0]["metric"] = "camber_gain"; }),
+                  "targets[0].metric: unknown metric \"camber_gain\"");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][0]["statistic"] = "mean"; }),
+                  "targets[0].statistic: \"mean\" is not one of");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][0]["point"] = "upper_ball"; }),
+                  "variables[0].point: unknown hard point \"upper_ball\"");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][1]["axis"] = "w"; }), "variables[1].axis: \"w\" is not one of");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][0]["wieght"] = 2; }), "targets[0].wieght: unknown key");
+}
+
+TEST(TargetsReader, BoundsAndWindows) {
+  EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][1]["min"] = 0.1; }), "targets[1]: min 0.1 is greater than max 0.05");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][1]["min"] = 6.5; }),
+                  "variables[1]: the design's value 6.3 lies outside [6.5, 7]");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][1]["max"] = 4.0; }), "variables[1]: min 5 must be less than max 4");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][1]["window"] = {-1.0, 3.0}; }),
+                  "targets[1].window: [-1, 3] lies outside the travel [-2, 2] in");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][1]["window"] = {1.0, -1.0}; }),
+                  "targets[1].window: from 1 must be less than to -1");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][0]["range"] = -1.0; }), "variables[0].range: must be positive");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][0]["min"] = 1.0; }), "variables[0]: give either range or min and max");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][0].erase("tolerance"); }), "targets[0].tolerance: missing");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][1].erase("max"); }), "targets[1]: needs value and tolerance, or min and/or max");
+}
+
+TEST(TargetsReader, TargetsThatDoNotApplyAndDuplicates) {
+  EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][0]["metric"] = "anti_squat"; }),
+                  "targets[0].metric: anti_squat does not apply to this design (front axle");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][1] = j["variables"][0]; }),
+                  "variables[1]: upper_outer.y is listed twice");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][0]["point"] = "contact_patch"; }),
+                  "variables[0]: contact_patch.y cannot move");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"] = json::array(); }), "variables: lists no variables");
+}
+
+}  // namespace
+}  // namespace slasim
