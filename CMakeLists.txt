@@ -43,6 +43,17 @@ add_library(slasim::optimize ALIAS slasim_optimize)
 target_include_directories(slasim_optimize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(slasim_optimize PUBLIC slasim_core PRIVATE Ceres::ceres NLopt::nlopt)
 
+# Studies: exact sensitivities, Monte Carlo tolerance, one-at-a-time scans.
+find_package(Threads REQUIRED)
+add_library(slasim_studies
+  src/studies/study_problem.cpp
+  src/studies/sensitivity.cpp
+  src/studies/tolerance.cpp
+  src/studies/scan.cpp
+)
+add_library(slasim::studies ALIAS slasim_studies)
+target_link_libraries(slasim_studies PUBLIC slasim_core PRIVATE Threads::Threads fmt::fmt)
+
 # I/O: design files, result files (JSON, CSV). Depends on the core, never the reverse.
 add_library(slasim_io
   src/io/input_error.cpp
@@ -52,15 +63,20 @@ add_library(slasim_io
   src/io/json_reader.cpp
   src/io/targets_reader.cpp
   src/io/optimize_writer.cpp
+  src/io/study_inputs.cpp
+  src/io/study_writer.cpp
 )
 add_library(slasim::io ALIAS slasim_io)
 target_include_directories(slasim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(slasim_io PUBLIC slasim_core slasim_optimize nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(slasim_io PUBLIC slasim_core slasim_optimize slasim_studies nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(slasim
   src/cli/main.cpp
   src/cli/analyze_command.cpp
   src/cli/optimize_command.cpp
+  src/cli/sensitivity_command.cpp
+  src/cli/tolerance_command.cpp
+  src/cli/scan_command.cpp
   src/cli/progress.cpp
   src/cli/summary_printer.cpp
 )

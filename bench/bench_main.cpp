@@ -9,6 +9,7 @@
 #include "slasim/jet.hpp"
 #include "slasim/objective.hpp"
 #include "slasim/optimize.hpp"
+#include "slasim/studies.hpp"
 #include "io/targets_reader.hpp"
 
 namespace {
@@ -131,6 +132,32 @@ void BM_OptimizeFsaeImproved(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_OptimizeFsaeImproved)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// The exact Jacobian of all default statistics (10 for the baseline) with respect to all 30
+// hard-point coordinates, as `slasim sensitivity` computes it.
+void BM_SensitivityJacobian30(benchmark::State& state) {
+  const Design& d = baseline();
+  const std::vector<StatisticRef> stats = defaultStatistics(d.vehicle);
+  for (auto _ : state) {
+    std::optional<Sensitivity> s = sensitivity(d, stats);
+    benchmark::DoNotOptimize(s->jacobian.data());
+  }
+}
+BENCHMARK(BM_SensitivityJacobian30)->Unit(benchmark::kMicrosecond);
+
+// Monte Carlo tolerance study, 100000 samples of the baseline at 0.001 in, on all cores.
+void BM_Tolerance100k(benchmark::State& state) {
+  const Design& d = baseline();
+  const std::vector<StatisticRef> stats = defaultStatistics(d.vehicle);
+  ToleranceSpec spec;
+  spec.tolerance.fill(0.001);
+  spec.samples = 100000;
+  for (auto _ : state) {
+    ToleranceResult r = toleranceStudy(d, stats, spec);
+    benchmark::DoNotOptimize(r.statistics.data());
+  }
+}
+BENCHMARK(BM_Tolerance100k)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 }  // namespace
 

@@ -10,6 +10,7 @@ add_executable(slasim_tests
   design_reader_test.cpp
   optimize_test.cpp
   targets_reader_test.cpp
+  studies_test.cpp
 )
 target_link_libraries(slasim_tests PRIVATE slasim_io GTest::gtest_main)
 target_compile_definitions(slasim_tests PRIVATE SLASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -17,7 +18,7 @@ gtest_discover_tests(slasim_tests DISCOVERY_TIMEOUT 60)
 
 # The command line, end to end: every shipped example analyses; bad input fails cleanly.
 set(SLASIM_EXE $<TARGET_FILE:slasim>)
-foreach(example fsae_baseline fsae_improved fsae_baseline_iso_mm rear_inboard_drive)
+foreach(example fsae_baseline fsae_improved fsae_optimized fsae_baseline_iso_mm rear_inboard_drive)
   add_test(NAME cli.analyze.${example}
            COMMAND ${SLASIM_EXE} analyze ${PROJECT_SOURCE_DIR}/examples/${example}.json)
 endforeach()
@@ -30,3 +31,6 @@ add_test(NAME cli.outputs
 add_test(NAME cli.optimize
          COMMAND ${CMAKE_COMMAND} -DSLASIM=${SLASIM_EXE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_optimize -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_optimize.cmake)
+add_test(NAME cli.studies
+         COMMAND ${CMAKE_COMMAND} -DSLASIM=${SLASIM_EXE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_studies -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_studies.cmake)

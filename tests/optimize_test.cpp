@@ -27,7 +27,7 @@ TEST(Optimize, MeetsTheSeedsImprovedDesignGoalsByReanalysisOfTheWrittenFile) {
   ASSERT_TRUE(r.all_met);
   Design out = p.designAt(r.x);
   // Through the file format, as `slasim analyze NEW.json` would read it.
-  const Design reread = io::parseDesign(io::designToJson(out).dump(2), "new.json");
+  const Design reread = io::parseDesign(io::designFileText(out), "new.json");
   const Analysis a = test::analyzeDesign(reread);
   ASSERT_TRUE(a.sweep.complete());
   EXPECT_NEAR(*a.statistic(Metric::Camber, Statistic::Static), -1.50, 0.02);

@@ -35,4 +35,9 @@ struct GeometryProblem {
 // below the wheel centre, a design position away from the linkage's singular (locked) poses.
 std::optional<GeometryProblem> checkGeometry(const HardPoints<double>& hardpoints);
 
+// The linkage part of checkGeometry() alone, for designs moved by a study or a search: the
+// contact patch may then sit a little off the ground or off the wheel centre's line (a tyre
+// radius tolerance, say); travel is measured from the computed ride-height contact point.
+std::optional<GeometryProblem> checkLinkage(const HardPoints<double>& hardpoints);
+
 }  // namespace slasim

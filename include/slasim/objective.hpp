@@ -15,7 +15,7 @@ namespace slasim {
 
 enum class Feasibility {
   Ok,
-  Degenerate,       // the moved hard points fail checkGeometry()
+  Degenerate,       // the moved hard points fail checkLinkage()
   CannotAssemble,   // the linkage binds somewhere in the travel
   MetricUndefined,  // a targeted metric has no finite value (an FVSA length at infinity, say)
 };
@@ -39,7 +39,7 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
   const Design& d = problem.design;
   const HardPoints<T> hp = applyVariables(d.hardpoints.template valuesAs<T>(), problem.variables, x);
   const HardPoints<double> hd = hp.template valuesAs<double>();
-  if (checkGeometry(hd)) return Feasibility::Degenerate;
+  if (checkLinkage(hd)) return Feasibility::Degenerate;
   const Corner<double> corner = makeCorner(hd);
   const Sweep sweep = runSweep(corner, d.vehicle, d.analysis.travel, d.analysis.steps);
   if (!sweep.complete()) return Feasibility::CannotAssemble;

@@ -22,5 +22,8 @@ inline constexpr int kExitBadInput = 2;  // bad input or arguments: nothing was 
 
 Command addAnalyzeCommand(CLI::App& app);
 Command addOptimizeCommand(CLI::App& app);
+Command addSensitivityCommand(CLI::App& app);
+Command addToleranceCommand(CLI::App& app);
+Command addScanCommand(CLI::App& app);
 
 }  // namespace slasim::cli

@@ -75,7 +75,7 @@ int runOptimize(const OptimizeArgs& a) {
 
   Design out = problem.designAt(result.x);
   out.name = design.name + " (optimized by slasim)";
-  std::string out_text = io::designToJson(out).dump(2) + "\n";
+  const std::string out_text = io::designFileText(out);
   io::writeFileAtomically(a.out, out_text);
   if (!a.json.empty()) io::writeFileAtomically(a.json, io::optimizeResultJson(problem, result, a.mode, a.seed));
 

@@ -18,27 +18,38 @@ double distanceToLine(const V& p, const V& a, const V& b) {
   return norm(r - d * dot(r, d));
 }
 
+double lengthScale(const HardPoints<double>& hp) {
+  double scale = 1.0;
+  for (const V& p : hp.points) scale = std::max({scale, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  return scale;
+}
+
 }  // namespace
 
 std::optional<GeometryProblem> checkGeometry(const HardPoints<double>& hp) {
   using P = HardPoint;
-  double scale = 1.0;
-  for (const V& p : hp.points) scale = std::max({scale, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-  const double exact = 1e-9 * scale;  // what "on" means for given coordinates
-  const double tiny = 1e-6 * scale;   // below this a length is degenerate
+  const double exact = 1e-9 * lengthScale(hp);  // what "on" means for given coordinates
+  const V& contact = hp[P::ContactPatch];
+  const V& wheel = hp[P::WheelCenter];
+  if (std::abs(contact.y) > exact)
+    return GeometryProblem{P::ContactPatch, fmt::format("is {:g} off the ground plane; it must lie on the ground "
+                                                        "(the frame's origin is on the ground at ride height)", contact.y)};
+  if (auto p = checkLinkage(hp)) return p;
+  if (std::abs(wheel.z - contact.z) > exact)
+    return GeometryProblem{P::ContactPatch, fmt::format("must lie directly below wheel_center in side view "
+                                                        "(longitudinal offset {:g})", contact.z - wheel.z)};
+  return std::nullopt;
+}
+
+std::optional<GeometryProblem> checkLinkage(const HardPoints<double>& hp) {
+  using P = HardPoint;
+  const double tiny = 1e-6 * lengthScale(hp);  // below this a length is degenerate
   auto problem = [](P p, std::string m) { return std::optional<GeometryProblem>(GeometryProblem{p, std::move(m)}); };
   auto named = [](P p) { return std::string(name(p)); };
 
   const V& contact = hp[P::ContactPatch];
   const V& wheel = hp[P::WheelCenter];
-  if (std::abs(contact.y) > exact)
-    return problem(P::ContactPatch, fmt::format("is {:g} off the ground plane; it must lie on the ground "
-                                                "(the frame's origin is on the ground at ride height)", contact.y));
   if (wheel.y - contact.y <= tiny) return problem(P::WheelCenter, "must lie above contact_patch");
-  if (std::abs(wheel.z - contact.z) > exact)
-    return problem(P::ContactPatch, fmt::format("must lie directly below wheel_center in side view "
-                                                "(longitudinal offset {:g})", contact.z - wheel.z));
-
   struct Arm { P front, rear, outer; const char* label; };
   for (const Arm& arm : {Arm{P::UpperFrontInner, P::UpperRearInner, P::UpperOuter, "upper"},
                          Arm{P::LowerFrontInner, P::LowerRearInner, P::LowerOuter, "lower"}}) {

@@ -136,4 +136,18 @@ json designToJson(const Design& d) {
           {"analysis", {{"travel", d.analysis.travel}, {"steps", d.analysis.steps}}}};
 }
 
+std::string designFileText(const Design& d) {
+  const json j = designToJson(d);
+  std::string out = "{\n";
+  out += fmt::format("  \"name\": {},\n  \"units\": {},\n  \"frame\": {},\n  \"hardpoints\": {{\n", j["name"].dump(),
+                     j["units"].dump(), j["frame"].dump());
+  for (int i = 0; i < kHardPointCount; ++i) {
+    const json& p = j["hardpoints"][std::string(kHardPointNames[i])];
+    out += fmt::format("    {:<20} [{}, {}, {}]{}\n", "\"" + std::string(kHardPointNames[i]) + "\":", p[0].dump(), p[1].dump(),
+                       p[2].dump(), i + 1 < kHardPointCount ? "," : "");
+  }
+  out += "  },\n  \"vehicle\": " + j["vehicle"].dump() + ",\n  \"analysis\": " + j["analysis"].dump() + "\n}\n";
+  return out;
+}
+
 }  // namespace slasim::io

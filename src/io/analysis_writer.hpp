@@ -21,5 +21,7 @@ std::string analysisCsv(const Design& design, const Analysis& analysis);
 
 // The design in the design-file format (SPEC §2), in its own frame and unit.
 nlohmann::ordered_json designToJson(const Design& design);
+// The same as text laid out like the shipped examples: one line per hard point, full precision.
+std::string designFileText(const Design& design);
 
 }  // namespace slasim::io

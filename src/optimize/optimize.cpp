@@ -280,7 +280,7 @@ std::vector<double> reanalyseTargets(const Problem& problem, const std::vector<d
   std::vector<double> out(problem.targets.size(), std::numeric_limits<double>::quiet_NaN());
   const HardPoints<double> h = problem.hardpointsAt(x);
   if (assembles) *assembles = false;
-  if (checkGeometry(h)) return out;
+  if (checkLinkage(h)) return out;
   const Analysis a = analyze(h, problem.design.vehicle, problem.design.analysis);
   if (!a.sweep.complete()) return out;
   if (assembles) *assembles = true;

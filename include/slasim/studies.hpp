@@ -1,0 +1,92 @@
+// Sensitivity and tolerance studies: which hard-point coordinates move a design's statistics,
+// and how far a built car drifts from its drawing.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "slasim/objective.hpp"
+
+namespace slasim {
+
+// One summary statistic of one metric (SPEC §5), over the whole sweep.
+struct StatisticRef {
+  Metric metric;
+  Statistic statistic;
+  std::string label() const;  // "camber.gain"
+};
+
+// Static camber, camber gain, toe gain, roll-centre height and its gain, the anti-features that
+// apply, caster, kingpin inclination, scrub radius, mechanical trail.
+std::vector<StatisticRef> defaultStatistics(const Vehicle& vehicle);
+
+inline constexpr int kCoordinateCount = 3 * kHardPointCount;
+
+// The 30 hard-point coordinates as variables, labelled and ordered in the design file's frame
+// (upper_front_inner.x, .y, .z, ...).
+std::vector<Variable> allCoordinates(const Design& design);
+
+// A problem whose "targets" are the statistics to study (no bounds: only their values matter).
+Problem studyProblem(const Design& design, const std::vector<Variable>& variables, const std::vector<StatisticRef>& statistics);
+
+struct Sensitivity {
+  std::vector<std::string> coordinates;   // column labels
+  std::vector<StatisticRef> statistics;   // row labels
+  std::vector<double> values;             // each statistic at the design
+  std::vector<std::vector<double>> jacobian;  // [statistic][coordinate], exact (automatic differentiation)
+};
+
+// Exact derivatives of each statistic with respect to each of the 30 coordinates. Empty when
+// the design cannot be evaluated (`why` says how).
+std::optional<Sensitivity> sensitivity(const Design& design, const std::vector<StatisticRef>& statistics,
+                                       Feasibility* why = nullptr);
+
+enum class Distribution { Uniform, Normal };
+
+struct ToleranceSpec {
+  std::array<double, kCoordinateCount> tolerance{};  // per coordinate, design unit: +-T (uniform) or 3 sigma (normal)
+  Distribution distribution = Distribution::Uniform;
+  int samples = 1000;
+  std::uint64_t seed = 1;
+  int threads = 0;  // 0: all cores
+  std::function<void(int done, int total)> progress;  // called from the calling thread
+};
+
+struct StatisticSummary {
+  double mean = 0, std = 0, min = 0, max = 0, p05 = 0, p95 = 0;
+  double nominal = 0;
+  double linear_std = 0;  // from the Jacobian: sqrt(sum (dS/dc sigma_c)^2)
+};
+
+struct ToleranceResult {
+  int samples = 0;
+  int failed = 0;  // samples that could not be assembled or evaluated
+  std::array<int, 4> failed_by = {};  // indexed by Feasibility
+  std::vector<StatisticSummary> statistics;
+};
+
+// Monte Carlo: every coordinate perturbed independently, the design re-analysed, per statistic
+// the sample moments and percentiles beside the linear prediction. Each sample draws from its
+// own counter-based stream, so results do not depend on the thread count. Keeps each sample's
+// statistics, never its sweep. Throws std::runtime_error when the nominal design cannot be
+// evaluated.
+ToleranceResult toleranceStudy(const Design& design, const std::vector<StatisticRef>& statistics, const ToleranceSpec& spec);
+
+struct ScanRow {
+  double value = 0.0;  // the coordinate
+  Feasibility feasibility = Feasibility::Ok;
+  std::vector<double> statistics;
+};
+
+// One coordinate (axis in the design file's frame) moved from `from` to `to` in `steps` equal
+// steps (steps + 1 rows); rows that cannot be evaluated say why.
+std::vector<ScanRow> scan(const Design& design, const std::vector<StatisticRef>& statistics, HardPoint point, int file_axis,
+                          double from, double to, int steps);
+
+std::string_view describe(Feasibility f);
+
+}  // namespace slasim

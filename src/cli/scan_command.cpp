@@ -1,0 +1,98 @@
+// slasim scan DESIGN.json --point NAME --axis x|y|z --from A --to B [--steps N] [--csv OUT] [--metrics LIST]
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "io/design_reader.hpp"
+#include "io/input_error.hpp"
+#include "io/output_file.hpp"
+#include "io/study_inputs.hpp"
+#include "io/study_writer.hpp"
+
+namespace slasim::cli {
+
+namespace {
+
+struct ScanArgs {
+  std::string design, point, axis, csv, metrics;
+  double from = 0.0, to = 0.0;
+  int steps = 20;
+};
+
+int runScan(const ScanArgs& a) {
+  const Design design = io::readDesign(a.design);
+  const auto point = hardPointFromName(a.point);
+  if (!point) throw io::InputError("--point", "", fmt::format("unknown hard point \"{}\"", a.point));
+  if (*point == HardPoint::ContactPatch && a.axis != (design.frame == Frame::Slasim ? "x" : "y"))
+    throw io::InputError("--point", "", "the contact patch may only move sideways (it stays on the ground below the wheel centre)");
+  if (a.from == a.to) throw io::InputError("--from", "", "must differ from --to");
+  const int file_axis = a.axis == "x" ? 0 : a.axis == "y" ? 1 : 2;
+  const std::vector<StatisticRef> statistics =
+      a.metrics.empty() ? defaultStatistics(design.vehicle) : io::parseStatisticList(a.metrics, design, "--metrics");
+  const std::vector<ScanRow> rows = scan(design, statistics, *point, file_axis, a.from, a.to, a.steps);
+  const std::string coordinate = a.point + "." + a.axis;
+
+  int ok = 0;
+  for (const ScanRow& r : rows) ok += r.feasibility == Feasibility::Ok ? 1 : 0;
+  if (ok == 0)
+    throw io::InputError(a.design, coordinate, fmt::format("no value in [{:g}, {:g}] can be evaluated: {}", a.from, a.to,
+                                                           describe(rows.front().feasibility)));
+  if (!a.csv.empty()) {
+    io::refuseToOverwriteInputs(a.csv, {a.design});
+    io::writeFileAtomically(a.csv, io::scanCsv(design, statistics, coordinate, rows));
+  }
+
+  fmt::print("{}\n{} from {:g} to {:g} {} in {} steps\n\n", design.name, coordinate, a.from, a.to, name(design.units), a.steps);
+  // Columns as wide as their labels.
+  const std::size_t first = std::max<std::size_t>(12, coordinate.size());
+  std::vector<std::size_t> widths;
+  for (const StatisticRef& s : statistics) widths.push_back(std::max<std::size_t>(10, s.label().size()));
+  std::string header = fmt::format("{:>{}}", coordinate, first);
+  std::string units = fmt::format("{:>{}}", fmt::format("[{}]", name(design.units)), first);
+  for (std::size_t i = 0; i < statistics.size(); ++i) {
+    header += fmt::format("  {:>{}}", statistics[i].label(), widths[i]);
+    units += fmt::format("  {:>{}}", "[" + io::statisticUnit(statistics[i], design.units) + "]", widths[i]);
+  }
+  fmt::print("{}\n{}\n", header, units);
+  for (const ScanRow& r : rows) {
+    std::string line = fmt::format("{:>{}.4f}", r.value, first);
+    if (r.feasibility != Feasibility::Ok) line += "  " + std::string(describe(r.feasibility));
+    for (std::size_t i = 0; i < r.statistics.size(); ++i) line += fmt::format("  {:>{}.4f}", r.statistics[i] + 0.0, widths[i]);
+    fmt::print("{}\n", line);
+  }
+  std::fflush(stdout);
+  // Where the design stops working, if it does.
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    if ((rows[k].feasibility == Feasibility::Ok) == (rows[k - 1].feasibility == Feasibility::Ok)) continue;
+    const bool starts_failing = rows[k].feasibility != Feasibility::Ok;
+    fmt::print(stderr, "note: {} {} between {:g} and {:g}: {}\n", coordinate, starts_failing ? "stops working" : "works again",
+               rows[k - 1].value, rows[k].value, describe(starts_failing ? rows[k].feasibility : rows[k - 1].feasibility));
+  }
+  if (!a.csv.empty()) fmt::print("\nwrote {}\n", a.csv);
+  return kExitOk;
+}
+
+}  // namespace
+
+Command addScanCommand(CLI::App& app) {
+  auto a = std::make_shared<ScanArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "scan",
+      "One-at-a-time study: the summary statistics as one hard-point coordinate moves over a range\n"
+      "(e.g. roll-centre height against the lower outer joint's height). Values where the linkage cannot\n"
+      "assemble are reported and skipped; the others are kept.");
+  sub->add_option("DESIGN", a->design, "design file (SPEC §2)")->required();
+  sub->add_option("--point", a->point, "hard point to move (e.g. lower_outer)")->required();
+  sub->add_option("--axis", a->axis, "x, y or z, in the design's frame")->required()->check(CLI::IsMember({"x", "y", "z"}));
+  sub->add_option("--from", a->from, "first value of the coordinate, design unit")->required();
+  sub->add_option("--to", a->to, "last value of the coordinate, design unit")->required();
+  sub->add_option("--steps", a->steps, "equal steps (rows = steps + 1, default 20)")->check(CLI::Range(1, 100000));
+  sub->add_option("--csv", a->csv, "write one row per value, one column per statistic");
+  sub->add_option("--metrics", a->metrics, "statistics, metric.statistic separated by commas (default as sensitivity)");
+  return {sub, [a] { return runScan(*a); }};
+}
+
+}  // namespace slasim::cli

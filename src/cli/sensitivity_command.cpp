@@ -1,0 +1,76 @@
+// slasim sensitivity DESIGN.json [--metrics LIST] [--json OUT] [--csv OUT] [--top N]
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "io/design_reader.hpp"
+#include "io/input_error.hpp"
+#include "io/output_file.hpp"
+#include "io/study_inputs.hpp"
+#include "io/study_writer.hpp"
+
+namespace slasim::cli {
+
+namespace {
+
+struct SensitivityArgs {
+  std::string design, metrics, json, csv;
+  int top = 5;
+};
+
+int runSensitivity(const SensitivityArgs& a) {
+  const Design design = io::readDesign(a.design);
+  const std::vector<StatisticRef> statistics =
+      a.metrics.empty() ? defaultStatistics(design.vehicle) : io::parseStatisticList(a.metrics, design, "--metrics");
+  Feasibility why = Feasibility::Ok;
+  const std::optional<Sensitivity> s = sensitivity(design, statistics, &why);
+  if (!s) throw io::InputError(a.design, "", std::string("cannot evaluate the design: ") + std::string(describe(why)));
+
+  std::vector<std::pair<std::string, std::string>> outputs;
+  if (!a.json.empty()) outputs.emplace_back(a.json, io::sensitivityJson(design, *s));
+  if (!a.csv.empty()) outputs.emplace_back(a.csv, io::sensitivityCsv(design, *s));
+  if (!a.json.empty() && a.json == a.csv) throw io::OutputError(a.json + ": given for both --json and --csv");
+  for (const auto& [path, text] : outputs) io::refuseToOverwriteInputs(path, {a.design});
+  for (const auto& [path, text] : outputs) io::writeFileAtomically(path, text);
+
+  fmt::print("{}\nexact derivatives (automatic differentiation) of each statistic with respect to the 30 hard-point\n"
+             "coordinates ({} frame); the {} most influential of each, largest first\n",
+             design.name, name(design.frame), a.top);
+  for (std::size_t i = 0; i < statistics.size(); ++i) {
+    const std::vector<double>& row = s->jacobian[i];
+    std::vector<std::size_t> order(row.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return std::abs(row[x]) > std::abs(row[y]); });
+    fmt::print("\n{} = {:.4f} {}\n", statistics[i].label(), s->values[i] + 0.0, io::statisticUnit(statistics[i], design.units));
+    for (int k = 0; k < a.top && k < static_cast<int>(order.size()); ++k)
+      fmt::print("  {:<24} {:>+12.5f} {}\n", s->coordinates[order[k]], row[order[k]] + 0.0, io::derivativeUnit(statistics[i], design.units));
+  }
+  for (const auto& [path, text] : outputs) fmt::print("\nwrote {}", path);
+  if (!outputs.empty()) fmt::print("\n");
+  return kExitOk;
+}
+
+}  // namespace
+
+Command addSensitivityCommand(CLI::App& app) {
+  auto a = std::make_shared<SensitivityArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "sensitivity",
+      "Exact derivatives of summary statistics with respect to every hard-point coordinate (automatic\n"
+      "differentiation through the kinematics, not finite differences), ranked by influence.");
+  sub->add_option("DESIGN", a->design, "design file (SPEC §2)")->required();
+  sub->add_option("--metrics", a->metrics,
+                  "statistics to differentiate, metric.statistic separated by commas (e.g. camber.gain,toe.max_abs_change);\n"
+                  "default: camber.static, camber.gain, toe.gain, roll_center_height.static and .gain, the anti-features,\n"
+                  "caster, kingpin_inclination, scrub_radius, mechanical_trail (static)");
+  sub->add_option("--json", a->json, "write {units, coordinates, statistics, values, jacobian} (rows = statistics)");
+  sub->add_option("--csv", a->csv, "write the Jacobian, one row per statistic, one column per coordinate");
+  sub->add_option("--top", a->top, "how many coordinates to list per statistic")->check(CLI::Range(1, 30));
+  return {sub, [a] { return runSensitivity(*a); }};
+}
+
+}  // namespace slasim::cli

@@ -1,0 +1,98 @@
+// slasim tolerance DESIGN.json --tolerance T [--per-point FILE] [--distribution uniform|normal]
+//                  [--samples N] [--seed S] [--json OUT] [--threads N] [--metrics LIST]
+#include <cmath>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "cli/progress.hpp"
+#include "io/design_reader.hpp"
+#include "io/input_error.hpp"
+#include "io/output_file.hpp"
+#include "io/study_inputs.hpp"
+#include "io/study_writer.hpp"
+
+namespace slasim::cli {
+
+namespace {
+
+struct ToleranceArgs {
+  std::string design, per_point, distribution = "uniform", json, metrics;
+  double tolerance = 0.0;
+  int samples = 10000;
+  std::uint64_t seed = 1;
+  int threads = 0;
+};
+
+int runTolerance(const ToleranceArgs& a) {
+  const Design design = io::readDesign(a.design);
+  const std::vector<StatisticRef> statistics =
+      a.metrics.empty() ? defaultStatistics(design.vehicle) : io::parseStatisticList(a.metrics, design, "--metrics");
+  ToleranceSpec spec;
+  spec.tolerance = io::readTolerances(design, a.tolerance, a.per_point);
+  spec.distribution = a.distribution == "normal" ? Distribution::Normal : Distribution::Uniform;
+  spec.samples = a.samples;
+  spec.seed = a.seed;
+  spec.threads = a.threads;
+  if (!a.json.empty()) io::refuseToOverwriteInputs(a.json, {a.design, a.per_point});
+  Progress progress;
+  spec.progress = [&](int done, int total) {
+    const int width = 30, filled = total > 0 ? width * done / total : width;
+    progress.show(fmt::format("tolerance: [{}{}] {}/{} samples", std::string(filled, '#'), std::string(width - filled, '.'),
+                              done, total),
+                  done == total);
+  };
+  ToleranceResult r;
+  try {
+    r = toleranceStudy(design, statistics, spec);
+  } catch (const std::runtime_error& e) {
+    throw io::InputError(a.design, "", e.what());
+  }
+  progress.finish();
+  if (!a.json.empty()) io::writeFileAtomically(a.json, io::toleranceJson(design, statistics, spec, a.tolerance, r));
+
+  fmt::print("{}\n{} samples, every coordinate perturbed independently: {} (tolerance {:g} {}{})\n", design.name, r.samples,
+             spec.distribution == Distribution::Uniform ? "uniform on ±T" : "normal, sigma = T/3", a.tolerance, name(design.units),
+             a.per_point.empty() ? "" : ", per point from " + a.per_point);
+  fmt::print("failed: {} of {} samples (cannot assemble {}, degenerate {}, undefined {})\n\n", r.failed, r.samples,
+             r.failed_by[static_cast<int>(Feasibility::CannotAssemble)], r.failed_by[static_cast<int>(Feasibility::Degenerate)],
+             r.failed_by[static_cast<int>(Feasibility::MetricUndefined)]);
+  fmt::print("{:<28} {:>10} {:>10} {:>10} {:>10} {:>7} {:>10} {:>10} {:>10} {:>10}  {}\n", "statistic", "nominal", "mean", "std",
+             "linear std", "ratio", "min", "max", "p05", "p95", "unit");
+  for (std::size_t i = 0; i < statistics.size(); ++i) {
+    const StatisticSummary& s = r.statistics[i];
+    fmt::print("{:<28} {:>10.4f} {:>10.4f} {:>10.5f} {:>10.5f} {:>7.3f} {:>10.4f} {:>10.4f} {:>10.4f} {:>10.4f}  {}\n",
+               statistics[i].label(), s.nominal, s.mean, s.std, s.linear_std, s.linear_std > 0 ? s.std / s.linear_std : 0.0,
+               s.min, s.max, s.p05, s.p95, io::statisticUnit(statistics[i], design.units));
+  }
+  fmt::print("\nratio = Monte Carlo std / linear std (from the exact Jacobian): near 1 where the linear estimate holds\n");
+  if (!a.json.empty()) fmt::print("wrote {}\n", a.json);
+  return kExitOk;
+}
+
+}  // namespace
+
+Command addToleranceCommand(CLI::App& app) {
+  auto a = std::make_shared<ToleranceArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "tolerance",
+      "Monte Carlo of manufacturing tolerance: every hard-point coordinate perturbed independently, the\n"
+      "design re-analysed; per statistic the mean, std, min, max, 5th and 95th percentiles beside the linear\n"
+      "prediction from the exact Jacobian. Samples that cannot assemble are counted and reported.");
+  sub->add_option("DESIGN", a->design, "design file (SPEC §2)")->required();
+  sub->add_option("--tolerance", a->tolerance, "T in the design's unit: uniform on +-T, or 3 sigma for normal")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--per-point", a->per_point,
+                  "JSON file of per-point tolerances overriding T: {\"upper_outer\": 0.005, \"tie_rod_inner\": [x, y, z]}");
+  sub->add_option("--distribution", a->distribution, "uniform (default) or normal")->check(CLI::IsMember({"uniform", "normal"}));
+  sub->add_option("--samples", a->samples, "number of samples (default 10000)")->check(CLI::Range(1, 100000000));
+  sub->add_option("--seed", a->seed, "seed: the same seed gives the same result on any number of threads");
+  sub->add_option("--threads", a->threads, "worker threads (default: all cores)")->check(CLI::Range(0, 256));
+  sub->add_option("--json", a->json, "write {samples, failed, tolerance, distribution, statistics} here");
+  sub->add_option("--metrics", a->metrics, "statistics to study, metric.statistic separated by commas (default as sensitivity)");
+  return {sub, [a] { return runTolerance(*a); }};
+}
+
+}  // namespace slasim::cli
