@@ -70,6 +70,16 @@ add_library(slasim::io ALIAS slasim_io)
 target_include_directories(slasim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(slasim_io PUBLIC slasim_core slasim_optimize slasim_studies nlohmann_json::nlohmann_json fmt::fmt)
 
+# Reports: SVG plots and self-contained HTML. Uses the core and the results of the others.
+add_library(slasim_report
+  src/report/svg_plot.cpp
+  src/report/design_plots.cpp
+  src/report/html_report.cpp
+)
+add_library(slasim::report ALIAS slasim_report)
+target_include_directories(slasim_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(slasim_report PUBLIC slasim_io PRIVATE fmt::fmt)
+
 add_executable(slasim
   src/cli/main.cpp
   src/cli/analyze_command.cpp
@@ -80,7 +90,7 @@ add_executable(slasim
   src/cli/progress.cpp
   src/cli/summary_printer.cpp
 )
-target_link_libraries(slasim PRIVATE slasim_io CLI11::CLI11 fmt::fmt)
+target_link_libraries(slasim PRIVATE slasim_io slasim_report CLI11::CLI11 fmt::fmt)
 
 if(SLASIM_BUILD_TESTS)
   enable_testing()
@@ -90,6 +100,6 @@ endif()
 if(SLASIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(slasim_bench bench/bench_main.cpp)
-  target_link_libraries(slasim_bench PRIVATE slasim_io benchmark::benchmark)
+  target_link_libraries(slasim_bench PRIVATE slasim_io slasim_report benchmark::benchmark)
   target_compile_definitions(slasim_bench PRIVATE SLASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "io/design_reader.hpp"
+#include "report/html_report.hpp"
 #include "slasim/analysis.hpp"
 #include "slasim/gains.hpp"
 #include "slasim/jet.hpp"
@@ -158,6 +159,17 @@ void BM_Tolerance100k(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Tolerance100k)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+
+// The HTML report of the baseline, every plot included, from a finished analysis.
+void BM_ReportBaseline(benchmark::State& state) {
+  const Design& d = baseline();
+  const Analysis a = analyze(d.hardpoints, d.vehicle, d.analysis);
+  for (auto _ : state) {
+    std::string html = report::analysisReport(d, a);
+    benchmark::DoNotOptimize(html.data());
+  }
+}
+BENCHMARK(BM_ReportBaseline)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -6,4 +6,4 @@ apt-get update -qq
 apt-get install -y -qq --no-install-recommends \
   build-essential cmake \
   libeigen3-dev libceres-dev libnlopt-cxx-dev nlohmann-json3-dev \
-  libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev >/dev/null
+  libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev libpugixml-dev >/dev/null

@@ -11,8 +11,10 @@ add_executable(slasim_tests
   optimize_test.cpp
   targets_reader_test.cpp
   studies_test.cpp
+  report_test.cpp
 )
-target_link_libraries(slasim_tests PRIVATE slasim_io GTest::gtest_main)
+find_package(pugixml REQUIRED)  # an XML parser, to check that reports are well-formed
+target_link_libraries(slasim_tests PRIVATE slasim_io slasim_report pugixml::pugixml GTest::gtest_main)
 target_compile_definitions(slasim_tests PRIVATE SLASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(slasim_tests DISCOVERY_TIMEOUT 60)
 

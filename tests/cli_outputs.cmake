@@ -54,10 +54,24 @@ if(rc EQUAL 0 OR rc2 EQUAL 0 OR NOT after STREQUAL original OR NOT err MATCHES "
   message(SEND_ERROR "input overwritten or not refused: rc=${rc} ${rc2} ${err}")
 endif()
 
+# The HTML report: written, self-contained, refused over an input.
+execute_process(COMMAND "${SLASIM}" analyze "${design}" --report "${WORK_DIR}/r.html" RESULT_VARIABLE rc)
+file(READ "${WORK_DIR}/r.html" html)
+string(FIND "${html}" "<svg" svg)
+string(FIND "${html}" "<script" script)
+if(NOT rc EQUAL 0 OR svg EQUAL -1 OR NOT script EQUAL -1)
+  message(SEND_ERROR "report: rc=${rc}, svg at ${svg}, script at ${script}")
+endif()
+execute_process(COMMAND "${SLASIM}" analyze "${design}" --report "${design}" RESULT_VARIABLE rc)
+file(READ "${design}" after)
+if(rc EQUAL 0 OR NOT after STREQUAL original)
+  message(SEND_ERROR "--report over the input: rc=${rc}")
+endif()
+
 # Help on every command.
-foreach(args "--help" "analyze;--help")
+foreach(args "--help" "analyze;--help" "optimize;--help" "sensitivity;--help" "tolerance;--help" "scan;--help")
   execute_process(COMMAND "${SLASIM}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE help)
-  if(NOT rc EQUAL 0 OR NOT help MATCHES "analyze")
+  if(NOT rc EQUAL 0 OR NOT help MATCHES "Usage")
     message(SEND_ERROR "help for '${args}': rc=${rc}")
   endif()
 endforeach()

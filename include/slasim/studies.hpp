@@ -60,7 +60,10 @@ struct StatisticSummary {
   double mean = 0, std = 0, min = 0, max = 0, p05 = 0, p95 = 0;
   double nominal = 0;
   double linear_std = 0;  // from the Jacobian: sqrt(sum (dS/dc sigma_c)^2)
+  std::vector<int> histogram;  // kHistogramBins equal bins over [min, max]
 };
+
+inline constexpr int kHistogramBins = 40;
 
 struct ToleranceResult {
   int samples = 0;

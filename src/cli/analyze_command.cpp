@@ -12,6 +12,7 @@
 #include "io/design_reader.hpp"
 #include "io/input_error.hpp"
 #include "io/output_file.hpp"
+#include "report/html_report.hpp"
 #include "slasim/analysis.hpp"
 
 namespace slasim::cli {
@@ -22,6 +23,7 @@ struct AnalyzeOptions {
   std::string design;
   std::string json;
   std::string csv;
+  std::string report;
   int steps = 0;
   double travel = 0.0;
 };
@@ -52,7 +54,10 @@ int runAnalyze(const AnalyzeOptions& o, const CLI::App& sub) {
   std::vector<std::pair<std::string, std::string>> outputs;
   if (!o.json.empty()) outputs.emplace_back(o.json, io::analysisJson(design, analysis));
   if (!o.csv.empty()) outputs.emplace_back(o.csv, io::analysisCsv(design, analysis));
-  if (!o.json.empty() && o.json == o.csv) throw io::OutputError(o.json + ": given for both --json and --csv");
+  if (!o.report.empty()) outputs.emplace_back(o.report, report::analysisReport(design, analysis));
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (outputs[i].first == outputs[k].first) throw io::OutputError(outputs[i].first + ": given for two outputs");
   for (const auto& [path, content] : outputs) io::refuseToOverwriteInputs(path, {o.design});
   for (const auto& [path, content] : outputs) io::writeFileAtomically(path, content);
 
@@ -73,6 +78,7 @@ Command addAnalyzeCommand(CLI::App& app) {
   sub->add_option("DESIGN", o->design, "design file (JSON, SPEC §2; see examples/)")->required();
   sub->add_option("--json", o->json, "write the full results (SPEC §7, full precision) to this file");
   sub->add_option("--csv", o->csv, "write one row per sweep position, one column per metric (units in the header)");
+  sub->add_option("--report", o->report, "write a self-contained HTML report (tables and every plot, inline SVG)");
   sub->add_option("--steps", o->steps, "steps in each direction, overriding analysis.steps (positions = 2N+1)")
       ->check(CLI::Range(1, 100000));
   sub->add_option("--travel", o->travel, "total travel in the design's unit, overriding analysis.travel (sweep = +-T/2)")

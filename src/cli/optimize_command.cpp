@@ -14,6 +14,8 @@
 #include "io/optimize_writer.hpp"
 #include "io/output_file.hpp"
 #include "io/targets_reader.hpp"
+#include "report/html_report.hpp"
+#include "slasim/analysis.hpp"
 #include "slasim/optimize.hpp"
 
 namespace slasim::cli {
@@ -21,7 +23,7 @@ namespace slasim::cli {
 namespace {
 
 struct OptimizeArgs {
-  std::string design, targets, out, json, mode = "smallest-change";
+  std::string design, targets, out, json, report, mode = "smallest-change";
   unsigned seed = 1;
   int max_evals = 3000;
 };
@@ -59,7 +61,10 @@ int runOptimize(const OptimizeArgs& a) {
   const Problem problem = io::readProblem(design, a.targets);
   io::refuseToOverwriteInputs(a.out, {a.design, a.targets});
   if (!a.json.empty()) io::refuseToOverwriteInputs(a.json, {a.design, a.targets});
-  if (!a.json.empty() && a.json == a.out) throw io::OutputError(a.out + ": given for both --out and --json");
+  if (!a.report.empty()) io::refuseToOverwriteInputs(a.report, {a.design, a.targets});
+  for (const std::string* o : {&a.json, &a.report})
+    if (!o->empty() && *o == a.out) throw io::OutputError(a.out + ": given for both --out and another output");
+  if (!a.json.empty() && a.json == a.report) throw io::OutputError(a.json + ": given for both --json and --report");
 
   OptimizeOptions options;
   options.mode = a.mode == "least-squares" ? OptimizeMode::LeastSquares : OptimizeMode::SmallestChange;
@@ -78,10 +83,16 @@ int runOptimize(const OptimizeArgs& a) {
   const std::string out_text = io::designFileText(out);
   io::writeFileAtomically(a.out, out_text);
   if (!a.json.empty()) io::writeFileAtomically(a.json, io::optimizeResultJson(problem, result, a.mode, a.seed));
+  if (!a.report.empty()) {
+    const Analysis start = analyze(design.hardpoints, design.vehicle, design.analysis);
+    const Analysis end = analyze(out.hardpoints, out.vehicle, out.analysis);
+    if (start.sweep.complete() && end.sweep.complete())
+      io::writeFileAtomically(a.report, report::optimizeReport(problem, result, start, end));
+  }
 
   fmt::print("{}\nmode {}, seed {}; targets judged by re-analysis of the result\n", design.name, a.mode, a.seed);
   printTables(problem, result);
-  fmt::print("\nwrote {}{}\n", a.out, a.json.empty() ? "" : " and " + a.json);
+  fmt::print("\nwrote {}{}{}\n", a.out, a.json.empty() ? "" : ", " + a.json, a.report.empty() ? "" : ", " + a.report);
   std::fflush(stdout);  // the verdict on stderr comes after the tables
   if (!result.result_assembles) {
     fmt::print(stderr, "error: no design found that assembles over the travel; wrote the start design\n");
@@ -117,6 +128,7 @@ Command addOptimizeCommand(CLI::App& app) {
   sub->add_option("TARGETS", a->targets, "targets file (SPEC §6; see targets/)")->required();
   sub->add_option("--out", a->out, "write the new design here (design-file format)")->required();
   sub->add_option("--json", a->json, "write the result (targets, movement) as JSON here");
+  sub->add_option("--report", a->report, "write an HTML report: start vs result curves with target bands, movement");
   sub->add_option("--seed", a->seed, "seed of the global search (same seed, same result)");
   sub->add_option("--max-evals", a->max_evals, "evaluation budget of the global stage")->check(CLI::Range(1, 10000000));
   sub->add_option("--mode", a->mode, "smallest-change (default) or least-squares")

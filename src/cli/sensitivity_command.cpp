@@ -12,13 +12,14 @@
 #include "io/output_file.hpp"
 #include "io/study_inputs.hpp"
 #include "io/study_writer.hpp"
+#include "report/html_report.hpp"
 
 namespace slasim::cli {
 
 namespace {
 
 struct SensitivityArgs {
-  std::string design, metrics, json, csv;
+  std::string design, metrics, json, csv, report;
   int top = 5;
 };
 
@@ -33,7 +34,10 @@ int runSensitivity(const SensitivityArgs& a) {
   std::vector<std::pair<std::string, std::string>> outputs;
   if (!a.json.empty()) outputs.emplace_back(a.json, io::sensitivityJson(design, *s));
   if (!a.csv.empty()) outputs.emplace_back(a.csv, io::sensitivityCsv(design, *s));
-  if (!a.json.empty() && a.json == a.csv) throw io::OutputError(a.json + ": given for both --json and --csv");
+  if (!a.report.empty()) outputs.emplace_back(a.report, report::sensitivityReport(design, *s));
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (outputs[i].first == outputs[k].first) throw io::OutputError(outputs[i].first + ": given for two outputs");
   for (const auto& [path, text] : outputs) io::refuseToOverwriteInputs(path, {a.design});
   for (const auto& [path, text] : outputs) io::writeFileAtomically(path, text);
 
@@ -69,6 +73,7 @@ Command addSensitivityCommand(CLI::App& app) {
                   "caster, kingpin_inclination, scrub_radius, mechanical_trail (static)");
   sub->add_option("--json", a->json, "write {units, coordinates, statistics, values, jacobian} (rows = statistics)");
   sub->add_option("--csv", a->csv, "write the Jacobian, one row per statistic, one column per coordinate");
+  sub->add_option("--report", a->report, "write an HTML report: a ranked bar chart of influences per statistic");
   sub->add_option("--top", a->top, "how many coordinates to list per statistic")->check(CLI::Range(1, 30));
   return {sub, [a] { return runSensitivity(*a); }};
 }

@@ -12,13 +12,14 @@
 #include "io/output_file.hpp"
 #include "io/study_inputs.hpp"
 #include "io/study_writer.hpp"
+#include "report/html_report.hpp"
 
 namespace slasim::cli {
 
 namespace {
 
 struct ToleranceArgs {
-  std::string design, per_point, distribution = "uniform", json, metrics;
+  std::string design, per_point, distribution = "uniform", json, report, metrics;
   double tolerance = 0.0;
   int samples = 10000;
   std::uint64_t seed = 1;
@@ -35,7 +36,9 @@ int runTolerance(const ToleranceArgs& a) {
   spec.samples = a.samples;
   spec.seed = a.seed;
   spec.threads = a.threads;
-  if (!a.json.empty()) io::refuseToOverwriteInputs(a.json, {a.design, a.per_point});
+  for (const std::string* o : {&a.json, &a.report})
+    if (!o->empty()) io::refuseToOverwriteInputs(*o, {a.design, a.per_point});
+  if (!a.json.empty() && a.json == a.report) throw io::OutputError(a.json + ": given for both --json and --report");
   Progress progress;
   spec.progress = [&](int done, int total) {
     const int width = 30, filled = total > 0 ? width * done / total : width;
@@ -51,6 +54,7 @@ int runTolerance(const ToleranceArgs& a) {
   }
   progress.finish();
   if (!a.json.empty()) io::writeFileAtomically(a.json, io::toleranceJson(design, statistics, spec, a.tolerance, r));
+  if (!a.report.empty()) io::writeFileAtomically(a.report, report::toleranceReport(design, statistics, spec, a.tolerance, r));
 
   fmt::print("{}\n{} samples, every coordinate perturbed independently: {} (tolerance {:g} {}{})\n", design.name, r.samples,
              spec.distribution == Distribution::Uniform ? "uniform on ±T" : "normal, sigma = T/3", a.tolerance, name(design.units),
@@ -68,6 +72,7 @@ int runTolerance(const ToleranceArgs& a) {
   }
   fmt::print("\nratio = Monte Carlo std / linear std (from the exact Jacobian): near 1 where the linear estimate holds\n");
   if (!a.json.empty()) fmt::print("wrote {}\n", a.json);
+  if (!a.report.empty()) fmt::print("wrote {}\n", a.report);
   return kExitOk;
 }
 
@@ -91,6 +96,7 @@ Command addToleranceCommand(CLI::App& app) {
   sub->add_option("--seed", a->seed, "seed: the same seed gives the same result on any number of threads");
   sub->add_option("--threads", a->threads, "worker threads (default: all cores)")->check(CLI::Range(0, 256));
   sub->add_option("--json", a->json, "write {samples, failed, tolerance, distribution, statistics} here");
+  sub->add_option("--report", a->report, "write an HTML report: histograms with the linear prediction");
   sub->add_option("--metrics", a->metrics, "statistics to study, metric.statistic separated by commas (default as sensitivity)");
   return {sub, [a] { return runTolerance(*a); }};
 }

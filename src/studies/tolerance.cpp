@@ -120,6 +120,12 @@ ToleranceResult toleranceStudy(const Design& design, const std::vector<Statistic
       summary.max = column.back();
       summary.p05 = percentile(column, 0.05);
       summary.p95 = percentile(column, 0.95);
+      summary.histogram.assign(kHistogramBins, 0);
+      const double span = summary.max - summary.min;
+      for (double x : column) {
+        const int bin = span > 0.0 ? static_cast<int>((x - summary.min) / span * kHistogramBins) : 0;
+        ++summary.histogram[std::min(bin, kHistogramBins - 1)];
+      }
     }
     r.statistics.push_back(summary);
   }

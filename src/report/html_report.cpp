@@ -1,0 +1,250 @@
+#include "report/html_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "io/analysis_writer.hpp"
+#include "io/study_writer.hpp"
+#include "report/design_plots.hpp"
+#include "report/svg_plot.hpp"
+
+namespace slasim::report {
+
+namespace {
+
+constexpr const char* kStyle = R"(
+body { font-family: "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #222; margin: 24px auto; max-width: 1180px; padding: 0 16px; }
+h1 { font-size: 22px; margin-bottom: 4px; }
+h2 { font-size: 17px; border-bottom: 1px solid #ccc; padding-bottom: 3px; margin-top: 28px; }
+p.meta { color: #555; margin-top: 0; font-size: 13px; }
+table { border-collapse: collapse; font-size: 13px; margin: 8px 0; }
+th, td { border: 1px solid #d0d0d0; padding: 3px 8px; text-align: right; }
+th { background: #f2f2f2; }
+td.name, th.name { text-align: left; }
+td.yes { color: #1a7f37; font-weight: bold; }
+td.no { color: #b42318; font-weight: bold; }
+.columns { display: flex; flex-wrap: wrap; gap: 24px; }
+.grid { display: flex; flex-wrap: wrap; gap: 12px; }
+figure { margin: 0; border: 1px solid #e4e4e4; }
+figure svg { display: block; max-width: 100%; height: auto; }
+footer { margin-top: 32px; color: #555; font-size: 12px; }
+@media print { body { margin: 0; max-width: none; } figure, table { break-inside: avoid; } h2 { break-after: avoid; } }
+)";
+
+std::string esc(const std::string& s) { return xmlEscape(s); }
+
+std::string num(double v, int decimals = 3) {
+  if (!std::isfinite(v)) return "n/a";
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;
+  return fmt::format("{:.{}f}", v, decimals);
+}
+
+std::string page(const std::string& title, const std::string& meta, const std::string& body) {
+  return "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n"
+         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n<title>" +
+         esc(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<header><h1>" + esc(title) +
+         "</h1><p class=\"meta\">" + esc(meta) + "</p></header>\n" + body +
+         "<footer>slasim 0.1.0: exact short-long-arm kinematics. Angles in degrees with ISO 8855 signs (toe-in "
+         "positive; negative camber: top of the wheel toward the centreline); wheel travel is the contact point's vertical "
+         "displacement from ride height, positive in jounce.</footer>\n</body>\n</html>\n";
+}
+
+std::string figures(const std::vector<std::string>& svgs) {
+  std::string out = "<div class=\"grid\">\n";
+  for (const std::string& s : svgs) out += "<figure>\n" + s + "</figure>\n";
+  return out + "</div>\n";
+}
+
+std::string frameNote(const Design& d) {
+  return fmt::format("frame {} ({}), lengths in {}", name(d.frame),
+                     d.frame == Frame::Slasim ? "X left, Y up, Z forward" : "X forward, Y left, Z up", name(d.units));
+}
+
+std::string hardPointTable(const Design& d) {
+  const char* axes = d.frame == Frame::Slasim ? "xyz" : "xyz";
+  std::string t = fmt::format("<table class=\"hardpoints\"><tr><th class=\"name\">hard point</th><th>{} [{}]</th><th>{} [{}]</th>"
+                              "<th>{} [{}]</th></tr>\n",
+                              axes[0], name(d.units), axes[1], name(d.units), axes[2], name(d.units));
+  for (int i = 0; i < kHardPointCount; ++i) {
+    const Vec3<double> p = fromSlasim(d.frame, d.hardpoints.points[i]);
+    t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", kHardPointNames[i], num(p.x),
+                     num(p.y), num(p.z));
+  }
+  return t + "</table>\n";
+}
+
+std::string staticTable(const Design& d, const Analysis& a) {
+  std::string t = "<table class=\"static\"><tr><th class=\"name\">at ride height</th><th>value</th><th class=\"name\">unit</th></tr>\n";
+  for (Metric m : {Metric::Caster, Metric::MechanicalTrail, Metric::KingpinInclination, Metric::ScrubRadius, Metric::SpindleLength,
+                   Metric::Camber, Metric::RollCenterHeight, Metric::FvsaLength, Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat}) {
+    if (!applies(m, d.vehicle)) continue;
+    const bool has = a.ride().has(m);
+    t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td class=\"name\">{}</td></tr>\n", info(m).label,
+                     has ? num(a.ride()[m], info(m).quantity == Quantity::Percent ? 2 : 3) : "infinite", io::unitOf(info(m).quantity, d.units));
+  }
+  return t + "</table>\n";
+}
+
+std::string gainTable(const Design& d, const Analysis& a) {
+  std::string t = "<table class=\"gains\"><tr><th class=\"name\">summary</th><th>value</th><th class=\"name\">unit</th></tr>\n";
+  auto row = [&](const std::string& label, Metric m, Statistic s) {
+    const std::optional<double> v = a.statistic(m, s);
+    t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td class=\"name\">{}</td></tr>\n", esc(label), v ? num(*v) : "n/a",
+                     io::unitOf(info(m).quantity, s, d.units));
+  };
+  row("camber gain", Metric::Camber, Statistic::Gain);
+  row("bump steer (toe gain)", Metric::Toe, Statistic::Gain);
+  row("largest toe change over the travel", Metric::Toe, Statistic::MaxAbsChange);
+  row("roll-centre height gain", Metric::RollCenterHeight, Statistic::Gain);
+  row("roll-centre height, lowest", Metric::RollCenterHeight, Statistic::Min);
+  row("roll-centre height, highest", Metric::RollCenterHeight, Statistic::Max);
+  for (Metric m : {Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat})
+    if (applies(m, d.vehicle)) row(std::string(info(m).label) + " gain", m, Statistic::Gain);
+  return t + "</table>\n";
+}
+
+std::string vehicleNote(const Design& d) {
+  return fmt::format("{} axle; brakes {}, drive {}; wheelbase {:g} {}, CG height {:g} {}, front brake bias {:g} %; travel ±{:g} {} in "
+                     "{} positions",
+                     name(d.vehicle.axle), name(d.vehicle.brakes), name(d.vehicle.drive), d.vehicle.wheelbase, name(d.units),
+                     d.vehicle.cg_height, name(d.units), d.vehicle.brake_bias_front, 0.5 * d.analysis.travel, name(d.units),
+                     2 * d.analysis.steps + 1);
+}
+
+std::vector<std::string> rendered(const std::vector<Plot>& plots) {
+  std::vector<std::string> out;
+  for (const Plot& p : plots) out.push_back(renderSvg(p));
+  return out;
+}
+
+}  // namespace
+
+std::string analysisReport(const Design& d, const Analysis& a) {
+  std::string body = "<p class=\"meta\">" + esc(vehicleNote(d)) + "</p>\n<div class=\"columns\">\n<section><h2>Static values</h2>\n" +
+                     staticTable(d, a) + "</section>\n<section><h2>Gains and ranges</h2>\n" + gainTable(d, a) +
+                     "</section>\n<section><h2>Hard points (input)</h2>\n" + hardPointTable(d) + "</section>\n</div>\n";
+  body += "<section><h2>Plots</h2>\n" + figures(rendered(designPlots(d, {{"design", &a, "#1f77b4", false}}))) + "</section>\n";
+  return page(d.name, "slasim analyze report; " + frameNote(d), body);
+}
+
+std::string optimizeReport(const Problem& p, const OptimizeResult& r, const Analysis& start, const Analysis& end) {
+  const Design& d = p.design;
+  std::string t = "<table class=\"targets\"><tr><th class=\"name\">target</th><th>desired</th><th>start</th><th>result</th>"
+                  "<th class=\"name\">unit</th><th>met</th></tr>\n";
+  for (std::size_t j = 0; j < p.targets.size(); ++j) {
+    const Target& g = p.targets[j];
+    t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"name\">{}</td><td class=\"{}\">{}</td></tr>\n",
+                     esc(g.label()), esc(g.desired()), num(r.start_statistics[j], 4), num(r.result_statistics[j], 4),
+                     io::unitOf(info(g.metric).quantity, g.statistic, d.units), r.met[j] ? "yes" : "no",
+                     r.met[j] ? "yes" : fmt::format("no (short by {:.4g})", g.shortfall(r.result_statistics[j])));
+  }
+  t += "</table>\n";
+  std::string m = fmt::format("<table class=\"movement\"><tr><th class=\"name\">coordinate</th><th>start [{0}]</th><th>result [{0}]</th>"
+                              "<th>change [{0}]</th><th>of its range</th></tr>\n",
+                              name(d.units));
+  const std::vector<double> x0 = p.start();
+  for (std::size_t i = 0; i < p.variables.size(); ++i) {
+    const double change = r.x[i] - x0[i];
+    m += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{:+.3f}</td><td>{:.1f} %</td></tr>\n", esc(p.variables[i].label),
+                     num(x0[i]), num(r.x[i]), change, 100.0 * change / p.variables[i].halfRange());
+  }
+  m += fmt::format("</table>\n<p>Movement: {:.3f} {} (L2 norm of the changes); {:.3f} relative to the allowed ranges. {} evaluations, "
+                   "{:.2f} s.</p>\n",
+                   r.movement_length, name(d.units), r.movement, r.evaluations, r.seconds);
+  std::string body = "<p class=\"meta\">" + esc(vehicleNote(d)) + "</p>\n<section><h2>Targets (judged by re-analysis of the result)</h2>\n" + t +
+                     "</section>\n<section><h2>Movement of the hard points</h2>\n" + m + "</section>\n";
+  const Design result = p.designAt(r.x);
+  body += "<section><h2>Front view: start and result</h2>\n" +
+          figures({renderSvg(frontViewPlot(d, start, "start design, front view", "plot-front-view-start")),
+                   renderSvg(frontViewPlot(result, end, "result design, front view", "plot-front-view-result"))}) +
+          "</section>\n";
+  std::vector<Plot> plots = designPlots(result, {{"start", &start, "#8a8a8a", true}, {"result", &end, "#1f77b4", false}}, p.targets);
+  plots.erase(plots.begin());  // the front view is above, side by side
+  body += "<section><h2>Curves: start and result, with the target bands</h2>\n" + figures(rendered(plots)) + "</section>\n";
+  body += "<section><h2>Result hard points</h2>\n" + hardPointTable(result) + "</section>\n";
+  return page(d.name + ": optimized", "slasim optimize report; " + frameNote(d), body);
+}
+
+std::string sensitivityReport(const Design& d, const Sensitivity& s) {
+  std::vector<std::string> charts;
+  for (std::size_t i = 0; i < s.statistics.size(); ++i) {
+    std::vector<std::size_t> order(s.coordinates.size());
+    std::iota(order.begin(), order.end(), 0);
+    const std::vector<double>& row = s.jacobian[i];
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return std::abs(row[a]) > std::abs(row[b]); });
+    BarChart c;
+    c.id = "bars-" + s.statistics[i].label();
+    c.title = fmt::format("{} = {} {}: the 10 most influential coordinates", s.statistics[i].label(), num(s.values[i], 4),
+                          io::statisticUnit(s.statistics[i], d.units));
+    c.value_label = "d " + s.statistics[i].label() + " / d coordinate [" + io::derivativeUnit(s.statistics[i], d.units) + "]";
+    for (std::size_t k = 0; k < 10 && k < order.size(); ++k) {
+      c.labels.push_back(s.coordinates[order[k]]);
+      c.values.push_back(row[order[k]] + 0.0);
+    }
+    charts.push_back(renderSvg(c));
+  }
+  const std::string body = "<p>Exact derivatives (automatic differentiation through the kinematics) of each statistic with respect to "
+                           "each hard-point coordinate, ranked by magnitude.</p>\n" + figures(charts);
+  return page(d.name + ": sensitivity", "slasim sensitivity report; " + frameNote(d), body);
+}
+
+std::string toleranceReport(const Design& d, const std::vector<StatisticRef>& statistics, const ToleranceSpec& spec,
+                            double tolerance, const ToleranceResult& r) {
+  std::string t = "<table class=\"tolerance\"><tr><th class=\"name\">statistic</th><th>nominal</th><th>mean</th><th>std</th>"
+                  "<th>linear std</th><th>p05</th><th>p95</th><th class=\"name\">unit</th></tr>\n";
+  std::vector<std::string> charts;
+  const int ok = r.samples - r.failed;
+  for (std::size_t i = 0; i < statistics.size(); ++i) {
+    const StatisticSummary& s = r.statistics[i];
+    const std::string unit = io::statisticUnit(statistics[i], d.units);
+    t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"name\">{}</td></tr>\n",
+                     statistics[i].label(), num(s.nominal, 4), num(s.mean, 4), num(s.std, 5), num(s.linear_std, 5), num(s.p05, 4),
+                     num(s.p95, 4), unit);
+    if (s.histogram.empty()) continue;
+    Plot p;
+    p.id = "hist-" + statistics[i].label();
+    p.title = statistics[i].label() + ": samples and the linear prediction";
+    p.x_label = axisLabel(statistics[i].label(), unit);
+    p.y_label = axisLabel("samples per bin", "count");
+    p.marker_x.reset();
+    const double width = (s.max - s.min) / kHistogramBins;
+    Series bars;
+    bars.name = fmt::format("Monte Carlo ({} samples)", ok);
+    bars.color = "#1f77b4";
+    for (int b = 0; b < kHistogramBins; ++b) {
+      const double x0 = s.min + b * width;
+      bars.points.emplace_back(x0, b == 0 ? 0.0 : s.histogram[b - 1]);
+      bars.points.emplace_back(x0, s.histogram[b]);
+      bars.points.emplace_back(x0 + width, s.histogram[b]);
+    }
+    bars.points.emplace_back(s.max, 0.0);
+    p.series.push_back(bars);
+    if (s.linear_std > 0.0 && width > 0.0) {
+      Series normal;
+      normal.name = "linear prediction (normal, linear std)";
+      normal.color = "#d62728";
+      normal.dashed = true;
+      for (int k = 0; k <= 80; ++k) {
+        const double x = s.min + (s.max - s.min) * k / 80.0;
+        const double z = (x - s.nominal) / s.linear_std;
+        normal.points.emplace_back(x, ok * width * std::exp(-0.5 * z * z) / (s.linear_std * std::sqrt(2.0 * M_PI)));
+      }
+      p.series.push_back(normal);
+    }
+    charts.push_back(renderSvg(p));
+  }
+  t += "</table>\n";
+  const std::string body =
+      fmt::format("<p>{} samples; every coordinate perturbed independently, {} (tolerance {:g} {}). Failed: {} ({} cannot assemble, "
+                  "{} degenerate, {} undefined).</p>\n",
+                  r.samples, spec.distribution == Distribution::Uniform ? "uniform on ±T" : "normal with σ = T/3", tolerance,
+                  name(d.units), r.failed, r.failed_by[static_cast<int>(Feasibility::CannotAssemble)],
+                  r.failed_by[static_cast<int>(Feasibility::Degenerate)], r.failed_by[static_cast<int>(Feasibility::MetricUndefined)]) +
+      t + figures(charts);
+  return page(d.name + ": tolerance study", "slasim tolerance report; " + frameNote(d), body);
+}
+
+}  // namespace slasim::report

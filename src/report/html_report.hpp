@@ -1,0 +1,22 @@
+// Self-contained HTML reports: inline SVG and CSS, no scripts, no network, printable. The
+// documents are well-formed XHTML.
+#pragma once
+
+#include <string>
+
+#include "slasim/analysis.hpp"
+#include "slasim/optimize.hpp"
+#include "slasim/studies.hpp"
+
+namespace slasim::report {
+
+std::string analysisReport(const Design& design, const Analysis& analysis);
+
+std::string optimizeReport(const Problem& problem, const OptimizeResult& result, const Analysis& start, const Analysis& end);
+
+std::string sensitivityReport(const Design& design, const Sensitivity& sensitivity);
+
+std::string toleranceReport(const Design& design, const std::vector<StatisticRef>& statistics, const ToleranceSpec& spec,
+                            double tolerance, const ToleranceResult& result);
+
+}  // namespace slasim::report

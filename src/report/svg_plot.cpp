@@ -1,0 +1,256 @@
+#include "report/svg_plot.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+namespace slasim::report {
+
+namespace {
+
+constexpr double kMarginLeft = 64, kMarginRight = 16, kMarginTop = 34, kMarginBottom = 46;
+
+// Shortest decimal of a tick value (no "0.30000000000000004").
+std::string tickLabel(double v, double step) {
+  const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+  if (std::abs(v) < 0.5 * step) v = 0.0;
+  return fmt::format("{:.{}f}", v, decimals);
+}
+
+void expand(double& lo, double& hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) {
+    lo = 0.0;
+    hi = 1.0;
+  }
+  if (hi - lo < 1e-12 * std::max(1.0, std::abs(lo))) {
+    const double pad = std::max(1e-3, 0.05 * std::abs(lo));
+    lo -= pad;
+    hi += pad;
+  }
+}
+
+}  // namespace
+
+std::string xmlEscape(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+const std::string& paletteColor(std::size_t i) {
+  static const std::array<std::string, 8> kColors = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
+                                                     "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
+  return kColors[i % kColors.size()];
+}
+
+std::vector<double> niceTicks(double lo, double hi, int target) {
+  const double span = hi - lo;
+  const double raw = span / std::max(1, target);
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = magnitude;
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (m * magnitude >= raw) {
+      step = m * magnitude;
+      break;
+    }
+  std::vector<double> ticks;
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step) ticks.push_back(t);
+  return ticks;
+}
+
+Axes axesOf(const Plot& plot) {
+  Axes a;
+  double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
+  for (const Series& s : plot.series)
+    for (const auto& [x, y] : s.points) {
+      if (!std::isfinite(x) || !std::isfinite(y)) continue;
+      x_lo = std::min(x_lo, x);
+      x_hi = std::max(x_hi, x);
+      y_lo = std::min(y_lo, y);
+      y_hi = std::max(y_hi, y);
+    }
+  for (const Band& b : plot.bands) {
+    y_lo = std::min(y_lo, b.lo);
+    y_hi = std::max(y_hi, b.hi);
+  }
+  expand(x_lo, x_hi);
+  expand(y_lo, y_hi);
+  a.left = kMarginLeft;
+  a.top = kMarginTop;
+  a.width = plot.width - kMarginLeft - kMarginRight;
+  a.height = plot.height - kMarginTop - kMarginBottom;
+  // 5 % padding so that curves do not sit on the frame.
+  const double px = 0.05 * (x_hi - x_lo), py = 0.08 * (y_hi - y_lo);
+  a.x_min = x_lo - px;
+  a.x_max = x_hi + px;
+  a.y_min = y_lo - py;
+  a.y_max = y_hi + py;
+  if (plot.equal_aspect) {
+    const double per_px = std::max((a.x_max - a.x_min) / a.width, (a.y_max - a.y_min) / a.height);
+    const double cx = 0.5 * (a.x_min + a.x_max), cy = 0.5 * (a.y_min + a.y_max);
+    a.x_min = cx - 0.5 * per_px * a.width;
+    a.x_max = cx + 0.5 * per_px * a.width;
+    a.y_min = cy - 0.5 * per_px * a.height;
+    a.y_max = cy + 0.5 * per_px * a.height;
+  }
+  return a;
+}
+
+std::string renderSvg(const Plot& plot) {
+  const Axes a = axesOf(plot);
+  std::string svg = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" id=\"{}\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
+      "data-x-min=\"{}\" data-x-max=\"{}\" data-y-min=\"{}\" data-y-max=\"{}\" data-left=\"{}\" data-top=\"{}\" "
+      "data-width=\"{}\" data-height=\"{}\" role=\"img\" aria-label=\"{}\">\n",
+      xmlEscape(plot.id), plot.width, plot.height, plot.width, plot.height, a.x_min, a.x_max, a.y_min, a.y_max, a.left, a.top,
+      a.width, a.height, xmlEscape(plot.title));
+  svg += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", plot.width, plot.height);
+  svg += fmt::format("<text class=\"title\" x=\"{}\" y=\"20\" text-anchor=\"middle\" font-size=\"14\" font-weight=\"bold\">{}</text>\n",
+                     plot.width / 2, xmlEscape(plot.title));
+  svg += fmt::format("<clipPath id=\"{}-clip\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n",
+                     xmlEscape(plot.id), a.left, a.top, a.width, a.height);
+
+  // Grid and ticks.
+  const std::vector<double> xt = niceTicks(a.x_min, a.x_max, plot.equal_aspect ? 8 : 6);
+  const std::vector<double> yt = niceTicks(a.y_min, a.y_max, 6);
+  const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
+  svg += "<g class=\"grid\" stroke=\"#e0e0e0\" stroke-width=\"1\">\n";
+  for (double t : xt) svg += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\"/>\n", a.px(t), a.top, a.top + a.height);
+  for (double t : yt) svg += fmt::format("<line x1=\"{1:.2f}\" y1=\"{0:.2f}\" x2=\"{2:.2f}\" y2=\"{0:.2f}\"/>\n", a.py(t), a.left, a.left + a.width);
+  svg += "</g>\n<g class=\"ticks\" font-size=\"11\" fill=\"#333333\">\n";
+  for (double t : xt)
+    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\">{}</text>\n", a.px(t), a.top + a.height + 15, tickLabel(t, xstep));
+  for (double t : yt)
+    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\">{}</text>\n", a.left - 6, a.py(t) + 4, tickLabel(t, ystep));
+  svg += "</g>\n";
+
+  // Bands, ride-height marker, series (clipped to the plot area).
+  svg += fmt::format("<g clip-path=\"url(#{}-clip)\">\n", xmlEscape(plot.id));
+  for (const Band& b : plot.bands)
+    svg += fmt::format("<rect class=\"band\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\" "
+                       "fill-opacity=\"0.18\" stroke=\"{}\" stroke-opacity=\"0.5\" stroke-dasharray=\"4 3\"/>\n",
+                       a.left, a.py(b.hi), a.width, std::max(1.0, a.py(b.lo) - a.py(b.hi)), b.color, b.color);
+  if (plot.marker_x)
+    svg += fmt::format("<line class=\"ride-height\" x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"#555555\" "
+                       "stroke-width=\"1\" stroke-dasharray=\"2 3\"/>\n",
+                       a.px(*plot.marker_x), a.top, a.top + a.height);
+  for (const Series& s : plot.series) {
+    std::string d;
+    bool pen_down = false;
+    for (const auto& [x, y] : s.points) {
+      if (!std::isfinite(x) || !std::isfinite(y)) {
+        pen_down = false;
+        continue;
+      }
+      d += fmt::format("{}{:.2f} {:.2f} ", pen_down ? "L" : "M", a.px(x), a.py(y));
+      pen_down = true;
+    }
+    svg += fmt::format("<path class=\"series\" data-series=\"{}\" d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\"{} "
+                       "stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n",
+                       xmlEscape(s.name), d, s.color, s.width, s.dashed ? " stroke-dasharray=\"6 4\"" : "");
+    if (s.markers)
+      for (const auto& [x, y] : s.points)
+        if (std::isfinite(x) && std::isfinite(y))
+          svg += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"2.5\" fill=\"{}\"/>\n", a.px(x), a.py(y), s.color);
+  }
+  svg += "</g>\n";
+  if (plot.marker_x)
+    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"10\" fill=\"#555555\">ride height</text>\n", a.px(*plot.marker_x) + 3,
+                       a.top + 11);
+
+  // Frame and axis labels (with units).
+  svg += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" stroke=\"#333333\"/>\n", a.left,
+                     a.top, a.width, a.height);
+  svg += fmt::format("<text class=\"axis-label x-label\" x=\"{:.2f}\" y=\"{}\" text-anchor=\"middle\" font-size=\"12\">{}</text>\n",
+                     a.left + a.width / 2, plot.height - 8, xmlEscape(plot.x_label));
+  svg += fmt::format("<text class=\"axis-label y-label\" x=\"14\" y=\"{0:.2f}\" text-anchor=\"middle\" font-size=\"12\" "
+                     "transform=\"rotate(-90 14 {0:.2f})\">{1}</text>\n",
+                     a.top + a.height / 2, xmlEscape(plot.y_label));
+
+  // Legend: series with a name, then bands.
+  std::vector<std::pair<std::string, std::string>> entries;
+  for (const Series& s : plot.series)
+    if (!s.name.empty() && std::none_of(entries.begin(), entries.end(), [&](const auto& e) { return e.first == s.name; }))
+      entries.emplace_back(s.name, s.color);
+  for (const Band& b : plot.bands)
+    if (!b.label.empty()) entries.emplace_back(b.label, b.color);
+  if (!entries.empty()) {
+    std::size_t longest = 0;
+    for (const auto& e : entries) longest = std::max(longest, e.first.size());
+    const double w = 30 + 6.2 * longest, h = 8 + 15 * entries.size();
+    const double x0 = a.left + a.width - w - 6, y0 = a.top + 6;
+    svg += fmt::format("<g class=\"legend\" font-size=\"11\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" "
+                       "fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#cccccc\"/>\n",
+                       x0, y0, w, h);
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const double y = y0 + 12 + 15 * i;
+      svg += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"3\"/>"
+                         "<text x=\"{:.2f}\" y=\"{:.2f}\">{}</text>\n",
+                         x0 + 6, y - 4, x0 + 22, y - 4, entries[i].second, x0 + 26, y, xmlEscape(entries[i].first));
+    }
+    svg += "</g>\n";
+  }
+  svg += "</svg>\n";
+  return svg;
+}
+
+std::string renderSvg(const BarChart& c) {
+  const double label_width = 170, right = 60, top = 34, bar = 16, gap = 4;
+  const double plot_width = c.width - label_width - right;
+  const int height = static_cast<int>(top + c.values.size() * (bar + gap) + 46);
+  double lo = 0.0, hi = 0.0;
+  for (double v : c.values) {
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (hi - lo <= 0.0) hi = lo + 1.0;
+  const std::vector<double> ticks = niceTicks(lo, hi, 5);
+  lo = std::min(lo, ticks.front());
+  hi = std::max(hi, ticks.back());
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
+  auto px = [&](double v) { return label_width + (v - lo) / (hi - lo) * plot_width; };
+  const double bottom = top + c.values.size() * (bar + gap);
+  std::string svg = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot bar-chart\" id=\"{}\" width=\"{}\" height=\"{}\" "
+      "viewBox=\"0 0 {} {}\" role=\"img\" aria-label=\"{}\">\n<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n",
+      xmlEscape(c.id), c.width, height, c.width, height, xmlEscape(c.title), c.width, height);
+  svg += fmt::format("<text class=\"title\" x=\"{}\" y=\"20\" text-anchor=\"middle\" font-size=\"14\" font-weight=\"bold\">{}</text>\n",
+                     c.width / 2, xmlEscape(c.title));
+  svg += "<g class=\"grid\" stroke=\"#e0e0e0\">\n";
+  for (double t : ticks) svg += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\"/>\n", px(t), top - 4, bottom);
+  svg += "</g>\n<g class=\"ticks\" font-size=\"11\" fill=\"#333333\">\n";
+  for (double t : ticks)
+    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\">{}</text>\n", px(t), bottom + 14, tickLabel(t, step));
+  svg += "</g>\n";
+  for (std::size_t i = 0; i < c.values.size(); ++i) {
+    const double y = top + i * (bar + gap);
+    const double x0 = px(std::min(0.0, c.values[i])), x1 = px(std::max(0.0, c.values[i]));
+    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\" font-size=\"11\">{}</text>\n", label_width - 6,
+                       y + bar - 4, xmlEscape(c.labels[i]));
+    svg += fmt::format("<rect class=\"bar\" data-value=\"{}\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\"/>\n",
+                       c.values[i], x0, y, std::max(0.5, x1 - x0), bar, c.values[i] >= 0 ? "#1f77b4" : "#d62728");
+    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"10\" fill=\"#333333\">{:+.4g}</text>\n", x1 + 3, y + bar - 4,
+                       c.values[i]);
+  }
+  svg += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"#333333\"/>\n", px(0.0), top - 4, bottom);
+  svg += fmt::format("<text class=\"axis-label x-label\" x=\"{:.2f}\" y=\"{}\" text-anchor=\"middle\" font-size=\"12\">{}</text>\n",
+                     label_width + plot_width / 2, height - 8, xmlEscape(c.value_label));
+  svg += fmt::format("<text class=\"axis-label y-label\" x=\"12\" y=\"{:.2f}\" font-size=\"12\" transform=\"rotate(-90 12 {:.2f})\" "
+                     "text-anchor=\"middle\">coordinate [{}]</text>\n", (top + bottom) / 2, (top + bottom) / 2, "design frame");
+  svg += "</svg>\n";
+  return svg;
+}
+
+}  // namespace slasim::report

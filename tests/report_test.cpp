@@ -1,0 +1,208 @@
+// Reports: the plots carry the data (curve points map back to the analysed values within a
+// pixel), every plot has unit-labelled axes, and the HTML is well-formed and self-contained.
+#include <cmath>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <pugixml.hpp>
+
+#include "io/targets_reader.hpp"
+#include "report/design_plots.hpp"
+#include "report/html_report.hpp"
+#include "report/svg_plot.hpp"
+#include "slasim/optimize.hpp"
+#include "test_support.hpp"
+
+namespace slasim {
+namespace {
+
+using report::Axes;
+
+struct Parsed {
+  pugi::xml_document doc;
+  bool ok = false;
+  std::string error;
+};
+
+void parse(const std::string& text, Parsed& p) {
+  const pugi::xml_parse_result r = p.doc.load_string(text.c_str(), pugi::parse_default | pugi::parse_doctype);
+  p.ok = bool(r);
+  p.error = r.description();
+}
+
+Axes axesOf(const pugi::xml_node& svg) {
+  Axes a;
+  a.x_min = svg.attribute("data-x-min").as_double();
+  a.x_max = svg.attribute("data-x-max").as_double();
+  a.y_min = svg.attribute("data-y-min").as_double();
+  a.y_max = svg.attribute("data-y-max").as_double();
+  a.left = svg.attribute("data-left").as_double();
+  a.top = svg.attribute("data-top").as_double();
+  a.width = svg.attribute("data-width").as_double();
+  a.height = svg.attribute("data-height").as_double();
+  return a;
+}
+
+// The (x, y) pixel points of a path "M x y L x y ...".
+std::vector<std::pair<double, double>> pathPoints(const std::string& d) {
+  std::vector<std::pair<double, double>> out;
+  std::istringstream in(d);
+  std::string command;
+  double x, y;
+  while (in >> command) {
+    // "M12.3" or "L12.3": the number follows the letter directly.
+    x = std::stod(command.substr(1));
+    in >> y;
+    out.emplace_back(x, y);
+  }
+  return out;
+}
+
+pugi::xml_node plotById(const pugi::xml_document& doc, const std::string& id) {
+  return doc.find_node([&](const pugi::xml_node& n) { return std::string(n.name()) == "svg" && n.attribute("id").value() == id; });
+}
+
+void expectCurveMatches(const pugi::xml_document& doc, const std::string& id, const std::string& series, const Analysis& a,
+                        Metric m) {
+  const pugi::xml_node svg = plotById(doc, id);
+  ASSERT_TRUE(svg) << id;
+  const Axes axes = axesOf(svg);
+  const pugi::xml_node path = svg.find_node([&](const pugi::xml_node& n) {
+    return std::string(n.name()) == "path" && n.attribute("data-series").value() == series;
+  });
+  ASSERT_TRUE(path) << id << " " << series;
+  const auto points = pathPoints(path.attribute("d").value());
+  ASSERT_EQ(points.size(), a.sweep.positions.size()) << id;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const SweepPosition& p = a.sweep.positions[k];
+    EXPECT_NEAR(points[k].first, axes.px(p.travel), 1.0) << id << " position " << k;
+    EXPECT_NEAR(points[k].second, axes.py(p.metrics[m]), 1.0) << id << " position " << k;
+  }
+}
+
+void expectSelfContainedAndLabelled(const std::string& html) {
+  Parsed p;
+  parse(html, p);
+  ASSERT_TRUE(p.ok) << "not well-formed: " << p.error;
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  EXPECT_EQ(html.find("<img"), std::string::npos);
+  EXPECT_EQ(html.find("@import"), std::string::npos);
+  // No URL but the XML namespace names and internal references (url(#clip), #anchors).
+  for (std::size_t at = html.find("http"); at != std::string::npos; at = html.find("http", at + 1)) {
+    const std::string around = html.substr(at, 40);
+    EXPECT_TRUE(around.rfind("http://www.w3.org/2000/svg", 0) == 0 || around.rfind("http://www.w3.org/1999/xhtml", 0) == 0) << around;
+  }
+  for (std::size_t at = html.find("url("); at != std::string::npos; at = html.find("url(", at + 1))
+    EXPECT_EQ(html.compare(at, 5, "url(#"), 0);
+  for (const char* attribute : {"src", "href", "xlink:href"})
+    EXPECT_TRUE(p.doc.find_node([&](const pugi::xml_node& n) { return !n.attribute(attribute).empty(); }) == pugi::xml_node())
+        << attribute;
+  // Every plot: both axes labelled, with a unit in brackets.
+  int plots = 0;
+  for (const pugi::xpath_node& node : p.doc.select_nodes("//svg")) {
+    const pugi::xml_node svg = node.node();
+    ++plots;
+    int labels = 0;
+    for (const pugi::xml_node& t : svg.children("text")) {
+      const std::string cls = t.attribute("class").value();
+      if (cls.find("axis-label") == std::string::npos) continue;
+      ++labels;
+      const std::string text = t.child_value();
+      EXPECT_NE(text.find('['), std::string::npos) << text;
+      EXPECT_NE(text.find(']'), std::string::npos) << text;
+    }
+    EXPECT_EQ(labels, 2) << svg.attribute("id").value();
+  }
+  EXPECT_GT(plots, 0);
+}
+
+TEST(Report, AnalysisReportPlotsCarryTheData) {
+  const Design d = test::example("fsae_baseline");
+  const Analysis a = test::analyzeDesign(d);
+  const std::string html = report::analysisReport(d, a);
+  expectSelfContainedAndLabelled(html);
+  Parsed p;
+  parse(html, p);
+  ASSERT_TRUE(p.ok);
+  expectCurveMatches(p.doc, "plot-camber", "design", a, Metric::Camber);
+  expectCurveMatches(p.doc, "plot-toe", "design", a, Metric::Toe);
+  expectCurveMatches(p.doc, "plot-roll_center_height", "design", a, Metric::RollCenterHeight);
+  expectCurveMatches(p.doc, "plot-mechanical_trail", "design", a, Metric::MechanicalTrail);
+  for (const char* id : {"plot-front-view", "plot-oblique", "plot-caster", "plot-kingpin_inclination", "plot-scrub_radius",
+                         "plot-cornering-roll-center", "plot-anti_dive"})
+    EXPECT_TRUE(plotById(p.doc, id)) << id;
+  EXPECT_NE(html.find(d.name), std::string::npos);
+  EXPECT_NE(html.find("upper_front_inner"), std::string::npos);
+  EXPECT_NE(html.find("5.336"), std::string::npos);  // caster, with its unit in the table
+}
+
+TEST(Report, RearAndMillimetreReportsAreWellFormed) {
+  for (const char* name : {"rear_inboard_drive", "fsae_baseline_iso_mm"}) {
+    const Design d = test::example(name);
+    const Analysis a = test::analyzeDesign(d);
+    const std::string html = report::analysisReport(d, a);
+    expectSelfContainedAndLabelled(html);
+    if (d.units == Units::Millimetre) EXPECT_NE(html.find("camber [deg]"), std::string::npos);
+    if (d.vehicle.axle == Axle::Rear) EXPECT_NE(html.find("id=\"plot-anti_squat\""), std::string::npos);
+  }
+}
+
+TEST(Report, OptimizeReportOverlaysStartAndResultWithTargetBands) {
+  const Design d = test::example("fsae_baseline");
+  const Problem problem = io::readProblem(d, std::string(SLASIM_SOURCE_DIR) + "/targets/fsae_improved.json");
+  const OptimizeResult r = optimize(problem, {});
+  const Design out = problem.designAt(r.x);
+  const Analysis start = test::analyzeDesign(d), end = test::analyzeDesign(out);
+  const std::string html = report::optimizeReport(problem, r, start, end);
+  expectSelfContainedAndLabelled(html);
+  Parsed p;
+  parse(html, p);
+  expectCurveMatches(p.doc, "plot-camber", "start", start, Metric::Camber);
+  expectCurveMatches(p.doc, "plot-camber", "result", end, Metric::Camber);
+  expectCurveMatches(p.doc, "plot-toe", "result", end, Metric::Toe);
+  const pugi::xml_node camber = plotById(p.doc, "plot-camber");
+  EXPECT_TRUE(camber.find_node([](const pugi::xml_node& n) { return std::string(n.attribute("class").value()) == "band"; }));
+  EXPECT_TRUE(plotById(p.doc, "plot-front-view-start") && plotById(p.doc, "plot-front-view-result"));
+  EXPECT_NE(html.find("tie_rod_inner.y"), std::string::npos);  // the movement table
+}
+
+TEST(Report, SensitivityBarsCarryTheJacobian) {
+  const Design d = test::example("fsae_baseline");
+  const std::optional<Sensitivity> s = sensitivity(d, defaultStatistics(d.vehicle));
+  ASSERT_TRUE(s);
+  const std::string html = report::sensitivityReport(d, *s);
+  expectSelfContainedAndLabelled(html);
+  Parsed p;
+  parse(html, p);
+  const pugi::xml_node svg = plotById(p.doc, "bars-camber.gain");
+  ASSERT_TRUE(svg);
+  double largest = 0.0;
+  for (double v : s->jacobian[1]) largest = std::max(largest, std::abs(v));
+  const pugi::xml_node bar = svg.find_child_by_attribute("rect", "class", "bar");
+  EXPECT_NEAR(std::abs(bar.attribute("data-value").as_double()), largest, 1e-12);
+}
+
+TEST(Report, ToleranceHistogramsAreWellFormed) {
+  const Design d = test::example("fsae_baseline");
+  ToleranceSpec spec;
+  spec.tolerance.fill(0.01);
+  spec.samples = 500;
+  const std::vector<StatisticRef> stats = defaultStatistics(d.vehicle);
+  const ToleranceResult r = toleranceStudy(d, stats, spec);
+  const std::string html = report::toleranceReport(d, stats, spec, 0.01, r);
+  expectSelfContainedAndLabelled(html);
+  EXPECT_NE(html.find("hist-camber.gain"), std::string::npos);
+}
+
+TEST(SvgPlot, NiceTicksAreRound) {
+  const std::vector<double> t = report::niceTicks(-2.1, 2.1, 6);
+  ASSERT_FALSE(t.empty());
+  EXPECT_DOUBLE_EQ(t.front(), -2.0);
+  EXPECT_DOUBLE_EQ(t.back(), 2.0);
+  EXPECT_DOUBLE_EQ(t[1] - t[0], 1.0);
+  EXPECT_EQ(report::xmlEscape("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
+}
+
+}  // namespace
+}  // namespace slasim
