@@ -51,15 +51,11 @@ int runAnalyze(const AnalyzeOptions& o, const CLI::App& sub) {
   }
 
   // Render everything first, then write: a failure leaves no partial output behind.
-  std::vector<std::pair<std::string, std::string>> outputs;
+  io::Outputs outputs;
   if (!o.json.empty()) outputs.emplace_back(o.json, io::analysisJson(design, analysis));
   if (!o.csv.empty()) outputs.emplace_back(o.csv, io::analysisCsv(design, analysis));
   if (!o.report.empty()) outputs.emplace_back(o.report, report::analysisReport(design, analysis));
-  for (std::size_t i = 0; i < outputs.size(); ++i)
-    for (std::size_t k = 0; k < i; ++k)
-      if (outputs[i].first == outputs[k].first) throw io::OutputError(outputs[i].first + ": given for two outputs");
-  for (const auto& [path, content] : outputs) io::refuseToOverwriteInputs(path, {o.design});
-  for (const auto& [path, content] : outputs) io::writeFileAtomically(path, content);
+  io::writeOutputs(outputs, {o.design});
 
   printAnalysisSummary(stdout, design, analysis);
   for (const auto& [path, content] : outputs) fmt::print("\nwrote {}", path);

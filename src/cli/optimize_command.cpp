@@ -59,12 +59,15 @@ void printTables(const Problem& p, const OptimizeResult& r) {
 int runOptimize(const OptimizeArgs& a) {
   const Design design = io::readDesign(a.design);
   const Problem problem = io::readProblem(design, a.targets);
-  io::refuseToOverwriteInputs(a.out, {a.design, a.targets});
-  if (!a.json.empty()) io::refuseToOverwriteInputs(a.json, {a.design, a.targets});
-  if (!a.report.empty()) io::refuseToOverwriteInputs(a.report, {a.design, a.targets});
-  for (const std::string* o : {&a.json, &a.report})
-    if (!o->empty() && *o == a.out) throw io::OutputError(a.out + ": given for both --out and another output");
-  if (!a.json.empty() && a.json == a.report) throw io::OutputError(a.json + ": given for both --json and --report");
+  // Check the output paths before the search, so that a mistake costs nothing.
+  io::Outputs planned = {{a.out, ""}};
+  if (!a.json.empty()) planned.emplace_back(a.json, "");
+  if (!a.report.empty()) planned.emplace_back(a.report, "");
+  for (std::size_t i = 0; i < planned.size(); ++i) {
+    io::refuseToOverwriteInputs(planned[i].first, {a.design, a.targets});
+    for (std::size_t k = 0; k < i; ++k)
+      if (planned[i].first == planned[k].first) throw io::OutputError(planned[i].first + ": given for two outputs");
+  }
 
   OptimizeOptions options;
   options.mode = a.mode == "least-squares" ? OptimizeMode::LeastSquares : OptimizeMode::SmallestChange;
@@ -80,15 +83,15 @@ int runOptimize(const OptimizeArgs& a) {
 
   Design out = problem.designAt(result.x);
   out.name = design.name + " (optimized by slasim)";
-  const std::string out_text = io::designFileText(out);
-  io::writeFileAtomically(a.out, out_text);
-  if (!a.json.empty()) io::writeFileAtomically(a.json, io::optimizeResultJson(problem, result, a.mode, a.seed));
+  io::Outputs outputs = {{a.out, io::designFileText(out)}};
+  if (!a.json.empty()) outputs.emplace_back(a.json, io::optimizeResultJson(problem, result, a.mode, a.seed));
   if (!a.report.empty()) {
     const Analysis start = analyze(design.hardpoints, design.vehicle, design.analysis);
     const Analysis end = analyze(out.hardpoints, out.vehicle, out.analysis);
     if (start.sweep.complete() && end.sweep.complete())
-      io::writeFileAtomically(a.report, report::optimizeReport(problem, result, start, end));
+      outputs.emplace_back(a.report, report::optimizeReport(problem, result, start, end));
   }
+  io::writeOutputs(outputs, {a.design, a.targets});
 
   fmt::print("{}\nmode {}, seed {}; targets judged by re-analysis of the result\n", design.name, a.mode, a.seed);
   printTables(problem, result);

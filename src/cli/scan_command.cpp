@@ -40,10 +40,7 @@ int runScan(const ScanArgs& a) {
   if (ok == 0)
     throw io::InputError(a.design, coordinate, fmt::format("no value in [{:g}, {:g}] can be evaluated: {}", a.from, a.to,
                                                            describe(rows.front().feasibility)));
-  if (!a.csv.empty()) {
-    io::refuseToOverwriteInputs(a.csv, {a.design});
-    io::writeFileAtomically(a.csv, io::scanCsv(design, statistics, coordinate, rows));
-  }
+  if (!a.csv.empty()) io::writeOutputs({{a.csv, io::scanCsv(design, statistics, coordinate, rows)}}, {a.design});
 
   fmt::print("{}\n{} from {:g} to {:g} {} in {} steps\n\n", design.name, coordinate, a.from, a.to, name(design.units), a.steps);
   // Columns as wide as their labels.

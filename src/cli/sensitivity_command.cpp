@@ -31,15 +31,11 @@ int runSensitivity(const SensitivityArgs& a) {
   const std::optional<Sensitivity> s = sensitivity(design, statistics, &why);
   if (!s) throw io::InputError(a.design, "", std::string("cannot evaluate the design: ") + std::string(describe(why)));
 
-  std::vector<std::pair<std::string, std::string>> outputs;
+  io::Outputs outputs;
   if (!a.json.empty()) outputs.emplace_back(a.json, io::sensitivityJson(design, *s));
   if (!a.csv.empty()) outputs.emplace_back(a.csv, io::sensitivityCsv(design, *s));
   if (!a.report.empty()) outputs.emplace_back(a.report, report::sensitivityReport(design, *s));
-  for (std::size_t i = 0; i < outputs.size(); ++i)
-    for (std::size_t k = 0; k < i; ++k)
-      if (outputs[i].first == outputs[k].first) throw io::OutputError(outputs[i].first + ": given for two outputs");
-  for (const auto& [path, text] : outputs) io::refuseToOverwriteInputs(path, {a.design});
-  for (const auto& [path, text] : outputs) io::writeFileAtomically(path, text);
+  io::writeOutputs(outputs, {a.design});
 
   fmt::print("{}\nexact derivatives (automatic differentiation) of each statistic with respect to the 30 hard-point\n"
              "coordinates ({} frame); the {} most influential of each, largest first\n",

@@ -53,8 +53,10 @@ int runTolerance(const ToleranceArgs& a) {
     throw io::InputError(a.design, "", e.what());
   }
   progress.finish();
-  if (!a.json.empty()) io::writeFileAtomically(a.json, io::toleranceJson(design, statistics, spec, a.tolerance, r));
-  if (!a.report.empty()) io::writeFileAtomically(a.report, report::toleranceReport(design, statistics, spec, a.tolerance, r));
+  io::Outputs outputs;
+  if (!a.json.empty()) outputs.emplace_back(a.json, io::toleranceJson(design, statistics, spec, a.tolerance, r));
+  if (!a.report.empty()) outputs.emplace_back(a.report, report::toleranceReport(design, statistics, spec, a.tolerance, r));
+  io::writeOutputs(outputs, {a.design, a.per_point});
 
   fmt::print("{}\n{} samples, every coordinate perturbed independently: {} (tolerance {:g} {}{})\n", design.name, r.samples,
              spec.distribution == Distribution::Uniform ? "uniform on ±T" : "normal, sigma = T/3", a.tolerance, name(design.units),

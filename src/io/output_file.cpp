@@ -25,6 +25,15 @@ void refuseToOverwriteInputs(const std::string& path, const std::vector<std::str
   }
 }
 
+void writeOutputs(const Outputs& outputs, const std::vector<std::string>& inputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    for (std::size_t k = 0; k < i; ++k)
+      if (outputs[i].first == outputs[k].first) throw OutputError(outputs[i].first + ": given for two outputs");
+    refuseToOverwriteInputs(outputs[i].first, inputs);
+  }
+  for (const auto& [path, content] : outputs) writeFileAtomically(path, content);
+}
+
 void writeFileAtomically(const std::string& path, const std::string& content) {
   const fs::path target(path);
   if (fs::is_directory(target)) throw OutputError(path + ": is a directory");
