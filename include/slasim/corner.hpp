@@ -17,16 +17,11 @@ struct KnuckleFrame {
   Vec3<T> origin, e1, e2, e3;
 
   static KnuckleFrame through(const Vec3<T>& lower_outer, const Vec3<T>& upper_outer, const Vec3<T>& tie_rod_outer) {
-    return withAxis(lower_outer, normalized(upper_outer - lower_outer), tie_rod_outer);
-  }
-
-  // With the steering-axis direction (unit, lower -> upper outer joint) already known.
-  static KnuckleFrame withAxis(const Vec3<T>& lower_outer, const Vec3<T>& axis, const Vec3<T>& tie_rod_outer) {
     KnuckleFrame f;
     f.origin = lower_outer;
-    f.e1 = axis;
+    f.e1 = normalized(upper_outer - lower_outer);
     const Vec3<T> t = tie_rod_outer - lower_outer;
-    f.e2 = normalized(t - axis * dot(t, axis));
+    f.e2 = normalized(t - f.e1 * dot(t, f.e1));
     f.e3 = cross(f.e1, f.e2);
     return f;
   }
@@ -46,10 +41,12 @@ struct Corner {
   Circle<T> upper_circle;    // upper outer joint about the upper pivot axis
   T kingpin_length;          // |upper_outer - lower_outer|
   T tie_rod_length;          // |tie_rod_outer - tie_rod_inner|
-  T lower_to_tie_rod_outer;  // |tie_rod_outer - lower_outer|
-  T upper_to_tie_rod_outer;  // |tie_rod_outer - upper_outer|
+  // The steering arm: the tie rod outer joint turns about the steering axis on a circle whose
+  // centre lies `steering_arm_along` up the axis from the lower outer joint.
+  T steering_arm_along;
+  T steering_arm_radius;
   int upper_branch = 1;      // circle-sphere solution side of the design position
-  int tie_rod_branch = 1;    // trilateration side of the design position
+  int tie_rod_branch = 1;    // circle-sphere solution side of the design position
   Vec3<T> wheel_center_local;  // wheel centre in the knuckle frame
   Vec3<T> spin_axis_local;     // spin axis (unit, outboard) in the knuckle frame
   T tyre_radius;               // loaded radius |wheel_center - contact_patch|
@@ -57,7 +54,18 @@ struct Corner {
   Vec3<T> ride_contact;        // contact point at ride height (= contact_patch for valid designs)
 };
 
-// Builds the model. The hard points must have passed checkGeometry() (design_check.hpp).
+// The circle the tie rod outer joint can turn on about the steering axis, for a knuckle whose
+// lower outer joint is at `lower_outer` with unit steering axis `axis`.
+template <typename T>
+Circle<T> steeringArmCircle(const Corner<T>& c, const Vec3<T>& lower_outer, const Vec3<T>& axis) {
+  Circle<T> circle;
+  circle.centre = lower_outer + axis * c.steering_arm_along;
+  circle.normal = axis;
+  circle.radius = c.steering_arm_radius;
+  return circle;  // u, v unused: circleSphere() needs only centre, normal and radius
+}
+
+// Builds the model. The hard points must have passed checkLinkage() (design.hpp).
 template <typename T>
 Corner<T> makeCorner(const HardPoints<T>& hp) {
   using P = HardPoint;
@@ -76,12 +84,14 @@ Corner<T> makeCorner(const HardPoints<T>& hp) {
 
   c.kingpin_length = norm(upper_outer - lower_outer);
   c.tie_rod_length = norm(tie_rod_outer - hp[P::TieRodInner]);
-  c.lower_to_tie_rod_outer = norm(tie_rod_outer - lower_outer);
-  c.upper_to_tie_rod_outer = norm(tie_rod_outer - upper_outer);
+  const Vec3<T> axis = normalized(upper_outer - lower_outer);
+  c.steering_arm_along = dot(tie_rod_outer - lower_outer, axis);
+  c.steering_arm_radius = norm(tie_rod_outer - lower_outer - axis * c.steering_arm_along);
 
   const CircleSphereSetup<T> s = circleSphereSetup(c.upper_circle, lower_outer, c.kingpin_length);
   c.upper_branch = value(dot(upper_outer - s.foot, s.across)) >= 0.0 ? 1 : -1;
-  c.tie_rod_branch = Trilateration<T>(lower_outer, upper_outer, hp[P::TieRodInner]).sideOf(tie_rod_outer);
+  const CircleSphereSetup<T> t = circleSphereSetup(steeringArmCircle(c, lower_outer, axis), hp[P::TieRodInner], c.tie_rod_length);
+  c.tie_rod_branch = value(dot(tie_rod_outer - t.foot, t.across)) >= 0.0 ? 1 : -1;
 
   const Vec3<T> radius_vector = hp[P::WheelCenter] - hp[P::ContactPatch];
   c.tyre_radius = norm(radius_vector);

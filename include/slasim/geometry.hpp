@@ -41,14 +41,18 @@ Circle<T> rotationCircle(const Vec3<T>& a, const Vec3<T>& b, const Vec3<T>& poin
   return c;
 }
 
-// Squared height of the intersection points of `circle` and the sphere (centre, radius) above
-// the line joining the two circles' centres in the circle's plane; negative when they do not
-// meet. Also returns the in-plane foot point and directions needed by circleSphere().
+// The intersection of a circle and a sphere, before choosing a side. The two solutions are
+// foot +- across * sqrt(scale_sq): `foot` lies on the line between the circle's centre and the
+// sphere's centre projected into the circle's plane, `across` is perpendicular to it in that
+// plane (its length is that line's, d), and height_sq = scale_sq * d^2 is the squared distance
+// of each solution from `foot`, negative when they do not meet. Written without normalising
+// anything: one division, and the one square root is left to circleSphere().
 template <typename T>
 struct CircleSphereSetup {
-  Vec3<T> foot;     // on the centre line, midway between the two solutions
-  Vec3<T> across;   // unit, in the circle's plane, perpendicular to the centre line
-  T height_sq;      // squared distance of each solution from `foot`
+  Vec3<T> foot;
+  Vec3<T> across;
+  T scale_sq;
+  T height_sq;
 };
 
 template <typename T>
@@ -56,17 +60,18 @@ CircleSphereSetup<T> circleSphereSetup(const Circle<T>& circle, const Vec3<T>& s
                                        const T& sphere_radius) {
   // Project the sphere into the circle's plane: it cuts the plane in a circle of radius rho.
   const T offset = dot(sphere_centre - circle.centre, circle.normal);
-  const Vec3<T> projected = sphere_centre - circle.normal * offset;
+  const Vec3<T> to_projected = sphere_centre - circle.normal * offset - circle.centre;
   const T rho_sq = sphere_radius * sphere_radius - offset * offset;
-  const Vec3<T> to_projected = projected - circle.centre;
-  const T d = norm(to_projected);
-  const Vec3<T> along = to_projected / d;
-  // Two coplanar circles: distance of the chord from circle.centre along `along`.
-  const T a = (circle.radius * circle.radius - rho_sq + d * d) / (constant<T>(2) * d);
+  const T d_sq = squaredNorm(to_projected);
+  const T r_sq = circle.radius * circle.radius;
+  // Two coplanar circles: the chord is at a = q d from the circle's centre along the centre line.
+  const T inverse_d_sq = constant<T>(1) / d_sq;
+  const T q = (r_sq - rho_sq + d_sq) * inverse_d_sq * constant<T>(0.5);
   CircleSphereSetup<T> s;
-  s.foot = circle.centre + along * a;
-  s.across = cross(circle.normal, along);
-  s.height_sq = circle.radius * circle.radius - a * a;
+  s.foot = circle.centre + to_projected * q;
+  s.across = cross(circle.normal, to_projected);
+  s.scale_sq = r_sq * inverse_d_sq - q * q;
+  s.height_sq = s.scale_sq * d_sq;
   return s;
 }
 
@@ -77,47 +82,10 @@ bool circleSphere(const Circle<T>& circle, const Vec3<T>& sphere_centre, const T
                   int branch, Vec3<T>& out) {
   using std::sqrt;
   const CircleSphereSetup<T> s = circleSphereSetup(circle, sphere_centre, sphere_radius);
-  if (!(value(s.height_sq) > 0.0)) return false;
-  out = s.foot + s.across * (constant<T>(branch) * sqrt(s.height_sq));
+  if (!(value(s.scale_sq) > 0.0)) return false;
+  out = s.foot + s.across * (constant<T>(branch) * sqrt(s.scale_sq));
   return true;
 }
-
-// Local frame for trilateration from three sphere centres a, b, c: ex along a->b, ey in the
-// plane of the three, ez = ex x ey.
-template <typename T>
-struct Trilateration {
-  Vec3<T> origin, ex, ey, ez;
-  T d, i, j;  // |b - a|, and c's coordinates along ex and ey
-
-  Trilateration(const Vec3<T>& a, const Vec3<T>& b, const Vec3<T>& c) : Trilateration(a, b, c, norm(b - a)) {}
-
-  // With the distance |b - a| known (a rigid body's fixed length).
-  Trilateration(const Vec3<T>& a, const Vec3<T>& b, const Vec3<T>& c, const T& ab_length) : origin(a) {
-    d = ab_length;
-    ex = (b - a) / d;
-    const Vec3<T> ac = c - a;
-    i = dot(ex, ac);
-    const Vec3<T> perp = ac - ex * i;
-    j = norm(perp);
-    ey = perp / j;
-    ez = cross(ex, ey);
-  }
-
-  // The point at distances ra, rb, rc from a, b, c on side `branch` of their plane, or false.
-  bool solve(const T& ra, const T& rb, const T& rc, int branch, Vec3<T>& out) const {
-    using std::sqrt;
-    const T two = constant<T>(2);
-    const T x = (ra * ra - rb * rb + d * d) / (two * d);
-    const T y = (ra * ra - rc * rc + i * i + j * j) / (two * j) - (i / j) * x;
-    const T z_sq = ra * ra - x * x - y * y;
-    if (!(value(z_sq) > 0.0)) return false;
-    out = origin + ex * x + ey * y + ez * (constant<T>(branch) * sqrt(z_sq));
-    return true;
-  }
-
-  // Which side of the plane of a, b, c the point p lies on (+1 or -1).
-  int sideOf(const Vec3<T>& p) const { return value(dot(p - origin, ez)) >= 0.0 ? 1 : -1; }
-};
 
 // A plane n . x = d through three points (n not normalised).
 template <typename T>
@@ -156,7 +124,7 @@ Homogeneous2<T> point2(const T& x, const T& y) {
 template <typename T>
 bool isFarOrInfinite(const Homogeneous2<T>& p, double far) {
   const double x = value(p.x), y = value(p.y), w = value(p.w);
-  return std::abs(w) * far <= std::hypot(x, y);
+  return std::abs(w) * far <= std::sqrt(x * x + y * y);
 }
 
 }  // namespace slasim

@@ -28,18 +28,22 @@ std::string_view describe(Assembly a);
 
 // Solves the linkage exactly at lower-arm angle `angle` (radians, 0 = design, > 0 jounce-ward).
 // The lower outer joint follows its circle; the upper outer joint is the circle-sphere
-// intersection on the design's branch; the tie rod outer joint is the trilateration from the
-// two ball joints and the tie rod; the wheel follows the knuckle's rigid transform.
+// intersection (its arm's circle, the kingpin's sphere about the lower joint) on the design's
+// branch; the tie rod outer joint likewise (the steering arm's circle about the steering axis,
+// the tie rod's sphere about its inner joint); the wheel follows the knuckle's rigid frame.
 template <typename T>
 Assembly poseAtAngle(const Corner<T>& c, const T& angle, Pose<T>& pose) {
   pose.lower_outer = c.lower_circle.at(angle);
   if (!circleSphere(c.upper_circle, pose.lower_outer, c.kingpin_length, c.upper_branch, pose.upper_outer))
     return Assembly::UpperArmCannotReach;
-  const Trilateration<T> tri(pose.lower_outer, pose.upper_outer, c.design[HardPoint::TieRodInner], c.kingpin_length);
-  if (!tri.solve(c.lower_to_tie_rod_outer, c.upper_to_tie_rod_outer, c.tie_rod_length, c.tie_rod_branch,
-                 pose.tie_rod_outer))
+  KnuckleFrame<T> frame;
+  frame.origin = pose.lower_outer;
+  frame.e1 = (pose.upper_outer - pose.lower_outer) / c.kingpin_length;
+  const Circle<T> arm = steeringArmCircle(c, pose.lower_outer, frame.e1);
+  if (!circleSphere(arm, c.design[HardPoint::TieRodInner], c.tie_rod_length, c.tie_rod_branch, pose.tie_rod_outer))
     return Assembly::TieRodCannotReach;
-  const KnuckleFrame<T> frame = KnuckleFrame<T>::withAxis(pose.lower_outer, tri.ex, pose.tie_rod_outer);
+  frame.e2 = (pose.tie_rod_outer - arm.centre) / c.steering_arm_radius;
+  frame.e3 = cross(frame.e1, frame.e2);
   pose.wheel_center = frame.pointFromLocal(c.wheel_center_local);
   pose.spin_axis = frame.directionFromLocal(c.spin_axis_local);
   // Lowest point of the wheel circle: from W along the wheel plane's steepest-descent direction.

@@ -15,36 +15,37 @@ std::vector<double> sweepTravels(double total_travel, int steps) {
 
 namespace {
 
-// Solves one direction (sign +1 jounce, -1 rebound) outward from ride height, writing position
-// k of that direction to positions[ride + sign * k]. Returns how many positions it solved.
-int sweepDirection(const TravelSolver& solver, const Corner<double>& corner, const Vehicle& vehicle,
-                   std::vector<SweepPosition>& positions, int ride, double half_travel, int steps, int sign,
-                   std::optional<SweepLimit>& limit) {
+// Solves one direction (sign +1 jounce, -1 rebound) outward from `ride`, appending each
+// position to `out` in the order solved. Returns the limit where the direction binds, if any.
+std::optional<SweepLimit> sweepDirection(const TravelSolver& solver, const Corner<double>& corner, const Vehicle& vehicle,
+                                         const SweepPosition& ride, double half_travel, int steps, int sign,
+                                         std::vector<SweepPosition>& out) {
+  const std::size_t first = out.size();
   for (int k = 1; k <= steps; ++k) {
     const double target = sign * half_travel * k / steps;
     // Predict the angle from the inverse function angle(travel): its slope at the previous
     // position, and its curvature from the change of that slope since the one before.
-    const TravelSolution& p = positions[ride + sign * (k - 1)].solution;
+    const TravelSolution p = (k == 1 ? ride : out.back()).solution;
     const double dh = target - p.travel;
     double curvature = 0.0;
     if (k >= 2) {
-      const TravelSolution& pp = positions[ride + sign * (k - 2)].solution;
+      const TravelSolution& pp = (k == 2 ? ride : out[first + k - 3]).solution;
       curvature = (1.0 / p.slope - 1.0 / pp.slope) / (p.travel - pp.travel);
     }
     TravelSolution from = p;
     from.slope = 1.0 / (1.0 / p.slope + curvature * dh);  // predicted slope near the target
     const double guess = p.angle + dh / p.slope + 0.5 * curvature * dh * dh;
-    SweepPosition& current = positions[ride + sign * k];
+    SweepPosition& current = out.emplace_back();
     const TravelSolution s = solver.solve(target, from, guess, &current.pose);
     if (s.reach != Reach::Ok) {
-      limit = SweepLimit{target, s};
-      return k - 1;
+      out.pop_back();
+      return SweepLimit{target, s};
     }
     current.travel = target;
     current.solution = s;
     current.metrics = computeMetrics(corner, vehicle, current.pose);
   }
-  return steps;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -52,21 +53,22 @@ int sweepDirection(const TravelSolver& solver, const Corner<double>& corner, con
 Sweep runSweep(const Corner<double>& corner, const Vehicle& vehicle, double total_travel, int steps) {
   const TravelSolver solver(corner);
   Sweep sweep;
-  // Solve in place: rebound positions below the ride-height slot, jounce above it.
-  std::vector<SweepPosition>& positions = sweep.positions;
-  positions.resize(2 * static_cast<std::size_t>(steps) + 1);
-  SweepPosition& ride = positions[steps];
+  SweepPosition ride;
   ride.travel = 0.0;
   ride.solution = solver.rideHeight();
   poseAtAngle(corner, 0.0, ride.pose);
   ride.metrics = computeMetrics(corner, vehicle, ride.pose);
 
+  // Rebound is solved outward from ride height, then stored reversed ahead of it; jounce is
+  // solved straight into place after it.
   const double half = 0.5 * total_travel;
-  const int rebound = sweepDirection(solver, corner, vehicle, positions, steps, half, steps, -1, sweep.rebound_limit);
-  const int jounce = sweepDirection(solver, corner, vehicle, positions, steps, half, steps, +1, sweep.jounce_limit);
-  positions.erase(positions.begin() + steps + jounce + 1, positions.end());
-  positions.erase(positions.begin(), positions.begin() + (steps - rebound));
-  sweep.ride_index = rebound;
+  std::vector<SweepPosition>& positions = sweep.positions;
+  positions.reserve(2 * static_cast<std::size_t>(steps) + 1);
+  sweep.rebound_limit = sweepDirection(solver, corner, vehicle, ride, half, steps, -1, positions);
+  std::reverse(positions.begin(), positions.end());
+  sweep.ride_index = positions.size();
+  positions.push_back(ride);
+  sweep.jounce_limit = sweepDirection(solver, corner, vehicle, ride, half, steps, +1, positions);
   return sweep;
 }
 
