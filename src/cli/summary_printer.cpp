@@ -86,7 +86,9 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a) {
   fmt::print(out, "\nGains at ride height (exact derivatives, per {} of jounce)\n", len);
   auto gain = [&](const char* label, Metric m) {
     const std::optional<double> g = a.statistic(m, Statistic::Gain);
-    fmt::print(out, "  {:<24}{:>10} {}\n", label, number(g, 3), gainUnit(m));
+    // Per millimetre, angles and percentages are small numbers: show more decimals.
+    const bool small = d.units == Units::Millimetre && info(m).quantity != Quantity::Length;
+    fmt::print(out, "  {:<24}{:>10} {}\n", label, number(g, small ? 5 : 3), gainUnit(m));
   };
   gain("camber gain", Metric::Camber);
   gain("bump steer (toe gain)", Metric::Toe);

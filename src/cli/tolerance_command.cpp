@@ -94,7 +94,8 @@ Command addToleranceCommand(CLI::App& app) {
   sub->add_option("--per-point", a->per_point,
                   "JSON file of per-point tolerances overriding T: {\"upper_outer\": 0.005, \"tie_rod_inner\": [x, y, z]}");
   sub->add_option("--distribution", a->distribution, "uniform (default) or normal")->check(CLI::IsMember({"uniform", "normal"}));
-  sub->add_option("--samples", a->samples, "number of samples (default 10000)")->check(CLI::Range(1, 100000000));
+  sub->add_option("--samples", a->samples, "number of samples (default 10000; at most 10^7, 80 bytes each per statistic)")
+      ->check(CLI::Range(1, 10000000));
   sub->add_option("--seed", a->seed, "seed: the same seed gives the same result on any number of threads");
   sub->add_option("--threads", a->threads, "worker threads (default: all cores)")->check(CLI::Range(0, 256));
   sub->add_option("--json", a->json, "write {samples, failed, tolerance, distribution, statistics} here");
