@@ -1,8 +1,6 @@
 // Pose<T>: the solved state of a corner at one lower-arm angle, and the closed-form solve.
 #pragma once
 
-#include <string_view>
-
 #include "slasim/corner.hpp"
 
 namespace slasim {
@@ -23,8 +21,6 @@ enum class Assembly {
   UpperArmCannotReach,  // the upper outer joint's circle no longer meets the kingpin sphere
   TieRodCannotReach,    // the tie rod cannot reach the knuckle's steering arm
 };
-
-std::string_view describe(Assembly a);
 
 // Solves the linkage exactly at lower-arm angle `angle` (radians, 0 = design, > 0 jounce-ward).
 // The lower outer joint follows its circle; the upper outer joint is the circle-sphere

@@ -14,7 +14,6 @@ template <typename T>
 struct Vec3 {
   T x, y, z;
 
-  static Vec3 zero() { return {constant<T>(0), constant<T>(0), constant<T>(0)}; }
   static Vec3 of(double a, double b, double c) { return {constant<T>(a), constant<T>(b), constant<T>(c)}; }
 
   Vec3 operator+(const Vec3& o) const { return {x + o.x, y + o.y, z + o.z}; }

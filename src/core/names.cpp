@@ -4,7 +4,6 @@
 #include "slasim/frame.hpp"
 #include "slasim/hardpoints.hpp"
 #include "slasim/metrics.hpp"
-#include "slasim/pose.hpp"
 #include "slasim/statistics.hpp"
 #include "slasim/vehicle.hpp"
 
@@ -43,15 +42,6 @@ std::optional<Frame> frameFromName(std::string_view s) { return lookup<Frame>(kF
 std::optional<Units> unitsFromName(std::string_view s) { return lookup<Units>(kUnitNames, s); }
 std::optional<Axle> axleFromName(std::string_view s) { return lookup<Axle>(kAxleNames, s); }
 std::optional<Reaction> reactionFromName(std::string_view s) { return lookup<Reaction>(kReactionNames, s); }
-
-std::string_view describe(Assembly a) {
-  switch (a) {
-    case Assembly::Ok: return "assembles";
-    case Assembly::UpperArmCannotReach: return "the upper arm cannot reach the knuckle";
-    case Assembly::TieRodCannotReach: return "the tie rod cannot reach the steering arm";
-  }
-  return "";
-}
 
 bool applies(Metric m, const Vehicle& v) {
   switch (m) {
