@@ -9,6 +9,11 @@ double inequalityMargin(const Target& t, double bound) {
   return std::max(0.1 * std::abs(bound), 1e-3);
 }
 
+double shortfallScale(const Target& t) {
+  if (t.value) return t.tolerance;
+  return inequalityMargin(t, t.max ? *t.max : t.min.value_or(0.0));
+}
+
 ConstraintPlan makePlan(const Problem& problem) {
   const AnalysisSettings& a = problem.design.analysis;
   const std::vector<double> travels = sweepTravels(a.travel, a.steps);

@@ -34,6 +34,10 @@ struct ConstraintPlan {
 // one, else 10 % of the bound (at least 1e-3).
 double inequalityMargin(const Target& t, double bound);
 
+// The scale on which shortfalls of different targets are added up: a value target's
+// tolerance, an inequality's margin.
+double shortfallScale(const Target& t);
+
 ConstraintPlan makePlan(const Problem& problem);
 
 template <typename T>

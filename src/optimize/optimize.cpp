@@ -166,39 +166,13 @@ class Search {
           return s.movement(x.data());
         },
         this);
-    // Both constraint sets share one evaluation per point (cached by x).
-    auto constraint = [](unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
-      auto* request = static_cast<std::pair<Search*, bool>*>(data);
-      Search& s = *request->first;
-      s.cachedConstraints(x, n);
-      const int offset = request->second ? 0 : s.plan_.equalities;
-      for (unsigned i = 0; i < m; ++i) {
-        result[i] = s.cache_ok_ ? s.cache_c_[offset + i] : 1e3;
-        if (grad)
-          for (unsigned j = 0; j < n; ++j) grad[i * n + j] = s.cache_ok_ ? s.cache_j_[(offset + i) * n + j] : 0.0;
-      }
-    };
     // SLSQP needs no more equalities than variables: with more, the targets conflict anyway,
     // and each equality becomes the band |c| <= 1/2 (half its tolerance) instead.
-    auto band = [](unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
-      Search& s = *static_cast<Search*>(data);
-      s.cachedConstraints(x, n);
-      const unsigned e = m / 2;
-      for (unsigned i = 0; i < e; ++i)
-        for (unsigned side = 0; side < 2; ++side) {
-          const double sign = side == 0 ? 1.0 : -1.0;
-          result[2 * i + side] = s.cache_ok_ ? sign * s.cache_c_[i] - 0.5 : 1e3;
-          if (grad)
-            for (unsigned j = 0; j < n; ++j) grad[(2 * i + side) * n + j] = s.cache_ok_ ? sign * s.cache_j_[i * n + j] : 0.0;
-        }
-    };
-    std::pair<Search*, bool> equalities{this, true}, inequalities{this, false};
-    if (plan_.equalities > 0 && plan_.equalities <= static_cast<int>(n))
-      opt.add_equality_mconstraint(constraint, &equalities, std::vector<double>(plan_.equalities, 1e-9));
-    else if (plan_.equalities > 0)
-      opt.add_inequality_mconstraint(band, this, std::vector<double>(2 * plan_.equalities, 1e-9));
-    if (plan_.inequalities > 0)
-      opt.add_inequality_mconstraint(constraint, &inequalities, std::vector<double>(plan_.inequalities, 1e-9));
+    const int e = plan_.equalities, i = plan_.inequalities;
+    Block equalities{this, 0, e > static_cast<int>(n)}, inequalities{this, e, false};
+    if (e > 0 && !equalities.band) opt.add_equality_mconstraint(blockValues, &equalities, std::vector<double>(e, 1e-9));
+    if (e > 0 && equalities.band) opt.add_inequality_mconstraint(blockValues, &equalities, std::vector<double>(2 * e, 1e-9));
+    if (i > 0) opt.add_inequality_mconstraint(blockValues, &inequalities, std::vector<double>(i, 1e-9));
     std::vector<double> x = from;
     double f = 0.0;
     try {
@@ -207,6 +181,31 @@ class Search {
       // SLSQP stopped early (roundoff, or a step into an unassemblable region): x holds its last point.
     }
     return x;
+  }
+
+  // Rows [offset, offset + m) of the plan's constraints for NLopt, or as a band: each row c as
+  // the pair c - 1/2 <= 0 and -c - 1/2 <= 0. All blocks share one evaluation per point.
+  struct Block {
+    Search* search;
+    int offset;
+    bool band;
+  };
+
+  static void blockValues(unsigned m, double* result, unsigned n, const double* x, double* grad, void* data) {
+    const Block& b = *static_cast<Block*>(data);
+    Search& s = *b.search;
+    s.cachedConstraints(x, n);
+    const unsigned sides = b.band ? 2 : 1;
+    for (unsigned r = 0; r < m / sides; ++r) {
+      const std::size_t row = b.offset + r;
+      for (unsigned side = 0; side < sides; ++side) {
+        const unsigned out = r * sides + side;
+        const double sign = side == 0 ? 1.0 : -1.0;
+        result[out] = s.cache_ok_ ? sign * s.cache_c_[row] - (b.band ? 0.5 : 0.0) : 1e3;
+        if (grad)
+          for (unsigned j = 0; j < n; ++j) grad[out * n + j] = s.cache_ok_ ? sign * s.cache_j_[row * n + j] : 0.0;
+      }
+    }
   }
 
   void cachedConstraints(const double* x, unsigned n) {
@@ -302,7 +301,7 @@ OptimizeResult optimize(const Problem& problem, const OptimizeOptions& options) 
     for (std::size_t j = 0; j < s.size(); ++j) {
       const Target& t = problem.targets[j];
       if (t.met(s[j])) ++v.met;
-      v.shortfall += std::isfinite(s[j]) ? t.shortfall(s[j]) / std::max(t.tolerance, optimizer::inequalityMargin(t, t.value.value_or(t.max.value_or(t.min.value_or(0.0))))) : 1e6;
+      v.shortfall += std::isfinite(s[j]) ? t.shortfall(s[j]) / optimizer::shortfallScale(t) : 1e6;
     }
     v.movement = search.movement(x.data());
     return v;
