@@ -31,7 +31,7 @@ int runTolerance(const ToleranceArgs& a) {
   const std::vector<StatisticRef> statistics =
       a.metrics.empty() ? defaultStatistics(design.vehicle) : io::parseStatisticList(a.metrics, design, "--metrics");
   ToleranceSpec spec;
-  spec.tolerance = io::readTolerances(design, a.tolerance, a.per_point);
+  spec.tolerance = io::readTolerances(a.tolerance, a.per_point);
   spec.distribution = a.distribution == "normal" ? Distribution::Normal : Distribution::Uniform;
   spec.samples = a.samples;
   spec.seed = a.seed;

@@ -32,7 +32,7 @@ std::vector<StatisticRef> parseStatisticList(const std::string& list, const Desi
   return out;
 }
 
-std::array<double, kCoordinateCount> readTolerances(const Design& design, double all, const std::string& path) {
+std::array<double, kCoordinateCount> readTolerances(double all, const std::string& path) {
   std::array<double, kCoordinateCount> t;
   t.fill(all);
   if (path.empty()) return t;

@@ -11,8 +11,9 @@ namespace slasim::io {
 // "camber.gain,toe.max_abs_change" -> statistics; errors name `option` ("--metrics").
 std::vector<StatisticRef> parseStatisticList(const std::string& list, const Design& design, const std::string& option);
 
-// Tolerances per coordinate: `all` everywhere, overridden per point by a file of the form
+// Tolerances per coordinate (in the order of allCoordinates()): `all` everywhere, overridden
+// per point by a file of the form
 // {"upper_outer": 0.005, "tie_rod_inner": [0.001, 0.001, 0.003]} (axes in the design's frame).
-std::array<double, kCoordinateCount> readTolerances(const Design& design, double all, const std::string& per_point_path);
+std::array<double, kCoordinateCount> readTolerances(double all, const std::string& per_point_path);
 
 }  // namespace slasim::io

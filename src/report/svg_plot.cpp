@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <fmt/format.h>
@@ -113,7 +114,7 @@ std::string renderSvg(const Plot& plot) {
   std::string svg = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" id=\"{}\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
       "data-x-min=\"{}\" data-x-max=\"{}\" data-y-min=\"{}\" data-y-max=\"{}\" data-left=\"{}\" data-top=\"{}\" "
-      "data-width=\"{}\" data-height=\"{}\" role=\"img\" aria-label=\"{}\">\n",
+      "data-width=\"{}\" data-height=\"{}\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" role=\"img\" aria-label=\"{}\">\n",
       xmlEscape(plot.id), plot.width, plot.height, plot.width, plot.height, a.x_min, a.x_max, a.y_min, a.y_max, a.left, a.top,
       a.width, a.height, xmlEscape(plot.title));
   svg += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", plot.width, plot.height);
@@ -190,7 +191,24 @@ std::string renderSvg(const Plot& plot) {
     std::size_t longest = 0;
     for (const auto& e : entries) longest = std::max(longest, e.first.size());
     const double w = 30 + 6.2 * longest, h = 8 + 15 * entries.size();
-    const double x0 = a.left + a.width - w - 6, y0 = a.top + 6;
+    // The corner of the plot area that hides the fewest data points.
+    double x0 = a.left + a.width - w - 6, y0 = a.top + 6;
+    std::size_t fewest = SIZE_MAX;
+    for (const auto& [cx, cy] : {std::pair{a.left + a.width - w - 6, a.top + 6}, std::pair{a.left + 6, a.top + 6},
+                                 std::pair{a.left + a.width - w - 6, a.top + a.height - h - 6},
+                                 std::pair{a.left + 6, a.top + a.height - h - 6}}) {
+      std::size_t hidden = 0;
+      for (const Series& series : plot.series)
+        for (const auto& [x, y] : series.points) {
+          const double px = a.px(x), py = a.py(y);
+          hidden += (px >= cx - 4 && px <= cx + w + 4 && py >= cy - 4 && py <= cy + h + 4) ? 1 : 0;
+        }
+      if (hidden < fewest) {
+        fewest = hidden;
+        x0 = cx;
+        y0 = cy;
+      }
+    }
     svg += fmt::format("<g class=\"legend\" font-size=\"11\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" "
                        "fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#cccccc\"/>\n",
                        x0, y0, w, h);
@@ -224,7 +242,7 @@ std::string renderSvg(const BarChart& c) {
   const double bottom = top + c.values.size() * (bar + gap);
   std::string svg = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot bar-chart\" id=\"{}\" width=\"{}\" height=\"{}\" "
-      "viewBox=\"0 0 {} {}\" role=\"img\" aria-label=\"{}\">\n<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n",
+      "viewBox=\"0 0 {} {}\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" role=\"img\" aria-label=\"{}\">\n<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n",
       xmlEscape(c.id), c.width, height, c.width, height, xmlEscape(c.title), c.width, height);
   svg += fmt::format("<text class=\"title\" x=\"{}\" y=\"20\" text-anchor=\"middle\" font-size=\"14\" font-weight=\"bold\">{}</text>\n",
                      c.width / 2, xmlEscape(c.title));
