@@ -115,3 +115,51 @@ TEST(Binding, ASweepThatBindsPartWayKeepsThePositionsThatAssemble) {
 
 }  // namespace
 }  // namespace slasim
+
+namespace slasim {
+namespace {
+
+// Hard points scattered far from any sensible design: each is rejected by the geometry check,
+// or analyses to a sweep that is complete or ends at a named binding travel, and no defined
+// metric is ever NaN.
+TEST(Robustness, ScatteredDesignsNeverYieldNaN) {
+  const Design base = test::example("fsae_baseline");
+  std::uint64_t state = 12345;
+  auto uniform = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0 * 2.0 - 1.0;
+  };
+  int rejected = 0, complete = 0, bound = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    Design d = base;
+    for (int i = 0; i < kHardPointCount; ++i)
+      for (int axis = 0; axis < 3; ++axis) d.hardpoints.points[i][axis] += 4.0 * uniform();
+    d.hardpoints[HardPoint::ContactPatch].y = 0.0;
+    d.hardpoints[HardPoint::ContactPatch].z = d.hardpoints[HardPoint::WheelCenter].z;
+    if (checkGeometry(d.hardpoints)) {
+      ++rejected;
+      continue;
+    }
+    const Analysis a = test::analyzeDesign(d);
+    if (a.sweep.complete()) ++complete; else ++bound;
+    for (const auto* limit : {&a.sweep.rebound_limit, &a.sweep.jounce_limit})
+      if (*limit) {
+        EXPECT_TRUE(std::isfinite((*limit)->solution.travel));
+      }
+    for (const SweepPosition& p : a.sweep.positions)
+      for (int i = 0; i < kMetricCount; ++i)
+        if (p.metrics.defined[i]) {
+          EXPECT_TRUE(std::isfinite(p.metrics.values[i]));
+        }
+    for (int i = 0; i < kMetricCount; ++i)
+      if (a.gains.defined[i]) {
+        EXPECT_TRUE(std::isfinite(a.gains.values[i]));
+      }
+  }
+  EXPECT_GT(complete, 0);
+  EXPECT_GT(rejected + bound, 0);  // the scatter does reach the edge cases
+  EXPECT_EQ(rejected + complete + bound, 400);
+}
+
+}  // namespace
+}  // namespace slasim
