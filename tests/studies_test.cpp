@@ -132,3 +132,35 @@ TEST(Scan, RowsAreTheReanalysedDesignsAndFailuresAreKeptApart) {
 
 }  // namespace
 }  // namespace slasim
+
+#include <fstream>
+
+#include "io/study_inputs.hpp"
+
+namespace slasim {
+namespace {
+
+TEST(Tolerance, PerPointTolerancesPerturbOnlyTheirCoordinates) {
+  const std::string path = ::testing::TempDir() + "/per_point.json";
+  std::ofstream(path) << R"({ "tie_rod_inner": [0, 0.01, 0] })";
+  for (const char* name : {"fsae_baseline", "fsae_baseline_iso_mm"}) {
+    const Design d = test::example(name);
+    ToleranceSpec s;
+    s.tolerance = io::readTolerances(0.0, path);
+    s.samples = 4000;
+    const std::vector<StatisticRef> stats = {{Metric::Toe, Statistic::Gain}, {Metric::Camber, Statistic::Gain}};
+    const ToleranceResult r = toleranceStudy(d, stats, s);
+    const std::optional<Sensitivity> j = sensitivity(d, stats);
+    ASSERT_TRUE(j);
+    // Only the file's y of the tie rod inner joint moves (its 'y' is lateral in iso8855).
+    const int c = coordinateIndex(HardPoint::TieRodInner, 1);
+    EXPECT_EQ(j->coordinates[c], "tie_rod_inner.y");
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR(r.statistics[i].linear_std, std::abs(j->jacobian[i][c]) * 0.01 / std::sqrt(3.0), 1e-15);
+      EXPECT_NEAR(r.statistics[i].std / r.statistics[i].linear_std, 1.0, 0.05) << name << " " << stats[i].label();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace slasim

@@ -79,6 +79,7 @@ int runOptimize(const OptimizeArgs& a) {
                               p.best_merit, p.seconds));
   };
   const OptimizeResult result = optimize(problem, options);
+  progress.show(fmt::format("optimize: done, {} evaluations, {:.2f} s", result.evaluations, result.seconds), true);
   progress.finish();
 
   Design out = problem.designAt(result.x);
