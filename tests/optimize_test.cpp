@@ -86,7 +86,7 @@ TEST(Optimize, SmallCaseWithAKnownOptimum) {
   d.hardpoints[P::TieRodOuter] = {20, 8, 3};
   d.vehicle = {Axle::Front, 60.0, 12.0, 60.0, Reaction::Outboard, Reaction::None};
   d.analysis = {4.0, 10};
-  p.variables = {{P::ContactPatch, 0, 21.0, 23.0, "contact_patch.x"}, {P::TieRodInner, 2, 2.0, 4.0, "tie_rod_inner.z"}};
+  p.variables = {{P::ContactPatch, 0, 21.0, 23.0, "contact_patch.x", {}}, {P::TieRodInner, 2, 2.0, 4.0, "tie_rod_inner.z", {}}};
   Target t;
   t.metric = Metric::Camber;
   t.statistic = Statistic::Static;

@@ -143,8 +143,12 @@ TEST(Report, RearAndMillimetreReportsAreWellFormed) {
     const Analysis a = test::analyzeDesign(d);
     const std::string html = report::analysisReport(d, a);
     expectSelfContainedAndLabelled(html);
-    if (d.units == Units::Millimetre) EXPECT_NE(html.find("camber [deg]"), std::string::npos);
-    if (d.vehicle.axle == Axle::Rear) EXPECT_NE(html.find("id=\"plot-anti_squat\""), std::string::npos);
+    if (d.units == Units::Millimetre) {
+      EXPECT_NE(html.find("camber [deg]"), std::string::npos);
+    }
+    if (d.vehicle.axle == Axle::Rear) {
+      EXPECT_NE(html.find("id=\"plot-anti_squat\""), std::string::npos);
+    }
   }
 }
 

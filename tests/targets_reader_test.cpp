@@ -57,6 +57,30 @@ TEST(TargetsReader, AxesFollowTheDesignsFrame) {
   EXPECT_NEAR(p.variables[0].lower, 14.85 * 25.4 - 1.0, 1e-9);
 }
 
+TEST(TargetsReader, LinkedPointsMoveTogether) {
+  json j = goodTargets();
+  j["variables"][0] = json::parse(R"({ "points": ["upper_front_inner", "upper_rear_inner"], "axis": "z", "range": 1.0 })");
+  const Design d = test::example("fsae_baseline");
+  const Problem p = io::parseProblem(d, j.dump(), "t.json");
+  const Variable& v = p.variables[0];
+  EXPECT_EQ(v.label, "upper_front_inner+upper_rear_inner.z");
+  ASSERT_EQ(v.followers.size(), 1u);
+  EXPECT_NEAR(v.followers[0].offset, -5.86 - 3.39, 1e-12);
+  std::vector<double> x = p.start();
+  x[0] += 0.5;  // both pivots forward by 0.5 in, the arm's length along the axis kept
+  const HardPoints<double> moved = p.hardpointsAt(x);
+  EXPECT_NEAR(moved[HardPoint::UpperFrontInner].z, 3.89, 1e-12);
+  EXPECT_NEAR(moved[HardPoint::UpperRearInner].z, -5.36, 1e-12);
+  EXPECT_EQ(moved[HardPoint::UpperOuter].z, -0.92);
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][0] = json::parse(R"({ "points": ["upper_outer"], "axis": "y", "range": 1 })"); }),
+                  "variables[0].points: must list at least two hard points");
+  EXPECT_CONTAINS(errorOf([](json& j) {
+                    j["variables"][0] = json::parse(R"({ "points": ["upper_outer", "tie_rod_inner"], "axis": "x", "range": 1 })");
+                  }),
+                  "variables[1]: tie_rod_inner.x is listed twice");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][0]["points"] = {"upper_outer"}; }), "variables[0]: give either point or points");
+}
+
 TEST(TargetsReader, UnknownNames) {
   EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][0]["metric"] = "camber_gain"; }),
                   "targets[0].metric: unknown metric \"camber_gain\"");

@@ -10,13 +10,21 @@
 
 namespace slasim {
 
-// One free coordinate: axis `axis` (0 = x, 1 = y, 2 = z, slasim frame) of `point`.
+// A point linked to a variable: it moves with the variable's point, keeping its offset.
+struct Follower {
+  HardPoint point;
+  double offset;  // its coordinate minus the variable point's, in the design
+};
+
+// One free coordinate: axis `axis` (0 = x, 1 = y, 2 = z, slasim frame) of `point`, and of any
+// linked points (both inner pivots of an arm raised together, say).
 struct Variable {
   HardPoint point;
   int axis = 0;
-  double lower = 0.0;  // bounds, slasim frame, design unit
+  double lower = 0.0;  // bounds of point's coordinate, slasim frame, design unit
   double upper = 0.0;
-  std::string label;   // "upper_front_inner.y", in the design file's frame
+  std::string label;   // "upper_front_inner.y" or "upper_front_inner+upper_rear_inner.y" (file frame)
+  std::vector<Follower> followers;
 
   double halfRange() const { return 0.5 * (upper - lower); }
 };
@@ -57,9 +65,15 @@ template <typename T>
 HardPoints<T> applyVariables(const HardPoints<T>& base, const std::vector<Variable>& variables, const T* x) {
   HardPoints<T> h = base;
   for (std::size_t i = 0; i < variables.size(); ++i) {
-    h.coordinate(variables[i].point, variables[i].axis) = x[i];
-    if (variables[i].point == HardPoint::WheelCenter && variables[i].axis == 2)
-      h.coordinate(HardPoint::ContactPatch, 2) = x[i];
+    const Variable& v = variables[i];
+    h.coordinate(v.point, v.axis) = x[i];
+    for (const Follower& f : v.followers) h.coordinate(f.point, v.axis) = x[i] + constant<T>(f.offset);
+  }
+  // The contact patch stays directly below the wheel centre.
+  for (const Variable& v : variables) {
+    bool moves_wheel = v.point == HardPoint::WheelCenter;
+    for (const Follower& f : v.followers) moves_wheel = moves_wheel || f.point == HardPoint::WheelCenter;
+    if (moves_wheel && v.axis == 2) h.coordinate(HardPoint::ContactPatch, 2) = h.coordinate(HardPoint::WheelCenter, 2);
   }
   return h;
 }

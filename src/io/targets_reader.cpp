@@ -11,24 +11,48 @@ namespace slasim::io {
 namespace {
 
 Variable variableFrom(const Field& f, const Design& design, const std::vector<Variable>& earlier) {
-  f.allowOnly({"point", "axis", "min", "max", "range"});
-  Variable v;
-  const Field point = f["point"];
-  const std::string point_name = point.string();
-  const auto p = hardPointFromName(point_name);
-  if (!p) point.fail(fmt::format("unknown hard point \"{}\"", point_name));
+  f.allowOnly({"point", "points", "axis", "min", "max", "range"});
+  // "point": one hard point, or "points": several moved together (offsets kept).
+  std::vector<HardPoint> points;
+  std::vector<std::string> names;
+  if (f.has("point") == f.has("points")) f.fail("give either point or points (a list moved together)");
+  if (auto one = f.optional("point")) {
+    names.push_back(one->string());
+  } else {
+    const Field list = f["points"];
+    if (list.arraySize() < 2) list.fail("must list at least two hard points (use point for one)");
+    for (std::size_t i = 0; i < list.arraySize(); ++i) names.push_back(list.at(i).string());
+  }
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto p = hardPointFromName(names[i]);
+    const Field where = f.has("point") ? f["point"] : f["points"].at(i);
+    if (!p) where.fail(fmt::format("unknown hard point \"{}\"", names[i]));
+    for (HardPoint q : points)
+      if (q == *p) where.fail(fmt::format("{} is listed twice", names[i]));
+    points.push_back(*p);
+  }
   const std::string axis_name = f["axis"].word({"x", "y", "z"});
   const int file_axis = axis_name == "x" ? 0 : axis_name == "y" ? 1 : 2;
-  v.point = *p;
+  Variable v;
+  v.point = points.front();
   v.axis = slasimAxis(design.frame, file_axis);
-  v.label = point_name + "." + axis_name;
-  if ((v.point == HardPoint::ContactPatch && v.axis != 0))
-    f.fail(fmt::format("{} cannot move: the contact patch stays on the ground below the wheel centre "
-                       "(move wheel_center instead)", v.label));
-  for (const Variable& e : earlier)
-    if (e.point == v.point && e.axis == v.axis) f.fail(fmt::format("{} is listed twice", v.label));
-
+  std::string joined;
+  for (const std::string& n : names) joined += (joined.empty() ? "" : "+") + n;
+  v.label = joined + "." + axis_name;
+  for (HardPoint p : points) {
+    const std::string coordinate = std::string(name(p)) + "." + axis_name;
+    if (p == HardPoint::ContactPatch && v.axis != 0)
+      f.fail(fmt::format("{} cannot move: the contact patch stays on the ground below the wheel centre "
+                         "(move wheel_center instead)", coordinate));
+    for (const Variable& e : earlier) {
+      bool taken = e.point == p;
+      for (const Follower& other : e.followers) taken = taken || other.point == p;
+      if (taken && e.axis == v.axis) f.fail(fmt::format("{} is listed twice", coordinate));
+    }
+  }
   const double start = design.hardpoints[v.point][v.axis];
+  for (std::size_t i = 1; i < points.size(); ++i) v.followers.push_back({points[i], design.hardpoints[points[i]][v.axis] - start});
+
   const auto range = f.optional("range");
   const auto min = f.optional("min");
   const auto max = f.optional("max");
