@@ -51,7 +51,7 @@ struct OptimizeResult {
   bool all_met = false;
   bool result_assembles = false;  // the result design assembles over the whole travel
   double movement = 0.0;          // sqrt(sum(((x - x0) / half_range)^2))
-  double movement_length = 0.0;   // sqrt(sum((x - x0)^2)), design unit
+  double movement_length = 0.0;   // sqrt of the sum of every moved point's squared change, design unit
   int evaluations = 0;
   double seconds = 0.0;
 };

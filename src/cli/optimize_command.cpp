@@ -1,5 +1,6 @@
 // slasim optimize DESIGN.json TARGETS.json --out NEW.json [--json RESULT.json] [--seed N]
 //                 [--max-evals N] [--mode smallest-change|least-squares]
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -44,15 +45,17 @@ void printTables(const Problem& p, const OptimizeResult& r) {
                r.met[j] ? "yes" : fmt::format("NO (short by {:.4g})", t.shortfall(r.result_statistics[j])));
   }
   const std::vector<double> x0 = p.start();
-  fmt::print("\n{:<24} {:>10} {:>10} {:>10} {:>12}   [{}]\n", "coordinate", "start", "result", "change", "of range", name(u));
+  std::size_t width = 24;
+  for (const Variable& v : p.variables) width = std::max(width, v.label.size());
+  fmt::print("\n{:<{}} {:>10} {:>10} {:>10} {:>12}   [{}]\n", "coordinate", width, "start", "result", "change", "of range", name(u));
   for (std::size_t i = 0; i < p.variables.size(); ++i) {
     const Variable& v = p.variables[i];
     const double change = r.x[i] - x0[i];
-    fmt::print("{:<24} {:>10} {:>10} {:>+10.3f} {:>11.1f}%\n", v.label, cell(x0[i]), cell(r.x[i]), change,
+    fmt::print("{:<{}} {:>10} {:>10} {:>+10.3f} {:>11.1f}%\n", v.label, width, cell(x0[i]), cell(r.x[i]), change,
                100.0 * change / v.halfRange());
   }
-  fmt::print("movement: {:.3f} {} (L2 norm of the changes), {:.3f} of the allowed ranges\n", r.movement_length, name(u),
-             r.movement);
+  fmt::print("movement: {:.3f} {} (L2 norm of every moved point's change), {:.3f} relative to the allowed ranges\n",
+             r.movement_length, name(u), r.movement);
   fmt::print("{} evaluations in {:.2f} s\n", r.evaluations, r.seconds);
 }
 

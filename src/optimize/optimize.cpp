@@ -340,7 +340,9 @@ OptimizeResult optimize(const Problem& problem, const OptimizeOptions& options) 
   }
   r.movement = std::sqrt(search.movement(best.data()));
   double length = 0.0;
-  for (std::size_t i = 0; i < best.size(); ++i) length += (best[i] - x0[i]) * (best[i] - x0[i]);
+  // Every moved point counts: a linked variable moves each of its points by the same amount.
+  for (std::size_t i = 0; i < best.size(); ++i)
+    length += (1.0 + problem.variables[i].followers.size()) * (best[i] - x0[i]) * (best[i] - x0[i]);
   r.movement_length = std::sqrt(length);
   r.evaluations = search.evaluations();
   r.seconds = search.seconds();

@@ -151,7 +151,7 @@ std::string optimizeReport(const Problem& p, const OptimizeResult& r, const Anal
     m += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{:+.3f}</td><td>{:.1f} %</td></tr>\n", esc(p.variables[i].label),
                      num(x0[i]), num(r.x[i]), change, 100.0 * change / p.variables[i].halfRange());
   }
-  m += fmt::format("</table>\n<p>Movement: {:.3f} {} (L2 norm of the changes); {:.3f} relative to the allowed ranges. {} evaluations, "
+  m += fmt::format("</table>\n<p>Movement: {:.3f} {} (L2 norm of every moved point's change); {:.3f} relative to the allowed ranges. {} evaluations, "
                    "{:.2f} s.</p>\n",
                    r.movement_length, name(d.units), r.movement, r.evaluations, r.seconds);
   std::string body = "<p class=\"meta\">" + esc(vehicleNote(d)) + "</p>\n<section><h2>Targets (judged by re-analysis of the result)</h2>\n" + t +
