@@ -64,10 +64,12 @@ std::string frameNote(const Design& d) {
 }
 
 std::string hardPointTable(const Design& d) {
-  const char* axes = d.frame == Frame::Slasim ? "xyz" : "xyz";
-  std::string t = fmt::format("<table class=\"hardpoints\"><tr><th class=\"name\">hard point</th><th>{} [{}]</th><th>{} [{}]</th>"
-                              "<th>{} [{}]</th></tr>\n",
-                              axes[0], name(d.units), axes[1], name(d.units), axes[2], name(d.units));
+  // Columns are the file frame's axes; say what each one is.
+  const bool slasim = d.frame == Frame::Slasim;
+  std::string t = fmt::format("<table class=\"hardpoints\"><tr><th class=\"name\">hard point</th><th>x, {} [{}]</th>"
+                              "<th>y, {} [{}]</th><th>z, {} [{}]</th></tr>\n",
+                              slasim ? "left" : "forward", name(d.units), slasim ? "up" : "left", name(d.units),
+                              slasim ? "forward" : "up", name(d.units));
   for (int i = 0; i < kHardPointCount; ++i) {
     const Vec3<double> p = fromSlasim(d.frame, d.hardpoints.points[i]);
     t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", kHardPointNames[i], num(p.x),
