@@ -124,7 +124,7 @@ Homogeneous2<T> point2(const T& x, const T& y) {
 template <typename T>
 bool isFarOrInfinite(const Homogeneous2<T>& p, double far) {
   const double x = value(p.x), y = value(p.y), w = value(p.w);
-  return std::abs(w) * far <= std::sqrt(x * x + y * y);
+  return w * w * far * far <= x * x + y * y;
 }
 
 }  // namespace slasim

@@ -96,10 +96,12 @@ Homogeneous2<T> trace(const Plane<T>& p, int first, int second, int axis, const 
   return {p.normal[first], p.normal[second], -(p.offset - p.normal[axis] * at)};
 }
 
-// True when |a| is negligible against |b|: the ratio a/b is not a finite number.
+// True when the direction (a, b) is so close to a = 0 that b / a is not a finite number.
+// Decided on plain values and squares: no square root, and no Jet arithmetic.
 template <typename T>
-bool negligible(const T& a, const T& b) {
-  return std::abs(value(a)) <= 1e-12 * std::abs(value(b));
+bool nearlyZeroComponent(const T& a, const T& b) {
+  const double x = value(a), y = value(b);
+  return x * x <= 1e-24 * (x * x + y * y);
 }
 
 }  // namespace detail
@@ -108,7 +110,6 @@ template <typename T>
 Metrics<T> computeMetrics(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>& pose) {
   using std::asin;
   using std::atan2;
-  using std::sqrt;
   using detail::degrees;
   using P = HardPoint;
   const Vec3<T>& p = pose.lower_outer;
@@ -123,7 +124,7 @@ Metrics<T> computeMetrics(const Corner<T>& c, const Vehicle& vehicle, const Pose
   const T rise = q.y - p.y;  // steering axis height; the parametric forms below divide by it
   m.set(Metric::Caster, degrees(atan2(p.z - q.z, rise)));
   m.set(Metric::KingpinInclination, degrees(atan2(p.x - q.x, rise)));
-  const bool axis_not_level = !detail::negligible(rise, c.kingpin_length);
+  const bool axis_not_level = !detail::nearlyZeroComponent(rise, c.kingpin_length);
   const Vec3<T> axis = q - p;
   const Vec3<T> ground_hit = p + axis * ((cp.y - p.y) / rise);
   m.set(Metric::MechanicalTrail, ground_hit.z - cp.z, axis_not_level);
@@ -147,7 +148,7 @@ Metrics<T> computeMetrics(const Corner<T>& c, const Vehicle& vehicle, const Pose
   // by w: (F - C w) is the direction up to a scale whose sign cancels in the ratio.
   const T dx = m.fvic.x - cp.x * m.fvic.w;
   const T dy = m.fvic.y - cp.y * m.fvic.w;
-  const bool rc_defined = !detail::negligible(dx, sqrt(dx * dx + dy * dy));
+  const bool rc_defined = !detail::nearlyZeroComponent(dx, dy);
   m.set(Metric::RollCenterHeight, rc_defined ? -cp.x * dy / dx : constant<T>(0), rc_defined);
 
   // Anti-features: tan of the side-view angle from the reference point to the SVIC, positive
@@ -157,7 +158,7 @@ Metrics<T> computeMetrics(const Corner<T>& c, const Vehicle& vehicle, const Pose
     const Vec3<T>& ref = where == Reaction::Inboard ? w : cp;
     const T dz = (m.svic.x - ref.z * m.svic.w) * toward_wheelbase;
     const T dyy = m.svic.y - ref.y * m.svic.w;
-    ok = !detail::negligible(dz, sqrt(dz * dz + dyy * dyy));
+    ok = !detail::nearlyZeroComponent(dz, dyy);
     return ok ? dyy / dz : constant<T>(0);
   };
   const T ratio = constant<T>(vehicle.wheelbase / vehicle.cg_height);
