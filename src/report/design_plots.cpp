@@ -121,10 +121,10 @@ Plot frontViewPlot(const Design& d, const Analysis& a, const std::string& title,
     line(s, h[P::TieRodInner], q.tie_rod_outer, 0, 1);
     // The wheel's vertical diameter in its centre plane, and its spin axis.
     line(s, q.contact, q.wheel_center + (q.wheel_center - q.contact), 0, 1);
-    const double stub = 0.4 * a.corner.tyre_radius;  // drawn length of the spin axis each side
-    line(s, q.wheel_center - q.spin_axis * stub, q.wheel_center + q.spin_axis * stub, 0, 1);
+    const double half_length = 0.4 * a.corner.tyre_radius;  // drawn length of the spin axis each side
+    line(s, q.wheel_center - q.spin_axis * half_length, q.wheel_center + q.spin_axis * half_length, 0, 1);
     // The ground under the contact point.
-    line(s, q.contact - V{stub, 0, 0}, q.contact + V{stub, 0, 0}, 0, 1);
+    line(s, q.contact - V{half_length, 0, 0}, q.contact + V{half_length, 0, 0}, 0, 1);
     p.series.push_back(s);
   }
   return p;
