@@ -58,8 +58,7 @@ int runAnalyze(const AnalyzeOptions& o, const CLI::App& sub) {
   io::writeOutputs(outputs, {o.design});
 
   printAnalysisSummary(stdout, design, analysis);
-  for (const auto& [path, content] : outputs) fmt::print("\nwrote {}", path);
-  if (!outputs.empty()) fmt::print("\n");
+  printWritten(outputs);
   return kExitOk;
 }
 

@@ -10,6 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
+#include "cli/summary_printer.hpp"
 #include "io/analysis_writer.hpp"
 #include "io/design_reader.hpp"
 #include "io/optimize_writer.hpp"
@@ -99,7 +100,7 @@ int runOptimize(const OptimizeArgs& a) {
 
   fmt::print("{}\nmode {}, seed {}; targets judged by re-analysis of the result\n", design.name, a.mode, a.seed);
   printTables(problem, result);
-  fmt::print("\nwrote {}{}{}\n", a.out, a.json.empty() ? "" : ", " + a.json, a.report.empty() ? "" : ", " + a.report);
+  printWritten(outputs);
   std::fflush(stdout);  // the verdict on stderr comes after the tables
   if (!result.result_assembles) {
     fmt::print(stderr, "error: no design found that assembles over the travel; wrote the start design\n");

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/summary_printer.hpp"
 #include "io/design_reader.hpp"
 #include "io/input_error.hpp"
 #include "io/output_file.hpp"
@@ -40,7 +41,9 @@ int runScan(const ScanArgs& a) {
   if (ok == 0)
     throw io::InputError(a.design, coordinate, fmt::format("no value in [{:g}, {:g}] can be evaluated: {}", a.from, a.to,
                                                            describe(rows.front().feasibility)));
-  if (!a.csv.empty()) io::writeOutputs({{a.csv, io::scanCsv(design, statistics, coordinate, rows)}}, {a.design});
+  io::Outputs outputs;
+  if (!a.csv.empty()) outputs.emplace_back(a.csv, io::scanCsv(design, statistics, coordinate, rows));
+  io::writeOutputs(outputs, {a.design});
 
   fmt::print("{}\n{} from {:g} to {:g} {} in {} steps\n\n", design.name, coordinate, a.from, a.to, name(design.units), a.steps);
   // Columns as wide as their labels.
@@ -68,7 +71,7 @@ int runScan(const ScanArgs& a) {
     fmt::print(stderr, "note: {} {} between {:g} and {:g}: {}\n", coordinate, starts_failing ? "stops working" : "works again",
                rows[k - 1].value, rows[k].value, describe(starts_failing ? rows[k].feasibility : rows[k - 1].feasibility));
   }
-  if (!a.csv.empty()) fmt::print("\nwrote {}\n", a.csv);
+  printWritten(outputs);
   return kExitOk;
 }
 

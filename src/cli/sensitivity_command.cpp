@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/summary_printer.hpp"
 #include "io/design_reader.hpp"
 #include "io/input_error.hpp"
 #include "io/output_file.hpp"
@@ -49,8 +50,7 @@ int runSensitivity(const SensitivityArgs& a) {
     for (int k = 0; k < a.top && k < static_cast<int>(order.size()); ++k)
       fmt::print("  {:<24} {:>+12.5f} {}\n", s->coordinates[order[k]], row[order[k]] + 0.0, io::derivativeUnit(statistics[i], design.units));
   }
-  for (const auto& [path, text] : outputs) fmt::print("\nwrote {}", path);
-  if (!outputs.empty()) fmt::print("\n");
+  printWritten(outputs);
   return kExitOk;
 }
 

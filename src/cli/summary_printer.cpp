@@ -37,6 +37,12 @@ std::string describeReach(Reach r) {
 
 }  // namespace
 
+void printWritten(const std::vector<std::pair<std::string, std::string>>& outputs) {
+  if (outputs.empty()) return;
+  fmt::print("\n");
+  for (const auto& [path, content] : outputs) fmt::print("wrote {}\n", path);
+}
+
 std::string describeTravel(double travel, Units units) {
   return fmt::format("{:+.3f} {} of {}", travel, name(units), travel >= 0.0 ? "jounce" : "rebound");
 }

@@ -2,6 +2,9 @@
 #pragma once
 
 #include <cstdio>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "slasim/analysis.hpp"
 #include "slasim/design.hpp"
@@ -12,6 +15,9 @@ void printAnalysisSummary(std::FILE* out, const Design& design, const Analysis& 
 
 // "+2.000 in of jounce" / "-1.500 in of rebound".
 std::string describeTravel(double travel, Units units);
+
+// "wrote PATH" for each output, after a blank line (nothing when there are none).
+void printWritten(const std::vector<std::pair<std::string, std::string>>& outputs);
 
 // One line explaining why a sweep stopped short, or empty when it is complete.
 std::string describeSweepLimits(const Sweep& sweep, double total_travel, Units units);

@@ -7,6 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
+#include "cli/summary_printer.hpp"
 #include "io/design_reader.hpp"
 #include "io/input_error.hpp"
 #include "io/output_file.hpp"
@@ -73,8 +74,7 @@ int runTolerance(const ToleranceArgs& a) {
                s.min, s.max, s.p05, s.p95, io::statisticUnit(statistics[i], design.units));
   }
   fmt::print("\nratio = Monte Carlo std / linear std (from the exact Jacobian): near 1 where the linear estimate holds\n");
-  if (!a.json.empty()) fmt::print("wrote {}\n", a.json);
-  if (!a.report.empty()) fmt::print("wrote {}\n", a.report);
+  printWritten(outputs);
   return kExitOk;
 }
 
