@@ -36,3 +36,4 @@ add_test(NAME cli.optimize
 add_test(NAME cli.studies
          COMMAND ${CMAKE_COMMAND} -DSLASIM=${SLASIM_EXE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_studies -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_studies.cmake)
+add_test(NAME cli.output_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_output_paths.sh ${SLASIM_EXE} ${PROJECT_SOURCE_DIR})

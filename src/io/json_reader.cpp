@@ -1,11 +1,15 @@
 #include "io/json_reader.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstring>
 #include <set>
-#include <sstream>
 #include <vector>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 
@@ -73,12 +77,35 @@ json parseJsonText(const std::string& text, const std::string& path) {
 }
 
 json parseJsonFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "cannot read the file");
-  return parseJsonText(buffer.str(), path);
+  // Design and targets files are a few kB. The cap is enforced while reading, not from the
+  // file's size: devices such as /dev/zero report size 0 and never end.
+  constexpr std::size_t kMaxBytes = std::size_t{16} << 20;
+  constexpr std::size_t kChunk = std::size_t{64} << 10;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(path, "", "cannot open the file");
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode))
+    throw InputError(path, "", "is a directory, not a design or targets file");
+
+  // Read at most kMaxBytes + 1 bytes: one byte more than allowed tells "too large" from "exactly 16 MiB".
+  std::string text;
+  while (true) {
+    if (text.size() > kMaxBytes) throw InputError(path, "", "is larger than 16 MiB: not a design or targets file");
+    const std::size_t have = text.size();
+    const std::size_t want = std::min(kChunk, kMaxBytes + 1 - have);
+    text.resize(have + want);
+    const ssize_t n = ::read(fd, text.data() + have, want);
+    const int read_errno = errno;
+    text.resize(have + (n > 0 ? static_cast<std::size_t>(n) : 0));
+    if (n == 0) break;  // end of file
+    if (n < 0 && read_errno == EINTR) continue;
+    if (n < 0) throw InputError(path, "", std::string("cannot read the file: ") + std::strerror(read_errno));
+  }
+  return parseJsonText(text, path);
 }
 
 std::string Field::child(std::string_view key) const {

@@ -1,12 +1,13 @@
 #include "io/output_file.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -14,7 +15,153 @@ namespace slasim::io {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& why) { throw OutputError(path + ": " + why); }
+
+[[noreturn]] void failErrno(const std::string& path, int e) { fail(path, std::string("cannot write: ") + std::strerror(e)); }
+
+// Writes all of `content` to `fd`, retrying after signals and partial writes. Returns 0 or an errno.
+int writeAll(int fd, const std::string& content) {
+  const char* data = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return errno;
+    if (n == 0) return EIO;  // no progress and no error: give up rather than spin
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  return 0;
+}
+
+enum class Kind {
+  kStdout,   // "-"
+  kReplace,  // a regular or new file: temporary beside it, then rename
+  kDirect,   // an existing device, FIFO or socket: opened and written in place
+};
+
+struct Planned {
+  const std::string* path = nullptr;     // as given, for messages
+  const std::string* content = nullptr;
+  Kind kind = Kind::kReplace;
+  fs::path target;  // kReplace: the file renamed over (symlinks resolved); kDirect: the path opened
+  fs::path key;     // canonical path, to recognise two outputs naming one file
+  mode_t mode = 0644;  // kReplace: new files get 0644; a replaced file keeps its permission bits
+  std::string temp;    // kReplace: the temporary, once created (removed unless renamed)
+  int fd = -1;         // kDirect: the open descriptor
+};
+
+// The end of a chain of symlinks that leads nowhere: `path` is a dangling symlink.
+fs::path followDanglingLink(const std::string& path) {
+  fs::path p = fs::absolute(path);
+  for (int hops = 0; hops < 40; ++hops) {  // 40: the kernel's own limit (ELOOP)
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0) {
+      if (errno == ENOENT) return p;
+      failErrno(path, errno);
+    }
+    if (!S_ISLNK(st.st_mode)) fail(path, "changed while being checked");  // it exists after all
+    std::error_code ec;
+    const fs::path to = fs::read_symlink(p, ec);
+    if (ec) fail(path, "cannot write: " + ec.message());
+    p = to.is_absolute() ? to : p.parent_path() / to;
+  }
+  failErrno(path, ELOOP);
+}
+
+// Decides how `path` is written and checks that it can be, without writing anything.
+Planned plan(const std::string& path, const std::string& content) {
+  Planned p;
+  p.path = &path;
+  p.content = &content;
+  if (path == "-") {
+    p.kind = Kind::kStdout;
+    return p;
+  }
+  if (path.empty()) throw OutputError("an output path is empty");
+  if (path.back() == '/') fail(path, "is a directory");
+
+  std::error_code ec;
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {  // exists (a symlink is followed)
+    if (S_ISDIR(st.st_mode)) fail(path, "is a directory");
+    // Never write over a disk: a stray JSON in its first sectors would destroy the file system.
+    if (S_ISBLK(st.st_mode)) fail(path, "is a block device; refusing to write to it");
+    if (!S_ISREG(st.st_mode)) {
+      p.kind = Kind::kDirect;
+      p.target = path;
+      p.key = fs::canonical(path, ec);
+      if (ec) p.key = fs::absolute(path).lexically_normal();  // e.g. /dev/stdout -> "pipe:[...]"
+      return p;
+    }
+    // A regular file, or a symlink to one: the link's final target is replaced.
+    p.target = fs::canonical(path, ec);
+    if (ec) fail(path, "cannot write: " + ec.message());
+    // rename() would replace a read-only file; honour its owner's protection instead.
+    if (::access(p.target.c_str(), W_OK) != 0) failErrno(path, errno);
+    p.mode = st.st_mode & 0777;
+  } else if (errno == ENOENT) {  // a new file, or a dangling symlink to one
+    struct stat lst {};
+    const bool dangling = ::lstat(path.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode);
+    const fs::path where = dangling ? followDanglingLink(path) : fs::path(path);
+    // Its directory must exist: checked on the path as given, as the kernel would resolve it.
+    const fs::path dir = where.has_parent_path() ? where.parent_path() : fs::path(".");
+    struct stat dst {};
+    if (::stat(dir.c_str(), &dst) != 0) fail(path, "cannot write: " + dir.string() + ": " + std::strerror(errno));
+    if (!S_ISDIR(dst.st_mode)) fail(path, "cannot write: " + dir.string() + ": " + std::strerror(ENOTDIR));
+    // Absolute first: weakly_canonical leaves "a.json" relative when nothing of it exists, but
+    // makes "./a.json" absolute, and the two must compare equal.
+    p.target = fs::weakly_canonical(fs::absolute(where), ec);
+    if (ec) fail(path, "cannot write: " + ec.message());
+  } else {
+    failErrno(path, errno);
+  }
+  p.key = p.target;
+  return p;
+}
+
+// Writes the content to a new temporary file beside the target, complete and closed.
+void writeTemporary(Planned& p) {
+  std::string base = p.target.filename().string();
+  if (base.size() > 200) base.resize(200);  // ".NAME.XXXXXX" must fit in NAME_MAX (255)
+  std::string temp = (p.target.parent_path() / ("." + base + ".XXXXXX")).string();
+  const int fd = ::mkstemp(temp.data());
+  if (fd < 0) failErrno(*p.path, errno);
+  p.temp = temp;  // from here on, discard() removes it
+  int e = writeAll(fd, *p.content);
+  if (e == 0 && ::fchmod(fd, p.mode) != 0) e = errno;  // mkstemp creates 0600
+  // On disk before the rename, so that a crash leaves the old file or the new one, not an empty one.
+  if (e == 0 && ::fsync(fd) != 0 && errno != EINVAL) e = errno;
+  if (::close(fd) != 0 && e == 0) e = errno;
+  if (e != 0) failErrno(*p.path, e);
+}
+
+// Opens an existing device, FIFO or socket for writing: no O_CREAT, no O_TRUNC. A FIFO waits
+// here for its reader, as with `echo > fifo`.
+void openDirect(Planned& p) {
+  int fd = -1;
+  do fd = ::open(p.target.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+  while (fd < 0 && errno == EINTR);
+  if (fd < 0) failErrno(*p.path, errno);
+  p.fd = fd;
+}
+
+// Removes every temporary not yet renamed and closes every open descriptor.
+void discard(std::vector<Planned>& plans) {
+  for (Planned& p : plans) {
+    if (!p.temp.empty()) ::unlink(p.temp.c_str());
+    p.temp.clear();
+    if (p.fd >= 0) ::close(p.fd);
+    p.fd = -1;
+  }
+}
+
+}  // namespace
+
 void refuseToOverwriteInputs(const std::string& path, const std::vector<std::string>& inputs) {
+  if (path == "-") return;
   std::error_code ec;
   const fs::path out = fs::weakly_canonical(path, ec);
   for (const std::string& input : inputs) {
@@ -25,42 +172,74 @@ void refuseToOverwriteInputs(const std::string& path, const std::vector<std::str
   }
 }
 
-void writeOutputs(const Outputs& outputs, const std::vector<std::string>& inputs) {
-  for (std::size_t i = 0; i < outputs.size(); ++i) {
-    for (std::size_t k = 0; k < i; ++k)
-      if (outputs[i].first == outputs[k].first) throw OutputError(outputs[i].first + ": given for two outputs");
-    refuseToOverwriteInputs(outputs[i].first, inputs);
-  }
-  for (const auto& [path, content] : outputs) writeFileAtomically(path, content);
+bool writesToStdout(const Outputs& outputs) {
+  return std::any_of(outputs.begin(), outputs.end(), [](const auto& o) { return o.first == "-"; });
 }
 
-void writeFileAtomically(const std::string& path, const std::string& content) {
-  const fs::path target(path);
-  if (fs::is_directory(target)) throw OutputError(path + ": is a directory");
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string temp_name = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
-  const int fd = mkstemp(temp_name.data());
-  if (fd < 0) throw OutputError(path + ": cannot write: " + std::strerror(errno));
-  bool ok = true;
-  const char* data = content.data();
-  std::size_t left = content.size();
-  while (ok && left > 0) {
-    const ssize_t n = ::write(fd, data, left);
-    if (n < 0 && errno == EINTR) continue;
-    ok = n > 0;
-    if (ok) {
-      data += n;
-      left -= static_cast<std::size_t>(n);
+void writeOutputs(const Outputs& outputs, const std::vector<std::string>& inputs) {
+  // 1. Check every path; nothing is created yet.
+  std::vector<Planned> plans;
+  plans.reserve(outputs.size());
+  bool to_stdout = false;
+  for (const auto& [path, content] : outputs) {
+    Planned p = plan(path, content);
+    if (p.kind == Kind::kStdout) {
+      if (to_stdout) throw OutputError("-: given for two outputs");
+      to_stdout = true;
+    } else {
+      refuseToOverwriteInputs(path, inputs);
+      refuseToOverwriteInputs(p.target.string(), inputs);  // a dangling symlink's target
+      for (const Planned& q : plans)
+        if (q.kind != Kind::kStdout && q.key == p.key)
+          fail(path, *q.path == path ? "given for two outputs" : "given for two outputs (also as " + *q.path + ")");
+    }
+    plans.push_back(std::move(p));
+  }
+  if (to_stdout) {
+    const int flags = ::fcntl(STDOUT_FILENO, F_GETFL);
+    if (flags < 0 || (flags & O_ACCMODE) == O_RDONLY)
+      fail("-", std::string("cannot write to standard output: ") + std::strerror(flags < 0 ? errno : EBADF));
+  }
+
+  // 2. Write every temporary in full and open every device; on any failure undo all of it.
+  try {
+    for (Planned& p : plans) {
+      if (p.kind == Kind::kReplace) writeTemporary(p);
+      if (p.kind == Kind::kDirect) openDirect(p);
+    }
+  } catch (...) {
+    discard(plans);
+    throw;
+  }
+
+  // 3. Rename the temporaries into place, then write the devices, then standard output.
+  for (Planned& p : plans) {
+    if (p.kind != Kind::kReplace) continue;
+    if (::rename(p.temp.c_str(), p.target.c_str()) != 0) {
+      const int e = errno;
+      discard(plans);
+      failErrno(*p.path, e);
+    }
+    p.temp.clear();
+  }
+  for (Planned& p : plans) {
+    if (p.kind != Kind::kDirect) continue;
+    int e = writeAll(p.fd, *p.content);
+    if (::close(p.fd) != 0 && e == 0 && errno != EINTR) e = errno;  // Linux closes even on EINTR
+    p.fd = -1;
+    if (e != 0) {
+      discard(plans);
+      failErrno(*p.path, e);
     }
   }
-  const int write_errno = errno;
-  ok = (::close(fd) == 0) && ok;
-  if (ok) ::chmod(temp_name.c_str(), 0644);
-  if (!ok || std::rename(temp_name.c_str(), path.c_str()) != 0) {
-    const int e = ok ? errno : write_errno;
-    std::remove(temp_name.c_str());
-    throw OutputError(path + ": cannot write: " + std::strerror(e));
+  for (const Planned& p : plans) {
+    if (p.kind != Kind::kStdout) continue;
+    std::fflush(stdout);  // anything printed before comes first
+    if (const int e = writeAll(STDOUT_FILENO, *p.content); e != 0)
+      fail("-", std::string("cannot write to standard output: ") + std::strerror(e));
   }
 }
+
+void writeFileAtomically(const std::string& path, const std::string& content) { writeOutputs({{path, content}}, {}); }
 
 }  // namespace slasim::io
