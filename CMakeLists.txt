@@ -17,7 +17,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
-add_compile_options(-Wall -Wextra)
+# No errno from the math functions: lets sqrt inline and atan2 skip its wrapper; slasim never reads errno.
+add_compile_options(-Wall -Wextra -fno-math-errno)
 
 # The core: templated kinematics and metrics, no I/O.
 add_library(slasim_core
@@ -88,6 +89,7 @@ add_executable(slasim
   src/cli/tolerance_command.cpp
   src/cli/scan_command.cpp
   src/cli/progress.cpp
+  src/cli/validators.cpp
   src/cli/summary_printer.cpp
 )
 target_link_libraries(slasim PRIVATE slasim_io slasim_report CLI11::CLI11 fmt::fmt)

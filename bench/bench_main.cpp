@@ -27,27 +27,62 @@ const Design& baseline() {
 void BM_AnalyzeBaseline51(benchmark::State& state) {
   const Design& d = baseline();
   for (auto _ : state) {
-    Analysis a = analyze(d.hardpoints, d.vehicle, d.analysis);
-    benchmark::DoNotOptimize(a.sweep.positions.data());
+    Analysis a = analyze(d, AnalyzeOptions{0.0, kHeave});
+    benchmark::DoNotOptimize(a.heave.sweep.positions.data());
   }
 }
 BENCHMARK(BM_AnalyzeBaseline51)->Unit(benchmark::kMicrosecond);
 
-// The parts of an analysis: the sweep alone, the exact gains alone.
-void BM_SweepOnly51(benchmark::State& state) {
+// Everything `slasim analyze` computes for the baseline: heave, steer (41 rack positions) and
+// roll (21 positions), each with its exact gains.
+void BM_AnalyzeAllMotions(benchmark::State& state) {
   const Design& d = baseline();
-  const Corner<double> c = makeCorner(d.hardpoints);
   for (auto _ : state) {
-    Sweep s = runSweep(c, d.vehicle, d.analysis.travel, d.analysis.steps);
+    Analysis a = analyze(d);
+    benchmark::DoNotOptimize(a.heave.sweep.positions.data());
+  }
+}
+BENCHMARK(BM_AnalyzeAllMotions)->Unit(benchmark::kMicrosecond);
+
+// The parts of an analysis: each motion's sweep alone (every metric at every position, the
+// kinematic roll centre included), the exact gains alone.
+void BM_HeaveSweep51(benchmark::State& state) {
+  const Design& d = baseline();
+  const Corner<double> c = makeCorner(d.hardpoints, d.layout);
+  for (auto _ : state) {
+    Sweep s = sweepOf(Motion::Heave, c, d);
     benchmark::DoNotOptimize(s.positions.data());
   }
 }
-BENCHMARK(BM_SweepOnly51)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HeaveSweep51)->Unit(benchmark::kMicrosecond);
+
+void BM_SteerSweep41(benchmark::State& state) {
+  const Design& d = baseline();
+  const Corner<double> c = makeCorner(d.hardpoints, d.layout);
+  for (auto _ : state) {
+    Sweep s = sweepOf(Motion::Steer, c, d);
+    benchmark::DoNotOptimize(s.positions.data());
+  }
+}
+BENCHMARK(BM_SteerSweep41)->Unit(benchmark::kMicrosecond);
+
+void BM_RollSweep21(benchmark::State& state) {
+  const Design& d = baseline();
+  const Corner<double> c = makeCorner(d.hardpoints, d.layout);
+  for (auto _ : state) {
+    Sweep s = sweepOf(Motion::Roll, c, d);
+    benchmark::DoNotOptimize(s.positions.data());
+  }
+}
+BENCHMARK(BM_RollSweep21)->Unit(benchmark::kMicrosecond);
 
 void BM_RideHeightGains(benchmark::State& state) {
   const Design& d = baseline();
+  const Corner<double> c = makeCorner(d.hardpoints, d.layout);
+  const MotionParams params = motionParams(d);
+  const double angle = 0.0;
   for (auto _ : state) {
-    Metrics<double> g = rideHeightGains(d.hardpoints, d.vehicle);
+    Metrics<double> g = rideGains(Motion::Heave, c, params, &angle);
     benchmark::DoNotOptimize(g.values.data());
   }
 }
@@ -78,13 +113,13 @@ void BM_SolveTravel(benchmark::State& state) {
 }
 BENCHMARK(BM_SolveTravel)->Unit(benchmark::kNanosecond);
 
-// The metrics of SPEC §4 at one solved pose.
+// Every corner metric at one solved pose (velocity analysis included).
 void BM_MetricsAtPose(benchmark::State& state) {
   const Corner<double> c = makeCorner(baseline().hardpoints);
   Pose<double> p;
   poseAtAngle(c, 0.01, p);
   for (auto _ : state) {
-    Metrics<double> m = computeMetrics(c, baseline().vehicle, p);
+    Metrics<double> m = cornerMetrics(c, baseline().vehicle, p);
     benchmark::DoNotOptimize(m.values.data());
   }
 }
@@ -163,7 +198,7 @@ BENCHMARK(BM_Tolerance100k)->Unit(benchmark::kMillisecond)->Iterations(2)->UseRe
 // The HTML report of the baseline, every plot included, from a finished analysis.
 void BM_ReportBaseline(benchmark::State& state) {
   const Design& d = baseline();
-  const Analysis a = analyze(d.hardpoints, d.vehicle, d.analysis);
+  const Analysis a = analyze(d);
   for (auto _ : state) {
     std::string html = report::analysisReport(d, a);
     benchmark::DoNotOptimize(html.data());

@@ -38,8 +38,8 @@ TEST(AnalyticCases, EqualParallelArmsKeepCamberAndToeConstant) {
   const Design d = parallelogram();
   ASSERT_FALSE(checkGeometry(d.hardpoints));
   const Analysis a = test::analyzeDesign(d);
-  ASSERT_TRUE(a.sweep.complete());
-  for (const SweepPosition& p : a.sweep.positions) {
+  ASSERT_TRUE(a.heave.sweep.complete());
+  for (const SweepPosition& p : a.heave.sweep.positions) {
     EXPECT_NEAR(p.metrics[Metric::Camber], 0.0, 1e-9);
     EXPECT_NEAR(p.metrics[Metric::Toe], 0.0, 1e-9);
     EXPECT_NEAR(p.metrics[Metric::Caster], 0.0, 1e-9);
@@ -54,10 +54,10 @@ TEST(AnalyticCases, ParallelArmsRollCentreFollowsTheArmAngle) {
   // infinity along the arms, so the roll-centre line from C has slope tan(alpha) and crosses
   // the centreline at RCH = -C.x tan(alpha) above the ground through C.
   const Analysis a = test::analyzeDesign(parallelogram());
-  for (const SweepPosition& p : a.sweep.positions) {
-    const double alpha = std::asin(p.travel / 15.0);
+  for (const SweepPosition& p : a.heave.sweep.positions) {
+    const double alpha = std::asin(p.at / 15.0);
     const double cx = 7.0 + 15.0 * std::cos(alpha);
-    EXPECT_NEAR(p.pose.contact.x, cx, 1e-9);
+    EXPECT_NEAR(p.pose().contact.x, cx, 1e-9);
     EXPECT_NEAR(p.metrics[Metric::RollCenterHeight], -cx * std::tan(alpha), 1e-9);
     EXPECT_NEAR(p.metrics[Metric::TrackChange], 2.0 * (cx - 22.0), 1e-9);
     EXPECT_FALSE(p.metrics.has(Metric::FvsaLength));  // FVIC at infinity: no finite FVSA length
@@ -74,7 +74,7 @@ TEST(AnalyticCases, SlopeOfAStraightLineIsItsSlope) {
   // Track change is 2 (15 cos(alpha) - 15): even in travel, so its least-squares slope over a
   // symmetric window is zero, while camber (constant) has zero slope everywhere.
   EXPECT_NEAR(*a.statistic(Metric::TrackChange, Statistic::Slope), 0.0, 1e-9);
-  EXPECT_NEAR(*a.statistic(Metric::Camber, Statistic::Slope, TravelWindow{0.0, 3.0}), 0.0, 1e-9);
+  EXPECT_NEAR(*a.statistic(Metric::Camber, Statistic::Slope, Window{0.0, 3.0}), 0.0, 1e-9);
   EXPECT_NEAR(*a.statistic(Metric::TrackChange, Statistic::Min), 2.0 * (15.0 * std::cos(std::asin(0.2)) - 15.0), 1e-9);
   EXPECT_NEAR(*a.statistic(Metric::TrackChange, Statistic::Max), 0.0, 1e-9);
 }
@@ -100,23 +100,23 @@ TEST(AnalyticCases, RearAntiSquatUsesTheWheelCentreAndAntiLiftTheContactPatch) {
   ASSERT_EQ(d.vehicle.drive, Reaction::Inboard);
   ASSERT_EQ(d.vehicle.brakes, Reaction::Outboard);
   const Analysis a = test::analyzeDesign(d);
-  for (const SweepPosition& p : a.sweep.positions) {
-    const Line axis = instantAxis(d.hardpoints, p.pose);
-    const double t = (p.pose.contact.x - axis.point.x()) / axis.direction.x();
+  for (const SweepPosition& p : a.heave.sweep.positions) {
+    const Line axis = instantAxis(d.hardpoints, p.pose());
+    const double t = (p.pose().contact.x - axis.point.x()) / axis.direction.x();
     const Eigen::Vector3d svic = axis.point + t * axis.direction;  // the axis meets x = C.x
     // SVIC ahead of the rear wheel and above: tan(theta) positive toward the front.
-    const double tan_from_w = (svic.y() - p.pose.wheel_center.y) / (svic.z() - p.pose.wheel_center.z);
-    const double tan_from_c = (svic.y() - p.pose.contact.y) / (svic.z() - p.pose.contact.z);
+    const double tan_from_w = (svic.y() - p.pose().wheel_center.y) / (svic.z() - p.pose().wheel_center.z);
+    const double tan_from_c = (svic.y() - p.pose().contact.y) / (svic.z() - p.pose().contact.z);
     const double ratio = d.vehicle.wheelbase / d.vehicle.cg_height;
     EXPECT_NEAR(p.metrics[Metric::AntiSquat], tan_from_w * 100.0 * ratio, 1e-8);
     EXPECT_NEAR(p.metrics[Metric::AntiLift], tan_from_c * (100.0 - d.vehicle.brake_bias_front) * ratio, 1e-8);
     EXPECT_FALSE(p.metrics.has(Metric::AntiDive));
     // And the front-view instant centre.
-    const double tf = (p.pose.contact.z - axis.point.z()) / axis.direction.z();
+    const double tf = (p.pose().contact.z - axis.point.z()) / axis.direction.z();
     const Eigen::Vector3d fvic = axis.point + tf * axis.direction;
-    EXPECT_NEAR(p.metrics[Metric::FvsaLength], p.pose.contact.x - fvic.x(), 1e-8);
-    const double slope = (fvic.y() - p.pose.contact.y) / (fvic.x() - p.pose.contact.x);
-    EXPECT_NEAR(p.metrics[Metric::RollCenterHeight], -p.pose.contact.x * slope, 1e-8);
+    EXPECT_NEAR(p.metrics[Metric::FvsaLength], p.pose().contact.x - fvic.x(), 1e-8);
+    const double slope = (fvic.y() - p.pose().contact.y) / (fvic.x() - p.pose().contact.x);
+    EXPECT_NEAR(p.metrics[Metric::RollCenterHeight], -p.pose().contact.x * slope, 1e-8);
   }
   EXPECT_GT(a.ride()[Metric::AntiSquat], 10.0);
   EXPECT_GT(a.ride()[Metric::AntiLift], 10.0);
@@ -127,7 +127,7 @@ TEST(AnalyticCases, InboardBrakesMoveTheAntiDiveReferenceToTheWheelCentre) {
   const Analysis outboard = test::analyzeDesign(d);
   d.vehicle.brakes = Reaction::Inboard;
   const Analysis inboard = test::analyzeDesign(d);
-  const Line axis = instantAxis(d.hardpoints, inboard.sweep.positions[inboard.sweep.ride_index].pose);
+  const Line axis = instantAxis(d.hardpoints, inboard.heave.sweep.ride().pose());
   const Vec3<double> w = d.hardpoints[P::WheelCenter];
   const double cx = d.hardpoints[P::ContactPatch].x;
   const Eigen::Vector3d svic = axis.point + ((cx - axis.point.x()) / axis.direction.x()) * axis.direction;

@@ -11,11 +11,12 @@ execute_process(COMMAND "${SLASIM}" analyze "${design}" --json "${WORK_DIR}/r.js
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "analyze failed: ${err}")
 endif()
-foreach(expected "caster angle                 5.336 deg" "mechanical trail             0.467 in"
-                 "kingpin inclination          3.891 deg" "scrub radius                 0.590 in"
-                 "spindle length               1.253 in" "camber gain                 -1.221 deg/in")
-  string(FIND "${out}" "${expected}" found)
-  if(found EQUAL -1)
+# The seed's printed static values (its Test Case), and the exact camber gain, with units.
+foreach(expected "caster angle +5.336 deg" "mechanical trail +0.467 in" "kingpin inclination +3.891 deg"
+                 "scrub radius +0.590 in" "spindle length +1.253 in" "camber gain +-1.221 deg/in"
+                 "roll centre height \\(geometric\\) +2.366 in" "roll camber \\(to the ground\\) +-0.467 deg/deg"
+                 "Ackermann at full lock +13.0 %")
+  if(NOT out MATCHES "${expected}")
     message(SEND_ERROR "summary lacks '${expected}':\n${out}")
   endif()
 endforeach()

@@ -1,6 +1,6 @@
-// Exact derivatives: the gain against a central difference over travel; double and Jet giving
-// the same values; Jet derivatives with respect to hard points (through the travel inversion)
-// against central differences of re-solved designs.
+// Exact derivatives, for every motion: the gain against a central difference over the motion
+// variable; double and Jet giving the same values; Jet derivatives with respect to the hard
+// points (through each motion's implicit solve) against central differences of re-solved designs.
 #include <cmath>
 
 #include <ceres/jet.h>
@@ -8,101 +8,153 @@
 
 #include "slasim/gains.hpp"
 #include "slasim/jet.hpp"
+#include "slasim/objective.hpp"
 #include "test_support.hpp"
 
 namespace slasim {
 namespace {
 
-constexpr int kCoordinates = 3 * kHardPointCount;
+constexpr int kCoordinates = 3 * kCornerPointCount;  // the ten points' coordinates
 using Jet30 = ceres::Jet<double, kCoordinates>;
 
 HardPoints<Jet30> seeded(const HardPoints<double>& h) {
   HardPoints<Jet30> out;
   for (int i = 0; i < kHardPointCount; ++i)
     for (int axis = 0; axis < 3; ++axis)
-      out.points[i][axis] = Jet30(h.points[i][axis], 3 * i + axis);
+      out.points[i][axis] = i < kCornerPointCount ? Jet30(h.points[i][axis], 3 * i + axis) : Jet30(h.points[i][axis]);
   return out;
 }
 
-// The metrics at an exact travel, for any scalar: solve in double, one Newton step in T.
-template <typename T>
-Metrics<T> metricsAtTravel(const HardPoints<T>& h, const Vehicle& v, double travel) {
-  const Corner<double> cd = makeCorner(h.template valuesAs<double>());
-  const TravelSolver solver(cd);
-  const TravelSolution s = solver.solve(travel, solver.rideHeight(), 0.0);
-  EXPECT_EQ(s.reach, Reach::Ok);
-  const Corner<T> c = makeCorner(h);
-  Pose<T> pose;
-  EXPECT_EQ(poseAtTravel(c, s.angle, *solver.exactSlope(s.angle), travel, pose), Assembly::Ok);
-  return computeMetrics(c, v, pose);
+// The design with its `motion` swept over +-q in one step each way.
+Design withRange(Design d, Motion motion, double q) {
+  switch (motion) {
+    case Motion::Heave: d.analysis.travel = 2.0 * q; d.analysis.steps = 1; break;
+    case Motion::Steer: d.steering->rack_travel = 2.0 * q; d.steering->steps = 1; break;
+    case Motion::Roll: d.analysis.roll = q; d.analysis.roll_steps = 1; break;
+  }
+  return d;
 }
 
-class Derivatives : public ::testing::TestWithParam<const char*> {};
+// The metrics of `motion` at +q (or -q), for any scalar: solved in double, lifted to T.
+template <typename T>
+Metrics<T> metricsAt(const Design& d, const HardPoints<T>& h, Motion motion, double q, bool negative = false) {
+  const Corner<double> cd = makeCorner(h.template valuesAs<double>(), d.layout);
+  Design e = withRange(d, motion, q);
+  e.hardpoints = h.template valuesAs<double>();
+  const Sweep s = sweepOf(motion, cd, e);
+  EXPECT_TRUE(s.complete());
+  const SweepPosition& p = negative ? s.positions.front() : s.positions.back();
+  const Corner<T> c = makeCorner(h, d.layout);
+  Metrics<T> m;
+  std::array<T, 2> inputs;
+  EXPECT_TRUE(liftedMetrics(s, c, p, m, inputs));
+  return m;
+}
 
-TEST_P(Derivatives, GainMatchesACentralDifferenceOverTravel) {
-  const Design d = test::example(GetParam());
-  const Metrics<double> gains = rideHeightGains(d.hardpoints, d.vehicle);
-  const double h = 1e-4 * (d.units == Units::Millimetre ? 25.4 : 1.0);
-  const Metrics<double> up = metricsAtTravel(d.hardpoints, d.vehicle, h);
-  const Metrics<double> down = metricsAtTravel(d.hardpoints, d.vehicle, -h);
+// The exact gains of `motion` at its ride position, for any scalar.
+template <typename T>
+Metrics<T> gainsAt(const Design& d, const HardPoints<T>& h, Motion motion) {
+  const Corner<double> cd = makeCorner(h.template valuesAs<double>(), d.layout);
+  Design e = withRange(d, motion, motion == Motion::Roll ? 1.0 : 0.1);
+  e.hardpoints = h.template valuesAs<double>();
+  const Sweep s = sweepOf(motion, cd, e);
+  const Corner<T> c = makeCorner(h, d.layout);
+  Metrics<T> m;
+  std::array<T, 2> inputs;
+  EXPECT_TRUE(liftedMetrics(s, c, s.ride(), m, inputs));
+  return rideGains(motion, c, s.params, inputs.data());
+}
+
+struct Case {
+  const char* example;
+  Motion motion;
+};
+
+std::string caseName(const ::testing::TestParamInfo<Case>& info) {
+  return std::string(info.param.example) + "_" + std::string(slasim::info(info.param.motion).name);
+}
+
+class Derivatives : public ::testing::TestWithParam<Case> {
+ protected:
+  Design design() const { return test::example(GetParam().example); }
+  Motion motion() const { return GetParam().motion; }
+  // A motion value of sensible size: length unit for heave and steer, degrees for roll.
+  double scale(const Design& d) const {
+    if (motion() == Motion::Roll) return 1.0;
+    return d.units == Units::Millimetre ? 25.4 : 1.0;
+  }
+};
+
+TEST_P(Derivatives, GainMatchesACentralDifferenceOverTheMotion) {
+  const Design d = design();
+  const Metrics<double> gains = gainsAt(d, d.hardpoints, motion());
+  const double h = 1e-4 * scale(d);
+  const Metrics<double> up = metricsAt(d, d.hardpoints, motion(), h);
+  const Metrics<double> down = metricsAt(d, d.hardpoints, motion(), h, true);
+  int checked = 0;
   for (int i = 0; i < kMetricCount; ++i) {
     if (!gains.defined[i]) continue;
+    ASSERT_TRUE(up.defined[i] && down.defined[i]) << kMetricInfo[i].name;
     const double fd = (up.values[i] - down.values[i]) / (2 * h);
     EXPECT_NEAR(gains.values[i], fd, 1e-6 * (1.0 + std::abs(fd))) << kMetricInfo[i].name;
+    ++checked;
   }
+  EXPECT_GE(checked, 8);
 }
 
 TEST_P(Derivatives, DoubleAndJetGiveTheSameValues) {
-  const Design d = test::example(GetParam());
+  const Design d = design();
   const HardPoints<Jet30> hj = seeded(d.hardpoints);
-  for (double travel : {-1.5, 0.0, 0.7, 1.5}) {
-    const double t = travel * (d.units == Units::Millimetre ? 25.4 : 1.0);
-    const Metrics<double> md = metricsAtTravel(d.hardpoints, d.vehicle, t);
-    const Metrics<Jet30> mj = metricsAtTravel(hj, d.vehicle, t);
+  for (double q : {0.7, 1.5}) {
+    const Metrics<double> md = metricsAt(d, d.hardpoints, motion(), q * scale(d));
+    const Metrics<Jet30> mj = metricsAt(d, hj, motion(), q * scale(d));
     for (int i = 0; i < kMetricCount; ++i) {
-      ASSERT_EQ(md.defined[i], mj.defined[i]);
-      if (md.defined[i]) {
-        EXPECT_NEAR(mj.values[i].a, md.values[i], 1e-10 * (1 + std::abs(md.values[i])));
-      }
+      ASSERT_EQ(md.defined[i], mj.defined[i]) << kMetricInfo[i].name;
+      if (md.defined[i]) EXPECT_NEAR(mj.values[i].a, md.values[i], 1e-10 * (1 + std::abs(md.values[i]))) << kMetricInfo[i].name;
     }
   }
-  const Metrics<double> gd = rideHeightGains(d.hardpoints, d.vehicle);
-  const Metrics<Jet30> gj = rideHeightGains(hj, d.vehicle);
-  for (int i = 0; i < kMetricCount; ++i)
-    if (gd.defined[i]) {
-      EXPECT_NEAR(gj.values[i].a, gd.values[i], 1e-10 * (1 + std::abs(gd.values[i])));
-    }
+  const Metrics<double> gd = gainsAt(d, d.hardpoints, motion());
+  const Metrics<Jet30> gj = gainsAt(d, hj, motion());
+  for (int i = 0; i < kMetricCount; ++i) {
+    ASSERT_EQ(gd.defined[i], gj.defined[i]) << kMetricInfo[i].name;
+    if (gd.defined[i]) EXPECT_NEAR(gj.values[i].a, gd.values[i], 1e-10 * (1 + std::abs(gd.values[i]))) << kMetricInfo[i].name;
+  }
 }
 
 TEST_P(Derivatives, JetDerivativesWithRespectToHardPointsMatchCentralDifferences) {
-  const Design d = test::example(GetParam());
+  const Design d = design();
   const double unit = d.units == Units::Millimetre ? 25.4 : 1.0;
-  const double travel = 1.2 * unit;
+  const double q = 0.8 * scale(d);
   const HardPoints<Jet30> hj = seeded(d.hardpoints);
-  const Metrics<Jet30> mj = metricsAtTravel(hj, d.vehicle, travel);
-  const Metrics<Jet30> gj = rideHeightGains(hj, d.vehicle);
+  const Metrics<Jet30> mj = metricsAt(d, hj, motion(), q);
+  const Metrics<Jet30> gj = gainsAt(d, hj, motion());
   const double step = 1e-5 * unit;
   for (int c = 0; c < kCoordinates; ++c) {
+    if (c / 3 == static_cast<int>(HardPoint::ContactPatch) && c % 3 != 0) continue;  // stays on the ground below the wheel
     HardPoints<double> plus = d.hardpoints, minus = d.hardpoints;
     plus.points[c / 3][c % 3] += step;
     minus.points[c / 3][c % 3] -= step;
-    const Metrics<double> mp = metricsAtTravel(plus, d.vehicle, travel);
-    const Metrics<double> mm = metricsAtTravel(minus, d.vehicle, travel);
-    const Metrics<double> gp = rideHeightGains(plus, d.vehicle);
-    const Metrics<double> gm = rideHeightGains(minus, d.vehicle);
+    const Metrics<double> mp = metricsAt(d, plus, motion(), q), mm = metricsAt(d, minus, motion(), q);
+    const Metrics<double> gp = gainsAt(d, plus, motion()), gm = gainsAt(d, minus, motion());
     for (int i = 0; i < kMetricCount; ++i) {
-      if (!mj.defined[i]) continue;
-      const double fd = (mp.values[i] - mm.values[i]) / (2 * step);
-      EXPECT_NEAR(mj.values[i].v[c], fd, 2e-5 * (1.0 + std::abs(fd))) << kMetricInfo[i].name << " d/d coordinate " << c;
-      const double fd_gain = (gp.values[i] - gm.values[i]) / (2 * step);
-      EXPECT_NEAR(gj.values[i].v[c], fd_gain, 2e-5 * (1.0 + std::abs(fd_gain)))
-          << kMetricInfo[i].name << " gain d/d coordinate " << c;
+      if (mj.defined[i]) {
+        const double fd = (mp.values[i] - mm.values[i]) / (2 * step);
+        EXPECT_NEAR(mj.values[i].v[c], fd, 2e-5 * (1.0 + std::abs(fd))) << kMetricInfo[i].name << " d/d coordinate " << c;
+      }
+      if (gj.defined[i]) {
+        const double fd = (gp.values[i] - gm.values[i]) / (2 * step);
+        EXPECT_NEAR(gj.values[i].v[c], fd, 2e-5 * (1.0 + std::abs(fd))) << kMetricInfo[i].name << " gain d/d coordinate " << c;
+      }
     }
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, Derivatives,
-                         ::testing::Values("fsae_baseline", "fsae_improved", "rear_inboard_drive", "fsae_baseline_iso_mm"));
+                         ::testing::Values(Case{"fsae_baseline", Motion::Heave}, Case{"fsae_improved", Motion::Heave},
+                                           Case{"rear_inboard_drive", Motion::Heave}, Case{"fsae_baseline_iso_mm", Motion::Heave},
+                                           Case{"fsae_baseline", Motion::Steer}, Case{"fsae_baseline", Motion::Roll},
+                                           Case{"rear_inboard_drive", Motion::Roll}),
+                         caseName);
 
 }  // namespace
 }  // namespace slasim

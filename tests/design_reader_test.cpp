@@ -77,6 +77,7 @@ TEST(DesignReader, DefaultsAsStated) {
   const Design rear = designOfEdit([](json& j) {
     j["vehicle"]["axle"] = "rear";
     j["vehicle"].erase("drive");
+    j.erase("steering");
     j["units"] = "mm";
     j.erase("analysis");
   });
@@ -115,7 +116,7 @@ TEST(DesignReader, WrongTypesAndNonFiniteNumbers) {
                   "hardpoints.upper_outer[1]: must be a number, not null");
   std::string text = baselineText();
   text.replace(text.find("[23.40, 14.85, -0.92]"), 21, "[23.40, 1e999, -0.92]");
-  EXPECT_CONTAINS(errorOf(text), "bad.json: line 8, column 34: number overflow parsing '1e999' (not a finite number)");
+  EXPECT_CONTAINS(errorOf(text), "bad.json: line 9, column 34: number overflow parsing '1e999' (not a finite number)");
 }
 
 TEST(DesignReader, HardPointsNeedThreeCoordinates) {

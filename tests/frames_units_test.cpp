@@ -8,27 +8,39 @@
 namespace slasim {
 namespace {
 
-TEST(FramesAndUnits, IsoMillimetreCornerMatchesTheInchCorner) {
-  const Analysis in = test::analyzeDesign(test::example("fsae_baseline"));
-  const Analysis mm = test::analyzeDesign(test::example("fsae_baseline_iso_mm"));
+// How a value of quantity q scales from inches to millimetres (angles and ratios do not).
+double scaleOf(Quantity q) { return q == Quantity::Length ? 25.4 : 1.0; }
+
+void expectScaled(const MotionResult& in, const MotionResult& mm) {
+  const Motion motion = in.sweep.motion;
+  const double variable = scaleOf(info(motion).quantity);
   ASSERT_EQ(in.sweep.positions.size(), mm.sweep.positions.size());
   for (std::size_t k = 0; k < in.sweep.positions.size(); ++k) {
     const SweepPosition& a = in.sweep.positions[k];
     const SweepPosition& b = mm.sweep.positions[k];
-    EXPECT_NEAR(b.travel, 25.4 * a.travel, 1e-9);
+    EXPECT_NEAR(b.at, variable * a.at, 1e-9);
     for (int i = 0; i < kMetricCount; ++i) {
-      ASSERT_EQ(a.metrics.defined[i], b.metrics.defined[i]);
+      ASSERT_EQ(a.metrics.defined[i], b.metrics.defined[i]) << kMetricInfo[i].name;
       if (!a.metrics.defined[i]) continue;
-      const double scale = kMetricInfo[i].quantity == Quantity::Length ? 25.4 : 1.0;
-      EXPECT_NEAR(b.metrics.values[i], scale * a.metrics.values[i], 1e-8 * scale) << kMetricInfo[i].name;
+      const double scale = scaleOf(kMetricInfo[i].quantity);
+      EXPECT_NEAR(b.metrics.values[i], scale * a.metrics.values[i], 1e-8 * scale) << info(motion).name << " " << kMetricInfo[i].name;
     }
   }
   for (int i = 0; i < kMetricCount; ++i) {
+    ASSERT_EQ(in.gains.defined[i], mm.gains.defined[i]) << kMetricInfo[i].name;
     if (!in.gains.defined[i]) continue;
-    // Angle and percent gains are per unit of travel: per mm = per in / 25.4.
-    const double scale = kMetricInfo[i].quantity == Quantity::Length ? 1.0 : 1.0 / 25.4;
-    EXPECT_NEAR(mm.gains.values[i], scale * in.gains.values[i], 1e-9) << kMetricInfo[i].name;
+    // Gains are per unit of the motion variable: per mm = per in / 25.4 in heave.
+    const double scale = scaleOf(kMetricInfo[i].quantity) / variable;
+    EXPECT_NEAR(mm.gains.values[i], scale * in.gains.values[i], 1e-9 * std::max(1.0, scale)) << kMetricInfo[i].name;
   }
+}
+
+TEST(FramesAndUnits, IsoMillimetreCornerMatchesTheInchCorner) {
+  const Analysis in = test::analyzeDesign(test::example("fsae_baseline"));
+  const Analysis mm = test::analyzeDesign(test::example("fsae_baseline_iso_mm"));
+  expectScaled(in.heave, mm.heave);
+  ASSERT_TRUE(in.roll && mm.roll);
+  expectScaled(*in.roll, *mm.roll);
   for (std::size_t k = 0; k < in.cornering.size(); ++k) {
     EXPECT_NEAR(mm.cornering[k].roll_angle, in.cornering[k].roll_angle, 1e-9);
     EXPECT_NEAR(mm.cornering[k].lateral, 25.4 * in.cornering[k].lateral, 1e-7);

@@ -22,10 +22,10 @@ TEST_P(Invariants, RigidLinksAndKnuckleHoldAtEveryPosition) {
   const Analysis a = test::analyzeDesign(d);
   const HardPoints<double>& h = d.hardpoints;
   const double tol = 1e-9 * (d.units == Units::Millimetre ? 25.4 : 1.0);
-  ASSERT_TRUE(a.sweep.complete());
-  for (const SweepPosition& s : a.sweep.positions) {
-    const Pose<double>& p = s.pose;
-    SCOPED_TRACE(s.travel);
+  ASSERT_TRUE(a.heave.sweep.complete());
+  for (const SweepPosition& s : a.heave.sweep.positions) {
+    const Pose<double>& p = s.pose();
+    SCOPED_TRACE(s.at);
     // Arms: outer joints keep their distances to both inner pivots.
     EXPECT_NEAR(dist(p.upper_outer, h[P::UpperFrontInner]), dist(h[P::UpperOuter], h[P::UpperFrontInner]), tol);
     EXPECT_NEAR(dist(p.upper_outer, h[P::UpperRearInner]), dist(h[P::UpperOuter], h[P::UpperRearInner]), tol);
@@ -50,8 +50,8 @@ TEST_P(Invariants, RigidLinksAndKnuckleHoldAtEveryPosition) {
     const V tangent = cross(p.spin_axis, normalized(p.contact - p.wheel_center));
     EXPECT_NEAR(tangent.y, 0.0, 1e-12);
     // Exactly at its travel.
-    EXPECT_NEAR(p.contact.y - h[P::ContactPatch].y, s.travel, tol);
-    EXPECT_NEAR(p.travel, s.travel, tol);
+    EXPECT_NEAR(p.contact.y - h[P::ContactPatch].y, s.at, tol);
+    EXPECT_NEAR(p.travel, s.at, tol);
     for (int i = 0; i < kMetricCount; ++i)
       if (s.metrics.defined[i]) {
         EXPECT_TRUE(std::isfinite(s.metrics.values[i]));
@@ -61,13 +61,13 @@ TEST_P(Invariants, RigidLinksAndKnuckleHoldAtEveryPosition) {
 
 TEST_P(Invariants, BranchIsContinuousWithTheDesign) {
   const Analysis a = test::analyzeDesign(test::example(GetParam()));
-  const auto& ps = a.sweep.positions;
-  const double step = ps[1].travel - ps[0].travel;
+  const auto& ps = a.heave.sweep.positions;
+  const double step = ps[1].at - ps[0].at;
   for (std::size_t i = 1; i < ps.size(); ++i) {
-    EXPECT_LT(dist(ps[i].pose.upper_outer, ps[i - 1].pose.upper_outer), 3.0 * step);
-    EXPECT_LT(dist(ps[i].pose.tie_rod_outer, ps[i - 1].pose.tie_rod_outer), 3.0 * step);
+    EXPECT_LT(dist(ps[i].pose().upper_outer, ps[i - 1].pose().upper_outer), 3.0 * step);
+    EXPECT_LT(dist(ps[i].pose().tie_rod_outer, ps[i - 1].pose().tie_rod_outer), 3.0 * step);
   }
-  EXPECT_NEAR(dist(ps[a.sweep.ride_index].pose.upper_outer, a.corner.design[P::UpperOuter]), 0.0, 1e-12 * 600);
+  EXPECT_NEAR(dist(ps[a.heave.sweep.ride_index].pose().upper_outer, a.corner.design[P::UpperOuter]), 0.0, 1e-12 * 600);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, Invariants,
@@ -78,24 +78,24 @@ TEST(Binding, UnreachableTravelEndsTheSweepAtTheBindingTravel) {
   d.analysis.travel = 20000.0;  // the seed's "10,000 inches of travel" each way
   d.analysis.steps = 25;
   const Analysis a = test::analyzeDesign(d);
-  ASSERT_FALSE(a.sweep.complete());
-  ASSERT_TRUE(a.sweep.jounce_limit && a.sweep.rebound_limit);
-  const SweepLimit& up = *a.sweep.jounce_limit;
-  const SweepLimit& down = *a.sweep.rebound_limit;
-  EXPECT_EQ(up.requested, 400.0);
-  EXPECT_EQ(down.requested, -400.0);
-  EXPECT_NE(up.solution.reach, Reach::Ok);
+  ASSERT_FALSE(a.heave.sweep.complete());
+  ASSERT_TRUE(a.heave.sweep.high_limit && a.heave.sweep.low_limit);
+  const SweepLimit& up = *a.heave.sweep.high_limit;
+  const SweepLimit& down = *a.heave.sweep.low_limit;
+  EXPECT_EQ(up.requested, 10000.0);  // the end asked for
+  EXPECT_EQ(down.requested, -10000.0);
+  EXPECT_NE(up.reach, Reach::Ok);
   // The binding travels are real numbers of sensible size, beyond every position kept.
-  EXPECT_TRUE(std::isfinite(up.solution.travel));
-  EXPECT_TRUE(std::isfinite(down.solution.travel));
-  EXPECT_GT(up.solution.travel, 0.5);
-  EXPECT_LT(up.solution.travel, 30.0);
-  EXPECT_LT(down.solution.travel, -0.5);
-  EXPECT_GT(down.solution.travel, -30.0);
-  EXPECT_EQ(a.sweep.positions.size(), 1u);  // the first step (400 in) is already out of reach
+  EXPECT_TRUE(std::isfinite(up.reached));
+  EXPECT_TRUE(std::isfinite(down.reached));
+  EXPECT_GT(up.reached, 0.5);
+  EXPECT_LT(up.reached, 30.0);
+  EXPECT_LT(down.reached, -0.5);
+  EXPECT_GT(down.reached, -30.0);
+  EXPECT_EQ(a.heave.sweep.positions.size(), 1u);  // the first step (400 in) is already out of reach
   // Just short of the binding travel the linkage still assembles; just beyond it does not.
   const TravelSolver solver(a.corner);
-  const double limit = up.solution.travel;
+  const double limit = up.reached;
   EXPECT_EQ(solver.solve(limit - 1e-3, solver.rideHeight(), 0.0).reach, Reach::Ok);
   EXPECT_NE(solver.solve(limit + 1e-3, solver.rideHeight(), 0.0).reach, Reach::Ok);
 }
@@ -107,10 +107,10 @@ TEST(Binding, ASweepThatBindsPartWayKeepsThePositionsThatAssemble) {
   d.analysis.travel = 2.0 * (limit + 0.5);
   d.analysis.steps = 40;
   const Analysis a = test::analyzeDesign(d);
-  ASSERT_TRUE(a.sweep.jounce_limit);
-  EXPECT_NEAR(a.sweep.jounce_limit->solution.travel, limit, 1e-6);
-  EXPECT_GT(a.sweep.positions.size(), 41u);
-  EXPECT_LE(a.sweep.positions.back().travel, limit);
+  ASSERT_TRUE(a.heave.sweep.high_limit);
+  EXPECT_NEAR(a.heave.sweep.high_limit->reached, limit, 1e-6);
+  EXPECT_GT(a.heave.sweep.positions.size(), 41u);
+  EXPECT_LE(a.heave.sweep.positions.back().at, limit);
 }
 
 }  // namespace
@@ -141,19 +141,19 @@ TEST(Robustness, ScatteredDesignsNeverYieldNaN) {
       continue;
     }
     const Analysis a = test::analyzeDesign(d);
-    if (a.sweep.complete()) ++complete; else ++bound;
-    for (const auto* limit : {&a.sweep.rebound_limit, &a.sweep.jounce_limit})
+    if (a.heave.sweep.complete()) ++complete; else ++bound;
+    for (const auto* limit : {&a.heave.sweep.low_limit, &a.heave.sweep.high_limit})
       if (*limit) {
-        EXPECT_TRUE(std::isfinite((*limit)->solution.travel));
+        EXPECT_TRUE(std::isfinite((*limit)->reached));
       }
-    for (const SweepPosition& p : a.sweep.positions)
+    for (const SweepPosition& p : a.heave.sweep.positions)
       for (int i = 0; i < kMetricCount; ++i)
         if (p.metrics.defined[i]) {
           EXPECT_TRUE(std::isfinite(p.metrics.values[i]));
         }
     for (int i = 0; i < kMetricCount; ++i)
-      if (a.gains.defined[i]) {
-        EXPECT_TRUE(std::isfinite(a.gains.values[i]));
+      if (a.heave.gains.defined[i]) {
+        EXPECT_TRUE(std::isfinite(a.heave.gains.values[i]));
       }
   }
   EXPECT_GT(complete, 0);

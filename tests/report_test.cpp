@@ -72,10 +72,10 @@ void expectCurveMatches(const pugi::xml_document& doc, const std::string& id, co
   });
   ASSERT_TRUE(path) << id << " " << series;
   const auto points = pathPoints(path.attribute("d").value());
-  ASSERT_EQ(points.size(), a.sweep.positions.size()) << id;
+  ASSERT_EQ(points.size(), a.heave.sweep.positions.size()) << id;
   for (std::size_t k = 0; k < points.size(); ++k) {
-    const SweepPosition& p = a.sweep.positions[k];
-    EXPECT_NEAR(points[k].first, axes.px(p.travel), 1.0) << id << " position " << k;
+    const SweepPosition& p = a.heave.sweep.positions[k];
+    EXPECT_NEAR(points[k].first, axes.px(p.at), 1.0) << id << " position " << k;
     EXPECT_NEAR(points[k].second, axes.py(p.metrics[m]), 1.0) << id << " position " << k;
   }
 }

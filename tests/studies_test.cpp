@@ -14,7 +14,7 @@ namespace {
 // the evaluator the studies use.
 double reanalysed(const Design& d, const StatisticRef& s) {
   const Analysis a = test::analyzeDesign(d);
-  EXPECT_TRUE(a.sweep.complete());
+  EXPECT_TRUE(a.heave.sweep.complete());
   return a.statistic(s.metric, s.statistic).value_or(NAN);
 }
 
@@ -23,8 +23,8 @@ class StudiesJacobian : public ::testing::TestWithParam<const char*> {};
 TEST_P(StudiesJacobian, EveryEntryMatchesACentralDifferenceOfTheReanalysedDesign) {
   const Design d = test::example(GetParam());
   std::vector<StatisticRef> stats = defaultStatistics(d.vehicle);
-  stats.push_back({Metric::Toe, Statistic::Slope});
-  stats.push_back({Metric::Camber, Statistic::Max});
+  stats.push_back({Motion::Heave, Metric::Toe, Statistic::Slope});
+  stats.push_back({Motion::Heave, Metric::Camber, Statistic::Max});
   const std::optional<Sensitivity> s = sensitivity(d, stats);
   ASSERT_TRUE(s);
   ASSERT_EQ(s->coordinates.size(), 30u);
@@ -95,7 +95,7 @@ TEST(Tolerance, IdenticalForTheSameSeedWhateverTheThreadCount) {
 
 TEST(Tolerance, SamplesThatCannotAssembleAreCountedNotDropped) {
   const Design d = test::example("fsae_baseline");
-  const std::vector<StatisticRef> stats = {{Metric::Camber, Statistic::Static}, {Metric::Toe, Statistic::MaxAbsChange}};
+  const std::vector<StatisticRef> stats = {{Motion::Heave, Metric::Camber, Statistic::Static}, {Motion::Heave, Metric::Toe, Statistic::MaxAbsChange}};
   ToleranceSpec s = spec(0.0, 500, 2);
   // The lower outer joint anywhere from just off its own pivot axis (x = 4.62) to far outboard:
   // an arm too short to swing through +-2 in of travel, some of the time.
@@ -110,7 +110,7 @@ TEST(Tolerance, SamplesThatCannotAssembleAreCountedNotDropped) {
 
 TEST(Scan, RowsAreTheReanalysedDesignsAndFailuresAreKeptApart) {
   const Design d = test::example("fsae_baseline");
-  const std::vector<StatisticRef> stats = {{Metric::RollCenterHeight, Statistic::Static}, {Metric::Camber, Statistic::Gain}};
+  const std::vector<StatisticRef> stats = {{Motion::Heave, Metric::RollCenterHeight, Statistic::Static}, {Motion::Heave, Metric::Camber, Statistic::Gain}};
   const std::vector<ScanRow> rows = scan(d, stats, HardPoint::LowerOuter, 1, 4.0, 6.0, 4);
   ASSERT_EQ(rows.size(), 5u);
   for (const ScanRow& r : rows) {
@@ -148,7 +148,7 @@ TEST(Tolerance, PerPointTolerancesPerturbOnlyTheirCoordinates) {
     ToleranceSpec s;
     s.tolerance = io::readTolerances(0.0, path);
     s.samples = 4000;
-    const std::vector<StatisticRef> stats = {{Metric::Toe, Statistic::Gain}, {Metric::Camber, Statistic::Gain}};
+    const std::vector<StatisticRef> stats = {{Motion::Heave, Metric::Toe, Statistic::Gain}, {Motion::Heave, Metric::Camber, Statistic::Gain}};
     const ToleranceResult r = toleranceStudy(d, stats, s);
     const std::optional<Sensitivity> j = sensitivity(d, stats);
     ASSERT_TRUE(j);

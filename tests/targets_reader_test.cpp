@@ -83,7 +83,7 @@ TEST(TargetsReader, LinkedPointsMoveTogether) {
 
 TEST(TargetsReader, UnknownNames) {
   EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][0]["metric"] = "camber_gain"; }),
-                  "targets[0].metric: unknown metric \"camber_gain\"");
+                  "targets[0].metric: unknown heave metric \"camber_gain\"");
   EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][0]["statistic"] = "mean"; }),
                   "targets[0].statistic: \"mean\" is not one of");
   EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][0]["point"] = "upper_ball"; }),
@@ -100,7 +100,7 @@ TEST(TargetsReader, BoundsAndWindows) {
   EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][1]["window"] = {-1.0, 3.0}; }),
                   "targets[1].window: [-1, 3] lies outside the travel [-2, 2] in");
   EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][1]["window"] = {1.0, -1.0}; }),
-                  "targets[1].window: from 1 must be less than to -1");
+                  "targets[1].window: from 1 must not be greater than to -1");
   EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][0]["range"] = -1.0; }), "variables[0].range: must be positive");
   EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][0]["min"] = 1.0; }), "variables[0]: give either range or min and max");
   EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][0].erase("tolerance"); }), "targets[0].tolerance: missing");

@@ -14,12 +14,12 @@ inline std::string examplePath(const std::string& name) {
 
 inline Design example(const std::string& name) { return io::readDesign(examplePath(name)); }
 
-inline Analysis analyzeDesign(const Design& d) { return analyze(d.hardpoints, d.vehicle, d.analysis); }
+inline Analysis analyzeDesign(const Design& d) { return analyze(d); }
 
 // The sweep position at `travel` (the sweeps of the examples hit it exactly).
 inline const SweepPosition& at(const Analysis& a, double travel) {
-  for (const SweepPosition& p : a.sweep.positions)
-    if (std::abs(p.travel - travel) < 1e-9) return p;
+  for (const SweepPosition& p : a.heave.sweep.positions)
+    if (std::abs(p.at - travel) < 1e-9) return p;
   throw std::runtime_error("no sweep position at that travel");
 }
 

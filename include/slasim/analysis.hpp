@@ -1,6 +1,9 @@
-// One call that analyses a design: the sweep, the ride-height gains, the cornering roll centre.
+// One call that analyses a design: every motion it has (heave; steer with a steering block;
+// roll), each with its ride-position gains, and the seed's cornering roll centre.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "slasim/corner.hpp"
@@ -10,20 +13,65 @@
 
 namespace slasim {
 
-struct Analysis {
-  Corner<double> corner;
+// A motion's sweep and the exact derivatives of its metrics at its ride position.
+struct MotionResult {
   Sweep sweep;
-  Metrics<double> gains;  // d metric / d travel at ride height (exact)
-  std::vector<CorneringRollCenter> cornering;
+  Metrics<double> gains;
 
-  const Metrics<double>& ride() const { return sweep.positions[sweep.ride_index].metrics; }
-  std::optional<double> statistic(Metric m, Statistic s,
-                                  const std::optional<TravelWindow>& window = std::nullopt) const {
+  bool complete() const { return sweep.complete() && !sweep.positions.empty(); }
+  std::optional<double> statistic(Metric m, Statistic s, const std::optional<Window>& window = std::nullopt) const {
     return slasim::statistic(sweep, gains, m, s, window);
   }
 };
 
-// The hard points must have passed checkGeometry().
-Analysis analyze(const HardPoints<double>& hardpoints, const Vehicle& vehicle, const AnalysisSettings& settings);
+struct AnalyzeOptions {
+  double rack = 0.0;           // the rack displacement held in the heave sweep (the design's side)
+  unsigned motions = kHeave | kSteer | kRoll;  // which motions to run (those the design has)
+};
+
+struct Analysis {
+  Corner<double> corner;
+  MotionResult heave;
+  std::optional<MotionResult> steer;  // with a steering block
+  std::optional<MotionResult> roll;
+  std::vector<CorneringRollCenter> cornering;
+
+  const Metrics<double>& ride() const { return heave.sweep.ride().metrics; }
+  const MotionResult* motion(Motion m) const;
+  std::optional<double> statistic(Motion motion, Metric m, Statistic s, const std::optional<Window>& window = std::nullopt) const;
+  std::optional<double> statistic(Metric m, Statistic s, const std::optional<Window>& window = std::nullopt) const {
+    return statistic(Motion::Heave, m, s, window);
+  }
+};
+
+// One named summary number: the exact gains and the axle's coefficients (roll camber, roll
+// stiffness, Ackermann at full lock, steering ratio), with its unit.
+struct SummaryItem {
+  std::string name;   // JSON key: "camber_gain", "roll_camber", ...
+  std::string label;  // for people
+  std::string unit;
+  std::optional<double> value;  // empty: undefined (null)
+};
+
+// Every summary number of an analysis, in a fixed order.
+std::vector<SummaryItem> summaryItems(const Design& design, const Analysis& analysis);
+
+// The parameters of the design's motions (vehicle, the rack of the heave sweep).
+MotionParams motionParams(const Design& design, double rack = 0.0);
+
+// The rack of the left corner model for a rack displacement of the design's own corner: a
+// right-hand corner at rack r is the left corner at rack -r.
+double modelRack(const Design& design, double rack);
+
+// A motion's sweep of the design's corner (heave at `rack`, the design's side); empty and
+// incomplete when the design does not have the motion.
+Sweep sweepOf(Motion motion, const Corner<double>& corner, const Design& design, double rack = 0.0);
+
+// The values of the motion variable at which a complete sweep of the motion has positions.
+std::vector<double> motionValues(Motion motion, const Design& design);
+
+// The design's hard points must have passed checkGeometry(). Each motion's sweep may be
+// incomplete (it binds): see MotionResult::complete().
+Analysis analyze(const Design& design, const AnalyzeOptions& options = {});
 
 }  // namespace slasim

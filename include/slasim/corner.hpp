@@ -1,14 +1,57 @@
 // Corner<T>: the fixed model of one SLA corner, derived once from its hard points.
 //
 // It holds what never changes while the suspension moves: the arms' rotation circles, the
-// link lengths, the assembly branches of the design position, and the wheel centre and spin
-// axis in the knuckle's own frame. What a solve writes lives in Pose<T> (pose.hpp).
+// link lengths, the assembly branches of the design position, the wheel centre and spin axis
+// in the knuckle's own frame, and (with a spring linkage) the rod, rocker, spring and bar.
+// What a solve writes lives in Pose<T> (pose.hpp).
 #pragma once
 
+#include <optional>
+
+#include "slasim/constants.hpp"
 #include "slasim/geometry.hpp"
 #include "slasim/hardpoints.hpp"
 
 namespace slasim {
+
+// How the design gives the wheel's spin axis at ride height.
+enum class WheelForm {
+  ContactPatch,  // by the contact patch below the wheel centre: zero static toe (the seed's form)
+  Spindle,       // by a second point on the spin axis, inboard of the wheel centre (Lotus' form)
+  Angles,        // by static camber and toe angles
+};
+
+struct WheelSetting {
+  WheelForm form = WheelForm::ContactPatch;
+  double static_camber = 0.0;  // deg, ISO sign (WheelForm::Angles only)
+  double static_toe = 0.0;     // deg, toe-in positive (WheelForm::Angles only)
+};
+
+// The body a rod (or a direct-acting spring) is mounted on.
+enum class Body { LowerArm, UpperArm, Upright };
+
+enum class ActuationKind {
+  None,
+  Rocker,  // a pushrod or pullrod turns a rocker (bell crank), which works the spring
+  Direct,  // the spring runs from a point on an arm or the upright straight to the chassis
+};
+
+// What the spring linkage consists of; its points are hard points (RodOuter ... BarAxisB).
+struct ActuationLayout {
+  ActuationKind kind = ActuationKind::None;
+  Body body = Body::LowerArm;    // what the rod (or direct spring) is mounted on
+  bool bar = false;              // an anti-roll bar, driven by a drop link from the rocker
+  std::optional<double> rate;    // spring rate, force per length unit (lbf/in, N/mm)
+  double preload = 0.0;          // spring force at the design position, positive in compression
+  std::optional<double> bar_rate;  // bar torsional rate, moment per degree of twist
+
+  bool has() const { return kind != ActuationKind::None; }
+};
+
+struct CornerLayout {
+  WheelSetting wheel;
+  ActuationLayout actuation;
+};
 
 // Orthonormal frame of the knuckle from its three joints: e1 along the steering axis
 // (lower -> upper outer joint), e2 toward the tie rod outer joint, e3 = e1 x e2.
@@ -26,32 +69,54 @@ struct KnuckleFrame {
     return f;
   }
 
-  Vec3<T> toLocal(const Vec3<T>& p) const {
-    const Vec3<T> d = p - origin;
-    return {dot(d, e1), dot(d, e2), dot(d, e3)};
-  }
+  Vec3<T> toLocal(const Vec3<T>& p) const { return directionToLocal(p - origin); }
+  Vec3<T> directionToLocal(const Vec3<T>& d) const { return {dot(d, e1), dot(d, e2), dot(d, e3)}; }
   Vec3<T> pointFromLocal(const Vec3<T>& l) const { return origin + e1 * l.x + e2 * l.y + e3 * l.z; }
   Vec3<T> directionFromLocal(const Vec3<T>& l) const { return e1 * l.x + e2 * l.y + e3 * l.z; }
+};
+
+// The spring linkage of a corner, fixed part.
+template <typename T>
+struct Actuation {
+  ActuationLayout layout;
+  // The rod's (or direct spring's) outer point: on a circle about its arm's pivot axis,
+  // oriented like that arm's circle (LowerArm, UpperArm), or fixed in the knuckle (Upright).
+  Circle<T> outer_circle;
+  Vec3<T> outer_local;
+  T rod_length;
+  Circle<T> rocker_rod;     // the rod's rocker end about the rocker axis; angle > 0 right-handed
+  int rocker_branch = 1;
+  Circle<T> rocker_spring;  // the spring's rocker end about the rocker axis
+  Circle<T> rocker_bar;     // the drop link's rocker end about the rocker axis
+  Vec3<T> spring_chassis;
+  T spring_length;          // at the design position
+  Circle<T> bar_arm;        // the bar arm's end about the bar axis; angle > 0 right-handed
+  T drop_link_length;
+  int bar_branch = 1;
 };
 
 template <typename T>
 struct Corner {
   HardPoints<T> design;      // the ride-height hard points, slasim frame
+  CornerLayout layout;
   Circle<T> lower_circle;    // lower outer joint about the lower pivot axis; angle > 0 lifts it
   Circle<T> upper_circle;    // upper outer joint about the upper pivot axis
   T kingpin_length;          // |upper_outer - lower_outer|
+  T inverse_kingpin_length;
   T tie_rod_length;          // |tie_rod_outer - tie_rod_inner|
   // The steering arm: the tie rod outer joint turns about the steering axis on a circle whose
   // centre lies `steering_arm_along` up the axis from the lower outer joint.
   T steering_arm_along;
   T steering_arm_radius;
+  T inverse_steering_arm_radius;
   int upper_branch = 1;      // circle-sphere solution side of the design position
   int tie_rod_branch = 1;    // circle-sphere solution side of the design position
   Vec3<T> wheel_center_local;  // wheel centre in the knuckle frame
   Vec3<T> spin_axis_local;     // spin axis (unit, outboard) in the knuckle frame
-  T tyre_radius;               // loaded radius |wheel_center - contact_patch|
-  Vec3<T> ride_spin_axis;      // s0 = unit((W0 - C0) x z): zero static toe
-  Vec3<T> ride_contact;        // contact point at ride height (= contact_patch for valid designs)
+  T tyre_radius;               // loaded radius: wheel centre to the lowest point of the wheel
+  Vec3<T> ride_spin_axis;      // s0, unit, outboard
+  Vec3<T> ride_contact;        // the lowest point of the wheel at ride height
+  std::optional<Actuation<T>> actuation;
 };
 
 // The circle the tie rod outer joint can turn on about the steering axis, for a knuckle whose
@@ -65,21 +130,44 @@ Circle<T> steeringArmCircle(const Corner<T>& c, const Vec3<T>& lower_outer, cons
   return circle;  // u, v unused: circleSphere() needs only centre, normal and radius
 }
 
+// The side of the circle-sphere solution that `point` lies on (+1 or -1).
+template <typename T>
+int branchOf(const Circle<T>& circle, const Vec3<T>& sphere_centre, const T& radius, const Vec3<T>& point) {
+  const CircleSphereSetup<T> s = circleSphereSetup(circle, sphere_centre, radius);
+  return value(dot(point - s.foot, s.across)) >= 0.0 ? 1 : -1;
+}
+
+// The spin axis at ride height, unit and outboard, as the wheel setting gives it.
+template <typename T>
+Vec3<T> rideSpinAxis(const HardPoints<T>& hp, const WheelSetting& wheel) {
+  using P = HardPoint;
+  switch (wheel.form) {
+    case WheelForm::Spindle: return normalized(hp[P::WheelCenter] - hp[P::Spindle]);
+    case WheelForm::Angles: {
+      const double c = wheel.static_camber * kRadiansPerDegree, t = wheel.static_toe * kRadiansPerDegree;
+      return Vec3<T>::of(std::cos(c) * std::cos(t), -std::sin(c), std::cos(c) * std::sin(t));
+    }
+    case WheelForm::ContactPatch: break;
+  }
+  // s0 = unit((W0 - C0) x z): perpendicular to the fore-aft axis, zero static toe.
+  return normalized(cross(hp[P::WheelCenter] - hp[P::ContactPatch], Vec3<T>::of(0, 0, 1)));
+}
+
 // Builds the model. The hard points must have passed checkLinkage() (design.hpp).
 template <typename T>
-Corner<T> makeCorner(const HardPoints<T>& hp) {
+Corner<T> makeCorner(const HardPoints<T>& hp, const CornerLayout& layout = {}) {
   using P = HardPoint;
+  using std::sqrt;
   Corner<T> c;
   c.design = hp;
+  c.layout = layout;
   const Vec3<T>& lower_outer = hp[P::LowerOuter];
   const Vec3<T>& upper_outer = hp[P::UpperOuter];
   const Vec3<T>& tie_rod_outer = hp[P::TieRodOuter];
 
   c.lower_circle = rotationCircle(hp[P::LowerRearInner], hp[P::LowerFrontInner], lower_outer);
-  if (value(c.lower_circle.v.y) < 0.0) {  // orient so that a positive angle is jounce-ward
-    c.lower_circle.normal = -c.lower_circle.normal;
-    c.lower_circle.v = -c.lower_circle.v;
-  }
+  const bool flip_lower = value(c.lower_circle.v.y) < 0.0;  // orient so that a positive angle is jounce-ward
+  if (flip_lower) c.lower_circle = c.lower_circle.reversed();
   c.upper_circle = rotationCircle(hp[P::UpperRearInner], hp[P::UpperFrontInner], upper_outer);
 
   c.kingpin_length = norm(upper_outer - lower_outer);
@@ -87,21 +175,51 @@ Corner<T> makeCorner(const HardPoints<T>& hp) {
   const Vec3<T> axis = normalized(upper_outer - lower_outer);
   c.steering_arm_along = dot(tie_rod_outer - lower_outer, axis);
   c.steering_arm_radius = norm(tie_rod_outer - lower_outer - axis * c.steering_arm_along);
+  c.inverse_kingpin_length = constant<T>(1) / c.kingpin_length;
+  c.inverse_steering_arm_radius = constant<T>(1) / c.steering_arm_radius;
+  c.upper_branch = branchOf(c.upper_circle, lower_outer, c.kingpin_length, upper_outer);
+  c.tie_rod_branch = branchOf(steeringArmCircle(c, lower_outer, axis), hp[P::TieRodInner], c.tie_rod_length, tie_rod_outer);
 
-  const CircleSphereSetup<T> s = circleSphereSetup(c.upper_circle, lower_outer, c.kingpin_length);
-  c.upper_branch = value(dot(upper_outer - s.foot, s.across)) >= 0.0 ? 1 : -1;
-  const CircleSphereSetup<T> t = circleSphereSetup(steeringArmCircle(c, lower_outer, axis), hp[P::TieRodInner], c.tie_rod_length);
-  c.tie_rod_branch = value(dot(tie_rod_outer - t.foot, t.across)) >= 0.0 ? 1 : -1;
-
-  const Vec3<T> radius_vector = hp[P::WheelCenter] - hp[P::ContactPatch];
-  c.tyre_radius = norm(radius_vector);
-  c.ride_spin_axis = normalized(cross(radius_vector, Vec3<T>::of(0, 0, 1)));
+  c.ride_spin_axis = rideSpinAxis(hp, layout.wheel);
+  const Vec3<T>& wheel = hp[P::WheelCenter];
+  const T level = sqrt(constant<T>(1) - c.ride_spin_axis.y * c.ride_spin_axis.y);  // cos(camber)
+  // The contact patch form measures the radius; the others put the lowest point on y = 0.
+  c.tyre_radius = layout.wheel.form == WheelForm::ContactPatch ? norm(wheel - hp[P::ContactPatch]) : wheel.y / level;
   const KnuckleFrame<T> frame = KnuckleFrame<T>::through(lower_outer, upper_outer, tie_rod_outer);
-  c.wheel_center_local = frame.toLocal(hp[P::WheelCenter]);
-  c.spin_axis_local = {dot(c.ride_spin_axis, frame.e1), dot(c.ride_spin_axis, frame.e2),
-                       dot(c.ride_spin_axis, frame.e3)};
-  c.ride_contact = hp[P::WheelCenter] +
-                   normalized(Vec3<T>::of(0, -1, 0) + c.ride_spin_axis * c.ride_spin_axis.y) * c.tyre_radius;
+  c.wheel_center_local = frame.toLocal(wheel);
+  c.spin_axis_local = frame.directionToLocal(c.ride_spin_axis);
+  c.ride_contact = wheel + normalized(Vec3<T>::of(0, -1, 0) + c.ride_spin_axis * c.ride_spin_axis.y) * c.tyre_radius;
+
+  const ActuationLayout& al = layout.actuation;
+  if (al.has()) {
+    Actuation<T> a;
+    a.layout = al;
+    const P outer = al.kind == ActuationKind::Rocker ? P::RodOuter : P::SpringOuter;
+    if (al.body == Body::LowerArm) {
+      a.outer_circle = rotationCircle(hp[P::LowerRearInner], hp[P::LowerFrontInner], hp[outer]);
+      if (flip_lower) a.outer_circle = a.outer_circle.reversed();
+    } else if (al.body == Body::UpperArm) {
+      a.outer_circle = rotationCircle(hp[P::UpperRearInner], hp[P::UpperFrontInner], hp[outer]);
+    }
+    a.outer_local = frame.toLocal(hp[outer]);
+    a.spring_chassis = hp[P::SpringChassis];
+    if (al.kind == ActuationKind::Rocker) {
+      a.rod_length = norm(hp[P::RodInner] - hp[P::RodOuter]);
+      a.rocker_rod = rotationCircle(hp[P::RockerAxisA], hp[P::RockerAxisB], hp[P::RodInner]);
+      a.rocker_branch = branchOf(a.rocker_rod, hp[P::RodOuter], a.rod_length, hp[P::RodInner]);
+      a.rocker_spring = rotationCircle(hp[P::RockerAxisA], hp[P::RockerAxisB], hp[P::SpringRocker]);
+      a.spring_length = norm(hp[P::SpringRocker] - hp[P::SpringChassis]);
+      if (al.bar) {
+        a.rocker_bar = rotationCircle(hp[P::RockerAxisA], hp[P::RockerAxisB], hp[P::BarRocker]);
+        a.bar_arm = rotationCircle(hp[P::BarAxisA], hp[P::BarAxisB], hp[P::BarArmEnd]);
+        a.drop_link_length = norm(hp[P::BarArmEnd] - hp[P::BarRocker]);
+        a.bar_branch = branchOf(a.bar_arm, hp[P::BarRocker], a.drop_link_length, hp[P::BarArmEnd]);
+      }
+    } else {
+      a.spring_length = norm(hp[P::SpringOuter] - hp[P::SpringChassis]);
+    }
+    c.actuation = a;
+  }
   return c;
 }
 

@@ -24,8 +24,19 @@ struct Circle {
   Vec3<T> at(const T& angle) const {
     using std::cos;
     using std::sin;
-    return centre + (u * cos(angle) + v * sin(angle)) * radius;
+    return atCosSin(cos(angle), sin(angle));
   }
+  // The point at the angle whose cosine and sine are given (no trigonometry).
+  Vec3<T> atCosSin(const T& c, const T& s) const { return centre + (u * c + v * s) * radius; }
+  // The cosine and sine of the angle of a point of the circle (or of its projection).
+  void cosSinOf(const Vec3<T>& p, T& c, T& s) const {
+    const Vec3<T> r = p - centre;
+    const T inverse = constant<T>(1) / radius;
+    c = dot(r, u) * inverse;
+    s = dot(r, v) * inverse;
+  }
+  // The same circle turning the other way (normal and v reversed).
+  Circle reversed() const { return {centre, -normal, u, -v, radius}; }
 };
 
 // The circle traced by `point` rotating about the axis through `a` and `b`.
@@ -118,6 +129,17 @@ Homogeneous2<T> join(const Homogeneous2<T>& a, const Homogeneous2<T>& b) {
 template <typename T>
 Homogeneous2<T> point2(const T& x, const T& y) {
   return {x, y, constant<T>(1)};
+}
+
+// Mirror image in the vehicle's centre plane (x -> -x): the right-hand corner's points.
+template <typename T>
+Vec3<T> mirrored(const Vec3<T>& p) {
+  return {-p.x, p.y, p.z};
+}
+
+template <typename T>
+Homogeneous2<T> mirroredX(const Homogeneous2<T>& p) {
+  return {-p.x, p.y, p.w};
 }
 
 // True when the homogeneous point lies farther than `far` from the origin (or at infinity).

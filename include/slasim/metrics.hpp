@@ -1,64 +1,15 @@
-// Metrics<T>: every quantity of SPEC §4 at one pose, written once for any scalar type.
+// Metrics<T>: the values of the metric registry (metric_info.hpp) at one position of a motion,
+// and the corner's own metrics at a pose, written once for any scalar type.
 #pragma once
 
 #include <array>
 #include <cmath>
-#include <optional>
-#include <string_view>
 
-#include "slasim/pose.hpp"
+#include "slasim/metric_info.hpp"
+#include "slasim/rates.hpp"
 #include "slasim/vehicle.hpp"
 
 namespace slasim {
-
-enum class Metric {
-  Camber,
-  Toe,
-  Caster,
-  KingpinInclination,
-  MechanicalTrail,
-  ScrubRadius,
-  SpindleLength,
-  TrackChange,
-  WheelbaseChange,
-  FvsaLength,
-  RollCenterHeight,
-  AntiDive,
-  AntiLift,
-  AntiSquat,
-};
-inline constexpr int kMetricCount = 14;
-
-enum class Quantity { Angle, Length, Percent };
-
-struct MetricInfo {
-  std::string_view name;   // as in files and on the command line
-  std::string_view label;  // for people
-  Quantity quantity;
-};
-
-inline constexpr std::array<MetricInfo, kMetricCount> kMetricInfo = {{
-    {"camber", "camber", Quantity::Angle},
-    {"toe", "toe", Quantity::Angle},
-    {"caster", "caster", Quantity::Angle},
-    {"kingpin_inclination", "kingpin inclination", Quantity::Angle},
-    {"mechanical_trail", "mechanical trail", Quantity::Length},
-    {"scrub_radius", "scrub radius", Quantity::Length},
-    {"spindle_length", "spindle length", Quantity::Length},
-    {"track_change", "track change", Quantity::Length},
-    {"wheelbase_change", "wheelbase change", Quantity::Length},
-    {"fvsa_length", "FVSA length", Quantity::Length},
-    {"roll_center_height", "roll centre height", Quantity::Length},
-    {"anti_dive", "anti-dive", Quantity::Percent},
-    {"anti_lift", "anti-lift", Quantity::Percent},
-    {"anti_squat", "anti-squat", Quantity::Percent},
-}};
-
-constexpr const MetricInfo& info(Metric m) { return kMetricInfo[static_cast<int>(m)]; }
-std::optional<Metric> metricFromName(std::string_view name);
-
-// Whether a metric applies to this vehicle at all (anti-dive only on a braked front axle, ...).
-bool applies(Metric m, const Vehicle& v);
 
 template <typename T>
 struct Metrics {
@@ -75,18 +26,14 @@ struct Metrics {
     values[static_cast<int>(m)] = v;
     defined[static_cast<int>(m)] = ok && std::isfinite(value(v));
   }
+  void unset(Metric m) { defined[static_cast<int>(m)] = false; }
 };
-
-// A homogeneous point farther than this many length units is treated as at infinity; the
-// metrics that stay finite in that limit (roll-centre height, anti-features) are computed from
-// its direction and do not care.
-inline constexpr double kFarAway = 1e9;
 
 namespace detail {
 
 template <typename T>
 T degrees(const T& radians) {
-  return radians * constant<T>(180.0 / M_PI);
+  return radians * constant<T>(kDegreesPerRadian);
 }
 
 // The front- or side-view trace of plane n.x = d on the plane {axis = at}, as a homogeneous
@@ -101,13 +48,53 @@ Homogeneous2<T> trace(const Plane<T>& p, int first, int second, int axis, const 
 template <typename T>
 bool nearlyZeroComponent(const T& a, const T& b) {
   const double x = value(a), y = value(b);
-  return x * x <= 1e-24 * (x * x + y * y);
+  return x * x <= kNearlyZeroSquared * (x * x + y * y);
+}
+
+// The instant axis of the knuckle (where the two A-arm planes meet) traced on the front-view
+// plane z = at_z: the front-view instant centre, homogeneous (x, y, w).
+template <typename T>
+Homogeneous2<T> frontViewInstantCentre(const Corner<T>& c, const Pose<T>& pose, const T& at_z) {
+  using P = HardPoint;
+  const Plane<T> upper = planeThrough(c.design[P::UpperFrontInner], c.design[P::UpperRearInner], pose.upper_outer);
+  const Plane<T> lower = planeThrough(c.design[P::LowerFrontInner], c.design[P::LowerRearInner], pose.lower_outer);
+  return join(trace(upper, 0, 1, 2, at_z), trace(lower, 0, 1, 2, at_z));
+}
+
+// atan2(y, x), as atan(y / x) where x > 0 (every angle here but in odd geometry): the same
+// value to a rounding, at half the cost of the library's atan2.
+template <typename T>
+T angleOf(const T& y, const T& x) {
+  using std::atan;
+  using std::atan2;
+  return value(x) > 0.0 ? atan(y / x) : atan2(y, x);
+}
+
+// The toe of a spin axis: the heading of the wheel plane's ground line, toe-in positive.
+template <typename T>
+T toeOf(const Vec3<T>& s) {
+  return degrees(angleOf(s.z, s.x));
 }
 
 }  // namespace detail
 
+// Whether a metric applies to this vehicle at all (anti-dive only on a braked front axle, ...);
+// the needs of the spring linkage and steering are decided with the design (design.hpp).
+inline bool appliesToVehicle(Metric m, const Vehicle& v) {
+  switch (info(m).needs) {
+    case Needs::AntiDive: return v.axle == Axle::Front && v.brakes != Reaction::None;
+    case Needs::AntiLift: return v.axle == Axle::Rear && v.brakes != Reaction::None;
+    case Needs::AntiSquat: return v.axle == Axle::Rear && v.drive != Reaction::None;
+    default: return true;
+  }
+}
+
+// The corner's metrics at a pose (the heave metrics; at any rack): camber to anti-squat, the
+// kinematic roll centre, and the spring linkage's metrics. `rates` are the pose's rates for a
+// unit lower-arm angle with the rack held (armRates). Writes into `m` (every other metric
+// undefined), or returns them (cornerMetrics below).
 template <typename T>
-Metrics<T> computeMetrics(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>& pose) {
+void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>& pose, const PoseRates<T>& rates, Metrics<T>& m) {
   using std::asin;
   using std::atan2;
   using detail::degrees;
@@ -117,13 +104,13 @@ Metrics<T> computeMetrics(const Corner<T>& c, const Vehicle& vehicle, const Pose
   const Vec3<T>& w = pose.wheel_center;
   const Vec3<T>& cp = pose.contact;
   const Vec3<T>& s = pose.spin_axis;
-  Metrics<T> m;
+  m.defined.fill(false);
 
   m.set(Metric::Camber, degrees(-asin(s.y)));
-  m.set(Metric::Toe, degrees(atan2(s.z, s.x)));
+  m.set(Metric::Toe, detail::toeOf(s));
   const T rise = q.y - p.y;  // steering axis height; the parametric forms below divide by it
-  m.set(Metric::Caster, degrees(atan2(p.z - q.z, rise)));
-  m.set(Metric::KingpinInclination, degrees(atan2(p.x - q.x, rise)));
+  m.set(Metric::Caster, degrees(detail::angleOf(p.z - q.z, rise)));
+  m.set(Metric::KingpinInclination, degrees(detail::angleOf(p.x - q.x, rise)));
   const bool axis_not_level = !detail::nearlyZeroComponent(rise, c.kingpin_length);
   const Vec3<T> axis = q - p;
   const Vec3<T> ground_hit = p + axis * ((cp.y - p.y) / rise);
@@ -151,6 +138,12 @@ Metrics<T> computeMetrics(const Corner<T>& c, const Vehicle& vehicle, const Pose
   const bool rc_defined = !detail::nearlyZeroComponent(dx, dy);
   m.set(Metric::RollCenterHeight, rc_defined ? -cp.x * dy / dx : constant<T>(0), rc_defined);
 
+  // Kinematic roll centre: the knuckle's material point at C moves at v in heave; the
+  // front-view line through C perpendicular to v crosses the centreline C.x v.x / v.y above C.
+  const Vec3<T> v = rates.knuckleVelocity(pose, cp);
+  const bool krc_defined = !detail::nearlyZeroComponent(v.y, v.x);
+  m.set(Metric::KinematicRollCenterHeight, krc_defined ? cp.x * v.x / v.y : constant<T>(0), krc_defined);
+
   // Anti-features: tan of the side-view angle from the reference point to the SVIC, positive
   // with the SVIC above the reference on the wheelbase side (behind a front wheel).
   const T toward_wheelbase = constant<T>(vehicle.axle == Axle::Front ? -1.0 : 1.0);
@@ -162,22 +155,54 @@ Metrics<T> computeMetrics(const Corner<T>& c, const Vehicle& vehicle, const Pose
     return ok ? dyy / dz : constant<T>(0);
   };
   const T ratio = constant<T>(vehicle.wheelbase / vehicle.cg_height);
-  const T zero = constant<T>(0);
-  for (Metric a : {Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat}) m.set(a, zero, false);
   bool ok = false;
-  if (applies(Metric::AntiDive, vehicle)) {
+  if (appliesToVehicle(Metric::AntiDive, vehicle)) {
     const T t = tan_theta(vehicle.brakes, ok);
     m.set(Metric::AntiDive, t * constant<T>(vehicle.brake_bias_front) * ratio, ok);
   }
-  if (applies(Metric::AntiLift, vehicle)) {
+  if (appliesToVehicle(Metric::AntiLift, vehicle)) {
     const T t = tan_theta(vehicle.brakes, ok);
     m.set(Metric::AntiLift, t * constant<T>(100.0 - vehicle.brake_bias_front) * ratio, ok);
   }
-  if (applies(Metric::AntiSquat, vehicle)) {
+  if (appliesToVehicle(Metric::AntiSquat, vehicle)) {
     const T t = tan_theta(vehicle.drive, ok);
     m.set(Metric::AntiSquat, t * constant<T>(100.0) * ratio, ok);
   }
+
+  if (c.actuation) {
+    const Actuation<T>& a = *c.actuation;
+    const ActuationPose<T>& sp = pose.actuation;
+    const T spring_travel = a.spring_length - sp.spring_length;  // positive in compression
+    m.set(Metric::SpringLength, sp.spring_length);
+    m.set(Metric::SpringTravel, spring_travel);
+    if (a.layout.kind == ActuationKind::Rocker) m.set(Metric::RockerAngle, degrees(atan2(sp.rocker_sin, sp.rocker_cos)));
+    // Spring per wheel: d spring_travel / d travel = -(d length / d angle) / (d travel / d angle).
+    const T travel_rate = travelRate(c, pose, rates);
+    const T ratio_now = -rates.spring_rate / travel_rate;
+    m.set(Metric::MotionRatio, ratio_now);
+    if (a.layout.rate) {
+      // Virtual work: wheel force = spring force x motion ratio; its derivative in travel
+      // needs d motion_ratio / d travel, from the second derivatives.
+      const PoseAccelerations<T> acc = armAccelerations(c, pose, rates);
+      const T ratio_change = -(acc.spring_acceleration * travel_rate - rates.spring_rate * acc.travel_acceleration) /
+                             (travel_rate * travel_rate * travel_rate);
+      const T k = constant<T>(*a.layout.rate);
+      const T force = constant<T>(a.layout.preload) + k * spring_travel;
+      m.set(Metric::WheelRate, k * ratio_now * ratio_now + force * ratio_change);
+    }
+  }
+}
+
+template <typename T>
+Metrics<T> cornerMetrics(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>& pose, const PoseRates<T>& rates) {
+  Metrics<T> m;
+  cornerMetricsInto(c, vehicle, pose, rates, m);
   return m;
+}
+
+template <typename T>
+Metrics<T> cornerMetrics(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>& pose) {
+  return cornerMetrics(c, vehicle, pose, armRates(c, pose));
 }
 
 }  // namespace slasim

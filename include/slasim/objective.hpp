@@ -1,12 +1,15 @@
 // The objective evaluator: what a problem's targets see of the design at a variable vector x,
 // for any scalar T. With T = ceres::Jet the values carry exact derivatives with respect to x:
-// the sweep is solved in double, then each needed pose is put at its exact travel by one
-// Newton step in T, and gains come from nested Jets (gains.hpp).
+// each motion's sweep is solved in double, then each needed position is lifted to T by one
+// Newton step on the motion's constraints (liftInputs), and gains come from nested Jets
+// (exactGains).
 #pragma once
 
+#include <array>
 #include <type_traits>
 #include <vector>
 
+#include "slasim/analysis.hpp"
 #include "slasim/gains.hpp"
 #include "slasim/sweep.hpp"
 #include "slasim/targets.hpp"
@@ -16,22 +19,40 @@ namespace slasim {
 enum class Feasibility {
   Ok,
   Degenerate,       // the moved hard points fail checkLinkage()
-  CannotAssemble,   // the linkage binds somewhere in the travel
+  CannotAssemble,   // the linkage binds somewhere in a motion
   MetricUndefined,  // a targeted metric has no finite value (an FVSA length at infinity, say)
 };
-
-// Whether a statistic is a maximum (or minimum) over sweep positions, which the optimizer
-// handles as one constraint per position instead of the non-smooth extreme.
-constexpr bool isExtreme(Statistic s) {
-  return s == Statistic::MaxAbsChange || s == Statistic::Min || s == Statistic::Max;
-}
+inline constexpr int kFeasibilityCount = 4;
 
 template <typename T>
 struct TargetValues {
   std::vector<T> statistics;            // per target: its statistic's true value
-  std::vector<T> rides;                 // per target: the metric at ride height
+  std::vector<T> rides;                 // per target: the metric at the ride position
   std::vector<std::vector<T>> curves;   // per extreme target: the metric at each position in its window
 };
+
+// The metrics at a solved double position, lifted to T (its inputs by one Newton step).
+// Also returns the lifted inputs (for gains at the ride position).
+template <typename T>
+bool liftedMetrics(const Sweep& sweep, const Corner<T>& corner, const SweepPosition& p, Metrics<T>& m,
+                   std::array<T, 2>& inputs) {
+  AxleState<T> s;
+  const T q = constant<T>(p.at);
+  switch (sweep.motion) {
+    case Motion::Heave:
+      if (!liftInputs<HeaveSystem>(corner, sweep.params, p.x.data(), p.jacobian.data(), p.at, inputs.data(), &s)) return false;
+      m = HeaveSystem<T>{corner, sweep.params}.metrics(s, q);
+      return true;
+    case Motion::Steer:
+      if (!liftInputs<SteerSystem>(corner, sweep.params, p.x.data(), p.jacobian.data(), p.at, inputs.data(), &s)) return false;
+      m = SteerSystem<T>{corner, sweep.params}.metrics(s, q);
+      return true;
+    case Motion::Roll: break;
+  }
+  if (!liftInputs<RollSystem>(corner, sweep.params, p.x.data(), p.jacobian.data(), p.at, inputs.data(), &s)) return false;
+  m = RollSystem<T>{corner, sweep.params}.metrics(s, q);
+  return true;
+}
 
 // Evaluates every target of `problem` at x (problem.variables.size() values).
 template <typename T>
@@ -39,63 +60,70 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
   const Design& d = problem.design;
   const HardPoints<T> hp = applyVariables(d.hardpoints.template valuesAs<T>(), problem.variables, x);
   const HardPoints<double> hd = hp.template valuesAs<double>();
-  if (checkLinkage(hd)) return Feasibility::Degenerate;
-  const Corner<double> corner = makeCorner(hd);
-  const Sweep sweep = runSweep(corner, d.vehicle, d.analysis.travel, d.analysis.steps);
-  if (!sweep.complete()) return Feasibility::CannotAssemble;
+  if (checkLinkage(hd, d.layout)) return Feasibility::Degenerate;
+  const Corner<double> corner = makeCorner(hd, d.layout);
+  std::optional<Corner<T>> corner_t;
+  if constexpr (!std::is_same_v<T, double>) corner_t = makeCorner(hp, d.layout);
 
-  bool need_curve = false, need_gain = false;
+  // Per motion: its sweep, the metrics at each position (only the ride position when no
+  // target needs the curve) and the gains when a target needs them.
+  struct MotionValues {
+    bool used = false, need_curve = false, need_gain = false;
+    Sweep sweep;
+    std::vector<Metrics<T>> metrics;
+    Metrics<T> gains;
+  };
+  std::array<MotionValues, kMotionCount> motions;
   for (const Target& t : problem.targets) {
-    need_curve = need_curve || (t.statistic != Statistic::Static && t.statistic != Statistic::Gain);
-    need_gain = need_gain || t.statistic == Statistic::Gain;
+    MotionValues& mv = motions[static_cast<int>(t.motion)];
+    mv.used = true;
+    mv.need_curve = mv.need_curve || (t.statistic != Statistic::Static && t.statistic != Statistic::Gain);
+    mv.need_gain = mv.need_gain || t.statistic == Statistic::Gain;
   }
-
-  // The metrics at every position (only ride height when no target needs the curve).
-  const std::size_t n = sweep.positions.size();
-  std::vector<Metrics<T>> metrics(n);
-  Metrics<T> gains;
-  if constexpr (std::is_same_v<T, double>) {
-    for (std::size_t k = 0; k < n; ++k) metrics[k] = sweep.positions[k].metrics;
-    if (need_gain) gains = rideHeightGains(hd, d.vehicle);
-  } else {
-    const Corner<T> corner_t = makeCorner(hp);
-    const TravelSolver solver(corner);
-    for (std::size_t k = 0; k < n; ++k) {
-      if (!need_curve && k != sweep.ride_index) continue;
-      const SweepPosition& p = sweep.positions[k];
-      Pose<T> pose;
-      if (k == sweep.ride_index) {
-        if (poseAtAngle(corner_t, constant<T>(0), pose) != Assembly::Ok) return Feasibility::CannotAssemble;
-      } else {
-        const std::optional<double> slope = solver.exactSlope(p.solution.angle);
-        if (!slope || poseAtTravel(corner_t, p.solution.angle, *slope, p.travel, pose) != Assembly::Ok)
-          return Feasibility::CannotAssemble;
+  for (int i = 0; i < kMotionCount; ++i) {
+    MotionValues& mv = motions[i];
+    if (!mv.used) continue;
+    mv.sweep = sweepOf(static_cast<Motion>(i), corner, d);
+    if (!mv.sweep.complete() || mv.sweep.positions.empty()) return Feasibility::CannotAssemble;
+    const std::size_t n = mv.sweep.positions.size(), ride = mv.sweep.ride_index;
+    mv.metrics.resize(n);
+    if constexpr (std::is_same_v<T, double>) {
+      for (std::size_t k = 0; k < n; ++k) mv.metrics[k] = mv.sweep.positions[k].metrics;
+      if (mv.need_gain) mv.gains = rideGains(mv.sweep.motion, corner, mv.sweep.params, mv.sweep.ride().x.data());
+    } else {
+      std::array<T, 2> inputs, ride_inputs;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (!mv.need_curve && k != ride) continue;
+        if (!liftedMetrics(mv.sweep, *corner_t, mv.sweep.positions[k], mv.metrics[k], inputs)) return Feasibility::CannotAssemble;
+        if (k == ride) ride_inputs = inputs;
       }
-      metrics[k] = computeMetrics(corner_t, d.vehicle, pose);
+      if (mv.need_gain) mv.gains = rideGains(mv.sweep.motion, *corner_t, mv.sweep.params, ride_inputs.data());
     }
-    if (need_gain) gains = rideHeightGains(hp, d.vehicle);
   }
 
-  const Metrics<T>& ride = metrics[sweep.ride_index];
   out.statistics.clear();
   out.rides.clear();
   out.curves.assign(problem.targets.size(), {});
   for (std::size_t j = 0; j < problem.targets.size(); ++j) {
     const Target& t = problem.targets[j];
-    if (!ride.has(t.metric) || (t.statistic == Statistic::Gain && !gains.has(t.metric))) return Feasibility::MetricUndefined;
+    const MotionValues& mv = motions[static_cast<int>(t.motion)];
+    const Metrics<T>& ride = mv.metrics[mv.sweep.ride_index];
+    const bool needs_ride = t.statistic == Statistic::Static || t.statistic == Statistic::MaxAbsChange;
+    if ((needs_ride && !ride.has(t.metric)) || (t.statistic == Statistic::Gain && !mv.gains.has(t.metric)))
+      return Feasibility::MetricUndefined;
     std::vector<CurveSample<T>> samples;
     if (t.statistic != Statistic::Static && t.statistic != Statistic::Gain) {
-      samples.reserve(n);
-      for (std::size_t k = 0; k < n; ++k)
-        samples.push_back({sweep.positions[k].travel, metrics[k][t.metric], metrics[k].has(t.metric)});
+      samples.reserve(mv.metrics.size());
+      for (std::size_t k = 0; k < mv.metrics.size(); ++k)
+        samples.push_back({mv.sweep.positions[k].at, mv.metrics[k][t.metric], mv.metrics[k].has(t.metric)});
     }
-    const std::optional<T> s = curveStatistic(t.statistic, samples, ride[t.metric], gains[t.metric], t.window);
+    const std::optional<T> s = curveStatistic(t.statistic, samples, ride[t.metric], mv.gains[t.metric], t.window);
     if (!s) return Feasibility::MetricUndefined;
     out.statistics.push_back(*s);
     out.rides.push_back(ride[t.metric]);
     if (isExtreme(t.statistic))
       for (const CurveSample<T>& sample : samples)
-        if (!t.window || t.window->contains(sample.travel)) out.curves[j].push_back(sample.value);
+        if (!t.window || t.window->contains(sample.at)) out.curves[j].push_back(sample.value);
   }
   return Feasibility::Ok;
 }

@@ -1,9 +1,10 @@
-// Curve statistics (SPEC §5): one number from a metric's curve over the sweep.
+// Curve statistics: one number from a metric's curve over a motion's sweep.
 #pragma once
 
 #include <array>
 #include <cmath>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -21,47 +22,56 @@ constexpr std::string_view name(Statistic s) { return kStatisticNames[static_cas
 std::optional<Statistic> statisticFromName(std::string_view name);
 
 // Whether the statistic has the metric's unit (static, min, max, max_abs_change) or its unit
-// per length of travel (gain, slope).
-constexpr bool isPerTravel(Statistic s) { return s == Statistic::Gain || s == Statistic::Slope; }
+// per unit of the motion variable (gain, slope).
+constexpr bool isPerMotion(Statistic s) { return s == Statistic::Gain || s == Statistic::Slope; }
 
-// Travel window [from, to], inclusive; the whole sweep when absent.
-struct TravelWindow {
+// Whether a statistic is a maximum (or minimum) over sweep positions.
+constexpr bool isExtreme(Statistic s) {
+  return s == Statistic::MaxAbsChange || s == Statistic::Min || s == Statistic::Max;
+}
+
+// The unit of a statistic of a metric over a motion: "deg", or per unit of the motion's
+// variable, "deg/in", "deg/deg", "1/in" for a ratio.
+std::string statisticUnit(Metric m, Statistic s, Motion motion, Units units);
+
+// Window [from, to] of the motion variable, inclusive; the whole sweep when absent.
+struct Window {
   double from = 0.0;
   double to = 0.0;
-  bool contains(double travel) const { return travel >= from - 1e-9 && travel <= to + 1e-9; }
+  bool contains(double at) const { return at >= from - 1e-9 && at <= to + 1e-9; }
 };
 
 template <typename T>
 struct CurveSample {
-  double travel;
+  double at;
   T value;
   bool defined;
 };
 
-// The statistic of a sampled curve. `ride` is the value at ride height, `gain` its exact
+// The statistic of a sampled curve. `ride` is the value at the ride position, `gain` its exact
 // derivative there. Empty when a sample in the window is undefined, or the window holds too
 // few samples (two for a slope, one otherwise).
 template <typename T>
 std::optional<T> curveStatistic(Statistic statistic, const std::vector<CurveSample<T>>& samples,
-                                const T& ride, const T& gain, const std::optional<TravelWindow>& window) {
+                                const T& ride, const T& gain, const std::optional<Window>& window) {
   if (statistic == Statistic::Static) return ride;
   if (statistic == Statistic::Gain) return gain;
   std::vector<const CurveSample<T>*> in;
   for (const CurveSample<T>& s : samples) {
-    if (window && !window->contains(s.travel)) continue;
+    if (window && !window->contains(s.at)) continue;
     if (!s.defined) return std::nullopt;
     in.push_back(&s);
   }
   if (in.empty()) return std::nullopt;
   if (statistic == Statistic::Slope) {
     if (in.size() < 2) return std::nullopt;
-    double mean_travel = 0.0;
-    for (const auto* s : in) mean_travel += s->travel;
-    mean_travel /= in.size();
+    double mean_at = 0.0;
+    for (const auto* s : in) mean_at += s->at;
+    mean_at /= in.size();
     double sxx = 0.0;
     T sxy = constant<T>(0);
     for (const auto* s : in) {
-      const double dx = s->travel - mean_travel;
+      const double dx = s->at - mean_at;
       sxx += dx * dx;
       sxy += s->value * constant<T>(dx);  // sum dx = 0, so the mean of the values drops out
     }
@@ -88,8 +98,8 @@ std::optional<T> curveStatistic(Statistic statistic, const std::vector<CurveSamp
 // The samples of one metric over a solved double sweep.
 std::vector<CurveSample<double>> curveOf(const Sweep& sweep, Metric metric);
 
-// A statistic of a solved double sweep; `gains` from rideHeightGains().
-std::optional<double> statistic(const Sweep& sweep, const Metrics<double>& gains, Metric metric,
-                                Statistic statistic, const std::optional<TravelWindow>& window = std::nullopt);
+// A statistic of a solved double sweep; `gains` from rideGains().
+std::optional<double> statistic(const Sweep& sweep, const Metrics<double>& gains, Metric metric, Statistic statistic,
+                                const std::optional<Window>& window = std::nullopt);
 
 }  // namespace slasim

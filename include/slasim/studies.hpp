@@ -13,42 +13,41 @@
 
 namespace slasim {
 
-// One summary statistic of one metric (SPEC §5), over the whole sweep.
-struct StatisticRef {
-  Metric metric;
-  Statistic statistic;
-  std::string label() const;  // "camber.gain"
-};
-
 // Static camber, camber gain, toe gain, roll-centre height and its gain, the anti-features that
-// apply, caster, kingpin inclination, scrub radius, mechanical trail.
+// apply, caster, kingpin inclination, scrub radius, mechanical trail (all in heave).
 std::vector<StatisticRef> defaultStatistics(const Vehicle& vehicle);
 
-inline constexpr int kCoordinateCount = 3 * kHardPointCount;
-
-// The 30 hard-point coordinates as variables, labelled and ordered in the design file's frame
-// (upper_front_inner.x, .y, .z, ...).
+// Every coordinate of every hard point the design gives (the ten, the spindle point, the spring
+// linkage's points; not a derived contact patch) as variables, labelled and ordered in the
+// design file's frame (upper_front_inner.x, .y, .z, ...).
 std::vector<Variable> allCoordinates(const Design& design);
+
+// The index of a study coordinate in a per-coordinate array (ToleranceSpec::tolerance):
+// coordinateIndex(point, axis of the design file's frame).
+int coordinateOf(const Variable& v, Frame frame);
 
 // A problem whose "targets" are the statistics to study (no bounds: only their values matter).
 Problem studyProblem(const Design& design, const std::vector<Variable>& variables, const std::vector<StatisticRef>& statistics);
 
 struct Sensitivity {
+  std::vector<Variable> variables;        // the coordinates
   std::vector<std::string> coordinates;   // column labels
   std::vector<StatisticRef> statistics;   // row labels
   std::vector<double> values;             // each statistic at the design
   std::vector<std::vector<double>> jacobian;  // [statistic][coordinate], exact (automatic differentiation)
 };
 
-// Exact derivatives of each statistic with respect to each of the 30 coordinates. Empty when
-// the design cannot be evaluated (`why` says how).
+// Exact derivatives of each statistic with respect to each coordinate (allCoordinates). Empty
+// when the design cannot be evaluated (`why` says how).
 std::optional<Sensitivity> sensitivity(const Design& design, const std::vector<StatisticRef>& statistics,
                                        Feasibility* why = nullptr);
 
 enum class Distribution { Uniform, Normal };
 
 struct ToleranceSpec {
-  std::array<double, kCoordinateCount> tolerance{};  // per coordinate, design unit: +-T (uniform) or 3 sigma (normal)
+  // Per coordinate (coordinateIndex of the point and the file frame's axis), design unit:
+  // +-T (uniform) or 3 sigma (normal).
+  std::array<double, kCoordinateCount> tolerance{};
   Distribution distribution = Distribution::Uniform;
   int samples = 1000;
   std::uint64_t seed = 1;
@@ -68,7 +67,7 @@ inline constexpr int kHistogramBins = 40;
 struct ToleranceResult {
   int samples = 0;
   int failed = 0;  // samples that could not be assembled or evaluated
-  std::array<int, 4> failed_by = {};  // indexed by Feasibility
+  std::array<int, kFeasibilityCount> failed_by = {};  // indexed by Feasibility
   std::vector<StatisticSummary> statistics;
 };
 

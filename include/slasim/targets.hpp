@@ -1,4 +1,4 @@
-// Design targets and the hard-point coordinates an optimisation may move (SPEC §6).
+// Design targets and the hard-point coordinates an optimisation may move.
 #pragma once
 
 #include <optional>
@@ -29,20 +29,33 @@ struct Variable {
   double halfRange() const { return 0.5 * (upper - lower); }
 };
 
-// value +- tolerance (equality), or min and/or max (inequality), on metric.statistic.
-struct Target {
+// One statistic of one metric over one motion.
+struct StatisticRef {
+  Motion motion = Motion::Heave;
   Metric metric = Metric::Camber;
   Statistic statistic = Statistic::Static;
-  std::optional<TravelWindow> window;  // default: the whole sweep
+  std::string label() const;  // "camber.gain"; other motions lead with theirs: "roll.camber_ground_left.gain"
+  std::string unit(Units units) const;  // "deg/in"
+  // The unit of its derivative with respect to a hard-point coordinate: "deg/in per in".
+  std::string derivativeUnit(Units units) const;
+};
+
+// value +- tolerance (equality), or min and/or max (inequality), on motion.metric.statistic.
+struct Target {
+  Motion motion = Motion::Heave;
+  Metric metric = Metric::Camber;
+  Statistic statistic = Statistic::Static;
+  std::optional<Window> window;  // of the motion variable; default: the whole sweep
   std::optional<double> value;
   double tolerance = 0.0;
   std::optional<double> min;
   std::optional<double> max;
   double weight = 1.0;
 
+  StatisticRef ref() const { return {motion, metric, statistic}; }
   bool isEquality() const { return value.has_value(); }
   std::string label() const;          // "camber.gain", "toe.max_abs_change [-1, 1]"
-  std::string desired() const;        // "-1.5 +- 0.02", "<= 0.05", "in [1, 2]"
+  std::string desired() const;        // "-1.5 ± 0.02", "≤ 0.05", "in [1, 2]"
   bool met(double achieved) const;
   // How far outside its band `achieved` lies (0 when met), in the statistic's unit.
   double shortfall(double achieved) const;
@@ -59,8 +72,8 @@ struct Problem {
   Design designAt(const std::vector<double>& x) const;
 };
 
-// Moves `hardpoints` to x. Keeps the contact patch directly below the wheel centre when the
-// wheel centre moves fore and aft.
+// Moves `hardpoints` to x. With the contact patch giving the wheel, keeps it directly below
+// the wheel centre when the wheel centre moves fore and aft.
 template <typename T>
 HardPoints<T> applyVariables(const HardPoints<T>& base, const std::vector<Variable>& variables, const T* x) {
   HardPoints<T> h = base;

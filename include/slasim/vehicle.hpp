@@ -1,4 +1,4 @@
-// Vehicle values that the anti-features need (SPEC §2, §4).
+// Vehicle values that the anti-features, steering and packaging need.
 #pragma once
 
 #include <optional>
@@ -18,6 +18,7 @@ struct Vehicle {
   double brake_bias_front = 60.0; // percent of brake force on the front axle
   Reaction brakes = Reaction::Outboard;
   Reaction drive = Reaction::None;
+  std::optional<double> rim_radius;  // inner radius of the rim, design length unit (packaging)
 };
 
 std::string_view name(Axle a);

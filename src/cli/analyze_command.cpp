@@ -1,4 +1,5 @@
-// slasim analyze DESIGN.json [--json OUT] [--csv OUT] [--steps N] [--travel T]
+// slasim analyze DESIGN.json [--json OUT] [--csv OUT] [--steer-csv OUT] [--roll-csv OUT]
+//                [--report OUT] [--steps N] [--travel T] [--rack R]
 #include <cmath>
 #include <memory>
 #include <string>
@@ -19,65 +20,77 @@ namespace slasim::cli {
 
 namespace {
 
-struct AnalyzeOptions {
+struct AnalyzeArgs {
   std::string design;
-  std::string json;
-  std::string csv;
-  std::string report;
+  std::string json, csv, steer_csv, roll_csv, report;
   int steps = 0;
   double travel = 0.0;
+  double rack = 0.0;
 };
 
-const CLI::Validator kPositiveFinite(
-    [](std::string& s) -> std::string {
-      double v = 0.0;
-      try {
-        v = std::stod(s);
-      } catch (...) {
-        return "must be a number, not '" + s + "'";
-      }
-      return std::isfinite(v) && v > 0.0 ? "" : "must be a positive finite number, not " + s;
-    },
-    "POSITIVE");
+// Every motion must reach its whole range: a binding linkage is bad input, named by where.
+void requireComplete(const AnalyzeArgs& o, const CLI::App& sub, const Design& design, const Analysis& a) {
+  if (!a.heave.complete()) {
+    const bool at_rack = a.heave.sweep.positions.empty();
+    const std::string field = at_rack ? "--rack" : sub.count("--travel") ? "--travel" : "analysis.travel";
+    throw io::InputError(o.design, field, describeSweepLimits(a.heave.sweep, design.units));
+  }
+  if (a.roll && !a.roll->complete()) throw io::InputError(o.design, "analysis.roll", describeSweepLimits(a.roll->sweep, design.units));
+  if (a.steer && !a.steer->complete())
+    throw io::InputError(o.design, "steering.rack_travel", describeSweepLimits(a.steer->sweep, design.units));
+}
 
-int runAnalyze(const AnalyzeOptions& o, const CLI::App& sub) {
+int runAnalyze(const AnalyzeArgs& o, const CLI::App& sub) {
   Design design = io::readDesign(o.design);
   if (sub.count("--steps")) design.analysis.steps = o.steps;
   if (sub.count("--travel")) design.analysis.travel = o.travel;
-  const Analysis analysis = analyze(design.hardpoints, design.vehicle, design.analysis);
-  if (!analysis.sweep.complete()) {
-    const std::string field = sub.count("--travel") ? "--travel" : "analysis.travel";
-    throw io::InputError(o.design, field, describeSweepLimits(analysis.sweep, design.analysis.travel, design.units));
+  if (sub.count("--rack")) {
+    if (!design.steering) throw io::InputError("--rack", "", "the design has no steering block (steering.rack_travel)");
+    const double half = 0.5 * design.steering->rack_travel;
+    if (std::abs(o.rack) > half + 1e-12)
+      throw io::InputError("--rack", "", fmt::format("{:g} lies beyond the rack travel ±{:g} {}", o.rack, half, name(design.units)));
   }
+  if (!o.steer_csv.empty() && !design.steering)
+    throw io::InputError("--steer-csv", "", "the design has no steering block (steering.rack_travel)");
+  const Analysis analysis = analyze(design, slasim::AnalyzeOptions{o.rack});
+  requireComplete(o, sub, design, analysis);
 
   // Render everything first, then write: a failure leaves no partial output behind.
   io::Outputs outputs;
   if (!o.json.empty()) outputs.emplace_back(o.json, io::analysisJson(design, analysis));
   if (!o.csv.empty()) outputs.emplace_back(o.csv, io::analysisCsv(design, analysis));
+  if (!o.steer_csv.empty()) outputs.emplace_back(o.steer_csv, io::motionCsv(design, *analysis.steer));
+  if (!o.roll_csv.empty()) outputs.emplace_back(o.roll_csv, io::motionCsv(design, *analysis.roll));
   if (!o.report.empty()) outputs.emplace_back(o.report, report::analysisReport(design, analysis));
   io::writeOutputs(outputs, {o.design});
 
-  printAnalysisSummary(stdout, design, analysis);
-  printWritten(outputs);
+  std::FILE* console = io::writesToStdout(outputs) ? stderr : stdout;
+  printAnalysisSummary(console, design, analysis, o.rack);
+  printWritten(console, outputs);
   return kExitOk;
 }
 
 }  // namespace
 
 Command addAnalyzeCommand(CLI::App& app) {
-  auto o = std::make_shared<AnalyzeOptions>();
+  auto o = std::make_shared<AnalyzeArgs>();
   CLI::App* sub = app.add_subcommand(
       "analyze",
-      "Sweep a design through rebound and jounce and report every metric of SPEC §4 at every position:\n"
-      "static values, exact gains at ride height, the sweep table and the cornering roll centre.");
-  sub->add_option("DESIGN", o->design, "design file (JSON, SPEC §2; see examples/)")->required();
-  sub->add_option("--json", o->json, "write the full results (SPEC §7, full precision) to this file");
-  sub->add_option("--csv", o->csv, "write one row per sweep position, one column per metric (units in the header)");
+      "Sweep a design through rebound and jounce, roll its axle and (with a steering block) steer it, and\n"
+      "report every metric at every position (docs/metrics.md): static values, exact gains, the roll and\n"
+      "steering coefficients, the sweep table and the cornering roll centre.");
+  sub->add_option("DESIGN", o->design, "design file (JSON, docs/design-file.md; see examples/)")->required();
+  sub->add_option("--json", o->json, "write the full results (docs/output.md, full precision) to this file; - for standard output");
+  sub->add_option("--csv", o->csv, "write the heave sweep: one row per position, one column per metric (units in the header)");
+  sub->add_option("--steer-csv", o->steer_csv, "write the steer sweep (one row per rack position) as CSV");
+  sub->add_option("--roll-csv", o->roll_csv, "write the roll sweep (one row per roll angle) as CSV");
   sub->add_option("--report", o->report, "write a self-contained HTML report (tables and every plot, inline SVG)");
   sub->add_option("--steps", o->steps, "steps in each direction, overriding analysis.steps (positions = 2N+1)")
       ->check(CLI::Range(1, 100000));
   sub->add_option("--travel", o->travel, "total travel in the design's unit, overriding analysis.travel (sweep = +-T/2)")
       ->check(kPositiveFinite);
+  sub->add_option("--rack", o->rack, "run the heave sweep with the rack displaced by R (design unit, + toward the vehicle's left)")
+      ->check(kFinite);
   return {sub, [o, sub] { return runAnalyze(*o, *sub); }};
 }
 

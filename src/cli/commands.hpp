@@ -20,6 +20,10 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitUnmet = 1;     // ran, but the result falls short (targets unmet, binding)
 inline constexpr int kExitBadInput = 2;  // bad input or arguments: nothing was written
 
+// Option checks that, unlike CLI11's PositiveNumber, refuse NaN and infinities.
+extern const CLI::Validator kFinite;          // a finite number
+extern const CLI::Validator kPositiveFinite;  // a finite number > 0
+
 Command addAnalyzeCommand(CLI::App& app);
 Command addOptimizeCommand(CLI::App& app);
 Command addSensitivityCommand(CLI::App& app);

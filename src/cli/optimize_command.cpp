@@ -42,7 +42,7 @@ void printTables(const Problem& p, const OptimizeResult& r) {
   for (std::size_t j = 0; j < p.targets.size(); ++j) {
     const Target& t = p.targets[j];
     fmt::print("{:<28} {:>16} {:>10} {:>10}  {:<8} {}\n", t.label(), t.desired(), cell(r.start_statistics[j], 4),
-               cell(r.result_statistics[j], 4), io::unitOf(info(t.metric).quantity, t.statistic, u),
+               cell(r.result_statistics[j], 4), t.ref().unit(u),
                r.met[j] ? "yes" : fmt::format("NO (short by {:.4g})", t.shortfall(r.result_statistics[j])));
   }
   const std::vector<double> x0 = p.start();
@@ -91,16 +91,16 @@ int runOptimize(const OptimizeArgs& a) {
   io::Outputs outputs = {{a.out, io::designFileText(out)}};
   if (!a.json.empty()) outputs.emplace_back(a.json, io::optimizeResultJson(problem, result, a.mode, a.seed));
   if (!a.report.empty()) {
-    const Analysis start = analyze(design.hardpoints, design.vehicle, design.analysis);
-    const Analysis end = analyze(out.hardpoints, out.vehicle, out.analysis);
-    if (start.sweep.complete() && end.sweep.complete())
+    const Analysis start = analyze(design);
+    const Analysis end = analyze(out);
+    if (start.heave.complete() && end.heave.complete())
       outputs.emplace_back(a.report, report::optimizeReport(problem, result, start, end));
   }
   io::writeOutputs(outputs, {a.design, a.targets});
 
   fmt::print("{}\nmode {}, seed {}; targets judged by re-analysis of the result\n", design.name, a.mode, a.seed);
   printTables(problem, result);
-  printWritten(outputs);
+  printWritten(stdout, outputs);
   std::fflush(stdout);  // the verdict on stderr comes after the tables
   if (!result.result_assembles) {
     fmt::print(stderr, "error: no design found that assembles over the travel; wrote the start design\n");
@@ -113,7 +113,7 @@ int runOptimize(const OptimizeArgs& a) {
       const Target& t = problem.targets[j];
       unmet += fmt::format("{}{} short by {:.4g} {}", unmet.empty() ? "" : "; ", t.label(),
                            t.shortfall(result.result_statistics[j]),
-                           io::unitOf(info(t.metric).quantity, t.statistic, design.units));
+                           t.ref().unit(design.units));
     }
     fmt::print(stderr, "not met (these targets conflict within the bounds; the best compromise was written): {}\n", unmet);
     return kExitUnmet;

@@ -54,7 +54,7 @@ int runScan(const ScanArgs& a) {
   std::string units = fmt::format("{:>{}}", fmt::format("[{}]", name(design.units)), first);
   for (std::size_t i = 0; i < statistics.size(); ++i) {
     header += fmt::format("  {:>{}}", statistics[i].label(), widths[i]);
-    units += fmt::format("  {:>{}}", "[" + io::statisticUnit(statistics[i], design.units) + "]", widths[i]);
+    units += fmt::format("  {:>{}}", "[" + statistics[i].unit(design.units) + "]", widths[i]);
   }
   fmt::print("{}\n{}\n", header, units);
   for (const ScanRow& r : rows) {
@@ -71,7 +71,7 @@ int runScan(const ScanArgs& a) {
     fmt::print(stderr, "note: {} {} between {:g} and {:g}: {}\n", coordinate, starts_failing ? "stops working" : "works again",
                rows[k - 1].value, rows[k].value, describe(starts_failing ? rows[k].feasibility : rows[k - 1].feasibility));
   }
-  printWritten(outputs);
+  printWritten(stdout, outputs);
   return kExitOk;
 }
 

@@ -46,11 +46,11 @@ int runSensitivity(const SensitivityArgs& a) {
     std::vector<std::size_t> order(row.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return std::abs(row[x]) > std::abs(row[y]); });
-    fmt::print("\n{} = {:.4f} {}\n", statistics[i].label(), s->values[i] + 0.0, io::statisticUnit(statistics[i], design.units));
+    fmt::print("\n{} = {:.4f} {}\n", statistics[i].label(), s->values[i] + 0.0, statistics[i].unit(design.units));
     for (int k = 0; k < a.top && k < static_cast<int>(order.size()); ++k)
-      fmt::print("  {:<24} {:>+12.5f} {}\n", s->coordinates[order[k]], row[order[k]] + 0.0, io::derivativeUnit(statistics[i], design.units));
+      fmt::print("  {:<24} {:>+12.5f} {}\n", s->coordinates[order[k]], row[order[k]] + 0.0, statistics[i].derivativeUnit(design.units));
   }
-  printWritten(outputs);
+  printWritten(stdout, outputs);
   return kExitOk;
 }
 

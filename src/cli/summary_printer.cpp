@@ -6,8 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "io/analysis_writer.hpp"
-
 namespace slasim::cli {
 
 namespace {
@@ -20,121 +18,196 @@ std::string number(const std::optional<double>& v, int decimals) {
 
 int decimalsFor(Quantity q) { return q == Quantity::Percent ? 2 : 3; }
 
-std::optional<double> rideValue(const Analysis& a, Metric m) {
-  const Metrics<double>& r = a.ride();
-  return r.has(m) ? std::optional<double>(r[m]) : std::nullopt;
+std::optional<double> valueOf(const Metrics<double>& m, Metric k) {
+  return m.has(k) ? std::optional<double>(m[k]) : std::nullopt;
 }
 
 std::string describeReach(Reach r) {
   switch (r) {
     case Reach::UpperArmCannotReach: return "the upper arm cannot reach the knuckle";
-    case Reach::TieRodCannotReach: return "the tie rod cannot reach the steering arm";
+    case Reach::TieRodCannotReach: return "the tie rod cannot reach the steering arm, or the arm goes over centre";
+    case Reach::RodCannotReach: return "actuation.rod cannot reach the rocker: it goes over centre";
+    case Reach::DropLinkCannotReach: return "the anti-roll bar's drop link cannot reach the bar arm: it goes over centre";
     case Reach::TravelReverses: return "the wheel moves no further that way: its travel reverses";
     case Reach::Ok: break;
   }
   return "";
 }
 
+std::string describeValue(Motion motion, double at, Units units) {
+  switch (motion) {
+    case Motion::Heave: return describeTravel(at, units);
+    case Motion::Steer: return fmt::format("rack {:+.3f} {}", at, name(units));
+    case Motion::Roll: break;
+  }
+  return fmt::format("{:+.3f} deg of roll", at);
+}
+
 }  // namespace
 
-void printWritten(const std::vector<std::pair<std::string, std::string>>& outputs) {
+void printWritten(std::FILE* out, const std::vector<std::pair<std::string, std::string>>& outputs) {
   if (outputs.empty()) return;
-  fmt::print("\n");
-  for (const auto& [path, content] : outputs) fmt::print("wrote {}\n", path);
+  fmt::print(out, "\n");
+  for (const auto& [path, content] : outputs) fmt::print(out, "wrote {}\n", path == "-" ? "standard output" : path);
 }
 
 std::string describeTravel(double travel, Units units) {
   return fmt::format("{:+.3f} {} of {}", travel, name(units), travel >= 0.0 ? "jounce" : "rebound");
 }
 
-std::string describeSweepLimits(const Sweep& sweep, double total_travel, Units units) {
+std::string describeSweepLimits(const Sweep& sweep, Units units) {
   std::string out;
-  for (const auto* limit : {&sweep.rebound_limit, &sweep.jounce_limit}) {
+  for (const auto* limit : {&sweep.low_limit, &sweep.high_limit}) {
     if (!*limit) continue;
+    const SweepLimit& l = **limit;
     if (!out.empty()) out += "; ";
-    const double end = (*limit)->requested > 0.0 ? 0.5 * total_travel : -0.5 * total_travel;
-    out += fmt::format("cannot reach {}: the linkage binds at {} ({})", describeTravel(end, units),
-                       describeTravel((*limit)->solution.travel, units), describeReach((*limit)->solution.reach));
+    const std::string side = sweep.motion == Motion::Heave ? "the linkage" : l.right ? "the right corner" : "the left corner";
+    if (l.requested == 0.0) {
+      out += fmt::format("{} cannot be assembled at {} ({})", side, describeValue(sweep.motion, 0.0, units), describeReach(l.reach));
+      continue;
+    }
+    out += fmt::format("cannot reach {}: {} binds at {} ({})", describeValue(sweep.motion, l.requested, units), side,
+                       describeValue(sweep.motion, l.reached, units), describeReach(l.reach));
   }
   return out;
 }
 
-void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a) {
+void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, double rack) {
   const std::string len = std::string(name(d.units));
-  const auto unit = [&](Metric m) { return io::unitOf(info(m).quantity, d.units); };
-  const auto gainUnit = [&](Metric m) { return io::unitOf(info(m).quantity, Statistic::Gain, d.units); };
-  const Sweep& sweep = a.sweep;
-  const double from = sweep.positions.front().travel, to = sweep.positions.back().travel;
+  const auto unit = [&](Metric m) { return unitName(info(m).quantity, d.units); };
+  const Sweep& sweep = a.heave.sweep;
+  const double from = sweep.positions.front().at, to = sweep.positions.back().at;
 
   fmt::print(out, "{}\n", d.name);
-  fmt::print(out, "{} axle, brakes {}, drive {}; frame {}, lengths in {}, angles in deg (ISO 8855 signs)\n",
-             name(d.vehicle.axle), name(d.vehicle.brakes), name(d.vehicle.drive), name(d.frame), len);
-  fmt::print(out, "sweep: {} positions from {:+g} {} (rebound) to {:+g} {} (jounce)\n\n", sweep.positions.size(), from,
-             len, to, len);
+  fmt::print(out, "{} axle, brakes {}, drive {}; frame {}, {} corner, lengths in {}, angles in deg (ISO 8855 signs)\n",
+             name(d.vehicle.axle), name(d.vehicle.brakes), name(d.vehicle.drive), name(d.frame), name(d.side), len);
+  fmt::print(out, "sweep: {} positions from {:+g} {} (rebound) to {:+g} {} (jounce){}\n\n", sweep.positions.size(), from, len, to,
+             len, rack != 0.0 ? fmt::format(", rack held at {:+g} {}", rack, len) : "");
 
+  const Metrics<double>& ride = a.ride();
   fmt::print(out, "Static values at ride height\n");
-  auto row = [&](const char* label, Metric m) {
-    fmt::print(out, "  {:<24}{:>10} {}\n", label, number(rideValue(a, m), decimalsFor(info(m).quantity)), unit(m));
+  auto row = [&](const std::string& label, const std::optional<double>& v, Quantity q) {
+    fmt::print(out, "  {:<32}{:>10} {}\n", label, number(v, decimalsFor(q)), unitName(q, d.units));
   };
-  row("caster angle", Metric::Caster);
-  row("mechanical trail", Metric::MechanicalTrail);
-  row("kingpin inclination", Metric::KingpinInclination);
-  row("scrub radius", Metric::ScrubRadius);
-  row("spindle length", Metric::SpindleLength);
-  row("camber", Metric::Camber);
-  row("roll centre height", Metric::RollCenterHeight);
-  if (a.ride().has(Metric::FvsaLength)) row("FVSA length", Metric::FvsaLength);
-  else fmt::print(out, "  {:<24}{:>10}\n", "FVSA length", "infinite (FVIC at infinity)");
+  auto metricRow = [&](const std::string& label, Metric m) { row(label, valueOf(ride, m), info(m).quantity); };
+  metricRow("caster angle", Metric::Caster);
+  metricRow("mechanical trail", Metric::MechanicalTrail);
+  metricRow("kingpin inclination", Metric::KingpinInclination);
+  metricRow("scrub radius", Metric::ScrubRadius);
+  metricRow("spindle length", Metric::SpindleLength);
+  metricRow("camber", Metric::Camber);
+  metricRow("toe", Metric::Toe);
+  metricRow("roll centre height (geometric)", Metric::RollCenterHeight);
+  metricRow("roll centre height (kinematic)", Metric::KinematicRollCenterHeight);
+  if (ride.has(Metric::FvsaLength)) metricRow("FVSA length", Metric::FvsaLength);
+  else fmt::print(out, "  {:<32}{:>10}\n", "FVSA length", "infinite (FVIC at infinity)");
   for (Metric m : {Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat})
-    if (applies(m, d.vehicle)) row(std::string(info(m).label).c_str(), m);
-  if (isFarOrInfinite(a.ride().svic, kFarAway)) fmt::print(out, "  {:<24}{:>10}\n", "side-view IC", "at infinity");
+    if (applies(m, d)) metricRow(std::string(info(m).label), m);
+  if (isFarOrInfinite(ride.svic, kFarAway)) fmt::print(out, "  {:<32}{:>10}\n", "side-view IC", "at infinity");
+  for (Metric m : {Metric::SpringLength, Metric::RockerAngle, Metric::MotionRatio, Metric::WheelRate})
+    if (applies(m, d)) metricRow(std::string(info(m).label), m);
 
   fmt::print(out, "\nGains at ride height (exact derivatives, per {} of jounce)\n", len);
-  auto gain = [&](const char* label, Metric m) {
+  auto gain = [&](const std::string& label, Metric m) {
     const std::optional<double> g = a.statistic(m, Statistic::Gain);
     // Per millimetre, angles and percentages are small numbers: show more decimals.
     const bool small = d.units == Units::Millimetre && info(m).quantity != Quantity::Length;
-    fmt::print(out, "  {:<24}{:>10} {}\n", label, number(g, small ? 5 : 3), gainUnit(m));
+    fmt::print(out, "  {:<32}{:>10} {}\n", label, number(g, small ? 5 : 3), statisticUnit(m, Statistic::Gain, Motion::Heave, d.units));
   };
   gain("camber gain", Metric::Camber);
   gain("bump steer (toe gain)", Metric::Toe);
   gain("roll centre height gain", Metric::RollCenterHeight);
+  gain("kinematic roll centre gain", Metric::KinematicRollCenterHeight);
   gain("caster gain", Metric::Caster);
   for (Metric m : {Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat})
-    if (applies(m, d.vehicle)) gain((std::string(info(m).label) + " gain").c_str(), m);
+    if (applies(m, d)) gain(std::string(info(m).label) + " gain", m);
+  if (applies(Metric::MotionRatio, d)) gain("motion ratio gain (progression)", Metric::MotionRatio);
+  if (applies(Metric::WheelRate, d)) gain("wheel rate gain", Metric::WheelRate);
 
   fmt::print(out, "\nOver the sweep\n");
-  fmt::print(out, "  {:<24}{:>10} deg\n", "largest toe change", number(a.statistic(Metric::Toe, Statistic::MaxAbsChange), 3));
-  fmt::print(out, "  {:<24}{:>10} deg\n", "largest camber change",
-             number(a.statistic(Metric::Camber, Statistic::MaxAbsChange), 3));
-  fmt::print(out, "  {:<24}{:>10} {} to {} {}\n", "roll centre height", number(a.statistic(Metric::RollCenterHeight, Statistic::Min), 3),
+  fmt::print(out, "  {:<32}{:>10} deg\n", "largest toe change", number(a.statistic(Metric::Toe, Statistic::MaxAbsChange), 3));
+  fmt::print(out, "  {:<32}{:>10} deg\n", "largest camber change", number(a.statistic(Metric::Camber, Statistic::MaxAbsChange), 3));
+  fmt::print(out, "  {:<32}{:>10} {} to {} {}\n", "roll centre height", number(a.statistic(Metric::RollCenterHeight, Statistic::Min), 3),
              len, number(a.statistic(Metric::RollCenterHeight, Statistic::Max), 3), len);
+  if (applies(Metric::SpringTravel, d))
+    fmt::print(out, "  {:<32}{:>10} {} to {} {}\n", "spring travel", number(a.statistic(Metric::SpringTravel, Statistic::Min), 3), len,
+               number(a.statistic(Metric::SpringTravel, Statistic::Max), 3), len);
+  if (applies(Metric::MotionRatio, d))
+    fmt::print(out, "  {:<32}{:>10} to {}\n", "motion ratio", number(a.statistic(Metric::MotionRatio, Statistic::Min), 3),
+               number(a.statistic(Metric::MotionRatio, Statistic::Max), 3));
   if (!a.cornering.empty() && a.cornering.back().defined) {
     const CorneringRollCenter& rc = a.cornering.back();
-    fmt::print(out, "  {:<24}({:.3f}, {:.3f}) {} (lateral, height) at {:.3f} deg of roll\n", "cornering roll centre",
+    fmt::print(out, "  {:<32}({:.3f}, {:.3f}) {} (lateral, height) at {:.3f} deg (seed's construction)\n", "cornering roll centre",
                rc.lateral, rc.height, len, rc.roll_angle);
+  }
+
+  const std::vector<SummaryItem> items = summaryItems(d, a);
+  auto item = [&](const std::string& key) -> const SummaryItem* {
+    for (const SummaryItem& i : items)
+      if (i.name == key) return &i;
+    return nullptr;
+  };
+  auto summaryRow = [&](const std::string& key, const std::string& label, int decimals = 3) {
+    if (const SummaryItem* i = item(key)) fmt::print(out, "  {:<32}{:>10} {}\n", label, number(i->value, decimals), i->unit);
+  };
+  if (a.roll && a.roll->complete()) {
+    const Sweep& roll = a.roll->sweep;
+    fmt::print(out, "\nRoll of the axle (±{:g} deg in {} positions; both wheels on the ground, equal and opposite travel)\n",
+               d.analysis.roll, roll.positions.size());
+    summaryRow("roll_camber", "roll camber (to the ground)");
+    summaryRow("roll_steer", "roll steer (left toe)");
+    summaryRow("roll_center_migration", "roll centre lateral migration");
+    summaryRow("roll_stiffness_springs", "roll stiffness, springs", 1);
+    summaryRow("roll_stiffness_bar", "roll stiffness, anti-roll bar", 1);
+    const Metrics<double>& end = roll.positions.back().metrics;
+    fmt::print(out, "  at {:+g} deg: camber to the ground {} (left) {} (right) deg, toe {} / {} deg, roll centre ({}, {}) {}\n",
+               roll.positions.back().at, number(valueOf(end, Metric::CamberGroundLeft), 3),
+               number(valueOf(end, Metric::CamberGroundRight), 3), number(valueOf(end, Metric::ToeLeft), 3),
+               number(valueOf(end, Metric::ToeRight), 3), number(valueOf(end, Metric::RollCenterLateral), 3),
+               number(valueOf(end, Metric::RollCenterHeight), 3), len);
+  }
+  if (a.steer && a.steer->complete()) {
+    const Sweep& steer = a.steer->sweep;
+    fmt::print(out, "\nSteering (rack ±{:g} {} in {} positions, each wheel on the ride-height ground)\n", 0.5 * d.steering->rack_travel,
+               len, steer.positions.size());
+    summaryRow("ackermann_full_lock", "Ackermann at full lock", 1);
+    summaryRow("steering_ratio", "steering ratio at the centre", 2);
+    const Metrics<double>& end = steer.positions.back().metrics;
+    fmt::print(out, "  at rack {:+g} {}: steer {} (left) {} (right) deg, camber {} deg, caster {} deg\n", steer.positions.back().at, len,
+               number(valueOf(end, Metric::SteerLeft), 2), number(valueOf(end, Metric::SteerRight), 2),
+               number(valueOf(end, Metric::Camber), 3), number(valueOf(end, Metric::Caster), 3));
   }
 
   // A short table: full and half rebound, ride height, half and full jounce.
   std::vector<Metric> columns = {Metric::Camber, Metric::Toe, Metric::Caster, Metric::KingpinInclination,
-                                 Metric::MechanicalTrail, Metric::ScrubRadius, Metric::RollCenterHeight};
-  for (Metric m : {Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat})
-    if (applies(m, d.vehicle)) columns.push_back(m);
-  const std::size_t last = sweep.positions.size() - 1, ride = sweep.ride_index;
-  std::vector<std::size_t> rows = {0, ride / 2, ride, ride + (last - ride + 1) / 2, last};
-  fmt::print(out, "\nSweep ({} of {} positions; the full sweep with --json or --csv)\n", 5, sweep.positions.size());
+                                 Metric::MechanicalTrail, Metric::ScrubRadius, Metric::RollCenterHeight,
+                                 Metric::KinematicRollCenterHeight};
+  for (Metric m : {Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat, Metric::MotionRatio})
+    if (applies(m, d)) columns.push_back(m);
+  const std::size_t last = sweep.positions.size() - 1, ride_index = sweep.ride_index;
+  std::vector<std::size_t> rows = {0, ride_index / 2, ride_index, ride_index + (last - ride_index + 1) / 2, last};
+  std::vector<std::size_t> unique;
+  for (std::size_t i : rows)
+    if (unique.empty() || unique.back() != i) unique.push_back(i);
+  fmt::print(out, "\nSweep ({} of {} positions; the full sweep with --json or --csv)\n", unique.size(), sweep.positions.size());
+  auto shortName = [](Metric m) -> std::string {
+    switch (m) {
+      case Metric::KingpinInclination: return "KPI";
+      case Metric::RollCenterHeight: return "RCH";
+      case Metric::KinematicRollCenterHeight: return "kin. RCH";
+      case Metric::MechanicalTrail: return "trail";
+      case Metric::ScrubRadius: return "scrub";
+      case Metric::MotionRatio: return "MR";
+      default: return std::string(info(m).name);
+    }
+  };
   std::string header = fmt::format("  {:>12}", fmt::format("travel [{}]", len));
-  for (Metric m : columns) header += fmt::format(" {:>12}", fmt::format("{} [{}]", m == Metric::KingpinInclination ? "KPI" : m == Metric::RollCenterHeight ? "RCH" : m == Metric::MechanicalTrail ? "trail" : m == Metric::ScrubRadius ? "scrub" : std::string(info(m).name), unit(m)));
+  for (Metric m : columns) header += fmt::format(" {:>13}", fmt::format("{} [{}]", shortName(m), unit(m)));
   fmt::print(out, "{}\n", header);
-  std::size_t previous = SIZE_MAX;
-  for (std::size_t i : rows) {
-    if (i == previous) continue;
-    previous = i;
+  for (std::size_t i : unique) {
     const SweepPosition& p = sweep.positions[i];
-    std::string line = fmt::format("  {:>12}", number(p.travel, 3));
-    for (Metric m : columns)
-      line += fmt::format(" {:>12}", number(p.metrics.has(m) ? std::optional<double>(p.metrics[m]) : std::nullopt,
-                                            decimalsFor(info(m).quantity)));
+    std::string line = fmt::format("  {:>12}", number(p.at, 3));
+    for (Metric m : columns) line += fmt::format(" {:>13}", number(valueOf(p.metrics, m), decimalsFor(info(m).quantity)));
     fmt::print(out, "{}\n", line);
   }
 }

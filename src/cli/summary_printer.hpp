@@ -11,15 +11,17 @@
 
 namespace slasim::cli {
 
-void printAnalysisSummary(std::FILE* out, const Design& design, const Analysis& analysis);
+// The static values, gains, ranges, roll and steering summaries and a short sweep table.
+void printAnalysisSummary(std::FILE* out, const Design& design, const Analysis& analysis, double rack = 0.0);
 
 // "+2.000 in of jounce" / "-1.500 in of rebound".
 std::string describeTravel(double travel, Units units);
 
 // "wrote PATH" for each output, after a blank line (nothing when there are none).
-void printWritten(const std::vector<std::pair<std::string, std::string>>& outputs);
+void printWritten(std::FILE* out, const std::vector<std::pair<std::string, std::string>>& outputs);
 
-// One line explaining why a sweep stopped short, or empty when it is complete.
-std::string describeSweepLimits(const Sweep& sweep, double total_travel, Units units);
+// One line explaining why a sweep stopped short (naming the value at which it binds and, for
+// the axle, which side), or empty when it is complete.
+std::string describeSweepLimits(const Sweep& sweep, Units units);
 
 }  // namespace slasim::cli

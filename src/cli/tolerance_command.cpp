@@ -71,10 +71,10 @@ int runTolerance(const ToleranceArgs& a) {
     const StatisticSummary& s = r.statistics[i];
     fmt::print("{:<28} {:>10.4f} {:>10.4f} {:>10.5f} {:>10.5f} {:>7.3f} {:>10.4f} {:>10.4f} {:>10.4f} {:>10.4f}  {}\n",
                statistics[i].label(), s.nominal, s.mean, s.std, s.linear_std, s.linear_std > 0 ? s.std / s.linear_std : 0.0,
-               s.min, s.max, s.p05, s.p95, io::statisticUnit(statistics[i], design.units));
+               s.min, s.max, s.p05, s.p95, statistics[i].unit(design.units));
   }
   fmt::print("\nratio = Monte Carlo std / linear std (from the exact Jacobian): near 1 where the linear estimate holds\n");
-  printWritten(outputs);
+  printWritten(stdout, outputs);
   return kExitOk;
 }
 
@@ -90,7 +90,7 @@ Command addToleranceCommand(CLI::App& app) {
   sub->add_option("DESIGN", a->design, "design file (SPEC §2)")->required();
   sub->add_option("--tolerance", a->tolerance, "T in the design's unit: uniform on +-T, or 3 sigma for normal")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveFinite);
   sub->add_option("--per-point", a->per_point,
                   "JSON file of per-point tolerances overriding T: {\"upper_outer\": 0.005, \"tie_rod_inner\": [x, y, z]}");
   sub->add_option("--distribution", a->distribution, "uniform (default) or normal")->check(CLI::IsMember({"uniform", "normal"}));

@@ -1,8 +1,11 @@
-// Name tables of the core's enums: the only place strings turn into enums and back.
+// Name tables of the core's enums: the only place strings turn into enums and back, and the
+// rules of which metric a design has.
 #include <algorithm>
 
+#include "slasim/design.hpp"
 #include "slasim/frame.hpp"
 #include "slasim/hardpoints.hpp"
+#include "slasim/metric_info.hpp"
 #include "slasim/metrics.hpp"
 #include "slasim/statistics.hpp"
 #include "slasim/vehicle.hpp"
@@ -22,11 +25,21 @@ constexpr std::array<std::string_view, 2> kFrameNames = {"slasim", "iso8855"};
 constexpr std::array<std::string_view, 2> kUnitNames = {"in", "mm"};
 constexpr std::array<std::string_view, 2> kAxleNames = {"front", "rear"};
 constexpr std::array<std::string_view, 3> kReactionNames = {"none", "inboard", "outboard"};
+constexpr std::array<std::string_view, 2> kSideNames = {"left", "right"};
 
 }  // namespace
 
 std::optional<HardPoint> hardPointFromName(std::string_view s) { return lookup<HardPoint>(kHardPointNames, s); }
 std::optional<Statistic> statisticFromName(std::string_view s) { return lookup<Statistic>(kStatisticNames, s); }
+
+std::string_view cornerPointList() {
+  static const std::string list = [] {
+    std::string s;
+    for (int i = 0; i < kCornerPointCount; ++i) s += (i ? ", " : "") + std::string(kHardPointNames[i]);
+    return s;
+  }();
+  return list;
+}
 
 std::optional<Metric> metricFromName(std::string_view s) {
   for (int i = 0; i < kMetricCount; ++i)
@@ -34,22 +47,57 @@ std::optional<Metric> metricFromName(std::string_view s) {
   return std::nullopt;
 }
 
+std::optional<Motion> motionFromName(std::string_view s) {
+  for (int i = 0; i < kMotionCount; ++i)
+    if (kMotionInfo[i].name == s) return static_cast<Motion>(i);
+  return std::nullopt;
+}
+
+std::string metricList(Motion motion) {
+  std::string list;
+  for (int i = 0; i < kMetricCount; ++i)
+    if (belongsTo(static_cast<Metric>(i), motion)) list += (list.empty() ? "" : ", ") + std::string(kMetricInfo[i].name);
+  return list;
+}
+
+std::string unitName(Quantity q, Units units) {
+  const bool inch = units == Units::Inch;
+  switch (q) {
+    case Quantity::Angle: return "deg";
+    case Quantity::Length: return inch ? "in" : "mm";
+    case Quantity::Percent: return "%";
+    case Quantity::Ratio: return inch ? "in/in" : "mm/mm";
+    case Quantity::AngleRatio: return "deg/deg";
+    case Quantity::Stiffness: return inch ? "lbf/in" : "N/mm";
+    case Quantity::RollStiffness: return inch ? "lbf·in/deg" : "N·mm/deg";
+  }
+  return "";
+}
+
 std::string_view name(Frame f) { return kFrameNames[static_cast<int>(f)]; }
 std::string_view name(Units u) { return kUnitNames[static_cast<int>(u)]; }
 std::string_view name(Axle a) { return kAxleNames[static_cast<int>(a)]; }
 std::string_view name(Reaction r) { return kReactionNames[static_cast<int>(r)]; }
+std::string_view name(Side s) { return kSideNames[static_cast<int>(s)]; }
 std::optional<Frame> frameFromName(std::string_view s) { return lookup<Frame>(kFrameNames, s); }
 std::optional<Units> unitsFromName(std::string_view s) { return lookup<Units>(kUnitNames, s); }
 std::optional<Axle> axleFromName(std::string_view s) { return lookup<Axle>(kAxleNames, s); }
 std::optional<Reaction> reactionFromName(std::string_view s) { return lookup<Reaction>(kReactionNames, s); }
 
-bool applies(Metric m, const Vehicle& v) {
-  switch (m) {
-    case Metric::AntiDive: return v.axle == Axle::Front && v.brakes != Reaction::None;
-    case Metric::AntiLift: return v.axle == Axle::Rear && v.brakes != Reaction::None;
-    case Metric::AntiSquat: return v.axle == Axle::Rear && v.drive != Reaction::None;
-    default: return true;
+bool applies(Metric m, const Design& d) {
+  const ActuationLayout& a = d.layout.actuation;
+  switch (info(m).needs) {
+    case Needs::Actuation: return a.has();
+    case Needs::Rocker: return a.kind == ActuationKind::Rocker;
+    case Needs::SpringRate: return a.has() && a.rate.has_value();
+    case Needs::Bar: return a.bar;
+    case Needs::CFactor: return d.steering && d.steering->c_factor.has_value();
+    default: return appliesToVehicle(m, d.vehicle);
   }
 }
+
+bool hasMotion(Motion motion, const Design& d) { return motion != Motion::Steer || d.steering.has_value(); }
+
+bool applies(Metric m, Motion motion, const Design& d) { return belongsTo(m, motion) && hasMotion(motion, d) && applies(m, d); }
 
 }  // namespace slasim

@@ -7,8 +7,17 @@
 
 namespace slasim {
 
+std::string StatisticRef::label() const {
+  const std::string base = std::string(info(metric).name) + "." + std::string(name(statistic));
+  return motion == Motion::Heave ? base : std::string(info(motion).name) + "." + base;
+}
+
+std::string StatisticRef::unit(Units units) const { return statisticUnit(metric, statistic, motion, units); }
+
+std::string StatisticRef::derivativeUnit(Units units) const { return unit(units) + " per " + std::string(name(units)); }
+
 std::string Target::label() const {
-  std::string s = std::string(info(metric).name) + "." + std::string(name(statistic));
+  std::string s = ref().label();
   if (window) s += fmt::format(" [{:g}, {:g}]", window->from, window->to);
   return s;
 }

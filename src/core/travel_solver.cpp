@@ -7,64 +7,77 @@ namespace slasim {
 
 namespace {
 
+bool sameAngle(double a, double b) { return std::abs(a - b) <= kSameAngle * (1.0 + std::abs(a)); }
+
+}  // namespace
+
 Reach reachOf(Assembly a) {
   switch (a) {
     case Assembly::UpperArmCannotReach: return Reach::UpperArmCannotReach;
     case Assembly::TieRodCannotReach: return Reach::TieRodCannotReach;
+    case Assembly::RodCannotReach: return Reach::RodCannotReach;
+    case Assembly::DropLinkCannotReach: return Reach::DropLinkCannotReach;
     case Assembly::Ok: break;
   }
   return Reach::Ok;
 }
 
-// Angles closer than this are the same angle.
-bool sameAngle(double a, double b) { return std::abs(a - b) <= 1e-13 * (1.0 + std::abs(a)); }
+TravelSolver::TravelSolver(const Corner<double>& corner, double rack) : corner_(corner), rack_(rack) {}
 
-}  // namespace
+Assembly TravelSolver::evaluate(double angle, Pose<double>& pose) const {
+  return poseAt(corner_, Inputs<double>{angle, rack_}, pose);
+}
 
-TravelSolver::TravelSolver(const Corner<double>& corner) : corner_(corner) {}
-
-bool TravelSolver::evaluate(double angle, double& travel, Pose<double>* pose) const {
+bool TravelSolver::evaluate(double angle, double& travel, double& slope, Pose<double>* pose, PoseRates<double>* rates) const {
   Pose<double> local;
   Pose<double>& p = pose ? *pose : local;
-  if (poseAtAngle(corner_, angle, p) != Assembly::Ok) return false;
+  if (evaluate(angle, p) != Assembly::Ok) return false;
   travel = p.travel;
-  return std::isfinite(travel);
+  const PoseRates<double> r = armRates(corner_, p);
+  slope = travelRate(corner_, p, r);
+  if (rates) *rates = r;
+  return std::isfinite(travel) && std::isfinite(slope);
 }
 
 std::optional<double> TravelSolver::exactSlope(double angle) const {
-  if (!corner_jet_) corner_jet_ = makeCorner(corner_.design.valuesAs<Jet1>());
-  Pose<Jet1> pose;
-  if (poseAtAngle(*corner_jet_, Jet1(angle, 0), pose) != Assembly::Ok) return std::nullopt;
-  return pose.travel.v[0];
+  double h, slope;
+  if (!evaluate(angle, h, slope, nullptr)) return std::nullopt;
+  return slope;
 }
 
-TravelSolution TravelSolver::rideHeight() const {
-  // The design position always assembles (checkGeometry keeps it away from locked poses), so
-  // a central difference of +-1e-7 rad is safe; it only seeds the sweep's first guesses.
-  constexpr double kStep = 1e-7;
-  double up = 0.0, down = 0.0;
-  if (!evaluate(kStep, up) || !evaluate(-kStep, down)) return {Reach::Ok, 0.0, exactSlope(0.0).value_or(1.0), 0.0};
-  return {Reach::Ok, 0.0, (up - down) / (2 * kStep), 0.0};
+TravelSolution TravelSolver::rideHeight(Pose<double>* pose) const {
+  TravelSolution at_design;
+  Pose<double> p;
+  if (!evaluate(0.0, at_design.travel, at_design.slope, &p)) {
+    at_design.reach = reachOf(evaluate(0.0, p));
+    if (at_design.reach == Reach::Ok) at_design.reach = Reach::TravelReverses;
+    return at_design;
+  }
+  if (pose) *pose = p;
+  if (std::abs(at_design.travel) <= kSolveTolerance) return at_design;
+  // With the rack displaced the wheel sits a little off the ground at the design angle.
+  return solve(0.0, at_design, -at_design.travel / at_design.slope, pose);  // (pose is overwritten)
 }
 
 TravelSolution TravelSolver::bindingBetween(double good, double bad) const {
   // Bisect for the assembly limit between the assemblable `good` and the unassemblable `bad`.
-  double h_good = 0.0;
-  evaluate(good, h_good);
-  for (int i = 0; i < 200 && !sameAngle(good, bad) ; ++i) {
+  Pose<double> pose;
+  double h_good = 0.0, slope_good = 0.0;
+  evaluate(good, h_good, slope_good, nullptr);
+  for (int i = 0; i < 200 && !sameAngle(good, bad); ++i) {
     const double mid = 0.5 * (good + bad);
-    double h;
-    if (evaluate(mid, h)) {
+    double h, slope;
+    if (evaluate(mid, h, slope, nullptr)) {
       good = mid;
       h_good = h;
+      slope_good = slope;
     } else {
       bad = mid;
     }
   }
-  Pose<double> pose;
-  Reach reach = reachOf(poseAtAngle(corner_, bad, pose));
+  Reach reach = reachOf(evaluate(bad, pose));
   if (reach == Reach::Ok) reach = Reach::TravelReverses;  // non-finite travel at the limit
-  return {reach, good, exactSlope(good).value_or(0.0), h_good};
+  return {reach, good, slope_good, h_good};
 }
 
 TravelSolution TravelSolver::extremeBetween(double before, double after, double slope_sign) const {
@@ -74,72 +87,81 @@ TravelSolution TravelSolver::extremeBetween(double before, double after, double 
     const std::optional<double> s = exactSlope(mid);
     if (s && *s * slope_sign > 0.0) before = mid; else after = mid;
   }
-  double h = 0.0;
-  evaluate(before, h);
-  return {Reach::TravelReverses, before, 0.0, h};
+  double h = 0.0, slope = 0.0;
+  evaluate(before, h, slope, nullptr);
+  return {Reach::TravelReverses, before, slope, h};
 }
 
-TravelSolution TravelSolver::solve(double target, const TravelSolution& from, double guess, Pose<double>* pose) const {
-  if (std::abs(from.travel - target) <= kTolerance) {
-    double h;
-    evaluate(from.angle, h, pose);
-    return from;
+TravelSolution TravelSolver::solve(double target, const TravelSolution& from, double guess, Pose<double>* pose,
+                                   PoseRates<double>* rates) const {
+  if (std::abs(from.travel - target) <= kSolveTolerance) {
+    double h, slope;
+    if (!evaluate(from.angle, h, slope, pose, rates)) return from;
+    return {Reach::Ok, from.angle, slope, h};  // with the exact slope
   }
   const double direction = target >= from.travel ? 1.0 : -1.0;  // travel must rise (+1) or fall
   const double slope_sign = from.slope >= 0.0 ? 1.0 : -1.0;
   const double forward = direction * slope_sign;                 // the way the angle must go
 
-  // Safeguarded secant-Newton, moving the angle monotonically away from `from` in steps of at
-  // most kMaxStep (the lower arm is a circle: an unbounded step could land on its far side).
-  // `good` is the farthest assembled angle short of the target; a step into the unassemblable
-  // region is halved back toward it, and when the gap closes that is where the linkage binds.
-  constexpr double kMaxStep = 0.05;  // rad
-  double good = from.angle, h_good = from.travel;
+  // Safeguarded Newton, moving the angle monotonically away from `from` in steps of at most
+  // kMaxAngleStep. `good` is the farthest assembled angle short of the target; a step into
+  // the unassemblable region is halved back toward it, and when the gap closes that is where
+  // the linkage binds.
+  double good = from.angle;
   std::optional<double> bad;
   auto clampStep = [&](double x) {
-    double step = std::min(std::max((x - good) * forward, 0.0), kMaxStep);
+    double step = std::min(std::max((x - good) * forward, 0.0), kMaxAngleStep);
     if (bad) step = std::min(step, 0.5 * (*bad - good) * forward);
     return good + step * forward;
   };
-  double slope = from.slope;
   double x = clampStep(guess);
-  std::optional<double> x_prev, h_prev;
+  Pose<double> local;
+  Pose<double>& p = pose ? *pose : local;
   for (int iteration = 0; iteration < 400; ++iteration) {
-    double h;
-    if (!evaluate(x, h, pose)) {
+    if (evaluate(x, p) != Assembly::Ok || !std::isfinite(p.travel)) {
       bad = x;
       if (sameAngle(*bad, good)) return bindingBetween(good, *bad);
       x = 0.5 * (good + *bad);
-      x_prev.reset();
       continue;
     }
-    if (x_prev && !sameAngle(x, *x_prev)) slope = (h - *h_prev) / (x - *x_prev);
+    const double h = p.travel;
     const double residual = h - target;
-    if (std::abs(residual) <= kTolerance) return {Reach::Ok, x, slope, h};
-    if (slope * slope_sign <= 0.0) {
-      // Maybe the wheel has passed its highest (or lowest) point: check with the exact slope.
-      const std::optional<double> exact = exactSlope(x);
-      if (!exact || *exact * slope_sign <= 0.0) {
-        TravelSolution extreme = extremeBetween(from.angle, x, slope_sign);
-        if ((extreme.travel - target) * direction < -kTolerance) return extreme;
-        x_prev.reset();
-        x = 0.5 * (good + x);  // the target lies before the extreme: back off and retry
-        continue;
-      }
-      slope = *exact;
+    // The first step from a predicted guess uses the caller's slope (a prediction near the
+    // target, good to ~1e-5): one Newton step from the guess then lands within the tolerance,
+    // and the exact slope (a velocity analysis) is computed only at the solution.
+    // Only exact evaluations move the safe point `good` or test for the travel's extreme.
+    const bool exact = iteration > 0 || std::abs(residual) <= kSolveTolerance || !(from.slope * slope_sign > 0.0);
+    double slope = from.slope;
+    if (exact) {
+      const PoseRates<double> r = armRates(corner_, p);
+      slope = travelRate(corner_, p, r);
+      if (rates) *rates = r;
+      if (!std::isfinite(slope)) slope = 0.0;
     }
-    x_prev = x;
-    h_prev = h;
+    if (std::abs(residual) <= kSolveTolerance) return {Reach::Ok, x, slope, h};
+    if (!exact) {
+      x = clampStep(x - residual / slope);
+      continue;
+    }
+    if (slope * slope_sign <= 0.0) {
+      // The wheel has passed its highest (or lowest) point between `good` and x.
+      const TravelSolution extreme = extremeBetween(good, x, slope_sign);
+      if ((extreme.travel - target) * direction < -kSolveTolerance) return extreme;
+      x = 0.5 * (good + x);  // the target lies before the extreme: back off and retry
+      continue;
+    }
     if (residual * direction < 0.0) {  // still short of the target: advance the safe point
       good = x;
-      h_good = h;
       x = clampStep(x - residual / slope);
     } else {
       x -= residual / slope;  // overshot: step back toward the target
+      if ((x - good) * forward <= 0.0) x = 0.5 * (good + x + residual / slope);
     }
   }
   if (bad) return bindingBetween(good, *bad);
-  return {Reach::TravelReverses, good, 0.0, h_good};
+  double h = 0.0, slope = 0.0;
+  evaluate(good, h, slope, nullptr);
+  return {Reach::TravelReverses, good, slope, h};
 }
 
 }  // namespace slasim

@@ -1,5 +1,7 @@
 #include "io/analysis_writer.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 namespace slasim::io {
@@ -8,146 +10,234 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-// Keeps -0 out of the files.
-double clean(double x) { return x == 0.0 ? 0.0 : x; }
+// Keeps -0 out of the files; a non-finite number (which the core never lets through) is null.
+json number(double x) { return std::isfinite(x) ? json(x == 0.0 ? 0.0 : x) : json(nullptr); }
+json optionalNumber(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
 
-json point(Frame frame, const Vec3<double>& slasim_point) {
-  const Vec3<double> p = fromSlasim(frame, slasim_point);
-  return json::array({clean(p.x), clean(p.y), clean(p.z)});
-}
-
-// Front-view instant centre as a 3D point (in the plane z = C.z), null at infinity.
-json fvicPoint(Frame frame, const Metrics<double>& m, const Pose<double>& pose) {
-  if (isFarOrInfinite(m.fvic, kFarAway)) return nullptr;
-  return point(frame, {m.fvic.x / m.fvic.w, m.fvic.y / m.fvic.w, pose.contact.z});
-}
-
-// Side-view instant centre (coordinates z, y in the plane x = C.x), null at infinity.
-json svicPoint(Frame frame, const Metrics<double>& m, const Pose<double>& pose) {
-  if (isFarOrInfinite(m.svic, kFarAway)) return nullptr;
-  return point(frame, {pose.contact.x, m.svic.y / m.svic.w, m.svic.x / m.svic.w});
-}
-
-json metricValues(const Metrics<double>& m) {
-  json out = json::object();
-  for (int i = 0; i < kMetricCount; ++i)
-    out[std::string(kMetricInfo[i].name)] = m.defined[i] ? json(clean(m.values[i])) : json(nullptr);
+// The metrics a motion's entries list for a design: those of the motion that apply, and (in
+// heave and steer) the anti-features as null where they do not, as the seed's output has them.
+std::vector<Metric> columns(Motion motion, const Design& d) {
+  std::vector<Metric> out;
+  for (int i = 0; i < kMetricCount; ++i) {
+    const Metric m = static_cast<Metric>(i);
+    if (!belongsTo(m, motion)) continue;
+    const Needs needs = info(m).needs;
+    const bool anti = needs == Needs::AntiDive || needs == Needs::AntiLift || needs == Needs::AntiSquat;
+    if (anti || applies(m, d)) out.push_back(m);
+  }
   return out;
 }
 
-json optionalNumber(const std::optional<double>& v) { return v ? json(clean(*v)) : json(nullptr); }
+json metricValues(const Metrics<double>& m, const std::vector<Metric>& which) {
+  json out = json::object();
+  for (Metric k : which) out[std::string(info(k).name)] = m.has(k) ? number(m[k]) : json(nullptr);
+  return out;
+}
+
+// Front-view instant centre as a 3D point (in the plane z = C.z), null at infinity.
+json fvicPoint(const PointWriter& point, const Metrics<double>& m, const Pose<double>& pose) {
+  if (isFarOrInfinite(m.fvic, kFarAway)) return nullptr;
+  return point({m.fvic.x / m.fvic.w, m.fvic.y / m.fvic.w, pose.contact.z});
+}
+
+// Side-view instant centre (coordinates z, y in the plane x = C.x), null at infinity.
+json svicPoint(const PointWriter& point, const Metrics<double>& m, const Pose<double>& pose) {
+  if (isFarOrInfinite(m.svic, kFarAway)) return nullptr;
+  return point({pose.contact.x, m.svic.y / m.svic.w, m.svic.x / m.svic.w});
+}
+
+json posePoints(const PointWriter& point, const Pose<double>& p, const Corner<double>& c) {
+  json out = {{"upper_outer", point(p.upper_outer)},
+              {"lower_outer", point(p.lower_outer)},
+              {"tie_rod_outer", point(p.tie_rod_outer)},
+              {"tie_rod_inner", point(p.tie_rod_inner)},
+              {"wheel_center", point(p.wheel_center)},
+              {"contact_patch", point(p.contact)}};
+  if (c.actuation) {
+    const ActuationPose<double>& a = p.actuation;
+    const bool rocker = c.actuation->layout.kind == ActuationKind::Rocker;
+    out[rocker ? "rod.outer" : "spring.outer"] = point(a.outer);
+    if (rocker) {
+      out["rod.inner"] = point(a.rod_inner);
+      out["spring.rocker"] = point(a.spring_end);
+      if (c.actuation->layout.bar) {
+        out["anti_roll_bar.rocker"] = point(a.bar_rocker);
+        out["anti_roll_bar.arm_end"] = point(a.bar_arm_end);
+      }
+    }
+  }
+  return out;
+}
 
 }  // namespace
 
-std::string unitOf(Quantity q, Units units) {
-  switch (q) {
-    case Quantity::Angle: return "deg";
-    case Quantity::Percent: return "%";
-    case Quantity::Length: break;
-  }
-  return std::string(name(units));
-}
-
-std::string unitOf(Quantity q, Statistic s, Units units) {
-  const std::string base = unitOf(q, units);
-  return isPerTravel(s) ? base + "/" + std::string(name(units)) : base;
+json PointWriter::operator()(const Vec3<double>& slasim_point) const {
+  const Vec3<double> p = fromSlasim(frame_, side_ == Side::Right ? mirrored(slasim_point) : slasim_point);
+  return json::array({number(p.x), number(p.y), number(p.z)});
 }
 
 json analysisToJson(const Design& design, const Analysis& a) {
-  const Frame frame = design.frame;
+  const PointWriter point(design);
   json out;
   out["name"] = design.name;
   out["units"] = std::string(name(design.units));
-  out["frame"] = std::string(name(frame));
+  out["frame"] = std::string(name(design.frame));
+  out["side"] = std::string(name(design.side));
 
-  const SweepPosition& ride = a.sweep.positions[a.sweep.ride_index];
-  json statics = metricValues(ride.metrics);
-  statics["fvic"] = fvicPoint(frame, ride.metrics, ride.pose);
-  statics["svic"] = svicPoint(frame, ride.metrics, ride.pose);
+  const std::vector<Metric> heave = columns(Motion::Heave, design);
+  const SweepPosition& ride = a.heave.sweep.ride();
+  json statics = metricValues(ride.metrics, heave);
+  statics["fvic"] = fvicPoint(point, ride.metrics, ride.pose());
+  statics["svic"] = svicPoint(point, ride.metrics, ride.pose());
   out["static"] = statics;
 
   json summary = json::object();
-  for (int i = 0; i < kMetricCount; ++i) {
-    if (!applies(static_cast<Metric>(i), design.vehicle)) continue;
-    summary[std::string(kMetricInfo[i].name) + "_gain"] = a.gains.defined[i] ? json(clean(a.gains.values[i])) : json(nullptr);
-  }
-  summary["toe_max_abs_change"] = optionalNumber(a.statistic(Metric::Toe, Statistic::MaxAbsChange));
-  summary["camber_max_abs_change"] = optionalNumber(a.statistic(Metric::Camber, Statistic::MaxAbsChange));
+  for (const SummaryItem& item : summaryItems(design, a)) summary[item.name] = optionalNumber(item.value);
   out["summary"] = summary;
 
   json sweep = json::array();
-  for (const SweepPosition& p : a.sweep.positions) {
-    json entry = {{"travel", clean(p.travel)}};
-    entry.update(metricValues(p.metrics));
-    entry["fvic"] = fvicPoint(frame, p.metrics, p.pose);
-    entry["svic"] = svicPoint(frame, p.metrics, p.pose);
-    entry["points"] = {{"upper_outer", point(frame, p.pose.upper_outer)},
-                       {"lower_outer", point(frame, p.pose.lower_outer)},
-                       {"tie_rod_outer", point(frame, p.pose.tie_rod_outer)},
-                       {"wheel_center", point(frame, p.pose.wheel_center)},
-                       {"contact_patch", point(frame, p.pose.contact)}};
+  for (const SweepPosition& p : a.heave.sweep.positions) {
+    json entry = {{"travel", number(p.at)}};
+    entry.update(metricValues(p.metrics, heave));
+    entry["fvic"] = fvicPoint(point, p.metrics, p.pose());
+    entry["svic"] = svicPoint(point, p.metrics, p.pose());
+    entry["points"] = posePoints(point, p.pose(), a.corner);
     sweep.push_back(entry);
   }
   out["sweep"] = sweep;
 
+  if (a.steer) {
+    const std::vector<Metric> steer = columns(Motion::Steer, design);
+    json list = json::array();
+    for (const SweepPosition& p : a.steer->sweep.positions) {
+      json entry = {{"rack", number(p.at)}};
+      entry.update(metricValues(p.metrics, steer));
+      entry["points"] = posePoints(point, design.side == Side::Right ? p.state.right : p.state.left, a.corner);
+      list.push_back(entry);
+    }
+    out["steer"] = list;
+  }
+  if (a.roll) {
+    const std::vector<Metric> roll = columns(Motion::Roll, design);
+    json list = json::array();
+    for (const SweepPosition& p : a.roll->sweep.positions) {
+      json entry = {{"roll_angle", number(p.at)}};
+      entry.update(metricValues(p.metrics, roll));
+      list.push_back(entry);
+    }
+    out["roll"] = list;
+  }
+
   json cornering = json::array();
   for (const CorneringRollCenter& rc : a.cornering) {
-    cornering.push_back({{"travel", clean(rc.travel)},
-                         {"roll_angle", clean(rc.roll_angle)},
-                         {"lateral", rc.defined ? json(clean(rc.lateral)) : json(nullptr)},
-                         {"height", rc.defined ? json(clean(rc.height)) : json(nullptr)}});
+    cornering.push_back({{"travel", number(rc.travel)},
+                         {"roll_angle", number(rc.roll_angle)},
+                         {"lateral", rc.defined ? number(rc.lateral) : json(nullptr)},
+                         {"height", rc.defined ? number(rc.height) : json(nullptr)}});
   }
   out["cornering_roll_center"] = cornering;
   return out;
 }
 
-std::string analysisJson(const Design& design, const Analysis& analysis) {
-  return analysisToJson(design, analysis).dump(2) + "\n";
-}
+std::string jsonText(const json& j) { return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n"; }
 
-std::string analysisCsv(const Design& design, const Analysis& a) {
-  const std::string length = std::string(name(design.units));
-  std::string out = fmt::format("travel [{}]", length);
-  for (const MetricInfo& m : kMetricInfo) out += fmt::format(",{} [{}]", m.name, unitOf(m.quantity, design.units));
+std::string analysisJson(const Design& design, const Analysis& analysis) { return jsonText(analysisToJson(design, analysis)); }
+
+std::string motionCsv(const Design& design, const MotionResult& r) {
+  const Motion motion = r.sweep.motion;
+  const std::vector<Metric> which = columns(motion, design);
+  std::string out = fmt::format("{} [{}]", info(motion).variable, unitName(info(motion).quantity, design.units));
+  for (Metric m : which) out += fmt::format(",{} [{}]", info(m).name, unitName(info(m).quantity, design.units));
   out += "\n";
-  for (const SweepPosition& p : a.sweep.positions) {
-    out += fmt::format("{}", clean(p.travel));
-    for (int i = 0; i < kMetricCount; ++i)
-      out += p.metrics.defined[i] ? fmt::format(",{}", clean(p.metrics.values[i])) : std::string(",");
+  for (const SweepPosition& p : r.sweep.positions) {
+    out += fmt::format("{}", p.at == 0.0 ? 0.0 : p.at);
+    for (Metric m : which) out += p.metrics.has(m) ? fmt::format(",{}", p.metrics[m] == 0.0 ? 0.0 : p.metrics[m]) : std::string(",");
     out += "\n";
   }
   return out;
 }
 
+std::string analysisCsv(const Design& design, const Analysis& a) { return motionCsv(design, a.heave); }
+
 json designToJson(const Design& d) {
+  const PointWriter point(d);
   json points = json::object();
-  for (int i = 0; i < kHardPointCount; ++i) points[std::string(kHardPointNames[i])] = point(d.frame, d.hardpoints.points[i]);
+  for (int i = 0; i <= static_cast<int>(HardPoint::Spindle); ++i) {
+    const HardPoint p = static_cast<HardPoint>(i);
+    if (d.points.has(p)) points[std::string(kHardPointNames[i])] = point(d.hardpoints[p]);
+  }
   json vehicle = {{"axle", std::string(name(d.vehicle.axle))},
                   {"wheelbase", d.vehicle.wheelbase},
                   {"cg_height", d.vehicle.cg_height},
                   {"brake_bias_front", d.vehicle.brake_bias_front},
                   {"brakes", std::string(name(d.vehicle.brakes))},
                   {"drive", std::string(name(d.vehicle.drive))}};
-  return {{"name", d.name},
-          {"units", std::string(name(d.units))},
-          {"frame", std::string(name(d.frame))},
-          {"hardpoints", points},
-          {"vehicle", vehicle},
-          {"analysis", {{"travel", d.analysis.travel}, {"steps", d.analysis.steps}}}};
+  if (d.vehicle.rim_radius) vehicle["rim_radius"] = *d.vehicle.rim_radius;
+  json out = {{"name", d.name}};
+  if (!d.description.empty()) out["description"] = d.description;
+  out["units"] = std::string(name(d.units));
+  out["frame"] = std::string(name(d.frame));
+  if (d.side == Side::Right) out["side"] = "right";
+  out["hardpoints"] = points;
+  if (d.layout.wheel.form == WheelForm::Angles)
+    out["wheel"] = {{"static_camber", d.layout.wheel.static_camber}, {"static_toe", d.layout.wheel.static_toe}};
+  out["vehicle"] = vehicle;
+  out["analysis"] = {{"travel", d.analysis.travel}, {"steps", d.analysis.steps}, {"roll", d.analysis.roll},
+                     {"roll_steps", d.analysis.roll_steps}};
+  if (d.steering) {
+    json s = {{"rack_travel", d.steering->rack_travel}, {"steps", d.steering->steps}};
+    if (d.steering->c_factor) s["c_factor"] = *d.steering->c_factor;
+    out["steering"] = s;
+  }
+  const ActuationLayout& al = d.layout.actuation;
+  if (al.has()) {
+    using P = HardPoint;
+    const auto& h = d.hardpoints;
+    const char* body = al.body == Body::LowerArm ? "lower_arm" : al.body == Body::UpperArm ? "upper_arm" : "upright";
+    json a;
+    json spring;
+    if (al.kind == ActuationKind::Rocker) {
+      a["rod"] = {{"on", body}, {"outer", point(h[P::RodOuter])}, {"inner", point(h[P::RodInner])}};
+      a["rocker"] = {{"axis", {point(h[P::RockerAxisA]), point(h[P::RockerAxisB])}}};
+      spring = {{"rocker", point(h[P::SpringRocker])}, {"chassis", point(h[P::SpringChassis])}};
+    } else {
+      spring = {{"on", body}, {"outer", point(h[P::SpringOuter])}, {"chassis", point(h[P::SpringChassis])}};
+    }
+    if (al.rate) spring["rate"] = *al.rate;
+    if (al.rate) spring["preload"] = al.preload;
+    a["spring"] = spring;
+    if (al.bar) {
+      json bar = {{"rocker", point(h[P::BarRocker])}, {"arm_end", point(h[P::BarArmEnd])},
+                  {"axis", {point(h[P::BarAxisA]), point(h[P::BarAxisB])}}};
+      if (al.bar_rate) bar["rate"] = *al.bar_rate;
+      a["anti_roll_bar"] = bar;
+    }
+    out["actuation"] = a;
+  }
+  return out;
 }
 
 std::string designFileText(const Design& d) {
+  // Laid out like the shipped examples: one line per hard point, other blocks on one line each.
   const json j = designToJson(d);
   std::string out = "{\n";
-  out += fmt::format("  \"name\": {},\n  \"units\": {},\n  \"frame\": {},\n  \"hardpoints\": {{\n", j["name"].dump(),
-                     j["units"].dump(), j["frame"].dump());
-  for (int i = 0; i < kHardPointCount; ++i) {
-    const json& p = j["hardpoints"][std::string(kHardPointNames[i])];
-    out += fmt::format("    {:<20} [{}, {}, {}]{}\n", "\"" + std::string(kHardPointNames[i]) + "\":", p[0].dump(), p[1].dump(),
-                       p[2].dump(), i + 1 < kHardPointCount ? "," : "");
+  bool first = true;
+  for (const auto& [key, value] : j.items()) {
+    out += first ? "" : ",\n";
+    first = false;
+    if (key == "hardpoints") {
+      out += "  \"hardpoints\": {\n";
+      std::size_t i = 0;
+      for (const auto& [point, xyz] : value.items()) {
+        out += fmt::format("    {:<20} [{}, {}, {}]{}\n", "\"" + point + "\":", xyz[0].dump(), xyz[1].dump(), xyz[2].dump(),
+                           ++i < value.size() ? "," : "");
+      }
+      out += "  }";
+    } else {
+      out += fmt::format("  \"{}\": {}", key, value.dump(-1, ' ', false, json::error_handler_t::replace));
+    }
   }
-  out += "  },\n  \"vehicle\": " + j["vehicle"].dump() + ",\n  \"analysis\": " + j["analysis"].dump() + "\n}\n";
-  return out;
+  return out + "\n}\n";
 }
 
 }  // namespace slasim::io

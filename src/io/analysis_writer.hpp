@@ -1,4 +1,5 @@
-// Analysis results as files: JSON (SPEC §7, full precision) and CSV (one row per position).
+// Analysis results as files: JSON (docs/output.md, full precision) and CSV (one row per
+// position of a motion), and designs in the design-file format.
 #pragma once
 
 #include <string>
@@ -10,16 +11,27 @@
 
 namespace slasim::io {
 
-// The unit of a metric in a design's length unit: "deg", "in", "mm" or "%".
-std::string unitOf(Quantity q, Units units);
-// The unit of a statistic of that metric: the metric's, or per length of travel ("deg/in").
-std::string unitOf(Quantity q, Statistic s, Units units);
+// Writes core (slasim frame, left corner) points as [x, y, z] in a design's own frame and side.
+class PointWriter {
+ public:
+  explicit PointWriter(const Design& d) : frame_(d.frame), side_(d.side) {}
+  nlohmann::ordered_json operator()(const Vec3<double>& slasim_point) const;
+
+ private:
+  Frame frame_;
+  Side side_;
+};
+
+// JSON text of a document: two-space indented, any invalid UTF-8 in strings replaced.
+std::string jsonText(const nlohmann::ordered_json& j);
 
 nlohmann::ordered_json analysisToJson(const Design& design, const Analysis& analysis);
 std::string analysisJson(const Design& design, const Analysis& analysis);
+// The heave sweep as CSV; motionCsv() for any motion (steer, roll).
 std::string analysisCsv(const Design& design, const Analysis& analysis);
+std::string motionCsv(const Design& design, const MotionResult& motion);
 
-// The design in the design-file format (SPEC §2), in its own frame and unit.
+// The design in the design-file format, in its own frame, unit and side.
 nlohmann::ordered_json designToJson(const Design& design);
 // The same as text laid out like the shipped examples: one line per hard point, full precision.
 std::string designFileText(const Design& design);

@@ -1,5 +1,6 @@
 #include "io/design_reader.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include <fmt/format.h>
@@ -10,29 +11,182 @@ namespace slasim::io {
 
 namespace {
 
+using P = HardPoint;
+
+std::string allPointNames() {
+  std::string list;
+  for (int i = 0; i <= static_cast<int>(P::Spindle); ++i) list += (i ? ", " : "") + std::string(kHardPointNames[i]);
+  return list;
+}
+
+// Reads a point [x, y, z] of the file into the slasim frame of the left corner.
+class PointReader {
+ public:
+  PointReader(Frame frame, Side side) : frame_(frame), side_(side) {}
+  Vec3<double> operator()(const Field& f) const {
+    const std::size_t n = f.arraySize();
+    if (n != 3) f.fail(fmt::format("must have 3 coordinates [x, y, z], not {}", n));
+    const Vec3<double> v = toSlasim(frame_, Vec3<double>{f.at(0).number(), f.at(1).number(), f.at(2).number()});
+    return side_ == Side::Right ? mirrored(v) : v;
+  }
+
+ private:
+  Frame frame_;
+  Side side_;
+};
+
+int positiveSteps(const Field& f, int largest) {
+  const int n = f.integer();
+  if (n < 1 || n > largest) f.fail(fmt::format("must be a whole number from 1 to {}, not {}", largest, n));
+  return n;
+}
+
+void readWheel(const Field& root, const Field& points, const PointReader& read, Design& d) {
+  const bool has_patch = points.has("contact_patch"), has_spindle = points.has("spindle");
+  const std::optional<Field> wheel = root.optional("wheel");
+  if (has_spindle && wheel) wheel->fail("give the spin axis one way: a spindle point or wheel angles, not both");
+  WheelSetting& w = d.layout.wheel;
+  if (wheel) {
+    wheel->allowOnly({"static_camber", "static_toe"});
+    w.form = WheelForm::Angles;
+    for (auto [key, angle] : {std::pair<const char*, double*>{"static_camber", &w.static_camber}, {"static_toe", &w.static_toe}}) {
+      if (auto f = wheel->optional(key)) {
+        *angle = f->number();
+        if (std::abs(*angle) > 45.0) f->fail(fmt::format("must lie within ±45 deg, not {:g}", *angle));
+      }
+    }
+  } else if (has_spindle) {
+    w.form = WheelForm::Spindle;
+    d.hardpoints[P::Spindle] = read(points["spindle"]);
+    d.points.add(P::Spindle);
+  } else if (!has_patch) {
+    points.fail("needs contact_patch, or a spindle point (or wheel angles) to give the wheel's spin axis");
+  }
+  if (has_patch) d.hardpoints[P::ContactPatch] = read(points["contact_patch"]);
+}
+
+// The wheel given by a spindle point or angles: its lowest point is derived. A contact patch
+// given as well must be that point.
+void deriveContact(const Field& points, Design& d, const std::string& path) {
+  if (d.layout.wheel.form == WheelForm::ContactPatch) return;
+  const Vec3<double> lowest = makeCorner(d.hardpoints, CornerLayout{d.layout.wheel, {}}).ride_contact;
+  if (points.has("contact_patch")) {
+    const double off = norm(lowest - d.hardpoints[P::ContactPatch]);
+    if (off > 1e-6)
+      points["contact_patch"].fail(fmt::format("is not the lowest point of the wheel that the {} gives ({:g} {} away): give the "
+                                               "spin axis one way", d.layout.wheel.form == WheelForm::Spindle ? "spindle" : "wheel angles",
+                                               off, name(d.units)));
+  }
+  (void)path;
+  d.hardpoints[P::ContactPatch] = lowest;
+  d.points.remove(P::ContactPatch);  // derived: not a coordinate of its own
+}
+
+Body bodyFrom(const Field& f) {
+  const std::string b = f.word({"lower_arm", "upper_arm", "upright"});
+  return b == "lower_arm" ? Body::LowerArm : b == "upper_arm" ? Body::UpperArm : Body::Upright;
+}
+
+void readAxis(const Field& f, const PointReader& read, Design& d, P a, P b) {
+  if (f.arraySize() != 2) f.fail(fmt::format("must be two points [[x, y, z], [x, y, z]], not {}", f.arraySize()));
+  d.hardpoints[a] = read(f.at(0));
+  d.hardpoints[b] = read(f.at(1));
+  d.points.add(a);
+  d.points.add(b);
+}
+
+void readPoint(const Field& f, const PointReader& read, Design& d, P p) {
+  d.hardpoints[p] = read(f);
+  d.points.add(p);
+}
+
+void readActuation(const Field& a, const PointReader& read, Design& d) {
+  a.allowOnly({"rod", "rocker", "spring", "anti_roll_bar"});
+  ActuationLayout& al = d.layout.actuation;
+  const Field spring = a["spring"];
+  if (auto rod = a.optional("rod")) {
+    rod->allowOnly({"on", "outer", "inner"});
+    al.kind = ActuationKind::Rocker;
+    al.body = bodyFrom((*rod)["on"]);
+    readPoint((*rod)["outer"], read, d, P::RodOuter);
+    readPoint((*rod)["inner"], read, d, P::RodInner);
+    const Field rocker = a["rocker"];
+    rocker.allowOnly({"axis"});
+    readAxis(rocker["axis"], read, d, P::RockerAxisA, P::RockerAxisB);
+    spring.allowOnly({"rocker", "chassis", "rate", "preload"});
+    readPoint(spring["rocker"], read, d, P::SpringRocker);
+  } else {
+    if (a.has("rocker")) a["rocker"].fail("a rocker needs a rod (actuation.rod: on, outer, inner)");
+    spring.allowOnly({"on", "outer", "chassis", "rate", "preload"});
+    if (!spring.has("on")) spring.fail("needs a rod and rocker (actuation.rod, actuation.rocker), or is direct acting: on, outer, chassis");
+    al.kind = ActuationKind::Direct;
+    al.body = bodyFrom(spring["on"]);
+    readPoint(spring["outer"], read, d, P::SpringOuter);
+  }
+  readPoint(spring["chassis"], read, d, P::SpringChassis);
+  if (auto r = spring.optional("rate")) al.rate = r->positiveNumber();
+  if (auto p = spring.optional("preload")) {
+    if (!al.rate) p->fail("a preload needs a rate");
+    al.preload = p->number();
+  }
+  if (auto bar = a.optional("anti_roll_bar")) {
+    if (al.kind != ActuationKind::Rocker) bar->fail("an anti-roll bar needs a rocker to drive its drop link");
+    bar->allowOnly({"rocker", "arm_end", "axis", "rate"});
+    al.bar = true;
+    readPoint((*bar)["rocker"], read, d, P::BarRocker);
+    readPoint((*bar)["arm_end"], read, d, P::BarArmEnd);
+    readAxis((*bar)["axis"], read, d, P::BarAxisA, P::BarAxisB);
+    if (auto r = bar->optional("rate")) al.bar_rate = r->positiveNumber();
+  }
+}
+
+// The field path of a hard point in the design file.
+std::string fieldOf(HardPoint p) {
+  const int i = static_cast<int>(p);
+  if (i <= static_cast<int>(P::Spindle)) return "hardpoints." + std::string(name(p));
+  return "actuation." + std::string(name(p));
+}
+
 Design designFrom(const Field& root, const std::string& path) {
-  root.allowOnly({"name", "units", "frame", "hardpoints", "vehicle", "analysis"});
+  root.allowOnly({"name", "description", "units", "frame", "side", "hardpoints", "wheel", "vehicle", "analysis", "steering", "actuation"});
   Design d;
   d.name = root.optional("name") ? root["name"].string() : std::filesystem::path(path).stem().string();
+  if (auto s = root.optional("description")) d.description = s->string();
   if (auto u = root.optional("units")) d.units = *unitsFromName(u->word({"in", "mm"}));
   if (auto f = root.optional("frame")) d.frame = *frameFromName(f->word({"slasim", "iso8855"}));
+  if (auto s = root.optional("side")) d.side = s->word({"left", "right"}) == "right" ? Side::Right : Side::Left;
+  const PointReader read(d.frame, d.side);
 
   const Field points = root["hardpoints"];
   points.requireObject();
-  for (const auto& [key, value] : points.raw().items())
-    if (!hardPointFromName(key)) points[key].fail("unknown hard point (expected the ten of SPEC §2: upper_front_inner, ...)");
-  for (int i = 0; i < kHardPointCount; ++i) {
-    const Field p = points[kHardPointNames[i]];
-    const std::size_t n = p.arraySize();
-    if (n != 3) p.fail(fmt::format("must have 3 coordinates [x, y, z], not {}", n));
-    const Vec3<double> v{p.at(0).number(), p.at(1).number(), p.at(2).number()};
-    d.hardpoints.points[i] = toSlasim(d.frame, v);
+  for (const auto& [key, value] : points.raw().items()) {
+    const auto p = hardPointFromName(key);
+    if (!p || static_cast<int>(*p) > static_cast<int>(P::Spindle))
+      points[key].fail("unknown hard point (expected: " + allPointNames() + ")");
   }
-  if (const auto problem = checkGeometry(d.hardpoints))
-    throw InputError(path, "hardpoints." + std::string(name(problem->point)), problem->message);
+  d.points = PointSet::corner();
+  for (int i = 0; i < kCornerPointCount; ++i) {
+    const P p = static_cast<P>(i);
+    if (p == P::ContactPatch) continue;
+    d.hardpoints[p] = read(points[kHardPointNames[i]]);
+  }
+  // The file's side: a left corner's wheel lies at +x (slasim), a right corner's at -x; after
+  // mirroring in, both must be at +x.
+  if (d.hardpoints[P::WheelCenter].x <= 0.0) {
+    const char* expected = d.side == Side::Left ? "left" : "right";
+    const char* where = d.frame == Frame::Slasim ? (d.side == Side::Left ? "x > 0" : "x < 0") : (d.side == Side::Left ? "y > 0" : "y < 0");
+    throw InputError(path, "hardpoints.wheel_center",
+                     fmt::format("lies on the wrong side of the centreline for side \"{}\" (a {} corner has its wheel at {} in the "
+                                 "{} frame); set \"side\" to the corner the file describes",
+                                 expected, expected, where, name(d.frame)));
+  }
+  readWheel(root, points, read, d);
+  if (auto a = root.optional("actuation")) readActuation(*a, read, d);
+  if (const auto problem = checkGeometry(d.hardpoints, d.layout)) throw InputError(path, fieldOf(problem->point), problem->message);
+  deriveContact(points, d, path);
 
   const Field v = root["vehicle"];
-  v.allowOnly({"axle", "wheelbase", "cg_height", "brake_bias_front", "brakes", "drive"});
+  v.allowOnly({"axle", "wheelbase", "cg_height", "brake_bias_front", "brakes", "drive", "rim_radius"});
   d.vehicle.axle = *axleFromName(v["axle"].word({"front", "rear"}));
   d.vehicle.wheelbase = v["wheelbase"].positiveNumber();
   d.vehicle.cg_height = v["cg_height"].positiveNumber();
@@ -45,16 +199,28 @@ Design designFrom(const Field& root, const std::string& path) {
   if (auto b = v.optional("brakes")) d.vehicle.brakes = *reactionFromName(b->word({"outboard", "inboard", "none"}));
   d.vehicle.drive = d.vehicle.axle == Axle::Rear ? Reaction::Inboard : Reaction::None;
   if (auto dr = v.optional("drive")) d.vehicle.drive = *reactionFromName(dr->word({"none", "inboard", "outboard"}));
+  if (auto r = v.optional("rim_radius")) d.vehicle.rim_radius = r->positiveNumber();
 
   d.analysis.travel = defaultTravel(d.units);
   if (auto a = root.optional("analysis")) {
-    a->allowOnly({"travel", "steps"});
+    a->allowOnly({"travel", "steps", "roll", "roll_steps"});
     if (auto t = a->optional("travel")) d.analysis.travel = t->positiveNumber();
-    if (auto s = a->optional("steps")) {
-      d.analysis.steps = s->integer();
-      if (d.analysis.steps < 1 || d.analysis.steps > 100000)
-        s->fail(fmt::format("must be a whole number from 1 to 100000, not {}", d.analysis.steps));
+    if (auto s = a->optional("steps")) d.analysis.steps = positiveSteps(*s, 100000);
+    if (auto r = a->optional("roll")) {
+      d.analysis.roll = r->positiveNumber();
+      if (d.analysis.roll >= 45.0) r->fail(fmt::format("is the largest roll angle in degrees and must be below 45, not {:g}", d.analysis.roll));
     }
+    if (auto s = a->optional("roll_steps")) d.analysis.roll_steps = positiveSteps(*s, 10000);
+  }
+
+  if (auto s = root.optional("steering")) {
+    s->allowOnly({"rack_travel", "steps", "c_factor"});
+    if (d.vehicle.axle != Axle::Front) s->fail("only a front axle steers here (rear-wheel steering is not modelled)");
+    SteeringSettings st;
+    st.rack_travel = (*s)["rack_travel"].positiveNumber();
+    if (auto n = s->optional("steps")) st.steps = positiveSteps(*n, 10000);
+    if (auto c = s->optional("c_factor")) st.c_factor = c->positiveNumber();
+    d.steering = st;
   }
   return d;
 }
@@ -62,6 +228,8 @@ Design designFrom(const Field& root, const std::string& path) {
 }  // namespace
 
 double defaultTravel(Units units) { return 4.0 * 25.4 / millimetresPer(units); }
+
+std::string designField(HardPoint p) { return fieldOf(p); }
 
 Design parseDesign(const std::string& text, const std::string& path) {
   const json j = parseJsonText(text, path);

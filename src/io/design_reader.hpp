@@ -1,4 +1,5 @@
-// Reads a design file (SPEC §2) into a Design, or throws InputError naming file and field.
+// Reads a design file (docs/design-file.md) into a Design, or throws InputError naming the file
+// and the field.
 #pragma once
 
 #include <string>
@@ -12,5 +13,8 @@ Design parseDesign(const std::string& text, const std::string& path);
 
 // Default total travel: the seed's 4 in, in the design's unit.
 double defaultTravel(Units units);
+
+// Where a hard point sits in the design file: "hardpoints.upper_outer", "actuation.rod.outer".
+std::string designField(HardPoint p);
 
 }  // namespace slasim::io

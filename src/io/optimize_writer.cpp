@@ -27,9 +27,10 @@ std::string optimizeResultJson(const Problem& p, const OptimizeResult& r, const 
   json targets = json::array();
   for (std::size_t j = 0; j < p.targets.size(); ++j) {
     const Target& t = p.targets[j];
-    json e = {{"metric", std::string(info(t.metric).name)},
+    json e = {{"motion", std::string(info(t.motion).name)},
+              {"metric", std::string(info(t.metric).name)},
               {"statistic", std::string(name(t.statistic))},
-              {"unit", unitOf(info(t.metric).quantity, t.statistic, p.design.units)},
+              {"unit", t.ref().unit(p.design.units)},
               {"desired", t.desired()},
               {"start", number(r.start_statistics[j])},
               {"result", number(r.result_statistics[j])},
@@ -51,7 +52,7 @@ std::string optimizeResultJson(const Problem& p, const OptimizeResult& r, const 
                          {"max", v.upper}});
   }
   out["variables"] = variables;
-  return out.dump(2) + "\n";
+  return jsonText(out);
 }
 
 }  // namespace slasim::io

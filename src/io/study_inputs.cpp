@@ -13,20 +13,38 @@ std::vector<StatisticRef> parseStatisticList(const std::string& list, const Desi
   std::stringstream in(list);
   std::string item;
   while (std::getline(in, item, ',')) {
-    const auto dot = item.find('.');
-    if (item.empty() || dot == std::string::npos)
-      throw InputError(option, "", fmt::format("\"{}\" is not metric.statistic (e.g. camber.gain)", item));
-    const std::string metric = item.substr(0, dot), statistic = item.substr(dot + 1);
-    const auto m = metricFromName(metric);
-    if (!m) throw InputError(option, "", fmt::format("unknown metric \"{}\" in \"{}\"", metric, item));
-    const auto s = statisticFromName(statistic);
+    // metric.statistic (heave), or motion.metric.statistic.
+    std::vector<std::string> parts;
+    std::stringstream dots(item);
+    for (std::string part; std::getline(dots, part, '.');) parts.push_back(part);
+    if (item.empty() || parts.size() < 2 || parts.size() > 3)
+      throw InputError(option, "", fmt::format("\"{}\" is not metric.statistic or motion.metric.statistic (e.g. camber.gain, "
+                                               "roll.camber_ground_left.gain)", item));
+    StatisticRef ref;
+    if (parts.size() == 3) {
+      const auto motion = motionFromName(parts[0]);
+      if (!motion) throw InputError(option, "", fmt::format("unknown motion \"{}\" in \"{}\" (heave, steer, roll)", parts[0], item));
+      ref.motion = *motion;
+      parts.erase(parts.begin());
+    }
+    if (!hasMotion(ref.motion, design))
+      throw InputError(option, "", fmt::format("\"{}\": the design has no steering block", item));
+    const auto m = metricFromName(parts[0]);
+    if (!m || !belongsTo(*m, ref.motion))
+      throw InputError(option, "", fmt::format("unknown {} metric \"{}\" in \"{}\" (expected one of: {})", info(ref.motion).name,
+                                               parts[0], item, metricList(ref.motion)));
+    const auto s = statisticFromName(parts[1]);
     if (!s)
       throw InputError(option, "", fmt::format("unknown statistic \"{}\" in \"{}\" (static, gain, slope, max_abs_change, min, max)",
-                                               statistic, item));
-    if (!applies(*m, design.vehicle))
-      throw InputError(option, "", fmt::format("{} does not apply to a {} axle with brakes {} and drive {}", metric,
+                                               parts[1], item));
+    if (!applies(*m, design))
+      throw InputError(option, "", fmt::format("{} does not apply to this design ({} axle, brakes {}, drive {})", parts[0],
                                                name(design.vehicle.axle), name(design.vehicle.brakes), name(design.vehicle.drive)));
-    out.push_back({*m, *s});
+    if ((*m == Metric::Ackermann || *m == Metric::AckermannError))
+      throw InputError(option, "", fmt::format("{} is undefined at rack 0: study mean_steer or steer_left instead", parts[0]));
+    ref.metric = *m;
+    ref.statistic = *s;
+    out.push_back(ref);
   }
   if (out.empty()) throw InputError(option, "", "lists no statistics");
   return out;
@@ -42,7 +60,11 @@ std::array<double, kCoordinateCount> readTolerances(double all, const std::strin
   for (const auto& [key, value] : j.items()) {
     const Field f = root[key];
     const auto p = hardPointFromName(key);
-    if (!p) f.fail("unknown hard point");
+    if (!p) {
+      std::string names;
+      for (std::string_view n : kHardPointNames) names += (names.empty() ? "" : ", ") + std::string(n);
+      f.fail("unknown hard point (expected one of: " + names + ")");
+    }
     for (int axis = 0; axis < 3; ++axis) {
       double v;
       if (value.is_array()) {

@@ -11,11 +11,10 @@ namespace slasim::io {
 
 using json = nlohmann::ordered_json;
 
-std::string statisticUnit(const StatisticRef& s, Units units) { return unitOf(info(s.metric).quantity, s.statistic, units); }
-
-std::string derivativeUnit(const StatisticRef& s, Units units) {
-  return statisticUnit(s, units) + " per " + std::string(name(units));
-}
+namespace {
+std::string statisticUnit(const StatisticRef& s, Units units) { return s.unit(units); }
+std::string derivativeUnit(const StatisticRef& s, Units units) { return s.derivativeUnit(units); }
+}  // namespace
 
 std::string sensitivityJson(const Design& d, const Sensitivity& s) {
   json units = {{"length", std::string(name(d.units))}, {"statistics", json::object()}, {"jacobian", json::object()}};
@@ -30,7 +29,7 @@ std::string sensitivityJson(const Design& d, const Sensitivity& s) {
   }
   json out = {{"name", d.name}, {"frame", std::string(name(d.frame))}, {"units", units}, {"coordinates", s.coordinates},
               {"statistics", statistics}, {"values", values}, {"jacobian", jacobian}};
-  return out.dump(2) + "\n";
+  return jsonText(out);
 }
 
 std::string sensitivityCsv(const Design& d, const Sensitivity& s) {
@@ -66,7 +65,7 @@ std::string toleranceJson(const Design& d, const std::vector<StatisticRef>& stat
               {"distribution", spec.distribution == Distribution::Uniform ? "uniform" : "normal"},
               {"seed", spec.seed},
               {"statistics", stats}};
-  return out.dump(2) + "\n";
+  return jsonText(out);
 }
 
 std::string scanCsv(const Design& d, const std::vector<StatisticRef>& statistics, const std::string& coordinate,

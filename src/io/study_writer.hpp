@@ -7,10 +7,6 @@
 
 namespace slasim::io {
 
-// "deg/in per in": the unit of d statistic / d coordinate.
-std::string derivativeUnit(const StatisticRef& s, Units units);
-std::string statisticUnit(const StatisticRef& s, Units units);
-
 std::string sensitivityJson(const Design& design, const Sensitivity& s);
 std::string sensitivityCsv(const Design& design, const Sensitivity& s);
 std::string toleranceJson(const Design& design, const std::vector<StatisticRef>& statistics, const ToleranceSpec& spec,

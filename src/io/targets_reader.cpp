@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "io/json_reader.hpp"
+#include "slasim/analysis.hpp"
 
 namespace slasim::io {
 
@@ -41,6 +42,10 @@ Variable variableFrom(const Field& f, const Design& design, const std::vector<Va
   v.label = joined + "." + axis_name;
   for (HardPoint p : points) {
     const std::string coordinate = std::string(name(p)) + "." + axis_name;
+    if (!design.points.has(p))
+      f.fail(fmt::format("{} cannot move: the design {}", coordinate,
+                         p == HardPoint::ContactPatch ? "derives its contact patch from the spin axis (move wheel_center or the spindle)"
+                                                      : "has no such point"));
     if (p == HardPoint::ContactPatch && v.axis != 0)
       f.fail(fmt::format("{} cannot move: the contact patch stays on the ground below the wheel centre "
                          "(move wheel_center instead)", coordinate));
@@ -74,20 +79,23 @@ Variable variableFrom(const Field& f, const Design& design, const std::vector<Va
 }
 
 Target targetFrom(const Field& f, const Design& design) {
-  f.allowOnly({"metric", "statistic", "value", "tolerance", "min", "max", "weight", "window"});
+  f.allowOnly({"motion", "metric", "statistic", "value", "tolerance", "min", "max", "weight", "window"});
   Target t;
+  if (auto m = f.optional("motion")) t.motion = *motionFromName(m->word({"heave", "steer", "roll"}));
+  const std::string motion_name(info(t.motion).name);
+  if (t.motion == Motion::Steer && !design.steering)
+    f.fail("a steer target needs a design with a steering block (steering.rack_travel)");
   const Field metric = f["metric"];
   const std::string metric_name = metric.string();
   const auto m = metricFromName(metric_name);
-  if (!m) {
-    std::string list;
-    for (const MetricInfo& i : kMetricInfo) list += (list.empty() ? "" : ", ") + std::string(i.name);
-    metric.fail(fmt::format("unknown metric \"{}\" (expected one of: {})", metric_name, list));
-  }
+  if (!m || !belongsTo(*m, t.motion))
+    metric.fail(fmt::format("unknown {} metric \"{}\" (expected one of: {})", motion_name, metric_name, metricList(t.motion)));
   t.metric = *m;
-  if (!applies(t.metric, design.vehicle))
-    metric.fail(fmt::format("{} does not apply to this design ({} axle, brakes {}, drive {})", metric_name,
-                            name(design.vehicle.axle), name(design.vehicle.brakes), name(design.vehicle.drive)));
+  if (!applies(t.metric, design))
+    metric.fail(fmt::format("{} does not apply to this design ({} axle, brakes {}, drive {}{}{})", metric_name,
+                            name(design.vehicle.axle), name(design.vehicle.brakes), name(design.vehicle.drive),
+                            design.layout.actuation.has() ? "" : ", no spring linkage",
+                            design.steering && design.steering->c_factor ? "" : ", no steering c_factor"));
   const Field statistic = f["statistic"];
   t.statistic = *statisticFromName(statistic.word({"static", "gain", "slope", "max_abs_change", "min", "max"}));
 
@@ -103,19 +111,29 @@ Target targetFrom(const Field& f, const Design& design) {
     if (auto tol = f.optional("tolerance")) t.tolerance = tol->positiveNumber();
   }
   if (auto w = f.optional("weight")) t.weight = w->positiveNumber();
+  const std::vector<double> values = motionValues(t.motion, design);
+  const std::string variable(info(t.motion).variable);
+  const std::string unit = unitName(info(t.motion).quantity, design.units);
   if (auto w = f.optional("window")) {
-    if (w->arraySize() != 2) w->fail("must be [from, to]");
-    t.window = TravelWindow{w->at(0).number(), w->at(1).number()};
-    const double half = 0.5 * design.analysis.travel;
-    if (t.window->from >= t.window->to) w->fail(fmt::format("from {:g} must be less than to {:g}", t.window->from, t.window->to));
-    if (t.window->from < -half - 1e-9 || t.window->to > half + 1e-9)
-      w->fail(fmt::format("[{:g}, {:g}] lies outside the travel [{:g}, {:g}] {}", t.window->from, t.window->to, -half, half,
-                          name(design.units)));
+    if (w->arraySize() != 2) w->fail(fmt::format("must be [from, to] of the {} ({})", variable, unit));
+    t.window = Window{w->at(0).number(), w->at(1).number()};
+    if (t.window->from > t.window->to) w->fail(fmt::format("from {:g} must not be greater than to {:g}", t.window->from, t.window->to));
+    if (t.window->from < values.front() - 1e-9 || t.window->to > values.back() + 1e-9)
+      w->fail(fmt::format("[{:g}, {:g}] lies outside the {} [{:g}, {:g}] {}", t.window->from, t.window->to, variable, values.front(),
+                          values.back(), unit));
     if (t.statistic == Statistic::Static || t.statistic == Statistic::Gain)
       w->fail(fmt::format("a window has no meaning for the {} statistic", name(t.statistic)));
     int in = 0;
-    for (double h : sweepTravels(design.analysis.travel, design.analysis.steps)) in += t.window->contains(h) ? 1 : 0;
+    for (double h : values) in += t.window->contains(h) ? 1 : 0;
     if (in < (t.statistic == Statistic::Slope ? 2 : 1)) w->fail("holds too few sweep positions");
+  }
+  // Ackermann is undefined without steer (rack 0): its statistics need a window that leaves it out.
+  if (t.metric == Metric::Ackermann || t.metric == Metric::AckermannError) {
+    const bool includes_centre = t.statistic == Statistic::Static || t.statistic == Statistic::Gain ||
+                                 t.statistic == Statistic::MaxAbsChange || !t.window || t.window->contains(0.0);
+    if (includes_centre)
+      f.fail(fmt::format("{} is undefined at rack 0 (no steer): use min, max or slope over a window that leaves it out, "
+                         "e.g. \"window\": [{:g}, {:g}]", metric_name, 0.5 * values.back(), values.back()));
   }
   return t;
 }

@@ -15,13 +15,11 @@ double shortfallScale(const Target& t) {
 }
 
 ConstraintPlan makePlan(const Problem& problem) {
-  const AnalysisSettings& a = problem.design.analysis;
-  const std::vector<double> travels = sweepTravels(a.travel, a.steps);
   ConstraintPlan plan;
   for (std::size_t j = 0; j < problem.targets.size(); ++j) {
     const Target& t = problem.targets[j];
     int in_window = 0;
-    for (double h : travels) in_window += (!t.window || t.window->contains(h)) ? 1 : 0;
+    for (double h : motionValues(t.motion, problem.design)) in_window += (!t.window || t.window->contains(h)) ? 1 : 0;
     auto add = [&](PlanEntry e) {
       e.target = static_cast<int>(j);
       e.weight = t.weight;

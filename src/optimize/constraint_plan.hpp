@@ -9,6 +9,7 @@
 #include <cmath>
 #include <vector>
 
+#include "slasim/analysis.hpp"
 #include "slasim/objective.hpp"
 
 namespace slasim::optimizer {

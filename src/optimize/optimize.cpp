@@ -277,15 +277,21 @@ struct Verdict {
 
 std::vector<double> reanalyseTargets(const Problem& problem, const std::vector<double>& x, bool* assembles) {
   std::vector<double> out(problem.targets.size(), std::numeric_limits<double>::quiet_NaN());
-  const HardPoints<double> h = problem.hardpointsAt(x);
+  const Design d = problem.designAt(x);
   if (assembles) *assembles = false;
-  if (checkLinkage(h)) return out;
-  const Analysis a = analyze(h, problem.design.vehicle, problem.design.analysis);
-  if (!a.sweep.complete()) return out;
+  if (checkLinkage(d.hardpoints, d.layout)) return out;
+  unsigned motions = 0;
+  for (const Target& t : problem.targets) motions |= bitOf(t.motion);
+  const Analysis a = analyze(d, AnalyzeOptions{0.0, motions});
+  for (int m = 0; m < kMotionCount; ++m) {
+    const MotionResult* r = a.motion(static_cast<Motion>(m));
+    if ((motions & (1u << m)) && (!r || !r->complete())) return out;
+  }
+  if (!a.heave.complete()) return out;
   if (assembles) *assembles = true;
   for (std::size_t j = 0; j < problem.targets.size(); ++j) {
     const Target& t = problem.targets[j];
-    if (const std::optional<double> s = a.statistic(t.metric, t.statistic, t.window)) out[j] = *s;
+    if (const std::optional<double> s = a.statistic(t.motion, t.metric, t.statistic, t.window)) out[j] = *s;
   }
   return out;
 }

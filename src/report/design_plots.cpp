@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "io/analysis_writer.hpp"
+
 
 namespace slasim::report {
 
@@ -48,15 +48,15 @@ Plot metricPlot(const std::vector<Curve>& curves, Metric metric, Units units, co
   p.id = "plot-" + std::string(mi.name);
   p.title = std::string(metric == Metric::Toe ? "toe (bump steer)" : mi.label) + " against wheel travel";
   p.x_label = axisLabel("wheel travel, + jounce", std::string(name(units)));
-  p.y_label = axisLabel(std::string(mi.label), io::unitOf(mi.quantity, units));
+  p.y_label = axisLabel(std::string(mi.label), unitName(mi.quantity, units));
   p.marker_x = 0.0;
   for (const Curve& c : curves) {
     Series s;
     s.name = c.label;
     s.color = c.color;
     s.dashed = c.dashed;
-    for (const SweepPosition& pos : c.analysis->sweep.positions)
-      s.points.emplace_back(pos.travel, pos.metrics.has(metric) ? pos.metrics[metric] : kNaN);
+    for (const SweepPosition& pos : c.analysis->heave.sweep.positions)
+      s.points.emplace_back(pos.at, pos.metrics.has(metric) ? pos.metrics[metric] : kNaN);
     p.series.push_back(s);
   }
   // Target bands, and gain targets as lines through the last curve's ride-height value.
@@ -74,7 +74,7 @@ Plot metricPlot(const std::vector<Curve>& curves, Metric metric, Units units, co
       if (std::isfinite(m)) p.bands.push_back({ride - m, ride + m, label, "#2ca02c"});
     } else if ((t.statistic == Statistic::Gain || t.statistic == Statistic::Slope) && last && last->ride().has(metric)) {
       const double ride = last->ride()[metric];
-      const double h0 = last->sweep.positions.front().travel, h1 = last->sweep.positions.back().travel;
+      const double h0 = last->heave.sweep.positions.front().at, h1 = last->heave.sweep.positions.back().at;
       std::vector<double> slopes;
       if (t.value) slopes = {*t.value - t.tolerance, *t.value + t.tolerance};
       if (t.min) slopes.push_back(*t.min);
@@ -105,12 +105,12 @@ Plot frontViewPlot(const Design& d, const Analysis& a, const std::string& title,
   p.equal_aspect = true;
   p.height = 420;
   const HardPoints<double>& h = a.corner.design;
-  const std::vector<std::size_t> rows = fivePositions(a.sweep);
+  const std::vector<std::size_t> rows = fivePositions(a.heave.sweep);
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    const SweepPosition& pos = a.sweep.positions[rows[k]];
-    const Pose<double>& q = pos.pose;
+    const SweepPosition& pos = a.heave.sweep.positions[rows[k]];
+    const Pose<double>& q = pos.pose();
     Series s;
-    s.name = positionLabel(pos.travel, d.units);
+    s.name = positionLabel(pos.at, d.units);
     s.color = paletteColor(k);
     s.width = k == 0 ? 2.4 : 1.4;
     s.dashed = k != 0;
@@ -173,9 +173,9 @@ Plot obliqueViewPlot(const Design& d, const Analysis& a) {
     s.points.emplace_back(kNaN, kNaN);
     p.series.push_back(s);
   };
-  draw(a.sweep.positions[a.sweep.ride_index].pose, "ride height", "#9a9a9a", true);
-  const SweepPosition& top = a.sweep.positions.back();
-  draw(top.pose, positionLabel(top.travel, d.units), "#1f77b4", false);
+  draw(a.heave.sweep.ride().pose(), "ride height", "#9a9a9a", true);
+  const SweepPosition& top = a.heave.sweep.positions.back();
+  draw(top.pose(), positionLabel(top.at, d.units), "#1f77b4", false);
   return p;
 }
 
@@ -209,7 +209,7 @@ std::vector<Plot> designPlots(const Design& d, const std::vector<Curve>& curves,
     plots.push_back(metricPlot(curves, m, d.units, targets));
   plots.push_back(corneringPlot(curves, d.units));
   for (Metric m : {Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat})
-    if (applies(m, d.vehicle)) plots.push_back(metricPlot(curves, m, d.units, targets));
+    if (applies(m, d)) plots.push_back(metricPlot(curves, m, d.units, targets));
   return plots;
 }
 

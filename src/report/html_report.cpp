@@ -6,8 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "io/analysis_writer.hpp"
-#include "io/study_writer.hpp"
 #include "report/design_plots.hpp"
 #include "report/svg_plot.hpp"
 
@@ -82,10 +80,10 @@ std::string staticTable(const Design& d, const Analysis& a) {
   std::string t = "<table class=\"static\"><tr><th class=\"name\">at ride height</th><th>value</th><th class=\"name\">unit</th></tr>\n";
   for (Metric m : {Metric::Caster, Metric::MechanicalTrail, Metric::KingpinInclination, Metric::ScrubRadius, Metric::SpindleLength,
                    Metric::Camber, Metric::RollCenterHeight, Metric::FvsaLength, Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat}) {
-    if (!applies(m, d.vehicle)) continue;
+    if (!applies(m, d)) continue;
     const bool has = a.ride().has(m);
     t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td class=\"name\">{}</td></tr>\n", info(m).label,
-                     has ? num(a.ride()[m], info(m).quantity == Quantity::Percent ? 2 : 3) : "infinite", io::unitOf(info(m).quantity, d.units));
+                     has ? num(a.ride()[m], info(m).quantity == Quantity::Percent ? 2 : 3) : "infinite", unitName(info(m).quantity, d.units));
   }
   return t + "</table>\n";
 }
@@ -95,7 +93,7 @@ std::string gainTable(const Design& d, const Analysis& a) {
   auto row = [&](const std::string& label, Metric m, Statistic s) {
     const std::optional<double> v = a.statistic(m, s);
     t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td class=\"name\">{}</td></tr>\n", esc(label), v ? num(*v) : "n/a",
-                     io::unitOf(info(m).quantity, s, d.units));
+                     statisticUnit(m, s, Motion::Heave, d.units));
   };
   row("camber gain", Metric::Camber, Statistic::Gain);
   row("bump steer (toe gain)", Metric::Toe, Statistic::Gain);
@@ -104,7 +102,7 @@ std::string gainTable(const Design& d, const Analysis& a) {
   row("roll-centre height, lowest", Metric::RollCenterHeight, Statistic::Min);
   row("roll-centre height, highest", Metric::RollCenterHeight, Statistic::Max);
   for (Metric m : {Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat})
-    if (applies(m, d.vehicle)) row(std::string(info(m).label) + " gain", m, Statistic::Gain);
+    if (applies(m, d)) row(std::string(info(m).label) + " gain", m, Statistic::Gain);
   return t + "</table>\n";
 }
 
@@ -140,7 +138,7 @@ std::string optimizeReport(const Problem& p, const OptimizeResult& r, const Anal
     const Target& g = p.targets[j];
     t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"name\">{}</td><td class=\"{}\">{}</td></tr>\n",
                      esc(g.label()), esc(g.desired()), num(r.start_statistics[j], 4), num(r.result_statistics[j], 4),
-                     io::unitOf(info(g.metric).quantity, g.statistic, d.units), r.met[j] ? "yes" : "no",
+                     g.ref().unit(d.units), r.met[j] ? "yes" : "no",
                      r.met[j] ? "yes" : fmt::format("no (short by {:.4g})", g.shortfall(r.result_statistics[j])));
   }
   t += "</table>\n";
@@ -180,8 +178,8 @@ std::string sensitivityReport(const Design& d, const Sensitivity& s) {
     BarChart c;
     c.id = "bars-" + s.statistics[i].label();
     c.title = fmt::format("{} = {} {}: the 10 most influential coordinates", s.statistics[i].label(), num(s.values[i], 4),
-                          io::statisticUnit(s.statistics[i], d.units));
-    c.value_label = "d " + s.statistics[i].label() + " / d coordinate [" + io::derivativeUnit(s.statistics[i], d.units) + "]";
+                          s.statistics[i].unit(d.units));
+    c.value_label = "d " + s.statistics[i].label() + " / d coordinate [" + s.statistics[i].derivativeUnit(d.units) + "]";
     for (std::size_t k = 0; k < 10 && k < order.size(); ++k) {
       c.labels.push_back(s.coordinates[order[k]]);
       c.values.push_back(row[order[k]] + 0.0);
@@ -201,7 +199,7 @@ std::string toleranceReport(const Design& d, const std::vector<StatisticRef>& st
   const int ok = r.samples - r.failed;
   for (std::size_t i = 0; i < statistics.size(); ++i) {
     const StatisticSummary& s = r.statistics[i];
-    const std::string unit = io::statisticUnit(statistics[i], d.units);
+    const std::string unit = statistics[i].unit(d.units);
     t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"name\">{}</td></tr>\n",
                      statistics[i].label(), num(s.nominal, 4), num(s.mean, 4), num(s.std, 5), num(s.linear_std, 5), num(s.p05, 4),
                      num(s.p95, 4), unit);

@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <ceres/jet.h>
 
 #include "slasim/jet.hpp"
@@ -5,24 +7,35 @@
 
 namespace slasim {
 
+namespace {
+constexpr int kChunk = 30;  // derivatives per pass: the ten corner points' coordinates in one
+}
+
 std::optional<Sensitivity> sensitivity(const Design& design, const std::vector<StatisticRef>& statistics, Feasibility* why) {
   const std::vector<Variable> coordinates = allCoordinates(design);
   const Problem problem = studyProblem(design, coordinates, statistics);
-  // All 30 derivatives in one pass.
-  using J = ceres::Jet<double, kCoordinateCount>;
-  std::vector<J> x(coordinates.size());
   const std::vector<double> x0 = problem.start();
-  for (std::size_t i = 0; i < x.size(); ++i) x[i] = J(x0[i], static_cast<int>(i));
-  TargetValues<J> v;
-  const Feasibility f = evaluateTargets(problem, x.data(), v);
-  if (why) *why = f;
-  if (f != Feasibility::Ok) return std::nullopt;
   Sensitivity s;
+  s.variables = coordinates;
   for (const Variable& c : coordinates) s.coordinates.push_back(c.label);
   s.statistics = statistics;
-  for (const J& value : v.statistics) {
-    s.values.push_back(value.a);
-    s.jacobian.emplace_back(value.v.data(), value.v.data() + kCoordinateCount);
+  s.jacobian.assign(statistics.size(), std::vector<double>(coordinates.size(), 0.0));
+  // Derivatives in passes of kChunk coordinates (a Jet as wide as the pass).
+  using J = ceres::Jet<double, kChunk>;
+  std::vector<J> x(coordinates.size());
+  for (std::size_t first = 0; first < coordinates.size(); first += kChunk) {
+    const std::size_t last = std::min(coordinates.size(), first + kChunk);
+    for (std::size_t i = 0; i < x.size(); ++i)
+      x[i] = i >= first && i < last ? J(x0[i], static_cast<int>(i - first)) : J(x0[i]);
+    TargetValues<J> v;
+    const Feasibility f = evaluateTargets(problem, x.data(), v);
+    if (why) *why = f;
+    if (f != Feasibility::Ok) return std::nullopt;
+    s.values.clear();
+    for (std::size_t r = 0; r < v.statistics.size(); ++r) {
+      s.values.push_back(v.statistics[r].a);
+      for (std::size_t i = first; i < last; ++i) s.jacobian[r][i] = v.statistics[r].v[static_cast<int>(i - first)];
+    }
   }
   return s;
 }

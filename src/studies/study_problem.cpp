@@ -4,28 +4,28 @@
 
 namespace slasim {
 
-std::string StatisticRef::label() const { return std::string(info(metric).name) + "." + std::string(name(statistic)); }
-
 std::vector<StatisticRef> defaultStatistics(const Vehicle& vehicle) {
-  std::vector<StatisticRef> s = {{Metric::Camber, Statistic::Static},
-                                 {Metric::Camber, Statistic::Gain},
-                                 {Metric::Toe, Statistic::Gain},
-                                 {Metric::RollCenterHeight, Statistic::Static},
-                                 {Metric::RollCenterHeight, Statistic::Gain}};
+  std::vector<StatisticRef> s = {{Motion::Heave, Metric::Camber, Statistic::Static},
+                                 {Motion::Heave, Metric::Camber, Statistic::Gain},
+                                 {Motion::Heave, Metric::Toe, Statistic::Gain},
+                                 {Motion::Heave, Metric::RollCenterHeight, Statistic::Static},
+                                 {Motion::Heave, Metric::RollCenterHeight, Statistic::Gain}};
   for (Metric m : {Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat})
-    if (applies(m, vehicle)) s.push_back({m, Statistic::Static});
+    if (appliesToVehicle(m, vehicle)) s.push_back({Motion::Heave, m, Statistic::Static});
   for (Metric m : {Metric::Caster, Metric::KingpinInclination, Metric::ScrubRadius, Metric::MechanicalTrail})
-    s.push_back({m, Statistic::Static});
+    s.push_back({Motion::Heave, m, Statistic::Static});
   return s;
 }
 
 std::vector<Variable> allCoordinates(const Design& design) {
   static constexpr const char* kAxes[3] = {"x", "y", "z"};
   std::vector<Variable> v;
-  for (int i = 0; i < kHardPointCount; ++i)
+  for (int i = 0; i < kHardPointCount; ++i) {
+    const HardPoint p = static_cast<HardPoint>(i);
+    if (!design.points.has(p)) continue;
     for (int axis = 0; axis < 3; ++axis) {
       Variable c;
-      c.point = static_cast<HardPoint>(i);
+      c.point = p;
       c.axis = slasimAxis(design.frame, axis);
       const double x = design.hardpoints[c.point][c.axis];
       c.lower = x - 1.0;  // bounds do not matter to a study
@@ -33,7 +33,14 @@ std::vector<Variable> allCoordinates(const Design& design) {
       c.label = fmt::format("{}.{}", kHardPointNames[i], kAxes[axis]);
       v.push_back(c);
     }
+  }
   return v;
+}
+
+int coordinateOf(const Variable& v, Frame frame) {
+  for (int axis = 0; axis < 3; ++axis)
+    if (slasimAxis(frame, axis) == v.axis) return coordinateIndex(v.point, axis);
+  return coordinateIndex(v.point, v.axis);
 }
 
 Problem studyProblem(const Design& design, const std::vector<Variable>& variables, const std::vector<StatisticRef>& statistics) {
@@ -42,6 +49,7 @@ Problem studyProblem(const Design& design, const std::vector<Variable>& variable
   p.variables = variables;
   for (const StatisticRef& s : statistics) {
     Target t;
+    t.motion = s.motion;
     t.metric = s.metric;
     t.statistic = s.statistic;
     t.value = 0.0;

@@ -55,6 +55,8 @@ ToleranceResult toleranceStudy(const Design& design, const std::vector<Statistic
   const std::vector<Variable> coordinates = allCoordinates(design);
   const Problem problem = studyProblem(design, coordinates, statistics);
   const std::vector<double> x0 = problem.start();
+  std::vector<int> index;  // each coordinate's place in spec.tolerance (and in the random streams)
+  for (const Variable& v : coordinates) index.push_back(coordinateOf(v, design.frame));
   const std::size_t n_stats = statistics.size();
   const int total = spec.samples;
 
@@ -69,7 +71,7 @@ ToleranceResult toleranceStudy(const Design& design, const std::vector<Statistic
     for (int begin; (begin = next.fetch_add(kChunk)) < total;) {
       const int end = std::min(total, begin + kChunk);
       for (int i = begin; i < end; ++i) {
-        for (std::size_t c = 0; c < x.size(); ++c) x[c] = x0[c] + perturbation(spec, i, static_cast<int>(c));
+        for (std::size_t c = 0; c < x.size(); ++c) x[c] = x0[c] + perturbation(spec, i, index[c]);
         const Feasibility f = evaluateTargets(problem, x.data(), v);
         outcome[i] = static_cast<unsigned char>(f);
         if (f == Feasibility::Ok) std::copy(v.statistics.begin(), v.statistics.end(), values.begin() + i * n_stats);
@@ -103,8 +105,9 @@ ToleranceResult toleranceStudy(const Design& design, const std::vector<Statistic
     StatisticSummary summary;
     summary.nominal = nominal->values[s];
     double linear = 0.0;
-    for (int c = 0; c < kCoordinateCount; ++c) {
-      const double sigma = spec.distribution == Distribution::Uniform ? spec.tolerance[c] / std::sqrt(3.0) : spec.tolerance[c] / 3.0;
+    for (std::size_t c = 0; c < coordinates.size(); ++c) {
+      const double t = spec.tolerance[index[c]];
+      const double sigma = spec.distribution == Distribution::Uniform ? t / std::sqrt(3.0) : t / 3.0;
       linear += std::pow(nominal->jacobian[s][c] * sigma, 2);
     }
     summary.linear_std = std::sqrt(linear);

@@ -1,0 +1,156 @@
+// The seam every motion plugs into. A motion drives one variable q (wheel travel, rack, roll
+// angle) and holds constraints F(x, q) = 0 on dependent inputs x (the lower-arm angles of the
+// corners it moves). Each motion is a small system, templated on the scalar:
+//
+//   Assembly state(const T* x, const T& q, AxleState<T>&)   the poses at x (closed form)
+//   void residuals(const AxleState<T>&, const T& q, T* F)     the held constraints
+//   Metrics<T> metrics(const AxleState<T>&, const T& q)       what the motion reports
+//
+// Solving is done in double (sweep.cpp); the generic functions below then give, for any
+// scalar, the exact implicit-function derivatives: a position lifted to Jets by one Newton
+// step (liftInputs), and d metric / d q at a position (exactGains).
+#pragma once
+
+#include <array>
+
+#include <ceres/jet.h>
+
+#include "slasim/jet.hpp"
+#include "slasim/roll.hpp"
+#include "slasim/steer.hpp"
+
+namespace slasim {
+
+// The poses a motion moves: `left` is the corner (heave) or the left wheel; `right` is the
+// right wheel as a pose of the left corner model (steer, roll): mirror it for body axes.
+template <typename T>
+struct AxleState {
+  Pose<T> left;
+  Pose<T> right;
+};
+
+// What a motion's metrics need besides the corner: fixed for a design.
+struct MotionParams {
+  Vehicle vehicle;
+  double rack = 0.0;    // heave: the rack held while the wheel travels
+  SteerGeometry steer;  // steer
+};
+
+template <typename T>
+struct HeaveSystem {
+  static constexpr int kInputs = 1;
+  const Corner<T>& corner;
+  const MotionParams& params;
+
+  Assembly state(const T* x, const T&, AxleState<T>& s) const {
+    return poseAt(corner, Inputs<T>{x[0], constant<T>(params.rack)}, s.left);
+  }
+  void residuals(const AxleState<T>& s, const T& q, T* f) const { f[0] = s.left.travel - q; }
+  Metrics<T> metrics(const AxleState<T>& s, const T&) const { return cornerMetrics(corner, params.vehicle, s.left); }
+};
+
+template <typename T>
+struct SteerSystem {
+  static constexpr int kInputs = 2;
+  const Corner<T>& corner;
+  const MotionParams& params;
+
+  Assembly state(const T* x, const T& q, AxleState<T>& s) const {
+    const Assembly a = poseAt(corner, Inputs<T>{x[0], q}, s.left);
+    return a != Assembly::Ok ? a : poseAt(corner, Inputs<T>{x[1], -q}, s.right);
+  }
+  // Both contact points stay on the ride-height ground.
+  void residuals(const AxleState<T>& s, const T&, T* f) const {
+    f[0] = s.left.travel;
+    f[1] = s.right.travel;
+  }
+  Metrics<T> metrics(const AxleState<T>& s, const T& q) const {
+    return steerMetrics(corner, params.vehicle, params.steer, s.left, s.right, q, steerRates(corner, s.left, s.right));
+  }
+};
+
+template <typename T>
+struct RollSystem {
+  static constexpr int kInputs = 2;
+  const Corner<T>& corner;
+  const MotionParams& params;
+
+  Assembly state(const T* x, const T&, AxleState<T>& s) const {
+    const Assembly a = poseAt(corner, Inputs<T>{x[0], constant<T>(0)}, s.left);
+    return a != Assembly::Ok ? a : poseAt(corner, Inputs<T>{x[1], constant<T>(0)}, s.right);
+  }
+  void residuals(const AxleState<T>& s, const T& q, T* f) const { rollResiduals(corner, s.left, s.right, q, f); }
+  Metrics<T> metrics(const AxleState<T>& s, const T& q) const { return rollMetrics(corner, s.left, s.right, q); }
+};
+
+namespace detail {
+
+// Solves the N x N system a y = b (N = 1 or 2; a row-major) for any scalar.
+template <typename T, typename A, int N>
+std::array<T, N> solveSmall(const A* a, const std::array<T, N>& b) {
+  if constexpr (N == 1) {
+    return {b[0] / a[0]};
+  } else {
+    const auto det = a[0] * a[3] - a[1] * a[2];
+    return {(b[0] * a[3] - b[1] * a[1]) / det, (a[0] * b[1] - a[2] * b[0]) / det};
+  }
+}
+
+}  // namespace detail
+
+// The position x0 (solved in double, with Jacobian dF/dx `jacobian`, row-major) lifted to the
+// scalar T by one Newton step in T: the value moves by ~1e-12, the derivative parts become the
+// exact derivatives of the inputs with respect to whatever T differentiates (the hard points).
+template <template <typename> class System, typename T>
+bool liftInputs(const Corner<T>& corner, const MotionParams& params, const double* x0, const double* jacobian, double q,
+                T* x, AxleState<T>* state = nullptr) {
+  constexpr int N = System<T>::kInputs;
+  const System<T> system{corner, params};
+  T start[N];
+  for (int i = 0; i < N; ++i) start[i] = constant<T>(x0[i]);
+  AxleState<T> s;
+  const T qt = constant<T>(q);
+  if (system.state(start, qt, s) != Assembly::Ok) return false;
+  std::array<T, N> f;
+  system.residuals(s, qt, f.data());
+  const std::array<T, N> step = detail::solveSmall<T, double, N>(jacobian, f);
+  for (int i = 0; i < N; ++i) x[i] = start[i] - step[i];
+  if (!state) return true;
+  return system.state(x, qt, *state) == Assembly::Ok;
+}
+
+// d metric / d q of every metric of the motion at inputs x and motion variable q (a solved
+// position, its inputs in T), exact: with a Jet over (x, q), F_x dx/dq = -F_q and
+// dm/dq = m_x dx/dq + m_q. For T = Jet this nests, so gains carry hard-point derivatives too.
+template <template <typename> class System, typename T>
+Metrics<T> exactGains(const Corner<T>& corner, const MotionParams& params, const T* x, const T& q) {
+  constexpr int N = System<T>::kInputs;
+  using J = ceres::Jet<T, N + 1>;
+  const Corner<J> lifted = makeCorner(corner.design.template cast<J>(), corner.layout);
+  const System<J> system{lifted, params};
+  J xj[N];
+  for (int i = 0; i < N; ++i) xj[i] = J(x[i], i);
+  const J qj(q, N);
+  AxleState<J> s;
+  Metrics<T> gains;
+  if (system.state(xj, qj, s) != Assembly::Ok) return gains;  // all undefined
+  std::array<J, N> f;
+  system.residuals(s, qj, f.data());
+  T fx[N * N];
+  std::array<T, N> minus_fq;
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j < N; ++j) fx[i * N + j] = f[i].v[j];
+    minus_fq[i] = -f[i].v[N];
+  }
+  const std::array<T, N> dxdq = detail::solveSmall<T, T, N>(fx, minus_fq);
+  const Metrics<J> m = system.metrics(s, qj);
+  for (int k = 0; k < kMetricCount; ++k) {
+    if (!m.defined[k]) continue;
+    T g = m.values[k].v[N];
+    for (int j = 0; j < N; ++j) g += m.values[k].v[j] * dxdq[j];
+    gains.set(static_cast<Metric>(k), g);
+  }
+  return gains;
+}
+
+}  // namespace slasim

@@ -1,0 +1,266 @@
+// Velocity analysis of a solved pose: how fast every part moves for given rates of the
+// generalised inputs (d arm_angle, d rack). Exact and in closed form: each constraint of the
+// linkage (a link of fixed length, a point on a circle) differentiated once is linear in the
+// unknown rates, so there is no iteration and no finite difference.
+//
+// It gives the exact slope d travel / d angle to the travel solver, the knuckle point's
+// velocity to the kinematic roll centre, and the motion ratio of the spring.
+#pragma once
+
+#include "slasim/pose.hpp"
+
+namespace slasim {
+
+template <typename T>
+struct PoseRates {
+  Vec3<T> lower_velocity;  // of the lower outer joint P
+  Vec3<T> omega;           // the knuckle's angular velocity
+  T upper_rate;            // the upper arm's angular rate about its pivot axis
+  T rocker_rate;           // the rocker's angular rate (rocker linkage)
+  T spring_rate;           // d spring_length
+  T bar_rate;              // the bar arm's angular rate (with an anti-roll bar)
+
+  // Velocity of the knuckle's material point that is at `x` at this pose.
+  Vec3<T> knuckleVelocity(const Pose<T>& pose, const Vec3<T>& x) const { return lower_velocity + cross(omega, x - pose.lower_outer); }
+};
+
+namespace detail {
+
+// The rate of a point turning on `circle` (normal = its rotation axis) at angular rate `rate`.
+template <typename T>
+Vec3<T> circleVelocity(const Circle<T>& circle, const Vec3<T>& x, const T& rate) {
+  return cross(circle.normal, x - circle.centre) * rate;
+}
+
+// Angular rate of a link end B turning on `circle`, driven by the other end A moving at v_a:
+// the link length |B - A| is held, (B - A) . (v_B - v_A) = 0 with v_B = rate * n x (B - c).
+template <typename T>
+T drivenRate(const Circle<T>& circle, const Vec3<T>& b, const Vec3<T>& a, const Vec3<T>& v_a) {
+  const Vec3<T> link = b - a;
+  return dot(link, v_a) / dot(link, cross(circle.normal, b - circle.centre));
+}
+
+}  // namespace detail
+
+// The rates of every part of `pose` when its inputs change at `rates` (per unit of time, or of
+// whatever parameter the inputs are functions of).
+template <typename T>
+PoseRates<T> poseRates(const Corner<T>& c, const Pose<T>& pose, const Inputs<T>& rates) {
+  using detail::circleVelocity;
+  PoseRates<T> r;
+  const Vec3<T>& p = pose.lower_outer;
+  const Vec3<T>& q = pose.upper_outer;
+  r.lower_velocity = circleVelocity(c.lower_circle, p, rates.arm_angle);
+  // Q turns on the upper arm's circle at rate a; the kingpin Q - P keeps its length.
+  const Vec3<T> k = q - p;
+  const Vec3<T> tangent_q = cross(c.upper_circle.normal, q - c.upper_circle.centre);
+  r.upper_rate = dot(r.lower_velocity, k) / dot(tangent_q, k);
+  const Vec3<T> w = tangent_q * r.upper_rate - r.lower_velocity;  // v_Q - v_P = omega x k
+  // omega's part across the kingpin (|k| is the kingpin length, fixed)
+  const Vec3<T> omega_across = cross(k, w) * (c.inverse_kingpin_length * c.inverse_kingpin_length);
+  // Its part along the kingpin from the tie rod: (v_T - v_inner) . (T - inner) = 0.
+  const Vec3<T> d = pose.tie_rod_outer - p;
+  const Vec3<T> g = pose.tie_rod_outer - pose.tie_rod_inner;
+  const T along = -(dot(r.lower_velocity + cross(omega_across, d), g) - rates.rack * g.x) / dot(cross(k, d), g);
+  r.omega = omega_across + k * along;
+
+  r.rocker_rate = constant<T>(0);
+  r.spring_rate = constant<T>(0);
+  r.bar_rate = constant<T>(0);
+  if (!c.actuation) return r;
+  const Actuation<T>& a = *c.actuation;
+  const ActuationPose<T>& s = pose.actuation;
+  Vec3<T> v_outer;
+  switch (a.layout.body) {
+    case Body::LowerArm: v_outer = circleVelocity(a.outer_circle, s.outer, rates.arm_angle); break;
+    case Body::UpperArm: v_outer = circleVelocity(a.outer_circle, s.outer, r.upper_rate); break;
+    case Body::Upright: v_outer = r.knuckleVelocity(pose, s.outer); break;
+  }
+  Vec3<T> v_end = v_outer;
+  if (a.layout.kind == ActuationKind::Rocker) {
+    r.rocker_rate = detail::drivenRate(a.rocker_rod, s.rod_inner, s.outer, v_outer);
+    v_end = circleVelocity(a.rocker_spring, s.spring_end, r.rocker_rate);
+    if (a.layout.bar) {
+      const Vec3<T> v_bar = circleVelocity(a.rocker_bar, s.bar_rocker, r.rocker_rate);
+      r.bar_rate = detail::drivenRate(a.bar_arm, s.bar_arm_end, s.bar_rocker, v_bar);
+    }
+  }
+  r.spring_rate = dot(s.spring_end - a.spring_chassis, v_end) / s.spring_length;
+  return r;
+}
+
+// The rates for a unit change of the lower-arm angle with the rack held.
+template <typename T>
+PoseRates<T> armRates(const Corner<T>& c, const Pose<T>& pose) {
+  return poseRates(c, pose, Inputs<T>{constant<T>(1), constant<T>(0)});
+}
+
+// The knuckle's rates for a unit rack displacement with the lower-arm angle held (the arms stay
+// put, the knuckle turns about the steering axis): only lower_velocity (zero) and omega are set.
+template <typename T>
+PoseRates<T> rackRates(const Pose<T>& pose) {
+  PoseRates<T> r;
+  const Vec3<T> k = pose.upper_outer - pose.lower_outer;
+  const Vec3<T> d = pose.tie_rod_outer - pose.lower_outer;
+  const Vec3<T> g = pose.tie_rod_outer - pose.tie_rod_inner;
+  r.lower_velocity = Vec3<T>::of(0, 0, 0);
+  r.omega = k * (g.x / dot(cross(k, d), g));  // (omega x d - x) . g = 0 with omega along k
+  r.upper_rate = r.rocker_rate = r.spring_rate = r.bar_rate = constant<T>(0);
+  return r;
+}
+
+// The rate of the spin axis.
+template <typename T>
+Vec3<T> spinAxisRate(const Pose<T>& pose, const PoseRates<T>& r) {
+  return cross(r.omega, pose.spin_axis);
+}
+
+// The velocity of the lowest point of the wheel on a ground of upward unit normal n (fixed):
+// C = W + radius unit(s (n.s) - n). Not the knuckle point at C: the tyre rolls.
+template <typename T>
+Vec3<T> contactVelocity(const Corner<T>& c, const Pose<T>& pose, const PoseRates<T>& r, const Vec3<T>& n) {
+  const Vec3<T>& s = pose.spin_axis;
+  const Vec3<T> s_rate = spinAxisRate(pose, r);
+  const Vec3<T> d = s * dot(n, s) - n;
+  const Vec3<T> d_rate = s_rate * dot(n, s) + s * dot(n, s_rate);
+  const T length = norm(d);
+  const Vec3<T> u = d / length;
+  const Vec3<T> u_rate = (d_rate - u * dot(u, d_rate)) / length;
+  return r.knuckleVelocity(pose, pose.wheel_center) + u_rate * c.tyre_radius;
+}
+
+// The vertical velocity of the lowest point on level ground (contactVelocity(..., y).y, with
+// only the vertical component worked out): the rate of the wheel travel.
+template <typename T>
+T travelRate(const Corner<T>& c, const Pose<T>& pose, const PoseRates<T>& r) {
+  using std::sqrt;
+  const Vec3<T>& s = pose.spin_axis;
+  const Vec3<T> s_rate = spinAxisRate(pose, r);
+  const T level_sq = constant<T>(1) - s.y * s.y;  // |s s.y - y|^2
+  const T length = sqrt(level_sq);
+  // D = s s.y - y, D' = s' s.y + s s'.y; u = D / |D|; u'.y = (D'.y - u.y (u . D')) / |D|.
+  const Vec3<T> d_rate = s_rate * s.y + s * s_rate.y;
+  const T u_y = -level_sq / length;
+  const T u_dot = (dot(s, d_rate) * s.y - d_rate.y) / length;
+  const T u_rate_y = (d_rate.y - u_y * u_dot) / length;
+  const Vec3<T> arm = pose.wheel_center - pose.lower_outer;
+  const T wheel_rate_y = r.lower_velocity.y + r.omega.z * arm.x - r.omega.x * arm.z;
+  return wheel_rate_y + u_rate_y * c.tyre_radius;
+}
+
+// d travel / d arm angle at `pose`, rack held: the exact slope.
+template <typename T>
+T travelSlope(const Corner<T>& c, const Pose<T>& pose) {
+  return travelRate(c, pose, armRates(c, pose));
+}
+
+// Second derivatives with respect to the lower-arm angle (rack held), from the same
+// constraints differentiated twice: what the wheel rate needs (the change of the motion ratio).
+template <typename T>
+struct PoseAccelerations {
+  Vec3<T> lower_acceleration;  // of P
+  Vec3<T> epsilon;             // the knuckle's angular acceleration
+  T upper_acceleration;        // of the upper arm's angle
+  T travel_acceleration;       // d2 travel / d angle2
+  T spring_acceleration;       // d2 spring_length / d angle2
+};
+
+namespace detail {
+
+// Second derivative of a point turning on `circle` at rate `rate` and angular acceleration `accel`.
+template <typename T>
+Vec3<T> circleAcceleration(const Circle<T>& circle, const Vec3<T>& x, const T& rate, const T& accel) {
+  const Vec3<T> t = cross(circle.normal, x - circle.centre);
+  return t * accel + cross(circle.normal, t) * (rate * rate);
+}
+
+// Angular acceleration of a link end B on `circle` driven by the other end A: the second
+// derivative of |B - A|^2 = const, |v_B - v_A|^2 + (B - A) . (a_B - a_A) = 0.
+template <typename T>
+T drivenAcceleration(const Circle<T>& circle, const Vec3<T>& b, const T& rate, const Vec3<T>& a, const Vec3<T>& v_a,
+                     const Vec3<T>& a_a) {
+  const Vec3<T> t = cross(circle.normal, b - circle.centre);
+  const Vec3<T> relative = t * rate - v_a;
+  const Vec3<T> link = b - a;
+  const Vec3<T> centripetal = cross(circle.normal, t) * (rate * rate);
+  return -(dot(relative, relative) + dot(link, centripetal - a_a)) / dot(link, t);
+}
+
+}  // namespace detail
+
+template <typename T>
+PoseAccelerations<T> armAccelerations(const Corner<T>& c, const Pose<T>& pose, const PoseRates<T>& r) {
+  using detail::circleAcceleration;
+  PoseAccelerations<T> acc;
+  const Vec3<T>& p = pose.lower_outer;
+  const Vec3<T> k = pose.upper_outer - p;
+  const T one = constant<T>(1), zero = constant<T>(0);
+  acc.lower_acceleration = circleAcceleration(c.lower_circle, p, one, zero);
+  // The kingpin keeps its length: |k'|^2 + k . k'' = 0 gives the upper arm's acceleration.
+  const Vec3<T> tangent_q = cross(c.upper_circle.normal, pose.upper_outer - c.upper_circle.centre);
+  const Vec3<T> k_rate = cross(r.omega, k);
+  const Vec3<T> centripetal_q = cross(c.upper_circle.normal, tangent_q) * (r.upper_rate * r.upper_rate);
+  acc.upper_acceleration = -(dot(k_rate, k_rate) + dot(centripetal_q - acc.lower_acceleration, k)) / dot(tangent_q, k);
+  const Vec3<T> q_acceleration = tangent_q * acc.upper_acceleration + centripetal_q;
+  // Knuckle: Q'' - P'' - omega x (omega x k) = epsilon x k; the tie rod fixes epsilon along k.
+  const Vec3<T> w2 = q_acceleration - acc.lower_acceleration - cross(r.omega, k_rate);
+  const Vec3<T> epsilon_across = cross(k, w2) / dot(k, k);
+  const Vec3<T> d = pose.tie_rod_outer - p;
+  const Vec3<T> g = pose.tie_rod_outer - pose.tie_rod_inner;
+  const Vec3<T> t_rate = r.knuckleVelocity(pose, pose.tie_rod_outer);
+  const Vec3<T> known = acc.lower_acceleration + cross(epsilon_across, d) + cross(r.omega, cross(r.omega, d));
+  acc.epsilon = epsilon_across + k * (-(dot(t_rate, t_rate) + dot(g, known)) / dot(g, cross(k, d)));
+
+  auto knuckleAcceleration = [&](const Vec3<T>& x) {
+    const Vec3<T> arm = x - p;
+    return acc.lower_acceleration + cross(acc.epsilon, arm) + cross(r.omega, cross(r.omega, arm));
+  };
+  // The lowest point of the wheel, C = W + radius u, u = D / |D|, D = s (n.s) - n, n = y.
+  const Vec3<T> n = Vec3<T>::of(0, 1, 0);
+  const Vec3<T>& s = pose.spin_axis;
+  const Vec3<T> s1 = cross(r.omega, s);
+  const Vec3<T> s2 = cross(acc.epsilon, s) + cross(r.omega, s1);
+  const Vec3<T> dd = s * dot(n, s) - n;
+  const Vec3<T> d1 = s1 * dot(n, s) + s * dot(n, s1);
+  const Vec3<T> d2 = s2 * dot(n, s) + s1 * (constant<T>(2) * dot(n, s1)) + s * dot(n, s2);
+  const T rho = norm(dd);
+  const Vec3<T> u = dd / rho;
+  const T rho1 = dot(u, d1);
+  const Vec3<T> u1 = (d1 - u * rho1) / rho;
+  const T rho2 = dot(u1, d1) + dot(u, d2);
+  const Vec3<T> u2 = (d2 - u1 * (constant<T>(2) * rho1) - u * rho2) / rho;
+  acc.travel_acceleration = knuckleAcceleration(pose.wheel_center).y + u2.y * c.tyre_radius;
+
+  acc.spring_acceleration = zero;
+  if (!c.actuation) return acc;
+  const Actuation<T>& a = *c.actuation;
+  const ActuationPose<T>& sp = pose.actuation;
+  Vec3<T> v_outer, a_outer;
+  switch (a.layout.body) {
+    case Body::LowerArm:
+      v_outer = detail::circleVelocity(a.outer_circle, sp.outer, one);
+      a_outer = circleAcceleration(a.outer_circle, sp.outer, one, zero);
+      break;
+    case Body::UpperArm:
+      v_outer = detail::circleVelocity(a.outer_circle, sp.outer, r.upper_rate);
+      a_outer = circleAcceleration(a.outer_circle, sp.outer, r.upper_rate, acc.upper_acceleration);
+      break;
+    case Body::Upright:
+      v_outer = r.knuckleVelocity(pose, sp.outer);
+      a_outer = knuckleAcceleration(sp.outer);
+      break;
+  }
+  Vec3<T> v_end = v_outer, a_end = a_outer;
+  if (a.layout.kind == ActuationKind::Rocker) {
+    const T rocker_acceleration =
+        detail::drivenAcceleration(a.rocker_rod, sp.rod_inner, r.rocker_rate, sp.outer, v_outer, a_outer);
+    v_end = detail::circleVelocity(a.rocker_spring, sp.spring_end, r.rocker_rate);
+    a_end = circleAcceleration(a.rocker_spring, sp.spring_end, r.rocker_rate, rocker_acceleration);
+  }
+  // l = |S - K|: l'' = (|S'|^2 - l'^2) / l + e . S''.
+  const Vec3<T> e = (sp.spring_end - a.spring_chassis) / sp.spring_length;
+  acc.spring_acceleration = (dot(v_end, v_end) - r.spring_rate * r.spring_rate) / sp.spring_length + dot(e, a_end);
+  return acc;
+}
+
+}  // namespace slasim
