@@ -12,6 +12,9 @@ add_executable(slasim_tests
   targets_reader_test.cpp
   studies_test.cpp
   report_test.cpp
+  steer_test.cpp
+  roll_test.cpp
+  actuation_test.cpp
 )
 find_package(pugixml REQUIRED)  # an XML parser, to check that reports are well-formed
 target_link_libraries(slasim_tests PRIVATE slasim_io slasim_report pugixml::pugixml GTest::gtest_main)

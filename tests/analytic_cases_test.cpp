@@ -13,26 +13,7 @@ namespace {
 
 using P = HardPoint;
 
-// Equal, parallel, horizontal arms (15 in long about axes at x = 5) and a tie rod of the same
-// length parallel to them: the knuckle translates on a parallelogram without turning.
-Design parallelogram() {
-  Design d;
-  d.name = "parallelogram";
-  auto& h = d.hardpoints;
-  h[P::UpperFrontInner] = {5, 12, 6};
-  h[P::UpperRearInner] = {5, 12, -6};
-  h[P::UpperOuter] = {20, 12, 0};
-  h[P::LowerFrontInner] = {5, 4, 6};
-  h[P::LowerRearInner] = {5, 4, -6};
-  h[P::LowerOuter] = {20, 4, 0};
-  h[P::WheelCenter] = {22, 8, 0};
-  h[P::ContactPatch] = {22, 0, 0};
-  h[P::TieRodInner] = {5, 8, 3};
-  h[P::TieRodOuter] = {20, 8, 3};
-  d.vehicle = {Axle::Front, 60.0, 12.0, 60.0, Reaction::Outboard, Reaction::None};
-  d.analysis = {6.0, 30};
-  return d;
-}
+using test::parallelogram;
 
 TEST(AnalyticCases, EqualParallelArmsKeepCamberAndToeConstant) {
   const Design d = parallelogram();
@@ -136,6 +117,31 @@ TEST(AnalyticCases, InboardBrakesMoveTheAntiDiveReferenceToTheWheelCentre) {
   EXPECT_LT(inboard.ride()[Metric::AntiDive], outboard.ride()[Metric::AntiDive]);
   d.vehicle.brakes = Reaction::None;
   EXPECT_FALSE(test::analyzeDesign(d).ride().has(Metric::AntiDive));
+}
+
+}  // namespace
+}  // namespace slasim
+
+namespace slasim {
+namespace {
+
+TEST(AnalyticCases, KinematicRollCentreIsTheGeometricOneForAPlanarLinkageWithoutBumpSteer) {
+  // In a planar linkage that does not steer the contact point's knuckle point moves at right
+  // angles to the line from C toward the instant centre: both constructions give one point.
+  for (const Design& d : {test::parallelogram(), test::planarUnequalArms()}) {
+    ASSERT_FALSE(checkGeometry(d.hardpoints, d.layout));
+    const Analysis a = analyze(d);
+    ASSERT_TRUE(a.heave.complete());
+    for (const SweepPosition& p : a.heave.sweep.positions) {
+      EXPECT_NEAR(p.metrics[Metric::Toe], 0.0, 1e-12);  // no bump steer
+      EXPECT_NEAR(p.metrics[Metric::KinematicRollCenterHeight], p.metrics[Metric::RollCenterHeight], 1e-9) << d.name << " " << p.at;
+    }
+    EXPECT_NEAR(*a.statistic(Metric::KinematicRollCenterHeight, Statistic::Gain), *a.statistic(Metric::RollCenterHeight, Statistic::Gain),
+                1e-9);
+  }
+  // With bump steer (the seed's baseline) they part.
+  const Analysis b = analyze(test::example("fsae_baseline"));
+  EXPECT_GT(std::abs(b.ride()[Metric::KinematicRollCenterHeight] - b.ride()[Metric::RollCenterHeight]), 0.1);
 }
 
 }  // namespace

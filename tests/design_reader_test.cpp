@@ -42,7 +42,6 @@ std::string errorOfEdit(const std::function<void(json&)>& edit) {
   return errorOf(j.dump());
 }
 
-#define EXPECT_CONTAINS(haystack, needle) EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
 
 TEST(DesignReader, ReadsTheBaseline) {
   const Design d = io::parseDesign(baselineText(), "x.json");

@@ -36,7 +36,6 @@ std::string errorOf(const std::function<void(json&)>& edit, const char* design =
   return "";
 }
 
-#define EXPECT_CONTAINS(haystack, needle) EXPECT_NE((haystack).find(needle), std::string::npos) << (haystack)
 
 TEST(TargetsReader, ReadsVariablesAndTargets) {
   const Problem p = io::parseProblem(test::example("fsae_baseline"), goodTargets().dump(), "t.json");

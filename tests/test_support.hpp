@@ -1,26 +1,111 @@
-// Shared helpers of the tests: the shipped examples, analysed.
+// Shared fixtures and matchers of the tests: the shipped examples, analysed; hand-built
+// corners whose kinematics are known in closed form.
 #pragma once
 
+#include <cmath>
+#include <stdexcept>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "io/design_reader.hpp"
 #include "slasim/analysis.hpp"
 
 namespace slasim::test {
 
-inline std::string examplePath(const std::string& name) {
-  return std::string(SLASIM_SOURCE_DIR) + "/examples/" + name + ".json";
-}
+inline std::string sourcePath(const std::string& relative) { return std::string(SLASIM_SOURCE_DIR) + "/" + relative; }
+
+inline std::string examplePath(const std::string& name) { return sourcePath("examples/" + name + ".json"); }
 
 inline Design example(const std::string& name) { return io::readDesign(examplePath(name)); }
 
 inline Analysis analyzeDesign(const Design& d) { return analyze(d); }
 
-// The sweep position at `travel` (the sweeps of the examples hit it exactly).
+// The heave position at `travel` (the sweeps of the examples hit it exactly).
 inline const SweepPosition& at(const Analysis& a, double travel) {
   for (const SweepPosition& p : a.heave.sweep.positions)
     if (std::abs(p.at - travel) < 1e-9) return p;
   throw std::runtime_error("no sweep position at that travel");
 }
 
+// The position of a sweep at motion value `q`.
+inline const SweepPosition& at(const Sweep& s, double q) {
+  for (const SweepPosition& p : s.positions)
+    if (std::abs(p.at - q) < 1e-9) return p;
+  throw std::runtime_error("no sweep position at that value");
+}
+
+// Equal, parallel, horizontal arms (15 in long about axes at x = 5) and a tie rod of the same
+// length parallel to them: the knuckle translates on a parallelogram without turning. Its
+// contact point is at C.x = 7 + 15 cos(alpha), travel h = 15 sin(alpha) for arm angle alpha.
+inline Design parallelogram() {
+  using P = HardPoint;
+  Design d;
+  d.name = "parallelogram";
+  auto& h = d.hardpoints;
+  h[P::UpperFrontInner] = {5, 12, 6};
+  h[P::UpperRearInner] = {5, 12, -6};
+  h[P::UpperOuter] = {20, 12, 0};
+  h[P::LowerFrontInner] = {5, 4, 6};
+  h[P::LowerRearInner] = {5, 4, -6};
+  h[P::LowerOuter] = {20, 4, 0};
+  h[P::WheelCenter] = {22, 8, 0};
+  h[P::ContactPatch] = {22, 0, 0};
+  h[P::TieRodInner] = {5, 8, 3};
+  h[P::TieRodOuter] = {20, 8, 3};
+  d.vehicle.axle = Axle::Front;
+  d.vehicle.wheelbase = 60.0;
+  d.vehicle.cg_height = 12.0;
+  d.analysis.travel = 6.0;
+  d.analysis.steps = 30;
+  return d;
+}
+
+// A planar linkage without bump steer: unequal arms whose pivot axes run fore and aft, and a
+// tie rod that is a copy of the lower arm shifted 3 in forward (its inner joint on the lower
+// pivot axis), so the knuckle only moves in the front view and never steers.
+inline Design planarUnequalArms() {
+  using P = HardPoint;
+  Design d = parallelogram();
+  d.name = "planar unequal arms";
+  auto& h = d.hardpoints;
+  h[P::UpperFrontInner] = {8, 12, 6};
+  h[P::UpperRearInner] = {8, 12, -6};
+  h[P::UpperOuter] = {19, 12.5, 0};
+  h[P::TieRodInner] = {5, 4, 3};
+  h[P::TieRodOuter] = {20, 4, 3};
+  return d;
+}
+
+// A steered corner in closed form: a vertical kingpin at x = 20 with zero camber, caster and
+// scrub (the wheel centre and the contact point on the kingpin's line), equal and parallel
+// arms, a steering arm of length `arm` at the height of the tie rod pointing along `direction`
+// in the ground plane (x, z), and a tie rod of length `tie_rod` along x. Steering about the
+// vertical axis never moves the wheel up or down.
+inline Design steeringCorner(double arm, double direction_x, double direction_z, double tie_rod) {
+  using P = HardPoint;
+  Design d = parallelogram();
+  d.name = "steering corner";
+  auto& h = d.hardpoints;
+  h[P::WheelCenter] = {20, 8, 0};
+  h[P::ContactPatch] = {20, 0, 0};
+  const double len = std::hypot(direction_x, direction_z);
+  const Vec3<double> outer{20 + arm * direction_x / len, 8, arm * direction_z / len};
+  h[P::TieRodOuter] = outer;
+  h[P::TieRodInner] = {outer.x - tie_rod, 8, outer.z};
+  d.steering = SteeringSettings{2.0, 20, 3.5};
+  return d;
+}
+
+// Vec3 equality to a tolerance, with a readable failure.
+inline ::testing::AssertionResult near(const Vec3<double>& a, const Vec3<double>& b, double tolerance) {
+  const double d = norm(a - b);
+  if (d <= tolerance) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "(" << a.x << ", " << a.y << ", " << a.z << ") and (" << b.x << ", " << b.y << ", " << b.z
+                                       << ") are " << d << " apart (tolerance " << tolerance << ")";
+}
+
 }  // namespace slasim::test
+
+// EXPECT_CONTAINS(text, part): the text holds the part, else both are printed.
+#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)

@@ -22,6 +22,7 @@ enum class Reach {
   RodCannotReach,
   DropLinkCannotReach,
   TravelReverses,  // the wheel stops rising (or falling) before the asked travel
+  SpringOverCentre,  // the spring's motion reverses: its line passes through the rocker's axis
 };
 
 Reach reachOf(Assembly a);

@@ -29,6 +29,7 @@ std::string describeReach(Reach r) {
     case Reach::RodCannotReach: return "actuation.rod cannot reach the rocker: it goes over centre";
     case Reach::DropLinkCannotReach: return "the anti-roll bar's drop link cannot reach the bar arm: it goes over centre";
     case Reach::TravelReverses: return "the wheel moves no further that way: its travel reverses";
+    case Reach::SpringOverCentre: return "the spring goes over centre: its motion ratio passes through zero";
     case Reach::Ok: break;
   }
   return "";

@@ -25,13 +25,26 @@ void fillHeave(SweepPosition& p, const HeaveSystem<double>& system, double trave
   cornerMetricsInto(system.corner, system.params.vehicle, p.state.left, rates, p.metrics);
 }
 
+// Where the spring's motion ratio passes through zero between two solved angles (its sign at
+// `good` is `sign`): the spring goes over centre there. Returns that angle's travel.
+double overCentreTravel(const Corner<double>& c, double rack, double good, double bad, double sign) {
+  Pose<double> pose;
+  for (int i = 0; i < 100 && std::abs(bad - good) > kSameAngle * (1.0 + std::abs(good)); ++i) {
+    const double mid = 0.5 * (good + bad);
+    if (poseAt(c, Inputs<double>{mid, rack}, pose) == Assembly::Ok && armRates(c, pose).spring_rate * sign > 0.0) good = mid;
+    else bad = mid;
+  }
+  poseAt(c, Inputs<double>{good, rack}, pose);
+  return pose.travel;
+}
+
 // Solves one direction (sign +1 jounce, -1 rebound) outward from ride height, appending each
 // position to `out` in the order solved. Returns the limit where the direction binds, if any.
 // Position k of the direction goes to slot(k) of `out` (sized 2 steps + 1, ride in the middle);
 // returns the number of positions solved and the limit where the direction binds, if any.
 std::optional<SweepLimit> heaveDirection(const TravelSolver& solver, const HeaveSystem<double>& system,
                                          const TravelSolution& ride, double half_travel, int steps, int sign,
-                                         std::vector<SweepPosition>& out, int& solved) {
+                                         std::vector<SweepPosition>& out, int& solved, double spring_sign) {
   TravelSolution previous = ride, before = ride;
   solved = 0;
   PoseRates<double> rates;
@@ -48,6 +61,10 @@ std::optional<SweepLimit> heaveDirection(const TravelSolver& solver, const Heave
     SweepPosition& p = out[steps + sign * k];
     const TravelSolution s = solver.solve(target, from, guess, &p.state.left, &rates);
     if (s.reach != Reach::Ok) return SweepLimit{sign * half_travel, s.travel, s.reach, false};
+    if (spring_sign != 0.0 && !(rates.spring_rate * spring_sign > 0.0)) {
+      const double at = overCentreTravel(system.corner, solver.rack(), previous.angle, s.angle, spring_sign);
+      return SweepLimit{sign * half_travel, at, Reach::SpringOverCentre, false};
+    }
     fillHeave(p, system, target, s, rates);
     ++solved;
     before = previous;
@@ -268,11 +285,14 @@ Sweep runHeaveSweep(const Corner<double>& corner, const MotionParams& params, do
     sweep.high_limit = SweepLimit{0.0, 0.0, ride_solution.reach, false};
     return sweep;
   }
-  fillHeave(ride, system, 0.0, ride_solution, armRates(corner, ride.state.left));
+  const PoseRates<double> ride_rates = armRates(corner, ride.state.left);
+  fillHeave(ride, system, 0.0, ride_solution, ride_rates);
+  // The spring must keep moving one way: its rate's sign at ride height holds over the travel.
+  const double spring_sign = !corner.actuation ? 0.0 : ride_rates.spring_rate < 0.0 ? -1.0 : 1.0;
   const double half = 0.5 * total_travel;
   int rebound = 0, jounce = 0;
-  sweep.low_limit = heaveDirection(solver, system, ride_solution, half, steps, -1, positions, rebound);
-  sweep.high_limit = heaveDirection(solver, system, ride_solution, half, steps, +1, positions, jounce);
+  sweep.low_limit = heaveDirection(solver, system, ride_solution, half, steps, -1, positions, rebound, spring_sign);
+  sweep.high_limit = heaveDirection(solver, system, ride_solution, half, steps, +1, positions, jounce, spring_sign);
   positions.erase(positions.begin() + steps + jounce + 1, positions.end());
   positions.erase(positions.begin(), positions.begin() + (steps - rebound));
   sweep.ride_index = static_cast<std::size_t>(rebound);
