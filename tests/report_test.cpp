@@ -62,8 +62,7 @@ pugi::xml_node plotById(const pugi::xml_document& doc, const std::string& id) {
   return doc.find_node([&](const pugi::xml_node& n) { return std::string(n.name()) == "svg" && n.attribute("id").value() == id; });
 }
 
-void expectCurveMatches(const pugi::xml_document& doc, const std::string& id, const std::string& series, const Analysis& a,
-                        Metric m) {
+void expectCurveMatches(const pugi::xml_document& doc, const std::string& id, const std::string& series, const Sweep& sweep, Metric m) {
   const pugi::xml_node svg = plotById(doc, id);
   ASSERT_TRUE(svg) << id;
   const Axes axes = axesOf(svg);
@@ -72,12 +71,17 @@ void expectCurveMatches(const pugi::xml_document& doc, const std::string& id, co
   });
   ASSERT_TRUE(path) << id << " " << series;
   const auto points = pathPoints(path.attribute("d").value());
-  ASSERT_EQ(points.size(), a.heave.sweep.positions.size()) << id;
+  ASSERT_EQ(points.size(), sweep.positions.size()) << id;
   for (std::size_t k = 0; k < points.size(); ++k) {
-    const SweepPosition& p = a.heave.sweep.positions[k];
+    const SweepPosition& p = sweep.positions[k];
     EXPECT_NEAR(points[k].first, axes.px(p.at), 1.0) << id << " position " << k;
     EXPECT_NEAR(points[k].second, axes.py(p.metrics[m]), 1.0) << id << " position " << k;
   }
+}
+
+void expectCurveMatches(const pugi::xml_document& doc, const std::string& id, const std::string& series, const Analysis& a,
+                        Metric m) {
+  expectCurveMatches(doc, id, series, a.heave.sweep, m);
 }
 
 void expectSelfContainedAndLabelled(const std::string& html) {
@@ -135,6 +139,28 @@ TEST(Report, AnalysisReportPlotsCarryTheData) {
   EXPECT_NE(html.find(d.name), std::string::npos);
   EXPECT_NE(html.find("upper_front_inner"), std::string::npos);
   EXPECT_NE(html.find("5.336"), std::string::npos);  // caster, with its unit in the table
+}
+
+TEST(Report, SteerRollAndSpringPlotsCarryTheData) {
+  const Design d = test::example("fsae_pushrod");
+  const Analysis a = test::analyzeDesign(d);
+  const std::string html = report::analysisReport(d, a);
+  expectSelfContainedAndLabelled(html);
+  Parsed p;
+  parse(html, p);
+  ASSERT_TRUE(p.ok);
+  expectCurveMatches(p.doc, "plot-kinematic_roll_center_height", "design", a, Metric::KinematicRollCenterHeight);
+  expectCurveMatches(p.doc, "plot-motion_ratio", "design", a, Metric::MotionRatio);
+  expectCurveMatches(p.doc, "plot-wheel_rate", "design", a, Metric::WheelRate);
+  expectCurveMatches(p.doc, "plot-steer-angles", "steer angle, left wheel", a.steer->sweep, Metric::SteerLeft);
+  expectCurveMatches(p.doc, "plot-steer-angles", "steer angle, right wheel", a.steer->sweep, Metric::SteerRight);
+  expectCurveMatches(p.doc, "plot-roll-camber-ground", "camber to the ground, left", a.roll->sweep, Metric::CamberGroundLeft);
+  expectCurveMatches(p.doc, "plot-roll-bar_twist", "design", a.roll->sweep, Metric::BarTwist);
+  for (const char* id : {"plot-linkage", "plot-top-view", "plot-rolled-axle", "plot-roll-center-path", "plot-steer-ackermann",
+                         "plot-steer-camber-against-steer", "plot-steer-caster-against-steer", "plot-roll-toe"})
+    EXPECT_TRUE(plotById(p.doc, id)) << id;
+  EXPECT_NE(html.find("rod.inner"), std::string::npos);  // the actuation points in the hard-point table
+  EXPECT_EQ(html.find(">spindle<"), std::string::npos);  // and no point the design does not give
 }
 
 TEST(Report, RearAndMillimetreReportsAreWellFormed) {

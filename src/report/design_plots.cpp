@@ -5,8 +5,6 @@
 
 #include <fmt/format.h>
 
-
-
 namespace slasim::report {
 
 namespace {
@@ -26,55 +24,80 @@ std::string positionLabel(double travel, Units u) {
   return fmt::format("{:+.2f} {} {}", travel, name(u), travel > 0 ? "jounce" : "rebound");
 }
 
-// Names of the lateral and vertical axes in the design file's frame.
-std::pair<std::string, std::string> viewAxes(Frame f) {
-  if (f == Frame::Slasim) return {"x, lateral (left)", "y, vertical"};
-  return {"y, lateral (left)", "z, vertical"};
+// Names of the lateral, vertical and longitudinal axes in the design file's frame.
+struct AxisNames {
+  std::string lateral, vertical, longitudinal;
+};
+AxisNames axisNames(const Design& d) {
+  if (d.frame == Frame::Slasim) return {"x, lateral, + left", "y, vertical", "z, forward"};
+  return {"y, lateral, + left", "z, vertical", "x, forward"};
 }
 
-void line(Series& s, const V& a, const V& b, int u, int v) {
-  s.points.emplace_back(a[u], a[v]);
-  s.points.emplace_back(b[u], b[v]);
+// A core point (slasim frame, left corner) in the design file's lateral sense: a right corner
+// is drawn where it is, at negative lateral coordinates.
+double lateral(const Design& d, double x) { return d.side == Side::Right ? -x : x; }
+
+void segment(Series& s, double x0, double y0, double x1, double y1) {
+  s.points.emplace_back(x0, y0);
+  s.points.emplace_back(x1, y1);
   s.points.emplace_back(kNaN, kNaN);
 }
 
-}  // namespace
+// Front view (lateral, vertical) of a segment between two core points.
+void front(Series& s, const Design& d, const V& a, const V& b) { segment(s, lateral(d, a.x), a.y, lateral(d, b.x), b.y); }
 
-std::string axisLabel(const std::string& what, const std::string& unit) { return what + " [" + unit + "]"; }
-
-Plot metricPlot(const std::vector<Curve>& curves, Metric metric, Units units, const std::vector<Target>& targets) {
-  const MetricInfo& mi = info(metric);
-  Plot p;
-  p.id = "plot-" + std::string(mi.name);
-  p.title = std::string(metric == Metric::Toe ? "toe (bump steer)" : mi.label) + " against wheel travel";
-  p.x_label = axisLabel("wheel travel, + jounce", std::string(name(units)));
-  p.y_label = axisLabel(std::string(mi.label), unitName(mi.quantity, units));
-  p.marker_x = 0.0;
-  for (const Curve& c : curves) {
-    Series s;
-    s.name = c.label;
-    s.color = c.color;
-    s.dashed = c.dashed;
-    for (const SweepPosition& pos : c.analysis->heave.sweep.positions)
-      s.points.emplace_back(pos.at, pos.metrics.has(metric) ? pos.metrics[metric] : kNaN);
-    p.series.push_back(s);
+std::string motionAxis(Motion m, Units u) {
+  switch (m) {
+    case Motion::Heave: return axisLabel("wheel travel, + jounce", unitName(Quantity::Length, u));
+    case Motion::Steer: return axisLabel("rack, + toward the left", unitName(Quantity::Length, u));
+    case Motion::Roll: break;
   }
-  // Target bands, and gain targets as lines through the last curve's ride-height value.
-  const Analysis* last = curves.empty() ? nullptr : curves.back().analysis;
+  return axisLabel("roll angle, + left side up", "deg");
+}
+
+const char* zeroLabel(Motion m) {
+  switch (m) {
+    case Motion::Heave: return "ride height";
+    case Motion::Steer: return "rack centred";
+    case Motion::Roll: break;
+  }
+  return "no roll";
+}
+
+const Sweep* sweepOfCurve(const Curve& c, Motion m) {
+  const MotionResult* r = c.analysis->motion(m);
+  return r ? &r->sweep : nullptr;
+}
+
+Plot motionFrame(Motion motion, Units units, const std::string& id, const std::string& title, const std::string& y_label) {
+  Plot p;
+  p.id = id;
+  p.title = title;
+  p.x_label = motionAxis(motion, units);
+  p.y_label = y_label;
+  p.marker_x = 0.0;
+  p.marker_label = zeroLabel(motion);
+  return p;
+}
+
+// Target bands and gain lines of `targets` on (motion, metric), drawn about the last curve.
+void addTargets(Plot& p, const std::vector<Curve>& curves, Motion motion, Metric metric, const std::vector<Target>& targets) {
+  const Sweep* last = curves.empty() ? nullptr : sweepOfCurve(curves.back(), motion);
+  const bool has_ride = last && !last->positions.empty() && last->ride().metrics.has(metric);
   for (const Target& t : targets) {
-    if (t.metric != metric) continue;
+    if (t.metric != metric || t.motion != motion) continue;
     const std::string label = "target " + t.label() + " " + t.desired();
     if (t.statistic == Statistic::Static || t.statistic == Statistic::Min || t.statistic == Statistic::Max) {
       const double lo = t.value ? *t.value - t.tolerance : t.min.value_or(kNaN);
       const double hi = t.value ? *t.value + t.tolerance : t.max.value_or(kNaN);
-      if (std::isfinite(lo) && std::isfinite(hi)) p.bands.push_back({lo, hi, label, "#2ca02c"});
-    } else if (t.statistic == Statistic::MaxAbsChange && last && last->ride().has(metric)) {
-      const double ride = last->ride()[metric];
+      if (std::isfinite(lo) || std::isfinite(hi)) p.bands.push_back({lo, hi, label, "#2ca02c"});
+    } else if (t.statistic == Statistic::MaxAbsChange && has_ride) {
+      const double ride = last->ride().metrics[metric];
       const double m = t.value ? *t.value + t.tolerance : t.max.value_or(kNaN);
       if (std::isfinite(m)) p.bands.push_back({ride - m, ride + m, label, "#2ca02c"});
-    } else if ((t.statistic == Statistic::Gain || t.statistic == Statistic::Slope) && last && last->ride().has(metric)) {
-      const double ride = last->ride()[metric];
-      const double h0 = last->heave.sweep.positions.front().at, h1 = last->heave.sweep.positions.back().at;
+    } else if ((t.statistic == Statistic::Gain || t.statistic == Statistic::Slope) && has_ride) {
+      const double ride = last->ride().metrics[metric];
+      const double h0 = last->positions.front().at, h1 = last->positions.back().at;
       std::vector<double> slopes;
       if (t.value) slopes = {*t.value - t.tolerance, *t.value + t.tolerance};
       if (t.min) slopes.push_back(*t.min);
@@ -84,12 +107,46 @@ Plot metricPlot(const std::vector<Curve>& curves, Metric metric, Units units, co
       s.color = "#2ca02c";
       s.dashed = true;
       s.width = 1.2;
-      for (double k : slopes) {
-        s.points.emplace_back(h0, ride + k * h0);
-        s.points.emplace_back(h1, ride + k * h1);
-        s.points.emplace_back(kNaN, kNaN);
-      }
+      for (double k : slopes) segment(s, h0, ride + k * h0, h1, ride + k * h1);
       p.series.push_back(s);
+    }
+  }
+}
+
+Series curveSeries(const Curve& c, const Sweep& sweep, Metric metric, const std::string& name, const std::string& color) {
+  Series s;
+  s.name = name;
+  s.color = color;
+  s.dashed = c.dashed;
+  for (const SweepPosition& pos : sweep.positions) s.points.emplace_back(pos.at, pos.metrics.has(metric) ? pos.metrics[metric] : kNaN);
+  return s;
+}
+
+}  // namespace
+
+std::string axisLabel(const std::string& what, const std::string& unit) { return what + " [" + unit + "]"; }
+
+Plot metricPlot(const std::vector<Curve>& curves, Motion motion, Metric metric, Units units, const std::vector<Target>& targets) {
+  const MetricInfo& mi = info(metric);
+  const std::string what = metric == Metric::Toe && motion == Motion::Heave ? "toe (bump steer)" : std::string(mi.label);
+  const std::string id = motion == Motion::Heave ? "plot-" + std::string(mi.name)
+                                                 : fmt::format("plot-{}-{}", info(motion).name, mi.name);
+  Plot p = motionFrame(motion, units, id, what + " against " + std::string(info(motion).label), axisLabel(std::string(mi.label), unitName(mi.quantity, units)));
+  for (const Curve& c : curves)
+    if (const Sweep* s = sweepOfCurve(c, motion)) p.series.push_back(curveSeries(c, *s, metric, c.label, c.color));
+  addTargets(p, curves, motion, metric, targets);
+  return p;
+}
+
+Plot metricsPlot(const std::vector<Curve>& curves, Motion motion, const std::vector<Metric>& metrics, Units units, const std::string& id,
+                 const std::string& title, const std::string& y_label) {
+  Plot p = motionFrame(motion, units, id, title, y_label);
+  for (const Curve& c : curves) {
+    const Sweep* s = sweepOfCurve(c, motion);
+    if (!s) continue;
+    for (std::size_t i = 0; i < metrics.size(); ++i) {
+      const std::string name = curves.size() > 1 ? c.label + ": " + std::string(info(metrics[i]).label) : std::string(info(metrics[i]).label);
+      p.series.push_back(curveSeries(c, *s, metrics[i], name, c.dashed ? c.color : paletteColor(i)));
     }
   }
   return p;
@@ -99,9 +156,9 @@ Plot frontViewPlot(const Design& d, const Analysis& a, const std::string& title,
   Plot p;
   p.id = id;
   p.title = title;
-  const auto [lateral, vertical] = viewAxes(d.frame);
-  p.x_label = axisLabel(lateral, std::string(name(d.units)));
-  p.y_label = axisLabel(vertical, std::string(name(d.units)));
+  const AxisNames axes = axisNames(d);
+  p.x_label = axisLabel(axes.lateral, std::string(name(d.units)));
+  p.y_label = axisLabel(axes.vertical, std::string(name(d.units)));
   p.equal_aspect = true;
   p.height = 420;
   const HardPoints<double>& h = a.corner.design;
@@ -114,17 +171,27 @@ Plot frontViewPlot(const Design& d, const Analysis& a, const std::string& title,
     s.color = paletteColor(k);
     s.width = k == 0 ? 2.4 : 1.4;
     s.dashed = k != 0;
-    // Front view: slasim x (lateral) and y (vertical). Each arm from the midpoint of its pivots.
-    line(s, (h[P::UpperFrontInner] + h[P::UpperRearInner]) * 0.5, q.upper_outer, 0, 1);
-    line(s, (h[P::LowerFrontInner] + h[P::LowerRearInner]) * 0.5, q.lower_outer, 0, 1);
-    line(s, q.lower_outer, q.upper_outer, 0, 1);
-    line(s, h[P::TieRodInner], q.tie_rod_outer, 0, 1);
+    // Each arm from the midpoint of its pivots.
+    front(s, d, (h[P::UpperFrontInner] + h[P::UpperRearInner]) * 0.5, q.upper_outer);
+    front(s, d, (h[P::LowerFrontInner] + h[P::LowerRearInner]) * 0.5, q.lower_outer);
+    front(s, d, q.lower_outer, q.upper_outer);
+    front(s, d, q.tie_rod_inner, q.tie_rod_outer);
     // The wheel's vertical diameter in its centre plane, and its spin axis.
-    line(s, q.contact, q.wheel_center + (q.wheel_center - q.contact), 0, 1);
+    front(s, d, q.contact, q.wheel_center + (q.wheel_center - q.contact));
     const double half_length = 0.4 * a.corner.tyre_radius;  // drawn length of the spin axis each side
-    line(s, q.wheel_center - q.spin_axis * half_length, q.wheel_center + q.spin_axis * half_length, 0, 1);
+    front(s, d, q.wheel_center - q.spin_axis * half_length, q.wheel_center + q.spin_axis * half_length);
     // The ground under the contact point.
-    line(s, q.contact - V{half_length, 0, 0}, q.contact + V{half_length, 0, 0}, 0, 1);
+    front(s, d, q.contact - V{half_length, 0, 0}, q.contact + V{half_length, 0, 0});
+    if (a.corner.actuation) {
+      const ActuationPose<double>& ap = q.actuation;
+      const bool rocker = a.corner.actuation->layout.kind == ActuationKind::Rocker;
+      if (rocker) {
+        front(s, d, ap.outer, ap.rod_inner);
+        front(s, d, ap.spring_end, a.corner.actuation->spring_chassis);
+      } else {
+        front(s, d, ap.outer, a.corner.actuation->spring_chassis);
+      }
+    }
     p.series.push_back(s);
   }
   return p;
@@ -143,7 +210,7 @@ Plot obliqueViewPlot(const Design& d, const Analysis& a) {
   const V toward_camera{std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el)};
   const V right = normalized(cross(V{0, 1, 0}, toward_camera));
   const V up = cross(toward_camera, right);
-  auto project = [&](const V& x) { return V{dot(x, right), dot(x, up), 0.0}; };
+  auto project = [&](const V& x) { return std::pair{dot(x, right), dot(x, up)}; };
   const HardPoints<double>& h = a.corner.design;
   auto draw = [&](const Pose<double>& q, const std::string& label, const std::string& color, bool dashed) {
     Series s;
@@ -151,7 +218,11 @@ Plot obliqueViewPlot(const Design& d, const Analysis& a) {
     s.color = color;
     s.dashed = dashed;
     s.width = dashed ? 1.2 : 2.0;
-    auto seg = [&](const V& x, const V& y) { line(s, project(x), project(y), 0, 1); };
+    auto seg = [&](const V& x, const V& y) {
+      const auto [x0, y0] = project(x);
+      const auto [x1, y1] = project(y);
+      segment(s, x0, y0, x1, y1);
+    };
     seg(h[P::UpperFrontInner], q.upper_outer);
     seg(q.upper_outer, h[P::UpperRearInner]);
     seg(h[P::UpperFrontInner], h[P::UpperRearInner]);
@@ -161,14 +232,14 @@ Plot obliqueViewPlot(const Design& d, const Analysis& a) {
     seg(q.lower_outer, q.upper_outer);
     seg(q.upper_outer, q.tie_rod_outer);
     seg(q.tie_rod_outer, q.lower_outer);
-    seg(h[P::TieRodInner], q.tie_rod_outer);
+    seg(q.tie_rod_inner, q.tie_rod_outer);
     // The wheel's centre-plane circle.
     const V a1 = normalized(q.contact - q.wheel_center);
     const V a2 = cross(q.spin_axis, a1);
     for (int i = 0; i <= 48; ++i) {
       const double t = 2.0 * M_PI * i / 48;
-      const V w = project(q.wheel_center + (a1 * std::cos(t) + a2 * std::sin(t)) * a.corner.tyre_radius);
-      s.points.emplace_back(w.x, w.y);
+      const auto [x, y] = project(q.wheel_center + (a1 * std::cos(t) + a2 * std::sin(t)) * a.corner.tyre_radius);
+      s.points.emplace_back(x, y);
     }
     s.points.emplace_back(kNaN, kNaN);
     p.series.push_back(s);
@@ -182,7 +253,7 @@ Plot obliqueViewPlot(const Design& d, const Analysis& a) {
 Plot corneringPlot(const std::vector<Curve>& curves, Units units) {
   Plot p;
   p.id = "plot-cornering-roll-center";
-  p.title = "roll centre in cornering (left corner in jounce, right in rebound)";
+  p.title = "roll centre in cornering, the seed's construction (left corner in jounce, right in rebound)";
   p.x_label = axisLabel("lateral, + toward the jounced (left) corner", std::string(name(units)));
   p.y_label = axisLabel("height above the ride-height ground", std::string(name(units)));
   for (const Curve& c : curves) {
@@ -199,17 +270,262 @@ Plot corneringPlot(const std::vector<Curve>& curves, Units units) {
   return p;
 }
 
+Plot steerAnglesPlot(const std::vector<Curve>& curves, const Design& d) {
+  Plot p = metricsPlot(curves, Motion::Steer, {Metric::SteerLeft, Metric::SteerRight}, d.units, "plot-steer-angles",
+                       "steer angle of each wheel against rack", axisLabel("steer angle, + to the left", "deg"));
+  // The outer wheel's angle that ideal Ackermann asks for, for the last curve's inner wheel.
+  const Curve& main = curves.back();
+  const Sweep* s = sweepOfCurve(main, Motion::Steer);
+  if (!s) return p;
+  const double t_over_l = 2.0 * main.analysis->corner.ride_contact.x / d.vehicle.wheelbase;
+  Series ideal;
+  ideal.name = "ideal Ackermann, outer wheel";
+  ideal.color = "#2ca02c";
+  ideal.dashed = true;
+  ideal.width = 1.4;
+  for (const SweepPosition& pos : s->positions) {
+    const double mean = pos.metrics[Metric::MeanSteer];
+    if (pos.at == 0.0 || mean == 0.0) {
+      ideal.points.emplace_back(pos.at, 0.0);
+      continue;
+    }
+    const double sign = mean > 0 ? 1.0 : -1.0;
+    const double inner = sign * (sign > 0 ? pos.metrics[Metric::SteerLeft] : pos.metrics[Metric::SteerRight]) * kRadiansPerDegree;
+    const double outer = std::atan(1.0 / (1.0 / std::tan(inner) + t_over_l)) * kDegreesPerRadian;
+    ideal.points.emplace_back(pos.at, sign * outer);
+  }
+  p.series.push_back(ideal);
+  return p;
+}
+
+Plot againstSteerPlot(const std::vector<Curve>& curves, Metric metric, Units units) {
+  const MetricInfo& mi = info(metric);
+  Plot p;
+  p.id = "plot-steer-" + std::string(mi.name) + "-against-steer";
+  p.title = std::string(mi.label) + " against mean steer angle";
+  p.x_label = axisLabel("mean steer angle, + to the left", "deg");
+  p.y_label = axisLabel(std::string(mi.label), unitName(mi.quantity, units));
+  p.marker_x = 0.0;
+  p.marker_label = "straight ahead";
+  for (const Curve& c : curves) {
+    const Sweep* s = sweepOfCurve(c, Motion::Steer);
+    if (!s) continue;
+    Series series;
+    series.name = c.label;
+    series.color = c.color;
+    series.dashed = c.dashed;
+    for (const SweepPosition& pos : s->positions)
+      series.points.emplace_back(pos.metrics[Metric::MeanSteer], pos.metrics.has(metric) ? pos.metrics[metric] : kNaN);
+    p.series.push_back(series);
+  }
+  return p;
+}
+
+Plot topViewPlot(const Design& d, const Analysis& a) {
+  Plot p;
+  p.id = "plot-top-view";
+  p.title = "the axle from above, rack centred and at full lock";
+  const AxisNames axes = axisNames(d);
+  p.x_label = axisLabel(axes.lateral, std::string(name(d.units)));
+  p.y_label = axisLabel(axes.longitudinal, std::string(name(d.units)));
+  p.equal_aspect = true;
+  p.height = 460;
+  if (!a.steer || a.steer->sweep.positions.empty()) return p;
+  const double r = a.corner.tyre_radius;
+  auto draw = [&](const SweepPosition& pos, const std::string& label, const std::string& color, bool dashed) {
+    Series s;
+    s.name = label;
+    s.color = color;
+    s.dashed = dashed;
+    s.width = dashed ? 1.2 : 2.0;
+    // Each wheel: its ground line through the contact point, the steering arm, the tie rod.
+    for (int side = 0; side < 2; ++side) {
+      const Pose<double>& q = side == 0 ? pos.state.left : pos.state.right;
+      auto top = [&](const V& x) { return std::pair{lateral(d, side == 0 ? x.x : -x.x), x.z}; };
+      const V heading = normalized(cross(V{0, 1, 0}, q.spin_axis));  // forward along the wheel plane
+      auto seg = [&](const V& x, const V& y) {
+        const auto [x0, z0] = top(x);
+        const auto [x1, z1] = top(y);
+        segment(s, x0, z0, x1, z1);
+      };
+      seg(q.contact - heading * r, q.contact + heading * r);
+      seg(q.lower_outer, q.tie_rod_outer);
+      seg(q.tie_rod_outer, q.tie_rod_inner);
+    }
+    // The rack between the two tie rod inner joints.
+    const V li = pos.state.left.tie_rod_inner, ri = mirrored(pos.state.right.tie_rod_inner);
+    segment(s, lateral(d, li.x), li.z, lateral(d, ri.x), ri.z);
+    p.series.push_back(s);
+  };
+  const Sweep& s = a.steer->sweep;
+  draw(s.ride(), "rack centred", "#9a9a9a", true);
+  draw(s.positions.back(), fmt::format("rack {:+.2f} {}", s.positions.back().at, name(d.units)), "#1f77b4", false);
+  return p;
+}
+
+Plot rollCentrePathPlot(const std::vector<Curve>& curves, Units units) {
+  Plot p;
+  p.id = "plot-roll-center-path";
+  p.title = "roll centre in roll (both wheels on the rolled ground)";
+  p.x_label = axisLabel("lateral, body axes, + left", std::string(name(units)));
+  p.y_label = axisLabel("height above the rolled ground", std::string(name(units)));
+  for (const Curve& c : curves) {
+    const Sweep* s = sweepOfCurve(c, Motion::Roll);
+    if (!s) continue;
+    Series series;
+    series.name = fmt::format("{} ({:+g} to {:+g} deg)", c.label, s->positions.front().at, s->positions.back().at);
+    series.color = c.color;
+    series.dashed = c.dashed;
+    series.markers = true;
+    for (const SweepPosition& pos : s->positions) {
+      const bool ok = pos.metrics.has(Metric::RollCenterLateral) && pos.metrics.has(Metric::RollCenterHeight);
+      series.points.emplace_back(ok ? pos.metrics[Metric::RollCenterLateral] : kNaN, ok ? pos.metrics[Metric::RollCenterHeight] : kNaN);
+    }
+    p.series.push_back(series);
+  }
+  return p;
+}
+
+Plot rolledAxlePlot(const Design& d, const Analysis& a) {
+  Plot p;
+  p.id = "plot-rolled-axle";
+  p.equal_aspect = true;
+  p.height = 420;
+  p.x_label = axisLabel("along the ground, + left", std::string(name(d.units)));
+  p.y_label = axisLabel("above the ground", std::string(name(d.units)));
+  if (!a.roll || a.roll->sweep.positions.empty()) return p;
+  const SweepPosition& pos = a.roll->sweep.positions.back();
+  const double phi = pos.at * kRadiansPerDegree;
+  p.title = fmt::format("the axle at {:+g} deg of roll, seen from the front over level ground", pos.at);
+  // Body axes turned by phi so that the ground's normal is vertical, the ground at height 0.
+  const double c = std::cos(phi), s = std::sin(phi);
+  const V n = groundNormal(pos.at, false);
+  const Pose<double>& left = pos.state.left;
+  const V c_left = lowestPoint(left.wheel_center, left.spin_axis, a.corner.tyre_radius, n);
+  const double ground = c_left.x * s + c_left.y * c;
+  auto g = [&](const V& x) { return std::pair{x.x * c - x.y * s, x.x * s + x.y * c - ground}; };
+  const HardPoints<double>& h = a.corner.design;
+  Series body, wheels, ground_line;
+  body.name = "body and arms";
+  body.color = "#1f77b4";
+  wheels.name = "wheels";
+  wheels.color = "#d62728";
+  ground_line.name = "ground";
+  ground_line.color = "#555555";
+  auto seg = [&](Series& series, const V& x, const V& y) {
+    const auto [x0, y0] = g(x);
+    const auto [x1, y1] = g(y);
+    segment(series, x0, y0, x1, y1);
+  };
+  const V upper_inner = (h[P::UpperFrontInner] + h[P::UpperRearInner]) * 0.5;
+  const V lower_inner = (h[P::LowerFrontInner] + h[P::LowerRearInner]) * 0.5;
+  seg(body, upper_inner, mirrored(upper_inner));
+  seg(body, lower_inner, mirrored(lower_inner));
+  for (int side = 0; side < 2; ++side) {
+    const Pose<double>& q = side == 0 ? pos.state.left : pos.state.right;
+    auto m = [&](const V& x) { return side == 0 ? x : mirrored(x); };
+    seg(body, m(upper_inner), m(q.upper_outer));
+    seg(body, m(lower_inner), m(q.lower_outer));
+    seg(body, m(q.lower_outer), m(q.upper_outer));
+    const V contact = lowestPoint(q.wheel_center, q.spin_axis, a.corner.tyre_radius, groundNormal(pos.at, side == 1));
+    seg(wheels, m(contact), m(q.wheel_center + (q.wheel_center - contact)));
+  }
+  const double span = 1.2 * a.corner.ride_contact.x;
+  segment(ground_line, -span, 0.0, span, 0.0);
+  p.series = {body, wheels, ground_line};
+  if (pos.metrics.has(Metric::RollCenterLateral)) {
+    Series rc;
+    rc.name = "roll centre";
+    rc.color = "#2ca02c";
+    rc.markers = true;
+    // Back to body axes from (lateral, height above the ground), then turned like the rest.
+    const double x = pos.metrics[Metric::RollCenterLateral], above = pos.metrics[Metric::RollCenterHeight];
+    const double y = (above + ground - x * s) / c;
+    rc.points.push_back(g(V{x, y, 0}));
+    p.series.push_back(rc);
+  }
+  return p;
+}
+
+Plot linkagePlot(const Design& d, const Analysis& a) {
+  Plot p;
+  p.id = "plot-linkage";
+  p.title = "the spring linkage from the front, ride height and full jounce";
+  const AxisNames axes = axisNames(d);
+  p.x_label = axisLabel(axes.lateral, std::string(name(d.units)));
+  p.y_label = axisLabel(axes.vertical, std::string(name(d.units)));
+  p.equal_aspect = true;
+  p.height = 420;
+  if (!a.corner.actuation) return p;
+  const Actuation<double>& act = *a.corner.actuation;
+  const HardPoints<double>& h = a.corner.design;
+  auto draw = [&](const SweepPosition& pos, const std::string& label, const std::string& color, bool dashed) {
+    const Pose<double>& q = pos.pose();
+    const ActuationPose<double>& ap = q.actuation;
+    Series s;
+    s.name = label;
+    s.color = color;
+    s.dashed = dashed;
+    s.width = dashed ? 1.2 : 2.0;
+    front(s, d, (h[P::UpperFrontInner] + h[P::UpperRearInner]) * 0.5, q.upper_outer);
+    front(s, d, (h[P::LowerFrontInner] + h[P::LowerRearInner]) * 0.5, q.lower_outer);
+    front(s, d, q.lower_outer, q.upper_outer);
+    if (act.layout.kind == ActuationKind::Rocker) {
+      const V pivot = (h[P::RockerAxisA] + h[P::RockerAxisB]) * 0.5;
+      front(s, d, ap.outer, ap.rod_inner);
+      front(s, d, pivot, ap.rod_inner);
+      front(s, d, pivot, ap.spring_end);
+      if (act.layout.bar) {
+        front(s, d, pivot, ap.bar_rocker);
+        front(s, d, ap.bar_rocker, ap.bar_arm_end);
+      }
+    }
+    front(s, d, ap.spring_end, act.spring_chassis);
+    p.series.push_back(s);
+  };
+  draw(a.heave.sweep.ride(), "ride height", "#1f77b4", false);
+  const SweepPosition& top = a.heave.sweep.positions.back();
+  draw(top, positionLabel(top.at, d.units), "#d62728", true);
+  return p;
+}
+
 std::vector<Plot> designPlots(const Design& d, const std::vector<Curve>& curves, const std::vector<Target>& targets) {
   std::vector<Plot> plots;
   const Analysis& main = *curves.back().analysis;
+  const Units u = d.units;
   plots.push_back(frontViewPlot(d, main, "suspension positions, front view", "plot-front-view"));
   plots.push_back(obliqueViewPlot(d, main));
-  for (Metric m : {Metric::Camber, Metric::Toe, Metric::RollCenterHeight, Metric::Caster, Metric::KingpinInclination,
-                   Metric::ScrubRadius, Metric::MechanicalTrail})
-    plots.push_back(metricPlot(curves, m, d.units, targets));
-  plots.push_back(corneringPlot(curves, d.units));
+  for (Metric m : {Metric::Camber, Metric::Toe, Metric::RollCenterHeight, Metric::KinematicRollCenterHeight, Metric::Caster,
+                   Metric::KingpinInclination, Metric::ScrubRadius, Metric::MechanicalTrail})
+    plots.push_back(metricPlot(curves, Motion::Heave, m, u, targets));
+  plots.push_back(corneringPlot(curves, u));
   for (Metric m : {Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat})
-    if (applies(m, d)) plots.push_back(metricPlot(curves, m, d.units, targets));
+    if (applies(m, d)) plots.push_back(metricPlot(curves, Motion::Heave, m, u, targets));
+  if (d.layout.actuation.has()) {
+    plots.push_back(linkagePlot(d, main));
+    for (Metric m : {Metric::MotionRatio, Metric::WheelRate, Metric::RockerAngle, Metric::SpringTravel})
+      if (applies(m, d)) plots.push_back(metricPlot(curves, Motion::Heave, m, u, targets));
+  }
+  if (main.steer) {
+    plots.push_back(steerAnglesPlot(curves, d));
+    plots.push_back(metricPlot(curves, Motion::Steer, Metric::Ackermann, u, targets));
+    plots.push_back(againstSteerPlot(curves, Metric::Camber, u));
+    plots.push_back(againstSteerPlot(curves, Metric::Caster, u));
+    plots.push_back(topViewPlot(d, main));
+  }
+  if (main.roll) {
+    Plot camber = metricsPlot(curves, Motion::Roll, {Metric::CamberGroundLeft, Metric::CamberGroundRight}, u, "plot-roll-camber-ground",
+                              "camber to the ground against roll angle", axisLabel("camber to the ground", "deg"));
+    addTargets(camber, curves, Motion::Roll, Metric::CamberGroundLeft, targets);
+    plots.push_back(camber);
+    Plot toe = metricsPlot(curves, Motion::Roll, {Metric::ToeLeft, Metric::ToeRight}, u, "plot-roll-toe", "toe against roll angle (roll steer)",
+                           axisLabel("toe", "deg"));
+    addTargets(toe, curves, Motion::Roll, Metric::ToeLeft, targets);
+    plots.push_back(toe);
+    plots.push_back(rollCentrePathPlot(curves, u));
+    plots.push_back(rolledAxlePlot(d, main));
+    if (applies(Metric::BarTwist, d)) plots.push_back(metricPlot(curves, Motion::Roll, Metric::BarTwist, u, targets));
+  }
   return plots;
 }
 

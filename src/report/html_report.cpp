@@ -69,40 +69,51 @@ std::string hardPointTable(const Design& d) {
                               slasim ? "left" : "forward", name(d.units), slasim ? "up" : "left", name(d.units),
                               slasim ? "forward" : "up", name(d.units));
   for (int i = 0; i < kHardPointCount; ++i) {
-    const Vec3<double> p = fromSlasim(d.frame, d.hardpoints.points[i]);
-    t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", kHardPointNames[i], num(p.x),
-                     num(p.y), num(p.z));
+    const HardPoint hp = static_cast<HardPoint>(i);
+    const bool derived = hp == HardPoint::ContactPatch && !d.points.has(hp);
+    if (!d.points.has(hp) && !derived) continue;
+    const Vec3<double> core = d.hardpoints.points[i];
+    const Vec3<double> p = fromSlasim(d.frame, d.side == Side::Right ? mirrored(core) : core);
+    t += fmt::format("<tr><td class=\"name\">{}{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", kHardPointNames[i],
+                     derived ? " (derived)" : "", num(p.x), num(p.y), num(p.z));
   }
   return t + "</table>\n";
 }
 
 std::string staticTable(const Design& d, const Analysis& a) {
   std::string t = "<table class=\"static\"><tr><th class=\"name\">at ride height</th><th>value</th><th class=\"name\">unit</th></tr>\n";
-  for (Metric m : {Metric::Caster, Metric::MechanicalTrail, Metric::KingpinInclination, Metric::ScrubRadius, Metric::SpindleLength,
-                   Metric::Camber, Metric::RollCenterHeight, Metric::FvsaLength, Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat}) {
-    if (!applies(m, d)) continue;
+  for (int i = 0; i < kMetricCount; ++i) {
+    const Metric m = static_cast<Metric>(i);
+    if (!applies(m, Motion::Heave, d) || m == Metric::TrackChange || m == Metric::WheelbaseChange) continue;
     const bool has = a.ride().has(m);
-    t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td class=\"name\">{}</td></tr>\n", info(m).label,
-                     has ? num(a.ride()[m], info(m).quantity == Quantity::Percent ? 2 : 3) : "infinite", unitName(info(m).quantity, d.units));
+    t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td class=\"name\">{}</td></tr>\n", esc(std::string(info(m).label)),
+                     has ? num(a.ride()[m], info(m).quantity == Quantity::Percent ? 2 : 3) : "n/a",
+                     esc(unitName(info(m).quantity, d.units)));
   }
   return t + "</table>\n";
 }
 
+// The exact gains, ranges and the axle's coefficients (roll, steering, springs).
 std::string gainTable(const Design& d, const Analysis& a) {
   std::string t = "<table class=\"gains\"><tr><th class=\"name\">summary</th><th>value</th><th class=\"name\">unit</th></tr>\n";
-  auto row = [&](const std::string& label, Metric m, Statistic s) {
-    const std::optional<double> v = a.statistic(m, s);
+  auto row = [&](const std::string& label, const std::optional<double>& v, const std::string& unit) {
     t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td class=\"name\">{}</td></tr>\n", esc(label), v ? num(*v) : "n/a",
-                     statisticUnit(m, s, Motion::Heave, d.units));
+                     esc(unit));
   };
-  row("camber gain", Metric::Camber, Statistic::Gain);
-  row("bump steer (toe gain)", Metric::Toe, Statistic::Gain);
-  row("largest toe change over the travel", Metric::Toe, Statistic::MaxAbsChange);
-  row("roll-centre height gain", Metric::RollCenterHeight, Statistic::Gain);
-  row("roll-centre height, lowest", Metric::RollCenterHeight, Statistic::Min);
-  row("roll-centre height, highest", Metric::RollCenterHeight, Statistic::Max);
-  for (Metric m : {Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat})
-    if (applies(m, d)) row(std::string(info(m).label) + " gain", m, Statistic::Gain);
+  for (const SummaryItem& i : summaryItems(d, a)) {
+    const bool gain = i.name.size() > 5 && i.name.compare(i.name.size() - 5, 5, "_gain") == 0;
+    if (gain) {
+      // Every gain is in the JSON; the table keeps those a designer reads.
+      const std::string metric = i.name.substr(0, i.name.size() - 5);
+      const auto m = metricFromName(metric);
+      if (!m || m == Metric::TrackChange || m == Metric::WheelbaseChange || m == Metric::SpindleLength || m == Metric::FvsaLength ||
+          m == Metric::SpringLength)
+        continue;
+    }
+    row(i.label, i.value, i.unit);
+  }
+  row("roll-centre height, lowest", a.statistic(Metric::RollCenterHeight, Statistic::Min), unitName(Quantity::Length, d.units));
+  row("roll-centre height, highest", a.statistic(Metric::RollCenterHeight, Statistic::Max), unitName(Quantity::Length, d.units));
   return t + "</table>\n";
 }
 

@@ -111,13 +111,38 @@ Axes axesOf(const Plot& plot) {
 
 std::string renderSvg(const Plot& plot) {
   const Axes a = axesOf(plot);
+  // The legend goes below the plot, outside the data: series with a name, then bands, in rows
+  // as wide as the plot allows.
+  std::vector<std::pair<std::string, std::string>> entries;
+  for (const Series& s : plot.series)
+    if (!s.name.empty() && std::none_of(entries.begin(), entries.end(), [&](const auto& e) { return e.first == s.name; }))
+      entries.emplace_back(s.name, s.color);
+  for (const Band& b : plot.bands)
+    if (!b.label.empty()) entries.emplace_back(b.label, b.color);
+  struct Placed { double x; int row; };
+  std::vector<Placed> placed;
+  int rows = 0;
+  {
+    double x = a.left;
+    for (const auto& e : entries) {
+      const double w = 26 + 6.0 * e.first.size() + 12;
+      if (x > a.left && x + w > plot.width - 4) {
+        x = a.left;
+        ++rows;
+      }
+      placed.push_back({x, rows});
+      x += w;
+    }
+    if (!entries.empty()) ++rows;
+  }
+  const int height = plot.height + (rows > 0 ? 6 + 15 * rows : 0);
   std::string svg = fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" id=\"{}\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
       "data-x-min=\"{}\" data-x-max=\"{}\" data-y-min=\"{}\" data-y-max=\"{}\" data-left=\"{}\" data-top=\"{}\" "
       "data-width=\"{}\" data-height=\"{}\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" role=\"img\" aria-label=\"{}\">\n",
-      xmlEscape(plot.id), plot.width, plot.height, plot.width, plot.height, a.x_min, a.x_max, a.y_min, a.y_max, a.left, a.top,
+      xmlEscape(plot.id), plot.width, height, plot.width, height, a.x_min, a.x_max, a.y_min, a.y_max, a.left, a.top,
       a.width, a.height, xmlEscape(plot.title));
-  svg += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", plot.width, plot.height);
+  svg += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", plot.width, height);
   svg += fmt::format("<text class=\"title\" x=\"{}\" y=\"20\" text-anchor=\"middle\" font-size=\"14\" font-weight=\"bold\">{}</text>\n",
                      plot.width / 2, xmlEscape(plot.title));
   svg += fmt::format("<clipPath id=\"{}-clip\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n",
@@ -168,8 +193,8 @@ std::string renderSvg(const Plot& plot) {
   }
   svg += "</g>\n";
   if (plot.marker_x)
-    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"10\" fill=\"#555555\">ride height</text>\n", a.px(*plot.marker_x) + 3,
-                       a.top + 11);
+    svg += fmt::format("<text class=\"marker-label\" x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"10\" fill=\"#555555\">{}</text>\n",
+                       a.px(*plot.marker_x) + 3, a.top + 11, xmlEscape(plot.marker_label));
 
   // Frame and axis labels (with units).
   svg += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" stroke=\"#333333\"/>\n", a.left,
@@ -180,43 +205,14 @@ std::string renderSvg(const Plot& plot) {
                      "transform=\"rotate(-90 14 {0:.2f})\">{1}</text>\n",
                      a.top + a.height / 2, xmlEscape(plot.y_label));
 
-  // Legend: series with a name, then bands.
-  std::vector<std::pair<std::string, std::string>> entries;
-  for (const Series& s : plot.series)
-    if (!s.name.empty() && std::none_of(entries.begin(), entries.end(), [&](const auto& e) { return e.first == s.name; }))
-      entries.emplace_back(s.name, s.color);
-  for (const Band& b : plot.bands)
-    if (!b.label.empty()) entries.emplace_back(b.label, b.color);
   if (!entries.empty()) {
-    std::size_t longest = 0;
-    for (const auto& e : entries) longest = std::max(longest, e.first.size());
-    const double w = 30 + 6.2 * longest, h = 8 + 15 * entries.size();
-    // The corner of the plot area that hides the fewest data points.
-    double x0 = a.left + a.width - w - 6, y0 = a.top + 6;
-    std::size_t fewest = SIZE_MAX;
-    for (const auto& [cx, cy] : {std::pair{a.left + a.width - w - 6, a.top + 6}, std::pair{a.left + 6, a.top + 6},
-                                 std::pair{a.left + a.width - w - 6, a.top + a.height - h - 6},
-                                 std::pair{a.left + 6, a.top + a.height - h - 6}}) {
-      std::size_t hidden = 0;
-      for (const Series& series : plot.series)
-        for (const auto& [x, y] : series.points) {
-          const double px = a.px(x), py = a.py(y);
-          hidden += (px >= cx - 4 && px <= cx + w + 4 && py >= cy - 4 && py <= cy + h + 4) ? 1 : 0;
-        }
-      if (hidden < fewest) {
-        fewest = hidden;
-        x0 = cx;
-        y0 = cy;
-      }
-    }
-    svg += fmt::format("<g class=\"legend\" font-size=\"11\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" "
-                       "fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#cccccc\"/>\n",
-                       x0, y0, w, h);
+    const double top = plot.height + 2;
+    svg += "<g class=\"legend\" font-size=\"11\">\n";
     for (std::size_t i = 0; i < entries.size(); ++i) {
-      const double y = y0 + 12 + 15 * i;
+      const double x = placed[i].x, y = top + 12 + 15 * placed[i].row;
       svg += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"3\"/>"
                          "<text x=\"{:.2f}\" y=\"{:.2f}\">{}</text>\n",
-                         x0 + 6, y - 4, x0 + 22, y - 4, entries[i].second, x0 + 26, y, xmlEscape(entries[i].first));
+                         x, y - 4, x + 18, y - 4, entries[i].second, x + 22, y, xmlEscape(entries[i].first));
     }
     svg += "</g>\n";
   }

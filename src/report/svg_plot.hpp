@@ -34,7 +34,8 @@ struct Plot {
   std::string y_label;
   std::vector<Series> series;
   std::vector<Band> bands;
-  std::optional<double> marker_x;  // a vertical line, labelled "ride height"
+  std::optional<double> marker_x;  // a vertical line at the motion's zero, labelled
+  std::string marker_label = "ride height";
   bool equal_aspect = false;       // one unit is as long in x as in y (geometry views)
   int width = 560;
   int height = 360;
