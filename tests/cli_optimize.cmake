@@ -63,3 +63,33 @@ execute_process(COMMAND "${SLASIM}" optimize "${SOURCE_DIR}/examples/fsae_baseli
 if(NOT rc EQUAL 1 OR NOT err MATCHES "camber.static short by" OR NOT EXISTS "${WORK_DIR}/compromise.json")
   message(SEND_ERROR "conflicting targets: rc=${rc} ${err}")
 endif()
+
+# Targets on the axle's other motions, judged by `slasim analyze` of the written design: the
+# steering (Ackermann over the outer half of the rack), roll (camber to the ground, roll-centre
+# migration), and the spring linkage (motion ratio, progression, stroke).
+foreach(case "fsae_baseline;fsae_steering;steer;ackermann_full_lock;40;60"
+             "fsae_baseline;fsae_roll;roll;roll_camber;-0.65;-0.55"
+             "fsae_pushrod;fsae_motion_ratio;heave;motion_ratio;0.98;1.02")
+  list(GET case 0 design)
+  list(GET case 1 targets)
+  list(GET case 3 key)
+  list(GET case 4 low)
+  list(GET case 5 high)
+  set(out_design "${WORK_DIR}/${targets}.design.json")
+  execute_process(COMMAND "${SLASIM}" optimize "${SOURCE_DIR}/examples/${design}.json" "${SOURCE_DIR}/targets/${targets}.json"
+                          --out "${out_design}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(SEND_ERROR "${targets}: optimize exit ${rc}: ${out} ${err}")
+    continue()
+  endif()
+  execute_process(COMMAND "${SLASIM}" analyze "${out_design}" --json "${out_design}.analysis.json" RESULT_VARIABLE rc)
+  file(READ "${out_design}.analysis.json" j)
+  if(key STREQUAL "motion_ratio")
+    string(JSON value GET "${j}" static motion_ratio)
+  else()
+    string(JSON value GET "${j}" summary ${key})
+  endif()
+  if(NOT rc EQUAL 0 OR value LESS low OR value GREATER high)
+    message(SEND_ERROR "${targets}: re-analysed ${key} = ${value}, wanted within [${low}, ${high}] (analyze exit ${rc})")
+  endif()
+endforeach()

@@ -48,6 +48,31 @@ TEST(TargetsReader, ReadsVariablesAndTargets) {
   EXPECT_EQ(p.targets[1].window->to, 1.0);
 }
 
+TEST(TargetsReader, TargetsOnTheSteerAndRollMotions) {
+  json j = goodTargets();
+  j["targets"].push_back({{"motion", "steer"}, {"metric", "ackermann"}, {"statistic", "min"}, {"window", {0.5, 1.0}}, {"min", 40.0}});
+  j["targets"].push_back({{"motion", "roll"}, {"metric", "camber_ground_left"}, {"statistic", "gain"}, {"value", -0.6}, {"tolerance", 0.05}});
+  const Problem p = io::parseProblem(test::example("fsae_baseline"), j.dump(), "t.json");
+  ASSERT_EQ(p.targets.size(), 4u);
+  EXPECT_EQ(p.targets[2].motion, Motion::Steer);
+  EXPECT_EQ(p.targets[2].label(), "steer.ackermann.min [0.5, 1]");
+  EXPECT_EQ(p.targets[3].ref().unit(Units::Inch), "deg/deg");
+  // A steer target needs a steering block; a metric belongs to its motion; Ackermann is undefined at rack 0.
+  EXPECT_CONTAINS(errorOf([](json& t) { t["targets"][0]["motion"] = "steer"; t["targets"][0]["metric"] = "mean_steer"; }, "rear_inboard_drive"),
+                  "t.json: targets[0]: a steer target needs a design with a steering block");
+  EXPECT_CONTAINS(errorOf([](json& t) { t["targets"][0]["motion"] = "roll"; }), "targets[0].metric: unknown roll metric \"camber\" (expected one of: ");
+  EXPECT_CONTAINS(errorOf([](json& t) { t["targets"][0]["motion"] = "yaw"; }), "targets[0].motion: \"yaw\" is not one of");
+  EXPECT_CONTAINS(errorOf([](json& t) {
+                    t["targets"][1] = {{"motion", "steer"}, {"metric", "ackermann"}, {"statistic", "max"}, {"max", 60.0}};
+                  }),
+                  "targets[1]: ackermann is undefined at rack 0 (no steer): use min, max or slope over a window that leaves it out");
+  EXPECT_CONTAINS(errorOf([](json& t) {
+                    t["targets"][1] = {{"motion", "roll"}, {"metric", "toe_left"}, {"statistic", "max"}, {"max", 1.0}, {"window", {0, 5}}};
+                  }),
+                  "targets[1].window: [0, 5] lies outside the roll_angle [-3, 3] deg");
+  EXPECT_CONTAINS(errorOf([](json& t) { t["targets"][0]["metric"] = "motion_ratio"; }), "targets[0].metric: motion_ratio does not apply");
+}
+
 TEST(TargetsReader, AxesFollowTheDesignsFrame) {
   json j = goodTargets();
   j["variables"][0]["axis"] = "z";  // iso z (up) = slasim y
