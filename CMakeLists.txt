@@ -42,7 +42,7 @@ add_library(slasim_optimize
 )
 add_library(slasim::optimize ALIAS slasim_optimize)
 target_include_directories(slasim_optimize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(slasim_optimize PUBLIC slasim_core PRIVATE Ceres::ceres NLopt::nlopt)
+target_link_libraries(slasim_optimize PUBLIC slasim_core PRIVATE Ceres::ceres NLopt::nlopt fmt::fmt)
 
 # Studies: exact sensitivities, Monte Carlo tolerance, one-at-a-time scans.
 find_package(Threads REQUIRED)

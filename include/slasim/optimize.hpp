@@ -41,6 +41,21 @@ struct OptimizeOptions {
   unsigned seed = 1;
   int max_evaluations = 3000;  // budget of the global stage
   std::function<void(const OptimizeProgress&)> progress;  // called every 250 evaluations or so
+  std::function<bool()> should_stop;  // polled at every evaluation: true ends the search early
+
+  // Checked before any work (as Ceres' Solver::Options::IsValid): false with the reason.
+  bool isValid(std::string* why) const;
+};
+
+// What one stage of the search did and why it stopped (as Ceres' Solver::Summary).
+struct StageSummary {
+  std::string stage;         // "global (NLopt GN_CRS2_LM)"
+  double merit_start = 0.0;  // merit (squared normalised violation + movement term) at its start point
+  double merit_end = 0.0;    // ... and at the point it returned
+  int evaluations = 0;
+  double seconds = 0.0;
+  std::string termination;   // NLopt's result code ("NLOPT_MAXEVAL_REACHED") or Ceres' termination type
+  std::string message;       // why, in words
 };
 
 struct OptimizeResult {
@@ -54,6 +69,8 @@ struct OptimizeResult {
   double movement_length = 0.0;   // sqrt of the sum of every moved point's squared change, design unit
   int evaluations = 0;
   double seconds = 0.0;
+  std::vector<StageSummary> stages;  // in the order run
+  bool cancelled = false;            // should_stop ended the search early
 };
 
 OptimizeResult optimize(const Problem& problem, const OptimizeOptions& options);

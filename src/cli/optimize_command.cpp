@@ -13,6 +13,7 @@
 #include "cli/summary_printer.hpp"
 #include "io/analysis_writer.hpp"
 #include "io/design_reader.hpp"
+#include "io/input_error.hpp"
 #include "io/optimize_writer.hpp"
 #include "io/output_file.hpp"
 #include "io/targets_reader.hpp"
@@ -57,7 +58,14 @@ void printTables(const Problem& p, const OptimizeResult& r) {
   }
   fmt::print("movement: {:.3f} {} (L2 norm of every moved point's change), {:.3f} relative to the allowed ranges\n",
              r.movement_length, name(u), r.movement);
-  fmt::print("{} evaluations in {:.2f} s\n", r.evaluations, r.seconds);
+  // Why each stage stopped (as Ceres' Solver::Summary).
+  std::size_t stage_width = 12;
+  for (const StageSummary& s : r.stages) stage_width = std::max(stage_width, s.stage.size());
+  fmt::print("\n{:<{}} {:>11} {:>11} {:>7} {:>7}  {}\n", "stage", stage_width, "merit start", "merit end", "evals", "s", "why it stopped");
+  for (const StageSummary& s : r.stages)
+    fmt::print("{:<{}} {:>11.4g} {:>11.4g} {:>7} {:>7.3f}  {}: {}\n", s.stage, stage_width, s.merit_start, s.merit_end, s.evaluations,
+               s.seconds, s.termination, s.message);
+  fmt::print("{} evaluations in {:.2f} s{}\n", r.evaluations, r.seconds, r.cancelled ? " (stopped on request)" : "");
 }
 
 int runOptimize(const OptimizeArgs& a) {
@@ -77,6 +85,8 @@ int runOptimize(const OptimizeArgs& a) {
   options.mode = a.mode == "least-squares" ? OptimizeMode::LeastSquares : OptimizeMode::SmallestChange;
   options.seed = a.seed;
   options.max_evaluations = a.max_evals;
+  std::string invalid;
+  if (!options.isValid(&invalid)) throw io::InputError("options", "", invalid);
   Progress progress;
   options.progress = [&](const OptimizeProgress& p) {
     progress.show(fmt::format("optimize: {:<28} {:>6} evaluations, best merit {:.3e}, {:.2f} s", p.stage, p.evaluations,

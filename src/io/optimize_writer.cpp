@@ -52,6 +52,17 @@ std::string optimizeResultJson(const Problem& p, const OptimizeResult& r, const 
                          {"max", v.upper}});
   }
   out["variables"] = variables;
+  json stages = json::array();
+  for (const StageSummary& st : r.stages)
+    stages.push_back({{"stage", st.stage},
+                      {"merit_start", number(st.merit_start)},
+                      {"merit_end", number(st.merit_end)},
+                      {"evaluations", st.evaluations},
+                      {"seconds", st.seconds},
+                      {"termination", st.termination},
+                      {"message", st.message}});
+  out["stages"] = stages;
+  out["cancelled"] = r.cancelled;
   return jsonText(out);
 }
 

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include <ceres/ceres.h>
+#include <fmt/format.h>
 #include <nlopt.hpp>
 
 #include "optimize/constraint_plan.hpp"
@@ -54,6 +55,70 @@ struct ResidualFunctor {
   }
 };
 
+std::string nloptName(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS: return "NLOPT_SUCCESS";
+    case nlopt::STOPVAL_REACHED: return "NLOPT_STOPVAL_REACHED";
+    case nlopt::FTOL_REACHED: return "NLOPT_FTOL_REACHED";
+    case nlopt::XTOL_REACHED: return "NLOPT_XTOL_REACHED";
+    case nlopt::MAXEVAL_REACHED: return "NLOPT_MAXEVAL_REACHED";
+    case nlopt::MAXTIME_REACHED: return "NLOPT_MAXTIME_REACHED";
+    case nlopt::FAILURE: return "NLOPT_FAILURE";
+    case nlopt::INVALID_ARGS: return "NLOPT_INVALID_ARGS";
+    case nlopt::OUT_OF_MEMORY: return "NLOPT_OUT_OF_MEMORY";
+    case nlopt::ROUNDOFF_LIMITED: return "NLOPT_ROUNDOFF_LIMITED";
+    case nlopt::FORCED_STOP: return "NLOPT_FORCED_STOP";
+    default: break;
+  }
+  return "NLOPT_UNKNOWN";
+}
+
+std::string nloptMessage(nlopt::result r, const nlopt::opt& opt) {
+  switch (r) {
+    case nlopt::SUCCESS: return "converged";
+    case nlopt::STOPVAL_REACHED: return "reached the stopping value";
+    case nlopt::FTOL_REACHED: return fmt::format("converged: the objective changed by less than {:g}", opt.get_ftol_abs());
+    case nlopt::XTOL_REACHED: return fmt::format("converged: the variables changed by less than {:g} relative", opt.get_xtol_rel());
+    case nlopt::MAXEVAL_REACHED: return fmt::format("used its budget of {} evaluations", opt.get_maxeval());
+    case nlopt::MAXTIME_REACHED: return "used its time budget";
+    case nlopt::ROUNDOFF_LIMITED: return "stopped: roundoff errors limit further progress";
+    case nlopt::FORCED_STOP: return "stopped on request";
+    case nlopt::INVALID_ARGS: return "stopped: invalid arguments (a step left the region where the design can be evaluated)";
+    default: break;
+  }
+  return "stopped: the algorithm failed";
+}
+
+// Runs NLopt, mapping its exceptions back to result codes (its C++ API throws for the negative
+// ones) so that every stage ends with a code and a message.
+nlopt::result runNlopt(nlopt::opt& opt, std::vector<double>& x, double& f) {
+  try {
+    return opt.optimize(x, f);
+  } catch (const nlopt::forced_stop&) {
+    return nlopt::FORCED_STOP;
+  } catch (const nlopt::roundoff_limited&) {
+    return nlopt::ROUNDOFF_LIMITED;
+  } catch (const std::invalid_argument&) {
+    return nlopt::INVALID_ARGS;
+  } catch (const std::bad_alloc&) {
+    return nlopt::OUT_OF_MEMORY;
+  } catch (const std::exception&) {
+    return nlopt::FAILURE;
+  }
+}
+
+// Ends a Ceres solve when the caller asks to stop.
+class StopCallback : public ceres::IterationCallback {
+ public:
+  explicit StopCallback(const std::function<bool()>& stop) : stop_(stop) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    return stop_ && stop_() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const std::function<bool()>& stop_;
+};
+
 class Search {
  public:
   Search(const Problem& problem, const OptimizeOptions& options)
@@ -84,6 +149,7 @@ class Search {
   // Squared violation of the plan at x (equalities squared, inequalities as hinges squared);
   // infinity where the design cannot be evaluated. Optionally with Jacobian (row-major).
   bool constraintsAt(const double* x, std::vector<double>& c, std::vector<double>* jacobian) {
+    if (stopRequested()) throw nlopt::forced_stop();  // NLopt's callbacks end the stage with FORCED_STOP
     ++evaluations_;
     report("");
     c.assign(plan_.equalities + plan_.inequalities, 0.0);
@@ -113,6 +179,45 @@ class Search {
     return m;
   }
 
+  bool stopRequested() {
+    if (!stopped_ && options_.should_stop && options_.should_stop()) stopped_ = true;
+    return stopped_;
+  }
+  bool stopped() const { return stopped_; }
+  const std::vector<StageSummary>& stages() const { return stages_; }
+
+  // The merit of the global stage at x, without counting it as a search evaluation.
+  double meritAt(const std::vector<double>& x) {
+    const int e = evaluations_;
+    double m = NAN;
+    try {
+      if (!stopped_) m = merit(x.data());
+    } catch (const nlopt::forced_stop&) {
+      // a stop was asked for: no merit
+    }
+    evaluations_ = e;
+    return m;
+  }
+
+  // Records one stage: call begin() before and end() after it.
+  void begin(const char* name, const std::vector<double>& from) {
+    report(name);
+    StageSummary s;
+    s.stage = name;
+    s.merit_start = meritAt(from);
+    s.evaluations = evaluations_;
+    s.seconds = seconds();
+    stages_.push_back(s);
+  }
+  void end(const std::vector<double>& to, const std::string& termination, const std::string& message) {
+    StageSummary& s = stages_.back();
+    s.evaluations = evaluations_ - s.evaluations;
+    s.seconds = seconds() - s.seconds;
+    s.merit_end = meritAt(to);
+    s.termination = termination;
+    s.message = message;
+  }
+
   void report(const char* stage) {
     if (stage[0] != '\0') stage_ = stage;
     if (!options_.progress || evaluations_ % 250 != 0) return;
@@ -121,7 +226,7 @@ class Search {
 
   // Stage 1: derivative-free global search within the bounds.
   std::vector<double> global() {
-    report("global (NLopt GN_CRS2_LM)");
+    begin("global (NLopt GN_CRS2_LM)", x0_);
     nlopt::srand(options_.seed);
     nlopt::opt opt(nlopt::GN_CRS2_LM, static_cast<unsigned>(x0_.size()));
     opt.set_lower_bounds(lower_);
@@ -133,22 +238,19 @@ class Search {
         },
         this);
     std::vector<double> x = x0_;
-    double f = merit(x.data());
+    double f = meritAt(x);
     std::vector<double> best = x;
-    double best_f = f;
-    try {
-      opt.optimize(x, f);
-      if (f < best_f) best = x;
-    } catch (const std::exception&) {
-      // NLopt gives up (roundoff or a forced stop): keep the best point it reported, if any.
-      if (opt.last_optimum_value() < best_f) best = x;
-    }
+    const double best_f = f;
+    const nlopt::result r = runNlopt(opt, x, f);
+    // NLopt leaves its best point in x, also when it gives up early.
+    if (opt.last_optimum_value() < best_f) best = x;
+    end(best, nloptName(r), nloptMessage(r, opt));
     return best;
   }
 
   // Stage 2 (SmallestChange): least movement subject to the targets, with exact gradients.
   std::vector<double> smallestChange(const std::vector<double>& from) {
-    report("local (NLopt LD_SLSQP)");
+    begin("local (NLopt LD_SLSQP)", from);
     const unsigned n = static_cast<unsigned>(x0_.size());
     nlopt::opt opt(nlopt::LD_SLSQP, n);
     opt.set_lower_bounds(lower_);
@@ -175,11 +277,9 @@ class Search {
     if (i > 0) opt.add_inequality_mconstraint(blockValues, &inequalities, std::vector<double>(i, 1e-9));
     std::vector<double> x = from;
     double f = 0.0;
-    try {
-      opt.optimize(x, f);
-    } catch (const std::exception&) {
-      // SLSQP stopped early (roundoff, or a step into an unassemblable region): x holds its last point.
-    }
+    // SLSQP may stop early (roundoff, or a step into an unassemblable region): x holds its last point.
+    const nlopt::result r = runNlopt(opt, x, f);
+    end(x, nloptName(r), nloptMessage(r, opt));
     return x;
   }
 
@@ -221,7 +321,7 @@ class Search {
 
   // Stage 3: Ceres least squares from `from`, within the bounds.
   std::vector<double> refine(const std::vector<double>& from, double pull) {
-    report("refine (Ceres)");
+    begin("refine (Ceres Levenberg-Marquardt)", from);
     auto* cost = new ceres::DynamicAutoDiffCostFunction<ResidualFunctor, kStride>(
         new ResidualFunctor{&problem_, &plan_, from, pull});
     cost->AddParameterBlock(static_cast<int>(from.size()));
@@ -241,9 +341,18 @@ class Search {
     o.parameter_tolerance = 1e-14;
     o.num_threads = 1;
     o.logging_type = ceres::SILENT;
+    StopCallback stop(options_.should_stop);
+    o.callbacks.push_back(&stop);
+    std::string invalid;
+    if (!o.IsValid(&invalid)) {
+      end(from, "INVALID_OPTIONS", invalid);
+      return from;
+    }
     ceres::Solver::Summary summary;
     ceres::Solve(o, &problem, &summary);
     evaluations_ += summary.num_residual_evaluations;
+    if (summary.termination_type == ceres::USER_FAILURE) stopped_ = true;
+    end(x, ceres::TerminationTypeToString(summary.termination_type), summary.message);
     return x;
   }
 
@@ -256,6 +365,8 @@ class Search {
   int evaluations_ = 0;
   double best_merit_ = std::numeric_limits<double>::infinity();
   const char* stage_ = "";
+  bool stopped_ = false;
+  std::vector<StageSummary> stages_;
   bool cache_valid_ = false, cache_ok_ = false;
   std::vector<double> cache_x_, cache_c_, cache_j_;
 };
@@ -323,15 +434,16 @@ OptimizeResult optimize(const Problem& problem, const OptimizeOptions& options) 
     }
   };
 
+  // Each stage runs unless a stop was asked for; the best candidate so far is kept either way.
   const std::vector<double> global = search.global();
   consider(global);
   if (options.mode == OptimizeMode::SmallestChange) {
-    consider(search.smallestChange(x0));
-    if (global != x0) consider(search.smallestChange(global));
-    consider(search.refine(best, 1e-3));
+    if (!search.stopped()) consider(search.smallestChange(x0));
+    if (!search.stopped() && global != x0) consider(search.smallestChange(global));
+    if (!search.stopped()) consider(search.refine(best, 1e-3));
   } else {
-    consider(search.refine(global, 1e-3));
-    if (global != x0) consider(search.refine(x0, 1e-3));
+    if (!search.stopped()) consider(search.refine(global, 1e-3));
+    if (!search.stopped() && global != x0) consider(search.refine(x0, 1e-3));
   }
 
   OptimizeResult r;
@@ -352,7 +464,18 @@ OptimizeResult optimize(const Problem& problem, const OptimizeOptions& options) 
   r.movement_length = std::sqrt(length);
   r.evaluations = search.evaluations();
   r.seconds = search.seconds();
+  r.stages = search.stages();
+  r.cancelled = search.stopped();
   return r;
+}
+
+bool OptimizeOptions::isValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (max_evaluations < 1) return fail(fmt::format("the evaluation budget must be at least 1, not {}", max_evaluations));
+  return true;
 }
 
 }  // namespace slasim

@@ -165,8 +165,15 @@ std::string optimizeReport(const Problem& p, const OptimizeResult& r, const Anal
   m += fmt::format("</table>\n<p>Movement: {:.3f} {} (L2 norm of every moved point's change); {:.3f} relative to the allowed ranges. {} evaluations, "
                    "{:.2f} s.</p>\n",
                    r.movement_length, name(d.units), r.movement, r.evaluations, r.seconds);
+  std::string stages = "<table class=\"stages\"><tr><th class=\"name\">stage</th><th>merit at start</th><th>merit at end</th>"
+                       "<th>evaluations</th><th>time [s]</th><th class=\"name\">why it stopped</th></tr>\n";
+  for (const StageSummary& st : r.stages)
+    stages += fmt::format("<tr><td class=\"name\">{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{}</td><td>{:.3f}</td><td class=\"name\">{}: {}</td></tr>\n",
+                          esc(st.stage), st.merit_start, st.merit_end, st.evaluations, st.seconds, esc(st.termination), esc(st.message));
+  stages += "</table>\n";
   std::string body = "<p class=\"meta\">" + esc(vehicleNote(d)) + "</p>\n<section><h2>Targets (judged by re-analysis of the result)</h2>\n" + t +
-                     "</section>\n<section><h2>Movement of the hard points</h2>\n" + m + "</section>\n";
+                     "</section>\n<section><h2>Movement of the hard points</h2>\n" + m + "</section>\n<section><h2>The search</h2>\n" +
+                     stages + "</section>\n";
   const Design result = p.designAt(r.x);
   body += "<section><h2>Front view: start and result</h2>\n" +
           figures({renderSvg(frontViewPlot(d, start, "start design, front view", "plot-front-view-start")),
