@@ -10,6 +10,7 @@ endif()
 
 option(SLASIM_BUILD_TESTS "Build the tests" ON)
 option(SLASIM_BUILD_BENCH "Build the benchmark executable" ON)
+option(SLASIM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang and sanitizers: scripts/fuzz.sh)" OFF)
 
 find_package(Ceres REQUIRED)
 find_package(NLopt REQUIRED)
@@ -24,6 +25,7 @@ add_compile_options(-Wall -Wextra -fno-math-errno)
 add_library(slasim_core
   src/core/names.cpp
   src/core/design_check.cpp
+  src/core/plausibility.cpp
   src/core/travel_solver.cpp
   src/core/sweep.cpp
   src/core/statistics.cpp
@@ -90,6 +92,7 @@ add_executable(slasim
   src/cli/scan_command.cpp
   src/cli/progress.cpp
   src/cli/validators.cpp
+  src/cli/design_loading.cpp
   src/cli/summary_printer.cpp
 )
 target_link_libraries(slasim PRIVATE slasim_io slasim_report CLI11::CLI11 fmt::fmt)
@@ -104,4 +107,8 @@ if(SLASIM_BUILD_BENCH)
   add_executable(slasim_bench bench/bench_main.cpp)
   target_link_libraries(slasim_bench PRIVATE slasim_io slasim_report benchmark::benchmark)
   target_compile_definitions(slasim_bench PRIVATE SLASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+if(SLASIM_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

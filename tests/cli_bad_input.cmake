@@ -12,6 +12,8 @@ function(expect_failure name content expected)
   set(out_json "${WORK_DIR}/${name}.out.json")
   execute_process(COMMAND "${SLASIM}" analyze "${design}" --json "${out_json}" ${ARGN}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  # Plausibility warnings come first, one line each; the error itself is one line.
+  string(REGEX REPLACE "warning: [^\n]*\n" "" err "${err}")
   string(STRIP "${err}" err)
   string(FIND "${err}" "\n" newline)
   string(FIND "${err}" "${expected}" found)
@@ -84,6 +86,30 @@ string(REPLACE "\"rod\": { \"on\": \"lower_arm\", \"outer\": [22.50, 5.60, 0.00]
 string(REPLACE "\"rocker\": { \"axis\": [[8.50, 15.00, -1.00], [8.50, 15.00, 1.00]] }," "" direct_bar "${direct_bar}")
 string(REPLACE "\"spring\": { \"rocker\": [9.02, 17.95, 0.00]," "\"spring\": { \"on\": \"lower_arm\", \"outer\": [20, 5.5, 0]," direct_bar "${direct_bar}")
 expect_failure(direct_bar "${direct_bar}" "direct_bar.json: actuation.anti_roll_bar: an anti-roll bar needs a rocker")
+
+# Plausibility: impossible layouts are errors; suspicious values are warnings (errors with --strict).
+string(REPLACE "\"upper_outer\":       [23.40, 14.85, -0.92]" "\"upper_outer\":       [23.40, 4.50, -0.92]" swapped_outer "${baseline}")
+expect_failure(swapped_outer "${swapped_outer}" "swapped_outer.json: hardpoints.upper_outer: lies 0.5 in below lower_outer: the upper and lower outer joints look swapped")
+string(REPLACE "\"tie_rod_inner\":     [6.30, 4.92, 0.20]" "\"tie_rod_inner\":     [23.68, 6.58, 3.14]" swapped_tie "${baseline}")
+string(REPLACE "\"tie_rod_outer\":     [23.68, 6.58, 3.14]" "\"tie_rod_outer\":     [6.30, 4.92, 0.20]" swapped_tie "${swapped_tie}")
+expect_failure(swapped_tie "${swapped_tie}" "swapped_tie.json: hardpoints.tie_rod_outer: lies 17.38 in inboard of tie_rod_inner: the tie rod's points look swapped")
+# Warnings: exit 0 with the warning on stderr, or exit 2 with --strict, nothing written.
+function(expect_warning name content expected)
+  set(design "${WORK_DIR}/${name}.json")
+  file(WRITE "${design}" "${content}")
+  execute_process(COMMAND "${SLASIM}" analyze "${design}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(FIND "${err}" "warning: ${design}: ${expected}" found)
+  if(NOT rc EQUAL 0 OR found EQUAL -1)
+    message(SEND_ERROR "${name}: rc=${rc}, stderr='${err}', expected the warning '${expected}'")
+  endif()
+  expect_failure(${name}_strict "${content}" "${expected}" --strict)
+endfunction()
+string(REPLACE "\"brake_bias_front\": 60.0" "\"brake_bias_front\": 0.65" fraction "${baseline}")
+expect_warning(fraction "${fraction}" "vehicle.brake_bias_front: 0.65 looks like a fraction: it is a percentage (65 for 65 %)")
+# The baseline in millimetres in a file that does not say so: a 247.65 in wheel.
+file(READ "${SOURCE_DIR}/examples/fsae_baseline_iso_mm.json" mm)
+string(REPLACE "\"units\": \"mm\"," "" no_units "${mm}")
+expect_warning(no_units "${no_units}" "hardpoints.wheel_center: gives a tyre of 247.65 in loaded radius, outside the 6-20 in of car wheels; it looks like millimetres")
 
 # A missing design file.
 execute_process(COMMAND "${SLASIM}" analyze "${WORK_DIR}/none.json" RESULT_VARIABLE rc ERROR_VARIABLE err)

@@ -146,7 +146,7 @@ TEST(Tolerance, PerPointTolerancesPerturbOnlyTheirCoordinates) {
   for (const char* name : {"fsae_baseline", "fsae_baseline_iso_mm"}) {
     const Design d = test::example(name);
     ToleranceSpec s;
-    s.tolerance = io::readTolerances(0.0, path);
+    s.tolerance = io::readTolerances(0.0, path, 10.0);
     s.samples = 4000;
     const std::vector<StatisticRef> stats = {{Motion::Heave, Metric::Toe, Statistic::Gain}, {Motion::Heave, Metric::Camber, Statistic::Gain}};
     const ToleranceResult r = toleranceStudy(d, stats, s);

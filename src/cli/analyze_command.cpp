@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/design_loading.hpp"
 #include "cli/summary_printer.hpp"
 #include "io/analysis_writer.hpp"
 #include "io/design_reader.hpp"
@@ -26,6 +27,7 @@ struct AnalyzeArgs {
   int steps = 0;
   double travel = 0.0;
   double rack = 0.0;
+  bool strict = false;
 };
 
 // The field to blame for a sweep that binds: the spring linkage's part when it is the one that
@@ -59,7 +61,7 @@ void requireComplete(const AnalyzeArgs& o, const CLI::App& sub, const Design& de
 }
 
 int runAnalyze(const AnalyzeArgs& o, const CLI::App& sub) {
-  Design design = io::readDesign(o.design);
+  Design design = loadDesign(o.design, o.strict);
   if (sub.count("--steps")) design.analysis.steps = o.steps;
   if (sub.count("--travel")) design.analysis.travel = o.travel;
   if (sub.count("--rack")) {
@@ -109,6 +111,7 @@ Command addAnalyzeCommand(CLI::App& app) {
       ->check(kPositiveFinite);
   sub->add_option("--rack", o->rack, "run the heave sweep with the rack displaced by R (design unit, + toward the vehicle's left)")
       ->check(kFinite);
+  addStrictFlag(*sub, o->strict);
   return {sub, [o, sub] { return runAnalyze(*o, *sub); }};
 }
 

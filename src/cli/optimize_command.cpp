@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/design_loading.hpp"
 #include "cli/progress.hpp"
 #include "cli/summary_printer.hpp"
 #include "io/analysis_writer.hpp"
@@ -29,6 +30,7 @@ struct OptimizeArgs {
   std::string design, targets, out, json, report, mode = "smallest-change";
   unsigned seed = 1;
   int max_evals = 3000;
+  bool strict = false;
 };
 
 std::string cell(double v, int decimals = 3) {
@@ -37,49 +39,55 @@ std::string cell(double v, int decimals = 3) {
   return fmt::format("{:.{}f}", v, decimals);
 }
 
-void printTables(const Problem& p, const OptimizeResult& r) {
+void printTables(std::FILE* out, const Problem& p, const OptimizeResult& r) {
   const Units u = p.design.units;
-  fmt::print("\n{:<28} {:>16} {:>10} {:>10}  {:<8} {}\n", "target", "desired", "start", "result", "unit", "met");
+  fmt::print(out, "\n{:<28} {:>16} {:>10} {:>10}  {:<8} {}\n", "target", "desired", "start", "result", "unit", "met");
   for (std::size_t j = 0; j < p.targets.size(); ++j) {
     const Target& t = p.targets[j];
-    fmt::print("{:<28} {:>16} {:>10} {:>10}  {:<8} {}\n", t.label(), t.desired(), cell(r.start_statistics[j], 4),
+    fmt::print(out, "{:<28} {:>16} {:>10} {:>10}  {:<8} {}\n", t.label(), t.desired(), cell(r.start_statistics[j], 4),
                cell(r.result_statistics[j], 4), t.ref().unit(u),
                r.met[j] ? "yes" : fmt::format("NO (short by {:.4g})", t.shortfall(r.result_statistics[j])));
   }
   const std::vector<double> x0 = p.start();
   std::size_t width = 24;
   for (const Variable& v : p.variables) width = std::max(width, v.label.size());
-  fmt::print("\n{:<{}} {:>10} {:>10} {:>10} {:>12}   [{}]\n", "coordinate", width, "start", "result", "change", "of range", name(u));
+  fmt::print(out, "\n{:<{}} {:>10} {:>10} {:>10} {:>12}   [{}]\n", "coordinate", width, "start", "result", "change", "of range", name(u));
   for (std::size_t i = 0; i < p.variables.size(); ++i) {
     const Variable& v = p.variables[i];
     const double change = r.x[i] - x0[i];
-    fmt::print("{:<{}} {:>10} {:>10} {:>+10.3f} {:>11.1f}%\n", v.label, width, cell(x0[i]), cell(r.x[i]), change,
+    fmt::print(out, "{:<{}} {:>10} {:>10} {:>+10.3f} {:>11.1f}%\n", v.label, width, cell(x0[i]), cell(r.x[i]), change,
                100.0 * change / v.halfRange());
   }
-  fmt::print("movement: {:.3f} {} (L2 norm of every moved point's change), {:.3f} relative to the allowed ranges\n",
+  fmt::print(out, "movement: {:.3f} {} (L2 norm of every moved point's change), {:.3f} relative to the allowed ranges\n",
              r.movement_length, name(u), r.movement);
   // Why each stage stopped (as Ceres' Solver::Summary).
   std::size_t stage_width = 12;
   for (const StageSummary& s : r.stages) stage_width = std::max(stage_width, s.stage.size());
-  fmt::print("\n{:<{}} {:>11} {:>11} {:>7} {:>7}  {}\n", "stage", stage_width, "merit start", "merit end", "evals", "s", "why it stopped");
+  fmt::print(out, "\n{:<{}} {:>11} {:>11} {:>7} {:>7}  {}\n", "stage", stage_width, "merit start", "merit end", "evals", "s", "why it stopped");
   for (const StageSummary& s : r.stages)
-    fmt::print("{:<{}} {:>11.4g} {:>11.4g} {:>7} {:>7.3f}  {}: {}\n", s.stage, stage_width, s.merit_start, s.merit_end, s.evaluations,
+    fmt::print(out, "{:<{}} {:>11.4g} {:>11.4g} {:>7} {:>7.3f}  {}: {}\n", s.stage, stage_width, s.merit_start, s.merit_end, s.evaluations,
                s.seconds, s.termination, s.message);
-  fmt::print("{} evaluations in {:.2f} s{}\n", r.evaluations, r.seconds, r.cancelled ? " (stopped on request)" : "");
+  fmt::print(out, "{} evaluations in {:.2f} s{}\n", r.evaluations, r.seconds, r.cancelled ? " (stopped on request)" : "");
 }
 
 int runOptimize(const OptimizeArgs& a) {
-  const Design design = io::readDesign(a.design);
+  const Design design = loadDesign(a.design, a.strict);
   const Problem problem = io::readProblem(design, a.targets);
   // Check the output paths before the search, so that a mistake costs nothing.
-  io::Outputs planned = {{a.out, ""}};
-  if (!a.json.empty()) planned.emplace_back(a.json, "");
-  if (!a.report.empty()) planned.emplace_back(a.report, "");
-  for (std::size_t i = 0; i < planned.size(); ++i) {
-    io::refuseToOverwriteInputs(planned[i].first, {a.design, a.targets});
-    for (std::size_t k = 0; k < i; ++k)
-      if (planned[i].first == planned[k].first) throw io::OutputError(planned[i].first + ": given for two outputs");
-  }
+  std::vector<std::string> planned = {a.out};
+  if (!a.json.empty()) planned.push_back(a.json);
+  if (!a.report.empty()) planned.push_back(a.report);
+  io::checkOutputs(planned, {a.design, a.targets});
+  // The start must be measurable: every target defined on a design that assembles.
+  bool assembles = false;
+  const std::vector<double> at_start = reanalyseTargets(problem, problem.start(), &assembles);
+  if (!assembles)
+    throw io::InputError(a.design, "", "the start design cannot be analysed over the travel of the targeted motions "
+                                       "(`slasim analyze` says where it binds)");
+  for (std::size_t j = 0; j < at_start.size(); ++j)
+    if (!std::isfinite(at_start[j]))
+      throw io::InputError(a.targets, fmt::format("targets[{}]", j),
+                           fmt::format("{} has no finite value for the start design", problem.targets[j].label()));
 
   OptimizeOptions options;
   options.mode = a.mode == "least-squares" ? OptimizeMode::LeastSquares : OptimizeMode::SmallestChange;
@@ -100,18 +108,14 @@ int runOptimize(const OptimizeArgs& a) {
   out.name = design.name + " (optimized by slasim)";
   io::Outputs outputs = {{a.out, io::designFileText(out)}};
   if (!a.json.empty()) outputs.emplace_back(a.json, io::optimizeResultJson(problem, result, a.mode, a.seed));
-  if (!a.report.empty()) {
-    const Analysis start = analyze(design);
-    const Analysis end = analyze(out);
-    if (start.heave.complete() && end.heave.complete())
-      outputs.emplace_back(a.report, report::optimizeReport(problem, result, start, end));
-  }
+  if (!a.report.empty()) outputs.emplace_back(a.report, report::optimizeReport(problem, result, analyze(design), analyze(out)));
   io::writeOutputs(outputs, {a.design, a.targets});
 
-  fmt::print("{}\nmode {}, seed {}; targets judged by re-analysis of the result\n", design.name, a.mode, a.seed);
-  printTables(problem, result);
-  printWritten(stdout, outputs);
-  std::fflush(stdout);  // the verdict on stderr comes after the tables
+  std::FILE* console = io::writesToStdout(outputs) ? stderr : stdout;
+  fmt::print(console, "{}\nmode {}, seed {}; targets judged by re-analysis of the result\n", design.name, a.mode, a.seed);
+  printTables(console, problem, result);
+  printWritten(console, outputs);
+  std::fflush(console);  // the verdict on stderr comes after the tables
   if (!result.result_assembles) {
     fmt::print(stderr, "error: no design found that assembles over the travel; wrote the start design\n");
     return kExitUnmet;
@@ -151,6 +155,7 @@ Command addOptimizeCommand(CLI::App& app) {
   sub->add_option("--max-evals", a->max_evals, "evaluation budget of the global stage")->check(CLI::Range(1, 10000000));
   sub->add_option("--mode", a->mode, "smallest-change (default) or least-squares")
       ->check(CLI::IsMember({"smallest-change", "least-squares"}));
+  addStrictFlag(*sub, a->strict);
   return {sub, [a] { return runOptimize(*a); }};
 }
 

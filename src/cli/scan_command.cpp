@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/design_loading.hpp"
 #include "cli/summary_printer.hpp"
 #include "io/design_reader.hpp"
 #include "io/input_error.hpp"
@@ -21,10 +22,11 @@ struct ScanArgs {
   std::string design, point, axis, csv, metrics;
   double from = 0.0, to = 0.0;
   int steps = 20;
+  bool strict = false;
 };
 
 int runScan(const ScanArgs& a) {
-  const Design design = io::readDesign(a.design);
+  const Design design = loadDesign(a.design, a.strict);
   const auto point = hardPointFromName(a.point);
   if (!point) throw io::InputError("--point", "", fmt::format("unknown hard point \"{}\"", a.point));
   if (*point == HardPoint::ContactPatch && a.axis != (design.frame == Frame::Slasim ? "x" : "y"))
@@ -44,8 +46,9 @@ int runScan(const ScanArgs& a) {
   io::Outputs outputs;
   if (!a.csv.empty()) outputs.emplace_back(a.csv, io::scanCsv(design, statistics, coordinate, rows));
   io::writeOutputs(outputs, {a.design});
+  std::FILE* console = io::writesToStdout(outputs) ? stderr : stdout;
 
-  fmt::print("{}\n{} from {:g} to {:g} {} in {} steps\n\n", design.name, coordinate, a.from, a.to, name(design.units), a.steps);
+  fmt::print(console, "{}\n{} from {:g} to {:g} {} in {} steps\n\n", design.name, coordinate, a.from, a.to, name(design.units), a.steps);
   // Columns as wide as their labels.
   const std::size_t first = std::max<std::size_t>(12, coordinate.size());
   std::vector<std::size_t> widths;
@@ -56,14 +59,14 @@ int runScan(const ScanArgs& a) {
     header += fmt::format("  {:>{}}", statistics[i].label(), widths[i]);
     units += fmt::format("  {:>{}}", "[" + statistics[i].unit(design.units) + "]", widths[i]);
   }
-  fmt::print("{}\n{}\n", header, units);
+  fmt::print(console, "{}\n{}\n", header, units);
   for (const ScanRow& r : rows) {
     std::string line = fmt::format("{:>{}.4f}", r.value, first);
     if (r.feasibility != Feasibility::Ok) line += "  " + std::string(describe(r.feasibility));
     for (std::size_t i = 0; i < r.statistics.size(); ++i) line += fmt::format("  {:>{}.4f}", r.statistics[i] + 0.0, widths[i]);
-    fmt::print("{}\n", line);
+    fmt::print(console, "{}\n", line);
   }
-  std::fflush(stdout);
+  std::fflush(console);
   // Where the design stops working, if it does.
   for (std::size_t k = 1; k < rows.size(); ++k) {
     if ((rows[k].feasibility == Feasibility::Ok) == (rows[k - 1].feasibility == Feasibility::Ok)) continue;
@@ -71,7 +74,7 @@ int runScan(const ScanArgs& a) {
     fmt::print(stderr, "note: {} {} between {:g} and {:g}: {}\n", coordinate, starts_failing ? "stops working" : "works again",
                rows[k - 1].value, rows[k].value, describe(starts_failing ? rows[k].feasibility : rows[k - 1].feasibility));
   }
-  printWritten(stdout, outputs);
+  printWritten(console, outputs);
   return kExitOk;
 }
 
@@ -92,6 +95,7 @@ Command addScanCommand(CLI::App& app) {
   sub->add_option("--steps", a->steps, "equal steps (rows = steps + 1, default 20)")->check(CLI::Range(1, 100000));
   sub->add_option("--csv", a->csv, "write one row per value, one column per statistic");
   sub->add_option("--metrics", a->metrics, "statistics, metric.statistic separated by commas (default as sensitivity)");
+  addStrictFlag(*sub, a->strict);
   return {sub, [a] { return runScan(*a); }};
 }
 

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/design_loading.hpp"
 #include "cli/summary_printer.hpp"
 #include "io/design_reader.hpp"
 #include "io/input_error.hpp"
@@ -22,10 +23,11 @@ namespace {
 struct SensitivityArgs {
   std::string design, metrics, json, csv, report;
   int top = 5;
+  bool strict = false;
 };
 
 int runSensitivity(const SensitivityArgs& a) {
-  const Design design = io::readDesign(a.design);
+  const Design design = loadDesign(a.design, a.strict);
   const std::vector<StatisticRef> statistics =
       a.metrics.empty() ? defaultStatistics(design.vehicle) : io::parseStatisticList(a.metrics, design, "--metrics");
   Feasibility why = Feasibility::Ok;
@@ -37,8 +39,9 @@ int runSensitivity(const SensitivityArgs& a) {
   if (!a.csv.empty()) outputs.emplace_back(a.csv, io::sensitivityCsv(design, *s));
   if (!a.report.empty()) outputs.emplace_back(a.report, report::sensitivityReport(design, *s));
   io::writeOutputs(outputs, {a.design});
+  std::FILE* console = io::writesToStdout(outputs) ? stderr : stdout;
 
-  fmt::print("{}\nexact derivatives (automatic differentiation) of each statistic with respect to the 30 hard-point\n"
+  fmt::print(console, "{}\nexact derivatives (automatic differentiation) of each statistic with respect to the 30 hard-point\n"
              "coordinates ({} frame); the {} most influential of each, largest first\n",
              design.name, name(design.frame), a.top);
   for (std::size_t i = 0; i < statistics.size(); ++i) {
@@ -46,11 +49,11 @@ int runSensitivity(const SensitivityArgs& a) {
     std::vector<std::size_t> order(row.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return std::abs(row[x]) > std::abs(row[y]); });
-    fmt::print("\n{} = {:.4f} {}\n", statistics[i].label(), s->values[i] + 0.0, statistics[i].unit(design.units));
+    fmt::print(console, "\n{} = {:.4f} {}\n", statistics[i].label(), s->values[i] + 0.0, statistics[i].unit(design.units));
     for (int k = 0; k < a.top && k < static_cast<int>(order.size()); ++k)
-      fmt::print("  {:<24} {:>+12.5f} {}\n", s->coordinates[order[k]], row[order[k]] + 0.0, statistics[i].derivativeUnit(design.units));
+      fmt::print(console, "  {:<24} {:>+12.5f} {}\n", s->coordinates[order[k]], row[order[k]] + 0.0, statistics[i].derivativeUnit(design.units));
   }
-  printWritten(stdout, outputs);
+  printWritten(console, outputs);
   return kExitOk;
 }
 
@@ -71,6 +74,7 @@ Command addSensitivityCommand(CLI::App& app) {
   sub->add_option("--csv", a->csv, "write the Jacobian, one row per statistic, one column per coordinate");
   sub->add_option("--report", a->report, "write an HTML report: a ranked bar chart of influences per statistic");
   sub->add_option("--top", a->top, "how many coordinates to list per statistic")->check(CLI::Range(1, 30));
+  addStrictFlag(*sub, a->strict);
   return {sub, [a] { return runSensitivity(*a); }};
 }
 

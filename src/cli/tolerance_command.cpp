@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/design_loading.hpp"
 #include "cli/progress.hpp"
 #include "cli/summary_printer.hpp"
 #include "io/design_reader.hpp"
@@ -25,21 +26,29 @@ struct ToleranceArgs {
   int samples = 10000;
   std::uint64_t seed = 1;
   int threads = 0;
+  bool strict = false;
 };
 
 int runTolerance(const ToleranceArgs& a) {
-  const Design design = io::readDesign(a.design);
+  const Design design = loadDesign(a.design, a.strict);
   const std::vector<StatisticRef> statistics =
       a.metrics.empty() ? defaultStatistics(design.vehicle) : io::parseStatisticList(a.metrics, design, "--metrics");
+  // A manufacturing tolerance is a small fraction of the corner: one as large as the wheel is a
+  // typo (and 1e308 would overflow every spread computed from it).
+  const double radius = makeCorner(design.hardpoints, design.layout).tyre_radius;
+  if (a.tolerance > radius)
+    throw io::InputError("--tolerance", "", fmt::format("{:g} {} is larger than the wheel itself (its loaded radius is {:g} {})",
+                                                        a.tolerance, name(design.units), radius, name(design.units)));
   ToleranceSpec spec;
-  spec.tolerance = io::readTolerances(a.tolerance, a.per_point);
+  spec.tolerance = io::readTolerances(a.tolerance, a.per_point, radius);
   spec.distribution = a.distribution == "normal" ? Distribution::Normal : Distribution::Uniform;
   spec.samples = a.samples;
   spec.seed = a.seed;
   spec.threads = a.threads;
+  std::vector<std::string> planned;
   for (const std::string* o : {&a.json, &a.report})
-    if (!o->empty()) io::refuseToOverwriteInputs(*o, {a.design, a.per_point});
-  if (!a.json.empty() && a.json == a.report) throw io::OutputError(a.json + ": given for both --json and --report");
+    if (!o->empty()) planned.push_back(*o);
+  io::checkOutputs(planned, {a.design, a.per_point});
   Progress progress;
   spec.progress = [&](int done, int total) {
     const int width = 30, filled = total > 0 ? width * done / total : width;
@@ -54,27 +63,35 @@ int runTolerance(const ToleranceArgs& a) {
     throw io::InputError(a.design, "", e.what());
   }
   progress.finish();
+  // No non-finite number reaches an output: name the statistic whose spread is not finite.
+  for (std::size_t i = 0; i < statistics.size(); ++i) {
+    const StatisticSummary& st = r.statistics[i];
+    for (double v : {st.nominal, st.mean, st.std, st.linear_std, st.min, st.max, st.p05, st.p95})
+      if (!std::isfinite(v))
+        throw io::InputError(a.design, "", fmt::format("{} has no finite spread at this tolerance", statistics[i].label()));
+  }
   io::Outputs outputs;
   if (!a.json.empty()) outputs.emplace_back(a.json, io::toleranceJson(design, statistics, spec, a.tolerance, r));
   if (!a.report.empty()) outputs.emplace_back(a.report, report::toleranceReport(design, statistics, spec, a.tolerance, r));
   io::writeOutputs(outputs, {a.design, a.per_point});
 
-  fmt::print("{}\n{} samples, every coordinate perturbed independently: {} (tolerance {:g} {}{})\n", design.name, r.samples,
+  std::FILE* console = io::writesToStdout(outputs) ? stderr : stdout;
+  fmt::print(console, "{}\n{} samples, every coordinate perturbed independently: {} (tolerance {:g} {}{})\n", design.name, r.samples,
              spec.distribution == Distribution::Uniform ? "uniform on ±T" : "normal, sigma = T/3", a.tolerance, name(design.units),
              a.per_point.empty() ? "" : ", per point from " + a.per_point);
-  fmt::print("failed: {} of {} samples (cannot assemble {}, degenerate {}, undefined {})\n\n", r.failed, r.samples,
+  fmt::print(console, "failed: {} of {} samples (cannot assemble {}, degenerate {}, undefined {})\n\n", r.failed, r.samples,
              r.failed_by[static_cast<int>(Feasibility::CannotAssemble)], r.failed_by[static_cast<int>(Feasibility::Degenerate)],
              r.failed_by[static_cast<int>(Feasibility::MetricUndefined)]);
-  fmt::print("{:<28} {:>10} {:>10} {:>10} {:>10} {:>7} {:>10} {:>10} {:>10} {:>10}  {}\n", "statistic", "nominal", "mean", "std",
+  fmt::print(console, "{:<28} {:>10} {:>10} {:>10} {:>10} {:>7} {:>10} {:>10} {:>10} {:>10}  {}\n", "statistic", "nominal", "mean", "std",
              "linear std", "ratio", "min", "max", "p05", "p95", "unit");
   for (std::size_t i = 0; i < statistics.size(); ++i) {
     const StatisticSummary& s = r.statistics[i];
-    fmt::print("{:<28} {:>10.4f} {:>10.4f} {:>10.5f} {:>10.5f} {:>7.3f} {:>10.4f} {:>10.4f} {:>10.4f} {:>10.4f}  {}\n",
+    fmt::print(console, "{:<28} {:>10.4f} {:>10.4f} {:>10.5f} {:>10.5f} {:>7.3f} {:>10.4f} {:>10.4f} {:>10.4f} {:>10.4f}  {}\n",
                statistics[i].label(), s.nominal, s.mean, s.std, s.linear_std, s.linear_std > 0 ? s.std / s.linear_std : 0.0,
                s.min, s.max, s.p05, s.p95, statistics[i].unit(design.units));
   }
-  fmt::print("\nratio = Monte Carlo std / linear std (from the exact Jacobian): near 1 where the linear estimate holds\n");
-  printWritten(stdout, outputs);
+  fmt::print(console, "\nratio = Monte Carlo std / linear std (from the exact Jacobian): near 1 where the linear estimate holds\n");
+  printWritten(console, outputs);
   return kExitOk;
 }
 
@@ -101,6 +118,7 @@ Command addToleranceCommand(CLI::App& app) {
   sub->add_option("--json", a->json, "write {samples, failed, tolerance, distribution, statistics} here");
   sub->add_option("--report", a->report, "write an HTML report: histograms with the linear prediction");
   sub->add_option("--metrics", a->metrics, "statistics to study, metric.statistic separated by commas (default as sensitivity)");
+  addStrictFlag(*sub, a->strict);
   return {sub, [a] { return runTolerance(*a); }};
 }
 

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "io/json_reader.hpp"
+#include "slasim/plausibility.hpp"
 
 namespace slasim::io {
 
@@ -222,6 +223,9 @@ Design designFrom(const Field& root, const std::string& path) {
     if (auto c = s->optional("c_factor")) st.c_factor = c->positiveNumber();
     d.steering = st;
   }
+  // Impossible layouts are errors here; suspicious values are warnings for the caller to show.
+  for (const Finding& f : checkPlausibility(d))
+    if (f.error) throw InputError(path, f.field, f.message);
   return d;
 }
 

@@ -176,8 +176,10 @@ bool writesToStdout(const Outputs& outputs) {
   return std::any_of(outputs.begin(), outputs.end(), [](const auto& o) { return o.first == "-"; });
 }
 
-void writeOutputs(const Outputs& outputs, const std::vector<std::string>& inputs) {
-  // 1. Check every path; nothing is created yet.
+namespace {
+
+// Step 1 of writeOutputs: every path checked, nothing created.
+std::vector<Planned> planAll(const Outputs& outputs, const std::vector<std::string>& inputs) {
   std::vector<Planned> plans;
   plans.reserve(outputs.size());
   bool to_stdout = false;
@@ -200,6 +202,20 @@ void writeOutputs(const Outputs& outputs, const std::vector<std::string>& inputs
     if (flags < 0 || (flags & O_ACCMODE) == O_RDONLY)
       fail("-", std::string("cannot write to standard output: ") + std::strerror(flags < 0 ? errno : EBADF));
   }
+  return plans;
+}
+
+}  // namespace
+
+void checkOutputs(const std::vector<std::string>& paths, const std::vector<std::string>& inputs) {
+  Outputs outputs;
+  for (const std::string& p : paths) outputs.emplace_back(p, "");
+  planAll(outputs, inputs);
+}
+
+void writeOutputs(const Outputs& outputs, const std::vector<std::string>& inputs) {
+  // 1. Check every path; nothing is created yet.
+  std::vector<Planned> plans = planAll(outputs, inputs);
 
   // 2. Write every temporary in full and open every device; on any failure undo all of it.
   try {

@@ -38,6 +38,9 @@ using Outputs = std::vector<std::pair<std::string, std::string>>;
 // directory to change under us, leaves the outputs renamed before it in place.)
 void writeOutputs(const Outputs& outputs, const std::vector<std::string>& inputs);
 
+// The checks of writeOutputs alone, before a long computation: throws OutputError as it would.
+void checkOutputs(const std::vector<std::string>& paths, const std::vector<std::string>& inputs);
+
 // True when one of `outputs` is "-", so that a command sends its console summary to stderr.
 bool writesToStdout(const Outputs& outputs);
 

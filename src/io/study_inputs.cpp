@@ -50,7 +50,7 @@ std::vector<StatisticRef> parseStatisticList(const std::string& list, const Desi
   return out;
 }
 
-std::array<double, kCoordinateCount> readTolerances(double all, const std::string& path) {
+std::array<double, kCoordinateCount> readTolerances(double all, const std::string& path, double largest) {
   std::array<double, kCoordinateCount> t;
   t.fill(all);
   if (path.empty()) return t;
@@ -74,6 +74,7 @@ std::array<double, kCoordinateCount> readTolerances(double all, const std::strin
         v = f.number();
       }
       if (v < 0.0) f.fail(fmt::format("a tolerance must not be negative, not {:g}", v));
+      if (v > largest) f.fail(fmt::format("{:g} is larger than the wheel itself (its loaded radius is {:g})", v, largest));
       t[coordinateIndex(*p, axis)] = v;  // file-frame axis order, as allCoordinates() orders them
     }
   }

@@ -14,6 +14,7 @@ std::vector<StatisticRef> parseStatisticList(const std::string& list, const Desi
 // Tolerances per coordinate (in the order of allCoordinates()): `all` everywhere, overridden
 // per point by a file of the form
 // {"upper_outer": 0.005, "tie_rod_inner": [0.001, 0.001, 0.003]} (axes in the design's frame).
-std::array<double, kCoordinateCount> readTolerances(double all, const std::string& per_point_path);
+// Each tolerance must lie in [0, largest] (a tolerance larger than the wheel is a typo).
+std::array<double, kCoordinateCount> readTolerances(double all, const std::string& per_point_path, double largest);
 
 }  // namespace slasim::io

@@ -1,0 +1,19 @@
+# libFuzzer targets, one per input reader (issue 11). Built only with -DSLASIM_BUILD_FUZZERS=ON,
+# with clang, and the whole project compiled with the sanitizers: scripts/fuzz.sh configures it
+# so (CMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined ..."); the targets add
+# libFuzzer's main at link time.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "SLASIM_BUILD_FUZZERS needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++, see scripts/fuzz.sh")
+endif()
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  message(WARNING "SLASIM_BUILD_FUZZERS without sanitizers in CMAKE_CXX_FLAGS: only libFuzzer's own checks apply (see scripts/fuzz.sh)")
+endif()
+
+set(SLASIM_FUZZERS fuzz_design_reader fuzz_targets_reader fuzz_study_inputs)
+foreach(fuzzer ${SLASIM_FUZZERS})
+  add_executable(${fuzzer} ${fuzzer}.cpp)
+  target_link_libraries(${fuzzer} PRIVATE slasim_io fmt::fmt)
+  target_link_options(${fuzzer} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${fuzzer} PRIVATE SLASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
+add_custom_target(fuzzers DEPENDS ${SLASIM_FUZZERS})

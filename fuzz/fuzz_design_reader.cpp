@@ -1,0 +1,118 @@
+// libFuzzer target: the design reader (io::parseDesign), and for every design it accepts the
+// analysis and the writers, as `slasim analyze --json --csv --steer-csv --roll-csv` runs them.
+//
+// Findings: any exception other than io::InputError / io::OutputError, a sanitizer report, a
+// leak, a timeout; a non-finite number in the JSON or CSV text or one the JSON writer would
+// silently turn into null (pose points, summary values, the cornering roll centre); a design
+// written by io::designFileText that the reader refuses or reads back moved.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "fuzz_support.hpp"
+#include "io/analysis_writer.hpp"
+#include "io/design_reader.hpp"
+#include "slasim/analysis.hpp"
+
+namespace slasim::fuzz {
+namespace {
+
+void requireFinitePoint(const Vec3<double>& p, const std::string& where) {
+  requireFinite(p.x, where + ".x");
+  requireFinite(p.y, where + ".y");
+  requireFinite(p.z, where + ".z");
+}
+
+// The points the JSON writer lists at each position (analysis_writer.cpp, posePoints).
+void requireFinitePose(const Pose<double>& p, const Corner<double>& c, const std::string& where) {
+  requireFinitePoint(p.upper_outer, where + " upper_outer");
+  requireFinitePoint(p.lower_outer, where + " lower_outer");
+  requireFinitePoint(p.tie_rod_outer, where + " tie_rod_outer");
+  requireFinitePoint(p.tie_rod_inner, where + " tie_rod_inner");
+  requireFinitePoint(p.wheel_center, where + " wheel_center");
+  requireFinitePoint(p.contact, where + " contact_patch");
+  if (!c.actuation) return;
+  requireFinitePoint(p.actuation.outer, where + " actuation outer");
+  if (c.actuation->layout.kind != ActuationKind::Rocker) return;
+  requireFinitePoint(p.actuation.rod_inner, where + " rod.inner");
+  requireFinitePoint(p.actuation.spring_end, where + " spring.rocker");
+  if (!c.actuation->layout.bar) return;
+  requireFinitePoint(p.actuation.bar_rocker, where + " anti_roll_bar.rocker");
+  requireFinitePoint(p.actuation.bar_arm_end, where + " anti_roll_bar.arm_end");
+}
+
+void requireFiniteSweep(const MotionResult& r, const Corner<double>& c, const char* motion) {
+  for (const SweepPosition& p : r.sweep.positions) {
+    const std::string where = fmt::format("{} at {}", motion, p.at);
+    requireFinite(p.at, where);
+    for (int i = 0; i < kMetricCount; ++i) {
+      const Metric m = static_cast<Metric>(i);
+      if (p.metrics.has(m)) requireFinite(p.metrics[m], where + " " + std::string(info(m).name));
+    }
+    requireFinitePose(p.state.left, c, where + " (left)");
+    if (r.sweep.motion != Motion::Heave) requireFinitePose(p.state.right, c, where + " (right)");
+  }
+}
+
+// What `slasim analyze` refuses after the analysis (cli/analyze_command.cpp, requireComplete):
+// a motion that binds before the end of its range is bad input, and nothing is written.
+bool complete(const Analysis& a) {
+  return a.heave.complete() && (!a.roll || a.roll->complete()) && (!a.steer || a.steer->complete());
+}
+
+void checkRoundTrip(const Design& d) {
+  const std::string text = io::designFileText(d);
+  requireNoNonFiniteJsonText(text, "designFileText");
+  Design back;
+  try {
+    back = io::parseDesign(text, "written.json");
+  } catch (const io::InputError& e) {
+    finding(std::string("a design written by designFileText does not read back: ") + e.what());
+  }
+  for (int i = 0; i < kHardPointCount; ++i) {
+    const HardPoint p = static_cast<HardPoint>(i);
+    if (d.points.has(p) != back.points.has(p)) finding(fmt::format("{} present in one of design / written design only", name(p)));
+    if (!d.points.has(p)) continue;
+    const Vec3<double> a = d.hardpoints[p], b = back.hardpoints[p];
+    const double off = norm(a - b), scale = 1.0 + norm(a);
+    if (!(off <= 1e-12 * scale)) finding(fmt::format("{} moved by {:g} in the written design", name(p), off));
+  }
+}
+
+void run(const std::string& text) {
+  const Design design = io::parseDesign(text, "fuzz.json");
+  checkRoundTrip(design);
+
+  const Analysis a = analyze(design);
+  if (!complete(a)) return;
+  for (const SummaryItem& item : summaryItems(design, a))
+    if (item.value) requireFinite(*item.value, "summary " + item.name);
+  for (const CorneringRollCenter& rc : a.cornering) {
+    requireFinite(rc.travel, "cornering roll centre travel");
+    requireFinite(rc.roll_angle, "cornering roll centre roll_angle");
+    if (rc.defined) {
+      requireFinite(rc.lateral, "cornering roll centre lateral");
+      requireFinite(rc.height, "cornering roll centre height");
+    }
+  }
+  requireFiniteSweep(a.heave, a.corner, "heave");
+  if (a.steer) requireFiniteSweep(*a.steer, a.corner, "steer");
+  if (a.roll) requireFiniteSweep(*a.roll, a.corner, "roll");
+
+  requireNoNonFiniteJsonText(io::analysisJson(design, a), "analysisJson");
+  requireNoNonFiniteCsvText(io::analysisCsv(design, a), "analysisCsv");
+  if (a.steer) requireNoNonFiniteCsvText(io::motionCsv(design, *a.steer), "motionCsv (steer)");
+  if (a.roll) requireNoNonFiniteCsvText(io::motionCsv(design, *a.roll), "motionCsv (roll)");
+}
+
+}  // namespace
+}  // namespace slasim::fuzz
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  slasim::fuzz::expectOnlyInputErrors([&] { slasim::fuzz::run(text); });
+  return 0;
+}

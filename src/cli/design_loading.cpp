@@ -1,0 +1,27 @@
+#include "cli/design_loading.hpp"
+
+#include <cstdio>
+
+#include <fmt/format.h>
+
+#include "io/design_reader.hpp"
+#include "io/input_error.hpp"
+#include "slasim/plausibility.hpp"
+
+namespace slasim::cli {
+
+void addStrictFlag(CLI::App& sub, bool& strict) {
+  sub.add_flag("--strict", strict, "treat the design's plausibility warnings (suspicious sizes, a brake bias of 0.65, ...) as errors");
+}
+
+Design loadDesign(const std::string& path, bool strict) {
+  Design d = io::readDesign(path);
+  for (const Finding& f : checkPlausibility(d)) {
+    if (f.error) continue;  // the reader already refused those
+    if (strict) throw io::InputError(path, f.field, f.message + " (a warning, an error with --strict)");
+    fmt::print(stderr, "warning: {}\n", io::InputError(path, f.field, f.message).what());
+  }
+  return d;
+}
+
+}  // namespace slasim::cli

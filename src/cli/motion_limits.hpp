@@ -1,0 +1,23 @@
+// Whether every motion of an analysis reaches its whole range, and if not, the field to blame:
+// shared by `analyze` (an error on stderr) and `serve` (an error in the API's JSON).
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "slasim/analysis.hpp"
+
+namespace slasim::cli {
+
+// A motion that binds: the design-file field (or option) to blame and one line saying why.
+struct MotionLimit {
+  std::string field;
+  std::string problem;
+};
+
+// The first motion of `analysis` (heave, roll, steer) that does not reach its whole range, or
+// nothing when all do. `heave_range` is the field named when the heave sweep binds on its travel
+// ("analysis.travel", or the option that set it); a binding spring linkage names its part instead.
+std::optional<MotionLimit> firstMotionLimit(const Design& design, const Analysis& analysis, const std::string& heave_range);
+
+}  // namespace slasim::cli

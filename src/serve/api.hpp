@@ -1,0 +1,77 @@
+// The endpoints of `slasim serve` as plain functions from a request body to a reply: each reads
+// its input through the project's strict readers and answers with the project's writers, so that
+// the HTTP layer (server.cpp) only routes and the core does every computation.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "serve/optimize_jobs.hpp"
+#include "slasim/analysis.hpp"
+#include "slasim/design.hpp"
+
+namespace slasim::serve {
+
+struct Reply {
+  int status = 200;
+  std::string body;
+  std::string content_type = "application/json";
+  std::vector<std::pair<std::string, std::string>> headers;  // Server-Timing, Content-Disposition
+};
+
+// What the server was started with.
+struct Session {
+  Design design;                        // the design opened at start (the page's reference)
+  std::string design_path;              // its file, the only one Save writes; empty: the built-in seed
+  std::optional<nlohmann::json> targets;  // the --targets file, if given
+};
+
+class Api {
+ public:
+  explicit Api(Session session);
+
+  // GET /api/session: the start design (design-file form), whether Save can write, the targets.
+  Reply session() const;
+  // POST /api/analyze: body a design; the analysis as `analyze --json` writes it (with_plots:
+  // plus "plots": [{"id", "title", "svg"}] of the design alone).
+  Reply analyze(const std::string& body, bool with_plots) const;
+  // POST /api/plots: {"design", "reference"?, "targets"?}: every plot with the reference as the
+  // grey curve, the static values, gains and targets of both, and the time the server took.
+  Reply plots(const std::string& body) const;
+  // POST /api/optimize, GET and DELETE /api/optimize/ID.
+  Reply startOptimize(const std::string& body);
+  Reply optimizeStatus(const std::string& id) const;
+  Reply cancelOptimize(const std::string& id);
+  // POST /api/sensitivity: {"design", "metrics"?}, as `sensitivity --json`.
+  Reply sensitivity(const std::string& body) const;
+  // POST /api/scan: {"design", "point", "axis", "from", "to", "steps"?, "metrics"?}.
+  Reply scan(const std::string& body) const;
+  // POST /api/design-file, /api/report, /api/csv: body a design; the file to download.
+  Reply designFile(const std::string& body) const;
+  Reply report(const std::string& body) const;
+  Reply csv(const std::string& body) const;
+  // POST /api/save: body a design, written over the file the server was started with.
+  Reply save(const std::string& body) const;
+
+ private:
+  struct Analysed {
+    Design design;
+    Analysis analysis;
+  };
+  // The reference design of /api/plots, analysed once: the page sends the same one every time.
+  std::shared_ptr<const Analysed> referenceFor(const nlohmann::json& reference) const;
+
+  Session session_;
+  OptimizeJobs jobs_;
+  mutable std::mutex cache_mutex_;
+  mutable std::string cached_key_;
+  mutable std::shared_ptr<const Analysed> cached_;
+};
+
+}  // namespace slasim::serve
