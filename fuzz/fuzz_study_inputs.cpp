@@ -2,7 +2,7 @@
 // only, so each input is written to a private temporary file first.
 //
 // Findings: any exception other than io::InputError, a sanitizer report, a leak, a timeout; an
-// accepted tolerance that is negative or not finite.
+// accepted tolerance that is not finite or outside [0, largest].
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -52,10 +52,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static slasim::fuzz::TempFile file;  // removed at exit
   const std::string& path = file.write(data, size);
   slasim::fuzz::expectOnlyInputErrors([&] {
-    const auto t = slasim::io::readTolerances(0.001, path);
+    // `largest` as the CLI passes it: the wheel's loaded radius (about 10 in on the examples).
+    constexpr double kLargest = 10.0;
+    const auto t = slasim::io::readTolerances(0.001, path, kLargest);
     for (std::size_t i = 0; i < t.size(); ++i) {
       slasim::fuzz::requireFinite(t[i], "tolerance " + std::to_string(i));
-      if (t[i] < 0.0) slasim::fuzz::finding("negative tolerance accepted at coordinate " + std::to_string(i));
+      if (t[i] < 0.0 || t[i] > kLargest)
+        slasim::fuzz::finding("tolerance " + std::to_string(t[i]) + " outside [0, largest] accepted at coordinate " + std::to_string(i));
     }
   });
   return 0;
