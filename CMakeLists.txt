@@ -97,6 +97,41 @@ add_executable(slasim
 )
 target_link_libraries(slasim PRIVATE slasim_io slasim_report CLI11::CLI11 fmt::fmt)
 
+# slasim serve: a local web page over the same core (docs/serve-api.md). cpp-httplib: Debian
+# ships a pkg-config file and no CMake package. The page's files (web/) and the seed design are
+# turned into a generated source at build time, so that the executable needs nothing beside it.
+find_package(httplib CONFIG QUIET)
+if(TARGET httplib::httplib)
+  set(SLASIM_HTTPLIB httplib::httplib)
+else()
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  set(SLASIM_HTTPLIB PkgConfig::CPP_HTTPLIB)
+endif()
+file(GLOB SLASIM_WEB_FILES CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/web/*)
+set(SLASIM_EMBEDDED ${SLASIM_WEB_FILES} examples/fsae_baseline.json)
+list(JOIN SLASIM_EMBEDDED "|" SLASIM_EMBEDDED_LIST)
+list(TRANSFORM SLASIM_EMBEDDED PREPEND ${PROJECT_SOURCE_DIR}/ OUTPUT_VARIABLE SLASIM_EMBEDDED_PATHS)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/serve_embedded_files.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/serve_embedded_files.cpp -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DFILES=${SLASIM_EMBEDDED_LIST} -P ${PROJECT_SOURCE_DIR}/src/serve/embed_files.cmake
+  DEPENDS ${SLASIM_EMBEDDED_PATHS} ${PROJECT_SOURCE_DIR}/src/serve/embed_files.cmake
+  COMMENT "Embedding the serve page (web/) and the seed design"
+  VERBATIM)
+target_sources(slasim PRIVATE
+  src/cli/motion_limits.cpp
+  src/cli/serve_command.cpp
+  src/serve/api.cpp
+  src/serve/api_error.cpp
+  src/serve/assets.cpp
+  src/serve/optimize_jobs.cpp
+  src/serve/request_checks.cpp
+  src/serve/server.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/serve_embedded_files.cpp
+)
+target_link_libraries(slasim PRIVATE ${SLASIM_HTTPLIB})
+
 if(SLASIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

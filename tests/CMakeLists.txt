@@ -17,6 +17,7 @@ add_executable(slasim_tests
   actuation_test.cpp
   wheel_setting_test.cpp
   side_test.cpp
+  hostile_input_test.cpp
 )
 find_package(pugixml REQUIRED)  # an XML parser, to check that reports are well-formed
 target_link_libraries(slasim_tests PRIVATE slasim_io slasim_report pugixml::pugixml GTest::gtest_main)

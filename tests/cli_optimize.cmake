@@ -41,7 +41,7 @@ if(NOT moved LESS 5.16)
 endif()
 
 # Bad targets: exit 2, one line, nothing written.
-file(WRITE "${WORK_DIR}/bad.json" "{ \"variables\": [ { \"point\": \"upper_outer\", \"axis\": \"q\", \"range\": 1 } ], \"targets\": [] }")
+file(WRITE "${WORK_DIR}/bad.json" "{ \"units\": \"in\", \"frame\": \"slasim\", \"variables\": [ { \"point\": \"upper_outer\", \"axis\": \"q\", \"range\": 1 } ], \"targets\": [] }")
 execute_process(COMMAND "${SLASIM}" optimize "${SOURCE_DIR}/examples/fsae_baseline.json" "${WORK_DIR}/bad.json"
                         --out "${WORK_DIR}/bad.out.json" RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "bad.json: variables\\[0\\].axis: \"q\" is not one of" OR EXISTS "${WORK_DIR}/bad.out.json")
@@ -55,7 +55,7 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "refusing to overwrite")
 endif()
 
 # Conflicting targets: exit 1, the unmet target named, the best compromise written.
-file(WRITE "${WORK_DIR}/conflict.json" "{ \"variables\": [ { \"point\": \"contact_patch\", \"axis\": \"x\", \"range\": 0.5 } ],
+file(WRITE "${WORK_DIR}/conflict.json" "{ \"units\": \"in\", \"frame\": \"slasim\", \"variables\": [ { \"point\": \"contact_patch\", \"axis\": \"x\", \"range\": 0.5 } ],
   \"targets\": [ { \"metric\": \"camber\", \"statistic\": \"static\", \"value\": -1.0, \"tolerance\": 0.01 },
                  { \"metric\": \"camber\", \"statistic\": \"static\", \"value\": 1.0, \"tolerance\": 0.01 } ] }")
 execute_process(COMMAND "${SLASIM}" optimize "${SOURCE_DIR}/examples/fsae_baseline.json" "${WORK_DIR}/conflict.json"
@@ -93,3 +93,18 @@ foreach(case "fsae_baseline;fsae_steering;steer;ackermann_full_lock;40;60"
     message(SEND_ERROR "${targets}: re-analysed ${key} = ${value}, wanted within [${low}, ${high}] (analyze exit ${rc})")
   endif()
 endforeach()
+
+# From a start that cannot be analysed over its travel: a clear error, exit 2, nothing written,
+# no solver chatter.
+file(READ "${SOURCE_DIR}/examples/fsae_baseline.json" base)
+string(REPLACE "\"travel\": 4.0" "\"travel\": 40.0" far "${base}")
+file(WRITE "${WORK_DIR}/far.json" "${far}")
+execute_process(COMMAND "${SLASIM}" optimize "${WORK_DIR}/far.json" "${SOURCE_DIR}/targets/fsae_improved.json" --out "${WORK_DIR}/far.out.json"
+                        --report "${WORK_DIR}/far.html" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(REGEX REPLACE "warning: [^\n]*\n" "" err "${err}")  # the plausibility warning about the travel
+string(STRIP "${err}" err)
+string(FIND "${err}" "\n" newline)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "far.json: the start design cannot be analysed" OR NOT newline EQUAL -1
+   OR EXISTS "${WORK_DIR}/far.out.json" OR EXISTS "${WORK_DIR}/far.html")
+  message(SEND_ERROR "optimize from an unassemblable start: rc=${rc} stderr='${err}'")
+endif()

@@ -66,3 +66,23 @@ expect_failure("--axis" scan "${design}" --point lower_outer --axis w --from 4 -
 expect_failure("lower_outer.x: no value in [4.7, 5] can be evaluated" scan "${design}" --point lower_outer --axis x --from 4.7 --to 5)
 file(WRITE "${WORK_DIR}/pp.json" "{ \"upper_outr\": 0.01 }")
 expect_failure("pp.json: upper_outr: unknown hard point" tolerance "${design}" --tolerance 0.01 --per-point "${WORK_DIR}/pp.json")
+
+# What fuzzing found: a NaN tolerance, one that overflows every spread, a per-point tolerance
+# larger than the wheel.
+expect_failure("--tolerance: must be a positive finite number, not 'nan'" tolerance "${design}" --tolerance nan)
+expect_failure("--tolerance: 1e+308 in is larger than the wheel itself" tolerance "${design}" --tolerance 1e308)
+file(WRITE "${WORK_DIR}/pp_big.json" "{ \"upper_outer\": [0.01, 50, 0.01] }")
+expect_failure("pp_big.json: upper_outer: 50 is larger than the wheel itself" tolerance "${design}" --tolerance 0.01 --per-point "${WORK_DIR}/pp_big.json")
+
+# A design whose file name is not UTF-8: its name (the file's stem) still gives valid JSON.
+execute_process(COMMAND "${CMAKE_COMMAND}" -E echo_append "" OUTPUT_VARIABLE none)
+set(odd "${WORK_DIR}/odd")
+file(MAKE_DIRECTORY "${odd}")
+file(READ "${SOURCE_DIR}/examples/fsae_baseline.json" base)
+string(REGEX REPLACE "\"name\": \"[^\"]*\",\n" "" nameless "${base}")
+execute_process(COMMAND bash -c "printf '%s' \"$1\" > \"$2\"/$'caf\\xe9.json'" _ "${nameless}" "${odd}")
+execute_process(COMMAND bash -c "\"$1\" analyze \"$2\"/$'caf\\xe9.json' --json - | python3 -c 'import json,sys; d=json.load(sys.stdin); print(d[\"name\"])'"
+                        _ "${SLASIM}" "${odd}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(SEND_ERROR "a non-UTF-8 file name: rc=${rc} ${out} ${err}")
+endif()

@@ -15,6 +15,7 @@ using nlohmann::json;
 
 json goodTargets() {
   return json::parse(R"({
+    "units": "in", "frame": "slasim",
     "variables": [ { "point": "upper_outer", "axis": "y", "range": 1.0 },
                    { "point": "tie_rod_inner", "axis": "x", "min": 5.0, "max": 7.0 } ],
     "targets": [ { "metric": "camber", "statistic": "gain", "value": -2.0, "tolerance": 0.02 },
@@ -73,12 +74,35 @@ TEST(TargetsReader, TargetsOnTheSteerAndRollMotions) {
   EXPECT_CONTAINS(errorOf([](json& t) { t["targets"][0]["metric"] = "motion_ratio"; }), "targets[0].metric: motion_ratio does not apply");
 }
 
-TEST(TargetsReader, AxesFollowTheDesignsFrame) {
-  json j = goodTargets();
-  j["variables"][0]["axis"] = "z";  // iso z (up) = slasim y
-  const Problem p = io::parseProblem(test::example("fsae_baseline_iso_mm"), j.dump(), "t.json");
-  EXPECT_EQ(p.variables[0].axis, 1);
-  EXPECT_NEAR(p.variables[0].lower, 14.85 * 25.4 - 1.0, 1e-9);
+TEST(TargetsReader, AxesAndValuesFollowTheTargetsFilesOwnFrameAndUnit) {
+  const Design iso_mm = test::example("fsae_baseline_iso_mm");
+  // Relative to the design: axes in its frame (iso z = slasim y), values in its unit (mm).
+  json relative = goodTargets();
+  relative["units"] = "design";
+  relative["frame"] = "design";
+  relative["variables"][0]["axis"] = "z";
+  const Problem a = io::parseProblem(iso_mm, relative.dump(), "t.json");
+  EXPECT_EQ(a.variables[0].axis, 1);
+  EXPECT_EQ(a.variables[0].label, "upper_outer.z");
+  EXPECT_NEAR(a.variables[0].lower, 14.85 * 25.4 - 1.0, 1e-9);
+  EXPECT_NEAR(*a.targets[0].value, -2.0, 1e-12);  // deg/mm as given
+  // Declared slasim / in: converted to the design's iso / mm, labels in the design's frame.
+  const Problem b = io::parseProblem(iso_mm, goodTargets().dump(), "t.json");
+  EXPECT_EQ(b.variables[0].axis, 1);              // slasim y (up) is iso z
+  EXPECT_EQ(b.variables[0].label, "upper_outer.z");
+  EXPECT_NEAR(b.variables[0].lower, (14.85 - 1.0) * 25.4, 1e-9);
+  EXPECT_NEAR(b.variables[1].lower, 5.0 * 25.4, 1e-9);  // tie_rod_inner.x min 5 in
+  EXPECT_EQ(b.variables[1].axis, 0);
+  EXPECT_EQ(b.variables[1].label, "tie_rod_inner.y");  // slasim x (left) is iso y
+  EXPECT_NEAR(*b.targets[0].value, -2.0 / 25.4, 1e-12);      // -2 deg/in in deg/mm
+  EXPECT_NEAR(b.targets[0].tolerance, 0.02 / 25.4, 1e-12);
+  EXPECT_NEAR(*b.targets[1].max, 0.05, 1e-12);               // an angle: unchanged
+  EXPECT_NEAR(b.targets[1].window->to, 25.4, 1e-12);          // travel window 1 in
+  // Undeclared: an error that says what to write.
+  json bare = goodTargets();
+  bare.erase("units");
+  EXPECT_CONTAINS(errorOf([](json& t) { t.erase("units"); }), "t.json: units: missing");
+  EXPECT_CONTAINS(errorOf([](json& t) { t["frame"] = "sae"; }), "t.json: frame: \"sae\" is not one of \"slasim\", \"iso8855\", \"design\"");
 }
 
 TEST(TargetsReader, LinkedPointsMoveTogether) {

@@ -176,6 +176,10 @@ std::string metricList(Motion motion);
 // The unit of a quantity in a design's length unit: "deg", "in", "%", "in/in", "lbf/in", ...
 std::string unitName(Quantity q, Units units);
 
+// The factor that takes a value of quantity q from one design unit to another (lengths, and
+// forces with them: lbf with inches, N with millimetres).
+double unitScale(Quantity q, Units from, Units to);
+
 // Whether a quantity is a ratio of like units (its unit cancels).
 constexpr bool isDimensionless(Quantity q) { return q == Quantity::Ratio || q == Quantity::AngleRatio; }
 

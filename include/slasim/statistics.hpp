@@ -34,6 +34,9 @@ constexpr bool isExtreme(Statistic s) {
 // variable, "deg/in", "deg/deg", "1/in" for a ratio.
 std::string statisticUnit(Metric m, Statistic s, Motion motion, Units units);
 
+// The factor that takes a statistic's value from one design unit to another.
+double statisticScale(Metric m, Statistic s, Motion motion, Units from, Units to);
+
 // Window [from, to] of the motion variable, inclusive; the whole sweep when absent.
 struct Window {
   double from = 0.0;

@@ -29,5 +29,6 @@ Command addOptimizeCommand(CLI::App& app);
 Command addSensitivityCommand(CLI::App& app);
 Command addToleranceCommand(CLI::App& app);
 Command addScanCommand(CLI::App& app);
+Command addServeCommand(CLI::App& app);
 
 }  // namespace slasim::cli

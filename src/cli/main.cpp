@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string("error: ") + e.what() + " (see --help)\n"; });
   app.set_version_flag("--version", "slasim 0.1.0");
   const std::vector<Command> commands = {addAnalyzeCommand(app), addOptimizeCommand(app), addSensitivityCommand(app),
-                                         addToleranceCommand(app), addScanCommand(app)};
+                                         addToleranceCommand(app), addScanCommand(app),
+                                         addServeCommand(app)};
 
   try {
     app.parse(argc, argv);

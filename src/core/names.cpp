@@ -74,6 +74,19 @@ std::string unitName(Quantity q, Units units) {
   return "";
 }
 
+double unitScale(Quantity q, Units from, Units to) {
+  if (from == to) return 1.0;
+  const double length = millimetresPer(from) / millimetresPer(to);
+  constexpr double kNewtonsPerPound = 4.4482216152605;  // lbf
+  const double force = from == Units::Inch ? kNewtonsPerPound : 1.0 / kNewtonsPerPound;
+  switch (q) {
+    case Quantity::Length: return length;
+    case Quantity::Stiffness: return force / length;
+    case Quantity::RollStiffness: return force * length;
+    default: return 1.0;
+  }
+}
+
 std::string_view name(Frame f) { return kFrameNames[static_cast<int>(f)]; }
 std::string_view name(Units u) { return kUnitNames[static_cast<int>(u)]; }
 std::string_view name(Axle a) { return kAxleNames[static_cast<int>(a)]; }

@@ -10,6 +10,11 @@ std::string statisticUnit(Metric m, Statistic s, Motion motion, Units units) {
   return unitName(q, units) + "/" + per;
 }
 
+double statisticScale(Metric m, Statistic s, Motion motion, Units from, Units to) {
+  const double scale = unitScale(info(m).quantity, from, to);
+  return isPerMotion(s) ? scale / unitScale(info(motion).quantity, from, to) : scale;
+}
+
 std::vector<CurveSample<double>> curveOf(const Sweep& sweep, Metric metric) {
   std::vector<CurveSample<double>> samples;
   samples.reserve(sweep.positions.size());

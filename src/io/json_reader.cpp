@@ -44,19 +44,43 @@ std::string locate(const std::string& text, const std::string& token) {
 }  // namespace
 
 json parseJsonText(const std::string& text, const std::string& path) {
-  // Track the keys of each open object to reject duplicates, which nlohmann silently merges.
-  std::vector<std::set<std::string>> open_objects;
-  std::vector<std::string> key_path;
+  // Track the keys of each open object to reject duplicates, which nlohmann silently merges,
+  // and where each open object or array sits, to name a duplicate by its whole field path.
+  struct Open {
+    bool array = false;
+    std::set<std::string> keys;
+    std::string key;  // the object's current key
+    int index = -1;   // the array's current element
+  };
+  std::vector<Open> open;
   std::string duplicate;
+  auto pathOf = [&]() {
+    std::string p;
+    for (const Open& o : open) {
+      if (o.array) p += fmt::format("[{}]", o.index);
+      else if (!o.key.empty()) p += (p.empty() ? "" : ".") + o.key;
+    }
+    return p;
+  };
+  auto element = [&] {
+    if (!open.empty() && open.back().array) ++open.back().index;
+  };
   auto callback = [&](int /*depth*/, json::parse_event_t event, json& parsed) {
     switch (event) {
-      case json::parse_event_t::object_start: open_objects.emplace_back(); break;
-      case json::parse_event_t::object_end: open_objects.pop_back(); break;
-      case json::parse_event_t::key:
-        if (!open_objects.back().insert(parsed.get<std::string>()).second && duplicate.empty())
-          duplicate = parsed.get<std::string>();
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        element();
+        open.push_back({event == json::parse_event_t::array_start, {}, "", -1});
         break;
-      default: break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end: open.pop_back(); break;
+      case json::parse_event_t::key: {
+        const std::string key = parsed.get<std::string>();
+        open.back().key = key;
+        if (!open.back().keys.insert(key).second && duplicate.empty()) duplicate = pathOf();
+        break;
+      }
+      case json::parse_event_t::value: element(); break;
     }
     return true;
   };

@@ -1,5 +1,6 @@
 #include "io/targets_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -11,7 +12,32 @@ namespace slasim::io {
 
 namespace {
 
-Variable variableFrom(const Field& f, const Design& design, const std::vector<Variable>& earlier) {
+// The targets file's own frame and unit (it says which, or that it follows the design's); its
+// axes and values are converted to the design's.
+struct Convention {
+  Frame frame = Frame::Slasim;
+  Units units = Units::Inch;
+  double length = 1.0;  // a length of the targets file in the design's unit
+};
+
+Convention conventionOf(const Field& root, const Design& design) {
+  Convention c;
+  const std::string units = root["units"].word({"in", "mm", "design"});
+  const std::string frame = root["frame"].word({"slasim", "iso8855", "design"});
+  c.units = units == "design" ? design.units : *unitsFromName(units);
+  c.frame = frame == "design" ? design.frame : *frameFromName(frame);
+  c.length = unitScale(Quantity::Length, c.units, design.units);
+  return c;
+}
+
+// The name of a slasim axis in the design file's frame.
+std::string axisName(Frame frame, int slasim_axis) {
+  for (int a = 0; a < 3; ++a)
+    if (slasimAxis(frame, a) == slasim_axis) return std::string(1, "xyz"[a]);
+  return "?";
+}
+
+Variable variableFrom(const Field& f, const Design& design, const Convention& conv, const std::vector<Variable>& earlier) {
   f.allowOnly({"point", "points", "axis", "min", "max", "range"});
   // "point": one hard point, or "points": several moved together (offsets kept).
   std::vector<HardPoint> points;
@@ -32,11 +58,12 @@ Variable variableFrom(const Field& f, const Design& design, const std::vector<Va
       if (q == *p) where.fail(fmt::format("{} is listed twice", names[i]));
     points.push_back(*p);
   }
-  const std::string axis_name = f["axis"].word({"x", "y", "z"});
-  const int file_axis = axis_name == "x" ? 0 : axis_name == "y" ? 1 : 2;
+  const std::string given_axis = f["axis"].word({"x", "y", "z"});
+  const int file_axis = given_axis == "x" ? 0 : given_axis == "y" ? 1 : 2;
   Variable v;
   v.point = points.front();
-  v.axis = slasimAxis(design.frame, file_axis);
+  v.axis = slasimAxis(conv.frame, file_axis);
+  const std::string axis_name = axisName(design.frame, v.axis);  // labels are in the design's frame
   std::string joined;
   for (const std::string& n : names) joined += (joined.empty() ? "" : "+") + n;
   v.label = joined + "." + axis_name;
@@ -63,14 +90,20 @@ Variable variableFrom(const Field& f, const Design& design, const std::vector<Va
   const auto max = f.optional("max");
   if (range && (min || max)) f.fail("give either range or min and max, not both");
   if (range) {
-    const double r = range->positiveNumber();
+    const double r = range->positiveNumber() * conv.length;
     v.lower = start - r;
     v.upper = start + r;
+    // Movements are measured relative to the range: one that cannot move the coordinate at all
+    // (below the coordinate's rounding) would divide by zero.
+    if (!(v.upper - v.lower > 1e-9 * std::max(1.0, std::abs(start))))
+      range->fail(fmt::format("{:g} is too small to move the coordinate (its value is {:g})", r, start));
   } else {
     if (!min || !max) f.fail("needs min and max, or range");
-    v.lower = min->number();
-    v.upper = max->number();
+    v.lower = min->number() * conv.length;
+    v.upper = max->number() * conv.length;
     if (!(v.lower < v.upper)) f.fail(fmt::format("min {:g} must be less than max {:g}", v.lower, v.upper));
+    if (!(v.upper - v.lower > 1e-9 * std::max(1.0, std::abs(start))))
+      f.fail(fmt::format("[{:g}, {:g}] is too narrow to move the coordinate", v.lower, v.upper));
     if (start < v.lower || start > v.upper)
       f.fail(fmt::format("the design's value {:g} lies outside [{:g}, {:g}]: the start must be within the bounds",
                          start, v.lower, v.upper));
@@ -78,7 +111,7 @@ Variable variableFrom(const Field& f, const Design& design, const std::vector<Va
   return v;
 }
 
-Target targetFrom(const Field& f, const Design& design) {
+Target targetFrom(const Field& f, const Design& design, const Convention& conv) {
   f.allowOnly({"motion", "metric", "statistic", "value", "tolerance", "min", "max", "weight", "window"});
   Target t;
   if (auto m = f.optional("motion")) t.motion = *motionFromName(m->word({"heave", "steer", "roll"}));
@@ -99,16 +132,18 @@ Target targetFrom(const Field& f, const Design& design) {
   const Field statistic = f["statistic"];
   t.statistic = *statisticFromName(statistic.word({"static", "gain", "slope", "max_abs_change", "min", "max"}));
 
+  // Values in the targets file's unit, converted to the design's.
+  const double scale = statisticScale(t.metric, t.statistic, t.motion, conv.units, design.units);
   if (auto v = f.optional("value")) {
     if (f.has("min") || f.has("max")) f.fail("give either value (with tolerance) or min and/or max, not both");
-    t.value = v->number();
-    t.tolerance = f["tolerance"].positiveNumber();
+    t.value = v->number() * scale;
+    t.tolerance = f["tolerance"].positiveNumber() * scale;
   } else {
-    if (auto mn = f.optional("min")) t.min = mn->number();
-    if (auto mx = f.optional("max")) t.max = mx->number();
+    if (auto mn = f.optional("min")) t.min = mn->number() * scale;
+    if (auto mx = f.optional("max")) t.max = mx->number() * scale;
     if (!t.min && !t.max) f.fail("needs value and tolerance, or min and/or max");
     if (t.min && t.max && *t.min > *t.max) f.fail(fmt::format("min {:g} is greater than max {:g}", *t.min, *t.max));
-    if (auto tol = f.optional("tolerance")) t.tolerance = tol->positiveNumber();
+    if (auto tol = f.optional("tolerance")) t.tolerance = tol->positiveNumber() * scale;
   }
   if (auto w = f.optional("weight")) t.weight = w->positiveNumber();
   const std::vector<double> values = motionValues(t.motion, design);
@@ -116,7 +151,8 @@ Target targetFrom(const Field& f, const Design& design) {
   const std::string unit = unitName(info(t.motion).quantity, design.units);
   if (auto w = f.optional("window")) {
     if (w->arraySize() != 2) w->fail(fmt::format("must be [from, to] of the {} ({})", variable, unit));
-    t.window = Window{w->at(0).number(), w->at(1).number()};
+    const double per = unitScale(info(t.motion).quantity, conv.units, design.units);
+    t.window = Window{w->at(0).number() * per, w->at(1).number() * per};
     if (t.window->from > t.window->to) w->fail(fmt::format("from {:g} must not be greater than to {:g}", t.window->from, t.window->to));
     if (t.window->from < values.front() - 1e-9 || t.window->to > values.back() + 1e-9)
       w->fail(fmt::format("[{:g}, {:g}] lies outside the {} [{:g}, {:g}] {}", t.window->from, t.window->to, variable, values.front(),
@@ -139,18 +175,19 @@ Target targetFrom(const Field& f, const Design& design) {
 }
 
 Problem problemFrom(const Design& design, const Field& root) {
-  root.allowOnly({"description", "variables", "targets"});
+  root.allowOnly({"description", "units", "frame", "variables", "targets"});
   if (auto d = root.optional("description")) d->string();
+  const Convention conv = conventionOf(root, design);
   Problem p;
   p.design = design;
   const Field vars = root["variables"];
   const std::size_t nv = vars.arraySize();
   if (nv == 0) vars.fail("lists no variables");
-  for (std::size_t i = 0; i < nv; ++i) p.variables.push_back(variableFrom(vars.at(i), design, p.variables));
+  for (std::size_t i = 0; i < nv; ++i) p.variables.push_back(variableFrom(vars.at(i), design, conv, p.variables));
   const Field targets = root["targets"];
   const std::size_t nt = targets.arraySize();
   if (nt == 0) targets.fail("lists no targets");
-  for (std::size_t i = 0; i < nt; ++i) p.targets.push_back(targetFrom(targets.at(i), design));
+  for (std::size_t i = 0; i < nt; ++i) p.targets.push_back(targetFrom(targets.at(i), design, conv));
   return p;
 }
 

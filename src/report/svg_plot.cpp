@@ -36,15 +36,43 @@ void expand(double& lo, double& hi) {
 }  // namespace
 
 std::string xmlEscape(const std::string& s) {
+  // The markup characters as entities; what XML forbids (control characters but tab, newline and
+  // carriage return) and bytes that are not UTF-8 as U+FFFD, so that any input name gives a
+  // well-formed document.
+  static const std::string kReplacement = "\xEF\xBF\xBD";
   std::string out;
   out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+  for (std::size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {
+      switch (c) {
+        case '&': out += "&amp;"; break;
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '"': out += "&quot;"; break;
+        default: out += (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f ? kReplacement : std::string(1, char(c));
+      }
+      ++i;
+      continue;
+    }
+    // A multi-byte sequence: its length from the lead byte, continuation bytes 10xxxxxx, and the
+    // code point neither overlong, a surrogate, nor beyond U+10FFFF.
+    const int length = c >= 0xF0 && c <= 0xF4 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 && c <= 0xDF ? 2 : 0;
+    bool ok = length > 0 && i + length <= s.size();
+    std::uint32_t cp = ok ? (c & (0xFF >> (length + 1))) : 0;
+    for (int k = 1; ok && k < length; ++k) {
+      const unsigned char cc = static_cast<unsigned char>(s[i + k]);
+      ok = (cc & 0xC0) == 0x80;
+      cp = (cp << 6) | (cc & 0x3F);
+    }
+    if (ok) ok = !(length == 3 && (cp < 0x800 || (cp >= 0xD800 && cp <= 0xDFFF))) && !(length == 4 && (cp < 0x10000 || cp > 0x10FFFF)) &&
+                 cp != 0xFFFE && cp != 0xFFFF;
+    if (ok) {
+      out.append(s, i, length);
+      i += length;
+    } else {
+      out += kReplacement;
+      ++i;
     }
   }
   return out;

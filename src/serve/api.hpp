@@ -19,9 +19,11 @@
 namespace slasim::serve {
 
 struct Reply {
-  int status = 200;
+  Reply(int status_code, std::string content, std::string type = "application/json")
+      : status(status_code), body(std::move(content)), content_type(std::move(type)) {}
+  int status;
   std::string body;
-  std::string content_type = "application/json";
+  std::string content_type;
   std::vector<std::pair<std::string, std::string>> headers;  // Server-Timing, Content-Disposition
 };
 
@@ -68,6 +70,7 @@ class Api {
   std::shared_ptr<const Analysed> referenceFor(const nlohmann::json& reference) const;
 
   Session session_;
+  nlohmann::json start_json_;  // the start design in the design-file form, the default reference
   OptimizeJobs jobs_;
   mutable std::mutex cache_mutex_;
   mutable std::string cached_key_;

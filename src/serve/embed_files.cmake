@@ -30,11 +30,4 @@ const std::size_t kEmbeddedFileCount = ${index};
 
 }  // namespace slasim::serve
 ")
-# Rewrite only on change, so that an unchanged page does not relink the executable.
-if(EXISTS "${OUTPUT}")
-  file(READ "${OUTPUT}" old)
-  if(old STREQUAL content)
-    return()
-  endif()
-endif()
 file(WRITE "${OUTPUT}" "${content}")

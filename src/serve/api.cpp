@@ -1,0 +1,483 @@
+#include "serve/api.hpp"
+
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "cli/motion_limits.hpp"
+#include "io/analysis_writer.hpp"
+#include "io/design_reader.hpp"
+#include "io/json_reader.hpp"
+#include "io/output_file.hpp"
+#include "io/study_inputs.hpp"
+#include "io/study_writer.hpp"
+#include "io/targets_reader.hpp"
+#include "report/design_plots.hpp"
+#include "report/html_report.hpp"
+#include "serve/api_error.hpp"
+#include "serve/request_checks.hpp"
+#include "slasim/studies.hpp"
+
+namespace slasim::serve {
+
+namespace {
+
+using ojson = nlohmann::ordered_json;
+using Clock = std::chrono::steady_clock;
+
+const std::string kRequest = "request";  // the label of a request body in reader messages
+
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+ojson number(double x) { return std::isfinite(x) ? ojson(x == 0.0 ? 0.0 : x) : ojson(nullptr); }
+ojson optionalNumber(const std::optional<double>& v) { return v ? number(*v) : ojson(nullptr); }
+
+Reply jsonReply(const ojson& j, int status = 200) { return Reply{status, io::jsonText(j)}; }
+
+// A design given as JSON text, read by the design reader; errors name the field under `prefix`
+// ("design.hardpoints.upper_outer" in an envelope, "hardpoints.upper_outer" for a bare body).
+Design readDesign(const std::string& text, const std::string& prefix) {
+  if (text.size() > kMaxBodyBytes) throw ApiError(413, "", "request body larger than 1 MB");
+  const std::string label = prefix.empty() ? "design" : prefix;
+  try {
+    return io::parseDesign(text, label);
+  } catch (const io::InputError& e) {
+    throw fromInputError(e, label, prefix);
+  }
+}
+
+// The member `key` of an envelope, itself a design object.
+Design designMember(const io::Field& root, const std::string& key) {
+  try {
+    root[key].requireObject();
+  } catch (const io::InputError& e) {
+    throw fromInputError(e, kRequest, "");
+  }
+  return readDesign(root.raw()[key].dump(), key);
+}
+
+// The whole analysis; a motion that binds is bad input naming its field, as for `analyze`.
+Analysis analyseComplete(const Design& design, const std::string& prefix) {
+  Analysis a = analyze(design);
+  if (const auto limit = cli::firstMotionLimit(design, a, "analysis.travel"))
+    throw ApiError(400, prefix.empty() ? limit->field : prefix + "." + limit->field, limit->problem);
+  return a;
+}
+
+// Runs a body-checking step of the envelope (unknown keys, wrong types) with the request's label.
+template <typename F>
+auto checked(F&& f) {
+  try {
+    return f();
+  } catch (const io::InputError& e) {
+    throw fromInputError(e, kRequest, "");
+  }
+}
+
+std::string fileName(const Design& d, const std::string& extension) {
+  std::string s;
+  for (char c : d.name) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+    if (keep) s += c;
+    else if (!s.empty() && s.back() != '_') s += '_';
+  }
+  while (!s.empty() && s.back() == '_') s.pop_back();
+  if (s.size() > 60) s.resize(60);
+  return (s.empty() ? "design" : s) + extension;
+}
+
+Reply download(std::string body, const std::string& type, const std::string& name) {
+  Reply r{200, std::move(body), type};
+  r.headers.emplace_back("Content-Disposition", "attachment; filename=\"" + name + "\"");
+  return r;
+}
+
+// The static values at ride height of one analysis, as the report's table lists them.
+ojson staticRows(const Design& d, const Analysis& a, const Design& ref_design, const Analysis& ref) {
+  ojson rows = ojson::array();
+  for (int i = 0; i < kMetricCount; ++i) {
+    const Metric m = static_cast<Metric>(i);
+    if (!applies(m, Motion::Heave, d) || m == Metric::TrackChange || m == Metric::WheelbaseChange) continue;
+    const bool ref_has = applies(m, Motion::Heave, ref_design) && ref.ride().has(m);
+    rows.push_back({{"name", std::string(info(m).name)},
+                    {"label", std::string(info(m).label)},
+                    {"unit", unitName(info(m).quantity, d.units)},
+                    {"value", a.ride().has(m) ? number(a.ride()[m]) : ojson(nullptr)},
+                    {"reference", ref_has ? number(ref.ride()[m]) : ojson(nullptr)}});
+  }
+  return rows;
+}
+
+ojson summaryRows(const Design& d, const Analysis& a, const Design& ref_design, const Analysis& ref) {
+  const std::vector<SummaryItem> ref_items = summaryItems(ref_design, ref);
+  ojson rows = ojson::array();
+  for (const SummaryItem& item : summaryItems(d, a)) {
+    std::optional<double> ref_value;
+    for (const SummaryItem& r : ref_items)
+      if (r.name == item.name) ref_value = r.value;
+    rows.push_back({{"name", item.name},
+                    {"label", item.label},
+                    {"unit", item.unit},
+                    {"value", optionalNumber(item.value)},
+                    {"reference", optionalNumber(ref_value)}});
+  }
+  return rows;
+}
+
+// Each target judged on the analysis as `optimize` judges its result (the same statistic).
+ojson targetRows(const Design& d, const std::vector<Target>& targets, const Analysis& a, const Analysis& ref) {
+  ojson rows = ojson::array();
+  for (const Target& t : targets) {
+    const std::optional<double> v = a.statistic(t.motion, t.metric, t.statistic, t.window);
+    const std::optional<double> r = ref.statistic(t.motion, t.metric, t.statistic, t.window);
+    rows.push_back({{"label", t.label()},
+                    {"desired", t.desired()},
+                    {"unit", t.ref().unit(d.units)},
+                    {"value", optionalNumber(v)},
+                    {"reference", optionalNumber(r)},
+                    {"met", v && t.met(*v)},
+                    {"shortfall", v ? number(t.shortfall(*v)) : ojson(nullptr)}});
+  }
+  return rows;
+}
+
+ojson renderedPlots(const std::vector<report::Plot>& plots) {
+  ojson out = ojson::array();
+  for (const report::Plot& p : plots) out.push_back({{"id", p.id}, {"title", p.title}, {"svg", report::renderSvg(p)}});
+  return out;
+}
+
+// `s` as a JSON string. The plots are most of a /api/plots reply (100 kB of SVG) and nlohmann's
+// writer, which decodes UTF-8 byte by byte, took longer than drawing them; every string here
+// comes from our renderer over input that the JSON reader has already checked as valid UTF-8,
+// so escaping quotes, backslashes and control characters is enough.
+void appendJsonString(std::string& out, std::string_view s) {
+  static const char* kHex = "0123456789abcdef";
+  out += '"';
+  std::size_t run = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (c >= 0x20 && c != '"' && c != '\\') continue;
+    out.append(s, run, i - run);
+    run = i + 1;
+    if (c == '"') out += "\\\"";
+    else if (c == '\\') out += "\\\\";
+    else if (c == '\n') out += "\\n";
+    else out += std::string("\\u00") + kHex[c >> 4] + kHex[c & 15];
+  }
+  out.append(s, run, s.size() - run);
+  out += '"';
+}
+
+// The plots as the JSON array [{"id", "title", "svg"}, ...], one per line.
+std::string plotsJson(const std::vector<report::Plot>& plots) {
+  std::string out = "[\n";
+  for (std::size_t i = 0; i < plots.size(); ++i) {
+    const report::Plot& p = plots[i];
+    out += "    {\"id\": ";
+    appendJsonString(out, p.id);
+    out += ", \"title\": ";
+    appendJsonString(out, p.title);
+    out += ", \"svg\": ";
+    appendJsonString(out, report::renderSvg(p));
+    out += i + 1 < plots.size() ? "},\n" : "}\n";
+  }
+  return out + "  ]";
+}
+
+std::string serverTiming(const std::vector<std::pair<const char*, double>>& phases) {
+  std::string s;
+  for (const auto& [name, ms] : phases) s += fmt::format("{}{};dur={:.3f}", s.empty() ? "" : ", ", name, ms);
+  return s;
+}
+
+}  // namespace
+
+Api::Api(Session session)
+    : session_(std::move(session)), start_json_(nlohmann::json::parse(io::designToJson(session_.design).dump())) {}
+
+Reply Api::session() const {
+  const Design& d = session_.design;
+  ojson points = ojson::array();
+  for (int i = 0; i < kHardPointCount; ++i) {
+    const HardPoint p = static_cast<HardPoint>(i);
+    if (d.points.has(p)) points.push_back({{"name", std::string(name(p))}, {"field", io::designField(p)}});
+  }
+  ojson statistics = ojson::array();
+  for (const StatisticRef& s : defaultStatistics(d.vehicle)) statistics.push_back(s.label());
+  const bool has_file = !session_.design_path.empty();
+  return jsonReply({{"version", "slasim 0.1.0"},
+                    {"design", io::designToJson(d)},
+                    {"file", has_file ? ojson(std::filesystem::path(session_.design_path).filename().string()) : ojson(nullptr)},
+                    {"can_save", has_file},
+                    {"targets", session_.targets ? ojson::parse(session_.targets->dump()) : ojson(nullptr)},
+                    {"points", points},
+                    {"statistics", statistics}});
+}
+
+Reply Api::analyze(const std::string& body, bool with_plots) const {
+  const Design design = readDesign(body, "");
+  const Analysis a = analyseComplete(design, "");
+  if (!with_plots) return Reply{200, io::analysisJson(design, a)};
+  ojson j = io::analysisToJson(design, a);
+  j["plots"] = renderedPlots(report::designPlots(design, {{"design", &a, "#1f77b4", false}}));
+  return jsonReply(j);
+}
+
+std::shared_ptr<const Api::Analysed> Api::referenceFor(const nlohmann::json& reference) const {
+  std::string key = reference.dump();
+  {
+    std::lock_guard<std::mutex> lock(cache_mutex_);
+    if (cached_ && key == cached_key_) return cached_;
+  }
+  Design d = readDesign(key, "reference");
+  Analysis a = analyseComplete(d, "reference");
+  auto entry = std::make_shared<const Analysed>(Analysed{std::move(d), std::move(a)});
+  std::lock_guard<std::mutex> lock(cache_mutex_);
+  cached_key_ = std::move(key);
+  cached_ = entry;
+  return entry;
+}
+
+Reply Api::plots(const std::string& body) const {
+  const Clock::time_point start = Clock::now();
+  const nlohmann::json j = parseBody(body);
+  const io::Field root(kRequest, j);
+  checked([&] {
+    root.allowOnly({"design", "reference", "targets"});
+    if (root.has("reference")) root["reference"].requireObject();
+    if (root.has("targets")) root["targets"].requireObject();
+    return 0;
+  });
+  const Design design = designMember(root, "design");
+  // Without a reference the start design is the grey curve.
+  const std::shared_ptr<const Analysed> ref =
+      referenceFor(j.contains("reference") ? j["reference"] : start_json_);
+  std::vector<Target> targets;
+  if (j.contains("targets")) {
+    try {
+      targets = io::parseProblem(design, j["targets"].dump(), "targets").targets;
+    } catch (const io::InputError& e) {
+      throw fromInputError(e, "targets", "targets");
+    }
+  }
+  const double parse_ms = msSince(start);
+
+  const Clock::time_point analysed = Clock::now();
+  const Analysis a = analyseComplete(design, "design");
+  const double analyze_ms = msSince(analysed);
+
+  const Clock::time_point drawn = Clock::now();
+  const std::string plots = plotsJson(report::designPlots(
+      design, {{"reference", &ref->analysis, "#8a8a8a", true}, {"design", &a, "#1f77b4", false}}, targets));
+  const double plots_ms = msSince(drawn);
+
+  ojson out = {{"name", design.name},
+               {"units", std::string(name(design.units))},
+               {"frame", std::string(name(design.frame))},
+               {"static", staticRows(design, a, ref->design, ref->analysis)},
+               {"summary", summaryRows(design, a, ref->design, ref->analysis)},
+               {"targets", targetRows(design, targets, a, ref->analysis)}};
+  out["timing"] = {{"parse_ms", parse_ms}, {"analyze_ms", analyze_ms}, {"plots_ms", plots_ms}, {"server_ms", msSince(start)}};
+  // The plots go last, spliced in as text (see appendJsonString).
+  std::string text = io::jsonText(out);
+  text.resize(text.size() - 2);  // "}\n"
+  text += ",\n  \"plots\": " + plots + "\n}\n";
+  Reply r(200, std::move(text));
+  // The header also counts writing the JSON text, which the body's own figure cannot.
+  r.headers.emplace_back("Server-Timing", serverTiming({{"parse", parse_ms}, {"analyze", analyze_ms}, {"plots", plots_ms},
+                                                        {"total", msSince(start)}}));
+  return r;
+}
+
+Reply Api::startOptimize(const std::string& body) {
+  const nlohmann::json j = parseBody(body);
+  const io::Field root(kRequest, j);
+  checked([&] {
+    root.allowOnly({"design", "targets", "options"});
+    root["targets"].requireObject();
+    return 0;
+  });
+  const Design design = designMember(root, "design");
+  Problem problem;
+  try {
+    problem = io::parseProblem(design, j["targets"].dump(), "targets");
+  } catch (const io::InputError& e) {
+    throw fromInputError(e, "targets", "targets");
+  }
+  OptimizeOptions options;
+  std::string mode = "smallest-change";
+  checked([&] {
+    if (const auto o = root.optional("options")) {
+      o->allowOnly({"mode", "seed", "max_evaluations"});
+      if (const auto m = o->optional("mode")) mode = m->word({"smallest-change", "least-squares"});
+      if (const auto s = o->optional("seed")) {
+        const int seed = s->integer();
+        if (seed < 0) s->fail(fmt::format("must not be negative, not {}", seed));
+        options.seed = static_cast<unsigned>(seed);
+      }
+      if (const auto e = o->optional("max_evaluations")) {
+        options.max_evaluations = e->integer();
+        if (options.max_evaluations < 1 || options.max_evaluations > 10000000)
+          e->fail(fmt::format("must be a whole number from 1 to 10000000, not {}", options.max_evaluations));
+      }
+    }
+    return 0;
+  });
+  options.mode = mode == "least-squares" ? OptimizeMode::LeastSquares : OptimizeMode::SmallestChange;
+  std::string invalid;
+  if (!options.isValid(&invalid)) throw ApiError(400, "options", invalid);
+  const std::optional<std::string> id = jobs_.start(std::move(problem), std::move(options), mode);
+  if (!id) throw ApiError(409, "", "an optimization is already running: wait for it or cancel it (DELETE /api/optimize/JOB)");
+  Reply r = jsonReply({{"job", *id}}, 202);
+  r.headers.emplace_back("Location", "/api/optimize/" + *id);
+  return r;
+}
+
+Reply Api::optimizeStatus(const std::string& id) const {
+  const std::optional<std::string> s = jobs_.status(id);
+  if (!s) throw ApiError(404, "", "no such optimize job: " + id);
+  return Reply{200, *s};
+}
+
+Reply Api::cancelOptimize(const std::string& id) {
+  // The search polls its stop at every evaluation, so it ends within milliseconds.
+  if (!jobs_.cancel(id, std::chrono::milliseconds(2000))) throw ApiError(404, "", "no such optimize job: " + id);
+  return optimizeStatus(id);
+}
+
+namespace {
+
+// "metrics": ["camber.gain", ...] as a statistic list, or the defaults when absent.
+std::vector<StatisticRef> metricsMember(const io::Field& root, const Design& design) {
+  const auto list = checked([&] { return root.optional("metrics"); });
+  if (!list) return defaultStatistics(design.vehicle);
+  std::string joined;
+  checked([&] {
+    const std::size_t n = list->arraySize();
+    if (n == 0) list->fail("lists no statistics");
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string s = list->at(i).string();
+      if (s.find(',') != std::string::npos) list->at(i).fail("one statistic per entry (metric.statistic)");
+      joined += (i ? "," : "") + s;
+    }
+    return 0;
+  });
+  try {
+    return io::parseStatisticList(joined, design, "metrics");
+  } catch (const io::InputError& e) {
+    throw fromInputError(e, "metrics", "metrics");
+  }
+}
+
+}  // namespace
+
+Reply Api::sensitivity(const std::string& body) const {
+  const nlohmann::json j = parseBody(body);
+  const io::Field root(kRequest, j);
+  checked([&] {
+    root.allowOnly({"design", "metrics"});
+    return 0;
+  });
+  const Design design = designMember(root, "design");
+  const std::vector<StatisticRef> statistics = metricsMember(root, design);
+  Feasibility why = Feasibility::Ok;
+  const std::optional<Sensitivity> s = slasim::sensitivity(design, statistics, &why);
+  if (!s) throw ApiError(400, "design", "cannot evaluate the design: " + std::string(describe(why)));
+  return Reply{200, io::sensitivityJson(design, *s)};
+}
+
+Reply Api::scan(const std::string& body) const {
+  const nlohmann::json j = parseBody(body);
+  const io::Field root(kRequest, j);
+  checked([&] {
+    root.allowOnly({"design", "point", "axis", "from", "to", "steps", "metrics"});
+    return 0;
+  });
+  const Design design = designMember(root, "design");
+  const std::vector<StatisticRef> statistics = metricsMember(root, design);
+  std::string point_name, axis;
+  double from = 0.0, to = 0.0;
+  int steps = 20;
+  HardPoint point = HardPoint::UpperOuter;
+  checked([&] {
+    const io::Field p = root["point"];
+    point_name = p.string();
+    const auto hp = hardPointFromName(point_name);
+    if (!hp) p.fail(fmt::format("unknown hard point \"{}\"", point_name));
+    if (!design.points.has(*hp)) p.fail(fmt::format("the design has no {} point", point_name));
+    point = *hp;
+    axis = root["axis"].word({"x", "y", "z"});
+    if (point == HardPoint::ContactPatch && axis != (design.frame == Frame::Slasim ? "x" : "y"))
+      p.fail("the contact patch may only move sideways (it stays on the ground below the wheel centre)");
+    from = root["from"].number();
+    to = root["to"].number();
+    if (from == to) root["to"].fail("must differ from \"from\"");
+    if (const auto s = root.optional("steps")) {
+      steps = s->integer();
+      // A page's table, not a batch job: the CLI's scan takes more.
+      if (steps < 1 || steps > 1000) s->fail(fmt::format("must be a whole number from 1 to 1000, not {}", steps));
+    }
+    return 0;
+  });
+  const int file_axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
+  const std::vector<ScanRow> rows = slasim::scan(design, statistics, point, file_axis, from, to, steps);
+  const std::string coordinate = point_name + "." + axis;
+  ojson labels = ojson::array(), units = ojson::array(), out_rows = ojson::array();
+  for (const StatisticRef& s : statistics) {
+    labels.push_back(s.label());
+    units.push_back(s.unit(design.units));
+  }
+  int ok = 0;
+  for (const ScanRow& r : rows) {
+    const bool feasible = r.feasibility == Feasibility::Ok;
+    ok += feasible ? 1 : 0;
+    ojson values = ojson::array();
+    for (double v : r.statistics) values.push_back(number(v));
+    out_rows.push_back({{"value", number(r.value)},
+                        {"feasible", feasible},
+                        {"why", feasible ? ojson(nullptr) : ojson(std::string(describe(r.feasibility)))},
+                        {"statistics", feasible ? values : ojson(nullptr)}});
+  }
+  if (ok == 0)
+    throw ApiError(400, coordinate, fmt::format("no value in [{:g}, {:g}] can be evaluated: {}", from, to, describe(rows.front().feasibility)));
+  return jsonReply({{"name", design.name},
+                    {"frame", std::string(name(design.frame))},
+                    {"coordinate", coordinate},
+                    {"unit", std::string(name(design.units))},
+                    {"statistics", labels},
+                    {"statistic_units", units},
+                    {"rows", out_rows}});
+}
+
+Reply Api::designFile(const std::string& body) const {
+  const Design design = readDesign(body, "");
+  return download(io::designFileText(design), "application/json", fileName(design, ".json"));
+}
+
+Reply Api::report(const std::string& body) const {
+  const Design design = readDesign(body, "");
+  const Analysis a = analyseComplete(design, "");
+  return download(report::analysisReport(design, a), "text/html; charset=utf-8", fileName(design, ".html"));
+}
+
+Reply Api::csv(const std::string& body) const {
+  const Design design = readDesign(body, "");
+  const Analysis a = analyseComplete(design, "");
+  return download(io::analysisCsv(design, a), "text/csv; charset=utf-8", fileName(design, ".csv"));
+}
+
+Reply Api::save(const std::string& body) const {
+  if (session_.design_path.empty())
+    throw ApiError(409, "", "the server was started without a design file: there is nothing to save to (download the design instead)");
+  const Design design = readDesign(body, "");
+  analyseComplete(design, "");  // a file that `analyze` would refuse is not saved over a good one
+  // Only ever the file the server was started with, written whole through a temporary file.
+  io::writeOutputs({{session_.design_path, io::designFileText(design)}}, {});
+  return jsonReply({{"saved", std::filesystem::path(session_.design_path).filename().string()}});
+}
+
+}  // namespace slasim::serve

@@ -1,0 +1,731 @@
+// The slasim serve page: the design is edited here, every number and plot comes from the server
+// (docs/serve-api.md). One request is in flight at a time; edits made meanwhile are coalesced
+// into the next one (requestAnimationFrame), so a drag never queues up stale work.
+"use strict";
+
+const $ = (id) => document.getElementById(id);
+
+const state = {
+  session: null,
+  design: null,        // the current design, in the design file's form
+  reference: null,     // the design loaded at start: the grey curves
+  fields: [],          // the design's hard points by design-file field
+  targets: null,       // the targets object shown and optimized against, or null
+  targetsRejected: false,  // the server refused them: left out until edited
+  past: [],            // undo stack of design JSON texts
+  future: [],          // redo stack
+  result: null,        // {design, start, job}: an optimization result shown over its start
+  lastGood: null,      // the last successful /api/plots reply
+};
+
+// ---- talking to the server -------------------------------------------------------------
+
+async function api(path, body, method) {
+  const init = { method: method || (body === undefined ? "GET" : "POST"), headers: {} };
+  if (body !== undefined) {
+    init.body = typeof body === "string" ? body : JSON.stringify(body);
+    init.headers["Content-Type"] = "application/json";
+  }
+  const res = await fetch(path, init);
+  const type = res.headers.get("Content-Type") || "";
+  const payload = type.startsWith("application/json") ? await res.json() : await res.text();
+  return { ok: res.ok, status: res.status, payload, headers: res.headers };
+}
+
+// Server-Timing "total;dur=1.23" -> 1.23 (ms).
+function serverTotal(headers) {
+  const h = headers.get("Server-Timing") || "";
+  const m = h.match(/total;dur=([0-9.]+)/);
+  return m ? Number(m[1]) : NaN;
+}
+
+// ---- the update loop ---------------------------------------------------------------------
+
+const loop = { inFlight: false, dirty: false, frame: false, editAt: 0 };
+const timing = { samples: [], last: null };
+window.slasimTiming = timing;  // read by the browser test
+let updateCount = 0;
+
+function scheduleUpdate() {
+  if (!loop.dirty) loop.editAt = performance.now();
+  loop.dirty = true;
+  if (!loop.inFlight && !loop.frame) {
+    loop.frame = true;
+    requestAnimationFrame(sendUpdate);
+  }
+}
+
+async function sendUpdate() {
+  loop.frame = false;
+  if (!loop.dirty || loop.inFlight) return;
+  loop.dirty = false;
+  loop.inFlight = true;
+  const editAt = loop.editAt;
+  const shown = state.result ? state.result.design : state.design;
+  const reference = state.result ? state.result.start : state.reference;
+  const body = { design: shown, reference };
+  if (state.targets && !state.targetsRejected) body.targets = state.targets;
+  const sentAt = performance.now();
+  try {
+    const r = await api("/api/plots", body);
+    const receivedAt = performance.now();
+    if (r.ok) {
+      showPlots(r.payload);
+      clearError();
+      // Every plot is in the document now; the next frame paints it.
+      requestAnimationFrame(() => {
+        const paintedAt = performance.now();
+        const sample = {
+          edit_to_redraw_ms: paintedAt - editAt,
+          roundtrip_ms: receivedAt - sentAt,
+          server_ms: serverTotal(r.headers),
+          render_ms: paintedAt - receivedAt,
+        };
+        timing.last = sample;
+        timing.samples.push(sample);
+        if (timing.samples.length > 200) timing.samples.shift();
+        $("timing").textContent = `edit → redrawn ${sample.edit_to_redraw_ms.toFixed(0)} ms (server ${sample.server_ms.toFixed(2)} ms)`;
+        updateCount += 1;
+        document.body.dataset.updates = String(updateCount);
+      });
+    } else {
+      showError(r.payload);
+      document.body.dataset.updates = String(++updateCount);
+    }
+  } catch (e) {
+    showError({ error: "the server does not answer (" + e.message + ")", field: "" });
+  } finally {
+    loop.inFlight = false;
+    if (loop.dirty && !loop.frame) {
+      loop.frame = true;
+      requestAnimationFrame(sendUpdate);
+    }
+  }
+}
+
+// ---- errors, in place -----------------------------------------------------------------------
+
+function clearMarks() {
+  document.querySelectorAll(".bad").forEach((el) => el.classList.remove("bad"));
+  document.querySelectorAll("[data-error]").forEach((el) => el.removeAttribute("data-error"));
+}
+
+function clearError() {
+  $("error").hidden = true;
+  $("plots").classList.remove("stale");
+  clearMarks();
+  state.marked = null;
+}
+
+// {"error", "field"}: named at the top, and the row or field it names marked where it is.
+function showError(e) {
+  clearMarks();
+  let field = e.field || "";
+  if (field.startsWith("targets")) {
+    // The targets are left out of the next requests until they are edited again.
+    state.targetsRejected = true;
+    $("targets-error").textContent = (field === "targets" ? "" : field.replace(/^targets\./, "") + ": ") + e.error;
+    $("targets-edit").open = true;
+    scheduleUpdate();
+    return;
+  }
+  field = field.replace(/^(design|reference)\./, "");
+  $("error").hidden = false;
+  $("error").textContent = (field ? field + ": " : "") + e.error;
+  $("plots").classList.add("stale");  // the last good plots stay, dimmed
+  state.marked = null;
+  for (const el of document.querySelectorAll("[data-field]")) {
+    const f = el.dataset.field;
+    if (field === f || field.startsWith(f + "[") || field.startsWith(f + ".")) {
+      el.classList.add("bad");
+      el.setAttribute("data-error", e.error);
+      el.title = e.error;
+      if (f.includes("hardpoints") || f.startsWith("actuation")) state.marked = f;
+    }
+  }
+  if (state.marked) drawViews();
+}
+
+// ---- the design as a table ------------------------------------------------------------------
+
+function fmt(v, digits) {
+  if (v === null || v === undefined || !isFinite(v)) return "n/a";
+  const d = digits === undefined ? 3 : digits;
+  const x = Math.abs(v) < 0.5 * Math.pow(10, -d) ? 0 : v;
+  return x.toFixed(d);
+}
+
+function axisHeads(design) {
+  const slasim = (design.frame || "slasim") !== "iso8855";
+  const u = design.units || "in";
+  return slasim ? [`x, left [${u}]`, `y, up [${u}]`, `z, forward [${u}]`] : [`x, forward [${u}]`, `y, left [${u}]`, `z, up [${u}]`];
+}
+
+function buildHardpointTable() {
+  const t = $("hardpoints");
+  t.innerHTML = "";
+  const head = t.createTHead().insertRow();
+  for (const h of ["hard point"].concat(axisHeads(state.design))) {
+    const th = document.createElement("th");
+    th.textContent = h;
+    head.appendChild(th);
+  }
+  const body = t.createTBody();
+  for (const field of state.fields) {
+    const row = body.insertRow();
+    row.dataset.field = field;
+    const name = row.insertCell();
+    name.className = "name";
+    name.textContent = field.replace(/^hardpoints\./, "");
+    for (let axis = 0; axis < 3; ++axis) {
+      const input = document.createElement("input");
+      input.type = "number";
+      input.step = "any";
+      input.dataset.point = field;
+      input.dataset.axis = String(axis);
+      input.setAttribute("aria-label", `${name.textContent}.${"xyz"[axis]}`);
+      editable(input, (text) => {
+        const v = Number(text);
+        if (text.trim() === "" || !isFinite(v)) return false;
+        const p = designPath.get(state.design, field).slice();
+        p[axis] = v;
+        designPath.set(state.design, field, p);
+        return true;
+      });
+      row.insertCell().appendChild(input);
+    }
+  }
+  $("frame-note").textContent = `frame ${state.design.frame || "slasim"}, ${state.design.units || "in"}`;
+}
+
+function fillHardpointTable() {
+  for (const input of $("hardpoints").querySelectorAll("input")) {
+    if (document.activeElement === input) continue;  // do not fight the user's typing
+    const p = designPath.get(state.design, input.dataset.point);
+    input.value = p ? String(p[Number(input.dataset.axis)]) : "";
+  }
+}
+
+// An input that edits the design live (every keystroke updates the plots) and makes one undo
+// step per edit (from focus to change). `apply(text)` changes state.design, false if invalid.
+function editable(input, apply) {
+  let before = null;
+  input.addEventListener("focus", () => { before = JSON.stringify(state.design); });
+  input.addEventListener("input", () => {
+    if (state.result) return;
+    if (apply(input.value)) {
+      input.classList.remove("invalid");
+      drawViews();
+      scheduleUpdate();
+    } else {
+      input.classList.add("invalid");
+    }
+  });
+  input.addEventListener("change", () => {
+    if (before !== null && before !== JSON.stringify(state.design)) pushHistory(before);
+    before = JSON.stringify(state.design);
+  });
+}
+
+// ---- vehicle and analysis settings --------------------------------------------------------
+
+const CHOICES = {
+  "vehicle.axle": ["front", "rear"],
+  "vehicle.brakes": ["outboard", "inboard", "none"],
+  "vehicle.drive": ["none", "inboard", "outboard"],
+};
+
+function buildSettings() {
+  const box = $("settings");
+  box.innerHTML = "";
+  for (const block of ["vehicle", "analysis", "steering"]) {
+    const values = state.design[block];
+    if (!values || typeof values !== "object") continue;
+    const group = document.createElement("fieldset");
+    const legend = document.createElement("legend");
+    legend.textContent = block;
+    group.appendChild(legend);
+    for (const [key, value] of Object.entries(values)) {
+      const field = `${block}.${key}`;
+      const label = document.createElement("label");
+      label.dataset.field = field;
+      label.appendChild(document.createTextNode(key.replace(/_/g, " ") + " "));
+      let input;
+      if (CHOICES[field]) {
+        input = document.createElement("select");
+        for (const c of CHOICES[field]) input.appendChild(new Option(c, c));
+      } else {
+        input = document.createElement("input");
+        input.type = typeof value === "number" ? "number" : "text";
+        input.step = "any";
+      }
+      input.dataset.setting = field;
+      const numeric = typeof value === "number";
+      const apply = (text) => {
+        let v = text;
+        if (numeric) {
+          v = Number(text);
+          if (text.trim() === "" || !isFinite(v)) return false;
+        }
+        designPath.set(state.design, field, v);
+        return true;
+      };
+      if (input.tagName === "SELECT") {
+        input.addEventListener("change", () => {
+          const before = JSON.stringify(state.design);
+          apply(input.value);
+          pushHistory(before);
+          scheduleUpdate();
+        });
+      } else {
+        editable(input, apply);
+      }
+      label.appendChild(input);
+      group.appendChild(label);
+    }
+    box.appendChild(group);
+  }
+}
+
+function fillSettings() {
+  for (const input of $("settings").querySelectorAll("[data-setting]")) {
+    if (document.activeElement === input) continue;
+    const v = designPath.get(state.design, input.dataset.setting);
+    input.value = v === undefined ? "" : String(v);
+  }
+}
+
+// ---- undo and redo ------------------------------------------------------------------------
+
+function pushHistory(before) {
+  state.past.push(before);
+  if (state.past.length > 500) state.past.shift();
+  state.future = [];
+  updateButtons();
+}
+
+function restore(text) {
+  state.design = JSON.parse(text);
+  refresh();
+  scheduleUpdate();
+}
+
+function undo() {
+  if (!state.past.length || state.result) return;
+  state.future.push(JSON.stringify(state.design));
+  restore(state.past.pop());
+}
+
+function redo() {
+  if (!state.future.length || state.result) return;
+  state.past.push(JSON.stringify(state.design));
+  restore(state.future.pop());
+}
+
+function updateButtons() {
+  $("undo").disabled = !state.past.length || !!state.result;
+  $("redo").disabled = !state.future.length || !!state.result;
+  $("save").disabled = !state.session.can_save;
+}
+
+// ---- the views -------------------------------------------------------------------------
+
+let views = null;
+
+function drawViews() {
+  const shown = state.result ? state.result.design : state.design;
+  const reference = state.result ? state.result.start : state.reference;
+  views.render(shown, reference, state.fields, state.marked);
+}
+
+// ---- what the server sent back ---------------------------------------------------------
+
+function showPlots(reply) {
+  state.lastGood = reply;
+  const box = $("plots");
+  const wanted = new Set();
+  for (const p of reply.plots) {
+    const id = "fig-" + p.id;
+    wanted.add(id);
+    let fig = document.getElementById(id);
+    if (!fig) {
+      fig = document.createElement("figure");
+      fig.id = id;
+      box.appendChild(fig);
+    }
+    fig.innerHTML = p.svg;  // our own renderer's SVG (no scripts), from our own server
+  }
+  for (const fig of Array.from(box.children)) if (!wanted.has(fig.id)) fig.remove();
+  valueTable($("static"), reply.static, "at ride height");
+  valueTable($("summary"), reply.summary, "summary");
+  targetTable($("targets"), reply.targets);
+}
+
+function valueTable(table, rows, head) {
+  table.innerHTML = "";
+  const h = table.createTHead().insertRow();
+  for (const t of [head, "value", "start", "unit"]) {
+    const th = document.createElement("th");
+    th.textContent = t;
+    h.appendChild(th);
+  }
+  const body = table.createTBody();
+  for (const r of rows) {
+    const row = body.insertRow();
+    row.dataset.name = r.name;
+    const digits = r.unit === "%" ? 2 : 3;
+    const changed = r.value !== null && r.reference !== null && fmt(r.value, digits) !== fmt(r.reference, digits);
+    const cells = [r.label, fmt(r.value, digits), fmt(r.reference, digits), r.unit];
+    cells.forEach((text, i) => {
+      const c = row.insertCell();
+      c.textContent = text;
+      if (i === 0 || i === 3) c.className = "name";
+      if (i === 1) {
+        c.className = "value" + (changed ? " changed" : "");
+        c.dataset.value = r.value === null ? "" : String(r.value);
+      }
+    });
+  }
+}
+
+function targetTable(table, rows) {
+  table.innerHTML = "";
+  if (!rows.length) {
+    const c = table.insertRow().insertCell();
+    c.textContent = state.targets ? "no targets" : "no targets file: load or edit one below";
+    c.className = "name";
+    return;
+  }
+  const h = table.createTHead().insertRow();
+  for (const t of ["target", "desired", "value", "start", "unit", "met"]) {
+    const th = document.createElement("th");
+    th.textContent = t;
+    h.appendChild(th);
+  }
+  const body = table.createTBody();
+  let met = 0;
+  for (const r of rows) {
+    const row = body.insertRow();
+    row.className = r.met ? "met" : "unmet";
+    met += r.met ? 1 : 0;
+    const digits = r.unit === "%" ? 2 : 4;
+    [r.label, r.desired, fmt(r.value, digits), fmt(r.reference, digits), r.unit,
+     r.met ? "yes" : `no (short by ${fmt(r.shortfall, 4)})`].forEach((text, i) => {
+      const c = row.insertCell();
+      c.textContent = text;
+      if (i === 0 || i === 4) c.className = "name";
+      if (i === 5) c.className = r.met ? "yes" : "no";
+    });
+  }
+  table.dataset.met = `${met}/${rows.length}`;
+  const cap = table.createCaption();
+  cap.textContent = `${met}/${rows.length} met`;
+  cap.className = met === rows.length ? "yes" : "no";
+}
+
+// ---- targets ---------------------------------------------------------------------------
+
+function setTargetsText(text) {
+  $("targets-text").value = text;
+  parseTargets();
+}
+
+function parseTargets() {
+  const text = $("targets-text").value.trim();
+  state.targetsRejected = false;
+  $("targets-error").textContent = "";
+  if (!text) {
+    state.targets = null;
+  } else {
+    try {
+      const t = JSON.parse(text);
+      if (t === null || typeof t !== "object" || Array.isArray(t)) throw new Error("a targets file is a JSON object");
+      state.targets = t;
+    } catch (e) {
+      $("targets-error").textContent = "not valid JSON: " + e.message;
+      state.targets = null;
+    }
+  }
+  $("optimize").disabled = !state.targets;
+  scheduleUpdate();
+}
+
+// ---- optimize --------------------------------------------------------------------------
+
+let poll = null;
+
+async function startOptimize() {
+  if (!state.targets || state.result) return;
+  $("optimize").disabled = true;
+  $("progress").textContent = "starting…";
+  const r = await api("/api/optimize", { design: state.design, targets: state.targets });
+  if (!r.ok) {
+    $("optimize").disabled = false;
+    $("progress").textContent = "";
+    if ((r.payload.field || "").startsWith("targets")) showError(r.payload);
+    else showError(r.payload);
+    return;
+  }
+  const job = r.payload.job;
+  const start = JSON.parse(JSON.stringify(state.design));
+  $("cancel").disabled = false;
+  $("cancel").onclick = () => api("/api/optimize/" + job, undefined, "DELETE");
+  // Polled, not waited on: the page stays responsive while the search runs.
+  poll = setInterval(async () => {
+    const s = await api("/api/optimize/" + job);
+    if (!s.ok) return;
+    const p = s.payload.progress;
+    const merit = p.best_merit === null ? "n/a" : Number(p.best_merit).toExponential(3);
+    $("progress").textContent = `${s.payload.state}: ${p.stage}, ${p.evaluations} evaluations, best merit ${merit}`;
+    if (s.payload.state === "running") return;
+    clearInterval(poll);
+    poll = null;
+    $("cancel").disabled = true;
+    $("optimize").disabled = !state.targets;
+    if (s.payload.state === "failed") {
+      showError({ error: "optimize failed: " + (s.payload.error || "unknown"), field: "" });
+      return;
+    }
+    if (s.payload.state === "cancelled") {
+      $("progress").textContent = `cancelled after ${p.evaluations} evaluations`;
+      return;
+    }
+    showResult(s.payload.result, start, job);
+  }, 120);
+}
+
+function showResult(result, start, job) {
+  state.result = { design: result.design, start, job, summary: result };
+  const met = result.targets.filter((t) => t.met).length;
+  $("result").hidden = false;
+  $("result-verdict").textContent =
+    `${met}/${result.targets.length} met` + (result.all_met ? "" : " (the best compromise found)") +
+    `; movement ${fmt(result.movement.length)} ${result.units}; ${result.evaluations} evaluations in ${fmt(result.seconds, 2)} s` +
+    ". The plots show the result over its start (grey).";
+  $("result-verdict").className = "verdict " + (result.all_met ? "yes" : "no");
+  const t = $("result-targets");
+  t.innerHTML = "";
+  const h = t.createTHead().insertRow();
+  for (const c of ["target", "desired", "start", "result", "unit", "met"]) {
+    const th = document.createElement("th");
+    th.textContent = c;
+    h.appendChild(th);
+  }
+  for (const r of result.targets) {
+    const row = t.insertRow();
+    row.className = r.met ? "met" : "unmet";
+    [`${r.metric}.${r.statistic}`, r.desired, fmt(r.start, 4), fmt(r.result, 4), r.unit, r.met ? "yes" : "no"].forEach((text, i) => {
+      const c = row.insertCell();
+      c.textContent = text;
+      if (i === 0 || i === 4) c.className = "name";
+      if (i === 5) c.className = r.met ? "yes" : "no";
+    });
+  }
+  $("reference-name").textContent = "the start of the optimization";
+  document.body.classList.add("showing-result");
+  updateButtons();
+  views.refit();
+  drawViews();
+  scheduleUpdate();
+}
+
+function endResult(accept) {
+  if (!state.result) return;
+  if (accept) {
+    pushHistory(JSON.stringify(state.design));
+    state.design = JSON.parse(JSON.stringify(state.result.design));
+  }
+  state.result = null;
+  $("result").hidden = true;
+  $("reference-name").textContent = "the design loaded at start";
+  document.body.classList.remove("showing-result");
+  refresh();
+  scheduleUpdate();
+}
+
+// ---- sensitivity and scans -------------------------------------------------------------
+
+async function runSensitivity() {
+  const stat = $("sens-stat").value.trim();
+  const list = $("sens-list");
+  list.innerHTML = "";
+  const r = await api("/api/sensitivity", { design: state.design, metrics: [stat] });
+  if (!r.ok) {
+    const li = document.createElement("li");
+    li.className = "field-error";
+    li.textContent = (r.payload.field ? r.payload.field + ": " : "") + r.payload.error;
+    list.appendChild(li);
+    return;
+  }
+  const s = r.payload;
+  const row = s.jacobian[0];
+  const unit = s.units.jacobian[s.statistics[0]];
+  const order = row.map((v, i) => i).sort((a, b) => Math.abs(row[b]) - Math.abs(row[a]));
+  const top = order.slice(0, 10);
+  const largest = Math.abs(row[top[0]]) || 1;
+  for (const i of top) {
+    const li = document.createElement("li");
+    li.dataset.coordinate = s.coordinates[i];
+    const bar = document.createElement("span");
+    bar.className = "bar " + (row[i] < 0 ? "neg" : "pos");
+    bar.style.width = (60 * Math.abs(row[i]) / largest).toFixed(1) + "px";
+    li.appendChild(bar);
+    li.appendChild(document.createTextNode(` ${s.coordinates[i]}  ${row[i] >= 0 ? "+" : ""}${row[i].toFixed(5)} ${unit}`));
+    li.addEventListener("click", () => {
+      const [point, axis] = splitCoordinate(s.coordinates[i]);
+      $("scan-point").value = point;
+      $("scan-axis").value = axis;
+    });
+    list.appendChild(li);
+  }
+  const cap = document.createElement("li");
+  cap.className = "note";
+  cap.textContent = `${s.statistics[0]} = ${fmt(s.values[0], 4)} ${s.units.statistics[s.statistics[0]]}; click a row to scan it`;
+  list.prepend(cap);
+}
+
+function splitCoordinate(c) {
+  const dot = c.lastIndexOf(".");
+  return [c.slice(0, dot), c.slice(dot + 1)];
+}
+
+async function runScan() {
+  const point = $("scan-point").value, axis = $("scan-axis").value;
+  const field = (state.session.points.find((p) => p.name === point) || {}).field;
+  const p = designPath.get(state.design, field);
+  const span = Number($("scan-span").value) || 1;
+  const centre = p ? p["xyz".indexOf(axis)] : 0;
+  const body = {
+    design: state.design, point, axis, from: centre - span, to: centre + span,
+    steps: Number($("scan-steps").value) || 10, metrics: [$("sens-stat").value.trim()],
+  };
+  const r = await api("/api/scan", body);
+  const t = $("scan-table");
+  t.innerHTML = "";
+  if (!r.ok) {
+    const c = t.insertRow().insertCell();
+    c.className = "field-error";
+    c.textContent = (r.payload.field ? r.payload.field + ": " : "") + r.payload.error;
+    return;
+  }
+  const s = r.payload;
+  const h = t.createTHead().insertRow();
+  for (const c of [`${s.coordinate} [${s.unit}]`, `${s.statistics[0]} [${s.statistic_units[0]}]`]) {
+    const th = document.createElement("th");
+    th.textContent = c;
+    h.appendChild(th);
+  }
+  for (const row of s.rows) {
+    const tr = t.insertRow();
+    tr.insertCell().textContent = fmt(row.value, 4);
+    tr.insertCell().textContent = row.feasible ? fmt(row.statistics[0], 4) : row.why;
+    if (Math.abs(row.value - centre) < 1e-9) tr.className = "current";
+  }
+}
+
+// ---- files -----------------------------------------------------------------------------
+
+async function download(path) {
+  const res = await fetch(path, { method: "POST", body: JSON.stringify(state.design), headers: { "Content-Type": "application/json" } });
+  if (!res.ok) {
+    showError(await res.json());
+    return;
+  }
+  const disposition = res.headers.get("Content-Disposition") || "";
+  const m = disposition.match(/filename="([^"]+)"/);
+  const blob = await res.blob();
+  const a = document.createElement("a");
+  a.href = URL.createObjectURL(blob);
+  a.download = m ? m[1] : "design";
+  document.body.appendChild(a);
+  a.click();
+  setTimeout(() => { URL.revokeObjectURL(a.href); a.remove(); }, 1000);
+}
+
+async function save() {
+  if (!state.session.can_save) return;
+  const r = await api("/api/save", state.design);
+  if (r.ok) $("status-text").textContent = `saved to ${r.payload.saved}`;
+  else showError(r.payload);
+}
+
+// ---- start -------------------------------------------------------------------------------
+
+function refresh() {
+  fillHardpointTable();
+  fillSettings();
+  updateButtons();
+  drawViews();
+}
+
+async function start() {
+  const r = await api("/api/session");
+  if (!r.ok) {
+    showError(r.payload);
+    return;
+  }
+  const s = r.payload;
+  state.session = s;
+  state.design = JSON.parse(JSON.stringify(s.design));
+  state.reference = JSON.parse(JSON.stringify(s.design));
+  state.fields = s.points.map((p) => p.field);
+  $("design-name").textContent = s.design.name;
+  document.title = `slasim: ${s.design.name}`;
+  $("design-meta").textContent = (s.file ? `file ${s.file}` : "the built-in seed baseline (no file: Save is off)") +
+    ` · ${s.version} · the design in its own frame and units`;
+  $("status-text").textContent = s.can_save ? `editing ${s.file}` : "editing the built-in baseline";
+  for (const stat of s.statistics) $("stat-list").appendChild(new Option(stat, stat));
+  for (const p of s.points) $("scan-point").appendChild(new Option(p.name, p.name));
+  $("scan-point").value = "upper_outer";
+  $("scan-span").value = s.design.units === "mm" ? "25" : "1";
+
+  views = new CornerViews($("views"), {
+    onDragStart: () => { views.before = JSON.stringify(state.design); },
+    onDrag: (field, p) => {
+      if (state.result) return;
+      designPath.set(state.design, field, p);
+      drawViews();
+      fillHardpointTable();
+      scheduleUpdate();
+    },
+    onDragEnd: (moved) => {
+      if (moved && views.before !== JSON.stringify(state.design)) pushHistory(views.before);
+    },
+  });
+  for (const radio of document.querySelectorAll("input[name=lock]")) radio.addEventListener("change", () => { views.lock = radio.value; });
+
+  buildHardpointTable();
+  buildSettings();
+  if (s.targets) setTargetsText(JSON.stringify(s.targets, null, 2));
+  else $("optimize").disabled = true;
+  refresh();
+
+  $("undo").onclick = undo;
+  $("redo").onclick = redo;
+  $("save").onclick = save;
+  $("download-design").onclick = () => download("/api/design-file");
+  $("download-report").onclick = () => download("/api/report");
+  $("download-csv").onclick = () => download("/api/csv");
+  $("optimize").onclick = startOptimize;
+  $("accept").onclick = () => endResult(true);
+  $("discard").onclick = () => endResult(false);
+  $("sens-run").onclick = runSensitivity;
+  $("scan-run").onclick = runScan;
+  $("targets-text").addEventListener("input", parseTargets);
+  $("targets-file").addEventListener("change", async (ev) => {
+    const file = ev.target.files[0];
+    if (file) setTargetsText(await file.text());  // read in the browser: no path reaches the server
+  });
+  document.addEventListener("keydown", (ev) => {
+    if (!(ev.ctrlKey || ev.metaKey)) return;
+    const inText = ev.target.tagName === "TEXTAREA";
+    if (inText) return;  // the textarea keeps its own undo
+    const k = ev.key.toLowerCase();
+    if (k === "z" && !ev.shiftKey) { ev.preventDefault(); undo(); }
+    else if (k === "y" || (k === "z" && ev.shiftKey)) { ev.preventDefault(); redo(); }
+  });
+  document.body.dataset.ready = "1";
+  scheduleUpdate();
+}
+
+start();

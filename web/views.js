@@ -1,0 +1,251 @@
+// The corner in front, side and top views, drawn from the hard points alone (no kinematics
+// here: the server does all of that), with points that can be dragged in a view's plane.
+"use strict";
+
+// Where a design-file path points: "hardpoints.upper_outer" or "actuation.rocker.axis[0]".
+function pathTokens(path) {
+  const tokens = [];
+  for (const part of path.split(".")) {
+    const m = part.match(/^([^\[]+)((?:\[\d+\])*)$/);
+    if (!m) return null;
+    tokens.push(m[1]);
+    for (const idx of m[2].matchAll(/\[(\d+)\]/g)) tokens.push(Number(idx[1]));
+  }
+  return tokens;
+}
+
+function getPath(obj, path) {
+  let v = obj;
+  for (const t of pathTokens(path) || []) {
+    if (v === null || typeof v !== "object" || !(t in v)) return undefined;
+    v = v[t];
+  }
+  return v;
+}
+
+function setPath(obj, path, value) {
+  const tokens = pathTokens(path);
+  let v = obj;
+  for (let i = 0; i < tokens.length - 1; ++i) v = v[tokens[i]];
+  v[tokens[tokens.length - 1]] = value;
+}
+
+// The vehicle's directions as indices of a design file's [x, y, z] (SPEC §1): slasim is X left,
+// Y up, Z forward; ISO 8855 is X forward, Y left, Z up.
+function frameAxes(frame) {
+  return frame === "iso8855" ? { lateral: 1, vertical: 2, forward: 0 } : { lateral: 0, vertical: 1, forward: 2 };
+}
+
+const AXIS_NAMES = ["x", "y", "z"];
+
+// The three views: which file axis runs across (h) and up (v) the picture, and which way.
+// Front: seen from ahead, the vehicle's left on the right; side: seen from the left, forward to
+// the left; top: from above, forward up.
+function viewSpecs(frame) {
+  const a = frameAxes(frame);
+  return [
+    { id: "front", title: "front view", h: a.lateral, hs: 1, v: a.vertical, vs: 1, hWord: "left", vWord: "up" },
+    { id: "side", title: "side view (from the left)", h: a.forward, hs: -1, v: a.vertical, vs: 1, hWord: "forward", vWord: "up" },
+    { id: "top", title: "top view", h: a.lateral, hs: 1, v: a.forward, vs: 1, hWord: "left", vWord: "forward" },
+  ];
+}
+
+// The links drawn between points (by their design-file fields), and how.
+const LINKS = [
+  ["hardpoints.upper_front_inner", "hardpoints.upper_outer", "arm"],
+  ["hardpoints.upper_rear_inner", "hardpoints.upper_outer", "arm"],
+  ["hardpoints.lower_front_inner", "hardpoints.lower_outer", "arm"],
+  ["hardpoints.lower_rear_inner", "hardpoints.lower_outer", "arm"],
+  ["hardpoints.upper_outer", "hardpoints.lower_outer", "upright"],
+  ["hardpoints.upper_outer", "hardpoints.tie_rod_outer", "upright"],
+  ["hardpoints.lower_outer", "hardpoints.tie_rod_outer", "upright"],
+  ["hardpoints.tie_rod_inner", "hardpoints.tie_rod_outer", "tierod"],
+  ["hardpoints.wheel_center", "hardpoints.contact_patch", "wheel"],
+  ["hardpoints.wheel_center", "hardpoints.spindle", "wheel"],
+  ["actuation.rod.outer", "actuation.rod.inner", "rod"],
+  ["actuation.rocker.axis[0]", "actuation.rocker.axis[1]", "axis"],
+  ["actuation.rod.inner", "actuation.spring.rocker", "rocker"],
+  ["actuation.rod.inner", "actuation.anti_roll_bar.rocker", "rocker"],
+  ["actuation.spring.rocker", "actuation.spring.chassis", "spring"],
+  ["actuation.spring.outer", "actuation.spring.chassis", "spring"],
+  ["actuation.anti_roll_bar.rocker", "actuation.anti_roll_bar.arm_end", "rod"],
+  ["actuation.anti_roll_bar.axis[0]", "actuation.anti_roll_bar.axis[1]", "axis"],
+];
+
+const SVG_NS = "http://www.w3.org/2000/svg";
+
+function svgEl(name, attrs, parent) {
+  const el = document.createElementNS(SVG_NS, name);
+  for (const [k, v] of Object.entries(attrs || {})) el.setAttribute(k, v);
+  if (parent) parent.appendChild(el);
+  return el;
+}
+
+// One view: an SVG of the current design's points and links over the reference's in grey.
+class CornerView {
+  constructor(container, spec, owner) {
+    this.spec = spec;
+    this.owner = owner;
+    this.width = 340;
+    this.height = 260;
+    this.svg = svgEl("svg", {
+      class: "corner-view", id: "view-" + spec.id, viewBox: `0 0 ${this.width} ${this.height}`,
+      width: this.width, height: this.height, role: "img", "aria-label": spec.title,
+    });
+    container.appendChild(this.svg);
+    this.bounds = null;
+  }
+
+  // The data-to-pixel mapping, one unit as long across as up (set from the reference design so
+  // that the picture holds still while a point is dragged).
+  fit(points) {
+    let hmin = Infinity, hmax = -Infinity, vmin = Infinity, vmax = -Infinity;
+    for (const p of points) {
+      const h = this.spec.hs * p[this.spec.h], v = this.spec.vs * p[this.spec.v];
+      hmin = Math.min(hmin, h); hmax = Math.max(hmax, h); vmin = Math.min(vmin, v); vmax = Math.max(vmax, v);
+    }
+    const pad = 0.18 * Math.max(hmax - hmin, vmax - vmin, 1e-9);
+    hmin -= pad; hmax += pad; vmin -= pad; vmax += pad;
+    const left = 34, top = 24, w = this.width - left - 10, h = this.height - top - 28;
+    const scale = Math.min(w / (hmax - hmin), h / (vmax - vmin));
+    const hc = 0.5 * (hmin + hmax), vc = 0.5 * (vmin + vmax);
+    this.map = { scale, cx: left + w / 2, cy: top + h / 2, hc, vc };
+  }
+
+  px(p) {
+    const m = this.map;
+    return [m.cx + (this.spec.hs * p[this.spec.h] - m.hc) * m.scale, m.cy - (this.spec.vs * p[this.spec.v] - m.vc) * m.scale];
+  }
+
+  // Moves a point by a drag of (dx, dy) pixels: only the view's two axes change (or one, locked).
+  moved(start, dx, dy, lock) {
+    const p = start.slice();
+    const s = this.map.scale;
+    if (lock !== "v") p[this.spec.h] = start[this.spec.h] + this.spec.hs * dx / s;
+    if (lock !== "h") p[this.spec.v] = start[this.spec.v] - this.spec.vs * dy / s;
+    return p;
+  }
+
+  draw(points, reference, units, marked) {
+    const svg = this.svg;
+    while (svg.firstChild) svg.removeChild(svg.firstChild);
+    svgEl("rect", { x: 0, y: 0, width: this.width, height: this.height, fill: "#ffffff" }, svg);
+    const title = svgEl("text", { x: 8, y: 16, class: "view-title" }, svg);
+    title.textContent = this.spec.title;
+    const axes = svgEl("text", { x: this.width - 8, y: this.height - 8, class: "view-axes", "text-anchor": "end" }, svg);
+    const hName = AXIS_NAMES[this.spec.h], vName = AXIS_NAMES[this.spec.v];
+    axes.textContent = `${this.spec.hs < 0 ? "−" : ""}${hName} (${this.spec.hs < 0 ? "back" : this.spec.hWord}) → · ` +
+                       `${vName} (${this.spec.vWord}) ↑ [${units}]`;
+    // The ground in the views that show height.
+    if (this.spec.id !== "top") {
+      const ground = this.px(this.groundPoint());
+      svgEl("line", { x1: 0, y1: ground[1], x2: this.width, y2: ground[1], class: "ground" }, svg);
+    }
+    const drawLinks = (pts, cls) => {
+      for (const [a, b, kind] of LINKS) {
+        if (!pts[a] || !pts[b]) continue;
+        const pa = this.px(pts[a]), pb = this.px(pts[b]);
+        svgEl("line", { x1: pa[0], y1: pa[1], x2: pb[0], y2: pb[1], class: `link ${kind} ${cls}` }, svg);
+      }
+    };
+    drawLinks(reference, "reference");
+    drawLinks(points, "current");
+    for (const [field, p] of Object.entries(points)) {
+      const [x, y] = this.px(p);
+      const c = svgEl("circle", {
+        cx: x, cy: y, r: 5, class: "point" + (marked && marked === field ? " bad" : ""),
+        "data-field": field, tabindex: -1,
+      }, svg);
+      const tip = svgEl("title", {}, c);
+      tip.textContent = `${field.replace(/^hardpoints\./, "")}: [${p.map((v) => v.toFixed(3)).join(", ")}] ${units}`;
+      c.addEventListener("pointerdown", (ev) => this.owner.beginDrag(this, field, ev));
+    }
+  }
+
+  groundPoint() {
+    const p = [0, 0, 0];
+    return p;  // the ground is height 0 in both frames
+  }
+}
+
+// The three views of one design, and the drags on them.
+class CornerViews {
+  // callbacks: onDragStart(), onDrag(field, point), onDragEnd(changed)
+  constructor(container, callbacks) {
+    this.container = container;
+    this.callbacks = callbacks;
+    this.views = [];
+    this.lock = "free";  // free | h | v: the toggle; Shift locks to the larger motion
+    this.drag = null;
+    window.addEventListener("pointermove", (ev) => this.moveDrag(ev));
+    window.addEventListener("pointerup", (ev) => this.endDrag(ev));
+    window.addEventListener("pointercancel", (ev) => this.endDrag(ev));
+  }
+
+  setFrame(frame) {
+    if (this.frame === frame) return;
+    this.frame = frame;
+    this.container.querySelectorAll("svg.corner-view").forEach((el) => el.remove());
+    this.views = viewSpecs(frame).map((spec) => new CornerView(this.container, spec, this));
+  }
+
+  // Points by field: {"hardpoints.upper_outer": [x, y, z], ...}.
+  static pointsOf(design, fields) {
+    const out = {};
+    for (const f of fields) {
+      const p = getPath(design, f);
+      if (Array.isArray(p) && p.length === 3 && p.every((v) => typeof v === "number" && isFinite(v))) out[f] = p;
+    }
+    return out;
+  }
+
+  render(design, reference, fields, marked) {
+    this.setFrame(design.frame || "slasim");
+    const points = CornerViews.pointsOf(design, fields);
+    const ref = CornerViews.pointsOf(reference, fields);
+    this.lastArgs = [design, reference, fields, marked];
+    for (const v of this.views) {
+      if (!v.map) v.fit(Object.values(ref).concat(Object.values(points)));
+      v.draw(points, ref, design.units || "in", marked);
+    }
+  }
+
+  // Refit every view to the points (after an undo or an accepted optimization moved them far).
+  refit() {
+    for (const v of this.views) v.map = null;
+  }
+
+  beginDrag(view, field, ev) {
+    ev.preventDefault();
+    const design = this.lastArgs[0];
+    const start = getPath(design, field).slice();
+    this.drag = { view, field, start, x0: ev.clientX, y0: ev.clientY, moved: false, id: ev.pointerId };
+    view.svg.classList.add("dragging");
+    this.callbacks.onDragStart(field);
+  }
+
+  moveDrag(ev) {
+    const d = this.drag;
+    if (!d || ev.pointerId !== d.id) return;
+    const dx = ev.clientX - d.x0, dy = ev.clientY - d.y0;
+    // The view may be drawn scaled (CSS): convert screen pixels to the SVG's own.
+    const rect = d.view.svg.getBoundingClientRect();
+    const k = d.view.width / rect.width;
+    let lock = this.lock === "free" ? null : this.lock;
+    if (ev.shiftKey) lock = Math.abs(dx) >= Math.abs(dy) ? "h" : "v";
+    const p = d.view.moved(d.start, dx * k, dy * k, lock);
+    d.moved = true;
+    this.callbacks.onDrag(d.field, p.map((v) => Math.round(v * 1e4) / 1e4));
+  }
+
+  endDrag(ev) {
+    const d = this.drag;
+    if (!d || ev.pointerId !== d.id) return;
+    this.drag = null;
+    d.view.svg.classList.remove("dragging");
+    this.callbacks.onDragEnd(d.moved);
+  }
+}
+
+window.CornerViews = CornerViews;
+window.designPath = { get: getPath, set: setPath, tokens: pathTokens };
