@@ -99,7 +99,15 @@ void serve(Api& api, const ServeOptions& options, const std::function<void(const
     if (!policy.hostAllowed(host)) why = "this server does not answer to Host \"" + host + "\"";
     else if (!policy.originAllowed(req.get_header_value("Origin"), has_origin))
       why = "requests from \"" + req.get_header_value("Origin") + "\" are not allowed";
-    if (why.empty()) return httplib::Server::HandlerResponse::Unhandled;
+    if (why.empty()) {
+      // Every body is JSON, whatever its Content-Type says. The library would cap a form-encoded
+      // body (curl --data's default type) at 8 kB and parse it as a form; the body is read only
+      // after this handler, so forgetting the type here lets the 1 MB limit apply. The request
+      // is not const where the library made it; only its view here is.
+      if (req.get_header_value("Content-Type").rfind("application/x-www-form-urlencoded", 0) == 0)
+        const_cast<httplib::Request&>(req).headers.erase("Content-Type");
+      return httplib::Server::HandlerResponse::Unhandled;
+    }
     send(res, Reply{403, errorBody(why, has_origin && policy.hostAllowed(host) ? "Origin" : "Host")});
     res.set_header("Connection", "close");  // its body, if any, is never read
     return httplib::Server::HandlerResponse::Handled;
