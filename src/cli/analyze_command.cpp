@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/design_loading.hpp"
+#include "cli/motion_limits.hpp"
 #include "cli/summary_printer.hpp"
 #include "io/analysis_writer.hpp"
 #include "io/design_reader.hpp"
@@ -30,34 +31,11 @@ struct AnalyzeArgs {
   bool strict = false;
 };
 
-// The field to blame for a sweep that binds: the spring linkage's part when it is the one that
-// binds, else the range asked for.
-std::string blamedField(const Sweep& sweep, const Design& design, const std::string& range) {
-  for (const auto* limit : {&sweep.low_limit, &sweep.high_limit}) {
-    if (!*limit) continue;
-    switch ((*limit)->reach) {
-      case Reach::RodCannotReach: return "actuation.rod.inner";
-      case Reach::DropLinkCannotReach: return "actuation.anti_roll_bar.arm_end";
-      case Reach::SpringOverCentre:
-        return design.layout.actuation.kind == ActuationKind::Rocker ? "actuation.spring.rocker" : "actuation.spring.outer";
-      default: break;
-    }
-  }
-  return range;
-}
-
 // Every motion must reach its whole range: a binding linkage is bad input, named by where.
 void requireComplete(const AnalyzeArgs& o, const CLI::App& sub, const Design& design, const Analysis& a) {
-  if (!a.heave.complete()) {
-    const bool at_rack = a.heave.sweep.positions.empty();
-    const std::string range = at_rack ? "--rack" : sub.count("--travel") ? "--travel" : "analysis.travel";
-    throw io::InputError(o.design, blamedField(a.heave.sweep, design, range), describeSweepLimits(a.heave.sweep, design.units));
-  }
-  if (a.roll && !a.roll->complete())
-    throw io::InputError(o.design, blamedField(a.roll->sweep, design, "analysis.roll"), describeSweepLimits(a.roll->sweep, design.units));
-  if (a.steer && !a.steer->complete())
-    throw io::InputError(o.design, blamedField(a.steer->sweep, design, "steering.rack_travel"),
-                         describeSweepLimits(a.steer->sweep, design.units));
+  const bool at_rack = a.heave.sweep.positions.empty();
+  const std::string range = at_rack ? "--rack" : sub.count("--travel") ? "--travel" : "analysis.travel";
+  if (const auto limit = firstMotionLimit(design, a, range)) throw io::InputError(o.design, limit->field, limit->problem);
 }
 
 int runAnalyze(const AnalyzeArgs& o, const CLI::App& sub) {
