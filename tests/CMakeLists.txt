@@ -43,3 +43,18 @@ add_test(NAME cli.studies
          COMMAND ${CMAKE_COMMAND} -DSLASIM=${SLASIM_EXE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_studies -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_studies.cmake)
 add_test(NAME cli.output_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_output_paths.sh ${SLASIM_EXE} ${PROJECT_SOURCE_DIR})
+
+# slasim serve: the HTTP API end to end (python3's standard library), and the page in headless
+# Chromium driven by puppeteer-core (npm, from tests/browser/package-lock.json). The browser test
+# runs alone: it measures the page's latency.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME serve.api
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/serve_api_test.py ${SLASIM_EXE} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/serve_api)
+set_tests_properties(serve.api PROPERTIES TIMEOUT 120)
+add_test(NAME browser.npm_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh install)
+set_tests_properties(browser.npm_install PROPERTIES FIXTURES_SETUP browser_deps TIMEOUT 300)
+add_test(NAME browser.serve
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh test ${SLASIM_EXE} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/browser ${CMAKE_CURRENT_BINARY_DIR}/browser/serve.png)
+set_tests_properties(browser.serve PROPERTIES FIXTURES_REQUIRED browser_deps TIMEOUT 90 RUN_SERIAL TRUE)

@@ -72,14 +72,18 @@ async function sendUpdate() {
     if (r.ok) {
       showPlots(r.payload);
       clearError();
-      // Every plot is in the document now; the next frame paints it.
-      requestAnimationFrame(() => {
+      const swappedAt = performance.now();
+      // Every plot is in the document now; the next frame lays it out and paints it, and a task
+      // queued from that frame's callback runs once the paint is done.
+      requestAnimationFrame(() => setTimeout(() => {
         const paintedAt = performance.now();
         const sample = {
           edit_to_redraw_ms: paintedAt - editAt,
+          wait_ms: sentAt - editAt,
           roundtrip_ms: receivedAt - sentAt,
           server_ms: serverTotal(r.headers),
-          render_ms: paintedAt - receivedAt,
+          swap_ms: swappedAt - receivedAt,
+          paint_ms: paintedAt - swappedAt,
         };
         timing.last = sample;
         timing.samples.push(sample);
@@ -87,7 +91,7 @@ async function sendUpdate() {
         $("timing").textContent = `edit → redrawn ${sample.edit_to_redraw_ms.toFixed(0)} ms (server ${sample.server_ms.toFixed(2)} ms)`;
         updateCount += 1;
         document.body.dataset.updates = String(updateCount);
-      });
+      }, 0));
     } else {
       showError(r.payload);
       document.body.dataset.updates = String(++updateCount);
@@ -198,11 +202,17 @@ function buildHardpointTable() {
   $("frame-note").textContent = `frame ${state.design.frame || "slasim"}, ${state.design.units || "in"}`;
 }
 
+// The shown design's points (an optimization's result while it is shown), each coordinate that
+// differs from the grey reference marked.
 function fillHardpointTable() {
+  const shown = state.result ? state.result.design : state.design;
+  const reference = state.result ? state.result.start : state.reference;
   for (const input of $("hardpoints").querySelectorAll("input")) {
+    const axis = Number(input.dataset.axis);
+    const p = designPath.get(shown, input.dataset.point), r = designPath.get(reference, input.dataset.point);
+    input.classList.toggle("moved", !!(p && r && p[axis] !== r[axis]));
     if (document.activeElement === input) continue;  // do not fight the user's typing
-    const p = designPath.get(state.design, input.dataset.point);
-    input.value = p ? String(p[Number(input.dataset.axis)]) : "";
+    input.value = p ? String(p[axis]) : "";
   }
 }
 
@@ -476,7 +486,9 @@ async function startOptimize() {
     if (!s.ok) return;
     const p = s.payload.progress;
     const merit = p.best_merit === null ? "n/a" : Number(p.best_merit).toExponential(3);
-    $("progress").textContent = `${s.payload.state}: ${p.stage}, ${p.evaluations} evaluations, best merit ${merit}`;
+    const running = s.payload.state === "running";
+    $("progress").textContent = `${running ? "running: " + p.stage : s.payload.state}, ${p.evaluations} evaluations, ` +
+                                `best merit ${merit}, ${fmt(p.seconds, 2)} s`;
     if (s.payload.state === "running") return;
     clearInterval(poll);
     poll = null;
@@ -525,6 +537,7 @@ function showResult(result, start, job) {
   document.body.classList.add("showing-result");
   updateButtons();
   views.refit();
+  fillHardpointTable();
   drawViews();
   scheduleUpdate();
 }

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <future>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -172,17 +174,30 @@ void appendJsonString(std::string& out, std::string_view s) {
   out += '"';
 }
 
-// The plots as the JSON array [{"id", "title", "svg"}, ...], one per line.
+// The plots as the JSON array [{"id", "title", "svg"}, ...], one per line. Drawing is most of
+// the server's time for a page update, and each plot is drawn on its own: every other one is
+// drawn on a second thread, so a two-core machine answers in about half the time.
 std::string plotsJson(const std::vector<report::Plot>& plots) {
+  std::vector<std::string> svgs(plots.size());
+  auto draw = [&](std::size_t first) {
+    for (std::size_t i = first; i < plots.size(); i += 2) svgs[i] = report::renderSvg(plots[i]);
+  };
+  std::future<void> odd;
+  try {
+    odd = std::async(std::launch::async, draw, 1);
+  } catch (const std::system_error&) {  // no thread to be had: draw them all here
+    draw(1);
+  }
+  draw(0);
+  if (odd.valid()) odd.get();
   std::string out = "[\n";
   for (std::size_t i = 0; i < plots.size(); ++i) {
-    const report::Plot& p = plots[i];
     out += "    {\"id\": ";
-    appendJsonString(out, p.id);
+    appendJsonString(out, plots[i].id);
     out += ", \"title\": ";
-    appendJsonString(out, p.title);
+    appendJsonString(out, plots[i].title);
     out += ", \"svg\": ";
-    appendJsonString(out, report::renderSvg(p));
+    appendJsonString(out, svgs[i]);
     out += i + 1 < plots.size() ? "},\n" : "}\n";
   }
   return out + "  ]";

@@ -102,10 +102,14 @@ void serve(Api& api, const ServeOptions& options, const std::function<void(const
     if (why.empty()) {
       // Every body is JSON, whatever its Content-Type says. The library would cap a form-encoded
       // body (curl --data's default type) at 8 kB and parse it as a form; the body is read only
-      // after this handler, so forgetting the type here lets the 1 MB limit apply. The request
-      // is not const where the library made it; only its view here is.
-      if (req.get_header_value("Content-Type").rfind("application/x-www-form-urlencoded", 0) == 0)
-        const_cast<httplib::Request&>(req).headers.erase("Content-Type");
+      // after this handler, so forgetting the type here lets the 1 MB limit apply. (The request
+      // is not const where the library made it; only its view here is.)
+      httplib::Request& request = const_cast<httplib::Request&>(req);
+      if (req.get_header_value("Content-Type").rfind("application/x-www-form-urlencoded", 0) == 0) request.headers.erase("Content-Type");
+      // Replies are never compressed: the library picks brotli at its slowest setting whenever a
+      // browser accepts it, which took 100+ ms for the 120 kB of plots that the loopback carries
+      // in well under one.
+      request.headers.erase("Accept-Encoding");
       return httplib::Server::HandlerResponse::Unhandled;
     }
     send(res, Reply{403, errorBody(why, has_origin && policy.hostAllowed(host) ? "Origin" : "Host")});

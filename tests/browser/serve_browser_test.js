@@ -1,0 +1,360 @@
+// slasim serve in a real browser: the system Chromium, headless, driven by puppeteer-core.
+//
+// Usage: node serve_browser_test.js SLASIM SOURCE_DIR WORK_DIR [SCREENSHOT.png]
+//
+// Opens the page on a copy of the baseline and does what a designer would: edits upper_outer.y
+// in the table (the camber gain and the camber curve must become what `slasim analyze` gives
+// for the same design), drags a point in the front view (the plots follow), shows an error in
+// place and undoes it, loads targets/fsae_improved.json through the file input and optimizes
+// (5/5 met, accepted), downloads the design and re-analyses it with the CLI (same numbers),
+// ranks coordinates and scans one. Measures edit -> every plot redrawn in the browser and the
+// server's part (its Server-Timing header), prints them, and fails only far above the goals
+// (50 ms and 2 ms: the CI machine is shared). Takes a screenshot of the page.
+"use strict";
+
+const { spawn, execFileSync } = require("child_process");
+const fs = require("fs");
+const os = require("os");
+const path = require("path");
+
+const [SLASIM, SOURCE, WORK, SCREENSHOT] = process.argv.slice(2);
+const CHROMIUM = "/usr/bin/chromium";
+// Goals, and how far above them a shared CI machine may go before this test fails.
+const GOAL_REDRAW_MS = 50, GOAL_SERVER_MS = 2, MARGIN = 3;
+
+let passed = 0, failed = 0;
+function check(name, ok, detail) {
+  if (ok) passed += 1;
+  else {
+    failed += 1;
+    console.log(`FAIL ${name}: ${detail === undefined ? "" : typeof detail === "string" ? detail : JSON.stringify(detail)}`);
+  }
+}
+
+function fatal(message) {
+  console.log(`FAIL ${message}`);
+  console.log("0 passed, 1 failed");
+  process.exit(1);
+}
+
+if (!fs.existsSync(CHROMIUM)) fatal(`${CHROMIUM} is missing: install it with scripts/install-deps.sh (Debian package chromium)`);
+let puppeteer;
+try {
+  puppeteer = require("puppeteer-core");
+} catch (e) {
+  fatal("puppeteer-core is not installed in tests/browser: run npm install --no-audit --no-fund there (the browser.npm_install test does)");
+}
+
+const children = [];
+process.on("exit", () => { for (const c of children) if (c.exitCode === null) c.kill("SIGKILL"); });
+
+function startServer(args) {
+  return new Promise((resolve, reject) => {
+    const proc = spawn(SLASIM, ["serve", ...args, "--port", "0"], { stdio: ["ignore", "pipe", "pipe"] });
+    children.push(proc);
+    let out = "", err = "";
+    const timer = setTimeout(() => reject(new Error("slasim serve printed no URL within 10 s: " + err)), 10000);
+    proc.stderr.on("data", (d) => { err += d; });
+    proc.stdout.on("data", (d) => {
+      out += d;
+      const m = out.match(/^slasim serve: (http:\/\/\S+)\n/);
+      if (m) { clearTimeout(timer); resolve({ proc, url: m[1] }); }
+    });
+    proc.on("exit", (code) => reject(new Error(`slasim serve exited (${code}): ${err}`)));
+  });
+}
+
+function analyzeWithCli(designPath) {
+  const out = designPath.replace(/\.json$/, ".analysis.json");
+  execFileSync(SLASIM, ["analyze", designPath, "--json", out], { stdio: "pipe" });
+  return JSON.parse(fs.readFileSync(out, "utf8"));
+}
+
+function median(xs) {
+  const s = xs.slice().sort((a, b) => a - b);
+  return s.length ? s[Math.floor(s.length / 2)] : NaN;
+}
+
+// The page's count of finished updates; waits until it passes `n`.
+async function waitUpdates(page, n, timeout = 10000) {
+  await page.waitForFunction((k) => Number(document.body.dataset.updates || 0) > k, { timeout }, n);
+}
+const updates = (page) => page.evaluate(() => Number(document.body.dataset.updates || 0));
+// Waits until no update has finished for `quiet` ms (a drag's last request has come back).
+async function settle(page, quiet = 300) {
+  let last = await updates(page);
+  for (let i = 0; i < 100; ++i) {
+    await new Promise((r) => setTimeout(r, quiet));
+    const now = await updates(page);
+    if (now === last) return;
+    last = now;
+  }
+}
+
+// A plot's curve in data units, read back from the SVG: the renderer writes its axes on the
+// <svg> (data-x-min ... data-height) and the path in pixels to 0.01.
+async function curve(page, plotId, series) {
+  return page.evaluate((id, name) => {
+    const svg = document.querySelector(`#fig-${id} svg`);
+    if (!svg) return null;
+    const a = (k) => Number(svg.getAttribute("data-" + k));
+    const [x0, x1, y0, y1, left, top, w, h] = ["x-min", "x-max", "y-min", "y-max", "left", "top", "width", "height"].map(a);
+    const p = svg.querySelector(`path.series[data-series="${name}"]`);
+    if (!p) return null;
+    const nums = p.getAttribute("d").match(/-?[0-9.]+/g).map(Number);
+    const pts = [];
+    for (let i = 0; i + 1 < nums.length; i += 2)
+      pts.push([x0 + (nums[i] - left) / w * (x1 - x0), y0 + (top + h - nums[i + 1]) / h * (y1 - y0)]);
+    return { pts, dx: (x1 - x0) / w, dy: (y1 - y0) / h };
+  }, plotId, series);
+}
+
+const summaryValue = (page, name) =>
+  page.$eval(`#summary tr[data-name="${name}"] td.value`, (td) => Number(td.dataset.value));
+
+async function setInput(page, selector, value) {
+  const input = await page.$(selector);
+  await input.click({ clickCount: 3 });
+  await input.type(String(value));
+  await page.keyboard.press("Tab");
+}
+
+async function run() {
+  fs.mkdirSync(WORK, { recursive: true });
+  const designPath = path.join(WORK, "design.json");
+  fs.copyFileSync(path.join(SOURCE, "examples", "fsae_baseline.json"), designPath);
+  const baseline = JSON.parse(fs.readFileSync(designPath, "utf8"));
+  const { proc: server, url } = await startServer([designPath]);
+
+  const profile = fs.mkdtempSync(path.join(os.tmpdir(), "slasim-chromium-"));
+  const browser = await puppeteer.launch({
+    executablePath: CHROMIUM,
+    ignoreDefaultArgs: true,
+    args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
+           "--disable-component-update", "--disable-sync", `--user-data-dir=${profile}`, "--window-size=1860,1180", "about:blank"],
+    defaultViewport: { width: 1860, height: 1180 },
+    protocolTimeout: 30000,
+  });
+  try {
+    const page = await browser.newPage();
+    const errors = [];
+    page.on("pageerror", (e) => errors.push(e.message));
+    // The 400s of the error step are expected (the console logs every failed fetch); any other
+    // console error or exception is not.
+    page.on("console", (m) => {
+      if (m.type() === "error" && !/status of 400 \(Bad Request\)/.test(m.text())) errors.push(m.text());
+    });
+    const downloads = path.join(WORK, "downloads");
+    fs.mkdirSync(downloads, { recursive: true });
+    const cdp = await page.createCDPSession();
+    await cdp.send("Browser.setDownloadBehavior", { behavior: "allow", downloadPath: downloads });
+
+    // --- open
+    await page.goto(url, { waitUntil: "load" });
+    await page.waitForFunction(() => document.body.dataset.ready === "1", { timeout: 10000 });
+    await waitUpdates(page, 0);
+    const plotCount = await page.$$eval("#plots figure svg", (s) => s.length);
+    check("every plot is drawn", plotCount >= 17, plotCount);
+    check("every plot has the grey reference", await page.$$eval("#plots figure", (figs) =>
+      figs.filter((f) => f.querySelector('path.series[data-series^="reference"]')).length) >= 12, "");
+    const cli0 = analyzeWithCli(designPath);
+    check("camber gain at start is analyze's", (await summaryValue(page, "camber_gain")) === cli0.summary.camber_gain,
+          [await summaryValue(page, "camber_gain"), cli0.summary.camber_gain]);
+    check("the three views", (await page.$$("svg.corner-view")).length === 3, "");
+    check("Save is on (started with a file)", await page.$eval("#save", (b) => !b.disabled), "");
+
+    // --- edit upper_outer.y in the table: the same numbers as `slasim analyze`
+    const y = baseline.hardpoints.upper_outer[1] + 0.5;
+    const edited = JSON.parse(JSON.stringify(baseline));
+    edited.hardpoints.upper_outer[1] = y;
+    const editedPath = path.join(WORK, "edited.json");
+    fs.writeFileSync(editedPath, JSON.stringify(edited, null, 2));
+    const cli1 = analyzeWithCli(editedPath);
+    let n = await updates(page);
+    await setInput(page, 'input[data-point="hardpoints.upper_outer"][data-axis="1"]', y);
+    await settle(page);
+    check("the edit was sent", (await updates(page)) > n, "");
+    const gain = await summaryValue(page, "camber_gain");
+    check("camber gain after the edit is analyze's", gain === cli1.summary.camber_gain, [gain, cli1.summary.camber_gain]);
+    check("camber gain changed", gain !== cli0.summary.camber_gain, gain);
+    const c = await curve(page, "plot-camber", "design");
+    const expected = cli1.sweep.map((p) => [p.travel, p.camber]);
+    let worst = 0;
+    if (c && c.pts.length === expected.length) {
+      for (let i = 0; i < expected.length; ++i)
+        worst = Math.max(worst, Math.abs(c.pts[i][0] - expected[i][0]) / c.dx, Math.abs(c.pts[i][1] - expected[i][1]) / c.dy);
+    }
+    check("the camber curve is analyze's (to the SVG's 0.01 px)", c && c.pts.length === expected.length && worst < 0.011,
+          c ? `${c.pts.length} points, worst ${worst.toFixed(4)} px` : "no curve");
+    const ref = await curve(page, "plot-camber", "reference");
+    const refWorst = ref ? Math.max(...cli0.sweep.map((p, i) => Math.abs(ref.pts[i][1] - p.camber) / ref.dy)) : Infinity;
+    check("the grey curve is the start design's", refWorst < 0.011, refWorst);
+
+    // --- latency: one edit at a time, from the input event to every plot painted
+    const samples = await page.evaluate(async (y0) => {
+      const input = document.querySelector('input[data-point="hardpoints.upper_outer"][data-axis="1"]');
+      const out = [];
+      for (let i = 0; i < 25; ++i) {
+        const count = window.slasimTiming.samples.length;
+        input.value = String(y0 + 0.01 * (i % 5));
+        input.dispatchEvent(new Event("input", { bubbles: true }));
+        const t0 = performance.now();
+        while (window.slasimTiming.samples.length === count && performance.now() - t0 < 5000) await new Promise((r) => setTimeout(r, 1));
+        out.push(window.slasimTiming.last);
+      }
+      input.dispatchEvent(new Event("change", { bubbles: true }));
+      return out;
+    }, y);
+    const redraw = samples.map((s) => s.edit_to_redraw_ms), serverMs = samples.map((s) => s.server_ms);
+    const part = (k) => median(samples.map((s) => s[k])).toFixed(1);
+    console.log(`edit -> every plot redrawn: median ${median(redraw).toFixed(1)} ms, max ${Math.max(...redraw).toFixed(1)} ms ` +
+                `(${samples.length} edits; medians: to the next frame ${part("wait_ms")}, request ${part("roundtrip_ms")}, ` +
+                `swap ${part("swap_ms")}, layout and paint ${part("paint_ms")} ms)`);
+    console.log(`server's part (Server-Timing total): median ${median(serverMs).toFixed(2)} ms, ` +
+                `min ${Math.min(...serverMs).toFixed(2)} ms, max ${Math.max(...serverMs).toFixed(2)} ms`);
+    check(`edit -> redraw within ${MARGIN} x ${GOAL_REDRAW_MS} ms`, median(redraw) <= MARGIN * GOAL_REDRAW_MS, median(redraw));
+    check(`server's part within ${MARGIN} x ${GOAL_SERVER_MS} ms`, median(serverMs) <= MARGIN * GOAL_SERVER_MS, median(serverMs));
+
+    // --- drag a point in the front view
+    await settle(page);
+    const before = await curve(page, "plot-camber", "design");
+    const tableBefore = await page.$eval('input[data-point="hardpoints.upper_outer"][data-axis="1"]', (i) => Number(i.value));
+    const dot = await page.$('#view-front circle[data-field="hardpoints.upper_outer"]');
+    const box = await dot.boundingBox();
+    n = await updates(page);
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    for (let i = 1; i <= 12; ++i) await page.mouse.move(box.x + box.width / 2 + i, box.y + box.height / 2 - 2 * i);
+    await page.mouse.up();
+    await settle(page);
+    const dragged = await updates(page) - n;
+    const after = await curve(page, "plot-camber", "design");
+    const tableAfter = await page.$eval('input[data-point="hardpoints.upper_outer"][data-axis="1"]', (i) => Number(i.value));
+    check("the drag moved the point up", tableAfter > tableBefore + 0.1, [tableBefore, tableAfter]);
+    check("the plots followed the drag", JSON.stringify(before.pts) !== JSON.stringify(after.pts) && dragged >= 2, dragged);
+    const draggedDesign = JSON.parse(JSON.stringify(baseline));
+    draggedDesign.hardpoints.upper_outer = await page.$$eval('input[data-point="hardpoints.upper_outer"]', (is) => is.map((i) => Number(i.value)));
+    const draggedPath = path.join(WORK, "dragged.json");
+    fs.writeFileSync(draggedPath, JSON.stringify(draggedDesign));
+    check("after the drag the gain is analyze's", (await summaryValue(page, "camber_gain")) === analyzeWithCli(draggedPath).summary.camber_gain, "");
+    // Shift locks the drag to one axis of the view.
+    const box2 = await (await page.$('#view-front circle[data-field="hardpoints.tie_rod_inner"]')).boundingBox();
+    const tri0 = await page.$$eval('input[data-point="hardpoints.tie_rod_inner"]', (is) => is.map((i) => Number(i.value)));
+    await page.keyboard.down("Shift");
+    await page.mouse.move(box2.x + box2.width / 2, box2.y + box2.height / 2);
+    await page.mouse.down();
+    for (let i = 1; i <= 6; ++i) await page.mouse.move(box2.x + box2.width / 2 + 3 * i, box2.y + box2.height / 2 + i);
+    await page.mouse.up();
+    await page.keyboard.up("Shift");
+    await settle(page);
+    const tri1 = await page.$$eval('input[data-point="hardpoints.tie_rod_inner"]', (is) => is.map((i) => Number(i.value)));
+    check("Shift: only one axis moves", tri1[0] !== tri0[0] && tri1[1] === tri0[1] && tri1[2] === tri0[2], [tri0, tri1]);
+
+    // --- an error, in place, without losing the edit; then undo
+    const figures = await page.$$eval("#plots figure", (f) => f.length);
+    n = await updates(page);
+    await setInput(page, 'input[data-setting="analysis.travel"]', 40);
+    await waitUpdates(page, n);
+    await settle(page);
+    const err = await page.$eval("#error", (e) => (e.hidden ? "" : e.textContent));
+    check("a binding travel is named in place", err.startsWith("analysis.travel:") && err.includes("binds"), err);
+    check("the travel field is marked", await page.$eval('label[data-field="analysis.travel"]', (l) => l.classList.contains("bad")), "");
+    check("the last good plots stay", (await page.$$eval("#plots figure", (f) => f.length)) === figures &&
+          (await page.$eval("#plots", (p) => p.classList.contains("stale"))), "");
+    check("the edit stays in its field", (await page.$eval('input[data-setting="analysis.travel"]', (i) => i.value)) === "40", "");
+    await page.click("#design-name");  // leave the field: Ctrl+Z is the page's
+    n = await updates(page);
+    await page.keyboard.down("Control");
+    await page.keyboard.press("z");
+    await page.keyboard.up("Control");
+    await waitUpdates(page, n);
+    await settle(page);
+    check("Ctrl+Z undoes it", (await page.$eval("#error", (e) => e.hidden)) &&
+          (await page.$eval('input[data-setting="analysis.travel"]', (i) => i.value)) === "4", "");
+    n = await updates(page);
+    await page.click("#redo");
+    await waitUpdates(page, n);
+    check("Redo brings it back", (await page.$eval('input[data-setting="analysis.travel"]', (i) => i.value)) === "40", "");
+    // Back to the baseline: undo everything.
+    for (let i = 0; i < 20 && !(await page.$eval("#undo", (b) => b.disabled)); ++i) await page.click("#undo");
+    await settle(page);
+    check("undo all returns to the start", (await summaryValue(page, "camber_gain")) === cli0.summary.camber_gain &&
+          (await page.$eval("#error", (e) => e.hidden)), "");
+
+    // --- optimize: targets from a file input, progress, 5/5 met, accept
+    await page.click("#targets-edit summary");
+    const fileInput = await page.$("#targets-file");
+    await fileInput.uploadFile(path.join(SOURCE, "targets", "fsae_improved.json"));
+    await page.waitForFunction(() => document.querySelectorAll("#targets tbody tr").length === 5, { timeout: 10000 });
+    await settle(page);
+    check("targets loaded: 0/5 met at the start", (await page.$eval("#targets", (t) => t.dataset.met)) === "0/5",
+          await page.$eval("#targets", (t) => t.dataset.met));
+    await page.click("#optimize");
+    await page.waitForFunction(() => /evaluations/.test(document.getElementById("progress").textContent), { timeout: 20000 });
+    await page.waitForFunction(() => !document.getElementById("result").hidden, { timeout: 30000 });
+    await settle(page);
+    const verdict = await page.$eval("#result-verdict", (p) => p.textContent);
+    check("optimize: 5/5 met", verdict.startsWith("5/5 met"), verdict);
+    check("progress was shown", /^done, [0-9]+ evaluations, best merit/.test(await page.$eval("#progress", (p) => p.textContent)),
+          await page.$eval("#progress", (p) => p.textContent));
+    check("the result's plots are over the start", (await page.$eval("#targets", (t) => t.dataset.met)) === "5/5", "");
+    if (SCREENSHOT) {
+      await page.evaluate(() => window.scrollTo(0, 0));
+      await page.screenshot({ path: SCREENSHOT });
+    }
+    n = await updates(page);
+    await page.click("#accept");
+    await waitUpdates(page, n);
+    await settle(page);
+    check("accepted: the design meets 5/5", (await page.$eval("#targets", (t) => t.dataset.met)) === "5/5", "");
+
+    // --- download the design and re-analyse it with the CLI: the same numbers
+    await page.click("#download-design");
+    let file = null;
+    for (let i = 0; i < 100 && !file; ++i) {
+      await new Promise((r) => setTimeout(r, 100));
+      file = fs.readdirSync(downloads).find((f) => f.endsWith(".json"));
+    }
+    check("the design downloads", !!file, fs.readdirSync(downloads));
+    if (file) {
+      const downloaded = path.join(WORK, "downloaded.json");
+      fs.copyFileSync(path.join(downloads, file), downloaded);
+      const again = analyzeWithCli(downloaded);
+      const rows = await page.$$eval("#summary tbody tr", (trs) => trs.map((tr) => [tr.dataset.name, tr.querySelector("td.value").dataset.value]));
+      let same = rows.length > 10;
+      for (const [name, value] of rows) {
+        const cliValue = again.summary[name];
+        if (!(value === "" ? cliValue === null : Number(value) === cliValue)) { same = false; console.log(`  ${name}: page ${value}, CLI ${cliValue}`); }
+      }
+      check("the downloaded design re-analyses to the page's numbers", same, rows.length);
+    }
+
+    // --- sensitivity and a scan
+    await page.click("#sens-run");
+    await page.waitForFunction(() => document.querySelectorAll("#sens-list li[data-coordinate]").length === 10, { timeout: 10000 });
+    check("sensitivity ranks 10 coordinates", true);
+    await page.click("#scan-run");
+    await page.waitForFunction(() => document.querySelectorAll("#scan-table tr").length === 12, { timeout: 10000 });
+    check("scan: 11 rows", true);
+
+    // --- save writes the start file
+    await page.click("#save");
+    await page.waitForFunction(() => /saved to/.test(document.getElementById("status-text").textContent), { timeout: 10000 });
+    const saved = JSON.parse(fs.readFileSync(designPath, "utf8"));
+    check("Save wrote the optimized design back", saved.hardpoints.upper_outer[1] !== baseline.hardpoints.upper_outer[1], saved.hardpoints);
+
+    check("no error in the page's console", errors.length === 0, errors);
+    check("the server still runs", server.exitCode === null, server.exitCode);
+  } finally {
+    await browser.close();
+    fs.rmSync(profile, { recursive: true, force: true });
+    server.kill("SIGTERM");
+  }
+}
+
+const guard = setTimeout(() => fatal("the browser test took longer than 55 s"), 55000);
+run().catch((e) => { failed += 1; console.log("FAIL " + (e.stack || e)); }).finally(() => {
+  clearTimeout(guard);
+  console.log(`${passed} passed, ${failed} failed`);
+  process.exit(failed ? 1 : 0);
+});

@@ -1,0 +1,391 @@
+#!/usr/bin/env python3
+"""slasim serve, end to end over HTTP (python3 standard library only).
+
+Usage: serve_api_test.py SLASIM SOURCE_DIR WORK_DIR
+
+Starts `slasim serve --port 0` on a copy of the baseline, reads the URL it prints, and checks
+every endpoint against the command line (the same bytes as `analyze --json`, `sensitivity
+--json`, `analyze --csv`), then bad input of every kind: malformed JSON (line and column),
+bad designs and targets (the field named), oversize bodies (413), foreign Origin and Host (403),
+raw garbage on the socket. Ends by checking that the server still answers, then stops it with
+SIGTERM and expects a clean exit. The server is killed on any failure too.
+"""
+import http.client
+import json
+import os
+import select
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+import urllib.parse
+
+SLASIM, SOURCE, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
+EXAMPLES = os.path.join(SOURCE, "examples")
+TARGETS = os.path.join(SOURCE, "targets", "fsae_improved.json")
+
+passed, failed = 0, 0
+servers = []
+
+
+def check(name, condition, detail=""):
+    global passed, failed
+    if condition:
+        passed += 1
+    else:
+        failed += 1
+        print(f"FAIL {name}: {detail}", flush=True)
+
+
+def start_server(*args):
+    """Starts slasim serve with --port 0 and returns (process, host, port) once it prints its URL."""
+    proc = subprocess.Popen([SLASIM, "serve", *args, "--port", "0"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    servers.append(proc)
+    ready, _, _ = select.select([proc.stdout], [], [], 10)
+    if not ready:
+        raise RuntimeError("slasim serve printed no URL within 10 s")
+    line = proc.stdout.readline().decode()
+    if not line.startswith("slasim serve: http://"):
+        raise RuntimeError(f"unexpected first line {line!r}; stderr: {proc.stderr.read1().decode()}")
+    url = urllib.parse.urlparse(line.split(": ", 1)[1].strip())
+    return proc, url.hostname, url.port
+
+
+def request(port, method, path, body=None, headers=None, host=None):
+    """One request on a fresh connection: (status, headers, body bytes)."""
+    conn = http.client.HTTPConnection("127.0.0.1", port, timeout=30)
+    try:
+        h = dict(headers or {})
+        if host is not None:
+            conn.putrequest(method, path, skip_host=True)
+            conn.putheader("Host", host)
+            data = body if isinstance(body, (bytes, type(None))) else json.dumps(body).encode()
+            for k, v in h.items():
+                conn.putheader(k, v)
+            conn.putheader("Content-Length", str(len(data or b"")))
+            conn.endheaders(data)
+        else:
+            data = body if isinstance(body, (bytes, type(None))) else json.dumps(body).encode()
+            conn.request(method, path, body=data, headers=h)
+        r = conn.getresponse()
+        return r.status, {k.lower(): v for k, v in r.getheaders()}, r.read()
+    finally:
+        conn.close()
+
+
+def as_json(b):
+    try:
+        return json.loads(b)
+    except ValueError:
+        return None
+
+
+def cli(*args):
+    return subprocess.run([SLASIM, *args], capture_output=True, timeout=60)
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def error_of(status, body):
+    j = as_json(body)
+    return j if isinstance(j, dict) and "error" in j and "field" in j else None
+
+
+def run():
+    os.makedirs(WORK, exist_ok=True)
+    design_path = os.path.join(WORK, "design.json")
+    shutil.copyfile(os.path.join(EXAMPLES, "fsae_baseline.json"), design_path)
+    baseline = load(design_path)
+    targets = load(TARGETS)
+    proc, host, port = start_server(design_path)
+    check("binds to 127.0.0.1 by default", host == "127.0.0.1", host)
+
+    # --- the page and its files
+    s, h, b = request(port, "GET", "/")
+    check("GET / is the page", s == 200 and h.get("content-type", "").startswith("text/html") and b"app.js" in b, s)
+    check("GET / has a content security policy", "default-src 'self'" in h.get("content-security-policy", ""), h)
+    for asset in ["/app.js", "/views.js", "/style.css"]:
+        s, h, b = request(port, "GET", asset)
+        check(f"GET {asset}", s == 200 and len(b) > 100, s)
+    for bad in ["/nope.js", "/web/index.html", "/../CMakeLists.txt", "/%2e%2e/CMakeLists.txt", "/api/nothing"]:
+        s, h, b = request(port, "GET", bad)
+        check(f"GET {bad} is 404 JSON", s == 404 and error_of(s, b) is not None, (s, b[:200]))
+
+    # --- session
+    s, h, b = request(port, "GET", "/api/session")
+    j = as_json(b)
+    check("session", s == 200 and j["can_save"] is True and j["file"] == "design.json", (s, b[:300]))
+    check("session design in the file's form", j["design"]["hardpoints"]["upper_outer"] == baseline["hardpoints"]["upper_outer"], j)
+
+    # --- analyze: exactly `analyze --json`, for any frame and units
+    for example in ["fsae_baseline", "fsae_baseline_iso_mm", "fsae_pushrod", "rear_inboard_drive"]:
+        path = os.path.join(EXAMPLES, example + ".json")
+        out = os.path.join(WORK, example + ".analysis.json")
+        r = cli("analyze", path, "--json", out)
+        with open(path, "rb") as f:
+            s, h, b = request(port, "POST", "/api/analyze", f.read(), {"Content-Type": "application/json"})
+        with open(out, "rb") as f:
+            expected = f.read()
+        check(f"analyze {example} equals analyze --json", r.returncode == 0 and s == 200 and b == expected, (s, b[:200]))
+    s, h, b = request(port, "POST", "/api/analyze?plots=1", baseline)
+    j = as_json(b)
+    with open(os.path.join(WORK, "fsae_baseline.analysis.json")) as f:
+        expected = json.load(f)
+    plots = j.pop("plots", None) if j else None
+    check("analyze?plots=1 keeps the analysis", j == expected, "differs")
+    check("analyze?plots=1 adds the plots", plots and all({"id", "title", "svg"} <= set(p) for p in plots)
+          and any(p["id"] == "plot-camber" for p in plots), plots and plots[0].keys())
+
+    # --- plots: the reference curves, the tables, the timing
+    s, h, b = request(port, "POST", "/api/plots", {"design": baseline, "targets": targets})
+    j = as_json(b)
+    check("plots", s == 200 and len(j["plots"]) >= 12 and len(j["targets"]) == 5, (s, b[:300]))
+    check("plots: every plot has the reference", all('data-series="reference"' in p["svg"] for p in j["plots"]
+                                                       if p["id"].startswith("plot-camber")), "no reference series")
+    check("plots: Server-Timing", "total;dur=" in h.get("server-timing", ""), h)
+    check("plots: targets judged", [t["met"] for t in j["targets"]] == [False] * 5, j["targets"])
+    summary = {r["name"]: r["value"] for r in j["summary"]}
+    check("plots: camber gain as analyze", summary["camber_gain"] == expected["summary"]["camber_gain"], summary)
+    timings = []
+    for _ in range(20):
+        s, h, b = request(port, "POST", "/api/plots", {"design": baseline, "reference": baseline})
+        timings.append(float(h["server-timing"].split("total;dur=")[1]))
+    timings.sort()
+    print(f"/api/plots server time over 20 requests: median {timings[10]:.2f} ms, min {timings[0]:.2f} ms, max {timings[-1]:.2f} ms")
+
+    # --- malformed JSON: 400 naming line and column, on every endpoint that takes a body
+    bad_json = b'{\n  "name": "x",\n  "units": \n}'
+    for path in ["/api/analyze", "/api/plots", "/api/optimize", "/api/sensitivity", "/api/scan", "/api/design-file",
+                 "/api/report", "/api/csv", "/api/save"]:
+        s, h, b = request(port, "POST", path, bad_json)
+        e = error_of(s, b)
+        check(f"malformed JSON on {path}", s == 400 and e and e.get("line") == 4 and e.get("column") == 1
+              and "line 4, column 1" in e["error"], (s, b[:300]))
+    for body, what in [(b"", "empty"), (b"[1, 2]", "an array"), (b'{"a": NaN}', "NaN"), (b'{"a": 1e999}', "1e999"),
+                       (b'{"name": "\xff"}', "invalid UTF-8"), (b"[" * 900000, "deep nesting"),
+                       (b'{"a": 1, "a": 2}', "duplicate key"), (bytes(range(256)) * 10, "binary")]:
+        s, h, b = request(port, "POST", "/api/plots", body)
+        check(f"bad body ({what}) is 400 JSON", s == 400 and error_of(s, b) is not None, (s, b[:200]))
+
+    # --- bad designs: 400 naming the field
+    def bad(mutate):
+        d = json.loads(json.dumps(baseline))
+        mutate(d)
+        return d
+
+    cases = [
+        (bad(lambda d: d["hardpoints"].pop("upper_outer")), "hardpoints.upper_outer"),
+        (bad(lambda d: d["hardpoints"].__setitem__("upper_outer", [1, 2])), "hardpoints.upper_outer"),
+        (bad(lambda d: d["vehicle"].__setitem__("cg_height", -12)), "vehicle.cg_height"),
+        (bad(lambda d: d.__setitem__("colour", "red")), "colour"),
+        (bad(lambda d: d["analysis"].__setitem__("travel", 40)), "analysis.travel"),  # the linkage binds
+        (bad(lambda d: d["hardpoints"].__setitem__("lower_outer", d["hardpoints"]["lower_front_inner"])), "hardpoints."),
+    ]
+    for design, field in cases:
+        s, h, b = request(port, "POST", "/api/analyze", design)
+        e = error_of(s, b)
+        check(f"bad design names {field}", s == 400 and e and e["field"].startswith(field) and e["error"], (s, b[:300]))
+        s, h, b = request(port, "POST", "/api/plots", {"design": design})
+        e = error_of(s, b)
+        check(f"bad design in an envelope names design.{field}", s == 400 and e and e["field"].startswith("design." + field),
+              (s, b[:300]))
+    s, h, b = request(port, "POST", "/api/plots", {"design": baseline, "extra": 1})
+    check("unknown envelope key", s == 400 and error_of(s, b)["field"] == "extra", b[:200])
+    s, h, b = request(port, "POST", "/api/plots", {"design": 3})
+    check("design not an object", s == 400 and error_of(s, b)["field"] == "design", b[:200])
+    s, h, b = request(port, "POST", "/api/plots", {"design": baseline, "reference": cases[2][0]})
+    check("bad reference names reference.", s == 400 and error_of(s, b)["field"].startswith("reference."), b[:200])
+    bad_targets = json.loads(json.dumps(targets))
+    bad_targets["targets"][0]["metric"] = "cambre"
+    s, h, b = request(port, "POST", "/api/plots", {"design": baseline, "targets": bad_targets})
+    check("bad targets name targets.", s == 400 and error_of(s, b)["field"].startswith("targets.targets[0]"), b[:300])
+
+    # --- size, origin, host
+    big = b'{"name": "' + b"x" * (1 << 20) + b'"}'
+    s, h, b = request(port, "POST", "/api/analyze", big)
+    check("oversize body is 413", s == 413 and error_of(s, b) is not None, (s, b[:200]))
+    s, h, b = request(port, "POST", "/api/analyze", big, {"Content-Type": "application/x-www-form-urlencoded"})
+    check("oversize form-encoded body is 413", s == 413, (s, b[:200]))
+    s, h, b = request(port, "POST", "/api/analyze", json.dumps(baseline).encode(), {"Content-Type": "application/x-www-form-urlencoded"})
+    check("a form-encoded type does not matter", s == 200, (s, b[:200]))
+    for origin in ["http://evil.example", "null", f"http://127.0.0.1:{port + 1}", f"https://127.0.0.1:{port}"]:
+        s, h, b = request(port, "POST", "/api/analyze", baseline, {"Origin": origin})
+        check(f"Origin {origin} is 403", s == 403 and error_of(s, b) is not None, (s, b[:200]))
+    for name in ["evil.example", f"evil.example:{port}", "127.0.0.1", f"localhost:{port + 1}", ""]:
+        s, h, b = request(port, "GET", "/api/session", host=name)
+        check(f"Host {name!r} is 403", s == 403, (s, b[:200]))
+    s, h, b = request(port, "GET", "/", host=f"attacker.example:{port}")
+    check("DNS rebinding: the page is 403 too", s == 403, s)
+    for ok_origin, ok_host in [(f"http://127.0.0.1:{port}", f"127.0.0.1:{port}"), (f"http://localhost:{port}", f"localhost:{port}")]:
+        s, h, b = request(port, "POST", "/api/analyze", json.dumps(baseline).encode(), {"Origin": ok_origin}, host=ok_host)
+        check(f"Origin {ok_origin} is allowed", s == 200, (s, b[:200]))
+
+    # --- optimize: start, second start refused, poll, cancel
+    s, h, b = request(port, "POST", "/api/optimize", {"design": baseline, "targets": bad_targets})
+    check("optimize with bad targets", s == 400 and error_of(s, b)["field"].startswith("targets."), b[:200])
+    s, h, b = request(port, "POST", "/api/optimize", {"design": baseline, "targets": targets, "options": {"mode": "fast"}})
+    check("optimize with a bad option", s == 400 and error_of(s, b)["field"] == "options.mode", b[:200])
+    s, h, b = request(port, "POST", "/api/optimize", {"design": baseline, "targets": targets})
+    check("optimize starts: 202", s == 202 and "job" in as_json(b), (s, b))
+    job = as_json(b)["job"]
+    s2, h2, b2 = request(port, "POST", "/api/optimize", {"design": baseline, "targets": targets})
+    check("a second optimize while one runs: 409", s2 == 409 and error_of(s2, b2) is not None, (s2, b2))
+    seen_running = False
+    deadline = time.time() + 30
+    while time.time() < deadline:
+        s, h, b = request(port, "GET", f"/api/optimize/{job}")
+        st = as_json(b)
+        if st["state"] == "running":
+            seen_running = True
+            check("progress while running", {"stage", "evaluations", "best_merit"} <= set(st["progress"]), st)
+        else:
+            break
+        time.sleep(0.02)
+    check("optimize done", st["state"] == "done", st.get("state"))
+    result = st["result"]
+    check("optimize meets fsae_improved", result and result["all_met"] and len(result["targets"]) == 5, result and result["targets"])
+    check("optimize result has the new design", result and "design" in result and "hardpoints" in result["design"], result.keys())
+    out = os.path.join(WORK, "cli_optimized.json")
+    cli_json = os.path.join(WORK, "cli_optimize_result.json")
+    r = cli("optimize", design_path, TARGETS, "--out", out, "--json", cli_json)
+    cli_result = load(cli_json)
+    check("optimize as the CLI (same seed, same coordinates)",
+          [v["result"] for v in cli_result["variables"]] == [v["result"] for v in result["variables"]],
+          (cli_result["variables"][:2], result["variables"][:2]))
+    check("optimize's design is the CLI's --out", result["design"] == load(out), "designs differ")
+    s, h, b = request(port, "POST", "/api/analyze", result["design"])
+    check("the optimized design analyses", s == 200, (s, b[:200]))
+    print(f"optimize job: seen running {seen_running}, {result['evaluations']} evaluations, {result['seconds']:.3f} s")
+
+    s, h, b = request(port, "POST", "/api/optimize",
+                      {"design": baseline, "targets": targets, "options": {"max_evaluations": 5000000}})
+    long_job = as_json(b)["job"]
+    time.sleep(0.2)
+    s, h, b = request(port, "DELETE", f"/api/optimize/{long_job}")
+    st = as_json(b)
+    check("cancel", s == 200 and st["state"] == "cancelled", (s, b[:300]))
+    s, h, b = request(port, "POST", "/api/optimize", {"design": baseline, "targets": targets, "options": {"max_evaluations": 100}})
+    check("after a cancel a new optimize starts", s == 202, (s, b))
+    request(port, "DELETE", "/api/optimize/" + as_json(b)["job"])
+    for path in ["/api/optimize/999999", "/api/optimize/abc"]:
+        s, h, b = request(port, "GET", path)
+        check(f"GET {path} is 404", s == 404 and error_of(s, b) is not None, (s, b[:100]))
+
+    # --- sensitivity and scan
+    metrics = ["camber.gain", "toe.max_abs_change", "roll_center_height.static"]
+    out = os.path.join(WORK, "sensitivity.json")
+    cli("sensitivity", design_path, "--metrics", ",".join(metrics), "--json", out)
+    s, h, b = request(port, "POST", "/api/sensitivity", {"design": baseline, "metrics": metrics})
+    with open(out, "rb") as f:
+        check("sensitivity equals sensitivity --json", s == 200 and b == f.read(), (s, b[:200]))
+    s, h, b = request(port, "POST", "/api/sensitivity", {"design": baseline})
+    check("sensitivity with the default statistics", s == 200 and len(as_json(b)["statistics"]) == 10, b[:200])
+    for m, what in [(["camber.gainx"], "unknown statistic"), ([], "empty"), (["camber.gain,toe.gain"], "comma"), ([3], "number")]:
+        s, h, b = request(port, "POST", "/api/sensitivity", {"design": baseline, "metrics": m})
+        check(f"sensitivity: bad metrics ({what})", s == 400 and error_of(s, b)["field"].startswith("metrics"), b[:200])
+    s, h, b = request(port, "POST", "/api/scan", {"design": baseline, "point": "upper_outer", "axis": "y", "from": 14,
+                                                  "to": 16, "steps": 4, "metrics": ["camber.gain"]})
+    j = as_json(b)
+    check("scan", s == 200 and len(j["rows"]) == 5 and j["coordinate"] == "upper_outer.y", b[:300])
+    for extra, field in [({"point": "nowhere"}, "point"), ({"axis": "w"}, "axis"), ({"steps": 100000}, "steps"),
+                         ({"to": 14}, "to"), ({"point": "contact_patch", "axis": "y"}, "point")]:
+        body = {"design": baseline, "point": "upper_outer", "axis": "y", "from": 14, "to": 16}
+        body.update(extra)
+        s, h, b = request(port, "POST", "/api/scan", body)
+        check(f"scan: bad {field}", s == 400 and error_of(s, b)["field"] == field, b[:200])
+
+    # --- files
+    s, h, b = request(port, "POST", "/api/design-file", baseline)
+    check("design file download", s == 200 and "attachment" in h.get("content-disposition", "") and as_json(b)["hardpoints"]
+          == baseline["hardpoints"], (s, h))
+    s, h, b = request(port, "POST", "/api/report", baseline)
+    check("report download", s == 200 and h["content-type"].startswith("text/html") and b"<svg" in b, s)
+    out = os.path.join(WORK, "baseline.csv")
+    cli("analyze", design_path, "--csv", out)
+    s, h, b = request(port, "POST", "/api/csv", baseline)
+    with open(out, "rb") as f:
+        check("CSV equals analyze --csv", s == 200 and b == f.read(), s)
+
+    # --- save: only the start file, only when asked, atomically
+    before = sorted(os.listdir(WORK))
+    edited = json.loads(json.dumps(baseline))
+    edited["hardpoints"]["upper_outer"][1] = 15.1
+    s, h, b = request(port, "POST", "/api/save", edited)
+    check("save", s == 200 and as_json(b)["saved"] == "design.json", (s, b))
+    check("save wrote the start file", load(design_path)["hardpoints"]["upper_outer"][1] == 15.1, load(design_path))
+    check("save wrote no other file", sorted(os.listdir(WORK)) == before, set(os.listdir(WORK)) ^ set(before))
+    r = cli("analyze", design_path)
+    check("the saved file analyses", r.returncode == 0, r.stderr)
+    s, h, b = request(port, "POST", "/api/save", bad(lambda d: d["analysis"].__setitem__("travel", 40)))
+    check("a binding design is not saved", s == 400 and load(design_path)["hardpoints"]["upper_outer"][1] == 15.1, (s, b[:200]))
+    elsewhere = os.path.join(WORK, "elsewhere.json")
+    s, h, b = request(port, "POST", "/api/save", {"path": elsewhere})
+    check("save takes no path from the request", s == 400 and not os.path.exists(elsewhere), b[:200])
+    s, h, b = request(port, "POST", "/api/save?path=" + urllib.parse.quote(elsewhere), edited)
+    check("nor from the query", s == 200 and not os.path.exists(elsewhere), b[:200])
+
+    # --- garbage on the socket
+    for raw in [b"GARBAGE\r\n\r\n", b"GET / HTTP/1.1\r\n" + b"X-A: b\r\n" * 2000 + b"\r\n", b"\x00\xff" * 5000,
+                b"POST /api/analyze HTTP/1.1\r\nHost: 127.0.0.1:%d\r\nContent-Length: 100\r\n\r\n{" % port,
+                b"POST /api/analyze HTTP/1.1\r\nHost: 127.0.0.1:%d\r\nContent-Length: -5\r\n\r\n" % port,
+                b"GET /" + b"a" * 20000 + b" HTTP/1.1\r\n\r\n"]:
+        with socket.create_connection(("127.0.0.1", port), timeout=15) as sock:
+            try:
+                sock.sendall(raw)
+                sock.shutdown(socket.SHUT_WR)
+                sock.recv(4096)
+            except OSError:
+                pass
+        check(f"garbage {raw[:20]!r}...: the server lives", proc.poll() is None, proc.poll())
+    # A client that goes away mid-request.
+    with socket.create_connection(("127.0.0.1", port), timeout=5) as sock:
+        sock.sendall(b"POST /api/plots HTTP/1.1\r\nHost: 127.0.0.1:%d\r\nContent-Length: 5000\r\n\r\n{\"design\":" % port)
+
+    # --- started without a design: the seed baseline, Save refused
+    proc2, _, port2 = start_server()
+    s, h, b = request(port2, "GET", "/api/session")
+    j = as_json(b)
+    check("no design: the built-in baseline", s == 200 and j["file"] is None and j["can_save"] is False
+          and j["design"]["hardpoints"] == load(os.path.join(EXAMPLES, "fsae_baseline.json"))["hardpoints"], b[:300])
+    s, h, b = request(port2, "POST", "/api/save", baseline)
+    check("no design: save refused", s == 409 and error_of(s, b) is not None, (s, b[:200]))
+    stop(proc2)
+
+    # --- it still answers, and stops cleanly
+    s, h, b = request(port, "GET", "/api/session")
+    check("the server still answers at the end", s == 200 and proc.poll() is None, s)
+    code = stop(proc)
+    check("SIGTERM stops it cleanly", code == 0, code)
+
+
+def stop(proc):
+    if proc.poll() is None:
+        proc.send_signal(signal.SIGTERM)
+        try:
+            proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+            return "killed after 10 s"
+    return proc.returncode
+
+
+if __name__ == "__main__":
+    try:
+        run()
+    except Exception as e:  # a failed step is a failed test, never a server left running
+        failed += 1
+        import traceback
+        traceback.print_exc()
+    finally:
+        for p in servers:
+            if p.poll() is None:
+                p.kill()
+                p.wait()
+    print(f"{passed} passed, {failed} failed")
+    sys.exit(1 if failed else 0)
