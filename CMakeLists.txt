@@ -40,11 +40,15 @@ target_link_libraries(slasim_core PUBLIC Ceres::ceres PRIVATE fmt::fmt)
 # The optimizer: NLopt global and local stages, Ceres refinement, on the core's evaluator.
 add_library(slasim_optimize
   src/optimize/constraint_plan.cpp
+  src/optimize/search.cpp
+  src/optimize/measure.cpp
+  src/optimize/robust.cpp
+  src/optimize/pareto.cpp
   src/optimize/optimize.cpp
 )
 add_library(slasim::optimize ALIAS slasim_optimize)
 target_include_directories(slasim_optimize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(slasim_optimize PUBLIC slasim_core PRIVATE Ceres::ceres NLopt::nlopt fmt::fmt)
+target_link_libraries(slasim_optimize PUBLIC slasim_core PRIVATE slasim_studies Ceres::ceres NLopt::nlopt fmt::fmt)
 
 # Studies: exact sensitivities, Monte Carlo tolerance, one-at-a-time scans.
 find_package(Threads REQUIRED)

@@ -9,6 +9,7 @@ add_executable(slasim_tests
   derivatives_test.cpp
   design_reader_test.cpp
   optimize_test.cpp
+  optimize_extensions_test.cpp
   targets_reader_test.cpp
   studies_test.cpp
   report_test.cpp

@@ -11,6 +11,7 @@
 
 #include "slasim/analysis.hpp"
 #include "slasim/gains.hpp"
+#include "slasim/packaging.hpp"
 #include "slasim/sweep.hpp"
 #include "slasim/targets.hpp"
 
@@ -29,14 +30,16 @@ struct TargetValues {
   std::vector<T> statistics;            // per target: its statistic's true value
   std::vector<T> rides;                 // per target: the metric at the ride position
   std::vector<std::vector<T>> curves;   // per extreme target: the metric at each position in its window
+  std::vector<std::vector<T>> constraints;  // per constraint: its rows g (<= 0 holds; on_plane: = 0)
 };
 
 // The metrics at a solved double position, lifted to T (its inputs by one Newton step).
 // Also returns the lifted inputs (for gains at the ride position).
 template <typename T>
 bool liftedMetrics(const Sweep& sweep, const Corner<T>& corner, const SweepPosition& p, Metrics<T>& m,
-                   std::array<T, 2>& inputs) {
-  AxleState<T> s;
+                   std::array<T, 2>& inputs, AxleState<T>* state = nullptr) {
+  AxleState<T> local;
+  AxleState<T>& s = state ? *state : local;
   const T q = constant<T>(p.at);
   switch (sweep.motion) {
     case Motion::Heave:
@@ -68,9 +71,10 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
   // Per motion: its sweep, the metrics at each position (only the ride position when no
   // target needs the curve) and the gains when a target needs them.
   struct MotionValues {
-    bool used = false, need_curve = false, need_gain = false;
+    bool used = false, need_curve = false, need_gain = false, need_states = false;
     Sweep sweep;
     std::vector<Metrics<T>> metrics;
+    std::vector<AxleState<T>> states;  // lifted, for the joint angles (T != double)
     Metrics<T> gains;
   };
   std::array<MotionValues, kMotionCount> motions;
@@ -80,6 +84,14 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
     mv.need_curve = mv.need_curve || (t.statistic != Statistic::Static && t.statistic != Statistic::Gain);
     mv.need_gain = mv.need_gain || t.statistic == Statistic::Gain;
   }
+  // Joint articulation is checked over the heave sweep, and the steer sweep where the design steers.
+  for (const Constraint& k : problem.constraints)
+    if (k.type == ConstraintType::JointAngle)
+      for (Motion m : {Motion::Heave, Motion::Steer}) {
+        if (!hasMotion(m, d)) continue;
+        MotionValues& mv = motions[static_cast<int>(m)];
+        mv.used = mv.need_curve = mv.need_states = true;
+      }
   for (int i = 0; i < kMotionCount; ++i) {
     MotionValues& mv = motions[i];
     if (!mv.used) continue;
@@ -92,9 +104,11 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
       if (mv.need_gain) mv.gains = rideGains(mv.sweep.motion, corner, mv.sweep.params, mv.sweep.ride().x.data());
     } else {
       std::array<T, 2> inputs, ride_inputs;
+      if (mv.need_states) mv.states.resize(n);
       for (std::size_t k = 0; k < n; ++k) {
         if (!mv.need_curve && k != ride) continue;
-        if (!liftedMetrics(mv.sweep, *corner_t, mv.sweep.positions[k], mv.metrics[k], inputs)) return Feasibility::CannotAssemble;
+        if (!liftedMetrics(mv.sweep, *corner_t, mv.sweep.positions[k], mv.metrics[k], inputs, mv.need_states ? &mv.states[k] : nullptr))
+          return Feasibility::CannotAssemble;
         if (k == ride) ride_inputs = inputs;
       }
       if (mv.need_gain) mv.gains = rideGains(mv.sweep.motion, *corner_t, mv.sweep.params, ride_inputs.data());
@@ -124,6 +138,35 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
     if (isExtreme(t.statistic))
       for (const CurveSample<T>& sample : samples)
         if (!t.window || t.window->contains(sample.at)) out.curves[j].push_back(sample.value);
+  }
+
+  // Packaging: ride-height rows from the hard points, joint rows at every heave (and steer) position.
+  out.constraints.assign(problem.constraints.size(), {});
+  for (std::size_t i = 0; i < problem.constraints.size(); ++i) {
+    const Constraint& k = problem.constraints[i];
+    if (k.type != ConstraintType::JointAngle) {
+      if constexpr (std::is_same_v<T, double>) out.constraints[i] = rideConstraintRows(k, corner, hp, d.vehicle);
+      else out.constraints[i] = rideConstraintRows(k, *corner_t, hp, d.vehicle);
+      continue;
+    }
+    const HardPoint joint = k.points.front();
+    const T limit = constant<T>(std::cos(k.value * kRadiansPerDegree));
+    auto stateOf = [&](const MotionValues& mv, std::size_t at) -> const Pose<T>& {
+      if constexpr (std::is_same_v<T, double>) return mv.sweep.positions[at].state.left;
+      else return mv.states[at].left;
+    };
+    auto cornerOf = [&]() -> const Corner<T>& {
+      if constexpr (std::is_same_v<T, double>) return corner;
+      else return *corner_t;
+    };
+    const MotionValues& heave = motions[static_cast<int>(Motion::Heave)];
+    const Vec3<T> ride = jointDirection(cornerOf(), stateOf(heave, heave.sweep.ride_index), joint);
+    for (Motion m : {Motion::Heave, Motion::Steer}) {
+      const MotionValues& mv = motions[static_cast<int>(m)];
+      if (!mv.used) continue;
+      for (std::size_t at = 0; at < mv.sweep.positions.size(); ++at)
+        out.constraints[i].push_back(limit - jointCosine(cornerOf(), stateOf(mv, at), joint, ride));
+    }
   }
   return Feasibility::Ok;
 }

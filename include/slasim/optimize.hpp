@@ -14,9 +14,16 @@
 //     (s - value) / tolerance, min/max targets as hinges, weights applied), with automatic
 //     derivatives and the bounds, from the best point so far, plus a small pull toward it.
 // The result is then re-analysed from scratch and each target is judged on that.
+//
+// Packaging constraints (targets.hpp) are constraints of stages 2 and hinges of stage 3, with
+// exact gradients. A robust target is met at a quantile of the manufacturing spread: during the
+// search its bound is tightened by z_q sigma, sigma the linear estimate from the exact Jacobian
+// with respect to every hard-point coordinate (updated between local solves); the result is
+// checked by Monte Carlo, and tightened further while the Monte Carlo quantile misses.
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +65,21 @@ struct StageSummary {
   std::string message;       // why, in words
 };
 
+// A robust target's check on the result: the quantile of its statistic over the manufacturing
+// spread by the linear estimate and by Monte Carlo.
+struct RobustCheck {
+  double linear = 0.0;          // statistic +- z_q sigma (the side the target bounds)
+  double monte_carlo = 0.0;     // the Monte Carlo quantile
+  double standard_error = 0.0;  // of the Monte Carlo quantile
+  int samples = 0;
+  int failed = 0;               // samples that could not be evaluated
+  bool met = false;             // the Monte Carlo quantile (both sides for a value target) meets the target
+  double low = 0.0, high = 0.0; // the Monte Carlo (1-q) and q quantiles
+};
+
+// How far a robust target's Monte Carlo quantile(s) lie outside its band (0 when met).
+double robustShortfall(const Target& t, const RobustCheck& c);
+
 struct OptimizeResult {
   std::vector<double> x;                  // the variables of the result
   std::vector<double> start_statistics;   // per target, by re-analysis of the start design
@@ -71,6 +93,12 @@ struct OptimizeResult {
   double seconds = 0.0;
   std::vector<StageSummary> stages;  // in the order run
   bool cancelled = false;            // should_stop ended the search early
+  // Per constraint: its margin (positive = inside; length unit, or deg for joint_angle) at the
+  // start and the result, and whether the result meets it.
+  std::vector<double> start_margins, result_margins;
+  std::vector<bool> constraint_met;
+  // Per target: the Monte Carlo check of a robust target (empty optional otherwise).
+  std::vector<std::optional<RobustCheck>> robust;
 };
 
 OptimizeResult optimize(const Problem& problem, const OptimizeOptions& options);
@@ -78,5 +106,29 @@ OptimizeResult optimize(const Problem& problem, const OptimizeOptions& options);
 // The statistics of the problem's targets for the design at x, by a full re-analysis in
 // double (NaN where undefined or where the design does not assemble).
 std::vector<double> reanalyseTargets(const Problem& problem, const std::vector<double>& x, bool* assembles = nullptr);
+
+// The margins of the problem's constraints for the design at x (NaN where it cannot be analysed).
+std::vector<double> constraintMargins(const Problem& problem, const std::vector<double>& x);
+bool constraintMet(const Constraint& c, double margin);
+
+// A trade-off between two targets A and B (epsilon-constraint): A held at `points` values
+// across its reachable range (its min and max over the designs that meet every other target
+// and constraint within the bounds), B optimised at each (a max target's statistic minimised,
+// a min target's maximised, a value target's distance from its value minimised).
+struct ParetoPoint {
+  double a = 0.0, b = 0.0;  // the two statistics, by re-analysis
+  bool met = false;         // every other target and constraint met
+  std::vector<double> x;    // the design's variables
+};
+
+struct ParetoFront {
+  int a = 0, b = 0;         // target indices
+  double a_min = 0.0, a_max = 0.0;
+  std::vector<ParetoPoint> points;  // sorted by A
+  std::vector<StageSummary> stages;
+  double seconds = 0.0;
+};
+
+ParetoFront paretoFront(const Problem& problem, int a, int b, int points, const OptimizeOptions& options);
 
 }  // namespace slasim

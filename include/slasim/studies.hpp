@@ -42,8 +42,6 @@ struct Sensitivity {
 std::optional<Sensitivity> sensitivity(const Design& design, const std::vector<StatisticRef>& statistics,
                                        Feasibility* why = nullptr);
 
-enum class Distribution { Uniform, Normal };
-
 struct ToleranceSpec {
   // Per coordinate (coordinateIndex of the point and the file frame's axis), design unit:
   // +-T (uniform) or 3 sigma (normal).
@@ -70,6 +68,19 @@ struct ToleranceResult {
   std::array<int, kFeasibilityCount> failed_by = {};  // indexed by Feasibility
   std::vector<StatisticSummary> statistics;
 };
+
+// The samples of a Monte Carlo study of `study` (a problem whose variables are coordinates, as
+// allCoordinates gives them; its targets the statistics): values[sample * per_sample + target],
+// NaN where the sample failed, and each sample's Feasibility.
+struct MonteCarloSamples {
+  std::vector<double> values;
+  std::vector<unsigned char> outcome;
+  std::size_t per_sample = 0;
+};
+MonteCarloSamples sampleStudy(const Problem& study, const ToleranceSpec& spec);
+
+// The q-quantile of the finite values (linear interpolation), and its standard error.
+double quantileOf(std::vector<double> values, double q, double* standard_error = nullptr);
 
 // Monte Carlo: every coordinate perturbed independently, the design re-analysed, per statistic
 // the sample moments and percentiles beside the linear prediction. Each sample draws from its

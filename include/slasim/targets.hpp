@@ -29,6 +29,10 @@ struct Variable {
   double halfRange() const { return 0.5 * (upper - lower); }
 };
 
+// A variable's value (kept in the core's left-corner slasim frame) as the design file writes that
+// coordinate: a right-hand corner's lateral coordinates are mirrored.
+inline double inFileFrame(const Design& d, const Variable& v, double x) { return d.side == Side::Right && v.axis == 0 ? -x : x; }
+
 // One statistic of one metric over one motion.
 struct StatisticRef {
   Motion motion = Motion::Heave;
@@ -38,6 +42,16 @@ struct StatisticRef {
   std::string unit(Units units) const;  // "deg/in"
   // The unit of its derivative with respect to a hard-point coordinate: "deg/in per in".
   std::string derivativeUnit(Units units) const;
+};
+
+enum class Distribution { Uniform, Normal };
+
+// A target met at a quantile of the manufacturing spread: every hard-point coordinate perturbed
+// independently, uniform on +-tolerance or normal with 3 sigma = tolerance (as `slasim tolerance`).
+struct RobustSpec {
+  double tolerance = 0.0;  // design length unit
+  Distribution distribution = Distribution::Uniform;
+  double quantile = 0.95;  // a max target's q-quantile <= max, a min target's (1-q)-quantile >= min
 };
 
 // value +- tolerance (equality), or min and/or max (inequality), on motion.metric.statistic.
@@ -51,6 +65,7 @@ struct Target {
   std::optional<double> min;
   std::optional<double> max;
   double weight = 1.0;
+  std::optional<RobustSpec> robust;
 
   StatisticRef ref() const { return {motion, metric, statistic}; }
   bool isEquality() const { return value.has_value(); }
@@ -61,11 +76,36 @@ struct Target {
   double shortfall(double achieved) const;
 };
 
+// Packaging: what a buildable design must satisfy besides its targets.
+enum class ConstraintType {
+  InsideWheel,  // knuckle points within rim_radius - clearance of the spin axis
+  MinDistance,  // two points at least `value` apart at ride height
+  MaxDistance,  // ... at most `value` apart
+  OnPlane,      // points stay on a chassis plane
+  JointAngle,   // a ball joint's articulation over the heave (and steer) sweep at most `value` deg
+};
+
+struct Constraint {
+  ConstraintType type = ConstraintType::MinDistance;
+  std::vector<HardPoint> points;
+  double value = 0.0;   // the distance, the clearance (inside_wheel), the largest angle in deg (joint_angle)
+  Vec3<double> origin;  // on_plane, slasim frame, design unit
+  Vec3<double> normal;  // on_plane, unit
+
+  std::string label() const;  // "inside_wheel upper_outer", "min_distance upper_outer lower_outer"
+  // How a margin (positive = inside) of this constraint is worded: "0.12 in".
+  bool isAngle() const { return type == ConstraintType::JointAngle; }
+};
+
+// The names of the constraint types as in targets files.
+std::string_view name(ConstraintType t);
+
 // Everything an optimisation needs: the starting design, what may move, what to hit.
 struct Problem {
   Design design;
   std::vector<Variable> variables;
   std::vector<Target> targets;
+  std::vector<Constraint> constraints;
 
   std::vector<double> start() const;                            // the design's values of the variables
   HardPoints<double> hardpointsAt(const std::vector<double>& x) const;  // the design moved to x

@@ -40,6 +40,23 @@ double Target::shortfall(double achieved) const {
 
 bool Target::met(double achieved) const { return std::isfinite(achieved) && shortfall(achieved) <= 0.0; }
 
+std::string_view name(ConstraintType t) {
+  switch (t) {
+    case ConstraintType::InsideWheel: return "inside_wheel";
+    case ConstraintType::MinDistance: return "min_distance";
+    case ConstraintType::MaxDistance: return "max_distance";
+    case ConstraintType::OnPlane: return "on_plane";
+    case ConstraintType::JointAngle: break;
+  }
+  return "joint_angle";
+}
+
+std::string Constraint::label() const {
+  std::string s(name(type));
+  for (HardPoint p : points) s += " " + std::string(name(p));
+  return s;
+}
+
 std::vector<double> Problem::start() const {
   std::vector<double> x;
   for (const Variable& v : variables) x.push_back(design.hardpoints[v.point][v.axis]);

@@ -101,6 +101,11 @@ Variable variableFrom(const Field& f, const Design& design, const Convention& co
     if (!min || !max) f.fail("needs min and max, or range");
     v.lower = min->number() * conv.length;
     v.upper = max->number() * conv.length;
+    if (design.side == Side::Right && v.axis == 0) {  // the file's lateral bounds, mirrored into the core's left corner
+      const double lo = v.lower;
+      v.lower = -v.upper;
+      v.upper = -lo;
+    }
     if (!(v.lower < v.upper)) f.fail(fmt::format("min {:g} must be less than max {:g}", v.lower, v.upper));
     if (!(v.upper - v.lower > 1e-9 * std::max(1.0, std::abs(start))))
       f.fail(fmt::format("[{:g}, {:g}] is too narrow to move the coordinate", v.lower, v.upper));
@@ -112,7 +117,7 @@ Variable variableFrom(const Field& f, const Design& design, const Convention& co
 }
 
 Target targetFrom(const Field& f, const Design& design, const Convention& conv) {
-  f.allowOnly({"motion", "metric", "statistic", "value", "tolerance", "min", "max", "weight", "window"});
+  f.allowOnly({"motion", "metric", "statistic", "value", "tolerance", "min", "max", "weight", "window", "robust"});
   Target t;
   if (auto m = f.optional("motion")) t.motion = *motionFromName(m->word({"heave", "steer", "roll"}));
   const std::string motion_name(info(t.motion).name);
@@ -163,6 +168,17 @@ Target targetFrom(const Field& f, const Design& design, const Convention& conv) 
     for (double h : values) in += t.window->contains(h) ? 1 : 0;
     if (in < (t.statistic == Statistic::Slope ? 2 : 1)) w->fail("holds too few sweep positions");
   }
+  if (auto r = f.optional("robust")) {
+    r->allowOnly({"tolerance", "distribution", "quantile"});
+    RobustSpec spec;
+    spec.tolerance = (*r)["tolerance"].positiveNumber() * conv.length;
+    if (auto d = r->optional("distribution")) spec.distribution = d->word({"uniform", "normal"}) == "normal" ? Distribution::Normal : Distribution::Uniform;
+    if (auto q = r->optional("quantile")) {
+      spec.quantile = q->number();
+      if (!(spec.quantile > 0.0 && spec.quantile < 1.0)) q->fail(fmt::format("must lie strictly between 0 and 1, not {:g}", spec.quantile));
+    }
+    t.robust = spec;
+  }
   // Ackermann is undefined without steer (rack 0): its statistics need a window that leaves it out.
   if (t.metric == Metric::Ackermann || t.metric == Metric::AckermannError) {
     const bool includes_centre = t.statistic == Statistic::Static || t.statistic == Statistic::Gain ||
@@ -174,8 +190,99 @@ Target targetFrom(const Field& f, const Design& design, const Convention& conv) 
   return t;
 }
 
+// A hard point the design gives, named at `f`.
+HardPoint pointAt(const Field& f, const Design& design) {
+  const std::string n = f.string();
+  const auto p = hardPointFromName(n);
+  if (!p) {
+    std::string names;
+    for (std::string_view k : kHardPointNames) names += (names.empty() ? "" : ", ") + std::string(k);
+    f.fail(fmt::format("unknown hard point \"{}\" (expected one of: {})", n, names));
+  }
+  if (!design.points.has(*p)) f.fail(fmt::format("the design has no {} (it is not given, or derived)", n));
+  return *p;
+}
+
+// A point or direction [x, y, z] of the targets file into the design's core frame (slasim, left
+// corner, the design's unit).
+Vec3<double> vectorAt(const Field& f, const Design& design, const Convention& conv, double scale) {
+  if (f.arraySize() != 3) f.fail(fmt::format("must have 3 coordinates [x, y, z], not {}", f.arraySize()));
+  Vec3<double> v = toSlasim(conv.frame, Vec3<double>{f.at(0).number(), f.at(1).number(), f.at(2).number()}) * scale;
+  if (design.side == Side::Right) v = mirrored(v);
+  return v;
+}
+
+Constraint constraintFrom(const Field& f, const Design& design, const Convention& conv) {
+  Constraint c;
+  const std::string type = f["type"].word({"inside_wheel", "min_distance", "max_distance", "on_plane", "joint_angle"});
+  auto points = [&](std::size_t at_least, std::size_t at_most) {
+    const Field list = f["points"];
+    const std::size_t n = list.arraySize();
+    if (n < at_least || n > at_most)
+      list.fail(at_least == at_most ? fmt::format("must name {} hard points, not {}", at_least, n)
+                                    : fmt::format("must name at least {} hard point, not {}", at_least, n));
+    for (std::size_t i = 0; i < n; ++i) {
+      const HardPoint p = pointAt(list.at(i), design);
+      if (std::find(c.points.begin(), c.points.end(), p) != c.points.end()) list.at(i).fail("is named twice");
+      c.points.push_back(p);
+    }
+  };
+  if (type == "inside_wheel") {
+    f.allowOnly({"type", "points", "clearance"});
+    c.type = ConstraintType::InsideWheel;
+    points(1, kHardPointCount);
+    const ActuationLayout& al = design.layout.actuation;
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      const HardPoint p = c.points[i];
+      const bool knuckle = p == HardPoint::UpperOuter || p == HardPoint::LowerOuter || p == HardPoint::TieRodOuter ||
+                           (al.body == Body::Upright && (p == HardPoint::RodOuter || p == HardPoint::SpringOuter));
+      if (!knuckle)
+        f["points"].at(i).fail(fmt::format("{} is not a point of the knuckle (upper_outer, lower_outer, tie_rod_outer, or the rod's "
+                                           "outer point on the upright)", name(p)));
+    }
+    if (auto cl = f.optional("clearance")) {
+      c.value = cl->number() * conv.length;
+      if (c.value < 0.0) cl->fail(fmt::format("must not be negative, not {:g}", cl->number()));
+    }
+    if (!design.vehicle.rim_radius) f.fail("inside_wheel needs the rim's inner radius: set vehicle.rim_radius in the design");
+    if (*design.vehicle.rim_radius - c.value <= 0.0)
+      f.fail(fmt::format("leaves no room: the rim's {:g} {} less the clearance is not positive", *design.vehicle.rim_radius, name(design.units)));
+  } else if (type == "min_distance" || type == "max_distance") {
+    f.allowOnly({"type", "points", "value"});
+    c.type = type == "min_distance" ? ConstraintType::MinDistance : ConstraintType::MaxDistance;
+    points(2, 2);
+    c.value = f["value"].positiveNumber() * conv.length;
+  } else if (type == "on_plane") {
+    f.allowOnly({"type", "points", "origin", "normal"});
+    c.type = ConstraintType::OnPlane;
+    points(1, kHardPointCount);
+    c.origin = vectorAt(f["origin"], design, conv, conv.length);
+    const Vec3<double> n = vectorAt(f["normal"], design, conv, 1.0);
+    if (!(norm(n) > 0.0)) f["normal"].fail("is zero: a plane needs a direction");
+    c.normal = normalized(n);
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      const double off = dot(design.hardpoints[c.points[i]] - c.origin, c.normal);
+      if (std::abs(off) > 1e-9)
+        f["points"].at(i).fail(fmt::format("{} lies {:g} {} off the plane: a point must start on its plane", name(c.points[i]), off,
+                                           name(design.units)));
+    }
+  } else {
+    f.allowOnly({"type", "point", "max"});
+    c.type = ConstraintType::JointAngle;
+    const Field where = f["point"];
+    const HardPoint p = pointAt(where, design);
+    if (p != HardPoint::UpperOuter && p != HardPoint::LowerOuter && p != HardPoint::TieRodOuter && p != HardPoint::TieRodInner)
+      where.fail(fmt::format("{} is not a ball joint (upper_outer, lower_outer, tie_rod_outer, tie_rod_inner)", name(p)));
+    c.points = {p};
+    const Field mx = f["max"];
+    c.value = mx.positiveNumber();
+    if (c.value >= 90.0) mx.fail(fmt::format("is a joint's largest angle in degrees and must be below 90, not {:g}", c.value));
+  }
+  return c;
+}
+
 Problem problemFrom(const Design& design, const Field& root) {
-  root.allowOnly({"description", "units", "frame", "variables", "targets"});
+  root.allowOnly({"description", "units", "frame", "variables", "targets", "constraints"});
   if (auto d = root.optional("description")) d->string();
   const Convention conv = conventionOf(root, design);
   Problem p;
@@ -188,6 +295,8 @@ Problem problemFrom(const Design& design, const Field& root) {
   const std::size_t nt = targets.arraySize();
   if (nt == 0) targets.fail("lists no targets");
   for (std::size_t i = 0; i < nt; ++i) p.targets.push_back(targetFrom(targets.at(i), design, conv));
+  if (auto cs = root.optional("constraints"))
+    for (std::size_t i = 0; i < cs->arraySize(); ++i) p.constraints.push_back(constraintFrom(cs->at(i), design, conv));
   return p;
 }
 

@@ -1,9 +1,10 @@
-// How targets become smooth constraints and residuals for the optimizer.
+// How targets and packaging constraints become smooth constraints and residuals for the optimizer.
 //
 // Each entry reads one source value (a target's statistic, or its metric at one sweep position,
-// relative to ride height for max_abs_change) and turns it into c = (sign * source - bound) /
-// scale: an equality c = 0, or an inequality c <= 0 tightened by a margin so that the result
-// still meets the target when re-analysed.
+// relative to ride height for max_abs_change, or one row of a packaging constraint) and turns it
+// into c = (sign * source + shift - bound) / scale: an equality c = 0, or an inequality c <= 0
+// tightened by a margin so that the result still meets the target when re-analysed. `shift` is
+// a robust target's spread (z sigma of the manufacturing tolerance), updated between stages.
 #pragma once
 
 #include <cmath>
@@ -15,14 +16,16 @@
 namespace slasim::optimizer {
 
 struct PlanEntry {
-  int target = 0;
-  int position = -1;          // index into TargetValues::curves[target], or -1 for the statistic
+  int target = -1;            // the target it comes from, or -1 for a constraint
+  int constraint = -1;        // the constraint it comes from, or -1 for a target
+  int position = -1;          // index into curves[target] or constraints[constraint], or -1 for the statistic
   bool relative_to_ride = false;
   double sign = 1.0;
   double bound = 0.0;
   double scale = 1.0;
   bool equality = false;
   double weight = 1.0;
+  double shift = 0.0;         // a robust target's spread on this side (>= 0)
 };
 
 struct ConstraintPlan {
@@ -39,13 +42,24 @@ double inequalityMargin(const Target& t, double bound);
 // tolerance, an inequality's margin.
 double shortfallScale(const Target& t);
 
-ConstraintPlan makePlan(const Problem& problem);
+// The margin of packaging constraints' rows: 1e-3 in (in the design's unit) for lengths, 1e-5
+// of the cosine for joint angles.
+double constraintMargin(const Constraint& k, Units units);
+
+// The plan of `problem`'s targets and constraints, leaving out the targets whose index is in
+// `skip` (those a front traces).
+ConstraintPlan makePlan(const Problem& problem, const std::vector<int>& skip = {});
 
 template <typename T>
 T planValue(const PlanEntry& e, const TargetValues<T>& v) {
-  T source = e.position < 0 ? v.statistics[e.target] : v.curves[e.target][e.position];
-  if (e.relative_to_ride) source = source - v.rides[e.target];
-  return (constant<T>(e.sign) * source - constant<T>(e.bound)) / constant<T>(e.scale);
+  T source;
+  if (e.constraint >= 0) {
+    source = v.constraints[e.constraint][e.position];
+  } else {
+    source = e.position < 0 ? v.statistics[e.target] : v.curves[e.target][e.position];
+    if (e.relative_to_ride) source = source - v.rides[e.target];
+  }
+  return (constant<T>(e.sign) * source + constant<T>(e.shift - e.bound)) / constant<T>(e.scale);
 }
 
 // Writes the equalities first, then the inequalities, as the plan orders them.

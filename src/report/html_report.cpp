@@ -158,9 +158,9 @@ std::string optimizeReport(const Problem& p, const OptimizeResult& r, const Anal
                               name(d.units));
   const std::vector<double> x0 = p.start();
   for (std::size_t i = 0; i < p.variables.size(); ++i) {
-    const double change = r.x[i] - x0[i];
+    const double from = inFileFrame(d, p.variables[i], x0[i]), to = inFileFrame(d, p.variables[i], r.x[i]);
     m += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{:+.3f}</td><td>{:.1f} %</td></tr>\n", esc(p.variables[i].label),
-                     num(x0[i]), num(r.x[i]), change, 100.0 * change / p.variables[i].halfRange());
+                     num(from), num(to), to - from, 100.0 * (to - from) / p.variables[i].halfRange());
   }
   m += fmt::format("</table>\n<p>Movement: {:.3f} {} (L2 norm of every moved point's change); {:.3f} relative to the allowed ranges. {} evaluations, "
                    "{:.2f} s.</p>\n",
@@ -171,8 +171,37 @@ std::string optimizeReport(const Problem& p, const OptimizeResult& r, const Anal
     stages += fmt::format("<tr><td class=\"name\">{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{}</td><td>{:.3f}</td><td class=\"name\">{}: {}</td></tr>\n",
                           esc(st.stage), st.merit_start, st.merit_end, st.evaluations, st.seconds, esc(st.termination), esc(st.message));
   stages += "</table>\n";
+  std::string extra;
+  bool any_robust = false;
+  for (const auto& c : r.robust) any_robust = any_robust || c.has_value();
+  if (any_robust) {
+    extra += "<section><h2>Robust targets: the quantile over the build spread</h2>\n<table class=\"robust\"><tr><th class=\"name\">target</th>"
+             "<th>tolerance</th><th>quantile</th><th>linear estimate</th><th>Monte Carlo</th><th>± s.e.</th><th>samples</th><th class=\"name\">unit</th><th>met</th></tr>\n";
+    for (std::size_t j = 0; j < p.targets.size(); ++j) {
+      if (!r.robust[j]) continue;
+      const RobustCheck& c = *r.robust[j];
+      const RobustSpec& rs = *p.targets[j].robust;
+      extra += fmt::format("<tr><td class=\"name\">{}</td><td>±{:g} {} {}</td><td>{:g}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"name\">{}</td>"
+                           "<td class=\"{}\">{}</td></tr>\n",
+                           esc(p.targets[j].label()), rs.tolerance, name(d.units), rs.distribution == Distribution::Uniform ? "uniform" : "normal",
+                           rs.quantile, num(c.linear, 4), num(c.monte_carlo, 4), num(c.standard_error, 4), c.samples - c.failed,
+                           esc(p.targets[j].ref().unit(d.units)), c.met ? "yes" : "no", c.met ? "yes" : "no");
+    }
+    extra += "</table>\n</section>\n";
+  }
+  if (!p.constraints.empty()) {
+    extra += "<section><h2>Packaging constraints (margin: positive = inside)</h2>\n<table class=\"constraints\"><tr><th class=\"name\">constraint</th>"
+             "<th>start margin</th><th>result margin</th><th class=\"name\">unit</th><th>met</th></tr>\n";
+    for (std::size_t i = 0; i < p.constraints.size(); ++i) {
+      const Constraint& k = p.constraints[i];
+      extra += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td class=\"name\">{}</td><td class=\"{}\">{}</td></tr>\n",
+                           esc(k.label()), num(r.start_margins[i], 4), num(r.result_margins[i], 4), k.isAngle() ? "deg" : std::string(name(d.units)),
+                           r.constraint_met[i] ? "yes" : "no", r.constraint_met[i] ? "yes" : "no");
+    }
+    extra += "</table>\n</section>\n";
+  }
   std::string body = "<p class=\"meta\">" + esc(vehicleNote(d)) + "</p>\n<section><h2>Targets (judged by re-analysis of the result)</h2>\n" + t +
-                     "</section>\n<section><h2>Movement of the hard points</h2>\n" + m + "</section>\n<section><h2>The search</h2>\n" +
+                     "</section>\n" + extra + "<section><h2>Movement of the hard points</h2>\n" + m + "</section>\n<section><h2>The search</h2>\n" +
                      stages + "</section>\n";
   const Design result = p.designAt(r.x);
   body += "<section><h2>Front view: start and result</h2>\n" +
@@ -184,6 +213,45 @@ std::string optimizeReport(const Problem& p, const OptimizeResult& r, const Anal
   body += "<section><h2>Curves: start and result, with the target bands</h2>\n" + figures(rendered(plots)) + "</section>\n";
   body += "<section><h2>Result hard points</h2>\n" + hardPointTable(result) + "</section>\n";
   return page(d.name + ": optimized", "slasim optimize report; " + frameNote(d), body);
+}
+
+std::string paretoReport(const Problem& p, const ParetoFront& f) {
+  const Design& d = p.design;
+  const Target& a = p.targets[f.a];
+  const Target& b = p.targets[f.b];
+  Plot plot;
+  plot.id = "plot-pareto";
+  plot.title = "the trade-off: " + b.label() + " at each held " + a.label();
+  plot.x_label = axisLabel("A: " + a.label(), a.ref().unit(d.units));
+  plot.y_label = axisLabel("B: " + b.label(), b.ref().unit(d.units));
+  Series met, unmet;
+  met.name = "front (every other target and constraint met)";
+  met.color = "#1f77b4";
+  met.markers = true;
+  unmet.name = "a point that misses another target";
+  unmet.color = "#d62728";
+  unmet.markers = true;
+  unmet.width = 0.0;
+  for (const ParetoPoint& pt : f.points) (pt.met ? met : unmet).points.emplace_back(pt.a, pt.b);
+  plot.series = {met};
+  if (!unmet.points.empty()) plot.series.push_back(unmet);
+  std::string t = fmt::format("<table class=\"pareto\"><tr><th>point</th><th>A [{}]</th><th>B [{}]</th><th>others met</th>",
+                              esc(a.ref().unit(d.units)), esc(b.ref().unit(d.units)));
+  for (const Variable& v : p.variables) t += fmt::format("<th>{} [{}]</th>", esc(v.label), name(d.units));
+  t += "</tr>\n";
+  for (std::size_t k = 0; k < f.points.size(); ++k) {
+    const ParetoPoint& pt = f.points[k];
+    t += fmt::format("<tr id=\"point-{}\"><td>{}</td><td>{}</td><td>{}</td><td class=\"{}\">{}</td>", k + 1, k + 1, num(pt.a, 4), num(pt.b, 4),
+                     pt.met ? "yes" : "no", pt.met ? "yes" : "no");
+    for (std::size_t i = 0; i < pt.x.size(); ++i) t += fmt::format("<td>{}</td>", num(inFileFrame(d, p.variables[i], pt.x[i])));
+    t += "</tr>\n";
+  }
+  t += "</table>\n";
+  const std::string body = fmt::format("<p>A held at {} values across its reachable range {} to {} {} (the designs that meet every other "
+                                       "target and constraint within the bounds), B optimised at each; {:.2f} s.</p>\n",
+                                       f.points.size(), num(f.a_min, 4), num(f.a_max, 4), esc(a.ref().unit(d.units)), f.seconds) +
+                           figures({renderSvg(plot)}) + "<section><h2>The designs of the front</h2>\n" + t + "</section>\n";
+  return page(d.name + ": trade-off", "slasim optimize --pareto report; " + frameNote(d), body);
 }
 
 std::string sensitivityReport(const Design& d, const Sensitivity& s) {

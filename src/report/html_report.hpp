@@ -14,6 +14,8 @@ std::string analysisReport(const Design& design, const Analysis& analysis);
 
 std::string optimizeReport(const Problem& problem, const OptimizeResult& result, const Analysis& start, const Analysis& end);
 
+std::string paretoReport(const Problem& problem, const ParetoFront& front);
+
 std::string sensitivityReport(const Design& design, const Sensitivity& sensitivity);
 
 std::string toleranceReport(const Design& design, const std::vector<StatisticRef>& statistics, const ToleranceSpec& spec,

@@ -47,22 +47,20 @@ double percentile(const std::vector<double>& sorted, double q) {
 
 }  // namespace
 
-ToleranceResult toleranceStudy(const Design& design, const std::vector<StatisticRef>& statistics, const ToleranceSpec& spec) {
-  Feasibility why = Feasibility::Ok;
-  const std::optional<Sensitivity> nominal = sensitivity(design, statistics, &why);
-  if (!nominal) throw std::runtime_error("the nominal design cannot be evaluated: " + std::string(describe(why)));
-
-  const std::vector<Variable> coordinates = allCoordinates(design);
-  const Problem problem = studyProblem(design, coordinates, statistics);
-  const std::vector<double> x0 = problem.start();
+MonteCarloSamples sampleStudy(const Problem& study, const ToleranceSpec& spec) {
+  const std::vector<double> x0 = study.start();
   std::vector<int> index;  // each coordinate's place in spec.tolerance (and in the random streams)
-  for (const Variable& v : coordinates) index.push_back(coordinateOf(v, design.frame));
-  const std::size_t n_stats = statistics.size();
+  for (const Variable& v : study.variables) index.push_back(coordinateOf(v, study.design.frame));
+  const std::size_t n_stats = study.targets.size();
   const int total = spec.samples;
 
   // Only each sample's statistics are kept (NaN row: the sample failed), plus why it failed.
-  std::vector<double> values(static_cast<std::size_t>(total) * n_stats, std::numeric_limits<double>::quiet_NaN());
-  std::vector<unsigned char> outcome(total, 0);
+  MonteCarloSamples out;
+  out.per_sample = n_stats;
+  out.values.assign(static_cast<std::size_t>(total) * n_stats, std::numeric_limits<double>::quiet_NaN());
+  out.outcome.assign(total, 0);
+  std::vector<double>& values = out.values;
+  std::vector<unsigned char>& outcome = out.outcome;
   std::atomic<int> next{0}, done{0};
   auto worker = [&] {
     std::vector<double> x(x0.size());
@@ -72,7 +70,7 @@ ToleranceResult toleranceStudy(const Design& design, const std::vector<Statistic
       const int end = std::min(total, begin + kChunk);
       for (int i = begin; i < end; ++i) {
         for (std::size_t c = 0; c < x.size(); ++c) x[c] = x0[c] + perturbation(spec, i, index[c]);
-        const Feasibility f = evaluateTargets(problem, x.data(), v);
+        const Feasibility f = evaluateTargets(study, x.data(), v);
         outcome[i] = static_cast<unsigned char>(f);
         if (f == Feasibility::Ok) std::copy(v.statistics.begin(), v.statistics.end(), values.begin() + i * n_stats);
       }
@@ -84,10 +82,39 @@ ToleranceResult toleranceStudy(const Design& design, const std::vector<Statistic
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
   while (done.load() < total) {
     if (spec.progress) spec.progress(done.load(), total);
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   for (std::thread& t : pool) t.join();
   if (spec.progress) spec.progress(total, total);
+  return out;
+}
+
+double quantileOf(std::vector<double> values, double q, double* standard_error) {
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }), values.end());
+  std::sort(values.begin(), values.end());
+  const double n = static_cast<double>(values.size());
+  if (standard_error) {
+    // The one-sigma band of the binomial count below the quantile, read off the order statistics.
+    const double band = std::sqrt(q * (1.0 - q) / std::max(1.0, n));
+    *standard_error = 0.5 * (percentile(values, std::min(1.0, q + band)) - percentile(values, std::max(0.0, q - band)));
+  }
+  return percentile(values, q);
+}
+
+ToleranceResult toleranceStudy(const Design& design, const std::vector<StatisticRef>& statistics, const ToleranceSpec& spec) {
+  Feasibility why = Feasibility::Ok;
+  const std::optional<Sensitivity> nominal = sensitivity(design, statistics, &why);
+  if (!nominal) throw std::runtime_error("the nominal design cannot be evaluated: " + std::string(describe(why)));
+
+  const std::vector<Variable> coordinates = allCoordinates(design);
+  const Problem problem = studyProblem(design, coordinates, statistics);
+  std::vector<int> index;
+  for (const Variable& v : coordinates) index.push_back(coordinateOf(v, design.frame));
+  const std::size_t n_stats = statistics.size();
+  const int total = spec.samples;
+  const MonteCarloSamples samples = sampleStudy(problem, spec);
+  const std::vector<double>& values = samples.values;
+  const std::vector<unsigned char>& outcome = samples.outcome;
 
   ToleranceResult r;
   r.samples = total;
