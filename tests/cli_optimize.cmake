@@ -108,3 +108,71 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "far.json: the start design cannot be analy
    OR EXISTS "${WORK_DIR}/far.out.json" OR EXISTS "${WORK_DIR}/far.html")
   message(SEND_ERROR "optimize from an unassemblable start: rc=${rc} stderr='${err}'")
 endif()
+
+# Packaging constraints: the seed's goals inside the rim, the ball joints apart, the upper joint
+# within its articulation: met, and each constraint's margin in the JSON not negative.
+execute_process(COMMAND "${SLASIM}" optimize "${SOURCE_DIR}/examples/fsae_baseline.json" "${SOURCE_DIR}/targets/fsae_packaging.json"
+                        --out "${WORK_DIR}/packaged.json" --json "${WORK_DIR}/packaging.json" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "inside_wheel")
+  message(SEND_ERROR "fsae_packaging: exit ${rc}: ${out} ${err}")
+else()
+  file(READ "${WORK_DIR}/packaging.json" r)
+  string(JSON n LENGTH "${r}" constraints)
+  if(NOT n EQUAL 3)
+    message(SEND_ERROR "fsae_packaging: ${n} constraints in the JSON, wanted 3")
+  endif()
+  math(EXPR last "${n} - 1")
+  foreach(i RANGE ${last})
+    string(JSON margin GET "${r}" constraints ${i} margin)
+    string(JSON met GET "${r}" constraints ${i} met)
+    if(margin LESS -1e-6 OR NOT met STREQUAL "ON")
+      message(SEND_ERROR "fsae_packaging: constraint ${i} margin ${margin} met ${met}")
+    endif()
+  endforeach()
+endif()
+
+# Constraints that cannot hold with the targets: exit 1, the compromise written, the violated
+# constraint and the missed target each named with its shortfall.
+file(WRITE "${WORK_DIR}/apart.json" "{ \"units\": \"in\", \"frame\": \"slasim\",
+  \"variables\": [ { \"point\": \"upper_outer\", \"axis\": \"y\", \"range\": 1.0 }, { \"point\": \"lower_outer\", \"axis\": \"y\", \"range\": 1.0 } ],
+  \"targets\": [ { \"metric\": \"camber\", \"statistic\": \"gain\", \"value\": -2.0, \"tolerance\": 0.02 } ],
+  \"constraints\": [ { \"type\": \"min_distance\", \"points\": [\"upper_outer\", \"lower_outer\"], \"value\": 30.0 } ] }")
+execute_process(COMMAND "${SLASIM}" optimize "${SOURCE_DIR}/examples/fsae_baseline.json" "${WORK_DIR}/apart.json"
+                        --out "${WORK_DIR}/apart.out.json" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT EXISTS "${WORK_DIR}/apart.out.json" OR NOT err MATCHES "camber.gain short by 0\\.4"
+   OR NOT err MATCHES "min_distance upper_outer lower_outer violated by 18\\.1 in")
+  message(SEND_ERROR "infeasible constraints: rc=${rc} ${err}")
+endif()
+
+# --pareto: bad names are refused before any work, exit 2, nothing written.
+foreach(case "camber.gain,camber.gain;names targets\\[1\\] twice"
+             "foo,toe.max_abs_change;\"foo\" is not a target of"
+             "0,99;99 is not a target index of .* \\(0 to 4\\)"
+             "anti_dive.static;\"anti_dive.static\" is not A,B")
+  list(GET case 0 arg)
+  list(GET case 1 expected)
+  execute_process(COMMAND "${SLASIM}" optimize "${SOURCE_DIR}/examples/fsae_baseline.json" "${SOURCE_DIR}/targets/fsae_improved.json"
+                          --pareto "${arg}" --csv "${WORK_DIR}/bad.front.csv" RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "^error: --pareto: ${expected}" OR EXISTS "${WORK_DIR}/bad.front.csv")
+    message(SEND_ERROR "--pareto ${arg}: rc=${rc} ${err}")
+  endif()
+endforeach()
+
+# A small front (anti-dive against bump steer), every point's design re-analysable from the CSV's
+# coordinates: the JSON lists the points in increasing A, the CSV one row per point.
+execute_process(COMMAND "${SLASIM}" optimize "${SOURCE_DIR}/examples/fsae_baseline.json" "${SOURCE_DIR}/targets/fsae_improved.json"
+                        --pareto anti_dive.static,toe.max_abs_change --points 3 --json "${WORK_DIR}/front.json"
+                        --csv "${WORK_DIR}/front.csv" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(SEND_ERROR "--pareto: exit ${rc}: ${out} ${err}")
+else()
+  file(READ "${WORK_DIR}/front.json" f)
+  string(JSON n LENGTH "${f}" pareto points)
+  string(JSON a0 GET "${f}" pareto points 0 a)
+  string(JSON a2 GET "${f}" pareto points 2 a)
+  file(STRINGS "${WORK_DIR}/front.csv" rows)
+  list(LENGTH rows nrows)
+  if(NOT n EQUAL 3 OR NOT a0 LESS a2 OR NOT nrows EQUAL 4)
+    message(SEND_ERROR "--pareto: ${n} points (A from ${a0} to ${a2}), ${nrows} CSV lines")
+  endif()
+endif()

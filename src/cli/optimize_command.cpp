@@ -123,7 +123,7 @@ int runPareto(const OptimizeArgs& a, const Design& design, const Problem& proble
   if (comma == std::string::npos) throw io::InputError("--pareto", "", fmt::format("\"{}\" is not A,B (two targets)", a.pareto));
   const int ta = targetNamed(problem, a.pareto.substr(0, comma), a.targets);
   const int tb = targetNamed(problem, a.pareto.substr(comma + 1), a.targets);
-  if (ta == tb) throw io::InputError("--pareto", "", fmt::format("names target {} twice: a front needs two targets", ta));
+  if (ta == tb) throw io::InputError("--pareto", "", fmt::format("names targets[{}] twice: a front needs two targets", ta));
   std::vector<std::string> planned;
   for (const std::string* o : {&a.out, &a.json, &a.report, &a.csv})
     if (!o->empty()) planned.push_back(*o);
@@ -249,7 +249,8 @@ int runOptimize(const OptimizeArgs& a) {
       if (!result.constraint_met[i])
         unmet += fmt::format("{}{} violated by {:.4g} {}", unmet.empty() ? "" : "; ", problem.constraints[i].label(),
                              -result.result_margins[i], problem.constraints[i].isAngle() ? "deg" : std::string(name(design.units)));
-    fmt::print(stderr, "not met (these targets conflict within the bounds; the best compromise was written): {}\n", unmet);
+    fmt::print(stderr, "not met (these {} conflict within the bounds; the best compromise was written): {}\n",
+               problem.constraints.empty() ? "targets" : "targets and constraints", unmet);
     return kExitUnmet;
   }
   return kExitOk;
