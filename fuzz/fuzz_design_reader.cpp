@@ -1,18 +1,22 @@
 // libFuzzer target: the design reader (io::parseDesign), and for every design it accepts the
 // analysis and the writers, as `slasim analyze --json --csv --steer-csv --roll-csv` runs them.
 //
-// Findings: any exception other than io::InputError / io::OutputError, a sanitizer report, a
-// leak, a timeout; a non-finite number in the JSON or CSV text or one the JSON writer would
+// Findings: any exception other than io::InputError / io::OutputError, an InputError message of
+// more than one line or not naming the file, a sanitizer report, a leak, a timeout; JSON output
+// that does not parse back; a non-finite number in the JSON or CSV text or one the JSON writer would
 // silently turn into null (pose points, summary values, the cornering roll centre); a design
 // written by io::designFileText that the reader refuses or reads back moved.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "fuzz_support.hpp"
+#include "json_mutator.hpp"
 #include "io/analysis_writer.hpp"
 #include "io/design_reader.hpp"
 #include "slasim/analysis.hpp"
@@ -82,9 +86,29 @@ void checkRoundTrip(const Design& d) {
   }
 }
 
+// The sanitizers make the analysis about ten times slower than a release build (some 0.3-0.4 ms
+// a position), and the reader accepts up to 100000 steps a side: designs with more positions than
+// this are read but not analysed, so the 10 s per-input limit flags real hangs, not long sweeps.
+// That the reader lets a 1 kB file ask for minutes of work is reported on its own
+// (fuzz/findings/README.md); SLASIM_FUZZ_MAX_POSITIONS=0 lifts the limit to reproduce it.
+long maxPositions() {
+  static const long limit = [] {
+    const char* env = std::getenv("SLASIM_FUZZ_MAX_POSITIONS");
+    return env && *env ? std::atol(env) : 1001L;
+  }();
+  return limit;
+}
+
+long positions(const Design& d) {
+  long n = 2L * d.analysis.steps + 1 + 2L * d.analysis.roll_steps + 1;
+  if (d.steering) n += 2L * d.steering->steps + 1;
+  return n;
+}
+
 void run(const std::string& text) {
   const Design design = io::parseDesign(text, "fuzz.json");
   checkRoundTrip(design);
+  if (maxPositions() > 0 && positions(design) > maxPositions()) return;
 
   const Analysis a = analyze(design);
   if (!complete(a)) return;
@@ -102,7 +126,13 @@ void run(const std::string& text) {
   if (a.steer) requireFiniteSweep(*a.steer, a.corner, "steer");
   if (a.roll) requireFiniteSweep(*a.roll, a.corner, "roll");
 
-  requireNoNonFiniteJsonText(io::analysisJson(design, a), "analysisJson");
+  const std::string json_text = io::analysisJson(design, a);
+  requireNoNonFiniteJsonText(json_text, "analysisJson");
+  try {
+    (void)nlohmann::json::parse(json_text);
+  } catch (const nlohmann::json::exception& e) {
+    finding(std::string("analysisJson wrote text that is not JSON: ") + e.what());
+  }
   requireNoNonFiniteCsvText(io::analysisCsv(design, a), "analysisCsv");
   if (a.steer) requireNoNonFiniteCsvText(io::motionCsv(design, *a.steer), "motionCsv (steer)");
   if (a.roll) requireNoNonFiniteCsvText(io::motionCsv(design, *a.roll), "motionCsv (roll)");
@@ -113,6 +143,6 @@ void run(const std::string& text) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  slasim::fuzz::expectOnlyInputErrors([&] { slasim::fuzz::run(text); });
+  slasim::fuzz::expectOnlyInputErrors("fuzz.json", [&] { slasim::fuzz::run(text); });
   return 0;
 }

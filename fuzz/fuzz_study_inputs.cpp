@@ -1,8 +1,9 @@
 // libFuzzer target: the per-point tolerance reader (io::readTolerances). It reads from a path
 // only, so each input is written to a private temporary file first.
 //
-// Findings: any exception other than io::InputError, a sanitizer report, a leak, a timeout; an
-// accepted tolerance that is not finite or outside [0, largest].
+// Findings: any exception other than io::InputError, an InputError message of more than one line
+// or not naming the file, a sanitizer report, a leak, a timeout; an accepted tolerance that is
+// not finite or outside [0, largest].
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include <unistd.h>
 
 #include "fuzz_support.hpp"
+#include "json_mutator.hpp"
 #include "io/study_inputs.hpp"
 
 namespace slasim::fuzz {
@@ -51,7 +53,7 @@ class TempFile {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static slasim::fuzz::TempFile file;  // removed at exit
   const std::string& path = file.write(data, size);
-  slasim::fuzz::expectOnlyInputErrors([&] {
+  slasim::fuzz::expectOnlyInputErrors(path, [&] {
     // `largest` as the CLI passes it: the wheel's loaded radius (about 10 in on the examples).
     constexpr double kLargest = 10.0;
     const auto t = slasim::io::readTolerances(0.001, path, kLargest);

@@ -24,12 +24,17 @@ namespace slasim::fuzz {
 }
 
 // Runs `body`; bad input (InputError, OutputError) is the expected way to fail, any other
-// exception escaping is a finding.
+// exception escaping is a finding. An InputError must be what the README promises: one line,
+// starting with the name of the file read (`file`).
 template <typename F>
-void expectOnlyInputErrors(F&& body) {
+void expectOnlyInputErrors(const std::string& file, F&& body) {
   try {
     body();
-  } catch (const io::InputError&) {
+  } catch (const io::InputError& e) {
+    const std::string m = e.what();
+    if (m.find('\n') != std::string::npos || m.find('\r') != std::string::npos)
+      finding("an InputError message of more than one line: " + m);
+    if (m.rfind(file + ": ", 0) != 0) finding("an InputError message that does not start with \"" + file + ": \": " + m);
   } catch (const io::OutputError&) {
   } catch (const std::exception& e) {
     finding(std::string("unexpected exception ") + typeid(e).name() + ": " + e.what());

@@ -2,8 +2,9 @@
 // from examples/: the baseline (front, steering), the pushrod corner (a spring linkage, for
 // motion-ratio targets) and the rear corner (drive, for anti-squat).
 //
-// Findings: any exception other than io::InputError, a sanitizer report, a leak, a timeout; a
-// problem it accepts whose bounds are not finite or do not hold the design's start.
+// Findings: any exception other than io::InputError, an InputError message of more than one line
+// or not naming the file, a sanitizer report, a leak, a timeout; a problem it accepts whose
+// bounds are not finite or do not hold the design's start.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -12,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "fuzz_support.hpp"
+#include "json_mutator.hpp"
 #include "io/design_reader.hpp"
 #include "io/targets_reader.hpp"
 
@@ -63,7 +65,10 @@ void check(const Problem& p, const char* design) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::vector<slasim::fuzz::Fixture> fixtures = slasim::fuzz::readFixtures();
   const std::string text(reinterpret_cast<const char*>(data), size);
-  for (const auto& f : fixtures)
-    slasim::fuzz::expectOnlyInputErrors([&] { slasim::fuzz::check(slasim::io::parseProblem(f.design, text, "fuzz.json"), f.name); });
+  for (const auto& f : fixtures) {
+    slasim::fuzz::expectOnlyInputErrors("fuzz.json", [&] {
+      slasim::fuzz::check(slasim::io::parseProblem(f.design, text, "fuzz.json"), f.name);
+    });
+  }
   return 0;
 }

@@ -472,8 +472,7 @@ async function startOptimize() {
   if (!r.ok) {
     $("optimize").disabled = false;
     $("progress").textContent = "";
-    if ((r.payload.field || "").startsWith("targets")) showError(r.payload);
-    else showError(r.payload);
+    showError(r.payload);  // bad targets are named beside them, anything else at the top
     return;
   }
   const job = r.payload.job;

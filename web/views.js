@@ -138,7 +138,7 @@ class CornerView {
                        `${vName} (${this.spec.vWord}) ↑ [${units}]`;
     // The ground in the views that show height.
     if (this.spec.id !== "top") {
-      const ground = this.px(this.groundPoint());
+      const ground = this.px([0, 0, 0]);  // the ground is height 0 in both frames
       svgEl("line", { x1: 0, y1: ground[1], x2: this.width, y2: ground[1], class: "ground" }, svg);
     }
     const drawLinks = (pts, cls) => {
@@ -160,11 +160,6 @@ class CornerView {
       tip.textContent = `${field.replace(/^hardpoints\./, "")}: [${p.map((v) => v.toFixed(3)).join(", ")}] ${units}`;
       c.addEventListener("pointerdown", (ev) => this.owner.beginDrag(this, field, ev));
     }
-  }
-
-  groundPoint() {
-    const p = [0, 0, 0];
-    return p;  // the ground is height 0 in both frames
   }
 }
 

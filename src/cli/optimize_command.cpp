@@ -48,7 +48,9 @@ void printTables(std::FILE* out, const Problem& p, const OptimizeResult& r) {
     const Target& t = p.targets[j];
     fmt::print(out, "{:<28} {:>16} {:>10} {:>10}  {:<8} {}\n", t.label(), t.desired(), cell(r.start_statistics[j], 4),
                cell(r.result_statistics[j], 4), t.ref().unit(u),
-               r.met[j] ? "yes" : fmt::format("NO (short by {:.4g})", t.shortfall(r.result_statistics[j])));
+               r.met[j]                                   ? "yes"
+               : r.robust[j] && t.met(r.result_statistics[j]) ? "NO (at its quantile: see below)"
+                                                               : fmt::format("NO (short by {:.4g})", t.shortfall(r.result_statistics[j])));
   }
   // Robust targets: the quantile by the linear estimate and by Monte Carlo.
   bool any_robust = false;

@@ -150,7 +150,9 @@ std::string optimizeReport(const Problem& p, const OptimizeResult& r, const Anal
     t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"name\">{}</td><td class=\"{}\">{}</td></tr>\n",
                      esc(g.label()), esc(g.desired()), num(r.start_statistics[j], 4), num(r.result_statistics[j], 4),
                      g.ref().unit(d.units), r.met[j] ? "yes" : "no",
-                     r.met[j] ? "yes" : fmt::format("no (short by {:.4g})", g.shortfall(r.result_statistics[j])));
+                     r.met[j]                                   ? "yes"
+                     : r.robust[j] && g.met(r.result_statistics[j]) ? "no (at its quantile: see the robust table)"
+                                                                     : fmt::format("no (short by {:.4g})", g.shortfall(r.result_statistics[j])));
   }
   t += "</table>\n";
   std::string m = fmt::format("<table class=\"movement\"><tr><th class=\"name\">coordinate</th><th>start [{0}]</th><th>result [{0}]</th>"

@@ -72,7 +72,7 @@ std::optional<std::string> OptimizeJobs::start(Problem problem, OptimizeOptions 
     std::string result, error;
     bool cancelled = false;
     int evaluations = 0;
-    double seconds = 0.0;
+    double seconds = 0.0, merit = std::nan("");
     try {
       const OptimizeResult r = optimize(problem, options);
       // As `optimize --json` writes it, plus the new design in the design-file form.
@@ -84,8 +84,11 @@ std::optional<std::string> OptimizeJobs::start(Problem problem, OptimizeOptions 
       cancelled = r.cancelled;
       evaluations = r.evaluations;
       seconds = r.seconds;
+      if (!r.stages.empty()) merit = r.stages.back().merit_end;  // the search's last word, not its last report
     } catch (const std::exception& e) {
       error = e.what();
+    } catch (...) {  // nothing may escape a thread: it would end the process
+      error = "unknown error";
     }
     std::lock_guard<std::mutex> job_lock(job->mutex);
     job->result = std::move(result);
@@ -95,6 +98,7 @@ std::optional<std::string> OptimizeJobs::start(Problem problem, OptimizeOptions 
       job->stage = job->state;
       job->evaluations = evaluations;
       job->seconds = seconds;
+      if (std::isfinite(merit)) job->best_merit = merit;
     }
     job->ended.notify_all();
   });
