@@ -211,6 +211,45 @@ TEST(Report, SensitivityBarsCarryTheJacobian) {
   for (double v : s->jacobian[1]) largest = std::max(largest, std::abs(v));
   const pugi::xml_node bar = svg.find_child_by_attribute("rect", "class", "bar");
   EXPECT_NEAR(std::abs(bar.attribute("data-value").as_double()), largest, 1e-12);
+  // Static camber depends on the wheel's two points only: the round-off derivatives on the
+  // other 28 coordinates are exact zeros, and no bar.
+  const pugi::xml_node camber = plotById(p.doc, "bars-camber.static");
+  ASSERT_TRUE(camber);
+  int bars = 0;
+  for (const pugi::xml_node& r : camber.children("rect")) bars += std::string(r.attribute("class").value()) == "bar";
+  EXPECT_EQ(bars, 2);
+  int zeros = 0;
+  for (double v : s->jacobian[0]) zeros += v == 0.0;
+  EXPECT_EQ(zeros, 28);
+}
+
+TEST(SvgPlot, TickLabelsShowTheStepsDecimals) {
+  report::BarChart c;
+  c.id = "c";
+  c.title = "t";
+  c.labels = {"a", "b"};
+  c.values = {-6.0, 6.0};  // ticks every 2.5
+  const std::string svg = report::renderSvg(c);
+  EXPECT_CONTAINS(svg, ">2.5</text>");
+  EXPECT_CONTAINS(svg, ">-2.5</text>");
+  c.values = {-0.06, 0.06};  // every 0.025
+  EXPECT_CONTAINS(report::renderSvg(c), ">0.025</text>");
+}
+
+TEST(SvgPlot, LongTitlesShrinkToFit) {
+  report::BarChart c;
+  c.id = "c";
+  c.labels = {"a"};
+  c.values = {1.0};
+  c.title = "short";
+  EXPECT_CONTAINS(report::renderSvg(c), "font-size=\"14.0\" font-weight=\"bold\">short<");
+  c.title = std::string(80, 'x');  // a long statistic name, value and unit
+  const std::string svg = report::renderSvg(c);
+  const std::size_t at = svg.find("class=\"title\"");
+  ASSERT_NE(at, std::string::npos);
+  const double size = std::stod(svg.substr(svg.find("font-size=\"", at) + 11));
+  EXPECT_LT(size, 14.0);
+  EXPECT_LE(80 * 0.64 * size, c.width - 16.0 + 1e-9);
 }
 
 TEST(Report, ToleranceHistogramsAreWellFormed) {

@@ -41,16 +41,16 @@ int runSensitivity(const SensitivityArgs& a) {
   io::writeOutputs(outputs, {a.design});
   std::FILE* console = io::writesToStdout(outputs) ? stderr : stdout;
 
-  fmt::print(console, "{}\nexact derivatives (automatic differentiation) of each statistic with respect to the 30 hard-point\n"
-             "coordinates ({} frame); the {} most influential of each, largest first\n",
-             design.name, name(design.frame), a.top);
+  fmt::print(console, "{}\nexact derivatives (automatic differentiation) of each statistic with respect to the {} hard-point\n"
+             "coordinates ({} frame); the {} most influential of each, largest first (exact zeros left out)\n",
+             design.name, s->coordinates.size(), name(design.frame), a.top);
   for (std::size_t i = 0; i < statistics.size(); ++i) {
     const std::vector<double>& row = s->jacobian[i];
     std::vector<std::size_t> order(row.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return std::abs(row[x]) > std::abs(row[y]); });
     fmt::print(console, "\n{} = {:.4f} {}\n", statistics[i].label(), s->values[i] + 0.0, statistics[i].unit(design.units));
-    for (int k = 0; k < a.top && k < static_cast<int>(order.size()); ++k)
+    for (int k = 0; k < a.top && k < static_cast<int>(order.size()) && row[order[k]] != 0.0; ++k)
       fmt::print(console, "  {:<24} {:>+12.5f} {}\n", s->coordinates[order[k]], row[order[k]] + 0.0, statistics[i].derivativeUnit(design.units));
   }
   printWritten(console, outputs);

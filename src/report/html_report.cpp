@@ -263,12 +263,17 @@ std::string sensitivityReport(const Design& d, const Sensitivity& s) {
     std::iota(order.begin(), order.end(), 0);
     const std::vector<double>& row = s.jacobian[i];
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return std::abs(row[a]) > std::abs(row[b]); });
+    // The ten largest influences; exact zeros are no influence and are left out.
+    std::size_t shown = 0;
+    while (shown < 10 && shown < order.size() && row[order[shown]] != 0.0) ++shown;
     BarChart c;
     c.id = "bars-" + s.statistics[i].label();
-    c.title = fmt::format("{} = {} {}: the 10 most influential coordinates", s.statistics[i].label(), num(s.values[i], 4),
-                          s.statistics[i].unit(d.units));
+    c.title = fmt::format("{} = {} {}", s.statistics[i].label(), num(s.values[i], 4), s.statistics[i].unit(d.units));
+    c.subtitle = shown == 0 ? std::string("no coordinate moves it")
+                            : fmt::format("the {} most influential coordinates", shown);
     c.value_label = "d " + s.statistics[i].label() + " / d coordinate [" + s.statistics[i].derivativeUnit(d.units) + "]";
-    for (std::size_t k = 0; k < 10 && k < order.size(); ++k) {
+    c.category_label = fmt::format("coordinate [{} frame]", name(d.frame));
+    for (std::size_t k = 0; k < shown; ++k) {
       c.labels.push_back(s.coordinates[order[k]]);
       c.values.push_back(row[order[k]] + 0.0);
     }

@@ -15,8 +15,20 @@ namespace {
 constexpr double kMarginLeft = 64, kMarginRight = 16, kMarginTop = 34, kMarginBottom = 46;
 
 // Shortest decimal of a tick value (no "0.30000000000000004").
+// A title's font size: 14 px, smaller where the text would run past the figure's edges.
+// DejaVu Sans Bold averages about 0.64 em per character; UTF-8 continuation bytes are not
+// characters.
+double titleFontSize(const std::string& title, double width) {
+  std::size_t chars = 0;
+  for (unsigned char ch : title) chars += (ch & 0xC0) != 0x80;
+  const double fits = (width - 16.0) / (0.64 * std::max<std::size_t>(chars, 1));
+  return std::clamp(fits, 9.0, 14.0);
+}
+
 std::string tickLabel(double v, double step) {
-  const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+  // As many decimals as the step needs to be exact (2.5 needs one, 0.025 three).
+  int decimals = 0;
+  for (double scaled = step; decimals < 12 && std::abs(scaled - std::round(scaled)) > 1e-6 * scaled; scaled *= 10.0) ++decimals;
   if (std::abs(v) < 0.5 * step) v = 0.0;
   return fmt::format("{:.{}f}", v, decimals);
 }
@@ -171,8 +183,8 @@ std::string renderSvg(const Plot& plot) {
       xmlEscape(plot.id), plot.width, height, plot.width, height, a.x_min, a.x_max, a.y_min, a.y_max, a.left, a.top,
       a.width, a.height, xmlEscape(plot.title));
   svg += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", plot.width, height);
-  svg += fmt::format("<text class=\"title\" x=\"{}\" y=\"20\" text-anchor=\"middle\" font-size=\"14\" font-weight=\"bold\">{}</text>\n",
-                     plot.width / 2, xmlEscape(plot.title));
+  svg += fmt::format("<text class=\"title\" x=\"{}\" y=\"20\" text-anchor=\"middle\" font-size=\"{:.1f}\" font-weight=\"bold\">{}</text>\n",
+                     plot.width / 2, titleFontSize(plot.title, plot.width), xmlEscape(plot.title));
   svg += fmt::format("<clipPath id=\"{}-clip\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n",
                      xmlEscape(plot.id), a.left, a.top, a.width, a.height);
 
@@ -249,7 +261,7 @@ std::string renderSvg(const Plot& plot) {
 }
 
 std::string renderSvg(const BarChart& c) {
-  const double label_width = 170, right = 60, top = 34, bar = 16, gap = 4;
+  const double label_width = 170, right = 60, top = c.subtitle.empty() ? 48 : 62, bar = 16, gap = 4;
   const double plot_width = c.width - label_width - right;
   const int height = static_cast<int>(top + c.values.size() * (bar + gap) + 46);
   double lo = 0.0, hi = 0.0;
@@ -268,8 +280,11 @@ std::string renderSvg(const BarChart& c) {
       "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot bar-chart\" id=\"{}\" width=\"{}\" height=\"{}\" "
       "viewBox=\"0 0 {} {}\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" role=\"img\" aria-label=\"{}\">\n<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n",
       xmlEscape(c.id), c.width, height, c.width, height, xmlEscape(c.title), c.width, height);
-  svg += fmt::format("<text class=\"title\" x=\"{}\" y=\"20\" text-anchor=\"middle\" font-size=\"14\" font-weight=\"bold\">{}</text>\n",
-                     c.width / 2, xmlEscape(c.title));
+  svg += fmt::format("<text class=\"title\" x=\"{}\" y=\"20\" text-anchor=\"middle\" font-size=\"{:.1f}\" font-weight=\"bold\">{}</text>\n",
+                     c.width / 2, titleFontSize(c.title, c.width), xmlEscape(c.title));
+  if (!c.subtitle.empty())
+    svg += fmt::format("<text class=\"subtitle\" x=\"{}\" y=\"36\" text-anchor=\"middle\" font-size=\"11\" fill=\"#555555\">{}</text>\n",
+                       c.width / 2, xmlEscape(c.subtitle));
   svg += "<g class=\"grid\" stroke=\"#e0e0e0\">\n";
   for (double t : ticks) svg += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\"/>\n", px(t), top - 4, bottom);
   svg += "</g>\n<g class=\"ticks\" font-size=\"11\" fill=\"#333333\">\n";
@@ -289,8 +304,10 @@ std::string renderSvg(const BarChart& c) {
   svg += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"#333333\"/>\n", px(0.0), top - 4, bottom);
   svg += fmt::format("<text class=\"axis-label x-label\" x=\"{:.2f}\" y=\"{}\" text-anchor=\"middle\" font-size=\"12\">{}</text>\n",
                      label_width + plot_width / 2, height - 8, xmlEscape(c.value_label));
-  svg += fmt::format("<text class=\"axis-label y-label\" x=\"12\" y=\"{:.2f}\" font-size=\"12\" transform=\"rotate(-90 12 {:.2f})\" "
-                     "text-anchor=\"middle\">coordinate [{}]</text>\n", (top + bottom) / 2, (top + bottom) / 2, "design frame");
+
+  // The category axis' label heads the label column (rotated, it would not fit a short chart).
+  svg += fmt::format("<text class=\"axis-label y-label\" x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\" font-size=\"12\">{}</text>\n",
+                     label_width - 6, top - 10, xmlEscape(c.category_label));
   svg += "</svg>\n";
   return svg;
 }

@@ -55,7 +55,9 @@ Axes axesOf(const Plot& plot);
 struct BarChart {
   std::string id;
   std::string title;
-  std::string value_label;  // with its unit
+  std::string subtitle;  // a second, lighter line under the title (optional)
+  std::string value_label;     // with its unit
+  std::string category_label;  // what the bars are, with its unit or frame in brackets
   std::vector<std::string> labels;
   std::vector<double> values;
   int width = 560;

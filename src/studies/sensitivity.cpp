@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 
 #include <ceres/jet.h>
 
@@ -36,6 +37,15 @@ std::optional<Sensitivity> sensitivity(const Design& design, const std::vector<S
       s.values.push_back(v.statistics[r].a);
       for (std::size_t i = first; i < last; ++i) s.jacobian[r][i] = v.statistics[r].v[static_cast<int>(i - first)];
     }
+  }
+  // Round-off is not an influence: a derivative that the arithmetic leaves at 1e-16 where the
+  // statistic does not depend on the coordinate (static camber on the arms' points) is an exact
+  // zero. Anything below 1e-10 of the statistic's own scale is far below a physical influence.
+  for (std::size_t r = 0; r < s.jacobian.size(); ++r) {
+    double scale = std::max(1.0, std::abs(s.values[r]));
+    for (double d : s.jacobian[r]) scale = std::max(scale, std::abs(d));
+    for (double& d : s.jacobian[r])
+      if (std::abs(d) <= 1e-10 * scale) d = 0.0;
   }
   return s;
 }
