@@ -180,7 +180,7 @@ function buildHardpointTable() {
     row.dataset.field = field;
     const name = row.insertCell();
     name.className = "name";
-    name.textContent = field.replace(/^hardpoints\./, "");
+    name.textContent = field.replace(/^(hardpoints|actuation)\./, "");  // the names the API and targets use
     for (let axis = 0; axis < 3; ++axis) {
       const input = document.createElement("input");
       input.type = "number";

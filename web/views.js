@@ -157,7 +157,7 @@ class CornerView {
         "data-field": field, tabindex: -1,
       }, svg);
       const tip = svgEl("title", {}, c);
-      tip.textContent = `${field.replace(/^hardpoints\./, "")}: [${p.map((v) => v.toFixed(3)).join(", ")}] ${units}`;
+      tip.textContent = `${field.replace(/^(hardpoints|actuation)\./, "")}: [${p.map((v) => v.toFixed(3)).join(", ")}] ${units}`;
       c.addEventListener("pointerdown", (ev) => this.owner.beginDrag(this, field, ev));
     }
   }
