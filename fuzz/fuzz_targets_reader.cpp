@@ -1,6 +1,7 @@
 // libFuzzer target: the targets reader (io::parseProblem), against fixed good designs read once
-// from examples/: the baseline (front, steering), the pushrod corner (a spring linkage, for
-// motion-ratio targets) and the rear corner (drive, for anti-squat).
+// from examples/: the baseline (front, steering), the same in ISO 8855 and mm (the targets
+// file's frame and unit converted), the pushrod corner (a spring linkage, for motion-ratio
+// targets) and the rear corner (drive, for anti-squat).
 //
 // Findings: any exception other than io::InputError, an InputError message of more than one line
 // or not naming the file, a sanitizer report, a leak, a timeout; a problem it accepts whose
@@ -27,7 +28,7 @@ struct Fixture {
 
 std::vector<Fixture> readFixtures() {
   std::vector<Fixture> out;
-  for (const char* name : {"fsae_baseline", "fsae_pushrod", "rear_inboard_drive"}) {
+  for (const char* name : {"fsae_baseline", "fsae_baseline_iso_mm", "fsae_pushrod", "rear_inboard_drive"}) {
     const std::string path = sourcePath(std::string("examples/") + name + ".json");
     try {
       out.push_back({name, io::parseDesign(readWholeFile(path), path)});

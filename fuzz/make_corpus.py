@@ -200,6 +200,7 @@ def design_seeds():
 # --- tests/targets_reader_test.cpp, transcribed -----------------------------------------------
 
 GOOD_TARGETS = {
+    "units": "in", "frame": "slasim",
     "variables": [{"point": "upper_outer", "axis": "y", "range": 1.0},
                   {"point": "tie_rod_inner", "axis": "x", "min": 5.0, "max": 7.0}],
     "targets": [{"metric": "camber", "statistic": "gain", "value": -2.0, "tolerance": 0.02},
@@ -249,6 +250,14 @@ def targets_seeds():
         "variable_twice": lambda j: j["variables"].__setitem__(1, copy.deepcopy(v(j, 0))),
         "contact_patch": lambda j: v(j, 0).__setitem__("point", "contact_patch"),
         "no_variables": lambda j: j.__setitem__("variables", []),
+        # AxesAndValuesFollowTheTargetsFilesOwnFrameAndUnit
+        "relative_to_design": lambda j: (j.update({"units": "design", "frame": "design"}), v(j, 0).__setitem__("axis", "z")),
+        "no_units": lambda j: j.pop("units"),
+        "frame_sae": lambda j: j.__setitem__("frame", "sae"),
+        "mm_iso": lambda j: (j.update({"units": "mm", "frame": "iso8855"}), v(j, 0).update({"axis": "z", "range": 25.4}),
+                             v(j, 1).update({"axis": "y", "min": 127.0, "max": 178.0})),
+        # tests/hostile_input_test.cpp
+        "range_tiny": lambda j: v(j, 0).__setitem__("range", 1e-300),
         # Beyond the tests: the spring linkage's points and metrics, weights, slope windows.
         "rod_inner": lambda j: (v(j, 0).__setitem__("point", "rod.inner"),
                                 t(j, 0).update({"metric": "motion_ratio", "statistic": "static", "value": 1.0})),
