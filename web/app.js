@@ -363,7 +363,12 @@ function showPlots(reply) {
       fig.id = id;
       box.appendChild(fig);
     }
-    fig.innerHTML = p.svg;  // our own renderer's SVG (no scripts), from our own server
+    // Our own renderer's SVG (no scripts), from our own server; a plot the edit did not change
+    // (the anti-dive curve when the rack moves, say) is not parsed and painted again.
+    if (fig.svgText !== p.svg) {
+      fig.innerHTML = p.svg;
+      fig.svgText = p.svg;
+    }
   }
   for (const fig of Array.from(box.children)) if (!wanted.has(fig.id)) fig.remove();
   valueTable($("static"), reply.static, "at ride height");
@@ -372,6 +377,13 @@ function showPlots(reply) {
 }
 
 function valueTable(table, rows, head) {
+  // The same rows as last time (every edit but one that adds a block): only the numbers change.
+  const key = rows.map((r) => r.name).join(",");
+  if (table.dataset.rows === key) {
+    table.querySelectorAll("tbody tr").forEach((row, i) => fillValueRow(row, rows[i]));
+    return;
+  }
+  table.dataset.rows = key;
   table.innerHTML = "";
   const h = table.createTHead().insertRow();
   for (const t of [head, "value", "start", "unit"]) {
@@ -383,19 +395,21 @@ function valueTable(table, rows, head) {
   for (const r of rows) {
     const row = body.insertRow();
     row.dataset.name = r.name;
-    const digits = r.unit === "%" ? 2 : 3;
-    const changed = r.value !== null && r.reference !== null && fmt(r.value, digits) !== fmt(r.reference, digits);
-    const cells = [r.label, fmt(r.value, digits), fmt(r.reference, digits), r.unit];
-    cells.forEach((text, i) => {
-      const c = row.insertCell();
-      c.textContent = text;
-      if (i === 0 || i === 3) c.className = "name";
-      if (i === 1) {
-        c.className = "value" + (changed ? " changed" : "");
-        c.dataset.value = r.value === null ? "" : String(r.value);
-      }
-    });
+    for (let i = 0; i < 4; ++i) row.insertCell().className = i === 0 || i === 3 ? "name" : "";
+    row.cells[0].textContent = r.label;
+    row.cells[3].textContent = r.unit;
+    fillValueRow(row, r);
   }
+}
+
+function fillValueRow(row, r) {
+  const digits = r.unit === "%" ? 2 : 3;
+  const changed = r.value !== null && r.reference !== null && fmt(r.value, digits) !== fmt(r.reference, digits);
+  const value = row.cells[1];
+  value.textContent = fmt(r.value, digits);
+  value.className = "value" + (changed ? " changed" : "");
+  value.dataset.value = r.value === null ? "" : String(r.value);
+  row.cells[2].textContent = fmt(r.reference, digits);
 }
 
 function targetTable(table, rows) {
