@@ -19,6 +19,9 @@ add_executable(slasim_tests
   wheel_setting_test.cpp
   side_test.cpp
   hostile_input_test.cpp
+  geometry_test.cpp
+  travel_solver_test.cpp
+  constraint_plan_test.cpp
 )
 find_package(pugixml REQUIRED)  # an XML parser, to check that reports are well-formed
 target_link_libraries(slasim_tests PRIVATE slasim_io slasim_report pugixml::pugixml GTest::gtest_main)
