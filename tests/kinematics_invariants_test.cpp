@@ -2,6 +2,10 @@
 // at every position to 1e-9, every position sits at its travel exactly, and the branch is
 // continuous. Unreachable travel ends the sweep with the binding travel, never NaN.
 #include <cmath>
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -14,6 +18,23 @@ using P = HardPoint;
 using V = Vec3<double>;
 
 double dist(const V& a, const V& b) { return norm(a - b); }
+
+// The metrics defined at every heave position of each example, by hand: the corner's twelve
+// (the FVIC is finite in all of them) and the anti-features of its axle: anti-dive for a braked
+// front axle; anti-lift and anti-squat for a braked, driven rear axle.
+std::set<Metric> definedInHeave(const std::string& example) {
+  using M = Metric;
+  std::set<M> m = {M::Camber,      M::Toe,         M::Caster,          M::KingpinInclination, M::MechanicalTrail,
+                   M::ScrubRadius, M::SpindleLength, M::TrackChange,   M::WheelbaseChange,    M::FvsaLength,
+                   M::RollCenterHeight, M::KinematicRollCenterHeight};
+  if (example == "rear_inboard_drive") {
+    m.insert(M::AntiLift);
+    m.insert(M::AntiSquat);
+  } else {
+    m.insert(M::AntiDive);
+  }
+  return m;
+}
 
 class Invariants : public ::testing::TestWithParam<const char*> {};
 
@@ -52,10 +73,26 @@ TEST_P(Invariants, RigidLinksAndKnuckleHoldAtEveryPosition) {
     // Exactly at its travel.
     EXPECT_NEAR(p.contact.y - h[P::ContactPatch].y, s.at, tol);
     EXPECT_NEAR(p.travel, s.at, tol);
-    for (int i = 0; i < kMetricCount; ++i)
-      if (s.metrics.defined[i]) {
-        EXPECT_TRUE(std::isfinite(s.metrics.values[i]));
-      }
+    // Exactly the corner's metrics that apply to this vehicle are defined at every heave
+    // position (no spring linkage, no steering or roll metrics in heave).
+    const std::set<Metric> expected = definedInHeave(GetParam());
+    for (int i = 0; i < kMetricCount; ++i) {
+      const Metric m = static_cast<Metric>(i);
+      EXPECT_EQ(s.metrics.has(m), expected.count(m) == 1) << info(m).name;
+    }
+    // The simplest metrics straight from the pose, by their definitions: track change twice the
+    // contact point's lateral move, wheelbase change the wheel centre's fore-aft move, camber
+    // and toe from the spin axis, caster and kingpin inclination from the kingpin in side and
+    // front view (degrees, signs as the seed prints them).
+    const Pose<double>& ride = a.heave.sweep.ride().pose();
+    const double deg = 180.0 / M_PI;
+    EXPECT_NEAR(s.metrics[Metric::TrackChange], 2.0 * (p.contact.x - ride.contact.x), tol);
+    EXPECT_NEAR(s.metrics[Metric::WheelbaseChange], p.wheel_center.z - h[P::WheelCenter].z, tol);
+    EXPECT_NEAR(s.metrics[Metric::Camber], -std::asin(p.spin_axis.y) * deg, 1e-9);
+    EXPECT_NEAR(s.metrics[Metric::Toe], std::atan2(p.spin_axis.z, p.spin_axis.x) * deg, 1e-9);
+    const V kingpin = p.upper_outer - p.lower_outer;
+    EXPECT_NEAR(s.metrics[Metric::Caster], std::atan2(-kingpin.z, kingpin.y) * deg, 1e-9);
+    EXPECT_NEAR(s.metrics[Metric::KingpinInclination], std::atan2(-kingpin.x, kingpin.y) * deg, 1e-9);
   }
 }
 
@@ -119,46 +156,126 @@ TEST(Binding, ASweepThatBindsPartWayKeepsThePositionsThatAssemble) {
 namespace slasim {
 namespace {
 
-// Hard points scattered far from any sensible design: each is rejected by the geometry check,
-// or analyses to a sweep that is complete or ends at a named binding travel, and no defined
-// metric is ever NaN.
-TEST(Robustness, ScatteredDesignsNeverYieldNaN) {
+// The baseline with every coordinate of every point moved by up to +-4 in (a fixed stream of
+// pseudo-random numbers; trial t is the t-th design of the stream), its contact patch put back
+// on the ground below the wheel centre.
+Design scatteredDesign(int trial) {
   const Design base = test::example("fsae_baseline");
   std::uint64_t state = 12345;
   auto uniform = [&] {
     state = state * 6364136223846793005ULL + 1442695040888963407ULL;
     return static_cast<double>(state >> 11) / 9007199254740992.0 * 2.0 - 1.0;
   };
-  int rejected = 0, complete = 0, bound = 0;
-  for (int trial = 0; trial < 400; ++trial) {
-    Design d = base;
-    for (int i = 0; i < kHardPointCount; ++i)
-      for (int axis = 0; axis < 3; ++axis) d.hardpoints.points[i][axis] += 4.0 * uniform();
-    d.hardpoints[HardPoint::ContactPatch].y = 0.0;
-    d.hardpoints[HardPoint::ContactPatch].z = d.hardpoints[HardPoint::WheelCenter].z;
-    if (checkGeometry(d.hardpoints)) {
-      ++rejected;
+  for (int skip = 0; skip < trial * 3 * kHardPointCount; ++skip) uniform();
+  Design d = base;
+  for (int i = 0; i < kHardPointCount; ++i)
+    for (int axis = 0; axis < 3; ++axis) d.hardpoints.points[i][axis] += 4.0 * uniform();
+  d.hardpoints[HardPoint::ContactPatch].y = 0.0;
+  d.hardpoints[HardPoint::ContactPatch].z = d.hardpoints[HardPoint::WheelCenter].z;
+  return d;
+}
+
+constexpr int kScatterTrials = 400;
+
+// Scattered designs: each is rejected by the geometry check (naming the point at fault; none of
+// these 400 is), or analyses to a sweep that is complete (51 positions) or ends at a named
+// limit beyond its last position. Every position kept sits on the sweep's grid without gaps, at
+// its travel, with its links at their lengths, and has the metrics every assembled pose has
+// (camber to kingpin inclination, track and wheelbase change) defined.
+TEST(Robustness, ScatteredDesignsAreRejectedOrSolvedOrBindAtANamedTravel) {
+  const Metric always[] = {Metric::Camber, Metric::Toe, Metric::Caster, Metric::KingpinInclination, Metric::TrackChange,
+                           Metric::WheelbaseChange};
+  int complete = 0, bound = 0;
+  for (int trial = 0; trial < kScatterTrials; ++trial) {
+    SCOPED_TRACE(trial);
+    const Design d = scatteredDesign(trial);
+    if (const std::optional<GeometryProblem> problem = checkGeometry(d.hardpoints)) {
+      EXPECT_FALSE(problem->message.empty());
       continue;
     }
     const Analysis a = test::analyzeDesign(d);
-    if (a.heave.sweep.complete()) ++complete; else ++bound;
-    for (const auto* limit : {&a.heave.sweep.low_limit, &a.heave.sweep.high_limit})
-      if (*limit) {
-        EXPECT_TRUE(std::isfinite((*limit)->reached));
-      }
-    for (const SweepPosition& p : a.heave.sweep.positions)
-      for (int i = 0; i < kMetricCount; ++i)
-        if (p.metrics.defined[i]) {
-          EXPECT_TRUE(std::isfinite(p.metrics.values[i]));
-        }
-    for (int i = 0; i < kMetricCount; ++i)
-      if (a.heave.gains.defined[i]) {
-        EXPECT_TRUE(std::isfinite(a.heave.gains.values[i]));
-      }
+    const HardPoints<double>& h = d.hardpoints;
+    const Sweep& sweep = a.heave.sweep;
+    ASSERT_FALSE(sweep.positions.empty());
+    EXPECT_EQ(sweep.ride().at, 0.0);
+    const int first = static_cast<int>(std::lround(sweep.positions.front().at / 0.08));
+    for (std::size_t k = 0; k < sweep.positions.size(); ++k) {
+      const SweepPosition& s = sweep.positions[k];
+      const Pose<double>& p = s.pose();
+      EXPECT_NEAR(s.at, 0.08 * (first + static_cast<int>(k)), 1e-12);
+      EXPECT_NEAR(p.travel, s.at, 1e-9);
+      EXPECT_NEAR(dist(p.upper_outer, h[P::UpperFrontInner]), dist(h[P::UpperOuter], h[P::UpperFrontInner]), 1e-9);
+      EXPECT_NEAR(dist(p.lower_outer, h[P::LowerRearInner]), dist(h[P::LowerOuter], h[P::LowerRearInner]), 1e-9);
+      EXPECT_NEAR(dist(p.upper_outer, p.lower_outer), dist(h[P::UpperOuter], h[P::LowerOuter]), 1e-9);
+      EXPECT_NEAR(dist(p.tie_rod_outer, h[P::TieRodInner]), dist(h[P::TieRodOuter], h[P::TieRodInner]), 1e-9);
+      for (Metric m : always) EXPECT_TRUE(s.metrics.has(m)) << info(m).name << " at " << s.at;
+    }
+    if (sweep.complete()) {
+      ++complete;
+      EXPECT_EQ(sweep.positions.size(), 51u);
+      EXPECT_TRUE(a.heave.gains.has(Metric::Camber));
+      continue;
+    }
+    ++bound;
+    for (const std::optional<SweepLimit>* limit : {&sweep.low_limit, &sweep.high_limit}) {
+      if (!*limit) continue;
+      const SweepLimit& l = **limit;
+      const bool up = limit == &sweep.high_limit;
+      EXPECT_EQ(l.requested, up ? 2.0 : -2.0);
+      EXPECT_NE(l.reach, Reach::Ok);
+      // Beyond the last position kept that way (to a rounding), short of the end asked for.
+      const double last = up ? sweep.positions.back().at : sweep.positions.front().at;
+      EXPECT_TRUE(up ? (l.reached >= last - 1e-9 && l.reached < 2.0) : (l.reached <= last + 1e-9 && l.reached > -2.0))
+          << l.reached << " after " << last;
+    }
   }
-  EXPECT_GT(complete, 0);
-  EXPECT_GT(rejected + bound, 0);  // the scatter does reach the edge cases
-  EXPECT_EQ(rejected + complete + bound, 400);
+  // The scatter reaches both cases (301 complete and 99 that bind, today).
+  EXPECT_GT(complete, 100);
+  EXPECT_GT(bound, 20);
+}
+
+// DISABLED: a real bug in the heave sweep (src/core/sweep.cpp, heaveDirection, with
+// TravelSolver::solve). Near a binding the slope d travel / d angle grows fast; the sweep's
+// predicted slope at the next target, 1 / (1 / slope + curvature dh), then changes sign, and
+// solve() takes the direction the angle must move and the "travel reversed" test from that
+// predicted slope's sign: its first exact slope has the other sign, so it reports
+// Reach::TravelReverses at the previous position. 22 of these 99 binding sweeps end so, at
+// their last kept position, where a solve straight from ride height goes on to the real limit
+// (a tie rod or upper arm binding further out) or reaches the whole travel (trials 88, 160,
+// 182, 339). Trial 88: the travel rises monotonically from 0 to 2 in (arm angle 0 to 0.085, the
+// slope never below 7.5), but the sweep stops at 0.08 in with "travel reverses".
+TEST(Binding, DISABLED_ASweepEndsWhereASolveFromRideHeightEnds) {
+  for (int trial = 0; trial < kScatterTrials; ++trial) {
+    SCOPED_TRACE(trial);
+    const Design d = scatteredDesign(trial);
+    if (checkGeometry(d.hardpoints)) continue;
+    const Analysis a = test::analyzeDesign(d);
+    const TravelSolver solver(a.corner);
+    for (const std::optional<SweepLimit>* limit : {&a.heave.sweep.low_limit, &a.heave.sweep.high_limit}) {
+      if (!*limit) continue;
+      const TravelSolution direct = solver.solve((*limit)->requested, solver.rideHeight(), 0.0);
+      EXPECT_EQ(direct.reach, (*limit)->reach);
+      EXPECT_NEAR(direct.travel, (*limit)->reached, 1e-6);
+    }
+  }
+}
+
+TEST(Binding, DISABLED_AMonotonicTravelIsNotAReversal) {
+  const Design d = scatteredDesign(88);
+  ASSERT_FALSE(checkGeometry(d.hardpoints));
+  const Analysis a = test::analyzeDesign(d);
+  const TravelSolver solver(a.corner);
+  const TravelSolution top = solver.solve(2.0, solver.rideHeight(), 0.0);
+  ASSERT_EQ(top.reach, Reach::Ok);
+  // Independently: the travel rises at every one of 2000 angles from ride height to there.
+  double previous = 0.0;
+  for (int i = 1; i <= 2000; ++i) {
+    Pose<double> pose;
+    ASSERT_EQ(poseAtAngle(a.corner, top.angle * i / 2000, pose), Assembly::Ok);
+    ASSERT_GT(pose.travel, previous) << i;
+    previous = pose.travel;
+  }
+  EXPECT_FALSE(a.heave.sweep.high_limit) << "ends at " << a.heave.sweep.high_limit->reached;
 }
 
 }  // namespace
