@@ -45,6 +45,52 @@ if(NOT rc EQUAL 0 OR NOT err MATCHES "lower_outer.x stops working between 10.581
   message(SEND_ERROR "scan: rc=${rc} ${err} rows ${nrows} header ${header}")
 endif()
 
+# scan --json against analyze of the scanned designs: lower_outer.y at 4, 5 (the design) and 6 in,
+# each written as a design file and analysed; the statistics agree to the last digit (the same
+# double arithmetic), and the report marks the design's value.
+execute_process(COMMAND "${SLASIM}" scan "${design}" --point lower_outer --axis y --from 4 --to 6 --steps 2
+                        --json "${WORK_DIR}/scan.json" --report "${WORK_DIR}/scan.html" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(READ "${WORK_DIR}/scan.json" s)
+string(JSON nscan LENGTH "${s}" rows)
+file(READ "${design}" base)
+if(NOT rc EQUAL 0 OR NOT nscan EQUAL 3)
+  message(SEND_ERROR "scan --json: rc=${rc} ${nscan} rows ${err}")
+else()
+  foreach(k 0 1 2)
+    math(EXPR y "4 + ${k}")
+    string(REPLACE "\"lower_outer\":       [24.07, 5.00, 0.00]" "\"lower_outer\": [24.07, ${y}, 0.00]" moved "${base}")
+    file(WRITE "${WORK_DIR}/scan_${k}.json" "${moved}")
+    execute_process(COMMAND "${SLASIM}" analyze "${WORK_DIR}/scan_${k}.json" --json "${WORK_DIR}/scan_${k}.analysis.json" RESULT_VARIABLE rc)
+    file(READ "${WORK_DIR}/scan_${k}.analysis.json" a)
+    string(JSON value GET "${s}" rows ${k} value)
+    foreach(pair "camber.gain;summary;camber_gain" "toe.gain;summary;toe_gain" "roll_center_height.static;static;roll_center_height"
+                 "caster.static;static;caster")
+      list(GET pair 0 label)
+      list(GET pair 1 block)
+      list(GET pair 2 key)
+      string(JSON scanned GET "${s}" rows ${k} statistics ${label})
+      string(JSON analysed GET "${a}" ${block} ${key})
+      if(NOT rc EQUAL 0 OR NOT scanned STREQUAL analysed)
+        message(SEND_ERROR "scan at lower_outer.y = ${value}: ${label} ${scanned}, analyze ${analysed} (rc ${rc})")
+      endif()
+    endforeach()
+  endforeach()
+  file(READ "${WORK_DIR}/scan.html" html)
+  if(NOT html MATCHES "id=\"scan-camber.gain\"" OR NOT html MATCHES "the design's own value, 5.0000 in")
+    message(SEND_ERROR "scan --report: no camber plot or design value")
+  endif()
+endif()
+# Rows that cannot be evaluated are in the JSON, null with their reason.
+execute_process(COMMAND "${SLASIM}" scan "${design}" --point lower_outer --axis x --from 24.07 --to 4.8 --steps 10
+                        --json "${WORK_DIR}/scan_far.json" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+file(READ "${WORK_DIR}/scan_far.json" s)
+string(JSON ok GET "${s}" rows 10 ok)
+string(JSON reason GET "${s}" rows 10 reason)
+string(JSON gain TYPE "${s}" rows 10 statistics camber.gain)
+if(NOT rc EQUAL 0 OR NOT ok STREQUAL "OFF" OR NOT reason MATCHES "cannot assemble" OR NOT gain STREQUAL "NULL")
+  message(SEND_ERROR "scan --json of a row that cannot assemble: ok ${ok}, reason ${reason}, camber.gain ${gain}")
+endif()
+
 # Bad input: non-zero exit, one line naming the option or field.
 function(expect_failure expected)
   execute_process(COMMAND "${SLASIM}" ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

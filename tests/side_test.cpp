@@ -6,6 +6,7 @@
 #include "io/analysis_writer.hpp"
 #include "io/design_reader.hpp"
 #include "io/input_error.hpp"
+#include "slasim/studies.hpp"
 #include "test_support.hpp"
 
 namespace slasim {
@@ -107,6 +108,34 @@ TEST(Side, ACornerOnTheWrongSideIsAnError) {
   } catch (const io::InputError& e) {
     EXPECT_CONTAINS(e.what(), "for side \"left\" (a left corner has its wheel at x > 0 in the slasim frame); set \"side\"");
   }
+}
+
+// A study of a right-hand corner speaks the file's coordinates: the design's own lateral value,
+// derivatives against finite differences of the mirrored file, a scan through the design value.
+TEST(Side, StudiesOfARightHandCornerAreInTheFilesCoordinates) {
+  const json file = mirroredFile("fsae_baseline");
+  const Design right = io::parseDesign(file.dump(), "right.json");
+  const std::vector<StatisticRef> stats = {{Motion::Heave, Metric::Camber, Statistic::Gain}};
+  const double x = file["hardpoints"]["upper_front_inner"][0].get<double>();  // -8.27
+  EXPECT_NEAR(scannedCoordinate(right, HardPoint::UpperFrontInner, 0), x, 1e-12);
+  auto gainWith = [&](double value) {
+    json f = file;
+    f["hardpoints"]["upper_front_inner"][0] = value;
+    return analyze(io::parseDesign(f.dump(), "f.json")).heave.gains[Metric::Camber];
+  };
+  const double h = 1e-5;
+  const double fd = (gainWith(x + h) - gainWith(x - h)) / (2 * h);
+  const std::optional<Sensitivity> s = sensitivity(right, stats);
+  ASSERT_TRUE(s);
+  const auto at = std::find(s->coordinates.begin(), s->coordinates.end(), "upper_front_inner.x");
+  ASSERT_NE(at, s->coordinates.end());
+  const double exact = s->jacobian[0][at - s->coordinates.begin()];
+  EXPECT_NEAR(exact, fd, 1e-6);
+  EXPECT_GT(std::abs(exact), 0.01);  // a real influence, so that its sign is tested
+  const std::vector<ScanRow> rows = scan(right, stats, HardPoint::UpperFrontInner, 0, x - 0.5, x + 0.5, 2);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_NEAR(rows[1].statistics[0], gainWith(x), 1e-12);
+  EXPECT_NEAR(rows[2].statistics[0], gainWith(x + 0.5), 1e-12);
 }
 
 }  // namespace

@@ -25,6 +25,9 @@ std::vector<Variable> allCoordinates(const Design& design);
 // The index of a study coordinate in a per-coordinate array (ToleranceSpec::tolerance):
 // coordinateIndex(point, axis of the design file's frame).
 int coordinateOf(const Variable& v, Frame frame);
+// +1, or -1 where the design file's coordinate is the core's mirrored: the lateral axis of a
+// right-hand corner (the core always solves the left corner).
+double fileSign(const Design& design, const Variable& v);
 
 // A problem whose "targets" are the statistics to study (no bounds: only their values matter).
 Problem studyProblem(const Design& design, const std::vector<Variable>& variables, const std::vector<StatisticRef>& statistics);
@@ -99,6 +102,8 @@ struct ScanRow {
 // steps (steps + 1 rows); rows that cannot be evaluated say why.
 std::vector<ScanRow> scan(const Design& design, const std::vector<StatisticRef>& statistics, HardPoint point, int file_axis,
                           double from, double to, int steps);
+// The design's own value of that coordinate (where a scan's curves cross the design).
+double scannedCoordinate(const Design& design, HardPoint point, int file_axis);
 
 std::string_view describe(Feasibility f);
 

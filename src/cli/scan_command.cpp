@@ -1,4 +1,4 @@
-// slasim scan DESIGN.json --point NAME --axis x|y|z --from A --to B [--steps N] [--csv OUT] [--metrics LIST]
+// slasim scan DESIGN.json --point NAME --axis x|y|z --from A --to B [--steps N] [--csv OUT] [--json OUT] [--report OUT] [--metrics LIST]
 #include <algorithm>
 #include <cstdio>
 #include <memory>
@@ -13,13 +13,14 @@
 #include "io/output_file.hpp"
 #include "io/study_inputs.hpp"
 #include "io/study_writer.hpp"
+#include "report/html_report.hpp"
 
 namespace slasim::cli {
 
 namespace {
 
 struct ScanArgs {
-  std::string design, point, axis, csv, metrics;
+  std::string design, point, axis, csv, json, report, metrics;
   double from = 0.0, to = 0.0;
   int steps = 20;
   bool strict = false;
@@ -45,6 +46,9 @@ int runScan(const ScanArgs& a) {
                                                            describe(rows.front().feasibility)));
   io::Outputs outputs;
   if (!a.csv.empty()) outputs.emplace_back(a.csv, io::scanCsv(design, statistics, coordinate, rows));
+  if (!a.json.empty()) outputs.emplace_back(a.json, io::scanJson(design, statistics, coordinate, rows));
+  if (!a.report.empty())
+    outputs.emplace_back(a.report, report::scanReport(design, statistics, coordinate, scannedCoordinate(design, *point, file_axis), rows));
   io::writeOutputs(outputs, {a.design});
   std::FILE* console = io::writesToStdout(outputs) ? stderr : stdout;
 
@@ -87,13 +91,15 @@ Command addScanCommand(CLI::App& app) {
       "One-at-a-time study: the summary statistics as one hard-point coordinate moves over a range\n"
       "(e.g. roll-centre height against the lower outer joint's height). Values where the linkage cannot\n"
       "assemble are reported and skipped; the others are kept.");
-  sub->add_option("DESIGN", a->design, "design file (SPEC §2)")->required();
+  sub->add_option("DESIGN", a->design, "design file (docs/design-file.md)")->required();
   sub->add_option("--point", a->point, "hard point to move (e.g. lower_outer)")->required();
   sub->add_option("--axis", a->axis, "x, y or z, in the design's frame")->required()->check(CLI::IsMember({"x", "y", "z"}));
   sub->add_option("--from", a->from, "first value of the coordinate, design unit")->required();
   sub->add_option("--to", a->to, "last value of the coordinate, design unit")->required();
   sub->add_option("--steps", a->steps, "equal steps (rows = steps + 1, default 20)")->check(CLI::Range(1, 100000));
-  sub->add_option("--csv", a->csv, "write one row per value, one column per statistic");
+  sub->add_option("--csv", a->csv, "write one row per value that can be evaluated, one column per statistic");
+  sub->add_option("--json", a->json, "write every value with its statistics (null, with the reason, where it cannot be evaluated)");
+  sub->add_option("--report", a->report, "write an HTML report: each statistic against the coordinate, the design's value marked");
   sub->add_option("--metrics", a->metrics, "statistics, metric.statistic separated by commas (default as sensitivity)");
   addStrictFlag(*sub, a->strict);
   return {sub, [a] { return runScan(*a); }};

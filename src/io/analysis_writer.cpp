@@ -11,7 +11,7 @@ using json = nlohmann::ordered_json;
 namespace {
 
 // Keeps -0 out of the files; a non-finite number (which the core never lets through) is null.
-json number(double x) { return std::isfinite(x) ? json(x == 0.0 ? 0.0 : x) : json(nullptr); }
+json number(double x) { return jsonNumber(x); }
 json optionalNumber(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
 
 // The metrics a motion's entries list for a design: those of the motion that apply, and (in
@@ -138,6 +138,8 @@ json analysisToJson(const Design& design, const Analysis& a) {
   out["cornering_roll_center"] = cornering;
   return out;
 }
+
+json jsonNumber(double x) { return std::isfinite(x) ? json(x == 0.0 ? 0.0 : x) : json(nullptr); }
 
 std::string jsonText(const json& j) { return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n"; }
 

@@ -22,6 +22,9 @@ class PointWriter {
   Side side_;
 };
 
+// A number for a JSON document: NaN and infinities (a metric undefined there) as null, -0 as 0.
+nlohmann::ordered_json jsonNumber(double x);
+
 // JSON text of a document: two-space indented, any invalid UTF-8 in strings replaced.
 std::string jsonText(const nlohmann::ordered_json& j);
 

@@ -12,7 +12,7 @@ namespace slasim::io {
 using json = nlohmann::ordered_json;
 
 namespace {
-json number(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+json number(double x) { return jsonNumber(x); }
 }  // namespace
 
 std::string optimizeResultJson(const Problem& p, const OptimizeResult& r, const std::string& mode, unsigned seed) {

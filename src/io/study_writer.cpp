@@ -82,4 +82,28 @@ std::string scanCsv(const Design& d, const std::vector<StatisticRef>& statistics
   return out;
 }
 
+std::string scanJson(const Design& d, const std::vector<StatisticRef>& statistics, const std::string& coordinate,
+                     const std::vector<ScanRow>& rows) {
+  json units = {{"length", std::string(name(d.units))}, {"statistics", json::object()}};
+  json labels = json::array();
+  for (const StatisticRef& s : statistics) {
+    labels.push_back(s.label());
+    units["statistics"][s.label()] = statisticUnit(s, d.units);
+  }
+  json out_rows = json::array();
+  for (const ScanRow& row : rows) {
+    const bool ok = row.feasibility == Feasibility::Ok;
+    json values = json::object();
+    for (std::size_t i = 0; i < statistics.size(); ++i)
+      values[statistics[i].label()] = ok && i < row.statistics.size() ? jsonNumber(row.statistics[i]) : json(nullptr);
+    json r = {{"value", row.value}, {"ok", ok}};
+    if (!ok) r["reason"] = std::string(describe(row.feasibility));
+    r["statistics"] = values;
+    out_rows.push_back(r);
+  }
+  json out = {{"name", d.name}, {"frame", std::string(name(d.frame))}, {"units", units},
+              {"coordinate", coordinate}, {"statistics", labels}, {"rows", out_rows}};
+  return jsonText(out);
+}
+
 }  // namespace slasim::io

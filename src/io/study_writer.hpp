@@ -1,4 +1,4 @@
-// Study results as files: sensitivity JSON/CSV, tolerance JSON, scan CSV.
+// Study results as files: sensitivity JSON/CSV, tolerance JSON, scan CSV/JSON.
 #pragma once
 
 #include <string>
@@ -13,5 +13,8 @@ std::string toleranceJson(const Design& design, const std::vector<StatisticRef>&
                           double tolerance, const ToleranceResult& r);
 std::string scanCsv(const Design& design, const std::vector<StatisticRef>& statistics, const std::string& coordinate,
                     const std::vector<ScanRow>& rows);
+// Every row, the ones that cannot be evaluated with their reason and null statistics.
+std::string scanJson(const Design& design, const std::vector<StatisticRef>& statistics, const std::string& coordinate,
+                     const std::vector<ScanRow>& rows);
 
 }  // namespace slasim::io

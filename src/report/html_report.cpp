@@ -284,6 +284,41 @@ std::string sensitivityReport(const Design& d, const Sensitivity& s) {
   return page(d.name + ": sensitivity", "slasim sensitivity report; " + frameNote(d), body);
 }
 
+std::string scanReport(const Design& d, const std::vector<StatisticRef>& statistics, const std::string& coordinate,
+                       double design_value, const std::vector<ScanRow>& rows) {
+  std::vector<std::string> charts;
+  for (std::size_t i = 0; i < statistics.size(); ++i) {
+    Plot p;
+    p.id = "scan-" + statistics[i].label();
+    p.title = statistics[i].label() + " against " + coordinate;
+    p.x_label = axisLabel(coordinate, std::string(name(d.units)));
+    p.y_label = axisLabel(statistics[i].label(), statistics[i].unit(d.units));
+    p.marker_x = design_value;
+    p.marker_label = "design";
+    Series curve;
+    curve.name = statistics[i].label();
+    curve.markers = rows.size() <= 41;
+    for (const ScanRow& r : rows)  // NaN: the pen lifts over a row that cannot be evaluated
+      curve.points.emplace_back(r.value, r.feasibility == Feasibility::Ok ? r.statistics[i] : std::nan(""));
+    p.series.push_back(curve);
+    charts.push_back(renderSvg(p));
+  }
+  std::string failed;
+  for (const ScanRow& r : rows)
+    if (r.feasibility != Feasibility::Ok)
+      failed += fmt::format("<tr><td>{}</td><td class=\"name\">{}</td></tr>\n", num(r.value, 4), esc(std::string(describe(r.feasibility))));
+  std::string body = fmt::format("<p>{} moved from {} {} to {} {} in {} equal steps, every other point held; the dotted line is "
+                                 "the design's own value, {} {}.</p>\n",
+                                 esc(coordinate), num(rows.front().value, 4), name(d.units), num(rows.back().value, 4), name(d.units),
+                                 rows.size() - 1, num(design_value, 4), name(d.units));
+  if (!failed.empty())
+    body += fmt::format("<section><h2>Values that cannot be evaluated</h2>\n<table><tr><th>{} [{}]</th><th class=\"name\">why</th></tr>\n{}"
+                        "</table>\n</section>\n",
+                        esc(coordinate), name(d.units), failed);
+  body += figures(charts);
+  return page(d.name + ": scan of " + coordinate, "slasim scan report; " + frameNote(d), body);
+}
+
 std::string toleranceReport(const Design& d, const std::vector<StatisticRef>& statistics, const ToleranceSpec& spec,
                             double tolerance, const ToleranceResult& r) {
   std::string t = "<table class=\"tolerance\"><tr><th class=\"name\">statistic</th><th>nominal</th><th>mean</th><th>std</th>"

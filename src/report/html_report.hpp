@@ -18,6 +18,11 @@ std::string paretoReport(const Problem& problem, const ParetoFront& front);
 
 std::string sensitivityReport(const Design& design, const Sensitivity& sensitivity);
 
+// One plot per statistic against the scanned coordinate, the design's value marked; rows that
+// cannot be evaluated are gaps in the curves and listed with their reason.
+std::string scanReport(const Design& design, const std::vector<StatisticRef>& statistics, const std::string& coordinate,
+                       double design_value, const std::vector<ScanRow>& rows);
+
 std::string toleranceReport(const Design& design, const std::vector<StatisticRef>& statistics, const ToleranceSpec& spec,
                             double tolerance, const ToleranceResult& result);
 

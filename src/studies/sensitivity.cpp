@@ -38,6 +38,10 @@ std::optional<Sensitivity> sensitivity(const Design& design, const std::vector<S
       for (std::size_t i = first; i < last; ++i) s.jacobian[r][i] = v.statistics[r].v[static_cast<int>(i - first)];
     }
   }
+  // Derivatives with respect to the file's coordinates (a right corner's lateral ones mirrored).
+  for (std::size_t i = 0; i < coordinates.size(); ++i)
+    if (fileSign(design, coordinates[i]) < 0.0)
+      for (std::vector<double>& row : s.jacobian) row[i] = -row[i];
   // Round-off is not an influence: a derivative that the arithmetic leaves at 1e-16 where the
   // statistic does not depend on the coordinate (static camber on the arms' points) is an exact
   // zero. Anything below 1e-10 of the statistic's own scale is far below a physical influence.

@@ -43,6 +43,8 @@ int coordinateOf(const Variable& v, Frame frame) {
   return coordinateIndex(v.point, v.axis);
 }
 
+double fileSign(const Design& design, const Variable& v) { return design.side == Side::Right && v.axis == 0 ? -1.0 : 1.0; }
+
 Problem studyProblem(const Design& design, const std::vector<Variable>& variables, const std::vector<StatisticRef>& statistics) {
   Problem p;
   p.design = design;
