@@ -105,6 +105,16 @@ TEST(TargetsReader, AxesAndValuesFollowTheTargetsFilesOwnFrameAndUnit) {
   EXPECT_CONTAINS(errorOf([](json& t) { t["frame"] = "sae"; }), "t.json: frame: \"sae\" is not one of \"slasim\", \"iso8855\", \"design\"");
 }
 
+TEST(TargetsReader, BoundMessagesQuoteTheTargetsFilesOwnNumbers) {
+  // An inch targets file against a millimetre design: the message speaks inches, as written.
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][1]["min"] = 6.5; }, "fsae_baseline_iso_mm"),
+                  "variables[1]: the design's value 6.3 lies outside [6.5, 7]");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][1]["max"] = 4.0; }, "fsae_baseline_iso_mm"),
+                  "variables[1]: min 5 must be less than max 4");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][0]["range"] = 1e-300; }, "fsae_baseline_iso_mm"),
+                  "variables[0].range: 1e-300 is too small to move the coordinate (its value is 14.85)");
+}
+
 TEST(TargetsReader, LinkedPointsMoveTogether) {
   json j = goodTargets();
   j["variables"][0] = json::parse(R"({ "points": ["upper_front_inner", "upper_rear_inner"], "axis": "z", "range": 1.0 })");

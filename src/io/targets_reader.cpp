@@ -37,6 +37,12 @@ std::string axisName(Frame frame, int slasim_axis) {
   return "?";
 }
 
+// A core coordinate as the targets file writes it: its unit, its side (a right corner's lateral
+// coordinates are mirrored in the core), so messages quote the file's own numbers.
+double fileStart(double core_value, int axis, const Design& design, const Convention& conv) {
+  return core_value / conv.length * (design.side == Side::Right && axis == 0 ? -1.0 : 1.0);
+}
+
 Variable variableFrom(const Field& f, const Design& design, const Convention& conv, const std::vector<Variable>& earlier) {
   f.allowOnly({"point", "points", "axis", "min", "max", "range"});
   // "point": one hard point, or "points": several moved together (offsets kept).
@@ -96,7 +102,8 @@ Variable variableFrom(const Field& f, const Design& design, const Convention& co
     // Movements are measured relative to the range: one that cannot move the coordinate at all
     // (below the coordinate's rounding) would divide by zero.
     if (!(v.upper - v.lower > 1e-9 * std::max(1.0, std::abs(start))))
-      range->fail(fmt::format("{:g} is too small to move the coordinate (its value is {:g})", r, start));
+      range->fail(fmt::format("{:g} is too small to move the coordinate (its value is {:g})", range->number(),
+                              fileStart(start, v.axis, design, conv)));
   } else {
     if (!min || !max) f.fail("needs min and max, or range");
     v.lower = min->number() * conv.length;
@@ -106,12 +113,15 @@ Variable variableFrom(const Field& f, const Design& design, const Convention& co
       v.lower = -v.upper;
       v.upper = -lo;
     }
-    if (!(v.lower < v.upper)) f.fail(fmt::format("min {:g} must be less than max {:g}", v.lower, v.upper));
+    // Messages speak the targets file's numbers: its unit, its side.
+    const double file_min = min->number(), file_max = max->number();
+    const double file_start = fileStart(start, v.axis, design, conv);
+    if (!(v.lower < v.upper)) f.fail(fmt::format("min {:g} must be less than max {:g}", file_min, file_max));
     if (!(v.upper - v.lower > 1e-9 * std::max(1.0, std::abs(start))))
-      f.fail(fmt::format("[{:g}, {:g}] is too narrow to move the coordinate", v.lower, v.upper));
+      f.fail(fmt::format("[{:g}, {:g}] is too narrow to move the coordinate", file_min, file_max));
     if (start < v.lower || start > v.upper)
       f.fail(fmt::format("the design's value {:g} lies outside [{:g}, {:g}]: the start must be within the bounds",
-                         start, v.lower, v.upper));
+                         file_start, file_min, file_max));
   }
   return v;
 }
