@@ -4,6 +4,7 @@
 #include <string>
 
 #include "io/design_reader.hpp"
+#include "report/design_plots.hpp"
 #include "report/html_report.hpp"
 #include "slasim/analysis.hpp"
 #include "slasim/gains.hpp"
@@ -205,6 +206,20 @@ void BM_ReportBaseline(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ReportBaseline)->Unit(benchmark::kMicrosecond);
+
+// What `slasim serve` draws for one edit: every plot of the baseline with a reference overlaid,
+// rendered to SVG (the analyses done).
+void BM_ServePlots(benchmark::State& state) {
+  const Design& d = baseline();
+  const Analysis a = analyze(d), ref = analyze(d);
+  for (auto _ : state) {
+    std::size_t bytes = 0;
+    for (const report::Plot& p : report::designPlots(d, {{"reference", &ref, "#8a8a8a", true}, {"design", &a, "#1f77b4", false}}))
+      bytes += report::renderSvg(p).size();
+    benchmark::DoNotOptimize(bytes);
+  }
+}
+BENCHMARK(BM_ServePlots)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -45,6 +45,26 @@ void expand(double& lo, double& hi) {
   }
 }
 
+void append(fmt::memory_buffer& buffer, std::string_view text) { buffer.append(text.data(), text.data() + text.size()); }
+
+// A pixel coordinate with two decimals, as "{:.2f}" writes it but without fmt's exact
+// floating-point path: a curve's points are most of every plot's text, and a page update in
+// `slasim serve` formats some 10 000 of them. Rounds half away from zero (fmt rounds the exact
+// binary value; the two differ only on ties, a hundredth of a pixel).
+void appendPixel(fmt::memory_buffer& buffer, double v) {
+  if (!(std::abs(v) < 1e12)) {
+    fmt::format_to(fmt::appender(buffer), "{:.2f}", v);
+    return;
+  }
+  const long long hundredths = std::llround(std::abs(v) * 100.0);
+  if (v < 0 && hundredths != 0) buffer.push_back('-');
+  const fmt::format_int whole(hundredths / 100);
+  buffer.append(whole.data(), whole.data() + whole.size());
+  const int cents = static_cast<int>(hundredths % 100);
+  const char digits[3] = {'.', static_cast<char>('0' + cents / 10), static_cast<char>('0' + cents % 10)};
+  buffer.append(digits, digits + 3);
+}
+
 }  // namespace
 
 std::string xmlEscape(const std::string& s) {
@@ -176,88 +196,101 @@ std::string renderSvg(const Plot& plot) {
     if (!entries.empty()) ++rows;
   }
   const int height = plot.height + (rows > 0 ? 6 + 15 * rows : 0);
-  std::string svg = fmt::format(
+  // One growing buffer, formatted into in place: a page update draws some 20 plots of 6 kB
+  // each, and a temporary string per element was most of that time.
+  fmt::memory_buffer buffer;
+  buffer.reserve(8192);
+  fmt::appender out(buffer);
+  fmt::format_to(out, 
       "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" id=\"{}\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
       "data-x-min=\"{}\" data-x-max=\"{}\" data-y-min=\"{}\" data-y-max=\"{}\" data-left=\"{}\" data-top=\"{}\" "
       "data-width=\"{}\" data-height=\"{}\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" role=\"img\" aria-label=\"{}\">\n",
       xmlEscape(plot.id), plot.width, height, plot.width, height, a.x_min, a.x_max, a.y_min, a.y_max, a.left, a.top,
       a.width, a.height, xmlEscape(plot.title));
-  svg += fmt::format("<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", plot.width, height);
-  svg += fmt::format("<text class=\"title\" x=\"{}\" y=\"20\" text-anchor=\"middle\" font-size=\"{:.1f}\" font-weight=\"bold\">{}</text>\n",
+  fmt::format_to(out, "<rect x=\"0\" y=\"0\" width=\"{}\" height=\"{}\" fill=\"#ffffff\"/>\n", plot.width, height);
+  fmt::format_to(out, "<text class=\"title\" x=\"{}\" y=\"20\" text-anchor=\"middle\" font-size=\"{:.1f}\" font-weight=\"bold\">{}</text>\n",
                      plot.width / 2, titleFontSize(plot.title, plot.width), xmlEscape(plot.title));
-  svg += fmt::format("<clipPath id=\"{}-clip\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n",
+  fmt::format_to(out, "<clipPath id=\"{}-clip\"><rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"/></clipPath>\n",
                      xmlEscape(plot.id), a.left, a.top, a.width, a.height);
 
   // Grid and ticks.
   const std::vector<double> xt = niceTicks(a.x_min, a.x_max, plot.equal_aspect ? 8 : 6);
   const std::vector<double> yt = niceTicks(a.y_min, a.y_max, 6);
   const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
-  svg += "<g class=\"grid\" stroke=\"#e0e0e0\" stroke-width=\"1\">\n";
-  for (double t : xt) svg += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\"/>\n", a.px(t), a.top, a.top + a.height);
-  for (double t : yt) svg += fmt::format("<line x1=\"{1:.2f}\" y1=\"{0:.2f}\" x2=\"{2:.2f}\" y2=\"{0:.2f}\"/>\n", a.py(t), a.left, a.left + a.width);
-  svg += "</g>\n<g class=\"ticks\" font-size=\"11\" fill=\"#333333\">\n";
+  append(buffer, "<g class=\"grid\" stroke=\"#e0e0e0\" stroke-width=\"1\">\n");
+  for (double t : xt) fmt::format_to(out, "<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\"/>\n", a.px(t), a.top, a.top + a.height);
+  for (double t : yt) fmt::format_to(out, "<line x1=\"{1:.2f}\" y1=\"{0:.2f}\" x2=\"{2:.2f}\" y2=\"{0:.2f}\"/>\n", a.py(t), a.left, a.left + a.width);
+  append(buffer, "</g>\n<g class=\"ticks\" font-size=\"11\" fill=\"#333333\">\n");
   for (double t : xt)
-    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\">{}</text>\n", a.px(t), a.top + a.height + 15, tickLabel(t, xstep));
+    fmt::format_to(out, "<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\">{}</text>\n", a.px(t), a.top + a.height + 15, tickLabel(t, xstep));
   for (double t : yt)
-    svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\">{}</text>\n", a.left - 6, a.py(t) + 4, tickLabel(t, ystep));
-  svg += "</g>\n";
+    fmt::format_to(out, "<text x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"end\">{}</text>\n", a.left - 6, a.py(t) + 4, tickLabel(t, ystep));
+  append(buffer, "</g>\n");
 
   // Bands, ride-height marker, series (clipped to the plot area).
-  svg += fmt::format("<g clip-path=\"url(#{}-clip)\">\n", xmlEscape(plot.id));
+  fmt::format_to(out, "<g clip-path=\"url(#{}-clip)\">\n", xmlEscape(plot.id));
   for (const Band& b : plot.bands)
-    svg += fmt::format("<rect class=\"band\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\" "
+    fmt::format_to(out, "<rect class=\"band\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\" "
                        "fill-opacity=\"0.18\" stroke=\"{}\" stroke-opacity=\"0.5\" stroke-dasharray=\"4 3\"/>\n",
                        a.left, a.py(b.hi), a.width, std::max(1.0, a.py(b.lo) - a.py(b.hi)), b.color, b.color);
   if (plot.marker_x)
-    svg += fmt::format("<line class=\"ride-height\" x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"#555555\" "
+    fmt::format_to(out, "<line class=\"ride-height\" x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"#555555\" "
                        "stroke-width=\"1\" stroke-dasharray=\"2 3\"/>\n",
                        a.px(*plot.marker_x), a.top, a.top + a.height);
   for (const Series& s : plot.series) {
-    std::string d;
+    fmt::format_to(out, "<path class=\"series\" data-series=\"{}\" d=\"", xmlEscape(s.name));
     bool pen_down = false;
     for (const auto& [x, y] : s.points) {
       if (!std::isfinite(x) || !std::isfinite(y)) {
         pen_down = false;
         continue;
       }
-      d += fmt::format("{}{:.2f} {:.2f} ", pen_down ? "L" : "M", a.px(x), a.py(y));
+      buffer.push_back(pen_down ? 'L' : 'M');
+      appendPixel(buffer, a.px(x));
+      buffer.push_back(' ');
+      appendPixel(buffer, a.py(y));
+      buffer.push_back(' ');
       pen_down = true;
     }
-    svg += fmt::format("<path class=\"series\" data-series=\"{}\" d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\"{} "
-                       "stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n",
-                       xmlEscape(s.name), d, s.color, s.width, s.dashed ? " stroke-dasharray=\"6 4\"" : "");
+    fmt::format_to(out, "\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\"{} stroke-linejoin=\"round\" stroke-linecap=\"round\"/>\n",
+                   s.color, s.width, s.dashed ? " stroke-dasharray=\"6 4\"" : "");
     if (s.markers)
       for (const auto& [x, y] : s.points)
-        if (std::isfinite(x) && std::isfinite(y))
-          svg += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"2.5\" fill=\"{}\"/>\n", a.px(x), a.py(y), s.color);
+        if (std::isfinite(x) && std::isfinite(y)) {
+          append(buffer, "<circle cx=\"");
+          appendPixel(buffer, a.px(x));
+          append(buffer, "\" cy=\"");
+          appendPixel(buffer, a.py(y));
+          fmt::format_to(out, "\" r=\"2.5\" fill=\"{}\"/>\n", s.color);
+        }
   }
-  svg += "</g>\n";
+  append(buffer, "</g>\n");
   if (plot.marker_x)
-    svg += fmt::format("<text class=\"marker-label\" x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"10\" fill=\"#555555\">{}</text>\n",
+    fmt::format_to(out, "<text class=\"marker-label\" x=\"{:.2f}\" y=\"{:.2f}\" font-size=\"10\" fill=\"#555555\">{}</text>\n",
                        a.px(*plot.marker_x) + 3, a.top + 11, xmlEscape(plot.marker_label));
 
   // Frame and axis labels (with units).
-  svg += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" stroke=\"#333333\"/>\n", a.left,
+  fmt::format_to(out, "<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" stroke=\"#333333\"/>\n", a.left,
                      a.top, a.width, a.height);
-  svg += fmt::format("<text class=\"axis-label x-label\" x=\"{:.2f}\" y=\"{}\" text-anchor=\"middle\" font-size=\"12\">{}</text>\n",
+  fmt::format_to(out, "<text class=\"axis-label x-label\" x=\"{:.2f}\" y=\"{}\" text-anchor=\"middle\" font-size=\"12\">{}</text>\n",
                      a.left + a.width / 2, plot.height - 8, xmlEscape(plot.x_label));
-  svg += fmt::format("<text class=\"axis-label y-label\" x=\"14\" y=\"{0:.2f}\" text-anchor=\"middle\" font-size=\"12\" "
+  fmt::format_to(out, "<text class=\"axis-label y-label\" x=\"14\" y=\"{0:.2f}\" text-anchor=\"middle\" font-size=\"12\" "
                      "transform=\"rotate(-90 14 {0:.2f})\">{1}</text>\n",
                      a.top + a.height / 2, xmlEscape(plot.y_label));
 
   if (!entries.empty()) {
     const double top = plot.height + 2;
-    svg += "<g class=\"legend\" font-size=\"11\">\n";
+    append(buffer, "<g class=\"legend\" font-size=\"11\">\n");
     for (std::size_t i = 0; i < entries.size(); ++i) {
       const double x = placed[i].x, y = top + 12 + 15 * placed[i].row;
-      svg += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"3\"/>"
+      fmt::format_to(out, "<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"3\"/>"
                          "<text x=\"{:.2f}\" y=\"{:.2f}\">{}</text>\n",
                          x, y - 4, x + 18, y - 4, entries[i].second, x + 22, y, xmlEscape(entries[i].first));
     }
-    svg += "</g>\n";
+    append(buffer, "</g>\n");
   }
-  svg += "</svg>\n";
-  return svg;
+  append(buffer, "</svg>\n");
+  return fmt::to_string(buffer);
 }
 
 std::string renderSvg(const BarChart& c) {

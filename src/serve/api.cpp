@@ -190,7 +190,11 @@ std::string plotsJson(const std::vector<report::Plot>& plots) {
   }
   draw(0);
   if (odd.valid()) odd.get();
-  std::string out = "[\n";
+  std::size_t bytes = 16;
+  for (const std::string& svg : svgs) bytes += svg.size() + svg.size() / 8 + 64;  // quotes and newlines escaped
+  std::string out;
+  out.reserve(bytes);
+  out += "[\n";
   for (std::size_t i = 0; i < plots.size(); ++i) {
     out += "    {\"id\": ";
     appendJsonString(out, plots[i].id);
@@ -200,7 +204,8 @@ std::string plotsJson(const std::vector<report::Plot>& plots) {
     appendJsonString(out, svgs[i]);
     out += i + 1 < plots.size() ? "},\n" : "}\n";
   }
-  return out + "  ]";
+  out += "  ]";
+  return out;
 }
 
 std::string serverTiming(const std::vector<std::pair<const char*, double>>& phases) {
@@ -300,7 +305,10 @@ Reply Api::plots(const std::string& body) const {
   // The plots go last, spliced in as text (see appendJsonString).
   std::string text = io::jsonText(out);
   text.resize(text.size() - 2);  // "}\n"
-  text += ",\n  \"plots\": " + plots + "\n}\n";
+  text.reserve(text.size() + plots.size() + 32);
+  text += ",\n  \"plots\": ";
+  text += plots;
+  text += "\n}\n";
   Reply r(200, std::move(text));
   // The header also counts writing the JSON text, which the body's own figure cannot.
   r.headers.emplace_back("Server-Timing", serverTiming({{"parse", parse_ms}, {"analyze", analyze_ms}, {"plots", plots_ms},

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include <malloc.h>
 #include <pthread.h>
 
 #include <httplib.h>
@@ -74,6 +75,12 @@ void serve(Api& api, const ServeOptions& options, const std::function<void(const
   sigaddset(&stop_signals, SIGINT);
   sigaddset(&stop_signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  // Every page update allocates and frees a few hundred kB of text (plots, JSON). glibc would
+  // hand blocks that size back to the kernel each time (mmap, trimming), and the next update
+  // would fault them in again page by page: keep them in the heap for reuse instead.
+  mallopt(M_MMAP_THRESHOLD, 16 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
 
   httplib::Server svr;
   svr.set_payload_max_length(kMaxBodyBytes);
