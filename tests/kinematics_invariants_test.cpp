@@ -234,17 +234,14 @@ TEST(Robustness, ScatteredDesignsAreRejectedOrSolvedOrBindAtANamedTravel) {
   EXPECT_GT(bound, 20);
 }
 
-// DISABLED: a real bug in the heave sweep (src/core/sweep.cpp, heaveDirection, with
-// TravelSolver::solve). Near a binding the slope d travel / d angle grows fast; the sweep's
-// predicted slope at the next target, 1 / (1 / slope + curvature dh), then changes sign, and
-// solve() takes the direction the angle must move and the "travel reversed" test from that
-// predicted slope's sign: its first exact slope has the other sign, so it reports
-// Reach::TravelReverses at the previous position. 22 of these 99 binding sweeps end so, at
-// their last kept position, where a solve straight from ride height goes on to the real limit
-// (a tie rod or upper arm binding further out) or reaches the whole travel (trials 88, 160,
-// 182, 339). Trial 88: the travel rises monotonically from 0 to 2 in (arm angle 0 to 0.085, the
-// slope never below 7.5), but the sweep stops at 0.08 in with "travel reverses".
-TEST(Binding, DISABLED_ASweepEndsWhereASolveFromRideHeightEnds) {
+// Near a binding the slope d travel / d angle grows fast; the sweep's quadratic prediction of
+// the slope at the next target, 1 / (1 / slope + curvature dh), could change sign, and the
+// solver, which takes the way the angle must move from that sign, reported the travel reversing
+// at the last position kept: 22 of the scatter's binding sweeps ended so, where a solve straight
+// from ride height goes on to the real limit or the whole travel (trial 88: the travel rises
+// monotonically to 2 in, the sweep stopped at 0.08 in). A sweep must end where a direct solve
+// ends, to the binding's precision (the travel goes as the square root of the angle there).
+TEST(Binding, ASweepEndsWhereASolveFromRideHeightEnds) {
   for (int trial = 0; trial < kScatterTrials; ++trial) {
     SCOPED_TRACE(trial);
     const Design d = scatteredDesign(trial);
@@ -260,7 +257,7 @@ TEST(Binding, DISABLED_ASweepEndsWhereASolveFromRideHeightEnds) {
   }
 }
 
-TEST(Binding, DISABLED_AMonotonicTravelIsNotAReversal) {
+TEST(Binding, AMonotonicTravelIsNotAReversal) {
   const Design d = scatteredDesign(88);
   ASSERT_FALSE(checkGeometry(d.hardpoints));
   const Analysis a = test::analyzeDesign(d);

@@ -22,8 +22,10 @@ inline constexpr double kNearlyZeroSquared = 1e-24;
 // design's length unit.
 inline constexpr double kSolveTolerance = 1e-11;
 
-// Two angles (radians) closer than this, relative to 1 + |angle|, are the same angle.
-inline constexpr double kSameAngle = 1e-13;
+// Two angles (radians) closer than this, relative to 1 + |angle|, are the same angle. At a
+// binding the travel goes as the square root of the angle still to go, so a binding found to
+// this angle is good to about 1e-7 of the length unit in travel.
+inline constexpr double kSameAngle = 1e-15;
 
 // The largest step of the lower-arm angle in one solver iteration (radians): the arm moves on
 // a circle, and an unbounded step could land on the far side of it.

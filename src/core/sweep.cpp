@@ -55,9 +55,16 @@ std::optional<SweepLimit> heaveDirection(const TravelSolver& solver, const Heave
     const double dh = target - previous.travel;
     double curvature = 0.0;
     if (k >= 2) curvature = (1.0 / previous.slope - 1.0 / before.slope) / (previous.travel - before.travel);
+    // Near a binding the slope grows fast and the quadratic prediction can overshoot to the
+    // other sign; the solver takes the way the angle must move from that slope's sign, so a
+    // prediction that disagrees with the exact slope here is dropped for the linear one.
+    const double predicted = 1.0 / (1.0 / previous.slope + curvature * dh);
+    const bool trusted = std::isfinite(predicted) && predicted * previous.slope > 0.0 &&
+                         std::abs(predicted) < 4.0 * std::abs(previous.slope) && 4.0 * std::abs(predicted) > std::abs(previous.slope);
+    if (!trusted) curvature = 0.0;
     const double guess = previous.angle + dh / previous.slope + 0.5 * curvature * dh * dh;
     TravelSolution from = previous;
-    from.slope = 1.0 / (1.0 / previous.slope + curvature * dh);  // predicted slope near the target
+    from.slope = trusted ? predicted : previous.slope;  // predicted slope near the target
     SweepPosition& p = out[steps + sign * k];
     const TravelSolution s = solver.solve(target, from, guess, &p.state.left, &rates);
     if (s.reach != Reach::Ok) return SweepLimit{sign * half_travel, s.travel, s.reach, false};
