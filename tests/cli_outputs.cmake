@@ -1,4 +1,4 @@
-# Outputs of `slasim analyze`: JSON per SPEC §7 that parses, CSV with units in the header,
+# Outputs of `slasim analyze`: JSON as docs/output-files.md describes it that parses, CSV with units in the header,
 # inputs never overwritten.
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")

@@ -1,4 +1,4 @@
-// The seed's printed values and SPEC §8's reference values, for both seed designs.
+// The seed's printed values and the reference values of docs/metrics.md, for both seed designs.
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"

@@ -30,7 +30,7 @@ function setPath(obj, path, value) {
   v[tokens[tokens.length - 1]] = value;
 }
 
-// The vehicle's directions as indices of a design file's [x, y, z] (SPEC §1): slasim is X left,
+// The vehicle's directions as indices of a design file's [x, y, z] (docs/conventions.md): slasim is X left,
 // Y up, Z forward; ISO 8855 is X forward, Y left, Z up.
 function frameAxes(frame) {
   return frame === "iso8855" ? { lateral: 1, vertical: 2, forward: 0 } : { lateral: 0, vertical: 1, forward: 2 };

@@ -1,4 +1,4 @@
-// Input frames and length units (SPEC §1).
+// Input frames and length units (docs/conventions.md).
 #pragma once
 
 #include <optional>

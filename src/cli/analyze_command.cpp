@@ -78,7 +78,7 @@ Command addAnalyzeCommand(CLI::App& app) {
       "report every metric at every position (docs/metrics.md): static values, exact gains, the roll and\n"
       "steering coefficients, the sweep table and the cornering roll centre.");
   sub->add_option("DESIGN", o->design, "design file (JSON, docs/design-file.md; see examples/)")->required();
-  sub->add_option("--json", o->json, "write the full results (docs/output.md, full precision) to this file; - for standard output");
+  sub->add_option("--json", o->json, "write the full results (docs/output-files.md, full precision) to this file; - for standard output");
   sub->add_option("--csv", o->csv, "write the heave sweep: one row per position, one column per metric (units in the header)");
   sub->add_option("--steer-csv", o->steer_csv, "write the steer sweep (one row per rack position) as CSV");
   sub->add_option("--roll-csv", o->roll_csv, "write the roll sweep (one row per roll angle) as CSV");

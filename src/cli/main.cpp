@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   using namespace slasim::cli;
   CLI::App app{
       "slasim: exact kinematics of short-long-arm (double wishbone) suspensions.\n"
-      "Frames and units follow the design file (SPEC §1): slasim frame X left, Y up, Z forward,\n"
+      "Frames and units follow the design file (docs/conventions.md): slasim frame X left, Y up, Z forward,\n"
       "or ISO 8855; lengths in in or mm; angles in degrees; ISO 8855 signs (toe-in positive,\n"
       "negative camber = top of the wheel inboard).",
       "slasim"};

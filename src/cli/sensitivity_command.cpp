@@ -65,7 +65,7 @@ Command addSensitivityCommand(CLI::App& app) {
       "sensitivity",
       "Exact derivatives of summary statistics with respect to every hard-point coordinate (automatic\n"
       "differentiation through the kinematics, not finite differences), ranked by influence.");
-  sub->add_option("DESIGN", a->design, "design file (SPEC §2)")->required();
+  sub->add_option("DESIGN", a->design, "design file (docs/design-file.md)")->required();
   sub->add_option("--metrics", a->metrics,
                   "statistics to differentiate, metric.statistic separated by commas (e.g. camber.gain,toe.max_abs_change);\n"
                   "default: camber.static, camber.gain, toe.gain, roll_center_height.static and .gain, the anti-features,\n"

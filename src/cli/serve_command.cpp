@@ -63,8 +63,8 @@ Command addServeCommand(CLI::App& app) {
       "in front, side and top views to drag, every plot redrawn as you edit (the start design in grey),\n"
       "targets, optimize, sensitivity and scans. Listens on 127.0.0.1 only, unless --host says otherwise.\n"
       "Save writes back to DESIGN only when asked; without DESIGN the seed baseline opens.");
-  sub->add_option("DESIGN", a->design, "design file to open (SPEC §2); default: the built-in examples/fsae_baseline.json");
-  sub->add_option("--targets", a->targets, "targets file to show and optimize against (SPEC §6; see targets/)");
+  sub->add_option("DESIGN", a->design, "design file to open (docs/design-file.md); default: the built-in examples/fsae_baseline.json");
+  sub->add_option("--targets", a->targets, "targets file to show and optimize against (docs/targets-file.md; see targets/)");
   sub->add_option("--port", a->port, "TCP port (default 8765); 0 picks a free one (the URL line says which)")
       ->check(CLI::Range(0, 65535));
   sub->add_option("--host", a->host, "address to listen on (default 127.0.0.1); the page answers to this name as well");

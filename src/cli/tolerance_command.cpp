@@ -104,7 +104,7 @@ Command addToleranceCommand(CLI::App& app) {
       "Monte Carlo of manufacturing tolerance: every hard-point coordinate perturbed independently, the\n"
       "design re-analysed; per statistic the mean, std, min, max, 5th and 95th percentiles beside the linear\n"
       "prediction from the exact Jacobian. Samples that cannot assemble are counted and reported.");
-  sub->add_option("DESIGN", a->design, "design file (SPEC §2)")->required();
+  sub->add_option("DESIGN", a->design, "design file (docs/design-file.md)")->required();
   sub->add_option("--tolerance", a->tolerance, "T in the design's unit: uniform on +-T, or 3 sigma for normal")
       ->required()
       ->check(kPositiveFinite);

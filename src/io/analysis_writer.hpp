@@ -1,4 +1,4 @@
-// Analysis results as files: JSON (docs/output.md, full precision) and CSV (one row per
+// Analysis results as files: JSON (docs/output-files.md, full precision) and CSV (one row per
 // position of a motion), and designs in the design-file format.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Reads a targets file (SPEC §6) against a design into a Problem, or throws InputError.
+// Reads a targets file (docs/targets-file.md) against a design into a Problem, or throws InputError.
 #pragma once
 
 #include <string>
