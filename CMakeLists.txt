@@ -17,6 +17,7 @@ find_package(NLopt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+include(GNUInstallDirs)
 
 # No errno from the math functions: lets sqrt inline and atan2 skip its wrapper; slasim never reads errno.
 add_compile_options(-Wall -Wextra -fno-math-errno)
@@ -33,7 +34,9 @@ add_library(slasim_core
   src/core/targets.cpp
 )
 add_library(slasim::core ALIAS slasim_core)
-target_include_directories(slasim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(slasim_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(slasim_core PROPERTIES EXPORT_NAME core)
 # Only ceres' header-only Jet is used by the core; Ceres::ceres brings its include path.
 target_link_libraries(slasim_core PUBLIC Ceres::ceres PRIVATE fmt::fmt)
 
@@ -47,7 +50,9 @@ add_library(slasim_optimize
   src/optimize/optimize.cpp
 )
 add_library(slasim::optimize ALIAS slasim_optimize)
-target_include_directories(slasim_optimize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# src/ holds its private headers (used by the tests in-tree); its public header is slasim/optimize.hpp.
+target_include_directories(slasim_optimize PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
+set_target_properties(slasim_optimize PROPERTIES EXPORT_NAME optimize)
 target_link_libraries(slasim_optimize PUBLIC slasim_core PRIVATE slasim_studies Ceres::ceres NLopt::nlopt fmt::fmt)
 
 # Studies: exact sensitivities, Monte Carlo tolerance, one-at-a-time scans.
@@ -59,6 +64,7 @@ add_library(slasim_studies
   src/studies/scan.cpp
 )
 add_library(slasim::studies ALIAS slasim_studies)
+set_target_properties(slasim_studies PROPERTIES EXPORT_NAME studies)
 target_link_libraries(slasim_studies PUBLIC slasim_core PRIVATE Threads::Threads fmt::fmt)
 
 # I/O: design files, result files (JSON, CSV). Depends on the core, never the reverse.
@@ -135,6 +141,27 @@ target_sources(slasim PRIVATE
   ${CMAKE_CURRENT_BINARY_DIR}/serve_embedded_files.cpp
 )
 target_link_libraries(slasim PRIVATE ${SLASIM_HTTPLIB})
+
+# Installation: `cmake --install build --prefix <dir>` installs the executable, the public
+# headers (include/slasim) and the CMake package slasim (docs/library.md), which exports
+# slasim::core, slasim::studies and slasim::optimize: their public headers all live in
+# include/slasim. slasim_io and slasim_report are not exported: their headers are private ones
+# under src/ (and io's interface is nlohmann_json's); the executable covers their use.
+include(CMakePackageConfigHelpers)
+set(SLASIM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/slasim)
+install(TARGETS slasim_core slasim_studies slasim_optimize EXPORT slasimTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS slasim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/slasim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT slasimTargets NAMESPACE slasim:: DESTINATION ${SLASIM_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/slasimConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/slasimConfig.cmake
+                              INSTALL_DESTINATION ${SLASIM_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/slasimConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/slasimConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/slasimConfigVersion.cmake
+        DESTINATION ${SLASIM_INSTALL_CMAKEDIR})
 
 if(SLASIM_BUILD_TESTS)
   enable_testing()

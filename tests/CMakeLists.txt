@@ -62,3 +62,11 @@ add_test(NAME browser.serve
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh test ${SLASIM_EXE} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/browser ${CMAKE_CURRENT_BINARY_DIR}/browser/serve.png)
 set_tests_properties(browser.serve PROPERTIES FIXTURES_REQUIRED browser_deps TIMEOUT 90 RUN_SERIAL TRUE)
+
+# The installed package (docs/library.md): `cmake --install` into a fresh prefix under the build
+# tree, then a consumer project outside the tree finds slasim, links slasim::core and checks
+# the baseline's caster and kingpin inclination.
+add_test(NAME install.consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
+set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 120)
