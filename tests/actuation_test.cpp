@@ -3,7 +3,9 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include "io/analysis_writer.hpp"
 #include "slasim/analysis.hpp"
 #include "slasim/rates.hpp"
 #include "test_support.hpp"
@@ -39,6 +41,12 @@ TEST(Actuation, DirectSpringAlongTheLowerJointsPathMovesAtItsVelocityRatio) {
   EXPECT_NEAR(a.ride()[Metric::MotionRatio], speed / travelSlope(plain, a.heave.sweep.ride().pose()), 1e-12);
   EXPECT_NEAR(a.ride()[Metric::SpringLength], 8.0, 1e-12);
   EXPECT_FALSE(a.ride().has(Metric::RockerAngle));  // no rocker
+  // ... which the JSON says with null, so that every design with a spring has the same keys.
+  const nlohmann::json j = nlohmann::json::parse(io::analysisJson(d, a));
+  ASSERT_TRUE(j["static"].contains("rocker_angle"));
+  EXPECT_TRUE(j["static"]["rocker_angle"].is_null());
+  EXPECT_TRUE(j["sweep"][0]["rocker_angle"].is_null());
+  EXPECT_NEAR(j["static"]["spring_length"].get<double>(), 8.0, 1e-12);
 }
 
 // The parallelogram with a rocker whose arms are equal and perpendicular to a vertical rod on the

@@ -111,6 +111,13 @@ file(READ "${SOURCE_DIR}/examples/fsae_baseline_iso_mm.json" mm)
 string(REPLACE "\"units\": \"mm\"," "" no_units "${mm}")
 expect_warning(no_units "${no_units}" "hardpoints.wheel_center: gives a tyre of 247.65 in loaded radius, outside the 6-20 in of car wheels; it looks like millimetres")
 
+# An option that replaces a design value is checked like it, and the warning names the option.
+expect_failure(travel_option "${baseline}" "--travel: 12 in of total travel is more than the tyre's 9.75 in radius" --travel 12 --strict)
+execute_process(COMMAND "${SLASIM}" analyze "${SOURCE_DIR}/examples/fsae_baseline.json" --travel 12 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err MATCHES "^warning: --travel: 12 in of total travel")
+  message(SEND_ERROR "--travel 12: rc=${rc}, stderr='${err}', expected a warning naming --travel")
+endif()
+
 # A missing design file.
 execute_process(COMMAND "${SLASIM}" analyze "${WORK_DIR}/none.json" RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(rc EQUAL 0 OR NOT err MATCHES "none.json: cannot open the file")

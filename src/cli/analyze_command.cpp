@@ -39,9 +39,10 @@ void requireComplete(const AnalyzeArgs& o, const CLI::App& sub, const Design& de
 }
 
 int runAnalyze(const AnalyzeArgs& o, const CLI::App& sub) {
-  Design design = loadDesign(o.design, o.strict);
-  if (sub.count("--steps")) design.analysis.steps = o.steps;
-  if (sub.count("--travel")) design.analysis.travel = o.travel;
+  std::vector<DesignOverride> overrides;
+  if (sub.count("--steps")) overrides.push_back({"analysis.steps", "--steps", [&o](Design& d) { d.analysis.steps = o.steps; }});
+  if (sub.count("--travel")) overrides.push_back({"analysis.travel", "--travel", [&o](Design& d) { d.analysis.travel = o.travel; }});
+  const Design design = loadDesign(o.design, o.strict, overrides);
   if (sub.count("--rack")) {
     if (!design.steering) throw io::InputError("--rack", "", "the design has no steering block (steering.rack_travel)");
     const double half = 0.5 * design.steering->rack_travel;

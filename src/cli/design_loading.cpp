@@ -14,12 +14,19 @@ void addStrictFlag(CLI::App& sub, bool& strict) {
   sub.add_flag("--strict", strict, "treat the design's plausibility warnings (suspicious sizes, a brake bias of 0.65, ...) as errors");
 }
 
-Design loadDesign(const std::string& path, bool strict) {
+Design loadDesign(const std::string& path, bool strict, const std::vector<DesignOverride>& overrides) {
   Design d = io::readDesign(path);
+  for (const DesignOverride& o : overrides) o.apply(d);
   for (const Finding& f : checkPlausibility(d)) {
     if (f.error) continue;  // the reader already refused those
-    if (strict) throw io::InputError(path, f.field, f.message + " (a warning, an error with --strict)");
-    fmt::print(stderr, "warning: {}\n", io::InputError(path, f.field, f.message).what());
+    std::string file = path, field = f.field;
+    for (const DesignOverride& o : overrides)
+      if (o.field == f.field) {
+        file = o.option;
+        field.clear();
+      }
+    if (strict) throw io::InputError(file, field, f.message + " (a warning, an error with --strict)");
+    fmt::print(stderr, "warning: {}\n", io::InputError(file, field, f.message).what());
   }
   return d;
 }

@@ -2,7 +2,9 @@
 // (one line each), or as errors with --strict.
 #pragma once
 
+#include <functional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -13,8 +15,16 @@ namespace slasim::cli {
 // Adds --strict to a subcommand; `strict` is set when given.
 void addStrictFlag(CLI::App& sub, bool& strict);
 
-// Reads the design; prints each plausibility warning as "warning: FILE: FIELD: MESSAGE" on
-// stderr, or with `strict` throws the first as an InputError.
-Design loadDesign(const std::string& path, bool strict);
+// A design-file value replaced by a command-line option (--travel for analysis.travel): the
+// design is checked with the option's value, and a warning about it names the option.
+struct DesignOverride {
+  std::string field;   // "analysis.travel"
+  std::string option;  // "--travel"
+  std::function<void(Design&)> apply;
+};
+
+// Reads the design and applies `overrides`; prints each plausibility warning as
+// "warning: FILE: FIELD: MESSAGE" on stderr, or with `strict` throws the first as an InputError.
+Design loadDesign(const std::string& path, bool strict, const std::vector<DesignOverride>& overrides = {});
 
 }  // namespace slasim::cli

@@ -14,8 +14,10 @@ namespace {
 json number(double x) { return jsonNumber(x); }
 json optionalNumber(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
 
-// The metrics a motion's entries list for a design: those of the motion that apply, and (in
-// heave and steer) the anti-features as null where they do not, as the seed's output has them.
+// The metrics a motion's entries list for a design: those of the motion that apply, and as null
+// where they do not: (in heave and steer) the anti-features, as the seed's output has them, and
+// a direct-acting spring's rocker angle, so that every design with an actuation block has the
+// same spring keys.
 std::vector<Metric> columns(Motion motion, const Design& d) {
   std::vector<Metric> out;
   for (int i = 0; i < kMetricCount; ++i) {
@@ -23,7 +25,8 @@ std::vector<Metric> columns(Motion motion, const Design& d) {
     if (!belongsTo(m, motion)) continue;
     const Needs needs = info(m).needs;
     const bool anti = needs == Needs::AntiDive || needs == Needs::AntiLift || needs == Needs::AntiSquat;
-    if (anti || applies(m, d)) out.push_back(m);
+    const bool spring_key = needs == Needs::Rocker && d.layout.actuation.has();
+    if (anti || spring_key || applies(m, d)) out.push_back(m);
   }
   return out;
 }

@@ -33,11 +33,13 @@ std::string sensitivityJson(const Design& d, const Sensitivity& s) {
 }
 
 std::string sensitivityCsv(const Design& d, const Sensitivity& s) {
-  std::string out = "statistic,unit,value";
+  // The value in the statistic's unit; each derivative in that unit per length unit.
+  std::string out = "statistic,value,unit,derivative unit";
   for (const std::string& c : s.coordinates) out += ",d/d " + c;
   out += "\n";
   for (std::size_t i = 0; i < s.statistics.size(); ++i) {
-    out += fmt::format("{},{},{}", s.statistics[i].label(), derivativeUnit(s.statistics[i], d.units), s.values[i]);
+    out += fmt::format("{},{},{},{}", s.statistics[i].label(), s.values[i], statisticUnit(s.statistics[i], d.units),
+                       derivativeUnit(s.statistics[i], d.units));
     for (double v : s.jacobian[i]) out += fmt::format(",{}", v);
     out += "\n";
   }
