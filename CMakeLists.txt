@@ -32,6 +32,7 @@ add_library(slasim_core
   src/core/statistics.cpp
   src/core/analysis.cpp
   src/core/targets.cpp
+  src/core/comparison.cpp
 )
 add_library(slasim::core ALIAS slasim_core)
 target_include_directories(slasim_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -78,6 +79,7 @@ add_library(slasim_io
   src/io/optimize_writer.cpp
   src/io/study_inputs.cpp
   src/io/study_writer.cpp
+  src/io/comparison_writer.cpp
 )
 add_library(slasim::io ALIAS slasim_io)
 target_include_directories(slasim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -100,6 +102,7 @@ add_executable(slasim
   src/cli/sensitivity_command.cpp
   src/cli/tolerance_command.cpp
   src/cli/scan_command.cpp
+  src/cli/compare_command.cpp
   src/cli/progress.cpp
   src/cli/validators.cpp
   src/cli/design_loading.cpp

@@ -22,6 +22,7 @@ add_executable(slasim_tests
   geometry_test.cpp
   travel_solver_test.cpp
   constraint_plan_test.cpp
+  comparison_test.cpp
 )
 find_package(pugixml REQUIRED)  # an XML parser, to check that reports are well-formed
 target_link_libraries(slasim_tests PRIVATE slasim_io slasim_report pugixml::pugixml GTest::gtest_main)

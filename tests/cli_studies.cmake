@@ -132,3 +132,26 @@ execute_process(COMMAND bash -c "\"$1\" analyze \"$2\"/$'caf\\xe9.json' --json -
 if(NOT rc EQUAL 0)
   message(SEND_ERROR "a non-UTF-8 file name: rc=${rc} ${out} ${err}")
 endif()
+
+# compare: a design with itself has no differences; the seed's redesign moved 11 coordinates;
+# designs in two length units are refused, and nothing is written.
+execute_process(COMMAND "${SLASIM}" compare "${design}" "${design}" --json "${WORK_DIR}/same.json" --csv "${WORK_DIR}/same.csv"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(READ "${WORK_DIR}/same.json" j)
+string(JSON differing GET "${j}" differing)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "No differences: all 63 values are equal" OR NOT differing EQUAL 0)
+  message(SEND_ERROR "compare with itself: rc=${rc} differing=${differing}\n${out}${err}")
+endif()
+execute_process(COMMAND "${SLASIM}" compare "${design}" "${SOURCE_DIR}/examples/fsae_improved.json" --report "${WORK_DIR}/cmp.html"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(READ "${WORK_DIR}/cmp.html" html)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "11 of 30 coordinates differ" OR NOT out MATCHES "camber +0.0000 +-1.4688 +-1.4688 deg"
+   OR NOT html MATCHES "plot-camber" OR NOT html MATCHES "A: fsae_baseline.json")
+  message(SEND_ERROR "compare baseline and improved: rc=${rc}\n${out}${err}")
+endif()
+file(REMOVE "${WORK_DIR}/mixed.json")
+expect_failure("fsae_baseline_iso_mm.json: units: is mm, but ${design} is in in: compare needs both designs in one length unit"
+               compare "${design}" "${SOURCE_DIR}/examples/fsae_baseline_iso_mm.json" --json "${WORK_DIR}/mixed.json")
+if(EXISTS "${WORK_DIR}/mixed.json")
+  message(SEND_ERROR "compare wrote its JSON after refusing the designs")
+endif()

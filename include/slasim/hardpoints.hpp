@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "slasim/vec3.hpp"
@@ -56,8 +57,9 @@ constexpr std::string_view name(HardPoint p) { return kHardPointNames[static_cas
 
 std::optional<HardPoint> hardPointFromName(std::string_view name);
 
-// The names of the seed's ten points, comma-separated, for messages.
-std::string_view cornerPointList();
+// The names of the hard points from `first` to `last` in enum order, comma-separated: every one
+// by default, for messages that say what a name could have been.
+std::string hardPointList(HardPoint first = HardPoint::UpperFrontInner, HardPoint last = HardPoint::BarAxisB);
 
 // A set of hard points (which ones a design gives).
 class PointSet {

@@ -17,7 +17,7 @@ struct Command {
 
 // Exit codes.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitUnmet = 1;     // ran, but the result falls short (targets unmet, binding)
+inline constexpr int kExitUnmet = 1;     // ran, but the result falls short (targets or constraints unmet)
 inline constexpr int kExitBadInput = 2;  // bad input or arguments: nothing was written
 
 // Option checks that, unlike CLI11's PositiveNumber, refuse NaN and infinities.
@@ -30,5 +30,6 @@ Command addSensitivityCommand(CLI::App& app);
 Command addToleranceCommand(CLI::App& app);
 Command addScanCommand(CLI::App& app);
 Command addServeCommand(CLI::App& app);
+Command addCompareCommand(CLI::App& app);
 
 }  // namespace slasim::cli

@@ -29,7 +29,7 @@ struct ScanArgs {
 int runScan(const ScanArgs& a) {
   const Design design = loadDesign(a.design, a.strict);
   const auto point = hardPointFromName(a.point);
-  if (!point) throw io::InputError("--point", "", fmt::format("unknown hard point \"{}\"", a.point));
+  if (!point) throw io::InputError("--point", "", fmt::format("unknown hard point \"{}\" (expected one of: {})", a.point, hardPointList()));
   if (*point == HardPoint::ContactPatch && a.axis != (design.frame == Frame::Slasim ? "x" : "y"))
     throw io::InputError("--point", "", "the contact patch may only move sideways (it stays on the ground below the wheel centre)");
   if (a.from == a.to) throw io::InputError("--from", "", "must differ from --to");

@@ -32,13 +32,10 @@ constexpr std::array<std::string_view, 2> kSideNames = {"left", "right"};
 std::optional<HardPoint> hardPointFromName(std::string_view s) { return lookup<HardPoint>(kHardPointNames, s); }
 std::optional<Statistic> statisticFromName(std::string_view s) { return lookup<Statistic>(kStatisticNames, s); }
 
-std::string_view cornerPointList() {
-  static const std::string list = [] {
-    std::string s;
-    for (int i = 0; i < kCornerPointCount; ++i) s += (i ? ", " : "") + std::string(kHardPointNames[i]);
-    return s;
-  }();
-  return list;
+std::string hardPointList(HardPoint first, HardPoint last) {
+  std::string s;
+  for (int i = static_cast<int>(first); i <= static_cast<int>(last); ++i) s += (s.empty() ? "" : ", ") + std::string(kHardPointNames[i]);
+  return s;
 }
 
 std::optional<Metric> metricFromName(std::string_view s) {

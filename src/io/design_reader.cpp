@@ -14,12 +14,6 @@ namespace {
 
 using P = HardPoint;
 
-std::string allPointNames() {
-  std::string list;
-  for (int i = 0; i <= static_cast<int>(P::Spindle); ++i) list += (i ? ", " : "") + std::string(kHardPointNames[i]);
-  return list;
-}
-
 // Reads a point [x, y, z] of the file into the slasim frame of the left corner.
 class PointReader {
  public:
@@ -163,7 +157,8 @@ Design designFrom(const Field& root, const std::string& path) {
   for (const auto& [key, value] : points.raw().items()) {
     const auto p = hardPointFromName(key);
     if (!p || static_cast<int>(*p) > static_cast<int>(P::Spindle))
-      points[key].fail("unknown hard point (expected: " + allPointNames() + ")");
+      points[key].fail("unknown hard point (expected: " + hardPointList(P::UpperFrontInner, P::Spindle) +
+                        "; the spring linkage's points go in actuation)");
   }
   d.points = PointSet::corner();
   for (int i = 0; i < kCornerPointCount; ++i) {

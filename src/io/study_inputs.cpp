@@ -60,11 +60,7 @@ std::array<double, kCoordinateCount> readTolerances(double all, const std::strin
   for (const auto& [key, value] : j.items()) {
     const Field f = root[key];
     const auto p = hardPointFromName(key);
-    if (!p) {
-      std::string names;
-      for (std::string_view n : kHardPointNames) names += (names.empty() ? "" : ", ") + std::string(n);
-      f.fail("unknown hard point (expected one of: " + names + ")");
-    }
+    if (!p) f.fail("unknown hard point (expected one of: " + hardPointList() + ")");
     for (int axis = 0; axis < 3; ++axis) {
       double v;
       if (value.is_array()) {

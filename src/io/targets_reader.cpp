@@ -59,7 +59,7 @@ Variable variableFrom(const Field& f, const Design& design, const Convention& co
   for (std::size_t i = 0; i < names.size(); ++i) {
     const auto p = hardPointFromName(names[i]);
     const Field where = f.has("point") ? f["point"] : f["points"].at(i);
-    if (!p) where.fail(fmt::format("unknown hard point \"{}\"", names[i]));
+    if (!p) where.fail(fmt::format("unknown hard point \"{}\" (expected one of: {})", names[i], hardPointList()));
     for (HardPoint q : points)
       if (q == *p) where.fail(fmt::format("{} is listed twice", names[i]));
     points.push_back(*p);
@@ -204,11 +204,7 @@ Target targetFrom(const Field& f, const Design& design, const Convention& conv) 
 HardPoint pointAt(const Field& f, const Design& design) {
   const std::string n = f.string();
   const auto p = hardPointFromName(n);
-  if (!p) {
-    std::string names;
-    for (std::string_view k : kHardPointNames) names += (names.empty() ? "" : ", ") + std::string(k);
-    f.fail(fmt::format("unknown hard point \"{}\" (expected one of: {})", n, names));
-  }
+  if (!p) f.fail(fmt::format("unknown hard point \"{}\" (expected one of: {})", n, hardPointList()));
   if (!design.points.has(*p)) f.fail(fmt::format("the design has no {} (it is not given, or derived)", n));
   return *p;
 }

@@ -24,6 +24,7 @@ th { background: #f2f2f2; }
 td.name, th.name { text-align: left; }
 td.yes { color: #1a7f37; font-weight: bold; }
 td.no { color: #b42318; font-weight: bold; }
+tr.differs td { font-weight: bold; }
 .columns { display: flex; flex-wrap: wrap; gap: 24px; }
 .grid { display: flex; flex-wrap: wrap; gap: 12px; }
 figure { margin: 0; border: 1px solid #e4e4e4; }
@@ -215,6 +216,41 @@ std::string optimizeReport(const Problem& p, const OptimizeResult& r, const Anal
   body += "<section><h2>Curves: start and result, with the target bands</h2>\n" + figures(rendered(plots)) + "</section>\n";
   body += "<section><h2>Result hard points</h2>\n" + hardPointTable(result) + "</section>\n";
   return page(d.name + ": optimized", "slasim optimize report; " + frameNote(d), body);
+}
+
+std::string compareReport(const Design& da, const Analysis& a, const std::string& a_label, const Design& db, const Analysis& b,
+                          const std::string& b_label, const Comparison& c) {
+  auto table = [&](ComparisonSection section, const std::string& first_column) {
+    std::string t = fmt::format("<table class=\"comparison\"><tr><th class=\"name\">{}</th><th>A</th><th>B</th><th>B − A</th>"
+                                "<th class=\"name\">unit</th></tr>\n",
+                                esc(first_column));
+    for (const ComparisonRow& r : c.rows) {
+      if (r.section != section) continue;
+      const int decimals = r.unit == "%" ? 2 : 4;
+      const std::optional<double> diff = r.difference();
+      t += fmt::format("<tr{}><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"name\">{}</td></tr>\n",
+                       r.differs() ? " class=\"differs\"" : "", esc(r.label), r.a ? num(*r.a, decimals) : "n/a",
+                       r.b ? num(*r.b, decimals) : "n/a", diff ? num(*diff, decimals) : "n/a", esc(r.unit));
+    }
+    return t + "</table>\n";
+  };
+  const std::size_t differing = c.differing();
+  std::string body = fmt::format("<p class=\"meta\">A: {} ({})<br/>B: {} ({})</p>\n<p>{}</p>\n", esc(a_label), esc(da.name),
+                                 esc(b_label), esc(db.name),
+                                 differing == 0 ? "No differences: every hard point, static value and summary number is equal."
+                                                : fmt::format("{} of {} values differ (bold).", differing, c.rows.size()));
+  body += "<div class=\"columns\">\n<section><h2>Static values at ride height</h2>\n" + table(ComparisonSection::Static, "at ride height") +
+          "</section>\n<section><h2>Gains and coefficients</h2>\n" + table(ComparisonSection::Summary, "summary") +
+          "</section>\n<section><h2>Hard points (in A's frame)</h2>\n" + table(ComparisonSection::HardPoint, "coordinate") +
+          "</section>\n</div>\n";
+  body += "<section><h2>Front views</h2>\n" +
+          figures({renderSvg(frontViewPlot(da, a, "A: " + a_label + ", front view", "plot-front-view-a")),
+                   renderSvg(frontViewPlot(db, b, "B: " + b_label + ", front view", "plot-front-view-b"))}) +
+          "</section>\n";
+  std::vector<Plot> plots = designPlots(db, {{"A: " + a_label, &a, "#8a8a8a", true}, {"B: " + b_label, &b, "#1f77b4", false}});
+  plots.erase(plots.begin());  // the front views are above, side by side
+  body += "<section><h2>Curves: A (grey, dashed) and B</h2>\n" + figures(rendered(plots)) + "</section>\n";
+  return page("Comparison: " + a_label + " and " + b_label, "slasim compare report; " + frameNote(da), body);
 }
 
 std::string paretoReport(const Problem& p, const ParetoFront& f) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "slasim/analysis.hpp"
+#include "slasim/comparison.hpp"
 #include "slasim/optimize.hpp"
 #include "slasim/studies.hpp"
 
@@ -13,6 +14,11 @@ namespace slasim::report {
 std::string analysisReport(const Design& design, const Analysis& analysis);
 
 std::string optimizeReport(const Problem& problem, const OptimizeResult& result, const Analysis& start, const Analysis& end);
+
+// Two designs side by side: the comparison's tables (differences marked), both front views, and
+// every plot with A grey and dashed under B. `a_label` and `b_label` name them in legends.
+std::string compareReport(const Design& a_design, const Analysis& a, const std::string& a_label, const Design& b_design,
+                          const Analysis& b, const std::string& b_label, const Comparison& comparison);
 
 std::string paretoReport(const Problem& problem, const ParetoFront& front);
 

@@ -430,7 +430,7 @@ Reply Api::scan(const std::string& body) const {
     const io::Field p = root["point"];
     point_name = p.string();
     const auto hp = hardPointFromName(point_name);
-    if (!hp) p.fail(fmt::format("unknown hard point \"{}\"", point_name));
+    if (!hp) p.fail(fmt::format("unknown hard point \"{}\" (expected one of: {})", point_name, hardPointList()));
     if (!design.points.has(*hp)) p.fail(fmt::format("the design has no {} point", point_name));
     point = *hp;
     axis = root["axis"].word({"x", "y", "z"});
