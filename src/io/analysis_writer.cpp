@@ -12,7 +12,6 @@ namespace {
 
 // Keeps -0 out of the files; a non-finite number (which the core never lets through) is null.
 json number(double x) { return jsonNumber(x); }
-json optionalNumber(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
 
 // The metrics a motion's entries list for a design: those of the motion that apply, and as null
 // where they do not: (in heave and steer) the anti-features, as the seed's output has them, and
@@ -95,7 +94,7 @@ json analysisToJson(const Design& design, const Analysis& a) {
   out["static"] = statics;
 
   json summary = json::object();
-  for (const SummaryItem& item : summaryItems(design, a)) summary[item.name] = optionalNumber(item.value);
+  for (const SummaryItem& item : summaryItems(design, a)) summary[item.name] = jsonNumber(item.value);
   out["summary"] = summary;
 
   json sweep = json::array();
@@ -143,6 +142,7 @@ json analysisToJson(const Design& design, const Analysis& a) {
 }
 
 json jsonNumber(double x) { return std::isfinite(x) ? json(x == 0.0 ? 0.0 : x) : json(nullptr); }
+json jsonNumber(const std::optional<double>& x) { return x ? jsonNumber(*x) : json(nullptr); }
 
 std::string jsonText(const json& j) { return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n"; }
 

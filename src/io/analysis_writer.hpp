@@ -2,6 +2,7 @@
 // position of a motion), and designs in the design-file format.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -24,6 +25,8 @@ class PointWriter {
 
 // A number for a JSON document: NaN and infinities (a metric undefined there) as null, -0 as 0.
 nlohmann::ordered_json jsonNumber(double x);
+// ... and an absent value (undefined, or a design without it) as null too.
+nlohmann::ordered_json jsonNumber(const std::optional<double>& x);
 
 // JSON text of a document: two-space indented, any invalid UTF-8 in strings replaced.
 std::string jsonText(const nlohmann::ordered_json& j);

@@ -11,8 +11,6 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-json optionalNumber(const std::optional<double>& v) { return v ? jsonNumber(*v) : json(nullptr); }
-
 // A number for the CSV, full precision; empty where the design has no such value. Names and
 // units never hold a comma, so no field needs quoting.
 std::string csvNumber(const std::optional<double>& v) { return v ? fmt::format("{}", *v) : ""; }
@@ -35,9 +33,9 @@ std::string comparisonJson(const ComparedDesigns& d, const Comparison& c) {
                     {"name", r.name},
                     {"label", r.label},
                     {"unit", r.unit},
-                    {"a", optionalNumber(r.a)},
-                    {"b", optionalNumber(r.b)},
-                    {"difference", optionalNumber(r.difference())},
+                    {"a", jsonNumber(r.a)},
+                    {"b", jsonNumber(r.b)},
+                    {"difference", jsonNumber(r.difference())},
                     {"differs", r.differs()}});
   const json out = {{"a", {{"file", d.a_file}, {"name", d.a->name}}},
                     {"b", {{"file", d.b_file}, {"name", d.b->name}}},

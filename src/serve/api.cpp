@@ -34,8 +34,7 @@ const std::string kRequest = "request";  // the label of a request body in reade
 
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-ojson number(double x) { return std::isfinite(x) ? ojson(x == 0.0 ? 0.0 : x) : ojson(nullptr); }
-ojson optionalNumber(const std::optional<double>& v) { return v ? number(*v) : ojson(nullptr); }
+using io::jsonNumber;
 
 Reply jsonReply(const ojson& j, int status = 200) { return Reply{status, io::jsonText(j)}; }
 
@@ -107,8 +106,8 @@ ojson staticRows(const Design& d, const Analysis& a, const Design& ref_design, c
     rows.push_back({{"name", std::string(info(m).name)},
                     {"label", std::string(info(m).label)},
                     {"unit", unitName(info(m).quantity, d.units)},
-                    {"value", a.ride().has(m) ? number(a.ride()[m]) : ojson(nullptr)},
-                    {"reference", ref_has ? number(ref.ride()[m]) : ojson(nullptr)}});
+                    {"value", a.ride().has(m) ? jsonNumber(a.ride()[m]) : ojson(nullptr)},
+                    {"reference", ref_has ? jsonNumber(ref.ride()[m]) : ojson(nullptr)}});
   }
   return rows;
 }
@@ -123,8 +122,8 @@ ojson summaryRows(const Design& d, const Analysis& a, const Design& ref_design, 
     rows.push_back({{"name", item.name},
                     {"label", item.label},
                     {"unit", item.unit},
-                    {"value", optionalNumber(item.value)},
-                    {"reference", optionalNumber(ref_value)}});
+                    {"value", jsonNumber(item.value)},
+                    {"reference", jsonNumber(ref_value)}});
   }
   return rows;
 }
@@ -138,10 +137,10 @@ ojson targetRows(const Design& d, const std::vector<Target>& targets, const Anal
     rows.push_back({{"label", t.label()},
                     {"desired", t.desired()},
                     {"unit", t.ref().unit(d.units)},
-                    {"value", optionalNumber(v)},
-                    {"reference", optionalNumber(r)},
+                    {"value", jsonNumber(v)},
+                    {"reference", jsonNumber(r)},
                     {"met", v && t.met(*v)},
-                    {"shortfall", v ? number(t.shortfall(*v)) : ojson(nullptr)}});
+                    {"shortfall", v ? jsonNumber(t.shortfall(*v)) : ojson(nullptr)}});
   }
   return rows;
 }
@@ -459,8 +458,8 @@ Reply Api::scan(const std::string& body) const {
     const bool feasible = r.feasibility == Feasibility::Ok;
     ok += feasible ? 1 : 0;
     ojson values = ojson::array();
-    for (double v : r.statistics) values.push_back(number(v));
-    out_rows.push_back({{"value", number(r.value)},
+    for (double v : r.statistics) values.push_back(jsonNumber(v));
+    out_rows.push_back({{"value", jsonNumber(r.value)},
                         {"feasible", feasible},
                         {"why", feasible ? ojson(nullptr) : ojson(std::string(describe(r.feasibility)))},
                         {"statistics", feasible ? values : ojson(nullptr)}});

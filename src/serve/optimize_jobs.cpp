@@ -18,7 +18,6 @@ constexpr std::size_t kJobsKept = 8;  // finished jobs stay readable for a while
 
 using ojson = nlohmann::ordered_json;
 
-ojson number(double x) { return std::isfinite(x) ? ojson(x) : ojson(nullptr); }
 
 }  // namespace
 
@@ -125,8 +124,8 @@ std::optional<std::string> OptimizeJobs::status(const std::string& id) const {
   std::lock_guard<std::mutex> job_lock(job->mutex);
   ojson j = {{"job", std::to_string(job->id)},
              {"state", job->state},
-             {"progress", {{"stage", job->stage}, {"evaluations", job->evaluations}, {"best_merit", number(job->best_merit)},
-                           {"seconds", number(job->seconds)}}}};
+             {"progress", {{"stage", job->stage}, {"evaluations", job->evaluations}, {"best_merit", io::jsonNumber(job->best_merit)},
+                           {"seconds", io::jsonNumber(job->seconds)}}}};
   j["result"] = job->result.empty() ? ojson(nullptr) : ojson::parse(job->result);
   if (!job->error.empty()) j["error"] = job->error;
   return io::jsonText(j);
