@@ -87,11 +87,10 @@ void checkRoundTrip(const Design& d) {
 }
 
 // The sanitizers make the analysis and the writers some ten times slower than a release build
-// (0.3-1.7 ms a position, more on a loaded machine), and the reader accepts up to 100000 steps a
-// side: designs with more than 1001 positions in all (the examples have about 110) are read but
-// not analysed, so that the 10 s per-input limit flags hangs, not long sweeps. That the reader
-// lets a 1 kB file ask for seconds of work and gigabytes of output is a finding of its own
-// (fuzz/findings/README.md); SLASIM_FUZZ_MAX_POSITIONS=N changes the limit, 0 lifts it.
+// (0.3-1.7 ms a position, more on a loaded machine), and the reader accepts up to 1000 steps a
+// side in each of three motions (6003 positions): designs with more than 1001 positions in all
+// (the examples have about 110) are read but not analysed, so that the 10 s per-input limit
+// flags hangs, not long sweeps. SLASIM_FUZZ_MAX_POSITIONS=N changes the limit, 0 lifts it.
 long maxPositions() {
   static const long limit = [] {
     const char* env = std::getenv("SLASIM_FUZZ_MAX_POSITIONS");

@@ -155,6 +155,11 @@ TEST(DesignReader, ValuesOutsideTheirMeaning) {
   EXPECT_CONTAINS(errorOfEdit([](json& j) { j["analysis"]["travel"] = -4; }), "analysis.travel: must be positive, not -4");
   EXPECT_CONTAINS(errorOfEdit([](json& j) { j["analysis"]["steps"] = 0; }), "analysis.steps: must be a whole number from 1");
   EXPECT_CONTAINS(errorOfEdit([](json& j) { j["analysis"]["steps"] = 2.5; }), "analysis.steps: must be a whole number, not 2.5");
+  // What fuzzing found: a 1 kB file asking for 100000 steps took 8 s and 1.5 GB.
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["analysis"]["steps"] = 1001; }),
+                  "analysis.steps: must be a whole number from 1 to 1000, not 1001");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["analysis"]["roll_steps"] = 10000; }),
+                  "analysis.roll_steps: must be a whole number from 1 to 1000, not 10000");
   EXPECT_CONTAINS(errorOfEdit([](json& j) { j["vehicle"]["axle"] = "middle"; }),
                   "vehicle.axle: \"middle\" is not one of \"front\", \"rear\"");
   EXPECT_CONTAINS(errorOfEdit([](json& j) { j["units"] = "cm"; }), "units: \"cm\" is not one of \"in\", \"mm\"");

@@ -12,6 +12,11 @@
 
 namespace slasim {
 
+// The most steps a sweep takes each way (heave, roll, rack): 2001 positions plot as smoothly as
+// anyone can see and write a few MB of JSON; more only cost time and memory (a design file, or a
+// request to `slasim serve`, asking for 100000 took 8 s and 1.5 GB).
+inline constexpr int kMaxSweepSteps = 1000;
+
 struct AnalysisSettings {
   double travel = 4.0;  // total, symmetric: the heave sweep runs from -travel/2 to +travel/2
   int steps = 25;       // equal steps in each direction

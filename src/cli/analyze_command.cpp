@@ -85,7 +85,7 @@ Command addAnalyzeCommand(CLI::App& app) {
   sub->add_option("--roll-csv", o->roll_csv, "write the roll sweep (one row per roll angle) as CSV");
   sub->add_option("--report", o->report, "write a self-contained HTML report (tables and every plot, inline SVG)");
   sub->add_option("--steps", o->steps, "steps in each direction, overriding analysis.steps (positions = 2N+1)")
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(1, kMaxSweepSteps));
   sub->add_option("--travel", o->travel, "total travel in the design's unit, overriding analysis.travel (sweep = +-T/2)")
       ->check(kPositiveFinite);
   sub->add_option("--rack", o->rack, "run the heave sweep with the rack displaced by R (design unit, + toward the vehicle's left)")

@@ -201,12 +201,12 @@ Design designFrom(const Field& root, const std::string& path) {
   if (auto a = root.optional("analysis")) {
     a->allowOnly({"travel", "steps", "roll", "roll_steps"});
     if (auto t = a->optional("travel")) d.analysis.travel = t->positiveNumber();
-    if (auto s = a->optional("steps")) d.analysis.steps = positiveSteps(*s, 100000);
+    if (auto s = a->optional("steps")) d.analysis.steps = positiveSteps(*s, kMaxSweepSteps);
     if (auto r = a->optional("roll")) {
       d.analysis.roll = r->positiveNumber();
       if (d.analysis.roll >= 45.0) r->fail(fmt::format("is the largest roll angle in degrees and must be below 45, not {:g}", d.analysis.roll));
     }
-    if (auto s = a->optional("roll_steps")) d.analysis.roll_steps = positiveSteps(*s, 10000);
+    if (auto s = a->optional("roll_steps")) d.analysis.roll_steps = positiveSteps(*s, kMaxSweepSteps);
   }
 
   if (auto s = root.optional("steering")) {
@@ -214,7 +214,7 @@ Design designFrom(const Field& root, const std::string& path) {
     if (d.vehicle.axle != Axle::Front) s->fail("only a front axle steers here (rear-wheel steering is not modelled)");
     SteeringSettings st;
     st.rack_travel = (*s)["rack_travel"].positiveNumber();
-    if (auto n = s->optional("steps")) st.steps = positiveSteps(*n, 10000);
+    if (auto n = s->optional("steps")) st.steps = positiveSteps(*n, kMaxSweepSteps);
     if (auto c = s->optional("c_factor")) st.c_factor = c->positiveNumber();
     d.steering = st;
   }
