@@ -170,6 +170,41 @@ void BM_OptimizeFsaeImproved(benchmark::State& state) {
 }
 BENCHMARK(BM_OptimizeFsaeImproved)->Unit(benchmark::kMillisecond)->Iterations(5);
 
+// The optimizer's extensions on the seed's targets, each a whole search as `slasim optimize`
+// runs it: with packaging constraints (targets/fsae_packaging.json), with the bump-steer target
+// robust to +-0.01 in (targets/fsae_robust.json, its Monte Carlo check included), and a
+// 10-point trade-off front (targets/fsae_tradeoff.json, camber gain against roll camber).
+Problem problemFor(const std::string& targets) {
+  return io::readProblem(baseline(), std::string(SLASIM_SOURCE_DIR) + "/targets/" + targets);
+}
+
+void BM_OptimizePackaging(benchmark::State& state) {
+  const Problem p = problemFor("fsae_packaging.json");
+  for (auto _ : state) {
+    OptimizeResult r = optimize(p, {});
+    benchmark::DoNotOptimize(r.x.data());
+  }
+}
+BENCHMARK(BM_OptimizePackaging)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_OptimizeRobustBumpSteer(benchmark::State& state) {
+  const Problem p = problemFor("fsae_robust.json");
+  for (auto _ : state) {
+    OptimizeResult r = optimize(p, {});
+    benchmark::DoNotOptimize(r.x.data());
+  }
+}
+BENCHMARK(BM_OptimizeRobustBumpSteer)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_ParetoFront10(benchmark::State& state) {
+  const Problem p = problemFor("fsae_tradeoff.json");
+  for (auto _ : state) {
+    ParetoFront f = paretoFront(p, 1, 5, 10, {});  // camber.gain, roll.camber_ground_left.gain
+    benchmark::DoNotOptimize(f.points.data());
+  }
+}
+BENCHMARK(BM_ParetoFront10)->Unit(benchmark::kMillisecond)->Iterations(2);
+
 // The exact Jacobian of all default statistics (10 for the baseline) with respect to all 30
 // hard-point coordinates, as `slasim sensitivity` computes it.
 void BM_SensitivityJacobian30(benchmark::State& state) {
