@@ -141,7 +141,7 @@ TEST_P(ActuationSweep, VelocityAnalysisMatchesJets) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Linkages, ActuationSweep, ::testing::Values("fsae_pushrod", "equal_arm_rocker"));
+INSTANTIATE_TEST_SUITE_P(Linkages, ActuationSweep, ::testing::Values("fsae_pushrod", "equal_arm_rocker"), test::ExampleName());
 
 TEST(Actuation, BarTwistIsZeroInHeaveAndAntisymmetricInRoll) {
   const Design d = test::example("fsae_pushrod");

@@ -108,7 +108,7 @@ TEST_P(Invariants, BranchIsContinuousWithTheDesign) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, Invariants,
-                         ::testing::Values("fsae_baseline", "fsae_improved", "fsae_baseline_iso_mm", "rear_inboard_drive"));
+                         ::testing::Values("fsae_baseline", "fsae_improved", "fsae_baseline_iso_mm", "rear_inboard_drive"), test::ExampleName());
 
 TEST(Binding, UnreachableTravelEndsTheSweepAtTheBindingTravel) {
   Design d = test::example("fsae_baseline");

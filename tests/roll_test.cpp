@@ -68,7 +68,7 @@ TEST_P(RollSweep, WithoutRollTheRollCentreIsTheHeaveRollCentreOnTheCentreline) {
   EXPECT_NEAR(none[Metric::ToeLeft], a.ride()[Metric::Toe], 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(Axles, RollSweep, ::testing::Values("parallelogram", "fsae_baseline", "fsae_improved", "rear_inboard_drive"));
+INSTANTIATE_TEST_SUITE_P(Axles, RollSweep, ::testing::Values("parallelogram", "fsae_baseline", "fsae_improved", "rear_inboard_drive"), test::ExampleName());
 
 TEST(Roll, EqualParallelArmsLeanWithTheBodyOneForOne) {
   // The knuckle keeps its camber relative to the body, so relative to the ground each wheel

@@ -72,7 +72,7 @@ TEST_P(RightHandCorner, AnalysesToTheSameNumbersWithItsPointsOnTheRight) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, RightHandCorner,
-                         ::testing::Values("fsae_baseline", "fsae_baseline_iso_mm", "rear_inboard_drive", "fsae_pushrod"));
+                         ::testing::Values("fsae_baseline", "fsae_baseline_iso_mm", "rear_inboard_drive", "fsae_pushrod"), test::ExampleName());
 
 TEST(Side, SteerMetricsOfARightHandDesignAreItsOwnCorners) {
   // The corner metrics of the steer sweep are the design's own corner: the right corner at rack

@@ -13,6 +13,15 @@
 
 namespace slasim::test {
 
+// Names a test parametrized by an example's name after it ("Examples/Invariants.X/fsae_baseline"),
+// not by its index, so that a failure says which design failed.
+struct ExampleName {
+  template <typename Param>
+  std::string operator()(const ::testing::TestParamInfo<Param>& info) const {
+    return std::string(info.param);
+  }
+};
+
 inline std::string sourcePath(const std::string& relative) { return std::string(SLASIM_SOURCE_DIR) + "/" + relative; }
 
 inline std::string examplePath(const std::string& name) { return sourcePath("examples/" + name + ".json"); }
