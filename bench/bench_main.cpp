@@ -57,6 +57,18 @@ void BM_HeaveSweep51(benchmark::State& state) {
 }
 BENCHMARK(BM_HeaveSweep51)->Unit(benchmark::kMicrosecond);
 
+// The same sweep of examples/fsae_pushrod.json: the rod, rocker, spring and anti-roll bar solved
+// at every position, with the motion ratio and wheel rate.
+void BM_HeaveSweep51Actuation(benchmark::State& state) {
+  static const Design d = io::readDesign(std::string(SLASIM_SOURCE_DIR) + "/examples/fsae_pushrod.json");
+  const Corner<double> c = makeCorner(d.hardpoints, d.layout);
+  for (auto _ : state) {
+    Sweep s = sweepOf(Motion::Heave, c, d);
+    benchmark::DoNotOptimize(s.positions.data());
+  }
+}
+BENCHMARK(BM_HeaveSweep51Actuation)->Unit(benchmark::kMicrosecond);
+
 void BM_SteerSweep41(benchmark::State& state) {
   const Design& d = baseline();
   const Corner<double> c = makeCorner(d.hardpoints, d.layout);
