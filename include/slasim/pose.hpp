@@ -115,13 +115,17 @@ Assembly solveActuation(const Corner<T>& c, Pose<T>& pose) {
 
 }  // namespace detail
 
+// Which parts of the linkage a solve places: the wheel alone (all a travel solver's trial step
+// needs: the travel) or everything, the spring linkage included.
+enum class PoseParts { Wheel, All };
+
 // Solves the linkage exactly at `inputs`. The lower outer joint follows its circle; the upper
 // outer joint is the circle-sphere intersection (its arm's circle, the kingpin's sphere about
 // the lower joint) on the design's branch; the tie rod outer joint likewise (the steering arm's
 // circle about the steering axis, the tie rod's sphere about its rack-displaced inner joint);
 // the wheel follows the knuckle's rigid frame; the rod, rocker, spring and bar follow.
 template <typename T>
-Assembly poseAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose) {
+Assembly poseAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose, PoseParts parts = PoseParts::All) {
   pose.inputs = inputs;
   pose.lower_outer = c.lower_circle.at(inputs.arm_angle);
   if (!circleSphere(c.upper_circle, pose.lower_outer, c.kingpin_length, c.upper_branch, pose.upper_outer))
@@ -140,8 +144,14 @@ Assembly poseAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose) {
   pose.spin_axis = frame.directionFromLocal(c.spin_axis_local);
   pose.contact = lowestPointOnLevelGround(pose.wheel_center, pose.spin_axis, c.tyre_radius);
   pose.travel = pose.contact.y - c.ride_contact.y;
-  if (c.actuation) return detail::solveActuation(c, pose);
+  if (c.actuation && parts == PoseParts::All) return detail::solveActuation(c, pose);
   return Assembly::Ok;
+}
+
+// Completes a pose solved with PoseParts::Wheel: the spring linkage, if the corner has one.
+template <typename T>
+Assembly completePose(const Corner<T>& c, Pose<T>& pose) {
+  return c.actuation ? detail::solveActuation(c, pose) : Assembly::Ok;
 }
 
 // The pose at a lower-arm angle with the rack centred.
