@@ -5,7 +5,7 @@ Usage: serve_api_test.py SLASIM SOURCE_DIR WORK_DIR
 
 Starts `slasim serve --port 0` on a copy of the baseline, reads the URL it prints, and checks
 every endpoint against the command line (the same bytes as `analyze --json`, `sensitivity
---json`, `analyze --csv`), then bad input of every kind: malformed JSON (line and column),
+--json`, `analyze --csv`, `optimize --pareto --json`), then bad input of every kind: malformed JSON (line and column),
 bad designs and targets (the field named), oversize bodies (413), foreign Origin and Host (403),
 raw garbage on the socket. Ends by checking that the server still answers, then stops it with
 SIGTERM and expects a clean exit. The server is killed on any failure too.
@@ -272,6 +272,70 @@ def run():
     s, h, b = request(port, "POST", "/api/optimize", {"design": baseline, "targets": targets, "options": {"max_evaluations": 100}})
     check("after a cancel a new optimize starts", s == 202, (s, b))
     request(port, "DELETE", "/api/optimize/" + as_json(b)["job"])
+    # --- a trade-off front: bad "pareto" members named, then the front as `optimize --pareto --json`
+    for pareto, field in [(3, "pareto"), ({"b": 2}, "pareto.a"), ({"a": 4}, "pareto.b"), ({"a": "foo", "b": 2}, "pareto.a"),
+                          ({"a": 4, "b": 99}, "pareto.b"), ({"a": -1, "b": 2}, "pareto.a"), ({"a": 1.5, "b": 2}, "pareto.a"),
+                          ({"a": True, "b": 2}, "pareto.a"), ({"a": "99999999999999999999", "b": 2}, "pareto.a"),
+                          ({"a": 4, "b": 4}, "pareto.b"), ({"a": "camber.gain", "b": 1}, "pareto.b"),
+                          ({"a": 4, "b": 2, "points": 2}, "pareto.points"), ({"a": 4, "b": 2, "points": 51}, "pareto.points"),
+                          ({"a": 4, "b": 2, "points": 4.5}, "pareto.points"), ({"a": 4, "b": 2, "colour": 1}, "pareto.colour")]:
+        s, h, b = request(port, "POST", "/api/optimize", {"design": baseline, "targets": targets, "pareto": pareto})
+        e = error_of(s, b)
+        check(f"pareto {json.dumps(pareto)}: 400 naming {field}", s == 400 and e and e["field"] == field and e["error"], (s, b[:200]))
+    t0 = time.time()
+    s, h, b = request(port, "POST", "/api/optimize", {"design": baseline, "targets": targets,
+                                                      "pareto": {"a": "anti_dive.static", "b": "toe.max_abs_change", "points": 4}})
+    check("a pareto job starts: 202", s == 202 and "job" in (as_json(b) or {}), (s, b))
+    job = as_json(b)["job"]
+    stages = set()
+    deadline = time.time() + 30
+    while time.time() < deadline:
+        st = as_json(request(port, "GET", f"/api/optimize/{job}")[2])
+        if st["state"] != "running":
+            break
+        stages.add(st["progress"]["stage"].split(":")[0])
+        time.sleep(0.02)
+    front_seconds = time.time() - t0
+    check("the pareto job is done", st["state"] == "done" and st["progress"]["evaluations"] > 0, (st["state"], st["progress"]))
+    check("its progress names the searches", stages and stages <= {"starting", "feasible", "range of A", "point 1 of 4", "point 2 of 4",
+                                                                   "point 3 of 4", "point 4 of 4"}, stages)
+    front = st["result"] or {"pareto": {"points": []}}
+    points = front["pareto"]["points"]
+    check("the front has 4 points", len(points) == 4, len(points))
+    check("the front is A's labels", front["pareto"]["a"]["label"] == "anti_dive.static" and front["pareto"]["a"]["index"] == 4
+          and front["pareto"]["b"]["label"] == "toe.max_abs_change", front["pareto"])
+    check("A increases along the front", all(p["a"] < q["a"] for p, q in zip(points, points[1:])), [p["a"] for p in points])
+    check("each point: its design, every target and constraint judged",
+          all("hardpoints" in p["design"] and len(p["targets"]) == 5 and p["constraints"] == [] for p in points), points and points[0].keys())
+    check("the front lists the targets with their start", [t["label"] for t in front.get("targets", [])] ==
+          ["camber.static", "camber.gain", "toe.max_abs_change", "roll_center_height.static", "anti_dive.static"], front.get("targets"))
+    cli_front = os.path.join(WORK, "front.json")
+    r = cli("optimize", design_path, TARGETS, "--pareto", "anti_dive.static,toe.max_abs_change", "--points", "4", "--json", cli_front)
+    expected = load(cli_front)["pareto"] if r.returncode == 0 else {"points": []}
+    check("the front is the CLI's (A, B, met and design of every point)",
+          [(p["a"], p["b"], p["met"], p["design"]) for p in points] == [(p["a"], p["b"], p["met"], p["design"]) for p in expected["points"]],
+          (r.returncode, [p["a"] for p in expected["points"]]))
+    for k, p in enumerate(points):
+        s, h, b = request(port, "POST", "/api/analyze", p["design"])
+        check(f"point {k + 1}'s design analyses", s == 200, (s, b[:200]))
+        s, h, b = request(port, "POST", "/api/plots", {"design": p["design"], "targets": targets})
+        rows = (as_json(b) or {}).get("targets", [])
+        check(f"point {k + 1}: its targets as /api/plots judges its design", len(rows) == 5 and all(
+            abs(row["value"] - t["result"]) <= 1e-9 * max(1, abs(t["result"])) and row["met"] == t["met"]
+            for row, t in zip(rows, p["targets"])), [(row["value"], t["result"]) for row, t in zip(rows, p["targets"])])
+    check("A and B of every point are its targets' values", all(p["a"] == p["targets"][4]["result"] and p["b"] == p["targets"][2]["result"]
+                                                               for p in points), "")
+    print(f"pareto job: 4 points, {st['progress']['evaluations']} evaluations, {front_seconds:.2f} s from start to done")
+    s, h, b = request(port, "POST", "/api/optimize", {"design": baseline, "targets": targets, "options": {"max_evaluations": 5000000},
+                                                      "pareto": {"a": 4, "b": 2, "points": 50}})
+    long_job = as_json(b)["job"]
+    time.sleep(0.2)
+    t0 = time.time()
+    s, h, b = request(port, "DELETE", f"/api/optimize/{long_job}")
+    st = as_json(b)
+    check("a pareto job cancels, with no front", s == 200 and st["state"] == "cancelled" and st["result"] is None, (s, b[:300]))
+    check("a pareto job cancels quickly", time.time() - t0 < 1.5, time.time() - t0)
+
     for path in ["/api/optimize/999999", "/api/optimize/abc"]:
         s, h, b = request(port, "GET", path)
         check(f"GET {path} is 404", s == 404 and error_of(s, b) is not None, (s, b[:100]))

@@ -14,7 +14,8 @@ const state = {
   targetsRejected: false,  // the server refused them: left out until edited
   past: [],            // undo stack of design JSON texts
   future: [],          // redo stack
-  result: null,        // {design, start, job}: an optimization result shown over its start
+  result: null,        // {design, start, job, point?}: an optimization result (or a front's point) shown over its start
+  front: null,         // {result, start, job}: the last trade-off front traced
   lastGood: null,      // the last successful /api/plots reply
 };
 
@@ -131,6 +132,10 @@ function showError(e) {
     $("targets-error").textContent = (field === "targets" ? "" : field.replace(/^targets\./, "") + ": ") + e.error;
     $("targets-edit").open = true;
     scheduleUpdate();
+    return;
+  }
+  if (field === "pareto" || field.startsWith("pareto.")) {
+    $("pareto-error").textContent = `${field}: ${e.error}`;
     return;
   }
   field = field.replace(/^(design|reference)\./, "");
@@ -433,11 +438,13 @@ function targetTable(table, rows) {
     row.className = r.met ? "met" : "unmet";
     met += r.met ? 1 : 0;
     const digits = r.unit === "%" ? 2 : 4;
+    row.dataset.label = r.label;
     [r.label, r.desired, fmt(r.value, digits), fmt(r.reference, digits), r.unit,
      r.met ? "yes" : `no (short by ${fmt(r.shortfall, 4)})`].forEach((text, i) => {
       const c = row.insertCell();
       c.textContent = text;
       if (i === 0 || i === 4) c.className = "name";
+      if (i === 2) { c.className = "value"; c.dataset.value = r.value === null ? "" : String(r.value); }
       if (i === 5) c.className = r.met ? "yes" : "no";
     });
   }
@@ -470,43 +477,75 @@ function parseTargets() {
       state.targets = null;
     }
   }
-  $("optimize").disabled = !state.targets;
+  fillParetoTargets();
+  updateJobButtons();
   scheduleUpdate();
 }
 
-// ---- optimize --------------------------------------------------------------------------
+// The label a target has in the API's replies (metric.statistic; other motions lead with theirs).
+function targetLabel(t) {
+  if (!t || typeof t !== "object") return "?";
+  const motion = t.motion && t.motion !== "heave" ? t.motion + "." : "";
+  return `${motion}${t.metric}.${t.statistic}`;
+}
+
+// The trade-off's A and B: every target of the loaded targets, by index (the API takes either).
+function fillParetoTargets() {
+  const list = state.targets && Array.isArray(state.targets.targets) ? state.targets.targets : [];
+  for (const [id, fallback] of [["pareto-a", 0], ["pareto-b", 1]]) {
+    const select = $(id);
+    const keep = select.value;
+    select.innerHTML = "";
+    list.forEach((t, i) => select.appendChild(new Option(`${i}: ${targetLabel(t)}`, String(i))));
+    if (keep !== "" && Number(keep) < list.length) select.value = keep;
+    else if (fallback < list.length) select.value = String(fallback);
+  }
+}
+
+// ---- optimize and trade-off fronts -------------------------------------------------------
 
 let poll = null;
 
-async function startOptimize() {
-  if (!state.targets || state.result) return;
+function updateJobButtons() {
+  const busy = poll !== null;
+  const n = state.targets && Array.isArray(state.targets.targets) ? state.targets.targets.length : 0;
+  $("optimize").disabled = busy || !state.targets;
+  $("pareto-run").disabled = busy || n < 2;
+}
+
+// Starts a job (POST /api/optimize with `body`), shows its progress until it ends, with Cancel,
+// and hands a finished job's result to onDone(result, start, job). The page stays responsive:
+// the job is polled, not waited on.
+async function runJob(body, onDone) {
+  if (!state.targets || state.result || poll !== null) return;
   $("optimize").disabled = true;
+  $("pareto-run").disabled = true;
+  $("pareto-error").textContent = "";
   $("progress").textContent = "starting…";
-  const r = await api("/api/optimize", { design: state.design, targets: state.targets });
+  const start = JSON.parse(JSON.stringify(state.design));
+  const r = await api("/api/optimize", Object.assign({ design: start, targets: state.targets }, body));
   if (!r.ok) {
-    $("optimize").disabled = false;
+    updateJobButtons();
     $("progress").textContent = "";
-    showError(r.payload);  // bad targets are named beside them, anything else at the top
+    showError(r.payload);  // bad targets are named beside them, a bad trade-off beside it, anything else at the top
     return;
   }
   const job = r.payload.job;
-  const start = JSON.parse(JSON.stringify(state.design));
   $("cancel").disabled = false;
   $("cancel").onclick = () => api("/api/optimize/" + job, undefined, "DELETE");
-  // Polled, not waited on: the page stays responsive while the search runs.
   poll = setInterval(async () => {
     const s = await api("/api/optimize/" + job);
-    if (!s.ok) return;
+    if (!s.ok || poll === null) return;
     const p = s.payload.progress;
     const merit = p.best_merit === null ? "n/a" : Number(p.best_merit).toExponential(3);
     const running = s.payload.state === "running";
     $("progress").textContent = `${running ? "running: " + p.stage : s.payload.state}, ${p.evaluations} evaluations, ` +
                                 `best merit ${merit}, ${fmt(p.seconds, 2)} s`;
-    if (s.payload.state === "running") return;
+    if (running) return;
     clearInterval(poll);
     poll = null;
     $("cancel").disabled = true;
-    $("optimize").disabled = !state.targets;
+    updateJobButtons();
     if (s.payload.state === "failed") {
       showError({ error: "optimize failed: " + (s.payload.error || "unknown"), field: "" });
       return;
@@ -515,19 +554,76 @@ async function startOptimize() {
       $("progress").textContent = `cancelled after ${p.evaluations} evaluations`;
       return;
     }
-    showResult(s.payload.result, start, job);
+    onDone(s.payload.result, start, job);
   }, 120);
 }
 
+function startOptimize() {
+  return runJob({}, (result, start, job) => showResult(result, start, job));
+}
+
+function startPareto() {
+  const a = Number($("pareto-a").value), b = Number($("pareto-b").value);
+  const points = Number($("pareto-points").value);
+  return runJob({ pareto: { a, b, points } }, (result, start, job) => {
+    state.front = { result, start, job };
+    drawFront();
+  });
+}
+
+// The front, its selected point (the one shown as the candidate) highlighted.
+function drawFront() {
+  const f = state.front;
+  const box = $("pareto-plot");
+  if (!f) { box.hidden = true; $("pareto-note").hidden = true; return; }
+  const selected = state.result && state.result.front === f ? state.result.point : null;
+  drawParetoFront(box, f.result, selected, (i) => showPoint(i));
+  box.hidden = false;
+  box.dataset.job = f.job;
+  box.dataset.selected = selected === null ? "" : String(selected);
+  const points = f.result.pareto.points;
+  const met = points.filter((p) => p.met).length;
+  $("pareto-note").hidden = false;
+  $("pareto-note").textContent = `${points.length} points (${met} meet every other target and constraint) in ` +
+    `${fmt(f.result.seconds, 2)} s; A's reachable range ${fmt(f.result.pareto.a_min, 4)} to ${fmt(f.result.pareto.a_max, 4)} ` +
+    `${f.result.pareto.a.unit}. Click a point to show its design over the design the front was traced from.`;
+}
+
+// A point of the front as the candidate, as a finished optimize's result is shown.
+function showPoint(i) {
+  const f = state.front;
+  if (!f || poll !== null) return;
+  const front = f.result, p = front.pareto.points[i];
+  const A = front.pareto.a, B = front.pareto.b;
+  const rows = front.targets.map((t, j) => ({
+    label: t.label + (j === A.index ? " (A)" : j === B.index ? " (B)" : ""),
+    desired: t.desired, start: t.start, result: p.targets[j].result, unit: t.unit, met: p.targets[j].met,
+  }));
+  const verdict = `Point ${i + 1} of ${front.pareto.points.length} of the trade-off: A ${A.label} = ${fmt(p.a, 4)} ${A.unit}, ` +
+    `B ${B.label} = ${fmt(p.b, 4)} ${B.unit}; ` +
+    (p.met ? "every other target and constraint met" : "another target or constraint is not met") +
+    ". The plots show this point's design over the design the front was traced from (grey).";
+  showCandidate({ design: p.design, start: f.start, job: f.job, front: f, point: i }, verdict, p.met, rows);
+}
+
 function showResult(result, start, job) {
-  state.result = { design: result.design, start, job, summary: result };
   const met = result.targets.filter((t) => t.met).length;
-  $("result").hidden = false;
-  $("result-verdict").textContent =
+  const verdict =
     `${met}/${result.targets.length} met` + (result.all_met ? "" : " (the best compromise found)") +
     `; movement ${fmt(result.movement.length)} ${result.units}; ${result.evaluations} evaluations in ${fmt(result.seconds, 2)} s` +
     ". The plots show the result over its start (grey).";
-  $("result-verdict").className = "verdict " + (result.all_met ? "yes" : "no");
+  const rows = result.targets.map((r) => ({
+    label: `${r.metric}.${r.statistic}`, desired: r.desired, start: r.start, result: r.result, unit: r.unit, met: r.met,
+  }));
+  showCandidate({ design: result.design, start, job, summary: result }, verdict, result.all_met, rows);
+}
+
+// Shows a candidate design over its start in every view, plot and table, with Accept and Discard.
+function showCandidate(candidate, verdict, ok, rows) {
+  state.result = candidate;
+  $("result").hidden = false;
+  $("result-verdict").textContent = verdict;
+  $("result-verdict").className = "verdict " + (ok ? "yes" : "no");
   const t = $("result-targets");
   t.innerHTML = "";
   const h = t.createTHead().insertRow();
@@ -536,22 +632,24 @@ function showResult(result, start, job) {
     th.textContent = c;
     h.appendChild(th);
   }
-  for (const r of result.targets) {
+  for (const r of rows) {
     const row = t.insertRow();
     row.className = r.met ? "met" : "unmet";
-    [`${r.metric}.${r.statistic}`, r.desired, fmt(r.start, 4), fmt(r.result, 4), r.unit, r.met ? "yes" : "no"].forEach((text, i) => {
+    [r.label, r.desired, fmt(r.start, 4), fmt(r.result, 4), r.unit, r.met ? "yes" : "no"].forEach((text, i) => {
       const c = row.insertCell();
       c.textContent = text;
       if (i === 0 || i === 4) c.className = "name";
+      if (i === 3) c.dataset.value = r.result === null ? "" : String(r.result);
       if (i === 5) c.className = r.met ? "yes" : "no";
     });
   }
-  $("reference-name").textContent = "the start of the optimization";
+  $("reference-name").textContent = candidate.front ? "the design the front was traced from" : "the start of the optimization";
   document.body.classList.add("showing-result");
   updateButtons();
   views.refit();
   fillHardpointTable();
   drawViews();
+  drawFront();
   scheduleUpdate();
 }
 
@@ -566,6 +664,7 @@ function endResult(accept) {
   $("reference-name").textContent = "the design loaded at start";
   document.body.classList.remove("showing-result");
   refresh();
+  drawFront();
   scheduleUpdate();
 }
 
@@ -723,7 +822,7 @@ async function start() {
   buildHardpointTable();
   buildSettings();
   if (s.targets) setTargetsText(JSON.stringify(s.targets, null, 2));
-  else $("optimize").disabled = true;
+  else updateJobButtons();
   refresh();
 
   $("undo").onclick = undo;
@@ -733,6 +832,7 @@ async function start() {
   $("download-report").onclick = () => download("/api/report");
   $("download-csv").onclick = () => download("/api/csv");
   $("optimize").onclick = startOptimize;
+  $("pareto-run").onclick = startPareto;
   $("accept").onclick = () => endResult(true);
   $("discard").onclick = () => endResult(false);
   $("sens-run").onclick = runSensitivity;

@@ -242,5 +242,89 @@ class CornerViews {
   }
 }
 
+// ---- a trade-off front ---------------------------------------------------------------------
+
+// Round tick values across [lo, hi]: 1, 2 or 5 times a power of ten, about `count` of them.
+function niceTicks(lo, hi, count) {
+  const span = hi - lo;
+  if (!(span > 0)) return [lo];
+  const raw = span / Math.max(1, count);
+  const mag = Math.pow(10, Math.floor(Math.log10(raw)));
+  const step = [1, 2, 5, 10].map((k) => k * mag).find((s) => s >= raw) || 10 * mag;
+  const ticks = [];
+  for (let v = Math.ceil(lo / step) * step; v <= hi + 1e-9 * span; v += step) ticks.push(Math.abs(v) < 1e-12 * span ? 0 : v);
+  return ticks;
+}
+
+function tickText(v, ticks) {
+  const step = ticks.length > 1 ? Math.abs(ticks[1] - ticks[0]) : Math.abs(v) || 1;
+  const digits = Math.max(0, Math.min(6, -Math.floor(Math.log10(step) + 1e-9)));
+  return v.toFixed(digits);
+}
+
+// The front of an /api/optimize job with "pareto" (docs/serve-api.md): B's statistic against
+// A's, one circle per point (filled: every other target and constraint met; hollow red: not),
+// each with a tooltip of its values and what it misses. `selected` is the index of the point
+// shown (or null); onPick(index) is called when a point is clicked (or Enter on it).
+function drawParetoFront(container, front, selected, onPick) {
+  while (container.firstChild) container.removeChild(container.firstChild);
+  const W = 460, H = 280, left = 64, right = 14, top = 14, bottom = 42;
+  const svg = svgEl("svg", {
+    class: "pareto-front", viewBox: `0 0 ${W} ${H}`, width: W, height: H, role: "img",
+    "aria-label": `trade-off front: ${front.pareto.b.label} against ${front.pareto.a.label}`,
+  }, container);
+  svgEl("rect", { x: 0, y: 0, width: W, height: H, fill: "#ffffff" }, svg);
+  const points = front.pareto.points;
+  const shown = points.map((p, i) => ({ p, i })).filter(({ p }) => typeof p.a === "number" && typeof p.b === "number");
+  const range = (values) => {
+    let lo = Math.min(...values), hi = Math.max(...values);
+    if (!(hi > lo)) { const d = Math.abs(lo) * 0.05 || 1; lo -= d; hi += d; }
+    const pad = 0.06 * (hi - lo);
+    return [lo - pad, hi + pad];
+  };
+  const [x0, x1] = shown.length ? range(shown.map(({ p }) => p.a)) : [0, 1];
+  const [y0, y1] = shown.length ? range(shown.map(({ p }) => p.b)) : [0, 1];
+  const w = W - left - right, h = H - top - bottom;
+  const px = (a) => left + (a - x0) / (x1 - x0) * w, py = (b) => top + h - (b - y0) / (y1 - y0) * h;
+  Object.entries({ "x-min": x0, "x-max": x1, "y-min": y0, "y-max": y1, left, top, width: w, height: h })
+    .forEach(([k, v]) => svg.setAttribute("data-" + k, String(v)));
+  // Grid, ticks and axis titles.
+  const xt = niceTicks(x0, x1, 6), yt = niceTicks(y0, y1, 5);
+  for (const v of xt) {
+    svgEl("line", { x1: px(v), y1: top, x2: px(v), y2: top + h, class: "grid" }, svg);
+    svgEl("text", { x: px(v), y: top + h + 13, class: "tick", "text-anchor": "middle" }, svg).textContent = tickText(v, xt);
+  }
+  for (const v of yt) {
+    svgEl("line", { x1: left, y1: py(v), x2: left + w, y2: py(v), class: "grid" }, svg);
+    svgEl("text", { x: left - 4, y: py(v) + 3, class: "tick", "text-anchor": "end" }, svg).textContent = tickText(v, yt);
+  }
+  svgEl("rect", { x: left, y: top, width: w, height: h, class: "frame" }, svg);
+  const A = front.pareto.a, B = front.pareto.b;
+  svgEl("text", { x: left + w / 2, y: H - 8, class: "axis-title", "text-anchor": "middle" }, svg).textContent =
+    `A: ${A.label} [${A.unit}] (held)`;
+  svgEl("text", { x: 12, y: top + h / 2, class: "axis-title", "text-anchor": "middle", transform: `rotate(-90 12 ${top + h / 2})` }, svg)
+    .textContent = `B: ${B.label} [${B.unit}] (optimised)`;
+  if (shown.length > 1)
+    svgEl("polyline", { points: shown.map(({ p }) => `${px(p.a).toFixed(2)},${py(p.b).toFixed(2)}`).join(" "), class: "front-line" }, svg);
+  const value = (v, unit) => (v === null || v === undefined ? "n/a" : `${Number(v).toPrecision(6)} ${unit}`);
+  for (const { p, i } of shown) {
+    const c = svgEl("circle", {
+      cx: px(p.a), cy: py(p.b), r: i === selected ? 7 : 5, tabindex: 0, "data-index": i,
+      class: "front-point " + (p.met ? "met" : "unmet") + (i === selected ? " selected" : ""),
+    }, svg);
+    // Which of the other targets and constraints the point misses, by name.
+    const misses = [];
+    (p.targets || []).forEach((t, j) => { if (!t.met && j !== A.index && j !== B.index) misses.push(front.targets[j].label); });
+    (p.constraints || []).forEach((k, j) => { if (!k.met) misses.push(front.constraints[j].label); });
+    svgEl("title", {}, c).textContent =
+      `point ${i + 1} of ${points.length}\nA ${A.label} = ${value(p.a, A.unit)}\nB ${B.label} = ${value(p.b, B.unit)}\n` +
+      (p.met ? "every other target and constraint met" : "not met: " + (misses.join(", ") || "another target or constraint"));
+    c.addEventListener("click", () => onPick(i));
+    c.addEventListener("keydown", (ev) => { if (ev.key === "Enter" || ev.key === " ") { ev.preventDefault(); onPick(i); } });
+  }
+  return svg;
+}
+
 window.CornerViews = CornerViews;
+window.drawParetoFront = drawParetoFront;
 window.designPath = { get: getPath, set: setPath, tokens: pathTokens };

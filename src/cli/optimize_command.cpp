@@ -1,7 +1,6 @@
 // slasim optimize DESIGN.json TARGETS.json --out NEW.json [--json RESULT.json] [--seed N]
 //                 [--max-evals N] [--mode smallest-change|least-squares]
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -100,31 +99,11 @@ void printTables(std::FILE* out, const Problem& p, const OptimizeResult& r) {
   fmt::print(out, "{} evaluations in {:.2f} s{}\n", r.evaluations, r.seconds, r.cancelled ? " (stopped on request)" : "");
 }
 
-// A target named on the command line: by its index in the file's `targets` (0-based) or its
-// label (metric.statistic, or motion.metric.statistic); a label two targets share is ambiguous.
-int targetNamed(const Problem& p, const std::string& given, const std::string& targets_file) {
-  if (!given.empty() && std::all_of(given.begin(), given.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); })) {
-    const std::size_t j = std::stoul(given);
-    if (j >= p.targets.size())
-      throw io::InputError("--pareto", "", fmt::format("{} is not a target index of {} (0 to {})", given, targets_file, p.targets.size() - 1));
-    return static_cast<int>(j);
-  }
-  int found = -1;
-  for (std::size_t j = 0; j < p.targets.size(); ++j) {
-    if (p.targets[j].ref().label() != given) continue;
-    if (found >= 0)
-      throw io::InputError("--pareto", "", fmt::format("\"{}\" names two targets of {} ({} and {}): give the index", given, targets_file, found, j));
-    found = static_cast<int>(j);
-  }
-  if (found < 0) throw io::InputError("--pareto", "", fmt::format("\"{}\" is not a target of {}", given, targets_file));
-  return found;
-}
-
 int runPareto(const OptimizeArgs& a, const Design& design, const Problem& problem, OptimizeOptions& options) {
   const std::size_t comma = a.pareto.find(',');
   if (comma == std::string::npos) throw io::InputError("--pareto", "", fmt::format("\"{}\" is not A,B (two targets)", a.pareto));
-  const int ta = targetNamed(problem, a.pareto.substr(0, comma), a.targets);
-  const int tb = targetNamed(problem, a.pareto.substr(comma + 1), a.targets);
+  const int ta = io::targetNamed(problem, a.pareto.substr(0, comma), a.targets, "--pareto");
+  const int tb = io::targetNamed(problem, a.pareto.substr(comma + 1), a.targets, "--pareto");
   if (ta == tb) throw io::InputError("--pareto", "", fmt::format("names targets[{}] twice: a front needs two targets", ta));
   std::vector<std::string> planned;
   for (const std::string* o : {&a.out, &a.json, &a.report, &a.csv})

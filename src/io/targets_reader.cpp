@@ -1,6 +1,7 @@
 #include "io/targets_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -316,6 +317,25 @@ Problem parseProblem(const Design& design, const std::string& text, const std::s
 Problem readProblem(const Design& design, const std::string& path) {
   const json j = parseJsonFile(path);
   return problemFrom(design, Field(path, j));
+}
+
+int targetNamed(const Problem& p, const std::string& given, const std::string& targets_name, const std::string& where) {
+  if (!given.empty() && std::all_of(given.begin(), given.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); })) {
+    // More digits than any index could have are out of range too (and not an overflow).
+    const std::size_t j = given.size() > 9 ? p.targets.size() : std::stoul(given);
+    if (j >= p.targets.size())
+      throw InputError(where, "", fmt::format("{} is not a target index of {} (0 to {})", given, targets_name, p.targets.size() - 1));
+    return static_cast<int>(j);
+  }
+  int found = -1;
+  for (std::size_t j = 0; j < p.targets.size(); ++j) {
+    if (p.targets[j].ref().label() != given) continue;
+    if (found >= 0)
+      throw InputError(where, "", fmt::format("\"{}\" names two targets of {} ({} and {}): give the index", given, targets_name, found, j));
+    found = static_cast<int>(j);
+  }
+  if (found < 0) throw InputError(where, "", fmt::format("\"{}\" is not a target of {}", given, targets_name));
+  return found;
 }
 
 }  // namespace slasim::io

@@ -315,11 +315,56 @@ Reply Api::plots(const std::string& body) const {
   return r;
 }
 
+namespace {
+
+// "pareto": {"a", "b", "points"?}: the two targets of a trade-off front, each an index into the
+// targets' `targets` or a label, as `optimize --pareto A,B` names them; points 3 to 50.
+std::optional<ParetoRequest> paretoMember(const io::Field& root, const Problem& problem) {
+  const auto pareto = checked([&] { return root.optional("pareto"); });
+  if (!pareto) return std::nullopt;
+  ParetoRequest r;
+  checked([&] {
+    pareto->allowOnly({"a", "b", "points"});
+    if (const auto n = pareto->optional("points")) {
+      r.points = n->integer();
+      if (r.points < 3 || r.points > 50) n->fail(fmt::format("must be a whole number from 3 to 50, not {}", r.points));
+    }
+    return 0;
+  });
+  auto target = [&](const char* key) {
+    const std::string field = std::string("pareto.") + key;
+    const io::Field f = checked([&] { return (*pareto)[key]; });
+    const nlohmann::json& v = f.raw();
+    std::string given;
+    if (v.is_string()) {
+      given = v.get<std::string>();
+    } else if (v.is_number_integer() || v.is_number_unsigned()) {
+      if (v.is_number_integer() && v.get<long long>() < 0)
+        throw ApiError(400, field, fmt::format("{} is not a target index (0 to {})", v.dump(), problem.targets.size() - 1));
+      given = v.dump();
+    } else {
+      throw ApiError(400, field, "must be a target's index in the targets (0-based) or its label (metric.statistic), not " +
+                                     io::typeName(v));
+    }
+    try {
+      return io::targetNamed(problem, given, "the targets", field);
+    } catch (const io::InputError& e) {
+      throw fromInputError(e, field, field);
+    }
+  };
+  r.a = target("a");
+  r.b = target("b");
+  if (r.a == r.b) throw ApiError(400, "pareto.b", fmt::format("names targets[{}], as pareto.a does: a front needs two targets", r.a));
+  return r;
+}
+
+}  // namespace
+
 Reply Api::startOptimize(const std::string& body) {
   const nlohmann::json j = parseBody(body);
   const io::Field root(kRequest, j);
   checked([&] {
-    root.allowOnly({"design", "targets", "options"});
+    root.allowOnly({"design", "targets", "options", "pareto"});
     root["targets"].requireObject();
     return 0;
   });
@@ -352,7 +397,8 @@ Reply Api::startOptimize(const std::string& body) {
   options.mode = mode == "least-squares" ? OptimizeMode::LeastSquares : OptimizeMode::SmallestChange;
   std::string invalid;
   if (!options.isValid(&invalid)) throw ApiError(400, "options", invalid);
-  const std::optional<std::string> id = jobs_.start(std::move(problem), std::move(options), mode);
+  const std::optional<ParetoRequest> pareto = paretoMember(root, problem);
+  const std::optional<std::string> id = jobs_.start(std::move(problem), std::move(options), mode, pareto);
   if (!id) throw ApiError(409, "", "an optimization is already running: wait for it or cancel it (DELETE /api/optimize/JOB)");
   Reply r = jsonReply({{"job", *id}}, 202);
   r.headers.emplace_back("Location", "/api/optimize/" + *id);

@@ -1,9 +1,12 @@
 #include "serve/optimize_jobs.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
 #include <exception>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -18,12 +21,115 @@ constexpr std::size_t kJobsKept = 8;  // finished jobs stay readable for a while
 
 using ojson = nlohmann::ordered_json;
 
+// What a finished search leaves for its job's status.
+struct Outcome {
+  std::string result;  // JSON text; empty for a front that was stopped part-way
+  bool cancelled = false;
+  int evaluations = 0;
+  double seconds = 0.0;
+  double merit = std::nan("");  // the search's last word, not its last report
+};
+
+Outcome runOptimize(const Problem& problem, const OptimizeOptions& options, const std::string& mode_name) {
+  const OptimizeResult r = optimize(problem, options);
+  // As `optimize --json` writes it, plus the new design in the design-file form.
+  ojson j = ojson::parse(io::optimizeResultJson(problem, r, mode_name, options.seed));
+  Design out = problem.designAt(r.x);
+  out.name = problem.design.name + " (optimized by slasim)";
+  j["design"] = io::designToJson(out);
+  Outcome o;
+  o.result = io::jsonText(j);
+  o.cancelled = r.cancelled;
+  o.evaluations = r.evaluations;
+  o.seconds = r.seconds;
+  if (!r.stages.empty()) o.merit = r.stages.back().merit_end;
+  return o;
+}
+
+// A front's progress as one search's: paretoFront runs one search for a design that meets the
+// other targets, one for A's range, then one per point, each with its own count, clock and best
+// merit. Each reports its first stage at 0 evaluations (later reports count on), so a report at
+// 0 begins the next search.
+class FrontProgress {
+ public:
+  explicit FrontProgress(int points) : points_(points), started_(std::chrono::steady_clock::now()) {}
+  // The stage as paretoFront's summaries name it ("point 3 of 10: ..."), the evaluations summed
+  // over the searches, the seconds since the front began, the latest search's best merit.
+  OptimizeProgress operator()(const OptimizeProgress& p) {
+    if (p.evaluations == 0) {
+      ++searches_;
+      before_ += last_;
+      last_ = 0;
+    } else {
+      last_ = p.evaluations;
+    }
+    stage_ = searches_ <= 1   ? "feasible: "
+             : searches_ == 2 ? "range of A: "
+                              : "point " + std::to_string(std::min(searches_ - 2, points_)) + " of " + std::to_string(points_) + ": ";
+    stage_ += p.stage;
+    if (std::isfinite(p.best_merit)) merit_ = p.best_merit;
+    return {stage_.c_str(), before_ + p.evaluations, merit_,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count()};
+  }
+
+ private:
+  int points_;
+  std::chrono::steady_clock::time_point started_;
+  int searches_ = 0;
+  int before_ = 0;  // the evaluations of the searches before the current one (as last reported)
+  int last_ = 0;
+  double merit_ = std::nan("");  // none until a search has evaluated a point
+  std::string stage_;
+};
+
+// The front as `optimize --pareto --json` writes it (every point with its design), plus every
+// target's and constraint's value at the start and at each point, so that a page can say which
+// of the others a point misses.
+std::string frontJson(const Problem& problem, const ParetoFront& front) {
+  ojson j = ojson::parse(io::paretoJson(problem, front));
+  const Units u = problem.design.units;
+  const std::vector<double> x0 = problem.start();
+  const std::vector<double> start = reanalyseTargets(problem, x0);
+  const std::vector<double> start_margins = constraintMargins(problem, x0);
+  auto met = [&](std::size_t t, double v) { return std::isfinite(v) && problem.targets[t].met(v); };
+  ojson targets = ojson::array(), constraints = ojson::array();
+  for (std::size_t t = 0; t < problem.targets.size(); ++t) {
+    const Target& target = problem.targets[t];
+    targets.push_back({{"label", target.label()},
+                       {"desired", target.desired()},
+                       {"unit", target.ref().unit(u)},
+                       {"start", io::jsonNumber(start[t])},
+                       {"start_met", met(t, start[t])}});
+  }
+  for (std::size_t c = 0; c < problem.constraints.size(); ++c) {
+    const Constraint& k = problem.constraints[c];
+    constraints.push_back({{"label", k.label()},
+                           {"unit", k.isAngle() ? std::string("deg") : std::string(name(u))},
+                           {"start_margin", io::jsonNumber(start_margins[c])},
+                           {"start_met", std::isfinite(start_margins[c]) && constraintMet(k, start_margins[c])}});
+  }
+  ojson& points = j["pareto"]["points"];
+  for (std::size_t k = 0; k < front.points.size(); ++k) {
+    const std::vector<double> s = reanalyseTargets(problem, front.points[k].x);
+    const std::vector<double> m = constraintMargins(problem, front.points[k].x);
+    ojson ts = ojson::array(), cs = ojson::array();
+    for (std::size_t t = 0; t < s.size(); ++t) ts.push_back({{"result", io::jsonNumber(s[t])}, {"met", met(t, s[t])}});
+    for (std::size_t c = 0; c < m.size(); ++c)
+      cs.push_back({{"margin", io::jsonNumber(m[c])}, {"met", std::isfinite(m[c]) && constraintMet(problem.constraints[c], m[c])}});
+    points[k]["targets"] = ts;
+    points[k]["constraints"] = cs;
+  }
+  j["targets"] = targets;
+  j["constraints"] = constraints;
+  return io::jsonText(j);
+}
 
 }  // namespace
 
 struct OptimizeJobs::Job {
   long id = 0;
   std::atomic<bool> stop{false};
+  std::atomic<bool> cut{false};  // the search saw the stop: a front it ended part-way is no front
   mutable std::mutex mutex;
   std::condition_variable ended;
   std::string state = "running";  // running | done | failed | cancelled
@@ -45,7 +151,8 @@ OptimizeJobs::~OptimizeJobs() {
   if (worker_.joinable()) worker_.join();
 }
 
-std::optional<std::string> OptimizeJobs::start(Problem problem, OptimizeOptions options, const std::string& mode_name) {
+std::optional<std::string> OptimizeJobs::start(Problem problem, OptimizeOptions options, const std::string& mode_name,
+                                               std::optional<ParetoRequest> pareto) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (running_) {
     std::lock_guard<std::mutex> job_lock(running_->mutex);
@@ -59,45 +166,59 @@ std::optional<std::string> OptimizeJobs::start(Problem problem, OptimizeOptions 
   while (jobs_.size() > kJobsKept) jobs_.erase(jobs_.begin());
   running_ = job;
 
-  options.progress = [job](const OptimizeProgress& p) {
-    std::lock_guard<std::mutex> job_lock(job->mutex);
-    job->stage = p.stage;
-    job->evaluations = p.evaluations;
-    job->best_merit = p.best_merit;
-    job->seconds = p.seconds;
+  if (pareto) {
+    auto named = std::make_shared<FrontProgress>(pareto->points);  // called on the worker thread only
+    options.progress = [job, named](const OptimizeProgress& report) {
+      const OptimizeProgress p = (*named)(report);
+      std::lock_guard<std::mutex> job_lock(job->mutex);
+      job->stage = p.stage;
+      job->evaluations = p.evaluations;
+      job->best_merit = p.best_merit;
+      job->seconds = p.seconds;
+    };
+  } else {
+    options.progress = [job](const OptimizeProgress& p) {
+      std::lock_guard<std::mutex> job_lock(job->mutex);
+      job->stage = p.stage;
+      job->evaluations = p.evaluations;
+      job->best_merit = p.best_merit;
+      job->seconds = p.seconds;
+    };
+  }
+  options.should_stop = [job] {
+    if (!job->stop.load(std::memory_order_relaxed)) return false;
+    job->cut = true;
+    return true;
   };
-  options.should_stop = [job] { return job->stop.load(std::memory_order_relaxed); };
-  worker_ = std::thread([job, problem = std::move(problem), options = std::move(options), mode_name] {
-    std::string result, error;
-    bool cancelled = false;
-    int evaluations = 0;
-    double seconds = 0.0, merit = std::nan("");
+  worker_ = std::thread([job, problem = std::move(problem), options = std::move(options), mode_name, pareto] {
+    Outcome o;
+    std::string error;
     try {
-      const OptimizeResult r = optimize(problem, options);
-      // As `optimize --json` writes it, plus the new design in the design-file form.
-      ojson j = ojson::parse(io::optimizeResultJson(problem, r, mode_name, options.seed));
-      Design out = problem.designAt(r.x);
-      out.name = problem.design.name + " (optimized by slasim)";
-      j["design"] = io::designToJson(out);
-      result = io::jsonText(j);
-      cancelled = r.cancelled;
-      evaluations = r.evaluations;
-      seconds = r.seconds;
-      if (!r.stages.empty()) merit = r.stages.back().merit_end;  // the search's last word, not its last report
+      if (pareto) {
+        const ParetoFront front = paretoFront(problem, pareto->a, pareto->b, pareto->points, options);
+        o.cancelled = job->cut;
+        // A front stopped part-way has points its search never reached: no result then.
+        if (!o.cancelled) o.result = frontJson(problem, front);
+        for (const StageSummary& s : front.stages) o.evaluations += s.evaluations;
+        o.seconds = front.seconds;
+        if (!front.stages.empty()) o.merit = front.stages.back().merit_end;
+      } else {
+        o = runOptimize(problem, options, mode_name);
+      }
     } catch (const std::exception& e) {
       error = e.what();
     } catch (...) {  // nothing may escape a thread: it would end the process
       error = "unknown error";
     }
     std::lock_guard<std::mutex> job_lock(job->mutex);
-    job->result = std::move(result);
+    job->result = std::move(o.result);
     job->error = std::move(error);
-    job->state = !job->error.empty() ? "failed" : cancelled ? "cancelled" : "done";
+    job->state = !job->error.empty() ? "failed" : o.cancelled ? "cancelled" : "done";
     if (job->error.empty()) {
       job->stage = job->state;
-      job->evaluations = evaluations;
-      job->seconds = seconds;
-      if (std::isfinite(merit)) job->best_merit = merit;
+      job->evaluations = o.evaluations;
+      job->seconds = o.seconds;
+      if (std::isfinite(o.merit)) job->best_merit = o.merit;
     }
     job->ended.notify_all();
   });

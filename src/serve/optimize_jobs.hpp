@@ -1,5 +1,6 @@
 // Optimize runs in the background for the page: one at a time, on a thread of its own, with
 // its progress readable while it runs and a stop that the search polls at every evaluation.
+// A job is either optimize(problem, options) or paretoFront(problem, a, b, points, options).
 #pragma once
 
 #include <chrono>
@@ -15,6 +16,12 @@
 
 namespace slasim::serve {
 
+// A trade-off front between two of the problem's targets (indices, already checked).
+struct ParetoRequest {
+  int a = 0, b = 1;
+  int points = 10;
+};
+
 class OptimizeJobs {
  public:
   OptimizeJobs() = default;
@@ -22,9 +29,11 @@ class OptimizeJobs {
   OptimizeJobs& operator=(const OptimizeJobs&) = delete;
   ~OptimizeJobs();  // stops a running search and waits for it
 
-  // Starts optimize(problem, options) and returns the job's id; empty when a job still runs.
-  // `options.progress` and `options.should_stop` are the runner's own.
-  std::optional<std::string> start(Problem problem, OptimizeOptions options, const std::string& mode_name);
+  // Starts optimize(problem, options), or paretoFront when `pareto` is given, and returns the
+  // job's id; empty when a job still runs. `options.progress` and `options.should_stop` are the
+  // runner's own.
+  std::optional<std::string> start(Problem problem, OptimizeOptions options, const std::string& mode_name,
+                                   std::optional<ParetoRequest> pareto = std::nullopt);
 
   // {"job", "state", "progress": {...}, "result": {...} | null, "error"?} as JSON text; empty
   // for an unknown id.

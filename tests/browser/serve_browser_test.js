@@ -5,8 +5,9 @@
 // Opens the page on a copy of the baseline and does what a designer would: edits upper_outer.y
 // in the table (the camber gain and the camber curve must become what `slasim analyze` gives
 // for the same design), drags a point in the front view (the plots follow), shows an error in
-// place and undoes it, loads targets/fsae_improved.json through the file input and optimizes
-// (5/5 met, accepted), downloads the design and re-analyses it with the CLI (same numbers),
+// place and undoes it, loads targets/fsae_improved.json through the file input, traces a small
+// trade-off front and shows one of its points (the candidate's numbers are the point's, then
+// discarded), optimizes (5/5 met, accepted), downloads the design and re-analyses it with the CLI (same numbers),
 // ranks coordinates and scans one. Measures edit -> every plot redrawn in the browser and the
 // server's part (its Server-Timing header), prints them, and fails only far above the goals
 // (50 ms and 2 ms: the CI machine is shared). Takes a screenshot of the page.
@@ -289,6 +290,47 @@ async function run() {
     await settle(page);
     check("targets loaded: 0/5 met at the start", (await page.$eval("#targets", (t) => t.dataset.met)) === "0/5",
           await page.$eval("#targets", (t) => t.dataset.met));
+    // --- a trade-off front: anti-dive (A) against bump steer (B), 4 points, as the CLI test
+    // traces it; its second point shown as the candidate, then discarded
+    const tradeStart = Date.now();
+    await page.select("#pareto-a", "4");  // anti_dive.static
+    await page.select("#pareto-b", "2");  // toe.max_abs_change
+    await setInput(page, "#pareto-points", 4);
+    await page.click("#pareto-run");
+    await page.waitForFunction(() => document.querySelectorAll("#pareto-plot circle.front-point").length === 4, { timeout: 20000 });
+    const frontJob = await page.$eval("#pareto-plot", (b) => b.dataset.job);
+    const front = await page.evaluate(async (job) => (await (await fetch("/api/optimize/" + job)).json()).result, frontJob);
+    const fp = front && front.pareto;
+    check("the front: 4 points, anti_dive.static against toe.max_abs_change",
+          fp && fp.points.length === 4 && fp.a.label === "anti_dive.static" && fp.b.label === "toe.max_abs_change", fp && [fp.a, fp.b]);
+    check("the front's points have tooltips", /^point 2 of 4\nA anti_dive\.static = /.test(
+          await page.$eval('#pareto-plot circle[data-index="1"] title', (t) => t.textContent)), "");
+    n = await updates(page);
+    await page.click('#pareto-plot circle[data-index="1"]');
+    await waitUpdates(page, n);
+    await settle(page);
+    const point = fp.points[1];
+    check("a point is shown as the candidate", !(await page.$eval("#result", (r) => r.hidden)) &&
+          (await page.$eval("#result-verdict", (p) => p.textContent)).startsWith("Point 2 of 4"), "");
+    check("the clicked point is highlighted", await page.$eval('#pareto-plot circle[data-index="1"]', (c) => c.classList.contains("selected")) &&
+          (await page.$$("#pareto-plot circle.selected")).length === 1, "");
+    const shownTarget = (label) => page.$eval(`#targets tr[data-label="${label}"] td.value`, (td) => Number(td.dataset.value));
+    const near = (x, y) => Math.abs(x - y) <= 1e-9 * Math.max(1, Math.abs(y));
+    const [shownA, shownB] = [await shownTarget("anti_dive.static"), await shownTarget("toe.max_abs_change")];
+    check("the candidate's A and B are the point's", near(shownA, point.a) && near(shownB, point.b), [shownA, point.a, shownB, point.b]);
+    const shownPoints = await page.$$eval('input[data-point^="hardpoints."]', (is) => is.map((i) => [i.dataset.point, Number(i.dataset.axis), Number(i.value)]));
+    check("the candidate's hard points are the point's design", shownPoints.length > 20 &&
+          shownPoints.every(([f, axis, v]) => point.design.hardpoints[f.replace("hardpoints.", "")][axis] === v), "");
+    n = await updates(page);
+    await page.click("#discard");
+    await waitUpdates(page, n);
+    await settle(page);
+    check("discarded: back to the design, nothing highlighted", (await page.$eval("#result", (r) => r.hidden)) &&
+          (await page.$$("#pareto-plot circle.selected")).length === 0 &&
+          (await page.$eval('input[data-point="hardpoints.upper_outer"][data-axis="1"]', (i) => Number(i.value))) === baseline.hardpoints.upper_outer[1] &&
+          (await page.$eval("#targets", (t) => t.dataset.met)) === "0/5", "");
+    console.log(`trade-off front of 4 points traced, a point shown and discarded in ${Date.now() - tradeStart} ms`);
+
     await page.click("#optimize");
     await page.waitForFunction(() => /evaluations/.test(document.getElementById("progress").textContent), { timeout: 20000 });
     await page.waitForFunction(() => !document.getElementById("result").hidden, { timeout: 30000 });
