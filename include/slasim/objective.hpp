@@ -73,9 +73,13 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
   struct MotionValues {
     bool used = false, need_curve = false, need_gain = false, need_states = false;
     Sweep sweep;
-    std::vector<Metrics<T>> metrics;
+    std::vector<Metrics<T>> metrics;   // every position's with need_curve, else the ride's alone
     std::vector<AxleState<T>> states;  // lifted, for the joint angles (T != double)
     Metrics<T> gains;
+    // Where position k's metrics are kept. A Metrics of Jet<double, 30> is some 15 kB: keeping
+    // all 51 when only the ride's is read cost more than the derivatives themselves.
+    std::size_t slot(std::size_t k) const { return need_curve ? k : 0; }
+    const Metrics<T>& ride() const { return metrics[slot(sweep.ride_index)]; }
   };
   std::array<MotionValues, kMotionCount> motions;
   for (const Target& t : problem.targets) {
@@ -98,16 +102,18 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
     mv.sweep = sweepOf(static_cast<Motion>(i), corner, d);
     if (!mv.sweep.complete() || mv.sweep.positions.empty()) return Feasibility::CannotAssemble;
     const std::size_t n = mv.sweep.positions.size(), ride = mv.sweep.ride_index;
-    mv.metrics.resize(n);
+    mv.metrics.resize(mv.need_curve ? n : 1);
     if constexpr (std::is_same_v<T, double>) {
-      for (std::size_t k = 0; k < n; ++k) mv.metrics[k] = mv.sweep.positions[k].metrics;
+      for (std::size_t k = 0; k < n; ++k)
+        if (mv.need_curve || k == ride) mv.metrics[mv.slot(k)] = mv.sweep.positions[k].metrics;
       if (mv.need_gain) mv.gains = rideGains(mv.sweep.motion, corner, mv.sweep.params, mv.sweep.ride().x.data());
     } else {
       std::array<T, 2> inputs, ride_inputs;
       if (mv.need_states) mv.states.resize(n);
       for (std::size_t k = 0; k < n; ++k) {
         if (!mv.need_curve && k != ride) continue;
-        if (!liftedMetrics(mv.sweep, *corner_t, mv.sweep.positions[k], mv.metrics[k], inputs, mv.need_states ? &mv.states[k] : nullptr))
+        if (!liftedMetrics(mv.sweep, *corner_t, mv.sweep.positions[k], mv.metrics[mv.slot(k)], inputs,
+                           mv.need_states ? &mv.states[k] : nullptr))
           return Feasibility::CannotAssemble;
         if (k == ride) ride_inputs = inputs;
       }
@@ -121,7 +127,7 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
   for (std::size_t j = 0; j < problem.targets.size(); ++j) {
     const Target& t = problem.targets[j];
     const MotionValues& mv = motions[static_cast<int>(t.motion)];
-    const Metrics<T>& ride = mv.metrics[mv.sweep.ride_index];
+    const Metrics<T>& ride = mv.ride();
     const bool needs_ride = t.statistic == Statistic::Static || t.statistic == Statistic::MaxAbsChange;
     if ((needs_ride && !ride.has(t.metric)) || (t.statistic == Statistic::Gain && !mv.gains.has(t.metric)))
       return Feasibility::MetricUndefined;
