@@ -67,12 +67,13 @@ SteerRates<T> steerRates(const Corner<T>& c, const Pose<T>& left, const Pose<T>&
 // Every steer metric at rack `rack`: `left` is the left corner at rack r, `right` the left
 // corner model at rack -r (the right wheel, mirrored), both at zero wheel travel.
 template <typename T>
-Metrics<T> steerMetrics(const Corner<T>& c, const Vehicle& vehicle, const SteerGeometry& g, const Pose<T>& left,
-                        const Pose<T>& right, const T& rack, const SteerRates<T>& rates) {
+void steerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const SteerGeometry& g, const Pose<T>& left,
+                      const Pose<T>& right, const T& rack, const SteerRates<T>& rates, Metrics<T>& m) {
   using std::atan;
   using std::tan;
   using detail::degrees;
-  Metrics<T> m = g.report_right ? cornerMetrics(c, vehicle, right, rates.right) : cornerMetrics(c, vehicle, left, rates.left);
+  if (g.report_right) cornerMetricsInto(c, vehicle, right, rates.right, m);
+  else cornerMetricsInto(c, vehicle, left, rates.left, m);
   const T toe0 = detail::toeOf(c.ride_spin_axis);
   const T track_per_wheelbase = constant<T>(2.0 / g.wheelbase) * c.ride_contact.x;
   // The reported corner's toe is already in m.
@@ -101,6 +102,13 @@ Metrics<T> steerMetrics(const Corner<T>& c, const Vehicle& vehicle, const SteerG
     const T mean_rate = (rates.toe_left + rates.toe_right) * constant<T>(-0.5);
     m.set(Metric::SteeringRatio, per_length / mean_rate);
   }
+}
+
+template <typename T>
+Metrics<T> steerMetrics(const Corner<T>& c, const Vehicle& vehicle, const SteerGeometry& g, const Pose<T>& left,
+                        const Pose<T>& right, const T& rack, const SteerRates<T>& rates) {
+  Metrics<T> m;
+  steerMetricsInto(c, vehicle, g, left, right, rack, rates, m);
   return m;
 }
 

@@ -350,7 +350,7 @@ Sweep runSteerSweep(const Corner<double>& corner, MotionParams params, double ra
     p.state.left = left.pose;
     p.state.right = right.pose;
     const SteerRates<double> rates{left.rates, right.rates, left.toe_rate, right.toe_rate};
-    p.metrics = steerMetrics(corner, params.vehicle, sweep.params.steer, p.state.left, p.state.right, left.rack, rates);
+    steerMetricsInto(corner, params.vehicle, sweep.params.steer, p.state.left, p.state.right, left.rack, rates, p.metrics);
   }
   return sweep;
 }
