@@ -138,8 +138,12 @@ void BM_MetricsAtPose(benchmark::State& state) {
 }
 BENCHMARK(BM_MetricsAtPose)->Unit(benchmark::kNanosecond);
 
+Problem problemFor(const std::string& targets) {
+  return io::readProblem(baseline(), std::string(SLASIM_SOURCE_DIR) + "/targets/" + targets);
+}
+
 const Problem& fsaeProblem() {
-  static const Problem p = io::readProblem(baseline(), std::string(SLASIM_SOURCE_DIR) + "/targets/fsae_improved.json");
+  static const Problem p = problemFor("fsae_improved.json");
   return p;
 }
 
@@ -186,10 +190,6 @@ BENCHMARK(BM_OptimizeFsaeImproved)->Unit(benchmark::kMillisecond)->Iterations(5)
 // runs it: with packaging constraints (targets/fsae_packaging.json), with the bump-steer target
 // robust to +-0.01 in (targets/fsae_robust.json, its Monte Carlo check included), and a
 // 10-point trade-off front (targets/fsae_tradeoff.json, camber gain against roll camber).
-Problem problemFor(const std::string& targets) {
-  return io::readProblem(baseline(), std::string(SLASIM_SOURCE_DIR) + "/targets/" + targets);
-}
-
 void BM_OptimizePackaging(benchmark::State& state) {
   const Problem p = problemFor("fsae_packaging.json");
   for (auto _ : state) {

@@ -35,12 +35,8 @@ Analysis analyseWhole(const std::string& path, const Design& design) {
   return a;
 }
 
-std::string number(const std::optional<double>& v, const std::string& unit) {
-  if (!v) return "n/a";
-  const int decimals = unit == "%" ? 2 : 4;
-  const double x = std::abs(*v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : *v;
-  return fmt::format("{:.{}f}", x, decimals);
-}
+// Percentages with two decimals, everything else with four.
+std::string number(const std::optional<double>& v, const std::string& unit) { return formatNumber(v, unit == "%" ? 2 : 4); }
 
 void printSection(std::FILE* out, const Comparison& c, ComparisonSection section, const std::string& title, bool only_differing) {
   std::size_t shown = 0, total = 0, width = 24;

@@ -10,12 +10,6 @@ namespace slasim::cli {
 
 namespace {
 
-std::string number(const std::optional<double>& v, int decimals) {
-  if (!v) return "n/a";
-  const double x = std::abs(*v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : *v;
-  return fmt::format("{:.{}f}", x, decimals);
-}
-
 int decimalsFor(Quantity q) { return q == Quantity::Percent ? 2 : 3; }
 
 std::optional<double> valueOf(const Metrics<double>& m, Metric k) {
@@ -45,6 +39,12 @@ std::string describeValue(Motion motion, double at, Units units) {
 }
 
 }  // namespace
+
+std::string formatNumber(const std::optional<double>& v, int decimals) {
+  if (!v) return "n/a";
+  const double x = std::abs(*v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : *v;
+  return fmt::format("{:.{}f}", x, decimals);
+}
 
 void printWritten(std::FILE* out, const std::vector<std::pair<std::string, std::string>>& outputs) {
   if (outputs.empty()) return;
@@ -88,7 +88,7 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, do
   const Metrics<double>& ride = a.ride();
   fmt::print(out, "Static values at ride height\n");
   auto row = [&](const std::string& label, const std::optional<double>& v, Quantity q) {
-    fmt::print(out, "  {:<32}{:>10} {}\n", label, number(v, decimalsFor(q)), unitName(q, d.units));
+    fmt::print(out, "  {:<32}{:>10} {}\n", label, formatNumber(v, decimalsFor(q)), unitName(q, d.units));
   };
   auto metricRow = [&](const std::string& label, Metric m) { row(label, valueOf(ride, m), info(m).quantity); };
   metricRow("caster angle", Metric::Caster);
@@ -113,7 +113,7 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, do
     const std::optional<double> g = a.statistic(m, Statistic::Gain);
     // Per millimetre, angles and percentages are small numbers: show more decimals.
     const bool small = d.units == Units::Millimetre && info(m).quantity != Quantity::Length;
-    fmt::print(out, "  {:<32}{:>10} {}\n", label, number(g, small ? 5 : 3), statisticUnit(m, Statistic::Gain, Motion::Heave, d.units));
+    fmt::print(out, "  {:<32}{:>10} {}\n", label, formatNumber(g, small ? 5 : 3), statisticUnit(m, Statistic::Gain, Motion::Heave, d.units));
   };
   gain("camber gain", Metric::Camber);
   gain("bump steer (toe gain)", Metric::Toe);
@@ -126,16 +126,16 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, do
   if (applies(Metric::WheelRate, d)) gain("wheel rate gain", Metric::WheelRate);
 
   fmt::print(out, "\nOver the sweep\n");
-  fmt::print(out, "  {:<32}{:>10} deg\n", "largest toe change", number(a.statistic(Metric::Toe, Statistic::MaxAbsChange), 3));
-  fmt::print(out, "  {:<32}{:>10} deg\n", "largest camber change", number(a.statistic(Metric::Camber, Statistic::MaxAbsChange), 3));
-  fmt::print(out, "  {:<32}{:>10} {} to {} {}\n", "roll centre height", number(a.statistic(Metric::RollCenterHeight, Statistic::Min), 3),
-             len, number(a.statistic(Metric::RollCenterHeight, Statistic::Max), 3), len);
+  fmt::print(out, "  {:<32}{:>10} deg\n", "largest toe change", formatNumber(a.statistic(Metric::Toe, Statistic::MaxAbsChange), 3));
+  fmt::print(out, "  {:<32}{:>10} deg\n", "largest camber change", formatNumber(a.statistic(Metric::Camber, Statistic::MaxAbsChange), 3));
+  fmt::print(out, "  {:<32}{:>10} {} to {} {}\n", "roll centre height", formatNumber(a.statistic(Metric::RollCenterHeight, Statistic::Min), 3),
+             len, formatNumber(a.statistic(Metric::RollCenterHeight, Statistic::Max), 3), len);
   if (applies(Metric::SpringTravel, d))
-    fmt::print(out, "  {:<32}{:>10} {} to {} {}\n", "spring travel", number(a.statistic(Metric::SpringTravel, Statistic::Min), 3), len,
-               number(a.statistic(Metric::SpringTravel, Statistic::Max), 3), len);
+    fmt::print(out, "  {:<32}{:>10} {} to {} {}\n", "spring travel", formatNumber(a.statistic(Metric::SpringTravel, Statistic::Min), 3), len,
+               formatNumber(a.statistic(Metric::SpringTravel, Statistic::Max), 3), len);
   if (applies(Metric::MotionRatio, d))
-    fmt::print(out, "  {:<32}{:>10} to {}\n", "motion ratio", number(a.statistic(Metric::MotionRatio, Statistic::Min), 3),
-               number(a.statistic(Metric::MotionRatio, Statistic::Max), 3));
+    fmt::print(out, "  {:<32}{:>10} to {}\n", "motion ratio", formatNumber(a.statistic(Metric::MotionRatio, Statistic::Min), 3),
+               formatNumber(a.statistic(Metric::MotionRatio, Statistic::Max), 3));
   if (!a.cornering.empty() && a.cornering.back().defined) {
     const CorneringRollCenter& rc = a.cornering.back();
     fmt::print(out, "  {:<32}({:.3f}, {:.3f}) {} (lateral, height) at {:.3f} deg (seed's construction)\n", "cornering roll centre",
@@ -149,7 +149,7 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, do
     return nullptr;
   };
   auto summaryRow = [&](const std::string& key, const std::string& label, int decimals = 3) {
-    if (const SummaryItem* i = item(key)) fmt::print(out, "  {:<32}{:>10} {}\n", label, number(i->value, decimals), i->unit);
+    if (const SummaryItem* i = item(key)) fmt::print(out, "  {:<32}{:>10} {}\n", label, formatNumber(i->value, decimals), i->unit);
   };
   if (a.roll && a.roll->complete()) {
     const Sweep& roll = a.roll->sweep;
@@ -162,10 +162,10 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, do
     summaryRow("roll_stiffness_bar", "roll stiffness, anti-roll bar", 1);
     const Metrics<double>& end = roll.positions.back().metrics;
     fmt::print(out, "  at {:+g} deg: camber to the ground {} (left) {} (right) deg, toe {} / {} deg, roll centre ({}, {}) {}\n",
-               roll.positions.back().at, number(valueOf(end, Metric::CamberGroundLeft), 3),
-               number(valueOf(end, Metric::CamberGroundRight), 3), number(valueOf(end, Metric::ToeLeft), 3),
-               number(valueOf(end, Metric::ToeRight), 3), number(valueOf(end, Metric::RollCenterLateral), 3),
-               number(valueOf(end, Metric::RollCenterHeight), 3), len);
+               roll.positions.back().at, formatNumber(valueOf(end, Metric::CamberGroundLeft), 3),
+               formatNumber(valueOf(end, Metric::CamberGroundRight), 3), formatNumber(valueOf(end, Metric::ToeLeft), 3),
+               formatNumber(valueOf(end, Metric::ToeRight), 3), formatNumber(valueOf(end, Metric::RollCenterLateral), 3),
+               formatNumber(valueOf(end, Metric::RollCenterHeight), 3), len);
   }
   if (a.steer && a.steer->complete()) {
     const Sweep& steer = a.steer->sweep;
@@ -175,8 +175,8 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, do
     summaryRow("steering_ratio", "steering ratio at the centre", 2);
     const Metrics<double>& end = steer.positions.back().metrics;
     fmt::print(out, "  at rack {:+g} {}: steer {} (left) {} (right) deg, camber {} deg, caster {} deg\n", steer.positions.back().at, len,
-               number(valueOf(end, Metric::SteerLeft), 2), number(valueOf(end, Metric::SteerRight), 2),
-               number(valueOf(end, Metric::Camber), 3), number(valueOf(end, Metric::Caster), 3));
+               formatNumber(valueOf(end, Metric::SteerLeft), 2), formatNumber(valueOf(end, Metric::SteerRight), 2),
+               formatNumber(valueOf(end, Metric::Camber), 3), formatNumber(valueOf(end, Metric::Caster), 3));
   }
 
   // A short table: full and half rebound, ride height, half and full jounce.
@@ -207,8 +207,8 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, do
   fmt::print(out, "{}\n", header);
   for (std::size_t i : unique) {
     const SweepPosition& p = sweep.positions[i];
-    std::string line = fmt::format("  {:>12}", number(p.at, 3));
-    for (Metric m : columns) line += fmt::format(" {:>13}", number(valueOf(p.metrics, m), decimalsFor(info(m).quantity)));
+    std::string line = fmt::format("  {:>12}", formatNumber(p.at, 3));
+    for (Metric m : columns) line += fmt::format(" {:>13}", formatNumber(valueOf(p.metrics, m), decimalsFor(info(m).quantity)));
     fmt::print(out, "{}\n", line);
   }
 }

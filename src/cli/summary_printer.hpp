@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,6 +14,9 @@ namespace slasim::cli {
 
 // The static values, gains, ranges, roll and steering summaries and a short sweep table.
 void printAnalysisSummary(std::FILE* out, const Design& design, const Analysis& analysis, double rack = 0.0);
+
+// A value with `decimals` decimals for a console table; "n/a" when absent, and no "-0.000".
+std::string formatNumber(const std::optional<double>& v, int decimals);
 
 // "+2.000 in of jounce" / "-1.500 in of rebound".
 std::string describeTravel(double travel, Units units);
