@@ -141,6 +141,23 @@ TEST(Report, AnalysisReportPlotsCarryTheData) {
   EXPECT_NE(html.find("5.336"), std::string::npos);  // caster, with its unit in the table
 }
 
+TEST(Report, CompareReportOverlaysBothDesigns) {
+  const Design da = test::example("fsae_baseline"), db = test::example("fsae_improved");
+  const Analysis a = test::analyzeDesign(da), b = test::analyzeDesign(db);
+  const std::string html = report::compareReport(da, a, "base.json", db, b, "improved.json", compare(da, a, db, b));
+  expectSelfContainedAndLabelled(html);
+  Parsed p;
+  parse(html, p);
+  ASSERT_TRUE(p.ok);
+  // A grey under B, each curve its own design's.
+  expectCurveMatches(p.doc, "plot-camber", "A: base.json", a, Metric::Camber);
+  expectCurveMatches(p.doc, "plot-camber", "B: improved.json", b, Metric::Camber);
+  expectCurveMatches(p.doc, "plot-toe", "B: improved.json", b, Metric::Toe);
+  for (const char* id : {"plot-front-view-a", "plot-front-view-b"}) EXPECT_TRUE(plotById(p.doc, id)) << id;
+  EXPECT_NE(html.find("41 of 63 values differ"), std::string::npos);
+  EXPECT_NE(html.find("-1.4688"), std::string::npos);  // the improved design's static camber
+}
+
 TEST(Report, SteerRollAndSpringPlotsCarryTheData) {
   const Design d = test::example("fsae_pushrod");
   const Analysis a = test::analyzeDesign(d);
