@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include <ceres/jet.h>
+#include <algorithm>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -124,7 +126,7 @@ double analyticFront(double a_deg) {
   return std::max(1.0, 2.0 - 9.0 * t);
 }
 
-TEST(Pareto, TracesAnAnalyticFrontWithinOnePercent) {
+Problem analyticFrontProblem() {
   Problem p;
   p.design = test::parallelogram();
   p.design.analysis.travel = 2.0;
@@ -140,6 +142,11 @@ TEST(Pareto, TracesAnAnalyticFrontWithinOnePercent) {
   scrub.metric = Metric::ScrubRadius;
   scrub.max = 5.0;  // minimised by the front
   p.targets = {camber, scrub};
+  return p;
+}
+
+TEST(Pareto, TracesAnAnalyticFrontWithinOnePercent) {
+  const Problem p = analyticFrontProblem();
   const ParetoFront f = paretoFront(p, 0, 1, 9, {});
   EXPECT_NEAR(f.a_min, -std::atan(1.0 / 7.0) * 180.0 / M_PI, 1e-3);
   EXPECT_NEAR(f.a_max, std::atan(1.0 / 7.0) * 180.0 / M_PI, 1e-3);
@@ -149,6 +156,47 @@ TEST(Pareto, TracesAnAnalyticFrontWithinOnePercent) {
     EXPECT_NEAR(pt.b, analyticFront(pt.a), 0.01 * analyticFront(pt.a)) << "at A = " << pt.a;
   }
   for (std::size_t k = 1; k < f.points.size(); ++k) EXPECT_LT(f.points[k - 1].a, f.points[k].a);
+}
+
+TEST(Pareto, ReportsOneRunAndStopsAtThePointsReached) {
+  const Problem p = analyticFrontProblem();
+  // The whole front heard as one run: evaluations never go back, each report names its search.
+  std::vector<std::string> stages;
+  int last = 0;
+  bool monotonic = true;
+  OptimizeOptions o;
+  o.progress = [&](const OptimizeProgress& r) {
+    monotonic = monotonic && r.evaluations >= last;
+    last = r.evaluations;
+    stages.emplace_back(r.stage);
+  };
+  const ParetoFront whole = paretoFront(p, 0, 1, 5, o);
+  EXPECT_FALSE(whole.cancelled);
+  EXPECT_TRUE(monotonic);
+  // The count runs on across the searches (the last report may precede a stage's last few).
+  int total = 0, first_search = 0;
+  for (const StageSummary& s : whole.stages) {
+    total += s.evaluations;
+    if (s.stage.rfind("feasible: ", 0) == 0) first_search += s.evaluations;
+  }
+  EXPECT_GT(last, first_search);
+  EXPECT_LE(last, total);
+  auto heard = [&](const std::string& prefix) {
+    return std::any_of(stages.begin(), stages.end(), [&](const std::string& s) { return s.rfind(prefix, 0) == 0; });
+  };
+  EXPECT_TRUE(heard("feasible: "));
+  EXPECT_TRUE(heard("range of A: "));
+  EXPECT_TRUE(heard("point 5 of 5: "));
+
+  // Stopped during the third point's search: the two points before it, and no more.
+  bool stop = false;
+  OptimizeOptions s;
+  s.progress = [&](const OptimizeProgress& r) { stop = stop || std::string(r.stage).rfind("point 3 of 5: ", 0) == 0; };
+  s.should_stop = [&] { return stop; };
+  const ParetoFront cut = paretoFront(p, 0, 1, 5, s);
+  EXPECT_TRUE(cut.cancelled);
+  ASSERT_EQ(cut.points.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) EXPECT_NEAR(cut.points[k].a, whole.points[k].a, 1e-6);
 }
 
 std::string targetsError(const json& t, const std::string& design = "fsae_baseline") {

@@ -333,7 +333,9 @@ def run():
     t0 = time.time()
     s, h, b = request(port, "DELETE", f"/api/optimize/{long_job}")
     st = as_json(b)
-    check("a pareto job cancels, with no front", s == 200 and st["state"] == "cancelled" and st["result"] is None, (s, b[:300]))
+    reached = st["result"]["pareto"]["points"] if st.get("result") else None
+    check("a pareto job cancels, with the points reached", s == 200 and st["state"] == "cancelled" and reached is not None
+          and len(reached) < 50 and all(p["design"] for p in reached), (s, b[:300]))
     check("a pareto job cancels quickly", time.time() - t0 < 1.5, time.time() - t0)
 
     for path in ["/api/optimize/999999", "/api/optimize/abc"]:

@@ -551,8 +551,9 @@ async function runJob(body, onDone) {
       return;
     }
     if (s.payload.state === "cancelled") {
+      // What was found before the stop: an optimization's best design, a front's points reached.
       $("progress").textContent = `cancelled after ${p.evaluations} evaluations`;
-      return;
+      if (!s.payload.result) return;
     }
     onDone(s.payload.result, start, job);
   }, 120);

@@ -127,8 +127,12 @@ struct ParetoFront {
   std::vector<ParetoPoint> points;  // sorted by A
   std::vector<StageSummary> stages;
   double seconds = 0.0;
+  bool cancelled = false;  // options.should_stop ended it: `points` are the points reached
 };
 
+// options.progress hears the whole front as one run: the stage named by its search ("feasible: ",
+// "range of A: ", "point 3 of 10: " before the search's own stage), the evaluations summed over
+// the searches, the seconds since the front began.
 ParetoFront paretoFront(const Problem& problem, int a, int b, int points, const OptimizeOptions& options);
 
 }  // namespace slasim

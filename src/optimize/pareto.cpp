@@ -46,19 +46,46 @@ ParetoFront paretoFront(const Problem& problem, int a, int b, int points, const 
   ParetoFront front;
   front.a = a;
   front.b = b;
+  // Each search reports on its own; the caller hears one run.
+  int evaluations_before = 0;  // of the searches finished
+  std::string stage;
+  auto optionsFor = [&](const std::string& prefix) {
+    OptimizeOptions o = options;
+    if (options.progress)
+      o.progress = [&, prefix](const OptimizeProgress& p) {
+        stage = prefix + p.stage;
+        options.progress({stage.c_str(), evaluations_before + p.evaluations, p.best_merit,
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()});
+      };
+    return o;
+  };
+  auto finish = [&](const Search& search, const std::string& prefix) {
+    append(front.stages, search.stages(), prefix);
+    evaluations_before += search.evaluations();
+    front.cancelled = front.cancelled || search.stopped();
+  };
+  auto done = [&] {
+    front.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return front;
+  };
+
   // 1. A design that meets every other target: the smallest change, as optimize finds it.
-  Search base(problem, options, {a, b});
+  const OptimizeOptions base_options = optionsFor("feasible: ");
+  Search base(problem, base_options, {a, b});
   std::vector<double> feasible = base.global();
   if (!base.stopped()) feasible = base.smallestChange(feasible);
-  append(front.stages, base.stages(), "feasible: ");
+  finish(base, "feasible: ");
+  if (front.cancelled) return done();
 
   // 2. A's reachable range over the designs that meet the others: its min and its max.
-  Search range(problem, options, {a, b});
+  const OptimizeOptions range_options = optionsFor("range of A: ");
+  Search range(problem, range_options, {a, b});
   range.setObjective({a, 1.0, std::nullopt});
   const std::vector<double> lowest = range.smallestChange(feasible);
   range.setObjective({a, -1.0, std::nullopt});
   const std::vector<double> highest = range.smallestChange(feasible);
-  append(front.stages, range.stages(), "range of A: ");
+  finish(range, "range of A: ");
+  if (front.cancelled) return done();
   front.a_min = reanalyseTargets(problem, lowest)[a];
   front.a_max = reanalyseTargets(problem, highest)[a];
 
@@ -74,10 +101,13 @@ ParetoFront paretoFront(const Problem& problem, int a, int b, int points, const 
     hold.max.reset();
     hold.robust.reset();
     hold.tolerance = std::max(1e-9, 1e-4 * std::abs(span));
-    Search search(at, options, {b});
+    const std::string prefix = "point " + std::to_string(k + 1) + " of " + std::to_string(points) + ": ";
+    const OptimizeOptions point_options = optionsFor(prefix);
+    Search search(at, point_options, {b});
     search.setObjective(objectiveOf(at, b));
     const std::vector<double> x = search.smallestChange(from);
-    append(front.stages, search.stages(), "point " + std::to_string(k + 1) + ": ");
+    finish(search, prefix);
+    if (front.cancelled) break;  // this point's search did not finish: the front ends before it
     const std::vector<double> s = reanalyseTargets(problem, x);
     ParetoPoint p;
     p.a = s[a];
@@ -88,8 +118,7 @@ ParetoFront paretoFront(const Problem& problem, int a, int b, int points, const 
     if (p.met) from = x;  // continuation: the next point starts from this one
   }
   std::sort(front.points.begin(), front.points.end(), [](const ParetoPoint& l, const ParetoPoint& r) { return l.a < r.a; });
-  front.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return front;
+  return done();
 }
 
 }  // namespace slasim

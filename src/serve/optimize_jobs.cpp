@@ -1,6 +1,5 @@
 #include "serve/optimize_jobs.hpp"
 
-#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
@@ -23,7 +22,7 @@ using ojson = nlohmann::ordered_json;
 
 // What a finished search leaves for its job's status.
 struct Outcome {
-  std::string result;  // JSON text; empty for a front that was stopped part-way
+  std::string result;  // JSON text
   bool cancelled = false;
   int evaluations = 0;
   double seconds = 0.0;
@@ -45,42 +44,6 @@ Outcome runOptimize(const Problem& problem, const OptimizeOptions& options, cons
   if (!r.stages.empty()) o.merit = r.stages.back().merit_end;
   return o;
 }
-
-// A front's progress as one search's: paretoFront runs one search for a design that meets the
-// other targets, one for A's range, then one per point, each with its own count, clock and best
-// merit. Each reports its first stage at 0 evaluations (later reports count on), so a report at
-// 0 begins the next search.
-class FrontProgress {
- public:
-  explicit FrontProgress(int points) : points_(points), started_(std::chrono::steady_clock::now()) {}
-  // The stage as paretoFront's summaries name it ("point 3 of 10: ..."), the evaluations summed
-  // over the searches, the seconds since the front began, the latest search's best merit.
-  OptimizeProgress operator()(const OptimizeProgress& p) {
-    if (p.evaluations == 0) {
-      ++searches_;
-      before_ += last_;
-      last_ = 0;
-    } else {
-      last_ = p.evaluations;
-    }
-    stage_ = searches_ <= 1   ? "feasible: "
-             : searches_ == 2 ? "range of A: "
-                              : "point " + std::to_string(std::min(searches_ - 2, points_)) + " of " + std::to_string(points_) + ": ";
-    stage_ += p.stage;
-    if (std::isfinite(p.best_merit)) merit_ = p.best_merit;
-    return {stage_.c_str(), before_ + p.evaluations, merit_,
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count()};
-  }
-
- private:
-  int points_;
-  std::chrono::steady_clock::time_point started_;
-  int searches_ = 0;
-  int before_ = 0;  // the evaluations of the searches before the current one (as last reported)
-  int last_ = 0;
-  double merit_ = std::nan("");  // none until a search has evaluated a point
-  std::string stage_;
-};
 
 // The front as `optimize --pareto --json` writes it (every point with its design), plus every
 // target's and constraint's value at the start and at each point, so that a page can say which
@@ -129,7 +92,6 @@ std::string frontJson(const Problem& problem, const ParetoFront& front) {
 struct OptimizeJobs::Job {
   long id = 0;
   std::atomic<bool> stop{false};
-  std::atomic<bool> cut{false};  // the search saw the stop: a front it ended part-way is no front
   mutable std::mutex mutex;
   std::condition_variable ended;
   std::string state = "running";  // running | done | failed | cancelled
@@ -166,39 +128,22 @@ std::optional<std::string> OptimizeJobs::start(Problem problem, OptimizeOptions 
   while (jobs_.size() > kJobsKept) jobs_.erase(jobs_.begin());
   running_ = job;
 
-  if (pareto) {
-    auto named = std::make_shared<FrontProgress>(pareto->points);  // called on the worker thread only
-    options.progress = [job, named](const OptimizeProgress& report) {
-      const OptimizeProgress p = (*named)(report);
-      std::lock_guard<std::mutex> job_lock(job->mutex);
-      job->stage = p.stage;
-      job->evaluations = p.evaluations;
-      job->best_merit = p.best_merit;
-      job->seconds = p.seconds;
-    };
-  } else {
-    options.progress = [job](const OptimizeProgress& p) {
-      std::lock_guard<std::mutex> job_lock(job->mutex);
-      job->stage = p.stage;
-      job->evaluations = p.evaluations;
-      job->best_merit = p.best_merit;
-      job->seconds = p.seconds;
-    };
-  }
-  options.should_stop = [job] {
-    if (!job->stop.load(std::memory_order_relaxed)) return false;
-    job->cut = true;
-    return true;
+  options.progress = [job](const OptimizeProgress& p) {
+    std::lock_guard<std::mutex> job_lock(job->mutex);
+    job->stage = p.stage;
+    job->evaluations = p.evaluations;
+    job->best_merit = p.best_merit;
+    job->seconds = p.seconds;
   };
+  options.should_stop = [job] { return job->stop.load(std::memory_order_relaxed); };
   worker_ = std::thread([job, problem = std::move(problem), options = std::move(options), mode_name, pareto] {
     Outcome o;
     std::string error;
     try {
       if (pareto) {
         const ParetoFront front = paretoFront(problem, pareto->a, pareto->b, pareto->points, options);
-        o.cancelled = job->cut;
-        // A front stopped part-way has points its search never reached: no result then.
-        if (!o.cancelled) o.result = frontJson(problem, front);
+        o.cancelled = front.cancelled;
+        o.result = frontJson(problem, front);  // a cancelled front: the points reached
         for (const StageSummary& s : front.stages) o.evaluations += s.evaluations;
         o.seconds = front.seconds;
         if (!front.stages.empty()) o.merit = front.stages.back().merit_end;
