@@ -35,7 +35,7 @@ struct AnalyzeArgs {
 void requireComplete(const AnalyzeArgs& o, const CLI::App& sub, const Design& design, const Analysis& a) {
   const bool at_rack = a.heave.sweep.positions.empty();
   const std::string range = at_rack ? "--rack" : sub.count("--travel") ? "--travel" : "analysis.travel";
-  if (const auto limit = firstMotionLimit(design, a, range)) throw io::InputError(o.design, limit->field, limit->problem);
+  requireWholeMotions(o.design, design, a, range);
 }
 
 int runAnalyze(const AnalyzeArgs& o, const CLI::App& sub) {

@@ -31,7 +31,7 @@ struct CompareArgs {
 // The design analysed over its whole travel, rack and roll, or the error `analyze` would give.
 Analysis analyseWhole(const std::string& path, const Design& design) {
   Analysis a = analyze(design);
-  if (const auto limit = firstMotionLimit(design, a, "analysis.travel")) throw io::InputError(path, limit->field, limit->problem);
+  requireWholeMotions(path, design, a, "analysis.travel");
   return a;
 }
 

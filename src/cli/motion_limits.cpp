@@ -1,6 +1,7 @@
 #include "cli/motion_limits.hpp"
 
 #include "cli/summary_printer.hpp"
+#include "io/input_error.hpp"
 
 namespace slasim::cli {
 
@@ -32,6 +33,10 @@ std::optional<MotionLimit> firstMotionLimit(const Design& design, const Analysis
   if (a.steer && !a.steer->complete())
     return MotionLimit{blamedField(a.steer->sweep, design, "steering.rack_travel"), describeSweepLimits(a.steer->sweep, design.units)};
   return std::nullopt;
+}
+
+void requireWholeMotions(const std::string& file, const Design& design, const Analysis& analysis, const std::string& heave_range) {
+  if (const auto limit = firstMotionLimit(design, analysis, heave_range)) throw io::InputError(file, limit->field, limit->problem);
 }
 
 }  // namespace slasim::cli

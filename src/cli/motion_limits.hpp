@@ -20,4 +20,7 @@ struct MotionLimit {
 // ("analysis.travel", or the option that set it); a binding spring linkage names its part instead.
 std::optional<MotionLimit> firstMotionLimit(const Design& design, const Analysis& analysis, const std::string& heave_range);
 
+// The same as an InputError of `file` (the command line's bad input), when a motion binds.
+void requireWholeMotions(const std::string& file, const Design& design, const Analysis& analysis, const std::string& heave_range);
+
 }  // namespace slasim::cli

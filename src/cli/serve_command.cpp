@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
+#include "cli/design_loading.hpp"
 #include "cli/motion_limits.hpp"
 #include "io/design_reader.hpp"
 #include "io/input_error.hpp"
@@ -27,13 +28,13 @@ struct ServeArgs {
 
 int runServe(const ServeArgs& a, const CLI::App& sub) {
   serve::Session session;
-  session.design = a.design.empty() ? io::parseDesign(std::string(serve::seedDesignText()), "fsae_baseline.json (built in)")
-                                    : io::readDesign(a.design);
+  const std::string label = a.design.empty() ? "fsae_baseline.json (built in)" : a.design;
+  // A design file is read as every command reads it, its plausibility warnings on stderr.
+  session.design = a.design.empty() ? io::parseDesign(std::string(serve::seedDesignText()), label) : loadDesign(a.design, false);
   session.design_path = a.design;
   // The start design is every plot's reference: it must analyse, as for `analyze`.
   const Analysis start = analyze(session.design);
-  if (const auto limit = firstMotionLimit(session.design, start, "analysis.travel"))
-    throw io::InputError(a.design.empty() ? "fsae_baseline.json (built in)" : a.design, limit->field, limit->problem);
+  requireWholeMotions(label, session.design, start, "analysis.travel");
   if (!a.targets.empty()) {
     io::readProblem(session.design, a.targets);  // refused here, before the page shows it
     session.targets = io::parseJsonFile(a.targets);
