@@ -80,11 +80,45 @@ TEST(Actuation, EqualArmRockerWithTheRodInLineHasRatioOne) {
   EXPECT_GT(up.metrics[Metric::SpringTravel], 0.0);
 }
 
+// A pullrod from the upper arm down to a rocker low on the chassis, its spring horizontal.
+Design upperArmPullrod() {
+  Design d = withRocker(test::example("fsae_baseline"));
+  auto& h = d.hardpoints;
+  d.layout.actuation.body = Body::UpperArm;
+  h[P::RodOuter] = {22.0, 14.5, -0.8};
+  h[P::RodInner] = {9.5, 2.5, -0.8};
+  h[P::RockerAxisA] = {8.5, 4.0, -1.8};
+  h[P::RockerAxisB] = {8.5, 4.0, 0.2};
+  h[P::SpringRocker] = {7.5, 1.0, -0.8};
+  h[P::SpringChassis] = {14.0, 1.0, -0.8};
+  d.layout.actuation.rate = 150.0;
+  d.layout.actuation.preload = 40.0;
+  return d;
+}
+
+// A coil-over straight from the upright to the chassis, leaning inboard.
+Design uprightDirectSpring() {
+  Design d = test::example("fsae_baseline");
+  auto& h = d.hardpoints;
+  d.layout.actuation.kind = ActuationKind::Direct;
+  d.layout.actuation.body = Body::Upright;
+  h[P::SpringOuter] = {22.5, 8.0, 1.0};
+  h[P::SpringChassis] = {12.0, 16.0, 1.0};
+  d.points.add(P::SpringOuter);
+  d.points.add(P::SpringChassis);
+  d.layout.actuation.rate = 120.0;
+  d.layout.actuation.preload = 25.0;
+  return d;
+}
+
 class ActuationSweep : public ::testing::TestWithParam<const char*> {
  protected:
   Design design() const {
     const std::string n = GetParam();
-    return n == "equal_arm_rocker" ? equalArmRocker() : test::example(n);
+    if (n == "equal_arm_rocker") return equalArmRocker();
+    if (n == "upper_arm_pullrod") return upperArmPullrod();
+    if (n == "upright_direct_spring") return uprightDirectSpring();
+    return test::example(n);
   }
 };
 
@@ -95,8 +129,11 @@ TEST_P(ActuationSweep, MotionRatioAndWheelRateMatchFiniteDifferences) {
   d.analysis.travel = 2.0;
   d.analysis.steps = 1000;
   const double h = 1.0 / 1000;
+  ASSERT_FALSE(checkGeometry(d.hardpoints, d.layout));
   const Analysis a = analyze(d);
   ASSERT_TRUE(a.heave.complete());
+  // Every linkage here really drives its spring.
+  EXPECT_GT(std::abs(a.ride()[Metric::MotionRatio]), 0.3);
   const auto& ps = a.heave.sweep.positions;
   const ActuationLayout& al = d.layout.actuation;
   for (std::size_t k = 100; k + 100 < ps.size(); k += 100) {
@@ -141,7 +178,7 @@ TEST_P(ActuationSweep, VelocityAnalysisMatchesJets) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Linkages, ActuationSweep, ::testing::Values("fsae_pushrod", "equal_arm_rocker"), test::ExampleName());
+INSTANTIATE_TEST_SUITE_P(Linkages, ActuationSweep, ::testing::Values("fsae_pushrod", "equal_arm_rocker", "upper_arm_pullrod", "upright_direct_spring"), test::ExampleName());
 
 TEST(Actuation, BarTwistIsZeroInHeaveAndAntisymmetricInRoll) {
   const Design d = test::example("fsae_pushrod");
