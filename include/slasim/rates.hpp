@@ -19,6 +19,8 @@ struct PoseRates {
   T rocker_rate;           // the rocker's angular rate (rocker linkage)
   T spring_rate;           // d spring_length
   T bar_rate;              // the bar arm's angular rate (with an anti-roll bar)
+  Vec3<T> outer_velocity;       // of the rod's (or direct spring's) outer point (with a spring)
+  Vec3<T> spring_end_velocity;  // of the spring's moving end (with a spring)
 
   // Velocity of the knuckle's material point that is at `x` at this pose.
   Vec3<T> knuckleVelocity(const Pose<T>& pose, const Vec3<T>& x) const { return lower_velocity + cross(omega, x - pose.lower_outer); }
@@ -67,6 +69,7 @@ PoseRates<T> poseRates(const Corner<T>& c, const Pose<T>& pose, const Inputs<T>&
   r.rocker_rate = constant<T>(0);
   r.spring_rate = constant<T>(0);
   r.bar_rate = constant<T>(0);
+  r.outer_velocity = r.spring_end_velocity = Vec3<T>::of(0, 0, 0);
   if (!c.actuation) return r;
   const Actuation<T>& a = *c.actuation;
   const ActuationPose<T>& s = pose.actuation;
@@ -86,6 +89,8 @@ PoseRates<T> poseRates(const Corner<T>& c, const Pose<T>& pose, const Inputs<T>&
     }
   }
   r.spring_rate = dot(s.spring_end - a.spring_chassis, v_end) / s.spring_length;
+  r.outer_velocity = v_outer;
+  r.spring_end_velocity = v_end;
   return r;
 }
 
@@ -106,6 +111,7 @@ PoseRates<T> rackRates(const Pose<T>& pose) {
   r.lower_velocity = Vec3<T>::of(0, 0, 0);
   r.omega = k * (g.x / dot(cross(k, d), g));  // (omega x d - x) . g = 0 with omega along k
   r.upper_rate = r.rocker_rate = r.spring_rate = r.bar_rate = constant<T>(0);
+  r.outer_velocity = r.spring_end_velocity = Vec3<T>::of(0, 0, 0);
   return r;
 }
 
@@ -167,99 +173,104 @@ struct PoseAccelerations {
 
 namespace detail {
 
-// Second derivative of a point turning on `circle` at rate `rate` and angular acceleration `accel`.
+// Second derivative of a point x turning on `circle` at rate `rate` and angular acceleration
+// `accel`: tangential t accel and centripetal n x (n x r) rate^2, which is -r rate^2 because the
+// radius r = x - centre is perpendicular to the normal.
 template <typename T>
 Vec3<T> circleAcceleration(const Circle<T>& circle, const Vec3<T>& x, const T& rate, const T& accel) {
-  const Vec3<T> t = cross(circle.normal, x - circle.centre);
-  return t * accel + cross(circle.normal, t) * (rate * rate);
+  const Vec3<T> radial = x - circle.centre;
+  return cross(circle.normal, radial) * accel - radial * (rate * rate);
 }
 
-// Angular acceleration of a link end B on `circle` driven by the other end A: the second
-// derivative of |B - A|^2 = const, |v_B - v_A|^2 + (B - A) . (a_B - a_A) = 0.
+// Angular acceleration of a link end B on `circle` turning at `rate`, driven by the other end A
+// (velocity v_a, acceleration a_a): the second derivative of |B - A|^2 = const,
+// |v_B - v_A|^2 + (B - A) . (a_B - a_A) = 0, with a_B = t accel - (B - centre) rate^2.
 template <typename T>
 T drivenAcceleration(const Circle<T>& circle, const Vec3<T>& b, const T& rate, const Vec3<T>& a, const Vec3<T>& v_a,
                      const Vec3<T>& a_a) {
-  const Vec3<T> t = cross(circle.normal, b - circle.centre);
+  const Vec3<T> radial = b - circle.centre;
+  const Vec3<T> t = cross(circle.normal, radial);
   const Vec3<T> relative = t * rate - v_a;
   const Vec3<T> link = b - a;
-  const Vec3<T> centripetal = cross(circle.normal, t) * (rate * rate);
+  const Vec3<T> centripetal = radial * -(rate * rate);
   return -(dot(relative, relative) + dot(link, centripetal - a_a)) / dot(link, t);
 }
 
 }  // namespace detail
 
+// The second derivatives with respect to the lower-arm angle at `pose`, from its rates `r`
+// (armRates). Only what the wheel rate needs is worked out: the travel's and the spring
+// length's second derivatives, and on the way the arms' and the knuckle's.
 template <typename T>
 PoseAccelerations<T> armAccelerations(const Corner<T>& c, const Pose<T>& pose, const PoseRates<T>& r) {
   using detail::circleAcceleration;
   PoseAccelerations<T> acc;
   const Vec3<T>& p = pose.lower_outer;
   const Vec3<T> k = pose.upper_outer - p;
-  const T one = constant<T>(1), zero = constant<T>(0);
-  acc.lower_acceleration = circleAcceleration(c.lower_circle, p, one, zero);
+  // P turns at a steady unit rate: its acceleration is centripetal only.
+  acc.lower_acceleration = c.lower_circle.centre - p;
   // The kingpin keeps its length: |k'|^2 + k . k'' = 0 gives the upper arm's acceleration.
-  const Vec3<T> tangent_q = cross(c.upper_circle.normal, pose.upper_outer - c.upper_circle.centre);
-  const Vec3<T> k_rate = cross(r.omega, k);
-  const Vec3<T> centripetal_q = cross(c.upper_circle.normal, tangent_q) * (r.upper_rate * r.upper_rate);
+  const Vec3<T> upper_radial = pose.upper_outer - c.upper_circle.centre;
+  const Vec3<T> tangent_q = cross(c.upper_circle.normal, upper_radial);
+  const Vec3<T> k_rate = cross(r.omega, k);  // v_Q - v_P
+  const Vec3<T> centripetal_q = upper_radial * -(r.upper_rate * r.upper_rate);
   acc.upper_acceleration = -(dot(k_rate, k_rate) + dot(centripetal_q - acc.lower_acceleration, k)) / dot(tangent_q, k);
   const Vec3<T> q_acceleration = tangent_q * acc.upper_acceleration + centripetal_q;
   // Knuckle: Q'' - P'' - omega x (omega x k) = epsilon x k; the tie rod fixes epsilon along k.
   const Vec3<T> w2 = q_acceleration - acc.lower_acceleration - cross(r.omega, k_rate);
-  const Vec3<T> epsilon_across = cross(k, w2) / dot(k, k);
+  const Vec3<T> epsilon_across = cross(k, w2) * (c.inverse_kingpin_length * c.inverse_kingpin_length);
   const Vec3<T> d = pose.tie_rod_outer - p;
   const Vec3<T> g = pose.tie_rod_outer - pose.tie_rod_inner;
-  const Vec3<T> t_rate = r.knuckleVelocity(pose, pose.tie_rod_outer);
-  const Vec3<T> known = acc.lower_acceleration + cross(epsilon_across, d) + cross(r.omega, cross(r.omega, d));
+  const Vec3<T> d_rate = cross(r.omega, d);
+  const Vec3<T> t_rate = r.lower_velocity + d_rate;
+  const Vec3<T> known = acc.lower_acceleration + cross(epsilon_across, d) + cross(r.omega, d_rate);
   acc.epsilon = epsilon_across + k * (-(dot(t_rate, t_rate) + dot(g, known)) / dot(g, cross(k, d)));
 
   auto knuckleAcceleration = [&](const Vec3<T>& x) {
     const Vec3<T> arm = x - p;
     return acc.lower_acceleration + cross(acc.epsilon, arm) + cross(r.omega, cross(r.omega, arm));
   };
-  // The lowest point of the wheel, C = W + radius u, u = D / |D|, D = s (n.s) - n, n = y.
-  const Vec3<T> n = Vec3<T>::of(0, 1, 0);
+  // The lowest point of the wheel, C = W + radius u, u = D / |D|, D = s (y.s) - y: only the
+  // vertical part of its second derivative is needed.
   const Vec3<T>& s = pose.spin_axis;
   const Vec3<T> s1 = cross(r.omega, s);
   const Vec3<T> s2 = cross(acc.epsilon, s) + cross(r.omega, s1);
-  const Vec3<T> dd = s * dot(n, s) - n;
-  const Vec3<T> d1 = s1 * dot(n, s) + s * dot(n, s1);
-  const Vec3<T> d2 = s2 * dot(n, s) + s1 * (constant<T>(2) * dot(n, s1)) + s * dot(n, s2);
-  const T rho = norm(dd);
-  const Vec3<T> u = dd / rho;
+  const Vec3<T> dd{s.x * s.y, s.y * s.y - constant<T>(1), s.z * s.y};
+  const Vec3<T> d1 = s1 * s.y + s * s1.y;
+  const Vec3<T> d2 = s2 * s.y + s1 * (constant<T>(2) * s1.y) + s * s2.y;
+  const T inverse_rho = constant<T>(1) / norm(dd);
+  const Vec3<T> u = dd * inverse_rho;
   const T rho1 = dot(u, d1);
-  const Vec3<T> u1 = (d1 - u * rho1) / rho;
+  const Vec3<T> u1 = (d1 - u * rho1) * inverse_rho;
   const T rho2 = dot(u1, d1) + dot(u, d2);
-  const Vec3<T> u2 = (d2 - u1 * (constant<T>(2) * rho1) - u * rho2) / rho;
-  acc.travel_acceleration = knuckleAcceleration(pose.wheel_center).y + u2.y * c.tyre_radius;
+  const T u2_y = (d2.y - u1.y * (constant<T>(2) * rho1) - u.y * rho2) * inverse_rho;
+  const Vec3<T> wheel_arm = pose.wheel_center - p;
+  const T wheel_acceleration_y = acc.lower_acceleration.y + acc.epsilon.z * wheel_arm.x - acc.epsilon.x * wheel_arm.z +
+                                 r.omega.y * dot(r.omega, wheel_arm) - wheel_arm.y * dot(r.omega, r.omega);
+  acc.travel_acceleration = wheel_acceleration_y + u2_y * c.tyre_radius;
 
-  acc.spring_acceleration = zero;
+  acc.spring_acceleration = constant<T>(0);
   if (!c.actuation) return acc;
   const Actuation<T>& a = *c.actuation;
   const ActuationPose<T>& sp = pose.actuation;
-  Vec3<T> v_outer, a_outer;
+  const Vec3<T>& v_outer = r.outer_velocity;
+  Vec3<T> a_outer;
   switch (a.layout.body) {
-    case Body::LowerArm:
-      v_outer = detail::circleVelocity(a.outer_circle, sp.outer, one);
-      a_outer = circleAcceleration(a.outer_circle, sp.outer, one, zero);
-      break;
-    case Body::UpperArm:
-      v_outer = detail::circleVelocity(a.outer_circle, sp.outer, r.upper_rate);
-      a_outer = circleAcceleration(a.outer_circle, sp.outer, r.upper_rate, acc.upper_acceleration);
-      break;
-    case Body::Upright:
-      v_outer = r.knuckleVelocity(pose, sp.outer);
-      a_outer = knuckleAcceleration(sp.outer);
-      break;
+    case Body::LowerArm: a_outer = a.outer_circle.centre - sp.outer; break;  // steady unit rate
+    case Body::UpperArm: a_outer = circleAcceleration(a.outer_circle, sp.outer, r.upper_rate, acc.upper_acceleration); break;
+    case Body::Upright: a_outer = knuckleAcceleration(sp.outer); break;
   }
-  Vec3<T> v_end = v_outer, a_end = a_outer;
+  Vec3<T> a_end = a_outer;
   if (a.layout.kind == ActuationKind::Rocker) {
     const T rocker_acceleration =
         detail::drivenAcceleration(a.rocker_rod, sp.rod_inner, r.rocker_rate, sp.outer, v_outer, a_outer);
-    v_end = detail::circleVelocity(a.rocker_spring, sp.spring_end, r.rocker_rate);
     a_end = circleAcceleration(a.rocker_spring, sp.spring_end, r.rocker_rate, rocker_acceleration);
   }
   // l = |S - K|: l'' = (|S'|^2 - l'^2) / l + e . S''.
-  const Vec3<T> e = (sp.spring_end - a.spring_chassis) / sp.spring_length;
-  acc.spring_acceleration = (dot(v_end, v_end) - r.spring_rate * r.spring_rate) / sp.spring_length + dot(e, a_end);
+  const Vec3<T>& v_end = r.spring_end_velocity;
+  const T inverse_length = constant<T>(1) / sp.spring_length;
+  acc.spring_acceleration = (dot(v_end, v_end) - r.spring_rate * r.spring_rate) * inverse_length +
+                            dot(sp.spring_end - a.spring_chassis, a_end) * inverse_length;
   return acc;
 }
 
