@@ -33,6 +33,7 @@ struct ActuationPose {
 template <typename T>
 struct Pose {
   Inputs<T> inputs;
+  T arm_cos, arm_sin;     // of inputs.arm_angle: every point of the lower arm turns by it
   Vec3<T> lower_outer;    // P
   Vec3<T> upper_outer;    // Q
   Vec3<T> tie_rod_outer;
@@ -76,10 +77,8 @@ namespace detail {
 // place; on the upright it moves with the knuckle.
 template <typename T>
 Vec3<T> actuationOuter(const Corner<T>& c, const Actuation<T>& a, const Pose<T>& pose) {
-  using std::cos;
-  using std::sin;
   switch (a.layout.body) {
-    case Body::LowerArm: return a.outer_circle.at(pose.inputs.arm_angle);
+    case Body::LowerArm: return a.outer_circle.atCosSin(pose.arm_cos, pose.arm_sin);
     case Body::UpperArm: {
       T cu, su;
       c.upper_circle.cosSinOf(pose.upper_outer, cu, su);
@@ -126,8 +125,12 @@ enum class PoseParts { Wheel, All };
 // the wheel follows the knuckle's rigid frame; the rod, rocker, spring and bar follow.
 template <typename T>
 Assembly poseAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose, PoseParts parts = PoseParts::All) {
+  using std::cos;
+  using std::sin;
   pose.inputs = inputs;
-  pose.lower_outer = c.lower_circle.at(inputs.arm_angle);
+  pose.arm_cos = cos(inputs.arm_angle);
+  pose.arm_sin = sin(inputs.arm_angle);
+  pose.lower_outer = c.lower_circle.atCosSin(pose.arm_cos, pose.arm_sin);
   if (!circleSphere(c.upper_circle, pose.lower_outer, c.kingpin_length, c.upper_branch, pose.upper_outer))
     return Assembly::UpperArmCannotReach;
   KnuckleFrame<T>& frame = pose.frame;
