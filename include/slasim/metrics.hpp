@@ -96,7 +96,6 @@ inline bool appliesToVehicle(Metric m, const Vehicle& v) {
 template <typename T>
 void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>& pose, const PoseRates<T>& rates, Metrics<T>& m) {
   using std::asin;
-  using std::atan2;
   using detail::degrees;
   using P = HardPoint;
   const Vec3<T>& p = pose.lower_outer;
@@ -175,7 +174,7 @@ void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>
     const T spring_travel = a.spring_length - sp.spring_length;  // positive in compression
     m.set(Metric::SpringLength, sp.spring_length);
     m.set(Metric::SpringTravel, spring_travel);
-    if (a.layout.kind == ActuationKind::Rocker) m.set(Metric::RockerAngle, degrees(atan2(sp.rocker_sin, sp.rocker_cos)));
+    if (a.layout.kind == ActuationKind::Rocker) m.set(Metric::RockerAngle, degrees(detail::angleOf(sp.rocker_sin, sp.rocker_cos)));
     // Spring per wheel: d spring_travel / d travel = -(d length / d angle) / (d travel / d angle).
     const T travel_rate = travelRate(c, pose, rates);
     const T ratio_now = -rates.spring_rate / travel_rate;
