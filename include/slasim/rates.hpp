@@ -18,7 +18,6 @@ struct PoseRates {
   T upper_rate;            // the upper arm's angular rate about its pivot axis
   T rocker_rate;           // the rocker's angular rate (rocker linkage)
   T spring_rate;           // d spring_length
-  T bar_rate;              // the bar arm's angular rate (with an anti-roll bar)
   Vec3<T> outer_velocity;       // of the rod's (or direct spring's) outer point (with a spring)
   Vec3<T> spring_end_velocity;  // of the spring's moving end (with a spring)
 
@@ -68,7 +67,6 @@ PoseRates<T> poseRates(const Corner<T>& c, const Pose<T>& pose, const Inputs<T>&
 
   r.rocker_rate = constant<T>(0);
   r.spring_rate = constant<T>(0);
-  r.bar_rate = constant<T>(0);
   r.outer_velocity = r.spring_end_velocity = Vec3<T>::of(0, 0, 0);
   if (!c.actuation) return r;
   const Actuation<T>& a = *c.actuation;
@@ -83,10 +81,6 @@ PoseRates<T> poseRates(const Corner<T>& c, const Pose<T>& pose, const Inputs<T>&
   if (a.layout.kind == ActuationKind::Rocker) {
     r.rocker_rate = detail::drivenRate(a.rocker_rod, s.rod_inner, s.outer, v_outer);
     v_end = circleVelocity(a.rocker_spring, s.spring_end, r.rocker_rate);
-    if (a.layout.bar) {
-      const Vec3<T> v_bar = circleVelocity(a.rocker_bar, s.bar_rocker, r.rocker_rate);
-      r.bar_rate = detail::drivenRate(a.bar_arm, s.bar_arm_end, s.bar_rocker, v_bar);
-    }
   }
   r.spring_rate = dot(s.spring_end - a.spring_chassis, v_end) / s.spring_length;
   r.outer_velocity = v_outer;
@@ -110,7 +104,7 @@ PoseRates<T> rackRates(const Pose<T>& pose) {
   const Vec3<T> g = pose.tie_rod_outer - pose.tie_rod_inner;
   r.lower_velocity = Vec3<T>::of(0, 0, 0);
   r.omega = k * (g.x / dot(cross(k, d), g));  // (omega x d - x) . g = 0 with omega along k
-  r.upper_rate = r.rocker_rate = r.spring_rate = r.bar_rate = constant<T>(0);
+  r.upper_rate = r.rocker_rate = r.spring_rate = constant<T>(0);
   r.outer_velocity = r.spring_end_velocity = Vec3<T>::of(0, 0, 0);
   return r;
 }
