@@ -52,12 +52,38 @@ Circle<T> rotationCircle(const Vec3<T>& a, const Vec3<T>& b, const Vec3<T>& poin
   return c;
 }
 
+namespace detail {
+
+// A sphere seen in a circle's plane. The sphere cuts the plane in a circle of radius rho about
+// the sphere centre's projection, which lies at `line` (length d) from the circle's centre. The
+// two circles' common chord crosses that line at half_power / d from the circle's centre, where
+// half_power = (r^2 - rho^2 + d^2) / 2.
+template <typename T>
+struct PlaneCut {
+  Vec3<T> line;
+  T d_sq;
+  T half_power;
+};
+
+template <typename T>
+PlaneCut<T> planeCut(const Circle<T>& circle, const Vec3<T>& sphere_centre, const T& sphere_radius) {
+  const Vec3<T> relative = sphere_centre - circle.centre;
+  const T offset = dot(relative, circle.normal);
+  PlaneCut<T> cut;
+  cut.line = relative - circle.normal * offset;
+  cut.d_sq = squaredNorm(cut.line);
+  cut.half_power =
+      (circle.radius * circle.radius - sphere_radius * sphere_radius + offset * offset + cut.d_sq) * constant<T>(0.5);
+  return cut;
+}
+
+}  // namespace detail
+
 // The intersection of a circle and a sphere, before choosing a side. The two solutions are
 // foot +- across * sqrt(scale_sq): `foot` lies on the line between the circle's centre and the
 // sphere's centre projected into the circle's plane, `across` is perpendicular to it in that
 // plane (its length is that line's, d), and height_sq = scale_sq * d^2 is the squared distance
-// of each solution from `foot`, negative when they do not meet. Written without normalising
-// anything: one division, and the one square root is left to circleSphere().
+// of each solution from `foot`, negative when they do not meet.
 template <typename T>
 struct CircleSphereSetup {
   Vec3<T> foot;
@@ -69,32 +95,33 @@ struct CircleSphereSetup {
 template <typename T>
 CircleSphereSetup<T> circleSphereSetup(const Circle<T>& circle, const Vec3<T>& sphere_centre,
                                        const T& sphere_radius) {
-  // Project the sphere into the circle's plane: it cuts the plane in a circle of radius rho.
-  const T offset = dot(sphere_centre - circle.centre, circle.normal);
-  const Vec3<T> to_projected = sphere_centre - circle.normal * offset - circle.centre;
-  const T rho_sq = sphere_radius * sphere_radius - offset * offset;
-  const T d_sq = squaredNorm(to_projected);
-  const T r_sq = circle.radius * circle.radius;
-  // Two coplanar circles: the chord is at a = q d from the circle's centre along the centre line.
-  const T inverse_d_sq = constant<T>(1) / d_sq;
-  const T q = (r_sq - rho_sq + d_sq) * inverse_d_sq * constant<T>(0.5);
+  const detail::PlaneCut<T> cut = detail::planeCut(circle, sphere_centre, sphere_radius);
+  const T inverse_d_sq = constant<T>(1) / cut.d_sq;
+  const T q = cut.half_power * inverse_d_sq;  // the chord's distance from the centre, in units of d
   CircleSphereSetup<T> s;
-  s.foot = circle.centre + to_projected * q;
-  s.across = cross(circle.normal, to_projected);
-  s.scale_sq = r_sq * inverse_d_sq - q * q;
-  s.height_sq = s.scale_sq * d_sq;
+  s.foot = circle.centre + cut.line * q;
+  s.across = cross(circle.normal, cut.line);
+  s.scale_sq = circle.radius * circle.radius * inverse_d_sq - q * q;
+  s.height_sq = s.scale_sq * cut.d_sq;
   return s;
 }
 
 // Intersection of a circle and a sphere: the solution on side `branch` (+1 or -1) of the
 // centre line. Returns false when they do not meet.
+//
+// The same solution as circleSphereSetup's, centre + (line A +- across sqrt(r^2 d^2 - A^2)) / d^2
+// with A the half power, written so that the square root and the one division do not wait for
+// each other: this runs six times per position of a sweep, on the path each position waits on.
 template <typename T>
 bool circleSphere(const Circle<T>& circle, const Vec3<T>& sphere_centre, const T& sphere_radius,
                   int branch, Vec3<T>& out) {
   using std::sqrt;
-  const CircleSphereSetup<T> s = circleSphereSetup(circle, sphere_centre, sphere_radius);
-  if (!(value(s.scale_sq) > 0.0)) return false;
-  out = s.foot + s.across * (constant<T>(branch) * sqrt(s.scale_sq));
+  const detail::PlaneCut<T> cut = detail::planeCut(circle, sphere_centre, sphere_radius);
+  const T discriminant = circle.radius * circle.radius * cut.d_sq - cut.half_power * cut.half_power;
+  if (!(value(discriminant) > 0.0)) return false;
+  const T inverse_d_sq = constant<T>(1) / cut.d_sq;
+  const Vec3<T> across = cross(circle.normal, cut.line);
+  out = circle.centre + (cut.line * cut.half_power + across * (constant<T>(branch) * sqrt(discriminant))) * inverse_d_sq;
   return true;
 }
 
