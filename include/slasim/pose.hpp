@@ -61,13 +61,15 @@ Vec3<T> lowestPoint(const Vec3<T>& w, const Vec3<T>& s, const T& radius, const V
   return w + normalized(s * dot(n, s) - n) * radius;
 }
 
-// The same on level ground (n = y), written out: the heave sweep's hottest line.
+// The same on level ground (n = y), written out: the heave sweep's hottest line. With
+// d = s s.y - y and |d| = sqrt(1 - s.y^2), the height is w.y - radius |d|: the travel, which the
+// solver waits on, does not wait for the division.
 template <typename T>
 Vec3<T> lowestPointOnLevelGround(const Vec3<T>& w, const Vec3<T>& s, const T& radius) {
   using std::sqrt;
-  // d = s s.y - y, |d|^2 = 1 - s.y^2.
-  const Vec3<T> d{s.x * s.y, s.y * s.y - constant<T>(1), s.z * s.y};
-  return w + d * (radius / sqrt(constant<T>(1) - s.y * s.y));
+  const T level = sqrt(constant<T>(1) - s.y * s.y);
+  const T across = s.y * (radius / level);
+  return {w.x + s.x * across, w.y - radius * level, w.z + s.z * across};
 }
 
 namespace detail {
