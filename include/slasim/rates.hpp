@@ -129,23 +129,17 @@ Vec3<T> contactVelocity(const Corner<T>& c, const Pose<T>& pose, const PoseRates
   return r.knuckleVelocity(pose, pose.wheel_center) + u_rate * c.tyre_radius;
 }
 
-// The vertical velocity of the lowest point on level ground (contactVelocity(..., y).y, with
-// only the vertical component worked out): the rate of the wheel travel.
+// The vertical velocity of the lowest point on level ground (contactVelocity(..., y).y): the
+// rate of the wheel travel. Its height is W.y - radius sqrt(1 - s.y^2) (lowestPointOnLevelGround),
+// so its rate is W.y' + radius s.y s.y' / sqrt(1 - s.y^2).
 template <typename T>
 T travelRate(const Corner<T>& c, const Pose<T>& pose, const PoseRates<T>& r) {
   using std::sqrt;
   const Vec3<T>& s = pose.spin_axis;
-  const Vec3<T> s_rate = spinAxisRate(pose, r);
-  const T level_sq = constant<T>(1) - s.y * s.y;  // |s s.y - y|^2
-  const T length = sqrt(level_sq);
-  // D = s s.y - y, D' = s' s.y + s s'.y; u = D / |D|; u'.y = (D'.y - u.y (u . D')) / |D|.
-  const Vec3<T> d_rate = s_rate * s.y + s * s_rate.y;
-  const T u_y = -level_sq / length;
-  const T u_dot = (dot(s, d_rate) * s.y - d_rate.y) / length;
-  const T u_rate_y = (d_rate.y - u_y * u_dot) / length;
+  const T s_rate_y = r.omega.z * s.x - r.omega.x * s.z;  // (omega x s).y
   const Vec3<T> arm = pose.wheel_center - pose.lower_outer;
   const T wheel_rate_y = r.lower_velocity.y + r.omega.z * arm.x - r.omega.x * arm.z;
-  return wheel_rate_y + u_rate_y * c.tyre_radius;
+  return wheel_rate_y + c.tyre_radius * s.y * s_rate_y / sqrt(constant<T>(1) - s.y * s.y);
 }
 
 // d travel / d arm angle at `pose`, rack held: the exact slope.
@@ -198,6 +192,7 @@ T drivenAcceleration(const Circle<T>& circle, const Vec3<T>& b, const T& rate, c
 template <typename T>
 PoseAccelerations<T> armAccelerations(const Corner<T>& c, const Pose<T>& pose, const PoseRates<T>& r) {
   using detail::circleAcceleration;
+  using std::sqrt;
   PoseAccelerations<T> acc;
   const Vec3<T>& p = pose.lower_outer;
   const Vec3<T> k = pose.upper_outer - p;
@@ -224,24 +219,17 @@ PoseAccelerations<T> armAccelerations(const Corner<T>& c, const Pose<T>& pose, c
     const Vec3<T> arm = x - p;
     return acc.lower_acceleration + cross(acc.epsilon, arm) + cross(r.omega, cross(r.omega, arm));
   };
-  // The lowest point of the wheel, C = W + radius u, u = D / |D|, D = s (y.s) - y: only the
-  // vertical part of its second derivative is needed.
+  // The lowest point's height W.y - radius L, L = sqrt(1 - s.y^2): its second derivative is
+  // W.y'' + radius (s.y'^2 / L^3 + s.y s.y'' / L), with 1 - s.y^2 + s.y^2 = 1 folded in.
   const Vec3<T>& s = pose.spin_axis;
   const Vec3<T> s1 = cross(r.omega, s);
-  const Vec3<T> s2 = cross(acc.epsilon, s) + cross(r.omega, s1);
-  const Vec3<T> dd{s.x * s.y, s.y * s.y - constant<T>(1), s.z * s.y};
-  const Vec3<T> d1 = s1 * s.y + s * s1.y;
-  const Vec3<T> d2 = s2 * s.y + s1 * (constant<T>(2) * s1.y) + s * s2.y;
-  const T inverse_rho = constant<T>(1) / norm(dd);
-  const Vec3<T> u = dd * inverse_rho;
-  const T rho1 = dot(u, d1);
-  const Vec3<T> u1 = (d1 - u * rho1) * inverse_rho;
-  const T rho2 = dot(u1, d1) + dot(u, d2);
-  const T u2_y = (d2.y - u1.y * (constant<T>(2) * rho1) - u.y * rho2) * inverse_rho;
+  const T s2_y = acc.epsilon.z * s.x - acc.epsilon.x * s.z + r.omega.z * s1.x - r.omega.x * s1.z;
+  const T inverse_level = constant<T>(1) / sqrt(constant<T>(1) - s.y * s.y);
+  const T contact_y = (s1.y * s1.y * inverse_level * inverse_level + s.y * s2_y) * inverse_level;
   const Vec3<T> wheel_arm = pose.wheel_center - p;
   const T wheel_acceleration_y = acc.lower_acceleration.y + acc.epsilon.z * wheel_arm.x - acc.epsilon.x * wheel_arm.z +
                                  r.omega.y * dot(r.omega, wheel_arm) - wheel_arm.y * dot(r.omega, r.omega);
-  acc.travel_acceleration = wheel_acceleration_y + u2_y * c.tyre_radius;
+  acc.travel_acceleration = wheel_acceleration_y + contact_y * c.tyre_radius;
 
   acc.spring_acceleration = constant<T>(0);
   if (!c.actuation) return acc;
