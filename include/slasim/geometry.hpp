@@ -9,6 +9,13 @@
 #include "slasim/scalar.hpp"
 #include "slasim/vec3.hpp"
 
+// Forces a function inline (see circleSphere).
+#if defined(__GNUC__) || defined(__clang__)
+#define SLASIM_ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define SLASIM_ALWAYS_INLINE inline
+#endif
+
 namespace slasim {
 
 // A circle in space: centre, unit normal (the rotation axis), radius, and an in-plane unit
@@ -112,8 +119,11 @@ CircleSphereSetup<T> circleSphereSetup(const Circle<T>& circle, const Vec3<T>& s
 // The same solution as circleSphereSetup's, centre + (line A +- across sqrt(r^2 d^2 - A^2)) / d^2
 // with A the half power, written so that the square root and the one division do not wait for
 // each other: this runs six times per position of a sweep, on the path each position waits on.
+// Always inlined: called, its arguments (the points the pose solve has just written) go through
+// memory, and depending on where the stack falls those loads were falsely held behind the
+// sweep's stores, making some runs 20 % slower than others.
 template <typename T>
-bool circleSphere(const Circle<T>& circle, const Vec3<T>& sphere_centre, const T& sphere_radius,
+SLASIM_ALWAYS_INLINE bool circleSphere(const Circle<T>& circle, const Vec3<T>& sphere_centre, const T& sphere_radius,
                   int branch, Vec3<T>& out) {
   using std::sqrt;
   const detail::PlaneCut<T> cut = detail::planeCut(circle, sphere_centre, sphere_radius);
