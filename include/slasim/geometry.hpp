@@ -73,7 +73,7 @@ struct PlaneCut {
 };
 
 template <typename T>
-PlaneCut<T> planeCut(const Circle<T>& circle, const Vec3<T>& sphere_centre, const T& sphere_radius) {
+SLASIM_ALWAYS_INLINE PlaneCut<T> planeCut(const Circle<T>& circle, const Vec3<T>& sphere_centre, const T& sphere_radius) {
   const Vec3<T> relative = sphere_centre - circle.centre;
   const T offset = dot(relative, circle.normal);
   PlaneCut<T> cut;
