@@ -115,6 +115,27 @@ TEST(TargetsReader, BoundMessagesQuoteTheTargetsFilesOwnNumbers) {
                   "variables[0].range: 1e-300 is too small to move the coordinate (its value is 14.85)");
 }
 
+TEST(TargetsReader, NumbersThatOverflowInTheDesignsUnitAreRefused) {
+  // Finite in inches, infinite in millimetres (a fuzzing finding): refused, not turned into an
+  // infinite bound.
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][0]["range"] = 1.7976931348623157e308; }, "fsae_baseline_iso_mm"),
+                  "variables[0].range: 1.79769e+308 is too large to convert to the design's unit");
+  EXPECT_CONTAINS(errorOf([](json& j) {
+                    j["targets"][0] = json::parse(R"({ "metric": "roll_center_height", "statistic": "static",
+                                                        "value": -1e307, "tolerance": 0.1 })");
+                  }, "fsae_baseline_iso_mm"),
+                  "targets[0].value: -1e+307 is too large to convert to the design's unit");
+  // Finite bounds whose width overflows, in the design's own unit.
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][0]["range"] = 1.7e308; }),
+                  "variables[0].range: 1.7e+308 is too large: the bounds' width overflows");
+  EXPECT_CONTAINS(errorOf([](json& j) {
+                    j["variables"][1].erase("min");
+                    j["variables"][1]["min"] = -1.7e308;
+                    j["variables"][1]["max"] = 1.7e308;
+                  }),
+                  "variables[1]: [-1.7e+308, 1.7e+308] is too wide: its width overflows");
+}
+
 TEST(TargetsReader, LinkedPointsMoveTogether) {
   json j = goodTargets();
   j["variables"][0] = json::parse(R"({ "points": ["upper_front_inner", "upper_rear_inner"], "axis": "z", "range": 1.0 })");

@@ -195,6 +195,20 @@ double Field::positiveNumber() const {
   return v;
 }
 
+namespace {
+
+double converted(const Field& f, double v, double factor) {
+  const double x = v * factor;
+  if (!std::isfinite(x)) f.fail(fmt::format("{:g} is too large to convert to the design's unit", v));
+  return x;
+}
+
+}  // namespace
+
+double Field::numberIn(double factor) const { return converted(*this, number(), factor); }
+
+double Field::positiveNumberIn(double factor) const { return converted(*this, positiveNumber(), factor); }
+
 int Field::integer() const {
   const double v = number();
   if (v != std::floor(v) || std::abs(v) > 2e9) fail(fmt::format("must be a whole number, not {:g}", v));

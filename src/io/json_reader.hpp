@@ -41,6 +41,10 @@ class Field {
   std::size_t arraySize() const;  // requires an array
   double number() const;          // finite number
   double positiveNumber() const;  // finite and > 0
+  // The number times a unit's `factor`, which must stay finite: a number near the largest a
+  // double holds, in inches, overflows in millimetres.
+  double numberIn(double factor) const;
+  double positiveNumberIn(double factor) const;
   int integer() const;            // whole number in int range
   std::string string() const;
 

@@ -97,7 +97,7 @@ Variable variableFrom(const Field& f, const Design& design, const Convention& co
   const auto max = f.optional("max");
   if (range && (min || max)) f.fail("give either range or min and max, not both");
   if (range) {
-    const double r = range->positiveNumber() * conv.length;
+    const double r = range->positiveNumberIn(conv.length);
     v.lower = start - r;
     v.upper = start + r;
     // Movements are measured relative to the range: one that cannot move the coordinate at all
@@ -105,10 +105,11 @@ Variable variableFrom(const Field& f, const Design& design, const Convention& co
     if (!(v.upper - v.lower > 1e-9 * std::max(1.0, std::abs(start))))
       range->fail(fmt::format("{:g} is too small to move the coordinate (its value is {:g})", range->number(),
                               fileStart(start, v.axis, design, conv)));
+    if (!std::isfinite(v.upper - v.lower)) range->fail(fmt::format("{:g} is too large: the bounds' width overflows", range->number()));
   } else {
     if (!min || !max) f.fail("needs min and max, or range");
-    v.lower = min->number() * conv.length;
-    v.upper = max->number() * conv.length;
+    v.lower = min->numberIn(conv.length);
+    v.upper = max->numberIn(conv.length);
     if (design.side == Side::Right && v.axis == 0) {  // the file's lateral bounds, mirrored into the core's left corner
       const double lo = v.lower;
       v.lower = -v.upper;
@@ -120,6 +121,7 @@ Variable variableFrom(const Field& f, const Design& design, const Convention& co
     if (!(v.lower < v.upper)) f.fail(fmt::format("min {:g} must be less than max {:g}", file_min, file_max));
     if (!(v.upper - v.lower > 1e-9 * std::max(1.0, std::abs(start))))
       f.fail(fmt::format("[{:g}, {:g}] is too narrow to move the coordinate", file_min, file_max));
+    if (!std::isfinite(v.upper - v.lower)) f.fail(fmt::format("[{:g}, {:g}] is too wide: its width overflows", file_min, file_max));
     if (start < v.lower || start > v.upper)
       f.fail(fmt::format("the design's value {:g} lies outside [{:g}, {:g}]: the start must be within the bounds",
                          file_start, file_min, file_max));
@@ -152,14 +154,14 @@ Target targetFrom(const Field& f, const Design& design, const Convention& conv) 
   const double scale = statisticScale(t.metric, t.statistic, t.motion, conv.units, design.units);
   if (auto v = f.optional("value")) {
     if (f.has("min") || f.has("max")) f.fail("give either value (with tolerance) or min and/or max, not both");
-    t.value = v->number() * scale;
-    t.tolerance = f["tolerance"].positiveNumber() * scale;
+    t.value = v->numberIn(scale);
+    t.tolerance = f["tolerance"].positiveNumberIn(scale);
   } else {
-    if (auto mn = f.optional("min")) t.min = mn->number() * scale;
-    if (auto mx = f.optional("max")) t.max = mx->number() * scale;
+    if (auto mn = f.optional("min")) t.min = mn->numberIn(scale);
+    if (auto mx = f.optional("max")) t.max = mx->numberIn(scale);
     if (!t.min && !t.max) f.fail("needs value and tolerance, or min and/or max");
     if (t.min && t.max && *t.min > *t.max) f.fail(fmt::format("min {:g} is greater than max {:g}", *t.min, *t.max));
-    if (auto tol = f.optional("tolerance")) t.tolerance = tol->positiveNumber() * scale;
+    if (auto tol = f.optional("tolerance")) t.tolerance = tol->positiveNumberIn(scale);
   }
   if (auto w = f.optional("weight")) t.weight = w->positiveNumber();
   const std::vector<double> values = motionValues(t.motion, design);
@@ -168,7 +170,7 @@ Target targetFrom(const Field& f, const Design& design, const Convention& conv) 
   if (auto w = f.optional("window")) {
     if (w->arraySize() != 2) w->fail(fmt::format("must be [from, to] of the {} ({})", variable, unit));
     const double per = unitScale(info(t.motion).quantity, conv.units, design.units);
-    t.window = Window{w->at(0).number() * per, w->at(1).number() * per};
+    t.window = Window{w->at(0).numberIn(per), w->at(1).numberIn(per)};
     if (t.window->from > t.window->to) w->fail(fmt::format("from {:g} must not be greater than to {:g}", t.window->from, t.window->to));
     if (t.window->from < values.front() - 1e-9 || t.window->to > values.back() + 1e-9)
       w->fail(fmt::format("[{:g}, {:g}] lies outside the {} [{:g}, {:g}] {}", t.window->from, t.window->to, variable, values.front(),
@@ -182,7 +184,7 @@ Target targetFrom(const Field& f, const Design& design, const Convention& conv) 
   if (auto r = f.optional("robust")) {
     r->allowOnly({"tolerance", "distribution", "quantile"});
     RobustSpec spec;
-    spec.tolerance = (*r)["tolerance"].positiveNumber() * conv.length;
+    spec.tolerance = (*r)["tolerance"].positiveNumberIn(conv.length);
     if (auto d = r->optional("distribution")) spec.distribution = d->word({"uniform", "normal"}) == "normal" ? Distribution::Normal : Distribution::Uniform;
     if (auto q = r->optional("quantile")) {
       spec.quantile = q->number();
@@ -214,7 +216,7 @@ HardPoint pointAt(const Field& f, const Design& design) {
 // corner, the design's unit).
 Vec3<double> vectorAt(const Field& f, const Design& design, const Convention& conv, double scale) {
   if (f.arraySize() != 3) f.fail(fmt::format("must have 3 coordinates [x, y, z], not {}", f.arraySize()));
-  Vec3<double> v = toSlasim(conv.frame, Vec3<double>{f.at(0).number(), f.at(1).number(), f.at(2).number()}) * scale;
+  Vec3<double> v = toSlasim(conv.frame, Vec3<double>{f.at(0).numberIn(scale), f.at(1).numberIn(scale), f.at(2).numberIn(scale)});
   if (design.side == Side::Right) v = mirrored(v);
   return v;
 }
@@ -248,7 +250,7 @@ Constraint constraintFrom(const Field& f, const Design& design, const Convention
                                            "outer point on the upright)", name(p)));
     }
     if (auto cl = f.optional("clearance")) {
-      c.value = cl->number() * conv.length;
+      c.value = cl->numberIn(conv.length);
       if (c.value < 0.0) cl->fail(fmt::format("must not be negative, not {:g}", cl->number()));
     }
     if (!design.vehicle.rim_radius) f.fail("inside_wheel needs the rim's inner radius: set vehicle.rim_radius in the design");
@@ -258,7 +260,7 @@ Constraint constraintFrom(const Field& f, const Design& design, const Convention
     f.allowOnly({"type", "points", "value"});
     c.type = type == "min_distance" ? ConstraintType::MinDistance : ConstraintType::MaxDistance;
     points(2, 2);
-    c.value = f["value"].positiveNumber() * conv.length;
+    c.value = f["value"].positiveNumberIn(conv.length);
   } else if (type == "on_plane") {
     f.allowOnly({"type", "points", "origin", "normal"});
     c.type = ConstraintType::OnPlane;
