@@ -84,8 +84,9 @@ void expectCurveMatches(const pugi::xml_document& doc, const std::string& id, co
   expectCurveMatches(doc, id, series, a.heave.sweep, m);
 }
 
-void expectSelfContainedAndLabelled(const std::string& html) {
-  Parsed p;
+// Parses `html` into `p` (it must be well-formed) and checks it: no outside resources, every
+// plot's axes labelled with their units. Call it through ASSERT_NO_FATAL_FAILURE.
+void expectSelfContainedAndLabelled(const std::string& html, Parsed& p) {
   parse(html, p);
   ASSERT_TRUE(p.ok) << "not well-formed: " << p.error;
   EXPECT_EQ(html.find("<script"), std::string::npos);
@@ -125,10 +126,8 @@ TEST(Report, AnalysisReportPlotsCarryTheData) {
   const Design d = test::example("fsae_baseline");
   const Analysis a = test::analyzeDesign(d);
   const std::string html = report::analysisReport(d, a);
-  expectSelfContainedAndLabelled(html);
   Parsed p;
-  parse(html, p);
-  ASSERT_TRUE(p.ok);
+  ASSERT_NO_FATAL_FAILURE(expectSelfContainedAndLabelled(html, p));
   expectCurveMatches(p.doc, "plot-camber", "design", a, Metric::Camber);
   expectCurveMatches(p.doc, "plot-toe", "design", a, Metric::Toe);
   expectCurveMatches(p.doc, "plot-roll_center_height", "design", a, Metric::RollCenterHeight);
@@ -145,10 +144,8 @@ TEST(Report, CompareReportOverlaysBothDesigns) {
   const Design da = test::example("fsae_baseline"), db = test::example("fsae_improved");
   const Analysis a = test::analyzeDesign(da), b = test::analyzeDesign(db);
   const std::string html = report::compareReport(da, a, "base.json", db, b, "improved.json", compare(da, a, db, b));
-  expectSelfContainedAndLabelled(html);
   Parsed p;
-  parse(html, p);
-  ASSERT_TRUE(p.ok);
+  ASSERT_NO_FATAL_FAILURE(expectSelfContainedAndLabelled(html, p));
   // A grey under B, each curve its own design's.
   expectCurveMatches(p.doc, "plot-camber", "A: base.json", a, Metric::Camber);
   expectCurveMatches(p.doc, "plot-camber", "B: improved.json", b, Metric::Camber);
@@ -162,10 +159,8 @@ TEST(Report, SteerRollAndSpringPlotsCarryTheData) {
   const Design d = test::example("fsae_pushrod");
   const Analysis a = test::analyzeDesign(d);
   const std::string html = report::analysisReport(d, a);
-  expectSelfContainedAndLabelled(html);
   Parsed p;
-  parse(html, p);
-  ASSERT_TRUE(p.ok);
+  ASSERT_NO_FATAL_FAILURE(expectSelfContainedAndLabelled(html, p));
   expectCurveMatches(p.doc, "plot-kinematic_roll_center_height", "design", a, Metric::KinematicRollCenterHeight);
   expectCurveMatches(p.doc, "plot-motion_ratio", "design", a, Metric::MotionRatio);
   expectCurveMatches(p.doc, "plot-wheel_rate", "design", a, Metric::WheelRate);
@@ -185,7 +180,8 @@ TEST(Report, RearAndMillimetreReportsAreWellFormed) {
     const Design d = test::example(name);
     const Analysis a = test::analyzeDesign(d);
     const std::string html = report::analysisReport(d, a);
-    expectSelfContainedAndLabelled(html);
+    Parsed p;
+    ASSERT_NO_FATAL_FAILURE(expectSelfContainedAndLabelled(html, p));
     if (d.units == Units::Millimetre) {
       EXPECT_NE(html.find("camber [deg]"), std::string::npos);
     }
@@ -202,9 +198,8 @@ TEST(Report, OptimizeReportOverlaysStartAndResultWithTargetBands) {
   const Design out = problem.designAt(r.x);
   const Analysis start = test::analyzeDesign(d), end = test::analyzeDesign(out);
   const std::string html = report::optimizeReport(problem, r, start, end);
-  expectSelfContainedAndLabelled(html);
   Parsed p;
-  parse(html, p);
+  ASSERT_NO_FATAL_FAILURE(expectSelfContainedAndLabelled(html, p));
   expectCurveMatches(p.doc, "plot-camber", "start", start, Metric::Camber);
   expectCurveMatches(p.doc, "plot-camber", "result", end, Metric::Camber);
   expectCurveMatches(p.doc, "plot-toe", "result", end, Metric::Toe);
@@ -219,9 +214,8 @@ TEST(Report, SensitivityBarsCarryTheJacobian) {
   const std::optional<Sensitivity> s = sensitivity(d, defaultStatistics(d.vehicle));
   ASSERT_TRUE(s);
   const std::string html = report::sensitivityReport(d, *s);
-  expectSelfContainedAndLabelled(html);
   Parsed p;
-  parse(html, p);
+  ASSERT_NO_FATAL_FAILURE(expectSelfContainedAndLabelled(html, p));
   const pugi::xml_node svg = plotById(p.doc, "bars-camber.gain");
   ASSERT_TRUE(svg);
   double largest = 0.0;
@@ -277,7 +271,8 @@ TEST(Report, ToleranceHistogramsAreWellFormed) {
   const std::vector<StatisticRef> stats = defaultStatistics(d.vehicle);
   const ToleranceResult r = toleranceStudy(d, stats, spec);
   const std::string html = report::toleranceReport(d, stats, spec, 0.01, r);
-  expectSelfContainedAndLabelled(html);
+  Parsed p;
+  ASSERT_NO_FATAL_FAILURE(expectSelfContainedAndLabelled(html, p));
   EXPECT_NE(html.find("hist-camber.gain"), std::string::npos);
 }
 
