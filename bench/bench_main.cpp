@@ -190,23 +190,15 @@ BENCHMARK(BM_OptimizeFsaeImproved)->Unit(benchmark::kMillisecond)->Iterations(5)
 // runs it: with packaging constraints (targets/fsae_packaging.json), with the bump-steer target
 // robust to +-0.01 in (targets/fsae_robust.json, its Monte Carlo check included), and a
 // 10-point trade-off front (targets/fsae_tradeoff.json, camber gain against roll camber).
-void BM_OptimizePackaging(benchmark::State& state) {
-  const Problem p = problemFor("fsae_packaging.json");
+void BM_OptimizeTargets(benchmark::State& state, const char* targets) {
+  const Problem p = problemFor(targets);
   for (auto _ : state) {
     OptimizeResult r = optimize(p, {});
     benchmark::DoNotOptimize(r.x.data());
   }
 }
-BENCHMARK(BM_OptimizePackaging)->Unit(benchmark::kMillisecond)->Iterations(3);
-
-void BM_OptimizeRobustBumpSteer(benchmark::State& state) {
-  const Problem p = problemFor("fsae_robust.json");
-  for (auto _ : state) {
-    OptimizeResult r = optimize(p, {});
-    benchmark::DoNotOptimize(r.x.data());
-  }
-}
-BENCHMARK(BM_OptimizeRobustBumpSteer)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_OptimizeTargets, Packaging, "fsae_packaging.json")->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_OptimizeTargets, RobustBumpSteer, "fsae_robust.json")->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_ParetoFront10(benchmark::State& state) {
   const Problem p = problemFor("fsae_tradeoff.json");
