@@ -22,7 +22,7 @@ include(GNUInstallDirs)
 # No errno from the math functions: lets sqrt inline and atan2 skip its wrapper; slasim never reads errno.
 # No straight-line vectorisation: it pairs up the coordinates of 3-vectors that were just written one
 # by one, and each such 16-byte load then waits for the stores to retire instead of being forwarded
-# from them (the heave sweep ran 10 % slower with it; measured in the README's Speed section).
+# from them (the sprung heave sweep ran 7 % slower with it; see the README's Speed section).
 add_compile_options(-Wall -Wextra -fno-math-errno -fno-tree-slp-vectorize)
 
 # The core: templated kinematics and metrics, no I/O.
