@@ -1,6 +1,7 @@
 // Reports: the plots carry the data (curve points map back to the analysed values within a
 // pixel), every plot has unit-labelled axes, and the HTML is well-formed and self-contained.
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -283,6 +284,95 @@ TEST(SvgPlot, NiceTicksAreRound) {
   EXPECT_DOUBLE_EQ(t.back(), 2.0);
   EXPECT_DOUBLE_EQ(t[1] - t[0], 1.0);
   EXPECT_EQ(report::xmlEscape("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
+}
+
+// The band rectangles of a rendered plot, as (top, bottom) in pixels.
+std::vector<std::pair<double, double>> bandsOf(const pugi::xml_node& svg) {
+  std::vector<std::pair<double, double>> out;
+  for (const pugi::xpath_node& node : svg.select_nodes(".//rect[@class='band']")) {
+    const pugi::xml_node r = node.node();
+    out.emplace_back(r.attribute("y").as_double(), r.attribute("y").as_double() + r.attribute("height").as_double());
+  }
+  return out;
+}
+
+bool hasNonFinite(const std::string& svg) {
+  return svg.find("nan") != std::string::npos || svg.find("inf") != std::string::npos;
+}
+
+TEST(SvgPlot, OneSidedBandsRunToThePlotsEdge) {
+  report::Plot plot;
+  plot.id = "p";
+  plot.series.push_back({"curve", {{-1.0, -0.5}, {0.0, 0.0}, {1.0, 0.5}}});
+  plot.bands.push_back({0.25, std::numeric_limits<double>::quiet_NaN(), "at least 0.25"});
+  plot.bands.push_back({std::numeric_limits<double>::quiet_NaN(), -0.25, "at most -0.25"});
+  const std::string svg = report::renderSvg(plot);
+  EXPECT_FALSE(hasNonFinite(svg)) << svg;
+  Parsed p;
+  parse(svg, p);
+  ASSERT_TRUE(p.ok) << p.error;
+  const pugi::xml_node root = p.doc.child("svg");
+  const Axes a = axesOf(root);
+  const auto bands = bandsOf(root);
+  ASSERT_EQ(bands.size(), 2u);
+  EXPECT_NEAR(bands[0].first, a.top, 0.01);  // >= 0.25: from the top edge down to 0.25
+  EXPECT_NEAR(bands[0].second, a.py(0.25), 0.01);
+  EXPECT_NEAR(bands[1].first, a.py(-0.25), 0.01);  // <= -0.25: from -0.25 down to the bottom edge
+  EXPECT_NEAR(bands[1].second, a.top + a.height, 0.01);
+  // The axes are the curve's, not stretched by a missing edge.
+  EXPECT_LT(a.y_max, 1.0);
+  EXPECT_GT(a.y_min, -1.0);
+}
+
+TEST(SvgPlot, AxesStayFiniteWhateverTheBandsAndPoints) {
+  // A max of 1e308 once gave data-y-min="-inf" and "-nan" points.
+  report::Plot plot;
+  plot.id = "p";
+  plot.series.push_back({"curve", {{-1.0, -0.5}, {0.0, 1e308}, {1.0, 0.5}, {2.0, -std::numeric_limits<double>::infinity()}}});
+  plot.bands.push_back({-1e308, 1e308, "huge"});
+  plot.bands.push_back({-std::numeric_limits<double>::max(), 0.0, "huge below"});
+  const std::string svg = report::renderSvg(plot);
+  EXPECT_FALSE(hasNonFinite(svg)) << svg;
+  Parsed p;
+  parse(svg, p);
+  ASSERT_TRUE(p.ok) << p.error;
+  const pugi::xml_node root = p.doc.child("svg");
+  const Axes a = axesOf(root);
+  for (double v : {a.x_min, a.x_max, a.y_min, a.y_max}) EXPECT_TRUE(std::isfinite(v));
+  EXPECT_LT(a.y_max, 1.0);  // the curve's finite points set the range
+  for (const auto& [top, bottom] : bandsOf(root)) {
+    EXPECT_GE(top, a.top - 0.01);
+    EXPECT_LE(bottom, a.top + a.height + 0.01);
+  }
+  const pugi::xml_node path = root.find_node([](const pugi::xml_node& n) { return std::string(n.name()) == "path"; });
+  EXPECT_EQ(pathPoints(path.attribute("d").value()).size(), 2u);  // the points beyond the axes are left out
+}
+
+TEST(Report, MinOrMaxOnlyTargetsDrawFiniteBands) {
+  // The shipped pair: spring travel at most 2 in and at least -2 in, one-sided bands.
+  const Design d = test::example("fsae_pushrod");
+  const Problem problem = io::readProblem(d, std::string(SLASIM_SOURCE_DIR) + "/targets/fsae_motion_ratio.json");
+  const Analysis a = test::analyzeDesign(d);
+  const std::vector<report::Plot> plots = report::designPlots(d, {{"design", &a, "#1f77b4"}}, problem.targets);
+  bool found = false;
+  for (const report::Plot& plot : plots) {
+    const std::string svg = report::renderSvg(plot);
+    EXPECT_FALSE(hasNonFinite(svg)) << plot.id;
+    if (plot.id != "plot-spring_travel") continue;
+    found = true;
+    Parsed p;
+    parse(svg, p);
+    ASSERT_TRUE(p.ok) << p.error;
+    const pugi::xml_node root = p.doc.child("svg");
+    const Axes axes = axesOf(root);
+    const auto bands = bandsOf(root);
+    ASSERT_EQ(bands.size(), 2u);
+    EXPECT_NEAR(bands[0].first, axes.py(2.0), 0.01);  // max 2: from 2 to the bottom edge
+    EXPECT_NEAR(bands[0].second, axes.top + axes.height, 0.01);
+    EXPECT_NEAR(bands[1].first, axes.top, 0.01);  // min -2: from the top edge to -2
+    EXPECT_NEAR(bands[1].second, axes.py(-2.0), 0.01);
+  }
+  EXPECT_TRUE(found);
 }
 
 }  // namespace

@@ -45,6 +45,11 @@ void expand(double& lo, double& hi) {
   }
 }
 
+// Whether a value can be placed on an axis: finite, and small enough that the padded range of
+// any two such values stays finite. A point beyond is not drawn (as a NaN is); a band's edge
+// beyond runs to the plot's edge.
+bool plottable(double v) { return std::abs(v) <= 1e300; }
+
 void append(fmt::memory_buffer& buffer, std::string_view text) { buffer.append(text.data(), text.data() + text.size()); }
 
 // A pixel coordinate with two decimals, as "{:.2f}" writes it but without fmt's exact
@@ -136,16 +141,20 @@ Axes axesOf(const Plot& plot) {
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
   for (const Series& s : plot.series)
     for (const auto& [x, y] : s.points) {
-      if (!std::isfinite(x) || !std::isfinite(y)) continue;
+      if (!plottable(x) || !plottable(y)) continue;
       x_lo = std::min(x_lo, x);
       x_hi = std::max(x_hi, x);
       y_lo = std::min(y_lo, y);
       y_hi = std::max(y_hi, y);
     }
-  for (const Band& b : plot.bands) {
-    y_lo = std::min(y_lo, b.lo);
-    y_hi = std::max(y_hi, b.hi);
-  }
+  // A band widens the range to its edges; a one-sided band (a min- or max-only target, its
+  // other edge NaN) only to the edge it has.
+  for (const Band& b : plot.bands)
+    for (double edge : {b.lo, b.hi})
+      if (plottable(edge)) {
+        y_lo = std::min(y_lo, edge);
+        y_hi = std::max(y_hi, edge);
+      }
   expand(x_lo, x_hi);
   expand(y_lo, y_hi);
   a.left = kMarginLeft;
@@ -229,10 +238,16 @@ std::string renderSvg(const Plot& plot) {
 
   // Bands, ride-height marker, series (clipped to the plot area).
   fmt::format_to(out, "<g clip-path=\"url(#{}-clip)\">\n", xmlEscape(plot.id));
-  for (const Band& b : plot.bands)
+  for (const Band& b : plot.bands) {
+    // A missing edge runs to the plot's edge; the rectangle is kept within the plot area (the
+    // clip path hides the rest) so that its coordinates stay small.
+    const double bottom = a.top + a.height;
+    const double top = plottable(b.hi) ? std::clamp(a.py(b.hi), a.top, bottom) : a.top;
+    const double low = plottable(b.lo) ? std::clamp(a.py(b.lo), a.top, bottom) : bottom;
     fmt::format_to(out, "<rect class=\"band\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\" "
                        "fill-opacity=\"0.18\" stroke=\"{}\" stroke-opacity=\"0.5\" stroke-dasharray=\"4 3\"/>\n",
-                       a.left, a.py(b.hi), a.width, std::max(1.0, a.py(b.lo) - a.py(b.hi)), b.color, b.color);
+                       a.left, std::min(top, low), a.width, std::max(1.0, low - top), b.color, b.color);
+  }
   if (plot.marker_x)
     fmt::format_to(out, "<line class=\"ride-height\" x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"#555555\" "
                        "stroke-width=\"1\" stroke-dasharray=\"2 3\"/>\n",
@@ -241,7 +256,7 @@ std::string renderSvg(const Plot& plot) {
     fmt::format_to(out, "<path class=\"series\" data-series=\"{}\" d=\"", xmlEscape(s.name));
     bool pen_down = false;
     for (const auto& [x, y] : s.points) {
-      if (!std::isfinite(x) || !std::isfinite(y)) {
+      if (!plottable(x) || !plottable(y)) {
         pen_down = false;
         continue;
       }
@@ -256,7 +271,7 @@ std::string renderSvg(const Plot& plot) {
                    s.color, s.width, s.dashed ? " stroke-dasharray=\"6 4\"" : "");
     if (s.markers)
       for (const auto& [x, y] : s.points)
-        if (std::isfinite(x) && std::isfinite(y)) {
+        if (plottable(x) && plottable(y)) {
           append(buffer, "<circle cx=\"");
           appendPixel(buffer, a.px(x));
           append(buffer, "\" cy=\"");
