@@ -3,6 +3,7 @@
 #include <functional>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -171,6 +172,58 @@ TEST(DesignReader, ValuesOutsideTheirMeaning) {
   EXPECT_CONTAINS(errorOfEdit([](json& j) { j["vehicle"]["brake_bias_front"] = -1; }), "must lie in 0-100, not -1");
   EXPECT_CONTAINS(errorOfEdit([](json& j) { j["vehicle"]["cg_height"] = -12; }), "vehicle.cg_height: must be positive, not -12");
   EXPECT_CONTAINS(errorOfEdit([](json& j) { j["vehicle"]["wheelbase"] = 0; }), "vehicle.wheelbase: must be positive, not 0");
+}
+
+// The pushrod example as text, for edits of its spring linkage.
+json pushrod() {
+  std::ifstream in(test::examplePath("fsae_pushrod"));
+  return json::parse(in);
+}
+
+std::string errorOfPushrod(const std::function<void(json&)>& edit) {
+  json j = pushrod();
+  edit(j);
+  return errorOf(j.dump());
+}
+
+TEST(DesignReader, ValuesBeyondAnyCarNameTheirPlausibleRange) {
+  // Each once gave a number with hundreds of digits, or one that vanished, in every output.
+  EXPECT_CONTAINS(errorOfPushrod([](json& j) { j["actuation"]["spring"]["rate"] = 1e308; }),
+                  "actuation.spring.rate: 1e+308 lies outside the plausible 1 to 100000 lbf/in");
+  EXPECT_CONTAINS(errorOfPushrod([](json& j) { j["actuation"]["spring"]["rate"] = 0; }), "actuation.spring.rate: must be positive, not 0");
+  EXPECT_CONTAINS(errorOfPushrod([](json& j) { j["actuation"]["spring"]["preload"] = -1e300; }),
+                  "actuation.spring.preload: -1e+300 lies outside the plausible -100000 to 100000 lbf");
+  EXPECT_CONTAINS(errorOfPushrod([](json& j) { j["actuation"]["anti_roll_bar"]["rate"] = 1e308; }),
+                  "actuation.anti_roll_bar.rate: 1e+308 lies outside the plausible 1 to 1e+07 lbf·in/deg");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["steering"]["c_factor"] = 1e-308; }),
+                  "steering.c_factor: 1e-308 lies outside the plausible 0.1 to 20 in per pinion revolution");
+  // The ends of the ranges are accepted.
+  json j = pushrod();
+  j["actuation"]["spring"]["rate"] = 1e5;
+  j["actuation"]["anti_roll_bar"]["rate"] = 1.0;
+  j["steering"]["c_factor"] = 0.1;
+  const Design d = io::parseDesign(j.dump(), "ends.json");
+  EXPECT_EQ(*d.layout.actuation.rate, 1e5);
+  EXPECT_EQ(*d.steering->c_factor, 0.1);
+  // In millimetres the same ranges, converted: N/mm and mm per revolution.
+  j = pushrod();
+  j["units"] = "mm";
+  j["actuation"]["anti_roll_bar"]["rate"] = 3000.0;  // N·mm/deg: 30 would be below 1 lbf·in/deg
+  j["actuation"]["spring"]["rate"] = 20000;
+  EXPECT_CONTAINS(errorOf(j.dump()), "actuation.spring.rate: 20000 lies outside the plausible 0.175127 to 17512.7 N/mm");
+  j["actuation"]["spring"]["rate"] = 35.0;
+  j["steering"]["c_factor"] = 600;
+  EXPECT_CONTAINS(errorOf(j.dump()), "steering.c_factor: 600 lies outside the plausible 2.54 to 508 mm per pinion revolution");
+  j["steering"]["c_factor"] = 89.0;
+  EXPECT_EQ(*io::parseDesign(j.dump(), "mm.json").layout.actuation.rate, 35.0);
+}
+
+TEST(DesignReader, ATravelTooSmallToSweepIsRefusedWithThePlausibleRange) {
+  for (double travel : {1e-300, 2e-308, 3e-308, 0.001})
+    EXPECT_CONTAINS(errorOfEdit([travel](json& j) { j["analysis"]["travel"] = travel; }),
+                    fmt::format("analysis.travel: {:g} in of total travel is too small to sweep: the plausible range is 0.01 in "
+                                "up to the tyre's 9.75 in loaded radius", travel));
+  EXPECT_EQ(designOfEdit([](json& j) { j["analysis"]["travel"] = 0.01; }).analysis.travel, 0.01);
 }
 
 TEST(DesignReader, MissingFileIsAClearError) {

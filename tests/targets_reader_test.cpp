@@ -124,7 +124,7 @@ TEST(TargetsReader, NumbersThatOverflowInTheDesignsUnitAreRefused) {
                     j["targets"][0] = json::parse(R"({ "metric": "roll_center_height", "statistic": "static",
                                                         "value": -1e307, "tolerance": 0.1 })");
                   }, "fsae_baseline_iso_mm"),
-                  "targets[0].value: -1e+307 is too large to convert to the design's unit");
+                  "targets[0].value: -1e+307 in lies outside the plausible ±1000 in for roll_center_height.static");
   // Finite bounds whose width overflows, in the design's own unit.
   EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][0]["range"] = 1.7e308; }),
                   "variables[0].range: 1.7e+308 is too large: the bounds' width overflows");
@@ -134,6 +134,46 @@ TEST(TargetsReader, NumbersThatOverflowInTheDesignsUnitAreRefused) {
                     j["variables"][1]["max"] = 1.7e308;
                   }),
                   "variables[1]: [-1.7e+308, 1.7e+308] is too wide: its width overflows");
+}
+
+TEST(TargetsReader, ExtremeTargetsAreRefusedWithThePlausibleRange) {
+  // Each made every merit infinite: the search stopped after one evaluation, saying it had
+  // used its budget, and printed inf.
+  EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][0]["tolerance"] = 5e-324; }),
+                  "targets[0].tolerance: 4.94066e-324 deg/in lies outside the plausible 1e-06 to 1080 deg/in for a tolerance on camber.gain");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][0]["value"] = 1e308; }),
+                  "targets[0].value: 1e+308 deg/in lies outside the plausible ±1080 deg/in for camber.gain");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][1]["max"] = 1e308; }),
+                  "targets[1].max: 1e+308 deg lies outside the plausible ±1080 deg for toe.max_abs_change");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][1]["min"] = -1e308; }),
+                  "targets[1].min: -1e+308 deg lies outside the plausible ±1080 deg");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][0]["weight"] = 1e300; }),
+                  "targets[0].weight: 1e+300 lies outside the plausible weights, above 0 up to 1e+06");
+  EXPECT_CONTAINS(errorOf([](json& j) { j["targets"][1]["robust"] = json::parse(R"({ "tolerance": 1e308 })"); }),
+                  "targets[1].robust.tolerance: 1e+308 in lies outside the plausible 1e-06 to 9.75 in for a manufacturing tolerance");
+  EXPECT_CONTAINS(errorOf([](json& j) {
+                    j["constraints"] = json::parse(R"([{ "type": "min_distance", "points": ["upper_outer", "lower_outer"], "value": 1e308 }])");
+                  }),
+                  "constraints[0].value: 1e+308 in lies outside the plausible 1e-06 to 1000 in for a distance between hard points");
+  // The ranges follow the statistic's unit in the file's own units: per mm of travel, N/mm.
+  EXPECT_CONTAINS(errorOf([](json& j) {
+                    j["units"] = "mm";
+                    j["variables"][0]["range"] = 25.4;
+                    j["variables"][1] = json::parse(R"({ "point": "tie_rod_inner", "axis": "x", "range": 25.4 })");
+                    j["targets"][0]["value"] = -50;
+                  }),
+                  "targets[0].value: -50 deg/mm lies outside the plausible ±42.5197 deg/mm for camber.gain");
+  EXPECT_CONTAINS(errorOf([](json& j) {
+                    j["targets"][0] = json::parse(R"({ "metric": "wheel_rate", "statistic": "static", "value": 200, "tolerance": 2e5 })");
+                  }, "fsae_pushrod"),
+                  "targets[0].tolerance: 200000 lbf/in lies outside the plausible 1e-06 to 100000 lbf/in");
+  // Inside the ranges, read as before.
+  json j = goodTargets();
+  j["targets"][0]["value"] = -1080.0;
+  j["targets"][0]["tolerance"] = 1e-6;
+  const Problem p = io::parseProblem(test::example("fsae_baseline"), j.dump(), "t.json");
+  EXPECT_EQ(*p.targets[0].value, -1080.0);
+  EXPECT_EQ(p.targets[0].tolerance, 1e-6);
 }
 
 TEST(TargetsReader, LinkedPointsMoveTogether) {

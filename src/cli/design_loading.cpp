@@ -18,13 +18,17 @@ Design loadDesign(const std::string& path, bool strict, const std::vector<Design
   Design d = io::readDesign(path);
   for (const DesignOverride& o : overrides) o.apply(d);
   for (const Finding& f : checkPlausibility(d)) {
-    if (f.error) continue;  // the reader already refused those
     std::string file = path, field = f.field;
+    bool overridden = false;
     for (const DesignOverride& o : overrides)
       if (o.field == f.field) {
         file = o.option;
         field.clear();
+        overridden = true;
       }
+    // The reader refused the file's own errors; an option's value is checked here.
+    if (f.error && overridden) throw io::InputError(file, field, f.message);
+    if (f.error) continue;
     if (strict) throw io::InputError(file, field, f.message + " (a warning, an error with --strict)");
     fmt::print(stderr, "warning: {}\n", io::InputError(file, field, f.message).what());
   }

@@ -1,4 +1,6 @@
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <string>
 
 #include "cli/commands.hpp"
@@ -7,15 +9,14 @@ namespace slasim::cli {
 
 namespace {
 
-// Parses the whole string as a number; NaN when it is not one.
+// Parses the whole string as a number; NaN when it is not one. strtod, not stod: stod refuses
+// a number below the smallest normal double (2e-308) as out of range, which would call a tiny
+// positive number not positive; whether it is plausible is for the option's own check to say.
 double parseNumber(const std::string& s) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(s, &used);
-    return used == s.size() ? v : NAN;
-  } catch (...) {
-    return NAN;
-  }
+  if (s.empty() || std::isspace(static_cast<unsigned char>(s.front()))) return NAN;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() ? v : NAN;
 }
 
 }  // namespace

@@ -72,7 +72,13 @@ std::vector<Finding> checkPlausibility(const Design& d) {
       warn(field(l.b), fmt::format("makes {} {:g} {} long, outside the {:g}-{:g} {} of car suspensions", l.what, length, unit, 2.0 * inch,
                                    40.0 * inch, unit));
   }
-  if (d.analysis.travel > radius)
+  // A sweep needs a travel it can divide into steps: far below any real one is a typo (and
+  // near the smallest double, the steps' positions would underflow).
+  const double least_travel = 0.01 * inch;
+  if (!(d.analysis.travel >= least_travel))
+    error("analysis.travel", fmt::format("{:g} {} of total travel is too small to sweep: the plausible range is {:g} {} up to the "
+                                         "tyre's {:g} {} loaded radius", d.analysis.travel, unit, least_travel, unit, radius, unit));
+  else if (d.analysis.travel > radius)
     warn("analysis.travel", fmt::format("{:g} {} of total travel is more than the tyre's {:g} {} radius: travel is the whole range, "
                                         "rebound to jounce (not each way)", d.analysis.travel, unit, radius, unit));
   if (d.analysis.roll > 10.0)

@@ -30,6 +30,30 @@ class PointReader {
   Side side_;
 };
 
+// Ranges of the spring linkage's and the steering's values, in the inch system (lbf, in, deg),
+// converted to the design's unit: far beyond any car, yet far from where a number derived from
+// them (a wheel rate, a steering-wheel angle) would overflow or vanish.
+struct Plausible {
+  double lo, hi;
+  Quantity quantity;
+  bool force = false;    // the quantity times a length: lbf (N), from lbf/in (N/mm)
+  const char* per = "";  // what the unit is per, when not the quantity's own
+};
+constexpr Plausible kSpringRate{1.0, 1e5, Quantity::Stiffness};    // lbf/in
+constexpr Plausible kPreload{-1e5, 1e5, Quantity::Stiffness, true};  // lbf
+constexpr Plausible kBarRate{1.0, 1e7, Quantity::RollStiffness};   // lbf·in/deg
+constexpr Plausible kCFactor{0.1, 20.0, Quantity::Length, false, " per pinion revolution"};  // in
+
+// The number at `f`, refused in one line naming the range unless it lies within `range`.
+double plausibleNumber(const Field& f, const Plausible& range, Units units) {
+  const double v = range.lo > 0.0 ? f.positiveNumber() : f.number();
+  const double scale = unitScale(range.quantity, Units::Inch, units) * (range.force ? unitScale(Quantity::Length, Units::Inch, units) : 1.0);
+  const std::string unit = range.force ? (units == Units::Inch ? "lbf" : "N") : unitName(range.quantity, units) + range.per;
+  const double lo = range.lo * scale, hi = range.hi * scale;
+  if (!(v >= lo && v <= hi)) f.fail(fmt::format("{:g} lies outside the plausible {:g} to {:g} {}", v, lo, hi, unit));
+  return v;
+}
+
 int positiveSteps(const Field& f, int largest) {
   const int n = f.integer();
   if (n < 1 || n > largest) f.fail(fmt::format("must be a whole number from 1 to {}, not {}", largest, n));
@@ -119,10 +143,10 @@ void readActuation(const Field& a, const PointReader& read, Design& d) {
     readPoint(spring["outer"], read, d, P::SpringOuter);
   }
   readPoint(spring["chassis"], read, d, P::SpringChassis);
-  if (auto r = spring.optional("rate")) al.rate = r->positiveNumber();
+  if (auto r = spring.optional("rate")) al.rate = plausibleNumber(*r, kSpringRate, d.units);
   if (auto p = spring.optional("preload")) {
     if (!al.rate) p->fail("a preload needs a rate");
-    al.preload = p->number();
+    al.preload = plausibleNumber(*p, kPreload, d.units);
   }
   if (auto bar = a.optional("anti_roll_bar")) {
     if (al.kind != ActuationKind::Rocker) bar->fail("an anti-roll bar needs a rocker to drive its drop link");
@@ -131,7 +155,7 @@ void readActuation(const Field& a, const PointReader& read, Design& d) {
     readPoint((*bar)["rocker"], read, d, P::BarRocker);
     readPoint((*bar)["arm_end"], read, d, P::BarArmEnd);
     readAxis((*bar)["axis"], read, d, P::BarAxisA, P::BarAxisB);
-    if (auto r = bar->optional("rate")) al.bar_rate = r->positiveNumber();
+    if (auto r = bar->optional("rate")) al.bar_rate = plausibleNumber(*r, kBarRate, d.units);
   }
 }
 
@@ -215,7 +239,7 @@ Design designFrom(const Field& root, const std::string& path) {
     SteeringSettings st;
     st.rack_travel = (*s)["rack_travel"].positiveNumber();
     if (auto n = s->optional("steps")) st.steps = positiveSteps(*n, kMaxSweepSteps);
-    if (auto c = s->optional("c_factor")) st.c_factor = c->positiveNumber();
+    if (auto c = s->optional("c_factor")) st.c_factor = plausibleNumber(*c, kCFactor, d.units);
     d.steering = st;
   }
   // Impossible layouts are errors here; suspicious values are warnings for the caller to show.

@@ -31,6 +31,37 @@ Convention conventionOf(const Field& root, const Design& design) {
   return c;
 }
 
+// The largest magnitude a target's statistic plausibly has, in the inch system (deg, in, %,
+// lbf/in, ...), and for a gain or slope that much per inch of travel or rack or per degree of
+// roll: far beyond any suspension (a steering wheel three turns from the centre, an instant
+// centre 1000 in away), yet far from where a merit, the squared miss over the tolerance, would
+// overflow. The smallest tolerance is kFinestTolerance of the same unit.
+double plausibleMagnitude(Quantity q) {
+  switch (q) {
+    case Quantity::Angle: return 1080.0;
+    case Quantity::Length: return 1000.0;
+    case Quantity::Percent: return 1000.0;
+    case Quantity::Ratio:
+    case Quantity::AngleRatio: return 100.0;
+    case Quantity::Stiffness: return 1e5;
+    case Quantity::RollStiffness: return 1e7;
+  }
+  return 0.0;
+}
+constexpr double kFinestTolerance = 1e-6;
+constexpr double kLargestWeight = 1e6;
+constexpr double kLargestDistance = 1000.0;  // in: a packaging distance, as a length target
+
+// A number of the targets file within `largest` of zero (`positive`: within [finest, largest]),
+// both in the file's unit; refused naming the plausible range.
+double plausible(const Field& f, double largest, double finest, bool positive, const std::string& unit, const std::string& what) {
+  const double v = positive ? f.positiveNumber() : f.number();
+  if (positive ? !(v >= finest && v <= largest) : !(std::abs(v) <= largest))
+    f.fail(positive ? fmt::format("{:g} {} lies outside the plausible {:g} to {:g} {} for {}", v, unit, finest, largest, unit, what)
+                    : fmt::format("{:g} {} lies outside the plausible ±{:g} {} for {}", v, unit, largest, unit, what));
+  return v;
+}
+
 // The name of a slasim axis in the design file's frame.
 std::string axisName(Frame frame, int slasim_axis) {
   for (int a = 0; a < 3; ++a)
@@ -150,20 +181,31 @@ Target targetFrom(const Field& f, const Design& design, const Convention& conv) 
   const Field statistic = f["statistic"];
   t.statistic = *statisticFromName(statistic.word({"static", "gain", "slope", "max_abs_change", "min", "max"}));
 
-  // Values in the targets file's unit, converted to the design's.
+  // Values in the targets file's unit, converted to the design's; each within the plausible
+  // range of its statistic, in the file's unit.
   const double scale = statisticScale(t.metric, t.statistic, t.motion, conv.units, design.units);
+  const double inch_system = statisticScale(t.metric, t.statistic, t.motion, Units::Inch, conv.units);
+  const double largest = plausibleMagnitude(info(t.metric).quantity) * inch_system, finest = kFinestTolerance * inch_system;
+  const std::string statistic_unit = statisticUnit(t.metric, t.statistic, t.motion, conv.units);
+  auto bound = [&](const Field& b) { return plausible(b, largest, finest, false, statistic_unit, t.ref().label()) * scale; };
+  auto tolerance = [&](const Field& b) {
+    return plausible(b, largest, finest, true, statistic_unit, "a tolerance on " + t.ref().label()) * scale;
+  };
   if (auto v = f.optional("value")) {
     if (f.has("min") || f.has("max")) f.fail("give either value (with tolerance) or min and/or max, not both");
-    t.value = v->numberIn(scale);
-    t.tolerance = f["tolerance"].positiveNumberIn(scale);
+    t.value = bound(*v);
+    t.tolerance = tolerance(f["tolerance"]);
   } else {
-    if (auto mn = f.optional("min")) t.min = mn->numberIn(scale);
-    if (auto mx = f.optional("max")) t.max = mx->numberIn(scale);
+    if (auto mn = f.optional("min")) t.min = bound(*mn);
+    if (auto mx = f.optional("max")) t.max = bound(*mx);
     if (!t.min && !t.max) f.fail("needs value and tolerance, or min and/or max");
     if (t.min && t.max && *t.min > *t.max) f.fail(fmt::format("min {:g} is greater than max {:g}", *t.min, *t.max));
-    if (auto tol = f.optional("tolerance")) t.tolerance = tol->positiveNumberIn(scale);
+    if (auto tol = f.optional("tolerance")) t.tolerance = tolerance(*tol);
   }
-  if (auto w = f.optional("weight")) t.weight = w->positiveNumber();
+  if (auto w = f.optional("weight")) {
+    t.weight = w->positiveNumber();
+    if (t.weight > kLargestWeight) w->fail(fmt::format("{:g} lies outside the plausible weights, above 0 up to {:g}", t.weight, kLargestWeight));
+  }
   const std::vector<double> values = motionValues(t.motion, design);
   const std::string variable(info(t.motion).variable);
   const std::string unit = unitName(info(t.motion).quantity, design.units);
@@ -184,7 +226,13 @@ Target targetFrom(const Field& f, const Design& design, const Convention& conv) 
   if (auto r = f.optional("robust")) {
     r->allowOnly({"tolerance", "distribution", "quantile"});
     RobustSpec spec;
-    spec.tolerance = (*r)["tolerance"].positiveNumberIn(conv.length);
+    // A manufacturing tolerance: a small fraction of the corner, at most the wheel's own radius
+    // (as `slasim tolerance --tolerance`).
+    const double radius = makeCorner(design.hardpoints, design.layout).tyre_radius / conv.length;
+    const std::string length_unit(name(conv.units));
+    spec.tolerance = plausible((*r)["tolerance"], radius, kFinestTolerance * unitScale(Quantity::Length, Units::Inch, conv.units), true,
+                               length_unit, "a manufacturing tolerance (up to the tyre's loaded radius)") *
+                     conv.length;
     if (auto d = r->optional("distribution")) spec.distribution = d->word({"uniform", "normal"}) == "normal" ? Distribution::Normal : Distribution::Uniform;
     if (auto q = r->optional("quantile")) {
       spec.quantile = q->number();
@@ -260,7 +308,10 @@ Constraint constraintFrom(const Field& f, const Design& design, const Convention
     f.allowOnly({"type", "points", "value"});
     c.type = type == "min_distance" ? ConstraintType::MinDistance : ConstraintType::MaxDistance;
     points(2, 2);
-    c.value = f["value"].positiveNumberIn(conv.length);
+    const double in_file = unitScale(Quantity::Length, Units::Inch, conv.units);
+    c.value = plausible(f["value"], kLargestDistance * in_file, kFinestTolerance * in_file, true, std::string(name(conv.units)),
+                        "a distance between hard points") *
+              conv.length;
   } else if (type == "on_plane") {
     f.allowOnly({"type", "points", "origin", "normal"});
     c.type = ConstraintType::OnPlane;
