@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "slasim/analysis.hpp"
+#include "slasim/plausibility.hpp"
 #include "test_support.hpp"
 
 namespace slasim {
@@ -142,6 +143,52 @@ TEST(AnalyticCases, KinematicRollCentreIsTheGeometricOneForAPlanarLinkageWithout
   // With bump steer (the seed's baseline) they part.
   const Analysis b = analyze(test::example("fsae_baseline"));
   EXPECT_GT(std::abs(b.ride()[Metric::KinematicRollCenterHeight] - b.ride()[Metric::RollCenterHeight]), 0.1);
+}
+
+}  // namespace
+}  // namespace slasim
+
+namespace slasim {
+namespace {
+
+TEST(AnalyticCases, AWheelCentreInboardOfTheSteeringAxisHasANegativeSpindleLength) {
+  // The parallelogram's vertical kingpin at x = 20 with the wheel 0.5 in inboard of it (a hub
+  // motor, a wide kingpin): a warning, not an error, and the knuckle translates without turning,
+  // so spindle length and scrub radius are -0.5 at every position.
+  Design d = test::parallelogram();
+  d.hardpoints[P::WheelCenter] = {19.5, 8, 0};
+  d.hardpoints[P::ContactPatch] = {19.5, 0, 0};
+  ASSERT_FALSE(checkGeometry(d.hardpoints, d.layout));
+  const std::vector<Finding> findings = checkPlausibility(d);
+  ASSERT_EQ(findings.size(), 1u);
+  EXPECT_FALSE(findings[0].error);
+  EXPECT_EQ(findings[0].field, "hardpoints.wheel_center");
+  const Analysis a = analyze(d);
+  ASSERT_TRUE(a.heave.complete() && a.roll && a.roll->complete());
+  for (const SweepPosition& p : a.heave.sweep.positions) {
+    EXPECT_NEAR(p.metrics[Metric::SpindleLength], -0.5, 1e-9) << p.at;
+    EXPECT_NEAR(p.metrics[Metric::ScrubRadius], -0.5, 1e-9) << p.at;
+    EXPECT_NEAR(p.metrics[Metric::KingpinInclination], 0.0, 1e-9);
+    EXPECT_NEAR(p.metrics[Metric::MechanicalTrail], 0.0, 1e-9);
+    EXPECT_NEAR(p.metrics[Metric::Camber], 0.0, 1e-9);
+  }
+  // The same corner with the wheel outboard: the opposite sign, the same size.
+  d.hardpoints[P::WheelCenter].x = d.hardpoints[P::ContactPatch].x = 20.5;
+  EXPECT_TRUE(checkPlausibility(d).empty());
+  EXPECT_NEAR(analyze(d).ride()[Metric::SpindleLength], 0.5, 1e-12);
+
+  // Steered about the vertical kingpin, the wheel centre circles it at radius 0.5: still inboard,
+  // by 0.5 cos(steer).
+  Design s = test::steeringCorner(3.0, 0.0, -1.0, 15.0);
+  s.hardpoints[P::WheelCenter] = {19.5, 8, 0};
+  s.hardpoints[P::ContactPatch] = {19.5, 0, 0};
+  const Analysis sa = analyze(s);
+  ASSERT_TRUE(sa.steer && sa.steer->complete());
+  for (const SweepPosition& p : sa.steer->sweep.positions) {
+    const double steer = p.metrics[Metric::SteerLeft] * M_PI / 180.0;
+    EXPECT_NEAR(p.metrics[Metric::SpindleLength], -0.5 * std::cos(steer), 1e-9) << p.at;
+    EXPECT_NEAR(p.metrics[Metric::ScrubRadius], -0.5 * std::cos(steer), 1e-9) << p.at;
+  }
 }
 
 }  // namespace

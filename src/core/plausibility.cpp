@@ -42,12 +42,15 @@ std::vector<Finding> checkPlausibility(const Design& d) {
   if (h[P::TieRodOuter].x <= h[P::TieRodInner].x)
     error(field(P::TieRodOuter), fmt::format("lies {:g} {} inboard of tie_rod_inner: the tie rod's points look swapped",
                                              h[P::TieRodInner].x - h[P::TieRodOuter].x, unit));
-  // The wheel centre outboard of the steering axis (at its height).
+  // The wheel centre outboard of the steering axis (at its height). Inboard is unusual, not
+  // impossible (a hub motor or a wide kingpin can put it there): the metrics hold either way,
+  // the spindle length is then negative.
   const V axis = upper - lower;
   const double axis_x = lower.x + axis.x * ((h[P::WheelCenter].y - lower.y) / axis.y);
   if (axis.y > 0.0 && h[P::WheelCenter].x < axis_x)
-    error(field(P::WheelCenter), fmt::format("lies {:g} {} inboard of the steering axis: the wheel would sit inside its own upright",
-                                             axis_x - h[P::WheelCenter].x, unit));
+    warn(field(P::WheelCenter), fmt::format("lies {:g} {} inboard of the steering axis (a negative spindle length): unusual, "
+                                            "as with a hub motor or a wide kingpin; are the wheel centre and the ball joints right?",
+                                            axis_x - h[P::WheelCenter].x, unit));
   const Corner<double> corner = makeCorner(h, CornerLayout{d.layout.wheel, {}});
   if (corner.ride_contact.x <= 0.0)
     error(field(P::ContactPatch), fmt::format("lies at or across the vehicle's centreline (lateral {:g} {}): the wheel's lowest "
