@@ -1,7 +1,9 @@
 #include "io/output_file.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -16,6 +18,42 @@ namespace slasim::io {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The temporaries that exist right now, for a signal handler to remove: fixed slots of
+// async-signal-safe state (no allocation, no locks), claimed and released with atomics. A
+// command writes a handful of outputs at a time; a temporary that finds no free slot is still
+// removed on every other way out, only not on a signal.
+struct TemporarySlot {
+  std::atomic<int> state{0};  // kFree, kClaimed (its path being filled in), kLive
+  char path[4096];            // PATH_MAX
+};
+constexpr int kFree = 0, kClaimed = 1, kLive = 2;
+TemporarySlot g_temporaries[64];
+
+// Records `path`; returns its slot, or -1 when none is free (or the path does not fit).
+int registerTemporary(const std::string& path) {
+  if (path.size() >= sizeof(TemporarySlot::path)) return -1;
+  for (int i = 0; i < static_cast<int>(std::size(g_temporaries)); ++i) {
+    int expected = kFree;
+    if (!g_temporaries[i].state.compare_exchange_strong(expected, kClaimed)) continue;
+    std::memcpy(g_temporaries[i].path, path.c_str(), path.size() + 1);
+    g_temporaries[i].state.store(kLive);
+    return i;
+  }
+  return -1;
+}
+
+void unregisterTemporary(int slot) {
+  if (slot >= 0) g_temporaries[slot].state.store(kFree);
+}
+
+extern "C" void removeTemporariesAndReraise(int sig) {
+  removeTemporariesNow();
+  // Then end as the default action would, so that the parent sees the signal. (It is blocked
+  // while this handler runs, and delivered as it returns.)
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
 
 [[noreturn]] void fail(const std::string& path, const std::string& why) { throw OutputError(path + ": " + why); }
 
@@ -50,6 +88,7 @@ struct Planned {
   fs::path key;     // canonical path, to recognise two outputs naming one file
   mode_t mode = 0644;  // kReplace: new files get 0644; a replaced file keeps its permission bits
   std::string temp;    // kReplace: the temporary, once created (removed unless renamed)
+  int slot = -1;       // kReplace: the temporary's entry for the signal handler
   int fd = -1;         // kDirect: the open descriptor
 };
 
@@ -127,8 +166,18 @@ void writeTemporary(Planned& p) {
   std::string base = p.target.filename().string();
   if (base.size() > 200) base.resize(200);  // ".NAME.XXXXXX" must fit in NAME_MAX (255)
   std::string temp = (p.target.parent_path() / ("." + base + ".XXXXXX")).string();
+  // The handled signals wait while the temporary has a name on disk but no slot yet, so that
+  // one never leaves it behind.
+  sigset_t handled, before;
+  sigemptyset(&handled);
+  sigaddset(&handled, SIGINT);
+  sigaddset(&handled, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &handled, &before);
   const int fd = ::mkstemp(temp.data());
-  if (fd < 0) failErrno(*p.path, errno);
+  const int e_open = errno;
+  if (fd >= 0) p.slot = registerTemporary(temp);
+  pthread_sigmask(SIG_SETMASK, &before, nullptr);
+  if (fd < 0) failErrno(*p.path, e_open);
   p.temp = temp;  // from here on, discard() removes it
   int e = writeAll(fd, *p.content);
   if (e == 0 && ::fchmod(fd, p.mode) != 0) e = errno;  // mkstemp creates 0600
@@ -153,12 +202,31 @@ void discard(std::vector<Planned>& plans) {
   for (Planned& p : plans) {
     if (!p.temp.empty()) ::unlink(p.temp.c_str());
     p.temp.clear();
+    unregisterTemporary(p.slot);
+    p.slot = -1;
     if (p.fd >= 0) ::close(p.fd);
     p.fd = -1;
   }
 }
 
 }  // namespace
+
+void removeTemporariesNow() {
+  for (TemporarySlot& slot : g_temporaries)
+    if (slot.state.load() == kLive) ::unlink(slot.path);
+}
+
+void removeTemporariesOnSignal() {
+  struct sigaction action {};
+  action.sa_handler = removeTemporariesAndReraise;
+  sigemptyset(&action.sa_mask);
+  for (int sig : {SIGINT, SIGTERM}) {
+    // A signal ignored from the start stays ignored (a background job's SIGINT, nohup).
+    struct sigaction before {};
+    if (::sigaction(sig, nullptr, &before) == 0 && before.sa_handler == SIG_IGN) continue;
+    ::sigaction(sig, &action, nullptr);
+  }
+}
 
 void refuseToOverwriteInputs(const std::string& path, const std::vector<std::string>& inputs) {
   if (path == "-") return;
@@ -210,7 +278,17 @@ std::vector<Planned> planAll(const Outputs& outputs, const std::vector<std::stri
 void checkOutputs(const std::vector<std::string>& paths, const std::vector<std::string>& inputs) {
   Outputs outputs;
   for (const std::string& p : paths) outputs.emplace_back(p, "");
-  planAll(outputs, inputs);
+  std::vector<Planned> plans = planAll(outputs, inputs);
+  // A directory that exists may still refuse a new file (a read-only mount, /proc): each file
+  // to be replaced gets the temporary writeOutputs would make, empty, removed at once.
+  try {
+    for (Planned& p : plans)
+      if (p.kind == Kind::kReplace) writeTemporary(p);
+  } catch (...) {
+    discard(plans);
+    throw;
+  }
+  discard(plans);
 }
 
 void writeOutputs(const Outputs& outputs, const std::vector<std::string>& inputs) {
@@ -237,6 +315,8 @@ void writeOutputs(const Outputs& outputs, const std::vector<std::string>& inputs
       failErrno(*p.path, e);
     }
     p.temp.clear();
+    unregisterTemporary(p.slot);
+    p.slot = -1;
   }
   for (Planned& p : plans) {
     if (p.kind != Kind::kDirect) continue;

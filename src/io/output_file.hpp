@@ -39,6 +39,8 @@ using Outputs = std::vector<std::pair<std::string, std::string>>;
 void writeOutputs(const Outputs& outputs, const std::vector<std::string>& inputs);
 
 // The checks of writeOutputs alone, before a long computation: throws OutputError as it would.
+// Beyond the path checks, a file to be replaced has an empty temporary made and removed beside
+// it, so that a directory that refuses new files is found before the work, not after.
 void checkOutputs(const std::vector<std::string>& paths, const std::vector<std::string>& inputs);
 
 // True when one of `outputs` is "-", so that a command sends its console summary to stderr.
@@ -48,5 +50,16 @@ bool writesToStdout(const Outputs& outputs);
 // replaced atomically via a temporary file beside it, so a reader never sees a half-written
 // file. Throws OutputError naming the path on failure.
 void writeFileAtomically(const std::string& path, const std::string& content);
+
+// Removes every temporary file that an output is being written through at this moment (the
+// ".NAME.XXXXXX" beside it). Async-signal-safe: for a SIGINT or SIGTERM handler, before the
+// process ends.
+void removeTemporariesNow();
+
+// Installs SIGINT and SIGTERM handlers that call removeTemporariesNow and then end the process
+// by the signal, as its default action would. The command line installs them before any
+// command runs; a handler installed later (`slasim serve` has its own) replaces them, and
+// should call removeTemporariesNow itself if it ends the process while outputs are written.
+void removeTemporariesOnSignal();
 
 }  // namespace slasim::io
