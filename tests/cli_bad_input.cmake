@@ -118,6 +118,26 @@ if(NOT rc EQUAL 0 OR NOT err MATCHES "^warning: --travel: 12 in of total travel"
   message(SEND_ERROR "--travel 12: rc=${rc}, stderr='${err}', expected a warning naming --travel")
 endif()
 
+# Values far outside any car's are refused as the file is read, naming the plausible range: a
+# 309-digit wheel rate, a steering ratio from a vanishing c_factor, a travel near the smallest
+# double (below 2.2e-308 it once read as "not a positive number", just above it passed).
+string(REPLACE "\"rate\": 200.0" "\"rate\": 1e308" rate_huge "${pushrod}")
+expect_failure(rate_huge "${rate_huge}" "rate_huge.json: actuation.spring.rate: 1e+308 lies outside the plausible 1 to 100000 lbf/in")
+string(REPLACE "\"c_factor\": 3.5" "\"c_factor\": 1e-308" c_tiny "${baseline}")
+expect_failure(c_tiny "${c_tiny}" "c_tiny.json: steering.c_factor: 1e-308 lies outside the plausible 0.1 to 20 in per pinion revolution")
+string(REPLACE "\"travel\": 4.0" "\"travel\": 1e-300" travel_tiny "${baseline}")
+expect_failure(travel_tiny "${travel_tiny}"
+               "travel_tiny.json: analysis.travel: 1e-300 in of total travel is too small to sweep: the plausible range is 0.01 in up to the tyre's 9.75 in loaded radius")
+expect_failure(travel_2e308 "${baseline}" "--travel: 2e-308 in of total travel is too small to sweep: the plausible range is 0.01 in" --travel 2e-308)
+expect_failure(travel_3e308 "${baseline}" "--travel: 3e-308 in of total travel is too small to sweep: the plausible range is 0.01 in" --travel 3e-308)
+# Enough digits to show why a rack position is beyond the rack.
+expect_failure(rack_digits "${baseline}" "--rack: 1.0000001 lies beyond the rack travel ±1 in" --rack 1.0000001)
+# A wheel centre a little inboard of the steering axis (a hub motor, a wide kingpin): unusual,
+# not impossible, so a warning.
+string(REPLACE "\"wheel_center\":      [25.00" "\"wheel_center\":      [23.50" inboard "${baseline}")
+string(REPLACE "\"contact_patch\":     [25.00" "\"contact_patch\":     [23.50" inboard "${inboard}")
+expect_warning(inboard "${inboard}" "hardpoints.wheel_center: lies 0.246904 in inboard of the steering axis (a negative spindle length)")
+
 # A missing design file.
 execute_process(COMMAND "${SLASIM}" analyze "${WORK_DIR}/none.json" RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(rc EQUAL 0 OR NOT err MATCHES "none.json: cannot open the file")

@@ -136,6 +136,80 @@ run analyze "$EXAMPLE" --json "$dir/b.json" --csv "$dir/b.csv"
 [ "$rc" = 0 ] && [ -s "$dir/b.json" ] && [ -s "$dir/b.csv" ] || fail "--json b.json --csv b.csv: exit $rc: $(cat "$dir/err")"
 [ "$(stat -c %a "$dir/b.json" 2>/dev/null)" = 644 ] || fail "--json b.json: new file not 0644"
 
+# --- the console summary on a device that refuses it: exit 2, not 0 with nothing written ---
+TARGETS="$SOURCE/targets/fsae_improved.json"
+if [ "$can_mknod" = yes ] && [ -c "$dir/full" ]; then
+  for command in "analyze $EXAMPLE" "sensitivity $EXAMPLE" "compare $EXAMPLE $EXAMPLE" \
+                 "scan $EXAMPLE --point lower_outer --axis y --from 4 --to 6" "tolerance $EXAMPLE --tolerance 0.01 --samples 50"; do
+    # shellcheck disable=SC2086  # the words of the command
+    timeout 60 "$SLASIM" $command >"$dir/full" 2>"$dir/err"
+    rc=$?
+    [ "$rc" = 2 ] && grep -q 'cannot write the console output: No space left' "$dir/err" || fail "$command > full: exit $rc: $(cat "$dir/err")"
+  done
+  timeout 20 "$SLASIM" analyze "$EXAMPLE" --json - >"$dir/out" 2>"$dir/full"
+  rc=$?
+  [ "$rc" = 2 ] || fail "analyze --json - 2> full (the summary on stderr): exit $rc"
+fi
+
+# --- an empty output path is refused, not taken for "not given" ----------------------------
+for command in "analyze $EXAMPLE --json" "analyze $EXAMPLE --csv" "analyze $EXAMPLE --steer-csv" "analyze $EXAMPLE --roll-csv" \
+               "analyze $EXAMPLE --report" "sensitivity $EXAMPLE --json" "sensitivity $EXAMPLE --csv" "sensitivity $EXAMPLE --report" \
+               "tolerance $EXAMPLE --tolerance 0.01 --json" "tolerance $EXAMPLE --tolerance 0.01 --report" \
+               "scan $EXAMPLE --point lower_outer --axis y --from 4 --to 6 --csv" \
+               "scan $EXAMPLE --point lower_outer --axis y --from 4 --to 6 --json" \
+               "scan $EXAMPLE --point lower_outer --axis y --from 4 --to 6 --report" "compare $EXAMPLE $EXAMPLE --json" \
+               "compare $EXAMPLE $EXAMPLE --csv" "compare $EXAMPLE $EXAMPLE --report" "optimize $EXAMPLE $TARGETS --out" \
+               "optimize $EXAMPLE $TARGETS --out $dir/o.json --json" "optimize $EXAMPLE $TARGETS --out $dir/o.json --report" \
+               "optimize $EXAMPLE $TARGETS --pareto 0,1 --csv"; do
+  # shellcheck disable=SC2086
+  run $command ""
+  [ "$rc" = 2 ] && [ "$(wc -l <"$dir/err")" = 1 ] && grep -q -- '-[a-z-]*: is empty: give a file' "$dir/err" \
+    || fail "$command \"\": exit $rc: $(cat "$dir/err")"
+done
+[ -e "$dir/o.json" ] && fail "optimize --out o.json with an empty --json: o.json was written"
+
+# --- outputs are checked before the work: a directory that refuses new files (here /proc) ---
+# A search of 10^7 samples or evaluations would outlast the time limit; the error comes first.
+run tolerance "$EXAMPLE" --tolerance 0.01 --samples 10000000 --json /proc/slasim-test.json
+[ "$rc" = 2 ] && grep -q '/proc/slasim-test.json: cannot write' "$dir/err" && ! grep -q 'samples' "$dir/err" \
+  || fail "tolerance --json /proc/...: exit $rc: $(cat "$dir/err")"
+run optimize "$EXAMPLE" "$TARGETS" --max-evals 10000000 --out /proc/slasim-test.json
+[ "$rc" = 2 ] && grep -q '/proc/slasim-test.json: cannot write' "$dir/err" || fail "optimize --out /proc/...: exit $rc: $(cat "$dir/err")"
+for command in "analyze $EXAMPLE --report" "sensitivity $EXAMPLE --csv" "compare $EXAMPLE $EXAMPLE --json" \
+               "scan $EXAMPLE --point lower_outer --axis y --from 4 --to 6 --json"; do
+  # shellcheck disable=SC2086
+  run $command /proc/slasim-test.out
+  [ "$rc" = 2 ] && grep -q '/proc/slasim-test.out: cannot write' "$dir/err" || fail "$command /proc/...: exit $rc: $(cat "$dir/err")"
+done
+check_no_temporaries "outputs checked before the work"
+
+# --- a signal while the outputs are written: no temporary left beside them -----------------
+# The FIFO holds the write between the temporary of a.json and its rename: opening it waits for
+# a reader that never comes. Job control (set -m) so that the background job takes SIGINT.
+mkfifo "$dir/stuck"
+for sig in TERM INT; do
+  (
+    set -m
+    "$SLASIM" analyze "$EXAMPLE" --json "$dir/a.json" --csv "$dir/stuck" >/dev/null 2>&1 &
+    pid=$!
+    for _ in $(seq 100); do
+      [ -n "$(find "$dir" -maxdepth 1 -name '.a.json.??????')" ] && break
+      sleep 0.1
+    done
+    [ -n "$(find "$dir" -maxdepth 1 -name '.a.json.??????')" ] || echo "no temporary appeared" >"$dir/signal.err"
+    kill -"$sig" "$pid"
+    wait "$pid"
+    echo "$?" >"$dir/signal.rc"
+  ) 2>/dev/null  # the shell's job notice
+  [ -e "$dir/signal.err" ] && fail "SIG$sig: $(cat "$dir/signal.err")"
+  rm -f "$dir/signal.err"
+  expected=$((128 + $(kill -l "$sig")))
+  [ "$(cat "$dir/signal.rc")" = "$expected" ] || fail "SIG$sig while writing: exit $(cat "$dir/signal.rc"), expected $expected (death by the signal)"
+  [ -e "$dir/a.json" ] && fail "SIG$sig while writing: a.json was written"
+  check_no_temporaries "SIG$sig while writing"
+done
+rm -f "$dir/stuck"
+
 # --- inputs that never end, or are too large ----------------------------------------------
 # Exit 2 (not 124 from timeout) with one line on stderr naming the limit.
 check_too_large() {

@@ -40,7 +40,7 @@ execute_process(COMMAND "${SLASIM}" scan "${design}" --point lower_outer --axis 
 file(STRINGS "${WORK_DIR}/scan.csv" rows)
 list(LENGTH rows nrows)
 list(GET rows 0 header)
-if(NOT rc EQUAL 0 OR NOT err MATCHES "lower_outer.x stops working between 10.581 and 8.654" OR NOT nrows EQUAL 9
+if(NOT rc EQUAL 0 OR NOT err MATCHES "lower_outer.x stops working between 10.581 and 8.654 \\(at 8.654: the linkage cannot assemble" OR NOT nrows EQUAL 9
    OR NOT header MATCHES "^lower_outer.x \\[in\\],camber.static \\[deg\\]")
   message(SEND_ERROR "scan: rc=${rc} ${err} rows ${nrows} header ${header}")
 endif()
@@ -91,6 +91,13 @@ if(NOT rc EQUAL 0 OR NOT ok STREQUAL "OFF" OR NOT reason MATCHES "cannot assembl
   message(SEND_ERROR "scan --json of a row that cannot assemble: ok ${ok}, reason ${reason}, camber.gain ${gain}")
 endif()
 
+# Where the design works again, the note gives the reason of the value before, which fails.
+execute_process(COMMAND "${SLASIM}" scan "${design}" --point lower_outer --axis y --from 0 --to 30 --steps 6
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err MATCHES "note: lower_outer.y works again between 15 and 20 \\(at 15: the linkage cannot assemble over the travel\\)")
+  message(SEND_ERROR "scan, works again: rc=${rc} ${err}")
+endif()
+
 # Bad input: non-zero exit, one line naming the option or field.
 function(expect_failure expected)
   execute_process(COMMAND "${SLASIM}" ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -110,6 +117,18 @@ expect_failure("--samples" tolerance "${design}" --tolerance 0.01 --samples 0)
 expect_failure("--point: unknown hard point \"lower_ball\"" scan "${design}" --point lower_ball --axis y --from 4 --to 6)
 expect_failure("--axis" scan "${design}" --point lower_outer --axis w --from 4 --to 6)
 expect_failure("lower_outer.x: no value in [4.7, 5] can be evaluated" scan "${design}" --point lower_outer --axis x --from 4.7 --to 5)
+# A point the design does not have: every row would be the design's own.
+expect_failure("--point: the design has no spindle point to move" scan "${design}" --point spindle --axis y --from 4 --to 6)
+expect_failure("--point: the design has no rod.inner point to move" scan "${design}" --point rod.inner --axis y --from 4 --to 6)
+file(READ "${design}" base)
+string(REPLACE "\"contact_patch\":     [25.00, 0.00, 0.00]," "\"spindle\": [22.00, 9.75, 0.00]," by_spindle "${base}")
+file(WRITE "${WORK_DIR}/by_spindle.json" "${by_spindle}")
+expect_failure("--point: the design derives its contact patch from the spin axis" scan "${WORK_DIR}/by_spindle.json" --point contact_patch
+               --axis x --from 24 --to 26)
+expect_failure("--from: must be a finite number, not 'nan'" scan "${design}" --point lower_outer --axis y --from nan --to 6)
+expect_failure("--to: must be a finite number, not 'inf'" scan "${design}" --point lower_outer --axis y --from 4 --to inf)
+expect_failure("--to: 1e+308 is too far from --from -1e+308: the range overflows" scan "${design}" --point lower_outer --axis y
+               --from -1e308 --to 1e308)
 file(WRITE "${WORK_DIR}/pp.json" "{ \"upper_outr\": 0.01 }")
 expect_failure("pp.json: upper_outr: unknown hard point" tolerance "${design}" --tolerance 0.01 --per-point "${WORK_DIR}/pp.json")
 

@@ -47,10 +47,12 @@ int runAnalyze(const AnalyzeArgs& o, const CLI::App& sub) {
     if (!design.steering) throw io::InputError("--rack", "", "the design has no steering block (steering.rack_travel)");
     const double half = 0.5 * design.steering->rack_travel;
     if (std::abs(o.rack) > half + 1e-12)
-      throw io::InputError("--rack", "", fmt::format("{:g} lies beyond the rack travel ±{:g} {}", o.rack, half, name(design.units)));
+      // Shortest round-trip digits: 1.0000001 must not read as 1 (beyond ±1).
+      throw io::InputError("--rack", "", fmt::format("{} lies beyond the rack travel ±{} {}", o.rack, half, name(design.units)));
   }
   if (!o.steer_csv.empty() && !design.steering)
     throw io::InputError("--steer-csv", "", "the design has no steering block (steering.rack_travel)");
+  io::checkOutputs(givenOutputs({&o.json, &o.csv, &o.steer_csv, &o.roll_csv, &o.report}), {o.design});
   const Analysis analysis = analyze(design, slasim::AnalyzeOptions{o.rack});
   requireComplete(o, sub, design, analysis);
 
@@ -79,11 +81,16 @@ Command addAnalyzeCommand(CLI::App& app) {
       "report every metric at every position (docs/metrics.md): static values, exact gains, the roll and\n"
       "steering coefficients, the sweep table and the cornering roll centre.");
   sub->add_option("DESIGN", o->design, "design file (JSON, docs/design-file.md; see examples/)")->required();
-  sub->add_option("--json", o->json, "write the full results (docs/output-files.md, full precision) to this file; - for standard output");
-  sub->add_option("--csv", o->csv, "write the heave sweep: one row per position, one column per metric (units in the header)");
-  sub->add_option("--steer-csv", o->steer_csv, "write the steer sweep (one row per rack position) as CSV");
-  sub->add_option("--roll-csv", o->roll_csv, "write the roll sweep (one row per roll angle) as CSV");
-  sub->add_option("--report", o->report, "write a self-contained HTML report (tables and every plot, inline SVG)");
+  sub->add_option("--json", o->json, "write the full results (docs/output-files.md, full precision) to this file; - for standard output")
+      ->check(kOutputPath);
+  sub->add_option("--csv", o->csv, "write the heave sweep: one row per position, one column per metric (units in the header)")
+      ->check(kOutputPath);
+  sub->add_option("--steer-csv", o->steer_csv, "write the steer sweep (one row per rack position) as CSV")
+      ->check(kOutputPath);
+  sub->add_option("--roll-csv", o->roll_csv, "write the roll sweep (one row per roll angle) as CSV")
+      ->check(kOutputPath);
+  sub->add_option("--report", o->report, "write a self-contained HTML report (tables and every plot, inline SVG)")
+      ->check(kOutputPath);
   sub->add_option("--steps", o->steps, "steps in each direction, overriding analysis.steps (positions = 2N+1)")
       ->check(CLI::Range(1, kMaxSweepSteps));
   sub->add_option("--travel", o->travel, "total travel in the design's unit, overriding analysis.travel (sweep = +-T/2)")

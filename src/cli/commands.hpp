@@ -3,6 +3,9 @@
 #pragma once
 
 #include <functional>
+#include <initializer_list>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -23,6 +26,16 @@ inline constexpr int kExitBadInput = 2;  // bad input or arguments: nothing was 
 // Option checks that, unlike CLI11's PositiveNumber, refuse NaN and infinities.
 extern const CLI::Validator kFinite;          // a finite number
 extern const CLI::Validator kPositiveFinite;  // a finite number > 0
+extern const CLI::Validator kOutputPath;      // an output file's path: not empty
+
+// The output paths given among a command's output options (an option not given is empty), for
+// io::checkOutputs before the work starts.
+inline std::vector<std::string> givenOutputs(std::initializer_list<const std::string*> options) {
+  std::vector<std::string> given;
+  for (const std::string* o : options)
+    if (!o->empty()) given.push_back(*o);
+  return given;
+}
 
 Command addAnalyzeCommand(CLI::App& app);
 Command addOptimizeCommand(CLI::App& app);

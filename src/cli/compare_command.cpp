@@ -61,6 +61,7 @@ int runCompare(const CompareArgs& o) {
   if (a_design.units != b_design.units)
     throw io::InputError(o.b, "units", fmt::format("is {}, but {} is in {}: compare needs both designs in one length unit",
                                                    name(b_design.units), o.a, name(a_design.units)));
+  io::checkOutputs(givenOutputs({&o.json, &o.csv, &o.report}), {o.a, o.b});
   const Analysis a = analyseWhole(o.a, a_design);
   const Analysis b = analyseWhole(o.b, b_design);
   const Comparison c = compare(a_design, a, b_design, b);
@@ -98,9 +99,12 @@ Command addCompareCommand(CLI::App& app) {
       "must use one length unit; frames and sides may differ.");
   sub->add_option("A", o->a, "the first design file (the reference: grey in the plots)")->required();
   sub->add_option("B", o->b, "the second design file")->required();
-  sub->add_option("--json", o->json, "write every row of the comparison (full precision) to this file; - for standard output");
-  sub->add_option("--csv", o->csv, "write the comparison as CSV: section, name, unit, A, B, B - A, differs");
-  sub->add_option("--report", o->report, "write a self-contained HTML report: the tables and every plot of both designs overlaid");
+  sub->add_option("--json", o->json, "write every row of the comparison (full precision) to this file; - for standard output")
+      ->check(kOutputPath);
+  sub->add_option("--csv", o->csv, "write the comparison as CSV: section, name, unit, A, B, B - A, differs")
+      ->check(kOutputPath);
+  sub->add_option("--report", o->report, "write a self-contained HTML report: the tables and every plot of both designs overlaid")
+      ->check(kOutputPath);
   addStrictFlag(*sub, o->strict);
   return {sub, [o] { return runCompare(*o); }};
 }

@@ -105,10 +105,7 @@ int runPareto(const OptimizeArgs& a, const Design& design, const Problem& proble
   const int ta = io::targetNamed(problem, a.pareto.substr(0, comma), a.targets, "--pareto");
   const int tb = io::targetNamed(problem, a.pareto.substr(comma + 1), a.targets, "--pareto");
   if (ta == tb) throw io::InputError("--pareto", "", fmt::format("names targets[{}] twice: a front needs two targets", ta));
-  std::vector<std::string> planned;
-  for (const std::string* o : {&a.out, &a.json, &a.report, &a.csv})
-    if (!o->empty()) planned.push_back(*o);
-  io::checkOutputs(planned, {a.design, a.targets});
+  io::checkOutputs(givenOutputs({&a.out, &a.json, &a.report, &a.csv}), {a.design, a.targets});
   Progress progress;
   options.progress = [&](const OptimizeProgress& p) {
     progress.show(fmt::format("pareto: {:<36} {:>6} evaluations, {:.2f} s", p.stage, p.evaluations, p.seconds));
@@ -166,12 +163,7 @@ int runOptimize(const OptimizeArgs& a) {
   if (a.pareto.empty() && a.out.empty()) throw io::InputError("--out", "", "is required (the new design is written there)");
   if (a.pareto.empty() && !a.csv.empty()) throw io::InputError("--csv", "", "writes a Pareto front: give --pareto A,B");
   // Check the output paths before the search, so that a mistake costs nothing.
-  if (a.pareto.empty()) {
-    std::vector<std::string> planned = {a.out};
-    if (!a.json.empty()) planned.push_back(a.json);
-    if (!a.report.empty()) planned.push_back(a.report);
-    io::checkOutputs(planned, {a.design, a.targets});
-  }
+  if (a.pareto.empty()) io::checkOutputs(givenOutputs({&a.out, &a.json, &a.report}), {a.design, a.targets});
   // The start must be measurable: every target defined on a design that assembles.
   bool assembles = false;
   const std::vector<double> at_start = reanalyseTargets(problem, problem.start(), &assembles);
@@ -251,16 +243,20 @@ Command addOptimizeCommand(CLI::App& app) {
       "Exit status 0 only when every target is met by re-analysis of the result.");
   sub->add_option("DESIGN", a->design, "starting design file (docs/design-file.md)")->required();
   sub->add_option("TARGETS", a->targets, "targets file (docs/targets-file.md; see targets/)")->required();
-  sub->add_option("--out", a->out, "write the new design here (design-file format; with --pareto, the front's best point)");
-  sub->add_option("--json", a->json, "write the result (targets, movement) as JSON here");
-  sub->add_option("--report", a->report, "write an HTML report: start vs result curves with target bands, movement");
+  sub->add_option("--out", a->out, "write the new design here (design-file format; with --pareto, the front's best point)")
+      ->check(kOutputPath);
+  sub->add_option("--json", a->json, "write the result (targets, movement) as JSON here")
+      ->check(kOutputPath);
+  sub->add_option("--report", a->report, "write an HTML report: start vs result curves with target bands, movement")
+      ->check(kOutputPath);
   sub->add_option("--seed", a->seed, "seed of the global search (same seed, same result)");
   sub->add_option("--max-evals", a->max_evals, "evaluation budget of the global stage")->check(CLI::Range(1, 10000000));
   sub->add_option("--pareto", a->pareto,
                   "trace the trade-off between two targets A,B (index in the file's targets, or metric.statistic):\n"
                   "A held at --points values across its reachable range, B optimised, every other target kept");
   sub->add_option("--points", a->points, "points of a Pareto front (default 10)")->check(CLI::Range(2, 1000));
-  sub->add_option("--csv", a->csv, "with --pareto: write the front (A, B, met, the moved coordinates) as CSV");
+  sub->add_option("--csv", a->csv, "with --pareto: write the front (A, B, met, the moved coordinates) as CSV")
+      ->check(kOutputPath);
   sub->add_option("--mode", a->mode, "smallest-change (default) or least-squares")
       ->check(CLI::IsMember({"smallest-change", "least-squares"}));
   addStrictFlag(*sub, a->strict);

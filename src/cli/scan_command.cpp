@@ -1,5 +1,6 @@
 // slasim scan DESIGN.json --point NAME --axis x|y|z --from A --to B [--steps N] [--csv OUT] [--json OUT] [--report OUT] [--metrics LIST]
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -30,12 +31,20 @@ int runScan(const ScanArgs& a) {
   const Design design = loadDesign(a.design, a.strict);
   const auto point = hardPointFromName(a.point);
   if (!point) throw io::InputError("--point", "", fmt::format("unknown hard point \"{}\" (expected one of: {})", a.point, hardPointList()));
+  // A point the design does not give would leave every row the design's own.
+  if (!design.points.has(*point))
+    throw io::InputError("--point", "", *point == HardPoint::ContactPatch
+                                            ? "the design derives its contact patch from the spin axis: scan wheel_center or the spindle"
+                                            : fmt::format("the design has no {} point to move", a.point));
   if (*point == HardPoint::ContactPatch && a.axis != (design.frame == Frame::Slasim ? "x" : "y"))
     throw io::InputError("--point", "", "the contact patch may only move sideways (it stays on the ground below the wheel centre)");
   if (a.from == a.to) throw io::InputError("--from", "", "must differ from --to");
+  if (!std::isfinite(a.to - a.from))
+    throw io::InputError("--to", "", fmt::format("{:g} is too far from --from {:g}: the range overflows", a.to, a.from));
   const int file_axis = a.axis == "x" ? 0 : a.axis == "y" ? 1 : 2;
   const std::vector<StatisticRef> statistics =
       a.metrics.empty() ? defaultStatistics(design.vehicle) : io::parseStatisticList(a.metrics, design, "--metrics");
+  io::checkOutputs(givenOutputs({&a.csv, &a.json, &a.report}), {a.design});
   const std::vector<ScanRow> rows = scan(design, statistics, *point, file_axis, a.from, a.to, a.steps);
   const std::string coordinate = a.point + "." + a.axis;
 
@@ -74,9 +83,11 @@ int runScan(const ScanArgs& a) {
   // Where the design stops working, if it does.
   for (std::size_t k = 1; k < rows.size(); ++k) {
     if ((rows[k].feasibility == Feasibility::Ok) == (rows[k - 1].feasibility == Feasibility::Ok)) continue;
+    // The reason is that of the row which fails, on whichever side of the change it lies.
     const bool starts_failing = rows[k].feasibility != Feasibility::Ok;
-    fmt::print(stderr, "note: {} {} between {:g} and {:g}: {}\n", coordinate, starts_failing ? "stops working" : "works again",
-               rows[k - 1].value, rows[k].value, describe(starts_failing ? rows[k].feasibility : rows[k - 1].feasibility));
+    const ScanRow& failing = starts_failing ? rows[k] : rows[k - 1];
+    fmt::print(stderr, "note: {} {} between {:g} and {:g} (at {:g}: {})\n", coordinate, starts_failing ? "stops working" : "works again",
+               rows[k - 1].value, rows[k].value, failing.value, describe(failing.feasibility));
   }
   printWritten(console, outputs);
   return kExitOk;
@@ -94,12 +105,15 @@ Command addScanCommand(CLI::App& app) {
   sub->add_option("DESIGN", a->design, "design file (docs/design-file.md)")->required();
   sub->add_option("--point", a->point, "hard point to move (e.g. lower_outer)")->required();
   sub->add_option("--axis", a->axis, "x, y or z, in the design's frame")->required()->check(CLI::IsMember({"x", "y", "z"}));
-  sub->add_option("--from", a->from, "first value of the coordinate, design unit")->required();
-  sub->add_option("--to", a->to, "last value of the coordinate, design unit")->required();
+  sub->add_option("--from", a->from, "first value of the coordinate, design unit")->required()->check(kFinite);
+  sub->add_option("--to", a->to, "last value of the coordinate, design unit")->required()->check(kFinite);
   sub->add_option("--steps", a->steps, "equal steps (rows = steps + 1, default 20)")->check(CLI::Range(1, 100000));
-  sub->add_option("--csv", a->csv, "write one row per value that can be evaluated, one column per statistic");
-  sub->add_option("--json", a->json, "write every value with its statistics (null, with the reason, where it cannot be evaluated)");
-  sub->add_option("--report", a->report, "write an HTML report: each statistic against the coordinate, the design's value marked");
+  sub->add_option("--csv", a->csv, "write one row per value that can be evaluated, one column per statistic")
+      ->check(kOutputPath);
+  sub->add_option("--json", a->json, "write every value with its statistics (null, with the reason, where it cannot be evaluated)")
+      ->check(kOutputPath);
+  sub->add_option("--report", a->report, "write an HTML report: each statistic against the coordinate, the design's value marked")
+      ->check(kOutputPath);
   sub->add_option("--metrics", a->metrics, "statistics, metric.statistic separated by commas (default as sensitivity)");
   addStrictFlag(*sub, a->strict);
   return {sub, [a] { return runScan(*a); }};

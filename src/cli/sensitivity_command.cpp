@@ -30,6 +30,7 @@ int runSensitivity(const SensitivityArgs& a) {
   const Design design = loadDesign(a.design, a.strict);
   const std::vector<StatisticRef> statistics =
       a.metrics.empty() ? defaultStatistics(design.vehicle) : io::parseStatisticList(a.metrics, design, "--metrics");
+  io::checkOutputs(givenOutputs({&a.json, &a.csv, &a.report}), {a.design});
   Feasibility why = Feasibility::Ok;
   const std::optional<Sensitivity> s = sensitivity(design, statistics, &why);
   if (!s) throw io::InputError(a.design, "", std::string("cannot evaluate the design: ") + std::string(describe(why)));
@@ -70,9 +71,12 @@ Command addSensitivityCommand(CLI::App& app) {
                   "statistics to differentiate, metric.statistic separated by commas (e.g. camber.gain,toe.max_abs_change);\n"
                   "default: camber.static, camber.gain, toe.gain, roll_center_height.static and .gain, the anti-features,\n"
                   "caster, kingpin_inclination, scrub_radius, mechanical_trail (static)");
-  sub->add_option("--json", a->json, "write {units, coordinates, statistics, values, jacobian} (rows = statistics)");
-  sub->add_option("--csv", a->csv, "write the Jacobian, one row per statistic, one column per coordinate");
-  sub->add_option("--report", a->report, "write an HTML report: a ranked bar chart of influences per statistic");
+  sub->add_option("--json", a->json, "write {units, coordinates, statistics, values, jacobian} (rows = statistics)")
+      ->check(kOutputPath);
+  sub->add_option("--csv", a->csv, "write the Jacobian, one row per statistic, one column per coordinate")
+      ->check(kOutputPath);
+  sub->add_option("--report", a->report, "write an HTML report: a ranked bar chart of influences per statistic")
+      ->check(kOutputPath);
   sub->add_option("--top", a->top, "how many coordinates to list per statistic")->check(CLI::Range(1, 30));
   addStrictFlag(*sub, a->strict);
   return {sub, [a] { return runSensitivity(*a); }};

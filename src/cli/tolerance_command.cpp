@@ -45,10 +45,7 @@ int runTolerance(const ToleranceArgs& a) {
   spec.samples = a.samples;
   spec.seed = a.seed;
   spec.threads = a.threads;
-  std::vector<std::string> planned;
-  for (const std::string* o : {&a.json, &a.report})
-    if (!o->empty()) planned.push_back(*o);
-  io::checkOutputs(planned, {a.design, a.per_point});
+  io::checkOutputs(givenOutputs({&a.json, &a.report}), {a.design, a.per_point});
   Progress progress;
   spec.progress = [&](int done, int total) {
     const int width = 30, filled = total > 0 ? width * done / total : width;
@@ -115,8 +112,10 @@ Command addToleranceCommand(CLI::App& app) {
       ->check(CLI::Range(1, 10000000));
   sub->add_option("--seed", a->seed, "seed: the same seed gives the same result on any number of threads");
   sub->add_option("--threads", a->threads, "worker threads (default: all cores)")->check(CLI::Range(0, 256));
-  sub->add_option("--json", a->json, "write {samples, failed, tolerance, distribution, statistics} here");
-  sub->add_option("--report", a->report, "write an HTML report: histograms with the linear prediction");
+  sub->add_option("--json", a->json, "write {samples, failed, tolerance, distribution, statistics} here")
+      ->check(kOutputPath);
+  sub->add_option("--report", a->report, "write an HTML report: histograms with the linear prediction")
+      ->check(kOutputPath);
   sub->add_option("--metrics", a->metrics, "statistics to study, metric.statistic separated by commas (default as sensitivity)");
   addStrictFlag(*sub, a->strict);
   return {sub, [a] { return runTolerance(*a); }};

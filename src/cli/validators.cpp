@@ -35,4 +35,8 @@ const CLI::Validator kPositiveFinite(
     },
     "POSITIVE");
 
+// An empty path would otherwise read as "not given": the command would succeed and write nothing.
+const CLI::Validator kOutputPath(
+    [](std::string& s) -> std::string { return s.empty() ? "is empty: give a file, or - for standard output" : ""; }, "PATH");
+
 }  // namespace slasim::cli
