@@ -113,17 +113,11 @@ add_executable(slasim
 )
 target_link_libraries(slasim PRIVATE slasim_io slasim_report CLI11::CLI11 fmt::fmt)
 
-# slasim serve: a local web page over the same core (docs/serve-api.md). cpp-httplib: Debian
-# ships a pkg-config file and no CMake package. The page's files (web/) and the seed design are
-# turned into a generated source at build time, so that the executable needs nothing beside it.
-find_package(httplib CONFIG QUIET)
-if(TARGET httplib::httplib)
-  set(SLASIM_HTTPLIB httplib::httplib)
-else()
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-  set(SLASIM_HTTPLIB PkgConfig::CPP_HTTPLIB)
-endif()
+# slasim serve: a local web page over the same core (docs/serve-api.md), as a library that the
+# executable and the HTTP fuzzer link. Its HTTP/1.1 server is our own (src/serve/http_server.cpp,
+# POSIX sockets and poll): every limit of a request is checked while it is read. The page's files
+# (web/) and the seed design are turned into a generated source at build time, so that the
+# executable needs nothing beside it.
 file(GLOB SLASIM_WEB_FILES CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/web/*)
 set(SLASIM_EMBEDDED ${SLASIM_WEB_FILES} examples/fsae_baseline.json)
 list(JOIN SLASIM_EMBEDDED "|" SLASIM_EMBEDDED_LIST)
@@ -135,18 +129,23 @@ add_custom_command(
   DEPENDS ${SLASIM_EMBEDDED_PATHS} ${PROJECT_SOURCE_DIR}/src/serve/embed_files.cmake
   COMMENT "Embedding the serve page (web/) and the seed design"
   VERBATIM)
-target_sources(slasim PRIVATE
+add_library(slasim_serve
   src/cli/motion_limits.cpp
-  src/cli/serve_command.cpp
   src/serve/api.cpp
   src/serve/api_error.cpp
   src/serve/assets.cpp
+  src/serve/http_request.cpp
+  src/serve/http_server.cpp
   src/serve/optimize_jobs.cpp
   src/serve/request_checks.cpp
   src/serve/server.cpp
+  src/serve/stop_signal.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/serve_embedded_files.cpp
 )
-target_link_libraries(slasim PRIVATE ${SLASIM_HTTPLIB})
+add_library(slasim::serve ALIAS slasim_serve)
+target_link_libraries(slasim_serve PUBLIC slasim_io slasim_report PRIVATE Threads::Threads fmt::fmt)
+target_sources(slasim PRIVATE src/cli/serve_command.cpp)
+target_link_libraries(slasim PRIVATE slasim_serve)
 
 # Installation: `cmake --install build --prefix <dir>` installs the executable, the public
 # headers (include/slasim) and the CMake package slasim (docs/library.md), which exports

@@ -1,4 +1,4 @@
-# libFuzzer targets, one per input reader (issue 11). Built only with -DSLASIM_BUILD_FUZZERS=ON,
+# libFuzzer targets, one per input reader (issue 11) and one for slasim serve's HTTP (issue 19). Built only with -DSLASIM_BUILD_FUZZERS=ON,
 # with clang, and the whole project compiled with the sanitizers: scripts/fuzz.sh configures it
 # so (CMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined ..."); the targets add
 # libFuzzer's main at link time.
@@ -16,4 +16,9 @@ foreach(fuzzer ${SLASIM_FUZZERS})
   target_link_options(${fuzzer} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(${fuzzer} PRIVATE SLASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
-add_custom_target(fuzzers DEPENDS ${SLASIM_FUZZERS})
+# slasim serve: the HTTP parser and the API's handlers, over a connection's bytes.
+add_executable(fuzz_serve_http fuzz_serve_http.cpp)
+target_link_libraries(fuzz_serve_http PRIVATE slasim_serve fmt::fmt)
+target_link_options(fuzz_serve_http PRIVATE -fsanitize=fuzzer)
+target_compile_definitions(fuzz_serve_http PRIVATE SLASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_custom_target(fuzzers DEPENDS ${SLASIM_FUZZERS} fuzz_serve_http)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds slasim's libFuzzer targets (fuzz/) with clang, AddressSanitizer and
 # UndefinedBehaviorSanitizer in a build folder of their own, and runs each for SECONDS on a
-# copy of its seed corpus (fuzz/corpus/<target>/ plus the current examples/ or targets/).
+# copy of its seed corpus (fuzz/corpus/<target>/ plus the current examples/ or targets/): the
+# three input readers and slasim serve's HTTP parser and handlers (fuzz_serve_http).
 # Exits non-zero on any crash, leak, timeout or out-of-memory, naming the reproducer.
 #
 #   bash scripts/fuzz.sh [SECONDS] [BUILD_DIR]     default: 30 s each, build-fuzz
@@ -33,12 +34,20 @@ seeds_of() {
   case "$1" in
     fuzz_design_reader) ls examples/*.json ;;
     fuzz_targets_reader) ls targets/*.json ;;
-    fuzz_study_inputs) ;;
+    fuzz_study_inputs | fuzz_serve_http) ;;
+  esac
+}
+
+# fuzzer name: its dictionary (the HTTP fuzzer's requests carry JSON bodies: both sets of tokens)
+dict_of() {
+  case "$1" in
+    fuzz_serve_http) cat fuzz/http.dict fuzz/json.dict >"$build/serve_http.dict" && echo "$build/serve_http.dict" ;;
+    *) echo fuzz/json.dict ;;
   esac
 }
 
 failed=()
-for fuzzer in fuzz_design_reader fuzz_targets_reader fuzz_study_inputs; do
+for fuzzer in fuzz_design_reader fuzz_targets_reader fuzz_study_inputs fuzz_serve_http; do
   corpus="$build/corpus/$fuzzer"
   artifacts="$build/artifacts/$fuzzer"
   rm -rf "$corpus" "$artifacts"
@@ -49,7 +58,7 @@ for fuzzer in fuzz_design_reader fuzz_targets_reader fuzz_study_inputs; do
   echo "fuzz.sh: $fuzzer for $seconds s ($(ls "$corpus" | wc -l) seeds), log $log"
   rc=0
   "$build/fuzz/$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
-    -dict=fuzz/json.dict -artifact_prefix="$artifacts/" -print_final_stats=1 "$corpus" >"$log" 2>&1 || rc=$?
+    -dict="$(dict_of "$fuzzer")" -artifact_prefix="$artifacts/" -print_final_stats=1 "$corpus" >"$log" 2>&1 || rc=$?
   grep -E '^(stat::number_of_executed_runs|stat::peak_rss_mb)|^#[0-9]+ *DONE' "$log" | sed 's/^/  /' || true
   reproducers=$(find "$artifacts" -type f)
   if [ "$rc" -ne 0 ] || [ -n "$reproducers" ]; then

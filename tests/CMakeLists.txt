@@ -23,9 +23,11 @@ add_executable(slasim_tests
   travel_solver_test.cpp
   constraint_plan_test.cpp
   comparison_test.cpp
+  http_request_test.cpp
+  json_reader_test.cpp
 )
 find_package(pugixml REQUIRED)  # an XML parser, to check that reports are well-formed
-target_link_libraries(slasim_tests PRIVATE slasim_io slasim_report pugixml::pugixml GTest::gtest_main)
+target_link_libraries(slasim_tests PRIVATE slasim_io slasim_report slasim_serve pugixml::pugixml GTest::gtest_main)
 target_compile_definitions(slasim_tests PRIVATE SLASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(slasim_tests DISCOVERY_TIMEOUT 60)
 

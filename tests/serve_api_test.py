@@ -412,6 +412,10 @@ def run():
     with socket.create_connection(("127.0.0.1", port), timeout=5) as sock:
         sock.sendall(b"POST /api/plots HTTP/1.1\r\nHost: 127.0.0.1:%d\r\nContent-Length: 5000\r\n\r\n{\"design\":" % port)
 
+    # --- attacks (issue 19), each reproduction as found; the page is asked throughout and must
+    # answer each time within a second
+    attack_checks(proc, port, design_path, baseline, targets)
+
     # --- started without a design: the seed baseline, Save refused
     proc2, _, port2 = start_server()
     s, h, b = request(port2, "GET", "/api/session")
@@ -427,6 +431,261 @@ def run():
     check("the server still answers at the end", s == 200 and proc.poll() is None, s)
     code = stop(proc)
     check("SIGTERM stops it cleanly", code == 0, code)
+    signal_checks()
+
+
+def raw_exchange(port, data, wait=5.0):
+    """Sends raw bytes on a fresh connection and reads until the server closes it (or `wait` s
+    pass): (bytes received, whether the server closed the connection)."""
+    with socket.create_connection(("127.0.0.1", port), timeout=wait) as sock:
+        sock.sendall(data)
+        got, closed, deadline = b"", False, time.time() + wait
+        while time.time() < deadline:
+            sock.settimeout(max(0.01, deadline - time.time()))
+            try:
+                chunk = sock.recv(65536)
+            except socket.timeout:
+                break
+            except ConnectionResetError:
+                closed = True
+                break
+            if not chunk:
+                closed = True
+                break
+            got += chunk
+        return got, closed
+
+
+def replies_in(data):
+    """The status codes of the HTTP replies in `data`, in order (each head, then its
+    Content-Length of body)."""
+    statuses = []
+    while data.startswith(b"HTTP/1.1 ") and b"\r\n\r\n" in data:
+        head, data = data.split(b"\r\n\r\n", 1)
+        statuses.append(int(head.split(b" ")[1]))
+        length = [int(line.split(b":")[1]) for line in head.split(b"\r\n") if line.lower().startswith(b"content-length:")]
+        data = data[length[0] if length else 0:]
+    return statuses if not data else statuses + ["trailing bytes"]
+
+
+def peak_rss_mb(proc):
+    with open(f"/proc/{proc.pid}/status") as f:
+        for line in f:
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024
+    return float("nan")
+
+
+def page_latency(port, baseline):
+    """How long the page's two requests take now: (seconds, both answered 200)."""
+    t0 = time.time()
+    s1, _, _ = request(port, "GET", "/api/session")
+    s2, _, _ = request(port, "POST", "/api/plots", {"design": baseline})
+    return time.time() - t0, s1 == 200 and s2 == 200
+
+
+def slowloris(port, seconds, interval, out):
+    """A connection that sends a header line every `interval` s and never ends its head: records
+    (seconds until the server closed it, what the server sent)."""
+    t0 = time.time()
+    got = b""
+    try:
+        with socket.create_connection(("127.0.0.1", port), timeout=seconds) as sock:
+            sock.sendall(b"GET /api/session HTTP/1.1\r\nHost: 127.0.0.1:%d\r\n" % port)
+            sock.settimeout(interval)
+            while time.time() - t0 < seconds:
+                try:
+                    chunk = sock.recv(4096)
+                    if not chunk:
+                        break
+                    got += chunk
+                except socket.timeout:
+                    sock.sendall(b"X-Slow: 1\r\n")
+    except OSError:
+        pass
+    out.append((time.time() - t0, got))
+
+
+def attack_checks(proc, port, design_path, baseline, targets):
+    import threading
+    import zlib
+    latencies = []
+
+    def page_answers(after):
+        dt, ok = page_latency(port, baseline)
+        latencies.append((dt, after))
+        check(f"the page is answered after {after}", ok and proc.poll() is None, (ok, proc.poll()))
+
+    # Slowloris (4): eight connections each sending a header line every 3 s, all through the
+    # other attacks; each is cut at the request deadline (10 s) with a 408.
+    slow = []
+    slow_threads = [threading.Thread(target=slowloris, args=(port, 16, 3.0, slow)) for _ in range(8)]
+    for t in slow_threads:
+        t.start()
+    time.sleep(0.3)
+    page_answers("eight slowloris connections opened")
+
+    # 1. A refused request's body is never run as a request: a POST from another origin whose
+    # body is a POST /api/save gets one 403, and the connection is closed after it.
+    with open(design_path, "rb") as f:
+        before = f.read()
+    evil = json.loads(json.dumps(baseline))
+    evil["hardpoints"]["upper_outer"][1] = 99.0
+    inner = json.dumps(evil).encode()
+    smuggled = (b"POST /api/save HTTP/1.1\r\nHost: 127.0.0.1:%d\r\nContent-Type: application/json\r\n"
+                b"Content-Length: %d\r\n\r\n" % (port, len(inner))) + inner
+    for header in [b"Origin: http://attacker.example", b"Host: attacker.example:%d" % port]:
+        host = b"" if header.startswith(b"Host") else b"Host: 127.0.0.1:%d\r\n" % port
+        outer = (b"POST /api/analyze HTTP/1.1\r\n" + host + header + b"\r\nContent-Type: text/plain\r\n"
+                 b"Content-Length: %d\r\n\r\n" % len(smuggled)) + smuggled
+        got, closed = raw_exchange(port, outer)
+        head = got.split(b"\r\n\r\n")[0]
+        check(f"smuggling behind {header.decode()}: one 403, then closed", replies_in(got) == [403] and closed, (replies_in(got), closed))
+        check(f"smuggling behind {header.decode()}: Connection: close and no Keep-Alive",
+              b"\r\nConnection: close" in head and b"keep-alive" not in head.lower(), head)
+        with open(design_path, "rb") as f:
+            check(f"smuggling behind {header.decode()}: the design file is untouched", f.read() == before, "overwritten")
+        # The same smuggled request without a Content-Length on the outer one: refused before its body.
+        got, closed = raw_exchange(port, b"POST /api/analyze HTTP/1.1\r\nHost: 127.0.0.1:%d\r\n" % port + header + b"\r\n\r\n" + smuggled)
+        check(f"no length behind {header.decode()}: one refusal, then closed", len(replies_in(got)) == 1 and closed, (replies_in(got), closed))
+        with open(design_path, "rb") as f:
+            check(f"no length behind {header.decode()}: the design file is untouched", f.read() == before, "overwritten")
+    # Three pipelined requests get three answers, at once.
+    get = b"GET /api/session HTTP/1.1\r\nHost: 127.0.0.1:%d\r\n\r\n" % port
+    t0 = time.time()
+    with socket.create_connection(("127.0.0.1", port), timeout=5) as sock:
+        sock.sendall(get * 2 + get.replace(b"\r\n\r\n", b"\r\nConnection: close\r\n\r\n"))
+        got = b""
+        while True:
+            chunk = sock.recv(65536)
+            if not chunk:
+                break
+            got += chunk
+    check("three pipelined requests: three answers", replies_in(got) == [200, 200, 200], replies_in(got))
+    check("three pipelined requests: within a second", time.time() - t0 < 1.0, time.time() - t0)
+    page_answers("smuggling and pipelining")
+
+    # 2. Nesting: 100,000 levels in a member that a handler used to re-serialise, on every
+    # endpoint and inside reference and targets: a 400 naming the depth, the server alive.
+    deep = "[" * 100000 + "]" * 100000
+    design_text = json.dumps(baseline)
+    targets_text = json.dumps(targets)
+    bodies = [("/api/plots", '{"design": {"name": %s}}' % deep), ("/api/sensitivity", '{"design": {"name": %s}}' % deep),
+              ("/api/scan", '{"design": {"name": %s}}' % deep), ("/api/optimize", '{"design": {"name": %s}}' % deep),
+              ("/api/plots", '{"design": %s, "reference": {"name": %s}}' % (design_text, deep)),
+              ("/api/plots", '{"design": %s, "targets": {"targets": %s}}' % (design_text, deep)),
+              ("/api/optimize", '{"design": %s, "targets": {"targets": %s}}' % (design_text, deep)),
+              ("/api/analyze", '{"name": %s}' % deep)]
+    for path, body in bodies:
+        s, h, b = request(port, "POST", path, body.encode())
+        e = error_of(s, b)
+        check(f"100,000 levels on {path}: 400 naming the depth", s == 400 and e and "nested deeper than 64" in e["error"], (s, b[:200]))
+    s, h, b = request(port, "POST", "/api/plots", ('{"design": %s, "targets": %s}' % (design_text, targets_text)).encode())
+    check("a real envelope still passes", s == 200, (s, b[:200]))
+    page_answers("deep nesting")
+
+    # 3. Bodies are capped while read: chunked (300 MB offered), no length (50 MB offered) and a
+    # compressed one (917 kB inflating to 900 MB) are refused from their head, and the server
+    # never grows by what it is sent.
+    rss_before = peak_rss_mb(proc)
+    def stream(head, total, chunked=False):
+        sent = 0
+        got = b""
+        with socket.create_connection(("127.0.0.1", port), timeout=10) as sock:
+            try:
+                sock.sendall(head)
+                block = b"x" * (1 << 20)
+                piece = b"%x\r\n" % len(block) + block + b"\r\n" if chunked else block
+                while sent < total:
+                    sock.sendall(piece)
+                    sent += len(block)
+            except OSError:
+                pass
+            try:
+                sock.settimeout(5)
+                while True:
+                    chunk = sock.recv(65536)
+                    if not chunk:
+                        break
+                    got += chunk
+            except OSError:
+                pass
+        return got, sent
+    got, sent = stream(b"POST /api/plots HTTP/1.1\r\nHost: 127.0.0.1:%d\r\nTransfer-Encoding: chunked\r\n\r\n" % port, 300 << 20, True)
+    check("a chunked body: 411", replies_in(got) == [411], (replies_in(got), sent >> 20))
+    got, sent = stream(b"POST /api/plots HTTP/1.1\r\nHost: 127.0.0.1:%d\r\n\r\n" % port, 50 << 20)
+    check("a body without a length: 411", replies_in(got) == [411], (replies_in(got), sent >> 20))
+    z = zlib.compressobj(9, zlib.DEFLATED, 31)  # gzip
+    zeros = b"\0" * (1 << 20)
+    bomb = b"".join(z.compress(zeros) for _ in range(900)) + z.flush()
+    got, _ = raw_exchange(port, b"POST /api/plots HTTP/1.1\r\nHost: 127.0.0.1:%d\r\nContent-Encoding: gzip\r\n"
+                                b"Content-Type: application/json\r\nContent-Length: %d\r\n\r\n" % (port, len(bomb)) + bomb)
+    check(f"a gzip body ({len(bomb) >> 10} kB, 900 MB inflated): 415", replies_in(got) == [415], replies_in(got))
+    rss_after = peak_rss_mb(proc)
+    print(f"peak resident memory of the server: {rss_before:.0f} MB before the bodies, {rss_after:.0f} MB after")
+    check("the server did not grow by what it was sent", rss_after - rss_before < 64, (rss_before, rss_after))
+    page_answers("the oversized bodies")
+
+    # 6. Jobs: a cancelled job's merits are numbers (never null, never a made-up 0).
+    s, h, b = request(port, "POST", "/api/optimize", {"design": baseline, "targets": targets, "options": {"max_evaluations": 5000000}})
+    job = (as_json(b) or {}).get("job")
+    st = as_json(request(port, "GET", f"/api/optimize/{job}")[2]) or {}
+    early = st.get("progress", {}).get("best_merit")
+    check("a job's best merit before its first report is null or the start's, never 0", early is None or early > 0, early)
+    st = as_json(request(port, "DELETE", f"/api/optimize/{job}")[2]) or {}
+    merit = st.get("progress", {}).get("best_merit")
+    check("a job cancelled at once: best_merit is a number", isinstance(merit, (int, float)) and merit > 0, st.get("progress"))
+    stages = (st.get("result") or {}).get("stages", [])
+    check("a job cancelled at once: every stage's merits are numbers", stages and all(
+        isinstance(x.get("merit_start"), (int, float)) and isinstance(x.get("merit_end"), (int, float)) for x in stages), stages)
+    s, h, b = request(port, "POST", "/api/optimize", {"design": baseline, "targets": targets, "options": {"max_evaluations": 5000000}})
+    job = (as_json(b) or {}).get("job")
+    time.sleep(0.3)
+    st = as_json(request(port, "DELETE", f"/api/optimize/{job}")[2]) or {}
+    stages = (st.get("result") or {}).get("stages", [])
+    check("a job cancelled mid-stage: its stage's merit_end is a number", stages and stages[-1]["evaluations"] > 0
+          and isinstance(stages[-1].get("merit_end"), (int, float)), stages[-1:] if stages else st)
+    page_answers("the cancelled jobs")
+
+    # 4, continued: the page was answered while the slow connections were open; each of them
+    # is cut at the request deadline with a 408.
+    for t in slow_threads:
+        t.join(timeout=20)
+    check("eight slowloris connections: each cut with a 408", len(slow) == 8 and all(replies_in(g) == [408] for _, g in slow),
+          [(round(d, 1), replies_in(g)) for d, g in slow])
+    check("... at the request deadline (10 s)", all(9 <= d <= 14 for d, _ in slow), [round(d, 1) for d, _ in slow])
+    page_answers("the slowloris connections were cut")
+    worst = max(latencies)
+    print(f"the page's requests during the attacks: {len(latencies)}, slowest {worst[0] * 1000:.0f} ms (after {worst[1]})")
+    check("the page was answered within a second throughout", worst[0] < 1.0, worst)
+
+
+def signal_checks():
+    """5. SIGINT and SIGTERM stop the server with exit 0, with OpenBLAS's threads running
+    (where it is installed, Ceres loads it and it starts them before main)."""
+    import glob
+    for sig in [signal.SIGTERM, signal.SIGINT]:
+        proc, _, port = start_server()
+        s, _, _ = request(port, "GET", "/api/session")
+        with open(f"/proc/{proc.pid}/maps") as f:
+            blas = "openblas" in f.read()
+        threads = len(os.listdir(f"/proc/{proc.pid}/task"))
+        if glob.glob("/usr/lib/*/libopenblas*.so*") or glob.glob("/usr/lib/*/openblas*/*.so*"):
+            check("OpenBLAS is installed, so the server has it loaded", blas, "not in /proc/PID/maps")
+        t0 = time.time()
+        proc.send_signal(sig)  # process-directed: the kernel may pick any thread
+        try:
+            code = proc.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            code = "still running after 10 s"
+        dt = time.time() - t0
+        print(f"{signal.Signals(sig).name}: exit {code} after {dt * 1000:.0f} ms ({threads} threads, OpenBLAS loaded: {blas})")
+        check(f"{signal.Signals(sig).name} stops the server with exit 0", s == 200 and code == 0, code)
+        check(f"{signal.Signals(sig).name} stops it within a second", dt < 1.0, dt)
+    # --host '' would listen on whatever the resolver picks and print http://:PORT/.
+    r = cli("serve", "--host", "", "--port", "0")
+    check("--host '' is refused", r.returncode == 2 and b"--host" in r.stderr and b"\n" not in r.stderr.strip(), (r.returncode, r.stderr))
 
 
 def stop(proc):

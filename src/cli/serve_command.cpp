@@ -68,7 +68,13 @@ Command addServeCommand(CLI::App& app) {
   sub->add_option("--targets", a->targets, "targets file to show and optimize against (docs/targets-file.md; see targets/)");
   sub->add_option("--port", a->port, "TCP port (default 8765); 0 picks a free one (the URL line says which)")
       ->check(CLI::Range(0, 65535));
-  sub->add_option("--host", a->host, "address to listen on (default 127.0.0.1); the page answers to this name as well");
+  sub->add_option("--host", a->host, "address to listen on (default 127.0.0.1); the page answers to this name as well")
+      ->check(CLI::Validator(
+          [](std::string& host) {
+            // An empty name would listen on whatever the resolver picks and print "http://:PORT/".
+            return host.empty() ? std::string("must name an address or host name (127.0.0.1, ::1, localhost)") : std::string();
+          },
+          "ADDRESS"));
   return {sub, [a, sub] { return runServe(*a, *sub); }};
 }
 

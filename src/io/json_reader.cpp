@@ -70,6 +70,13 @@ json parseJsonText(const std::string& text, const std::string& path) {
       case json::parse_event_t::object_start:
       case json::parse_event_t::array_start:
         element();
+        // Refused as soon as it is seen: a file of brackets costs its first 65 bytes, and no
+        // value that reaches a writer is deep enough for its recursion to overflow the stack.
+        if (open.size() == kMaxJsonDepth) {
+          std::string where = pathOf();
+          if (where.size() > 60) where = where.substr(0, 60) + "...";
+          throw InputError(path, where, fmt::format("nested deeper than {} levels (arrays and objects)", kMaxJsonDepth));
+        }
         open.push_back({event == json::parse_event_t::array_start, {}, "", -1});
         break;
       case json::parse_event_t::object_end:

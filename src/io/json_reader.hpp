@@ -15,7 +15,12 @@ namespace slasim::io {
 
 using nlohmann::json;
 
-// Parses a whole file; malformed JSON is reported with its line and column.
+// How deep arrays and objects may nest in any JSON slasim reads (files and request bodies): a
+// design or targets file needs 4, a request envelope 5.
+inline constexpr std::size_t kMaxJsonDepth = 64;
+
+// Parses a whole file; malformed JSON is reported with its line and column, nesting deeper than
+// kMaxJsonDepth with the field where it happens.
 json parseJsonFile(const std::string& path);
 json parseJsonText(const std::string& text, const std::string& path);
 

@@ -128,6 +128,7 @@ double Search::movement(const double* x) const {
 }
 
 bool Search::stopRequested() {
+  if (measuring_) return false;  // a stage's own start and end merits are taken even after a stop
   if (!stopped_ && options_.should_stop && options_.should_stop()) stopped_ = true;
   return stopped_;
 }
@@ -137,7 +138,7 @@ bool Search::stopRequested() {
 bool Search::constraintsAt(const double* x, std::vector<double>& c, std::vector<double>* jacobian) {
   if (stopRequested()) throw nlopt::forced_stop();  // NLopt's callbacks end the stage with FORCED_STOP
   ++evaluations_;
-  report("");
+  if (!measuring_) report("");
   c.assign(rows(), 0.0);
   if (c.empty()) {
     // No rows (every target left out, no constraints): only whether the design assembles.
@@ -173,24 +174,22 @@ double Search::merit(const double* x) {
   return m;
 }
 
-// The merit at x without counting it as a search evaluation (NaN once a stop was asked for).
+// The merit at x without counting it as a search evaluation. Also after a stop was asked for:
+// a stage cancelled after 951 evaluations still says where it got to.
 double Search::meritAt(const std::vector<double>& x) {
   const int e = evaluations_;
-  double m = NAN;
-  try {
-    if (!stopped_) m = merit(x.data());
-  } catch (const nlopt::forced_stop&) {
-    // a stop was asked for: no merit
-  }
+  measuring_ = true;
+  const double m = merit(x.data());
+  measuring_ = false;
   evaluations_ = e;
   return m;
 }
 
 void Search::begin(const char* name, const std::vector<double>& from) {
-  report(name);
   StageSummary s;
   s.stage = name;
-  s.merit_start = meritAt(from);
+  s.merit_start = meritAt(from);  // also the best merit so far, before the stage's first report
+  report(name);
   s.evaluations = evaluations_;
   s.seconds = seconds();
   stages_.push_back(s);

@@ -96,6 +96,7 @@ class Search {
   double best_merit_ = 0.0;
   const char* stage_ = "";
   bool stopped_ = false;
+  bool measuring_ = false;  // meritAt is evaluating: no stop, no progress report
   std::vector<StageSummary> stages_;
   bool cache_valid_ = false, cache_ok_ = false;
   std::vector<double> cache_x_, cache_c_, cache_j_;

@@ -97,7 +97,7 @@ struct OptimizeJobs::Job {
   std::string state = "running";  // running | done | failed | cancelled
   std::string stage = "starting";
   int evaluations = 0;
-  double best_merit = 0.0;
+  double best_merit = std::nan("");  // null until the search has evaluated its start point
   double seconds = 0.0;
   std::string result;  // the result as JSON text, once done or cancelled
   std::string error;   // why it failed

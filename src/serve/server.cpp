@@ -1,23 +1,21 @@
 #include "serve/server.hpp"
 
-#include <atomic>
-#include <chrono>
+#include <algorithm>
 #include <csignal>
 #include <exception>
 #include <new>
-#include <stdexcept>
-#include <thread>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <malloc.h>
-#include <pthread.h>
-
-#include <httplib.h>
 
 #include "io/input_error.hpp"
 #include "io/output_file.hpp"
 #include "serve/api_error.hpp"
 #include "serve/assets.hpp"
 #include "serve/request_checks.hpp"
+#include "serve/stop_signal.hpp"
 
 namespace slasim::serve {
 
@@ -42,21 +40,14 @@ Reply guarded(F&& f) {
   }
 }
 
-void send(httplib::Response& res, const Reply& r) {
-  res.status = r.status;
-  for (const auto& [key, value] : r.headers) res.set_header(key, value);
-  res.set_content(r.body, r.content_type);
-}
-
-std::string statusError(int status, const httplib::Request& req) {
-  switch (status) {
-    case 400: return "malformed HTTP request";
-    case 404: return "no such page or endpoint: " + req.method + " " + req.path;
-    case 405: return "method not allowed: " + req.method + " " + req.path;
-    case 413: return "request body larger than 1 MB";
-    case 414: return "request URI too long";
-    default: return "HTTP error " + std::to_string(status);
-  }
+// A handler's reply on the wire.
+HttpReply toHttp(Reply r) {
+  HttpReply h;
+  h.status = r.status;
+  h.content_type = std::move(r.content_type);
+  h.body = std::move(r.body);
+  h.headers = std::move(r.headers);
+  return h;
 }
 
 // The page: only what it needs may run, from this server alone.
@@ -64,17 +55,102 @@ const char* kPagePolicy =
     "default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'; connect-src 'self'; "
     "object-src 'none'; base-uri 'none'; form-action 'none'; frame-ancestors 'none'";
 
+bool isJobPath(const std::string& path) {
+  static const std::string prefix = "/api/optimize/";
+  if (path.rfind(prefix, 0) != 0) return false;
+  const std::string id = path.substr(prefix.size());
+  return !id.empty() && id.size() <= 12 && id.find_first_not_of("0123456789") == std::string::npos;
+}
+
+bool isAssetPath(const std::string& path) {
+  if (path == "/") return true;
+  return path.size() > 1 && path.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-", 1) == std::string::npos;
+}
+
+// The endpoints taking a body, each a function of it.
+Reply post(Api& api, const HttpRequest& req, bool* known) {
+  *known = true;
+  const std::string& p = req.path;
+  if (p == "/api/analyze") {
+    const auto plots = req.queryParameter("plots");
+    return api.analyze(req.body, plots && *plots != "0");
+  }
+  if (p == "/api/plots") return api.plots(req.body);
+  if (p == "/api/optimize") return api.startOptimize(req.body);
+  if (p == "/api/sensitivity") return api.sensitivity(req.body);
+  if (p == "/api/scan") return api.scan(req.body);
+  if (p == "/api/design-file") return api.designFile(req.body);
+  if (p == "/api/report") return api.report(req.body);
+  if (p == "/api/csv") return api.csv(req.body);
+  if (p == "/api/save") return api.save(req.body);
+  *known = false;
+  return Reply{404, ""};
+}
+
+Reply route(Api& api, const HttpRequest& req) {
+  const std::string& m = req.method;
+  const std::string& p = req.path;
+  if (m == "POST") {
+    bool known = false;
+    Reply r = post(api, req, &known);
+    if (known) return r;
+  } else if (m == "GET" && p == "/api/session") {
+    return api.session();
+  } else if (m == "GET" && isJobPath(p)) {
+    return api.optimizeStatus(p.substr(p.rfind('/') + 1));
+  } else if (m == "DELETE" && isJobPath(p)) {
+    return api.cancelOptimize(p.substr(p.rfind('/') + 1));
+  } else if (m == "GET" && isAssetPath(p)) {
+    const std::optional<Asset> asset = findAsset(p);
+    if (asset) {
+      Reply r{200, std::string(asset->content), asset->content_type};
+      if (asset->content_type.rfind("text/html", 0) == 0) r.headers.emplace_back("Content-Security-Policy", kPagePolicy);
+      return r;
+    }
+  }
+  static const std::vector<std::string> posted = {"/api/analyze", "/api/plots", "/api/optimize", "/api/sensitivity", "/api/scan",
+                                                  "/api/design-file", "/api/report", "/api/csv", "/api/save"};
+  const bool exists = p == "/api/session" || isJobPath(p) || std::find(posted.begin(), posted.end(), p) != posted.end();
+  if (exists) return Reply{405, errorBody("method not allowed: " + m + " " + p, "")};
+  return Reply{404, errorBody("no such page or endpoint: " + m + " " + p, "")};
+}
+
 }  // namespace
 
+HttpReply errorReply(const HttpError& e) {
+  HttpReply r;
+  r.status = e.status;
+  r.body = errorBody(e.message, "");
+  r.close = true;
+  return r;
+}
+
+HttpReply handleRequest(Api& api, const OriginPolicy& policy, const HttpRequest& req) {
+  // Before any route: a request for another name (DNS rebinding) or from another site's page.
+  // Its body has been read whole already; the connection is closed after the refusal, so
+  // nothing that follows on it is ever taken for a request.
+  const std::optional<std::string_view> host = req.header("host");
+  const std::optional<std::string_view> origin = req.header("origin");
+  std::string why, field;
+  if (!host || !policy.hostAllowed(std::string(*host))) {
+    why = "this server does not answer to Host \"" + std::string(host.value_or("")) + "\"";
+    field = "Host";
+  } else if (!policy.originAllowed(std::string(origin.value_or("")), origin.has_value())) {
+    why = "requests from \"" + std::string(*origin) + "\" are not allowed";
+    field = "Origin";
+  }
+  if (!why.empty()) {
+    HttpReply r = toHttp(Reply{403, errorBody(why, field)});
+    r.close = true;
+    return r;
+  }
+  return toHttp(guarded([&] { return route(api, req); }));
+}
+
 void serve(Api& api, const ServeOptions& options, const std::function<void(const std::string& url)>& listening) {
-  // A peer that hangs up mid-reply must not kill the process; the other signals are waited for
-  // by one thread, so that the handlers' threads (which inherit this mask) never see them.
-  std::signal(SIGPIPE, SIG_IGN);
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  // Installed first: a signal that arrives once the URL is printed stops the server cleanly.
+  const StopSignal stop;
+  std::signal(SIGPIPE, SIG_IGN);  // sockets are written with MSG_NOSIGNAL; this covers any other write
 
   // Every page update allocates and frees a few hundred kB of text (plots, JSON). glibc would
   // hand blocks that size back to the kernel each time (mmap, trimming), and the next update
@@ -82,107 +158,15 @@ void serve(Api& api, const ServeOptions& options, const std::function<void(const
   mallopt(M_MMAP_THRESHOLD, 16 << 20);
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
 
-  httplib::Server svr;
-  svr.set_payload_max_length(kMaxBodyBytes);
-  svr.set_keep_alive_max_count(1000);  // a drag sends many requests on one connection
-  svr.set_keep_alive_timeout(5);
-  svr.set_read_timeout(10);
-  svr.set_write_timeout(10);
-  svr.set_tcp_nodelay(true);  // small replies go out at once, not after Nagle's delay
-  svr.set_default_headers({{"Cache-Control", "no-store"}, {"X-Content-Type-Options", "nosniff"}, {"Referrer-Policy", "no-referrer"}});
-
-  const int port = options.port == 0 ? svr.bind_to_any_port(options.host)
-                                     : (svr.bind_to_port(options.host, options.port) ? options.port : -1);
-  if (port <= 0)
-    throw std::runtime_error("cannot listen on " + urlHost(options.host) + ":" + std::to_string(options.port) +
-                             " (in use, or not an address of this machine)");
-  const OriginPolicy policy(port, options.host_given ? options.host : "");
-
-  // Before any route: a request for another name (DNS rebinding) or from another site's page.
-  svr.set_pre_routing_handler([&policy](const httplib::Request& req, httplib::Response& res) {
-    const bool has_origin = req.has_header("Origin");
-    const std::string host = req.get_header_value("Host");
-    std::string why;
-    if (!policy.hostAllowed(host)) why = "this server does not answer to Host \"" + host + "\"";
-    else if (!policy.originAllowed(req.get_header_value("Origin"), has_origin))
-      why = "requests from \"" + req.get_header_value("Origin") + "\" are not allowed";
-    if (why.empty()) {
-      // Every body is JSON, whatever its Content-Type says. The library would cap a form-encoded
-      // body (curl --data's default type) at 8 kB and parse it as a form; the body is read only
-      // after this handler, so forgetting the type here lets the 1 MB limit apply. (The request
-      // is not const where the library made it; only its view here is.)
-      httplib::Request& request = const_cast<httplib::Request&>(req);
-      if (req.get_header_value("Content-Type").rfind("application/x-www-form-urlencoded", 0) == 0) request.headers.erase("Content-Type");
-      // Replies are never compressed: the library picks brotli at its slowest setting whenever a
-      // browser accepts it, which took 100+ ms for the 120 kB of plots that the loopback carries
-      // in well under one.
-      request.headers.erase("Accept-Encoding");
-      return httplib::Server::HandlerResponse::Unhandled;
-    }
-    send(res, Reply{403, errorBody(why, has_origin && policy.hostAllowed(host) ? "Origin" : "Host")});
-    res.set_header("Connection", "close");  // its body, if any, is never read
-    return httplib::Server::HandlerResponse::Handled;
-  });
-  // Statuses the library sets itself (404, 413, a malformed request) get a JSON body too.
-  svr.set_error_handler(httplib::Server::HandlerWithResponse([](const httplib::Request& req, httplib::Response& res) {
-    if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
-    res.set_content(errorBody(statusError(res.status, req), ""), "application/json");
-    return httplib::Server::HandlerResponse::Handled;
-  }));
-  svr.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
-    send(res, Reply{500, errorBody("internal error", "")});
-  });
-
-  auto post = [&svr](const std::string& pattern, std::function<Reply(const httplib::Request&)> handler) {
-    svr.Post(pattern, [handler](const httplib::Request& req, httplib::Response& res) {
-      send(res, guarded([&] { return handler(req); }));
-    });
-  };
-  svr.Get("/api/session", [&api](const httplib::Request&, httplib::Response& res) { send(res, guarded([&] { return api.session(); })); });
-  post("/api/analyze", [&api](const httplib::Request& req) {
-    return api.analyze(req.body, req.has_param("plots") && req.get_param_value("plots") != "0");
-  });
-  post("/api/plots", [&api](const httplib::Request& req) { return api.plots(req.body); });
-  post("/api/optimize", [&api](const httplib::Request& req) { return api.startOptimize(req.body); });
-  svr.Get(R"(/api/optimize/([0-9]{1,12}))", [&api](const httplib::Request& req, httplib::Response& res) {
-    send(res, guarded([&] { return api.optimizeStatus(req.matches[1]); }));
-  });
-  svr.Delete(R"(/api/optimize/([0-9]{1,12}))", [&api](const httplib::Request& req, httplib::Response& res) {
-    send(res, guarded([&] { return api.cancelOptimize(req.matches[1]); }));
-  });
-  post("/api/sensitivity", [&api](const httplib::Request& req) { return api.sensitivity(req.body); });
-  post("/api/scan", [&api](const httplib::Request& req) { return api.scan(req.body); });
-  post("/api/design-file", [&api](const httplib::Request& req) { return api.designFile(req.body); });
-  post("/api/report", [&api](const httplib::Request& req) { return api.report(req.body); });
-  post("/api/csv", [&api](const httplib::Request& req) { return api.csv(req.body); });
-  post("/api/save", [&api](const httplib::Request& req) { return api.save(req.body); });
-  // The page and its files, from the executable itself.
-  svr.Get(R"(/|/[A-Za-z0-9_.-]+)", [](const httplib::Request& req, httplib::Response& res) {
-    const std::optional<Asset> asset = findAsset(req.path);
-    if (!asset) {
-      send(res, Reply{404, errorBody("no such page or endpoint: GET " + req.path, "")});
-      return;
-    }
-    res.set_content(asset->content.data(), asset->content.size(), asset->content_type.c_str());
-    if (asset->content_type.rfind("text/html", 0) == 0) res.set_header("Content-Security-Policy", kPagePolicy);
-  });
+  HttpServerOptions http;
+  http.limits.max_body = kMaxBodyBytes;
+  http.default_headers = {{"Cache-Control", "no-store"}, {"X-Content-Type-Options", "nosniff"}, {"Referrer-Policy", "no-referrer"}};
+  HttpServer server(options.host, options.port, http);
+  const OriginPolicy policy(server.port(), options.host_given ? options.host : "");
 
   // The socket listens already: connections made from now on wait in its backlog.
-  listening("http://" + urlHost(options.host) + ":" + std::to_string(port) + "/");
-  std::atomic<bool> done{false};
-  std::thread stopper([&svr, &done, stop_signals] {
-    int signal = 0;
-    sigwait(&stop_signals, &signal);
-    // stop() does nothing until the accept loop runs: repeat it until the loop has ended.
-    while (!done) {
-      svr.stop();
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-  });
-  svr.listen_after_bind();
-  done = true;
-  pthread_kill(stopper.native_handle(), SIGTERM);  // ends its wait if the loop ended otherwise
-  stopper.join();
+  listening("http://" + urlHost(options.host) + ":" + std::to_string(server.port()) + "/");
+  server.run([&](const HttpRequest& req) { return handleRequest(api, policy, req); }, errorReply, stop.fd());
 }
 
 }  // namespace slasim::serve
