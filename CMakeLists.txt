@@ -83,6 +83,7 @@ add_library(slasim_io
   src/io/study_inputs.cpp
   src/io/study_writer.cpp
   src/io/comparison_writer.cpp
+  src/io/motion_limits.cpp
 )
 add_library(slasim::io ALIAS slasim_io)
 target_include_directories(slasim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -130,7 +131,6 @@ add_custom_command(
   COMMENT "Embedding the serve page (web/) and the seed design"
   VERBATIM)
 add_library(slasim_serve
-  src/cli/motion_limits.cpp
   src/serve/api.cpp
   src/serve/api_error.cpp
   src/serve/assets.cpp

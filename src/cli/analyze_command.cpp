@@ -9,11 +9,11 @@
 
 #include "cli/commands.hpp"
 #include "cli/design_loading.hpp"
-#include "cli/motion_limits.hpp"
 #include "cli/summary_printer.hpp"
 #include "io/analysis_writer.hpp"
 #include "io/design_reader.hpp"
 #include "io/input_error.hpp"
+#include "io/motion_limits.hpp"
 #include "io/output_file.hpp"
 #include "report/html_report.hpp"
 #include "slasim/analysis.hpp"
@@ -35,7 +35,7 @@ struct AnalyzeArgs {
 void requireComplete(const AnalyzeArgs& o, const CLI::App& sub, const Design& design, const Analysis& a) {
   const bool at_rack = a.heave.sweep.positions.empty();
   const std::string range = at_rack ? "--rack" : sub.count("--travel") ? "--travel" : "analysis.travel";
-  requireWholeMotions(o.design, design, a, range);
+  io::requireWholeMotions(o.design, design, a, range);
 }
 
 int runAnalyze(const AnalyzeArgs& o, const CLI::App& sub) {

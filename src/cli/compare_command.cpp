@@ -9,10 +9,10 @@
 
 #include "cli/commands.hpp"
 #include "cli/design_loading.hpp"
-#include "cli/motion_limits.hpp"
 #include "cli/summary_printer.hpp"
 #include "io/comparison_writer.hpp"
 #include "io/input_error.hpp"
+#include "io/motion_limits.hpp"
 #include "io/output_file.hpp"
 #include "report/html_report.hpp"
 #include "slasim/analysis.hpp"
@@ -31,7 +31,7 @@ struct CompareArgs {
 // The design analysed over its whole travel, rack and roll, or the error `analyze` would give.
 Analysis analyseWhole(const std::string& path, const Design& design) {
   Analysis a = analyze(design);
-  requireWholeMotions(path, design, a, "analysis.travel");
+  io::requireWholeMotions(path, design, a, "analysis.travel");
   return a;
 }
 

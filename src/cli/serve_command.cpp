@@ -7,10 +7,10 @@
 
 #include "cli/commands.hpp"
 #include "cli/design_loading.hpp"
-#include "cli/motion_limits.hpp"
 #include "io/design_reader.hpp"
 #include "io/input_error.hpp"
 #include "io/json_reader.hpp"
+#include "io/motion_limits.hpp"
 #include "io/targets_reader.hpp"
 #include "serve/api.hpp"
 #include "serve/assets.hpp"
@@ -34,7 +34,7 @@ int runServe(const ServeArgs& a, const CLI::App& sub) {
   session.design_path = a.design;
   // The start design is every plot's reference: it must analyse, as for `analyze`.
   const Analysis start = analyze(session.design);
-  requireWholeMotions(label, session.design, start, "analysis.travel");
+  io::requireWholeMotions(label, session.design, start, "analysis.travel");
   if (!a.targets.empty()) {
     io::readProblem(session.design, a.targets);  // refused here, before the page shows it
     session.targets = io::parseJsonFile(a.targets);

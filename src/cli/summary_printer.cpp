@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "io/motion_limits.hpp"
+
 namespace slasim::cli {
 
 namespace {
@@ -14,28 +16,6 @@ int decimalsFor(Quantity q) { return q == Quantity::Percent ? 2 : 3; }
 
 std::optional<double> valueOf(const Metrics<double>& m, Metric k) {
   return m.has(k) ? std::optional<double>(m[k]) : std::nullopt;
-}
-
-std::string describeReach(Reach r) {
-  switch (r) {
-    case Reach::UpperArmCannotReach: return "the upper arm cannot reach the knuckle";
-    case Reach::TieRodCannotReach: return "the tie rod cannot reach the steering arm, or the arm goes over centre";
-    case Reach::RodCannotReach: return "actuation.rod cannot reach the rocker: it goes over centre";
-    case Reach::DropLinkCannotReach: return "the anti-roll bar's drop link cannot reach the bar arm: it goes over centre";
-    case Reach::TravelReverses: return "the wheel moves no further that way: its travel reverses";
-    case Reach::SpringOverCentre: return "the spring goes over centre: its motion ratio passes through zero";
-    case Reach::Ok: break;
-  }
-  return "";
-}
-
-std::string describeValue(Motion motion, double at, Units units) {
-  switch (motion) {
-    case Motion::Heave: return describeTravel(at, units);
-    case Motion::Steer: return fmt::format("rack {:+.3f} {}", at, name(units));
-    case Motion::Roll: break;
-  }
-  return fmt::format("{:+.3f} deg of roll", at);
 }
 
 }  // namespace
@@ -50,27 +30,6 @@ void printWritten(std::FILE* out, const std::vector<std::pair<std::string, std::
   if (outputs.empty()) return;
   fmt::print(out, "\n");
   for (const auto& [path, content] : outputs) fmt::print(out, "wrote {}\n", path == "-" ? "standard output" : path);
-}
-
-std::string describeTravel(double travel, Units units) {
-  return fmt::format("{:+.3f} {} of {}", travel, name(units), travel >= 0.0 ? "jounce" : "rebound");
-}
-
-std::string describeSweepLimits(const Sweep& sweep, Units units) {
-  std::string out;
-  for (const auto* limit : {&sweep.low_limit, &sweep.high_limit}) {
-    if (!*limit) continue;
-    const SweepLimit& l = **limit;
-    if (!out.empty()) out += "; ";
-    const std::string side = sweep.motion == Motion::Heave ? "the linkage" : l.right ? "the right corner" : "the left corner";
-    if (l.requested == 0.0) {
-      out += fmt::format("{} cannot be assembled at {} ({})", side, describeValue(sweep.motion, 0.0, units), describeReach(l.reach));
-      continue;
-    }
-    out += fmt::format("cannot reach {}: {} binds at {} ({})", describeValue(sweep.motion, l.requested, units), side,
-                       describeValue(sweep.motion, l.reached, units), describeReach(l.reach));
-  }
-  return out;
 }
 
 void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, double rack) {

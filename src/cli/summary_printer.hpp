@@ -18,14 +18,7 @@ void printAnalysisSummary(std::FILE* out, const Design& design, const Analysis& 
 // A value with `decimals` decimals for a console table; "n/a" when absent, and no "-0.000".
 std::string formatNumber(const std::optional<double>& v, int decimals);
 
-// "+2.000 in of jounce" / "-1.500 in of rebound".
-std::string describeTravel(double travel, Units units);
-
 // "wrote PATH" for each output, after a blank line (nothing when there are none).
 void printWritten(std::FILE* out, const std::vector<std::pair<std::string, std::string>>& outputs);
-
-// One line explaining why a sweep stopped short (naming the value at which it binds and, for
-// the axle, which side), or empty when it is complete.
-std::string describeSweepLimits(const Sweep& sweep, Units units);
 
 }  // namespace slasim::cli

@@ -9,10 +9,10 @@
 
 #include <fmt/format.h>
 
-#include "cli/motion_limits.hpp"
 #include "io/analysis_writer.hpp"
 #include "io/design_reader.hpp"
 #include "io/json_reader.hpp"
+#include "io/motion_limits.hpp"
 #include "io/output_file.hpp"
 #include "io/study_inputs.hpp"
 #include "io/study_writer.hpp"
@@ -63,7 +63,7 @@ Design designMember(const io::Field& root, const std::string& key) {
 // The whole analysis; a motion that binds is bad input naming its field, as for `analyze`.
 Analysis analyseComplete(const Design& design, const std::string& prefix) {
   Analysis a = analyze(design);
-  if (const auto limit = cli::firstMotionLimit(design, a, "analysis.travel"))
+  if (const auto limit = io::firstMotionLimit(design, a, "analysis.travel"))
     throw ApiError(400, prefix.empty() ? limit->field : prefix + "." + limit->field, limit->problem);
   return a;
 }

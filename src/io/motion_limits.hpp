@@ -1,5 +1,6 @@
-// Whether every motion of an analysis reaches its whole range, and if not, the field to blame:
-// shared by `analyze` (an error on stderr) and `serve` (an error in the API's JSON).
+// Whether every motion of an analysis reaches its whole range, and if not, the field to blame
+// and one line saying why: shared by the command line (an error on stderr) and `serve` (an error
+// in the API's JSON).
 #pragma once
 
 #include <optional>
@@ -7,7 +8,7 @@
 
 #include "slasim/analysis.hpp"
 
-namespace slasim::cli {
+namespace slasim::io {
 
 // A motion that binds: the design-file field (or option) to blame and one line saying why.
 struct MotionLimit {
@@ -23,4 +24,11 @@ std::optional<MotionLimit> firstMotionLimit(const Design& design, const Analysis
 // The same as an InputError of `file` (the command line's bad input), when a motion binds.
 void requireWholeMotions(const std::string& file, const Design& design, const Analysis& analysis, const std::string& heave_range);
 
-}  // namespace slasim::cli
+// One line explaining why a sweep stopped short (naming the value at which it binds and, for
+// the axle, which side), or empty when it is complete.
+std::string describeSweepLimits(const Sweep& sweep, Units units);
+
+// "+2.000 in of jounce" / "-1.500 in of rebound".
+std::string describeTravel(double travel, Units units);
+
+}  // namespace slasim::io

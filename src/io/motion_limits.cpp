@@ -1,0 +1,86 @@
+#include "io/motion_limits.hpp"
+
+#include <fmt/format.h>
+
+#include "io/input_error.hpp"
+
+namespace slasim::io {
+
+namespace {
+
+// The field to blame for a sweep that binds: the spring linkage's part when it is the one that
+// binds, else the range asked for.
+std::string blamedField(const Sweep& sweep, const Design& design, const std::string& range) {
+  for (const auto* limit : {&sweep.low_limit, &sweep.high_limit}) {
+    if (!*limit) continue;
+    switch ((*limit)->reach) {
+      case Reach::RodCannotReach: return "actuation.rod.inner";
+      case Reach::DropLinkCannotReach: return "actuation.anti_roll_bar.arm_end";
+      case Reach::SpringOverCentre:
+        return design.layout.actuation.kind == ActuationKind::Rocker ? "actuation.spring.rocker" : "actuation.spring.outer";
+      default: break;
+    }
+  }
+  return range;
+}
+
+std::string describeReach(Reach r) {
+  switch (r) {
+    case Reach::UpperArmCannotReach: return "the upper arm cannot reach the knuckle";
+    case Reach::TieRodCannotReach: return "the tie rod cannot reach the steering arm, or the arm goes over centre";
+    case Reach::RodCannotReach: return "actuation.rod cannot reach the rocker: it goes over centre";
+    case Reach::DropLinkCannotReach: return "the anti-roll bar's drop link cannot reach the bar arm: it goes over centre";
+    case Reach::TravelReverses: return "the wheel moves no further that way: its travel reverses";
+    case Reach::SpringOverCentre: return "the spring goes over centre: its motion ratio passes through zero";
+    case Reach::Ok: break;
+  }
+  return "";
+}
+
+std::string describeValue(Motion motion, double at, Units units) {
+  switch (motion) {
+    case Motion::Heave: return describeTravel(at, units);
+    case Motion::Steer: return fmt::format("rack {:+.3f} {}", at, name(units));
+    case Motion::Roll: break;
+  }
+  return fmt::format("{:+.3f} deg of roll", at);
+}
+
+}  // namespace
+
+std::string describeTravel(double travel, Units units) {
+  return fmt::format("{:+.3f} {} of {}", travel, name(units), travel >= 0.0 ? "jounce" : "rebound");
+}
+
+std::string describeSweepLimits(const Sweep& sweep, Units units) {
+  std::string out;
+  for (const auto* limit : {&sweep.low_limit, &sweep.high_limit}) {
+    if (!*limit) continue;
+    const SweepLimit& l = **limit;
+    if (!out.empty()) out += "; ";
+    const std::string side = sweep.motion == Motion::Heave ? "the linkage" : l.right ? "the right corner" : "the left corner";
+    if (l.requested == 0.0) {
+      out += fmt::format("{} cannot be assembled at {} ({})", side, describeValue(sweep.motion, 0.0, units), describeReach(l.reach));
+      continue;
+    }
+    out += fmt::format("cannot reach {}: {} binds at {} ({})", describeValue(sweep.motion, l.requested, units), side,
+                       describeValue(sweep.motion, l.reached, units), describeReach(l.reach));
+  }
+  return out;
+}
+
+std::optional<MotionLimit> firstMotionLimit(const Design& design, const Analysis& a, const std::string& heave_range) {
+  if (!a.heave.complete())
+    return MotionLimit{blamedField(a.heave.sweep, design, heave_range), describeSweepLimits(a.heave.sweep, design.units)};
+  if (a.roll && !a.roll->complete())
+    return MotionLimit{blamedField(a.roll->sweep, design, "analysis.roll"), describeSweepLimits(a.roll->sweep, design.units)};
+  if (a.steer && !a.steer->complete())
+    return MotionLimit{blamedField(a.steer->sweep, design, "steering.rack_travel"), describeSweepLimits(a.steer->sweep, design.units)};
+  return std::nullopt;
+}
+
+void requireWholeMotions(const std::string& file, const Design& design, const Analysis& analysis, const std::string& heave_range) {
+  if (const auto limit = firstMotionLimit(design, analysis, heave_range)) throw io::InputError(file, limit->field, limit->problem);
+}
+
+}  // namespace slasim::io
