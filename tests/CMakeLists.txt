@@ -33,9 +33,13 @@ gtest_discover_tests(slasim_tests DISCOVERY_TIMEOUT 60)
 
 # The command line, end to end: every shipped example analyses; bad input fails cleanly.
 set(SLASIM_EXE $<TARGET_FILE:slasim>)
-foreach(example fsae_baseline fsae_improved fsae_optimized fsae_baseline_iso_mm rear_inboard_drive)
+# Each example's `analyze --json` against its golden copy (tests/golden/, written before the
+# assembly redesign): every number to 1e-10 relative, every key, string and null.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+foreach(example fsae_baseline fsae_improved fsae_optimized fsae_baseline_iso_mm fsae_pushrod rear_inboard_drive)
   add_test(NAME cli.analyze.${example}
-           COMMAND ${SLASIM_EXE} analyze ${PROJECT_SOURCE_DIR}/examples/${example}.json)
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/golden_check.py ${SLASIM_EXE}
+                   ${PROJECT_SOURCE_DIR}/examples/${example}.json ${CMAKE_CURRENT_SOURCE_DIR}/golden/${example}.analysis.json)
 endforeach()
 add_test(NAME cli.bad_input
          COMMAND ${CMAKE_COMMAND} -DSLASIM=${SLASIM_EXE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
@@ -54,7 +58,6 @@ add_test(NAME cli.output_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_outp
 # slasim serve: the HTTP API end to end (python3's standard library), and the page in headless
 # Chromium driven by puppeteer-core (npm, from tests/browser/package-lock.json). The browser test
 # runs alone: it measures the page's latency.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME serve.api
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/serve_api_test.py ${SLASIM_EXE} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/serve_api)
