@@ -59,7 +59,7 @@ for fuzzer in fuzz_design_reader fuzz_targets_reader fuzz_study_inputs fuzz_serv
   rc=0
   "$build/fuzz/$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=16384 \
     -dict="$(dict_of "$fuzzer")" -artifact_prefix="$artifacts/" -print_final_stats=1 "$corpus" >"$log" 2>&1 || rc=$?
-  grep -E '^(stat::number_of_executed_runs|stat::peak_rss_mb)|^#[0-9]+ *DONE' "$log" | sed 's/^/  /' || true
+  grep -E '^(stat::number_of_executed_runs|stat::peak_rss_mb)|^#[0-9]+[[:space:]]*DONE' "$log" | sed 's/^/  /' || true
   reproducers=$(find "$artifacts" -type f)
   if [ "$rc" -ne 0 ] || [ -n "$reproducers" ]; then
     echo "fuzz.sh: $fuzzer FAILED (exit $rc); the report:" >&2
