@@ -259,6 +259,8 @@ Design parseDesign(const std::string& text, const std::string& path) {
   return designFrom(Field(path, j), path);
 }
 
+Design designFromJson(const json& j, const std::string& label) { return designFrom(Field(label, j), label); }
+
 Design readDesign(const std::string& path) {
   const json j = parseJsonFile(path);
   return designFrom(Field(path, j), path);

@@ -367,6 +367,8 @@ Problem parseProblem(const Design& design, const std::string& text, const std::s
   return problemFrom(design, Field(path, j));
 }
 
+Problem problemFromJson(const Design& design, const json& j, const std::string& label) { return problemFrom(design, Field(label, j)); }
+
 Problem readProblem(const Design& design, const std::string& path) {
   const json j = parseJsonFile(path);
   return problemFrom(design, Field(path, j));

@@ -50,6 +50,15 @@ Design readDesign(const std::string& text, const std::string& prefix) {
   }
 }
 
+// A design already parsed (a member of a body read whole), read without going back to text.
+Design parsedDesign(const nlohmann::json& j, const std::string& label) {
+  try {
+    return io::designFromJson(j, label);
+  } catch (const io::InputError& e) {
+    throw fromInputError(e, label, label);
+  }
+}
+
 // The member `key` of an envelope, itself a design object.
 Design designMember(const io::Field& root, const std::string& key) {
   try {
@@ -57,7 +66,16 @@ Design designMember(const io::Field& root, const std::string& key) {
   } catch (const io::InputError& e) {
     throw fromInputError(e, kRequest, "");
   }
-  return readDesign(root.raw()[key].dump(), key);
+  return parsedDesign(root.raw()[key], key);
+}
+
+// The member "targets" of an envelope, read against `design`.
+Problem targetsMember(const Design& design, const nlohmann::json& targets) {
+  try {
+    return io::problemFromJson(design, targets, "targets");
+  } catch (const io::InputError& e) {
+    throw fromInputError(e, "targets", "targets");
+  }
 }
 
 // The whole analysis; a motion that binds is bad input naming its field, as for `analyze`.
@@ -247,16 +265,15 @@ Reply Api::analyze(const std::string& body, bool with_plots) const {
 }
 
 std::shared_ptr<const Api::Analysed> Api::referenceFor(const nlohmann::json& reference) const {
-  std::string key = reference.dump();
   {
     std::lock_guard<std::mutex> lock(cache_mutex_);
-    if (cached_ && key == cached_key_) return cached_;
+    if (cached_ && reference == cached_key_) return cached_;
   }
-  Design d = readDesign(key, "reference");
+  Design d = parsedDesign(reference, "reference");
   Analysis a = analyseComplete(d, "reference");
   auto entry = std::make_shared<const Analysed>(Analysed{std::move(d), std::move(a)});
   std::lock_guard<std::mutex> lock(cache_mutex_);
-  cached_key_ = std::move(key);
+  cached_key_ = reference;
   cached_ = entry;
   return entry;
 }
@@ -276,13 +293,7 @@ Reply Api::plots(const std::string& body) const {
   const std::shared_ptr<const Analysed> ref =
       referenceFor(j.contains("reference") ? j["reference"] : start_json_);
   std::vector<Target> targets;
-  if (j.contains("targets")) {
-    try {
-      targets = io::parseProblem(design, j["targets"].dump(), "targets").targets;
-    } catch (const io::InputError& e) {
-      throw fromInputError(e, "targets", "targets");
-    }
-  }
+  if (j.contains("targets")) targets = targetsMember(design, j["targets"]).targets;
   const double parse_ms = msSince(start);
 
   const Clock::time_point analysed = Clock::now();
@@ -369,12 +380,7 @@ Reply Api::startOptimize(const std::string& body) {
     return 0;
   });
   const Design design = designMember(root, "design");
-  Problem problem;
-  try {
-    problem = io::parseProblem(design, j["targets"].dump(), "targets");
-  } catch (const io::InputError& e) {
-    throw fromInputError(e, "targets", "targets");
-  }
+  Problem problem = targetsMember(design, j["targets"]);
   OptimizeOptions options;
   std::string mode = "smallest-change";
   checked([&] {

@@ -73,7 +73,7 @@ class Api {
   nlohmann::json start_json_;  // the start design in the design-file form, the default reference
   OptimizeJobs jobs_;
   mutable std::mutex cache_mutex_;
-  mutable std::string cached_key_;
+  mutable nlohmann::json cached_key_;  // the reference as parsed: compared by value, not as text
   mutable std::shared_ptr<const Analysed> cached_;
 };
 
