@@ -6,6 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -42,8 +43,12 @@ StopSignal::StopSignal() {
   action.sa_handler = onStopSignal;
   sigemptyset(&action.sa_mask);
   action.sa_flags = SA_RESTART;  // other threads' reads and writes go on; poll wakes with EINTR
-  sigaction(SIGINT, &action, &g_previous_int);
-  sigaction(SIGTERM, &action, &g_previous_term);
+  // A signal ignored from the start stays ignored (SIGINT of a job a script sent to the
+  // background), as the command line's own handlers leave it.
+  for (auto [sig, previous] : {std::pair{SIGINT, &g_previous_int}, std::pair{SIGTERM, &g_previous_term}}) {
+    sigaction(sig, nullptr, previous);
+    if (previous->sa_handler != SIG_IGN) sigaction(sig, &action, nullptr);
+  }
   // Undo a mask that blocks them on this thread (threads started from here inherit it).
   sigset_t stop;
   sigemptyset(&stop);

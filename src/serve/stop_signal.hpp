@@ -12,7 +12,8 @@ namespace slasim::serve {
 
 class StopSignal {
  public:
-  // Installs the handlers (one StopSignal at a time); throws std::runtime_error when it cannot.
+  // Installs the handlers (one StopSignal at a time), except for a signal that is ignored (as
+  // in a job a script started in the background); throws std::runtime_error when it cannot.
   StopSignal();
   // Restores the handlers that were installed before.
   ~StopSignal();
