@@ -110,11 +110,29 @@ TEST(Optimize, UnassemblableRegionsOfTheBoundsAreInfeasiblePointsNotErrors) {
     v.lower = start - 15.0;
     v.upper = start + 15.0;
   }
+  // The bounds do reach designs that cannot be assembled (else the test would prove nothing):
+  // one variable at a time moved to either bound, the others at the start.
+  int unassemblable = 0;
+  for (std::size_t i = 0; i < p.variables.size(); ++i) {
+    for (const double bound : {p.variables[i].lower, p.variables[i].upper}) {
+      std::vector<double> x = p.start();
+      x[i] = bound;
+      TargetValues<double> values;
+      unassemblable += evaluateTargets(p, x.data(), values) != Feasibility::Ok ? 1 : 0;
+    }
+  }
+  ASSERT_GT(unassemblable, 0) << "no variable's bound breaks the linkage";
   OptimizeOptions o;
   o.max_evaluations = 1500;
   OptimizeResult r;
-  EXPECT_NO_THROW(r = optimize(p, o));
+  ASSERT_NO_THROW(r = optimize(p, o));
+  // The global stage went through its whole budget over them, and the search ends on a design
+  // that assembles and is no worse than the start.
+  ASSERT_FALSE(r.stages.empty());
+  EXPECT_GE(r.stages.front().evaluations, o.max_evaluations) << r.stages.front().termination;
   EXPECT_TRUE(r.result_assembles);
+  EXPECT_LE(r.stages.back().merit_end, r.stages.front().merit_start);
+  for (double v : r.result_statistics) EXPECT_TRUE(std::isfinite(v));
 }
 
 // Residual Jacobians: evaluateTargets in Jets against central differences in double.

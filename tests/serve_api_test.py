@@ -259,7 +259,9 @@ def run():
           (cli_result["variables"][:2], result["variables"][:2]))
     check("optimize's design is the CLI's --out", result["design"] == load(out), "designs differ")
     s, h, b = request(port, "POST", "/api/analyze", result["design"])
-    check("the optimized design analyses", s == 200, (s, b[:200]))
+    cli("analyze", out, "--json", os.path.join(WORK, "cli_optimized.analysis.json"))
+    with open(os.path.join(WORK, "cli_optimized.analysis.json"), "rb") as f:
+        check("the optimized design analyses as analyze --json of --out", s == 200 and b == f.read(), (s, b[:200]))
     print(f"optimize job: seen running {seen_running}, {result['evaluations']} evaluations, {result['seconds']:.3f} s")
 
     s, h, b = request(port, "POST", "/api/optimize",
@@ -435,10 +437,14 @@ def run():
 
 
 def raw_exchange(port, data, wait=5.0):
-    """Sends raw bytes on a fresh connection and reads until the server closes it (or `wait` s
+    """Sends raw bytes on a fresh connection (a list: each part on its own, 0.2 s apart, as a
+    browser sends a head and then its body) and reads until the server closes it (or `wait` s
     pass): (bytes received, whether the server closed the connection)."""
     with socket.create_connection(("127.0.0.1", port), timeout=wait) as sock:
-        sock.sendall(data)
+        for k, part in enumerate(data if isinstance(data, list) else [data]):
+            if k:
+                time.sleep(0.2)
+            sock.sendall(part)
         got, closed, deadline = b"", False, time.time() + wait
         while time.time() < deadline:
             sock.settimeout(max(0.01, deadline - time.time()))
@@ -537,8 +543,8 @@ def attack_checks(proc, port, design_path, baseline, targets):
     for header in [b"Origin: http://attacker.example", b"Host: attacker.example:%d" % port]:
         host = b"" if header.startswith(b"Host") else b"Host: 127.0.0.1:%d\r\n" % port
         outer = (b"POST /api/analyze HTTP/1.1\r\n" + host + header + b"\r\nContent-Type: text/plain\r\n"
-                 b"Content-Length: %d\r\n\r\n" % len(smuggled)) + smuggled
-        got, closed = raw_exchange(port, outer)
+                 b"Content-Length: %d\r\n\r\n" % len(smuggled))
+        got, closed = raw_exchange(port, [outer, smuggled])
         head = got.split(b"\r\n\r\n")[0]
         check(f"smuggling behind {header.decode()}: one 403, then closed", replies_in(got) == [403] and closed, (replies_in(got), closed))
         check(f"smuggling behind {header.decode()}: Connection: close and no Keep-Alive",
@@ -546,7 +552,7 @@ def attack_checks(proc, port, design_path, baseline, targets):
         with open(design_path, "rb") as f:
             check(f"smuggling behind {header.decode()}: the design file is untouched", f.read() == before, "overwritten")
         # The same smuggled request without a Content-Length on the outer one: refused before its body.
-        got, closed = raw_exchange(port, b"POST /api/analyze HTTP/1.1\r\nHost: 127.0.0.1:%d\r\n" % port + header + b"\r\n\r\n" + smuggled)
+        got, closed = raw_exchange(port, [b"POST /api/analyze HTTP/1.1\r\nHost: 127.0.0.1:%d\r\n" % port + header + b"\r\n\r\n", smuggled])
         check(f"no length behind {header.decode()}: one refusal, then closed", len(replies_in(got)) == 1 and closed, (replies_in(got), closed))
         with open(design_path, "rb") as f:
             check(f"no length behind {header.decode()}: the design file is untouched", f.read() == before, "overwritten")

@@ -358,8 +358,8 @@ async function run() {
       file = fs.readdirSync(downloads).find((f) => f.endsWith(".json"));
     }
     check("the design downloads", !!file, fs.readdirSync(downloads));
+    const downloaded = path.join(WORK, "downloaded.json");
     if (file) {
-      const downloaded = path.join(WORK, "downloaded.json");
       fs.copyFileSync(path.join(downloads, file), downloaded);
       const again = analyzeWithCli(downloaded);
       const rows = await page.$$eval("#summary tbody tr", (trs) => trs.map((tr) => [tr.dataset.name, tr.querySelector("td.value").dataset.value]));
@@ -371,13 +371,33 @@ async function run() {
       check("the downloaded design re-analyses to the page's numbers", same, rows.length);
     }
 
-    // --- sensitivity and a scan
+    // --- sensitivity and a scan of the page's design (the one just downloaded), against the
+    // command line's on the same file
     await page.click("#sens-run");
     await page.waitForFunction(() => document.querySelectorAll("#sens-list li[data-coordinate]").length === 10, { timeout: 10000 });
-    check("sensitivity ranks 10 coordinates", true);
+    const ranked = await page.$$eval("#sens-list li[data-coordinate]", (lis) => lis.map((li) => [li.dataset.coordinate, li.textContent]));
+    const sensOut = path.join(WORK, "sensitivity.json");
+    execFileSync(SLASIM, ["sensitivity", downloaded, "--metrics", "camber.gain", "--json", sensOut], { stdio: "pipe" });
+    const sens = JSON.parse(fs.readFileSync(sensOut, "utf8"));
+    const row = sens.jacobian[0];
+    const top = row.map((v, i) => i).sort((a, b) => Math.abs(row[b]) - Math.abs(row[a])).slice(0, 10);
+    check("sensitivity ranks the CLI's ten largest derivatives, in its order, with its values",
+          ranked.map((r) => r[0]).join() === top.map((i) => sens.coordinates[i]).join() &&
+          ranked.every(([, text], k) => text.includes(`${row[top[k]] >= 0 ? "+" : ""}${row[top[k]].toFixed(5)}`)),
+          JSON.stringify({ page: ranked.slice(0, 3), cli: top.slice(0, 3).map((i) => [sens.coordinates[i], row[i]]) }));
     await page.click("#scan-run");
     await page.waitForFunction(() => document.querySelectorAll("#scan-table tr").length === 12, { timeout: 10000 });
-    check("scan: 11 rows", true);
+    const scanned = await page.$$eval("#scan-table tr", (trs) => trs.filter((tr) => tr.querySelector("td"))
+      .map((tr) => [...tr.cells].map((c) => Number(c.textContent))));
+    const scanCentre = JSON.parse(fs.readFileSync(downloaded, "utf8")).hardpoints.upper_outer[1];
+    const scanOut = path.join(WORK, "scan.json");
+    execFileSync(SLASIM, ["scan", downloaded, "--point", "upper_outer", "--axis", "y", "--from", String(scanCentre - 1), "--to", String(scanCentre + 1),
+                          "--steps", "10", "--metrics", "camber.gain", "--json", scanOut], { stdio: "pipe" });
+    const cliRows = JSON.parse(fs.readFileSync(scanOut, "utf8")).rows;
+    check("scan: the CLI's 11 rows, each value and camber gain to the page's 4 decimals",
+          scanned.length === 11 && cliRows.length === 11 && scanned.every(([v, g], k) =>
+            Math.abs(v - cliRows[k].value) <= 5e-5 && Math.abs(g - cliRows[k].statistics["camber.gain"]) <= 5e-5),
+          JSON.stringify({ page: scanned.slice(0, 2), cli: cliRows.slice(0, 2) }));
 
     // --- save writes the start file
     await page.click("#save");
