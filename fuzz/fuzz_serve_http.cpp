@@ -51,7 +51,8 @@ void checkReply(const serve::HttpReply& r, const std::string& what) {
     finding(what + ": an error reply without {\"error\", \"field\"}: " + r.body.substr(0, 200));
 }
 
-void handle(const serve::HttpRequest& request) {
+// Returns whether the connection is closed after the reply (nothing after it is parsed then).
+bool handle(const serve::HttpRequest& request) {
   static const serve::OriginPolicy policy(kPort, "");
   const std::string what = request.method + " " + request.path;
   const serve::HttpReply r = serve::handleRequest(api(), policy, request);
@@ -65,6 +66,7 @@ void handle(const serve::HttpRequest& request) {
     cancel.headers = {{"host", "127.0.0.1:" + std::to_string(kPort)}};
     checkReply(serve::handleRequest(api(), policy, cancel), "DELETE " + cancel.path);
   }
+  return r.close || !request.keepAlive();
 }
 
 }  // namespace
@@ -77,9 +79,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::size_t piece = data[0] == 0 ? size : data[0];
   const std::string_view bytes(reinterpret_cast<const char*>(data + 1), size - 1);
   RequestParser parser;
-  for (std::size_t at = 0; at < bytes.size(); at += piece) {
+  bool closed = false;  // as the server does: after a refusal or "Connection: close", nothing more
+  for (std::size_t at = 0; at < bytes.size() && !closed; at += piece) {
     parser.feed(bytes.substr(at, piece));
-    while (parser.state() == RequestParser::State::Complete) slasim::fuzz::handle(parser.take());
+    while (!closed && parser.state() == RequestParser::State::Complete) closed = slasim::fuzz::handle(parser.take());
     if (parser.state() == RequestParser::State::Failed) {
       const slasim::serve::HttpReply r = slasim::serve::errorReply(parser.error());
       slasim::fuzz::checkReply(r, "refused request");

@@ -83,6 +83,31 @@ TEST(HttpRequestParser, ConnectionCloseIsHonoured) {
   EXPECT_FALSE(p.take().keepAlive());
 }
 
+TEST(HttpRequestParser, HttpOneZeroHasNoContinue) {
+  RequestParser p;
+  ASSERT_EQ(p.feed("POST /x HTTP/1.0\r\nExpect: 100-continue\r\nContent-Length: 3\r\n\r\n"), State::Incomplete);
+  EXPECT_FALSE(p.wantsContinue());
+}
+
+// A head sent a byte at a time is parsed as it would be whole (the search resumes where it stopped).
+TEST(HttpRequestParser, AHeadFedByteByByteEndsWhereItEnds) {
+  const std::string head = "GET /x HTTP/1.1\r\nHost: h\r\nA: b\n\r\n";  // one bare LF, then the CRLF empty line
+  RequestParser p;
+  for (std::size_t i = 0; i + 1 < head.size(); ++i) ASSERT_EQ(p.feed(head.substr(i, 1)), State::Incomplete) << i;
+  ASSERT_EQ(p.feed(head.substr(head.size() - 1)), State::Complete);
+  const HttpRequest r = p.take();
+  EXPECT_EQ(r.header("a"), "b");
+  EXPECT_TRUE(p.idle());
+}
+
+TEST(HttpReply, AReplyToHeadHasTheLengthButNotTheBody) {
+  HttpReply r;
+  r.body = "0123456789";
+  const std::string bytes = serializeReply(r, false, {}, true);
+  EXPECT_NE(bytes.find("\r\nContent-Length: 10\r\n"), std::string::npos);
+  EXPECT_EQ(bytes.substr(bytes.size() - 4), "\r\n\r\n");
+}
+
 TEST(HttpRequestParser, ExpectContinueIsAskedForOnceBeforeTheBody) {
   RequestParser p;
   ASSERT_EQ(p.feed("POST /x HTTP/1.1\r\nHost: h\r\nExpect: 100-continue\r\nContent-Length: 3\r\n\r\n"), State::Incomplete);
@@ -123,6 +148,9 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{kHead + "Content-Length: -5\r\n\r\n", 400, "whole number"},
         Refusal{kHead + "Content-Length: 99999999999999999999999\r\n\r\n", 400, "whole number"},
         Refusal{kHead + "Content-Length: 2\r\nContent-Length: 3\r\n\r\n", 400, "twice"},
+        Refusal{kHead + "Content-Length: +5\r\n\r\nhello", 400, "whole number"},
+        Refusal{kHead + "Content-Length: 5\r\nTransfer-Encoding: chunked\r\n\r\nhello", 411, "Content-Length"},
+        Refusal{"GET / HTTP/1.1\r\nHost : h\r\n\r\n", 400, "malformed header line"},
         Refusal{"GET / HTTP/1.1\r\nHost: a\r\nHost: b\r\n\r\n", 400, "Host given twice"},
         Refusal{"GET / HTTP/1.1\r\n\r\n", 400, "without a Host"},
         Refusal{"GET / HTTP/2.0\r\nHost: h\r\n\r\n", 505, "HTTP/1.0 and HTTP/1.1"},

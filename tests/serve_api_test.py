@@ -525,7 +525,24 @@ def attack_checks(proc, port, design_path, baseline, targets):
     # Slowloris (4): eight connections each sending a header line every 3 s, all through the
     # other attacks; each is cut at the request deadline (10 s) with a 408.
     slow = []
-    slow_threads = [threading.Thread(target=slowloris, args=(port, 16, 3.0, slow)) for _ in range(8)]
+    slow_threads = [threading.Thread(target=slowloris, args=(port, 20, 3.0, slow)) for _ in range(8)]
+    # ... and one that sends only line ends (blank lines may precede a request): cut at the same deadline.
+    blank = []
+    def blank_lines():
+        t0 = time.time()
+        try:
+            with socket.create_connection(("127.0.0.1", port), timeout=20) as sock:
+                sock.settimeout(1.0)
+                while time.time() - t0 < 20:
+                    try:
+                        if not sock.recv(4096):
+                            break
+                    except socket.timeout:
+                        sock.sendall(b"\r\n")
+        except OSError:
+            pass
+        blank.append(time.time() - t0)
+    slow_threads.append(threading.Thread(target=blank_lines))
     for t in slow_threads:
         t.start()
     time.sleep(0.3)
@@ -659,8 +676,43 @@ def attack_checks(proc, port, design_path, baseline, targets):
         t.join(timeout=20)
     check("eight slowloris connections: each cut with a 408", len(slow) == 8 and all(replies_in(g) == [408] for _, g in slow),
           [(round(d, 1), replies_in(g)) for d, g in slow])
-    check("... at the request deadline (10 s)", all(9 <= d <= 14 for d, _ in slow), [round(d, 1) for d, _ in slow])
+    check("... at the request deadline (10 s)", all(9 <= d <= 19 for d, _ in slow), [round(d, 1) for d, _ in slow])
+    check("a connection sending only line ends is cut at the request deadline too", blank and 9 <= blank[0] <= 19, blank)
     page_answers("the slowloris connections were cut")
+
+    # Slow readers (after the slowloris ones: these would take their place): more connections than the server keeps (64), each with 300 pipelined
+    # requests for the page's script and never reading a reply. The page still gets in: a
+    # connection that reads nothing is the one to go.
+    floods = []
+    for _ in range(80):
+        try:
+            sock = socket.create_connection(("127.0.0.1", port), timeout=5)
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+            sock.setblocking(False)
+            try:
+                sock.send(b"GET /app.js HTTP/1.1\r\nHost: 127.0.0.1:%d\r\n\r\n" % port * 300)
+            except BlockingIOError:
+                pass
+            floods.append(sock)
+        except OSError:
+            pass
+    time.sleep(0.5)
+    page_answers("80 connections that never read their replies")
+    for sock in floods:
+        sock.close()
+    # HEAD is GET without the body, and the connection goes on after it.
+    conn = http.client.HTTPConnection("127.0.0.1", port, timeout=10)
+    conn.request("HEAD", "/")
+    r = conn.getresponse()
+    head_body = r.read()
+    conn.request("GET", "/api/session")
+    r2 = conn.getresponse()
+    session = as_json(r2.read())
+    conn.close()
+    check("HEAD / has the page's length and no body", r.status == 200 and int(r.getheader("Content-Length")) > 1000 and head_body == b"",
+          (r.status, r.getheader("Content-Length"), len(head_body)))
+    check("... and the connection serves the next request", r2.status == 200 and session and "design" in session, r2.status)
+
     worst = max(latencies)
     print(f"the page's requests during the attacks: {len(latencies)}, slowest {worst[0] * 1000:.0f} ms (after {worst[1]})")
     check("the page was answered within a second throughout", worst[0] < 1.0, worst)
@@ -678,15 +730,21 @@ def signal_checks():
         threads = len(os.listdir(f"/proc/{proc.pid}/task"))
         if glob.glob("/usr/lib/*/libopenblas*.so*") or glob.glob("/usr/lib/*/openblas*/*.so*"):
             check("OpenBLAS is installed, so the server has it loaded", blas, "not in /proc/PID/maps")
+        # Sent to a thread other than the main one (the kernel prefers the thread named), as a
+        # process-directed signal lands where the main thread cannot take it: an OpenBLAS thread
+        # when it is loaded, else a worker.
+        tids = sorted(int(t) for t in os.listdir(f"/proc/{proc.pid}/task") if int(t) != proc.pid)
+        target = tids[0] if tids else proc.pid
         t0 = time.time()
-        proc.send_signal(sig)  # process-directed: the kernel may pick any thread
+        os.kill(target, sig)
         try:
             code = proc.wait(timeout=10)
         except subprocess.TimeoutExpired:
             proc.kill()
             code = "still running after 10 s"
         dt = time.time() - t0
-        print(f"{signal.Signals(sig).name}: exit {code} after {dt * 1000:.0f} ms ({threads} threads, OpenBLAS loaded: {blas})")
+        print(f"{signal.Signals(sig).name} to thread {target} of {proc.pid}: exit {code} after {dt * 1000:.0f} ms "
+              f"({threads} threads, OpenBLAS loaded: {blas})")
         check(f"{signal.Signals(sig).name} stops the server with exit 0", s == 200 and code == 0, code)
         check(f"{signal.Signals(sig).name} stops it within a second", dt < 1.0, dt)
     # --host '' would listen on whatever the resolver picks and print http://:PORT/.

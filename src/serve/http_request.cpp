@@ -35,10 +35,11 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-// The end of the head (the index just past its empty line) in `b`, or npos. Lines end in CRLF;
-// a bare LF is accepted as well, as RFC 9112 allows a recipient to.
-std::size_t headEnd(std::string_view b) {
-  for (std::size_t i = b.find('\n'); i != std::string_view::npos; i = b.find('\n', i + 1)) {
+// The end of the head (the index just past its empty line) in `b`, or npos, looking at the line
+// feeds from `from` on. Lines end in CRLF; a bare LF is accepted as well, as RFC 9112 allows a
+// recipient to.
+std::size_t headEnd(std::string_view b, std::size_t from) {
+  for (std::size_t i = b.find('\n', from); i != std::string_view::npos; i = b.find('\n', i + 1)) {
     const std::size_t next = i + 1;
     if (next < b.size() && b[next] == '\n') return next + 1;
     if (next + 1 < b.size() && b[next] == '\r' && b[next + 1] == '\n') return next + 2;
@@ -120,14 +121,24 @@ RequestParser::State RequestParser::parse() {
     // Empty lines before a request are allowed (RFC 9112 2.2): a client may send a CRLF after a body.
     std::size_t blank = 0;
     while (blank < buffer_.size() && (buffer_[blank] == '\r' || buffer_[blank] == '\n')) ++blank;
-    if (blank > 0) buffer_.erase(0, blank);
+    if (blank > 0) {
+      buffer_.erase(0, blank);
+      scanned_ = 0;
+    }
     const std::string_view b = buffer_;
-    const std::size_t line_end = b.find('\n');
-    if ((line_end == std::string_view::npos ? b.size() : line_end) > limits_.max_request_line)
-      return fail(414, fmt::format("request line longer than {} bytes", limits_.max_request_line));
-    const std::size_t end = headEnd(b);
+    // Only the bytes that arrived since the last look are searched (a head sent a byte at a
+    // time must not be scanned again from its start each time): the request line's end, then
+    // the empty line, which may begin up to two bytes before the new ones.
+    if (!line_seen_) {
+      const std::size_t line_end = b.find('\n', scanned_);
+      line_seen_ = line_end != std::string_view::npos;
+      if ((line_seen_ ? line_end : b.size()) > limits_.max_request_line)
+        return fail(414, fmt::format("request line longer than {} bytes", limits_.max_request_line));
+    }
+    const std::size_t end = headEnd(b, scanned_ > 2 ? scanned_ - 2 : 0);
     if (end == std::string_view::npos) {
       if (b.size() > limits_.max_head) return fail(431, fmt::format("request head larger than {} bytes", limits_.max_head));
+      scanned_ = b.size();
       return state_ = State::Incomplete;
     }
     if (end > limits_.max_head) return fail(431, fmt::format("request head larger than {} bytes", limits_.max_head));
@@ -136,14 +147,23 @@ RequestParser::State RequestParser::parse() {
     head_size_ = end;
     head_done_ = true;
     wants_continue_ = false;
-    if (body_size_ > 0 && buffer_.size() < head_size_ + body_size_) {
+    // HTTP/1.0 has no 100 Continue: its expectation is ignored (RFC 9110 10.1.1).
+    if (body_size_ > 0 && buffer_.size() < head_size_ + body_size_ && request_.minor_version == 1) {
       const auto expect = request_.header("expect");
       if (expect && lower(*expect) == "100-continue") wants_continue_ = true;
     }
   }
   if (buffer_.size() < head_size_ + body_size_) return state_ = State::Incomplete;
   wants_continue_ = false;
-  request_.body.assign(buffer_, head_size_, body_size_);
+  if (buffer_.size() == head_size_ + body_size_) {
+    // The usual case, nothing pipelined behind: the body takes the buffer over, no copy of a MB.
+    buffer_.erase(0, head_size_);
+    request_.body = std::move(buffer_);
+    buffer_ = std::string();
+    head_size_ = body_size_ = 0;
+  } else {
+    request_.body.assign(buffer_, head_size_, body_size_);
+  }
   return state_ = State::Complete;
 }
 
@@ -229,9 +249,10 @@ RequestParser::State RequestParser::parseHead(std::string_view head) {
 HttpRequest RequestParser::take() {
   HttpRequest r = std::move(request_);
   buffer_.erase(0, head_size_ + body_size_);
+  if (buffer_.empty()) buffer_ = std::string();  // an idle connection keeps no megabyte of capacity
   request_ = HttpRequest{};
-  head_size_ = body_size_ = 0;
-  head_done_ = false;
+  head_size_ = body_size_ = scanned_ = 0;
+  head_done_ = line_seen_ = false;
   wants_continue_ = false;
   state_ = State::Incomplete;
   if (!buffer_.empty()) parse();

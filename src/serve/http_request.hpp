@@ -88,6 +88,8 @@ class RequestParser {
   std::string buffer_;        // bytes not yet consumed by a taken request
   std::size_t head_size_ = 0;  // bytes of the current request's head, once it is parsed
   std::size_t body_size_ = 0;  // its Content-Length
+  std::size_t scanned_ = 0;    // bytes of buffer_ already searched for the head's end
+  bool line_seen_ = false;     // the request line's end has been found
   bool head_done_ = false;
   bool wants_continue_ = false;
   HttpRequest request_;

@@ -63,8 +63,8 @@ struct WakePipe {
 
 }  // namespace
 
-std::string serializeReply(const HttpReply& reply, bool close,
-                           const std::vector<std::pair<std::string, std::string>>& default_headers) {
+std::string serializeReply(const HttpReply& reply, bool close, const std::vector<std::pair<std::string, std::string>>& default_headers,
+                           bool head_only) {
   std::string out = fmt::format("HTTP/1.1 {} {}\r\nContent-Type: {}\r\nContent-Length: {}\r\nConnection: {}\r\n", reply.status,
                                 reasonPhrase(reply.status), withoutLineBreaks(reply.content_type), reply.body.size(),
                                 close ? "close" : "keep-alive");
@@ -77,7 +77,7 @@ std::string serializeReply(const HttpReply& reply, bool close,
   for (const auto& h : default_headers) add(h);
   for (const auto& h : reply.headers) add(h);
   out += "\r\n";
-  out += reply.body;
+  if (!head_only) out += reply.body;  // a reply to HEAD says the length of the body it does not send
   return out;
 }
 
@@ -91,7 +91,8 @@ struct HttpServer::Impl {
     std::size_t sent = 0;
     bool close_after = false;
     Clock::time_point deadline;
-    Clock::time_point last_active;
+    Clock::time_point last_active;  // the last byte read or written
+    bool request_started = false;   // bytes of the next request have arrived (its deadline runs)
   };
   struct Job {
     long id;
@@ -102,6 +103,7 @@ struct HttpServer::Impl {
     std::string bytes;
     bool close;
   };
+  Clock::time_point accept_paused_until;  // out of descriptors: the listening socket waits
 
   HttpServerOptions options;
   int listen_fd = -1;
@@ -151,6 +153,7 @@ struct HttpServer::Impl {
         if (jobs.size() >= options.max_queued) break;
         jobs.push_back({id, c.parser.take()});
         c.phase = Phase::Handling;
+        c.request_started = false;
         work_ready.notify_one();
         return;
       }
@@ -183,7 +186,12 @@ struct HttpServer::Impl {
       }
       c.last_active = Clock::now();
       if (c.phase == Phase::Draining) continue;  // discarded
-      if (c.parser.idle()) c.deadline = c.last_active + options.request_deadline;
+      // The deadline runs from a request's first byte, blank lines before it included: a
+      // client sending only line ends does not keep its connection for ever.
+      if (!c.request_started) {
+        c.request_started = true;
+        c.deadline = c.last_active + options.request_deadline;
+      }
       c.parser.feed(std::string_view(buf, static_cast<std::size_t>(n)));
       afterParse(id);
       if (!connections.count(id)) return;
@@ -201,6 +209,7 @@ struct HttpServer::Impl {
         return;
       }
       c.sent += static_cast<std::size_t>(n);
+      c.last_active = Clock::now();  // progress: a reader this slow is not the one to evict
     }
     c.out.clear();
     c.out.shrink_to_fit();
@@ -212,13 +221,14 @@ struct HttpServer::Impl {
       return;
     }
     c.phase = Phase::Reading;
-    c.deadline = c.last_active + (c.parser.idle() ? options.idle_timeout : options.request_deadline);
+    c.request_started = !c.parser.idle();
+    c.deadline = c.last_active + (c.request_started ? options.request_deadline : options.idle_timeout);
     afterParse(id);  // a pipelined request may be complete already
   }
 
   void timeOut(long id) {
     Connection& c = connections.at(id);
-    if (c.phase == Phase::Reading && !c.parser.idle()) {
+    if (c.phase == Phase::Reading && c.request_started && !c.parser.idle()) {
       refuse(id, HttpError{408, fmt::format("the request did not arrive within {} s", options.request_deadline.count() / 1000.0)});
       if (!connections.count(id)) return;
       Connection& again = connections.at(id);
@@ -231,14 +241,17 @@ struct HttpServer::Impl {
     close(id);
   }
 
-  // Room for one more connection: the one idle (or reading) longest goes.
+  // Room for one more connection: an idle one goes first, then the one that read or wrote
+  // nothing for longest (a client that sends or reads slowly); never one a worker is answering.
   bool makeRoom() {
     if (connections.size() < options.max_connections) return true;
     std::optional<long> oldest;
-    auto rank = [&](const Connection& c) { return std::make_pair(!c.parser.idle(), c.last_active); };
+    auto rank = [&](const Connection& c) {
+      const bool idle = c.phase == Phase::Reading && c.parser.idle();
+      return std::make_pair(!idle, c.last_active);
+    };
     for (const auto& [id, c] : connections)
-      if ((c.phase == Phase::Reading || c.phase == Phase::Draining) && (!oldest || rank(c) < rank(connections.at(*oldest))))
-        oldest = id;
+      if (c.phase != Phase::Handling && (!oldest || rank(c) < rank(connections.at(*oldest)))) oldest = id;
     if (!oldest) return false;
     close(*oldest);
     return true;
@@ -249,9 +262,18 @@ struct HttpServer::Impl {
       const int fd = ::accept4(listen_fd, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
       if (fd < 0) {
         if (errno == EINTR || errno == ECONNABORTED) continue;
-        return;  // EAGAIN, or out of descriptors: the backlog waits for the next round
+        // Out of descriptors, the listening socket stays readable: poll it again only later,
+        // not in a busy loop. (EAGAIN: the backlog is empty.)
+        if (errno == EMFILE || errno == ENFILE || errno == ENOBUFS || errno == ENOMEM)
+          accept_paused_until = Clock::now() + std::chrono::milliseconds(100);
+        return;
       }
       if (!makeRoom()) {
+        // Every connection has a request being answered: say so rather than hang up.
+        static const std::string busy = serializeReply(
+            HttpReply{503, "application/json", "{\"error\": \"the server is busy: too many connections\", \"field\": \"\"}\n", {}, true},
+            true, {});
+        [[maybe_unused]] const ssize_t n = ::send(fd, busy.data(), busy.size(), MSG_NOSIGNAL);
         ::close(fd);
         continue;
       }
@@ -289,7 +311,7 @@ struct HttpServer::Impl {
       const bool close = reply.close || !job.request.keepAlive();
       std::string bytes;
       try {
-        bytes = serializeReply(reply, close, options.default_headers);
+        bytes = serializeReply(reply, close, options.default_headers, job.request.method == "HEAD");
       } catch (const std::bad_alloc&) {
         bytes = serializeReply(HttpReply{500, "application/json", "{\"error\": \"out of memory\", \"field\": \"\"}\n", {}, true}, true, {});
       }
@@ -327,8 +349,10 @@ struct HttpServer::Impl {
       ids.clear();
       fds.push_back({stop_fd, POLLIN, 0});
       fds.push_back({wake.read_fd, POLLIN, 0});
-      fds.push_back({listen_fd, POLLIN, 0});
+      // (fd -1: poll skips it while accepting is paused)
+      fds.push_back({Clock::now() < accept_paused_until ? -1 : listen_fd, POLLIN, 0});
       Clock::time_point next = Clock::now() + std::chrono::seconds(60);
+      if (accept_paused_until > Clock::now()) next = accept_paused_until;
       for (const auto& [id, c] : connections) {
         if (c.phase == Phase::Handling) continue;
         fds.push_back({c.fd, static_cast<short>(c.phase == Phase::Writing ? POLLOUT : POLLIN), 0});

@@ -8,7 +8,8 @@
 //  - the parser's limits on the head and the body (http_request.hpp), checked while reading;
 //  - an idle keep-alive connection is closed after `idle_timeout`;
 //  - a reply must be taken by the client within `write_deadline`;
-//  - at most `max_connections` are open: a new one evicts the longest-idle reading connection.
+//  - at most `max_connections` are open: a new one evicts an idle connection, else the one that
+//    read or wrote nothing for longest (never one whose request a worker is answering).
 // Every refusal (a parser error, a reply the handler marks `close`) closes the connection after
 // its reply: the bytes after a refused request are never parsed as another request. Before it
 // closes, the server stops writing and reads and discards what the client still sends for up
@@ -36,7 +37,7 @@ struct HttpReply {
 
 struct HttpServerOptions {
   int workers = 4;
-  std::size_t max_connections = 128;
+  std::size_t max_connections = 64;  // the page uses a few; each may hold a request of 1 MB
   std::size_t max_queued = 64;  // complete requests waiting for a worker; beyond, 503
   std::chrono::milliseconds request_deadline{10000};
   std::chrono::milliseconds idle_timeout{30000};
@@ -47,9 +48,10 @@ struct HttpServerOptions {
 };
 
 // The bytes of a reply on the wire: status line, Content-Type, Content-Length, Connection, the
-// default and the reply's own headers (CR and LF removed from every value), then the body.
+// default and the reply's own headers (CR and LF removed from every value), then the body
+// (not for a reply to HEAD).
 std::string serializeReply(const HttpReply& reply, bool close,
-                           const std::vector<std::pair<std::string, std::string>>& default_headers);
+                           const std::vector<std::pair<std::string, std::string>>& default_headers, bool head_only = false);
 
 class HttpServer {
  public:

@@ -88,7 +88,8 @@ Reply post(Api& api, const HttpRequest& req, bool* known) {
 }
 
 Reply route(Api& api, const HttpRequest& req) {
-  const std::string& m = req.method;
+  // HEAD is GET without the body (the HTTP layer leaves it out).
+  const std::string m = req.method == "HEAD" ? "GET" : req.method;
   const std::string& p = req.path;
   if (m == "POST") {
     bool known = false;

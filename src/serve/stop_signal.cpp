@@ -15,10 +15,13 @@ namespace slasim::serve {
 
 namespace {
 
-// The handler may touch only these: a lock-free atomic and a descriptor set before it is installed.
+// The handler may touch only these: lock-free atomics, and a pipe made once and never closed (a
+// handler already running on another thread when a StopSignal ends could otherwise write into
+// a closed descriptor, or one reused by a file since).
 int g_write_fd = -1;
 int g_read_fd = -1;
 std::atomic<int> g_received{0};
+std::atomic<bool> g_installed{false};
 struct sigaction g_previous_int, g_previous_term;
 
 extern "C" void onStopSignal(int signal) {
@@ -33,11 +36,19 @@ extern "C" void onStopSignal(int signal) {
 }  // namespace
 
 StopSignal::StopSignal() {
-  if (g_write_fd >= 0) throw std::runtime_error("StopSignal: one at a time");
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC | O_NONBLOCK) != 0) throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
-  g_read_fd = fds[0];
-  g_write_fd = fds[1];
+  if (g_installed.exchange(true)) throw std::runtime_error("StopSignal: one at a time");
+  if (g_write_fd < 0) {
+    int fds[2];
+    if (::pipe2(fds, O_CLOEXEC | O_NONBLOCK) != 0) {
+      g_installed = false;
+      throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
+    }
+    g_read_fd = fds[0];
+    g_write_fd = fds[1];
+  }
+  char stale[64];
+  while (::read(g_read_fd, stale, sizeof stale) > 0) {
+  }  // a signal that reached the last StopSignal is not this one's
   g_received = 0;
   struct sigaction action {};
   action.sa_handler = onStopSignal;
@@ -60,9 +71,7 @@ StopSignal::StopSignal() {
 StopSignal::~StopSignal() {
   sigaction(SIGINT, &g_previous_int, nullptr);
   sigaction(SIGTERM, &g_previous_term, nullptr);
-  ::close(g_read_fd);
-  ::close(g_write_fd);
-  g_read_fd = g_write_fd = -1;
+  g_installed = false;
 }
 
 int StopSignal::fd() const { return g_read_fd; }
