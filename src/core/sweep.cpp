@@ -14,6 +14,24 @@ std::vector<double> sweepValues(double half_range, int steps) {
 
 namespace {
 
+// Where a motion binds, between a solved state `good` and the value `bad` at which it could not
+// be solved: bisection, each midpoint solved from the last state that was (so that the rack and
+// roll solves start near their answer). `solveAt(from, value, out)` solves the motion at `value`
+// from the solved state `from` into `out` and says whether it could (a failure's reason is the
+// caller's to keep); `valueOf(state)` is the motion's value at a solved state; the search stops
+// once `near(good's value, bad)` or after `iterations` halvings. Returns the last solved state.
+// (The one bisection of every motion: the rack, the roll and the spring's over-centre angle.)
+template <typename State, typename ValueOf, typename SolveAt, typename Near>
+State locateBinding(State good, double bad, int iterations, ValueOf valueOf, SolveAt solveAt, Near near) {
+  for (int i = 0; i < iterations && !near(valueOf(good), bad); ++i) {
+    const double mid = 0.5 * (valueOf(good) + bad);
+    State m;
+    if (solveAt(good, mid, m)) good = std::move(m);
+    else bad = mid;
+  }
+  return good;
+}
+
 // ---- Heave ------------------------------------------------------------------------------
 
 // Fills a heave position in place (positions are large: no copies).
@@ -29,12 +47,14 @@ void fillHeave(SweepPosition& p, const HeaveSystem<double>& system, double trave
 // `good` is `sign`): the spring goes over centre there. Returns that angle's travel.
 double overCentreTravel(const Corner<double>& c, double rack, double good, double bad, double sign) {
   Pose<double> pose;
-  for (int i = 0; i < 100 && std::abs(bad - good) > kSameAngle * (1.0 + std::abs(good)); ++i) {
-    const double mid = 0.5 * (good + bad);
-    if (poseAt(c, Inputs<double>{mid, rack}, pose) == Assembly::Ok && armRates(c, pose).spring_rate * sign > 0.0) good = mid;
-    else bad = mid;
-  }
-  poseAt(c, Inputs<double>{good, rack}, pose);
+  const double angle = locateBinding(
+      good, bad, 100, [](double a) { return a; },
+      [&](double, double mid, double& out) {
+        out = mid;
+        return poseAt(c, Inputs<double>{mid, rack}, pose) == Assembly::Ok && armRates(c, pose).spring_rate * sign > 0.0;
+      },
+      [](double g, double b) { return std::abs(b - g) <= kSameAngle * (1.0 + std::abs(g)); });
+  poseAt(c, Inputs<double>{angle, rack}, pose);
   return pose.travel;
 }
 
@@ -137,19 +157,14 @@ std::optional<SweepLimit> rackDirection(const Corner<double>& c, const RackSolut
     if (reach != Reach::Ok) {
       out.pop_back();
       // Bisect the rack between the last solved position and this one for where it binds.
-      RackSolution good = *last;
-      double bad = rack;
-      for (int i = 0; i < 60 && std::abs(bad - good.rack) > 1e-12 * (1.0 + std::abs(good.rack)); ++i) {
-        const double mid = 0.5 * (good.rack + bad);
-        RackSolution m;
-        const Reach r = solveAtRack(c, mid, good.angle + good.angle_per_rack * (mid - good.rack), 0.0, m);
-        if (r == Reach::Ok) {
-          good = m;
-        } else {
-          bad = mid;
-          reach = r;
-        }
-      }
+      const RackSolution good = locateBinding(
+          *last, rack, 60, [](const RackSolution& r) { return r.rack; },
+          [&](const RackSolution& from, double mid, RackSolution& m) {
+            const Reach r = solveAtRack(c, mid, from.angle + from.angle_per_rack * (mid - from.rack), 0.0, m);
+            if (r != Reach::Ok) reach = r;
+            return r == Reach::Ok;
+          },
+          [](double g, double b) { return std::abs(b - g) <= 1e-12 * (1.0 + std::abs(g)); });
       return SweepLimit{sign * half, good.rack, reach, false};
     }
     before = last;
@@ -253,18 +268,15 @@ std::optional<SweepLimit> rollDirection(const RollSystem<double>& system, const 
     RollAttempt attempt;
     if (!rollPosition(system, *last, degrees, p, attempt)) {
       // Bisect the roll angle for where a corner binds.
-      SweepPosition good = *last;
-      double bad = degrees;
-      for (int i = 0; i < 60 && std::abs(bad - good.at) > 1e-10; ++i) {
-        SweepPosition m;
-        RollAttempt a;
-        if (rollPosition(system, good, 0.5 * (good.at + bad), m, a)) {
-          good = m;
-        } else {
-          bad = m.at;
-          attempt = a;
-        }
-      }
+      const SweepPosition good = locateBinding(
+          *last, degrees, 60, [](const SweepPosition& q) { return q.at; },
+          [&](const SweepPosition& from, double mid, SweepPosition& m) {
+            RollAttempt a;
+            if (rollPosition(system, from, mid, m, a)) return true;
+            attempt = a;
+            return false;
+          },
+          [](double g, double b) { return std::abs(b - g) <= 1e-10; });
       return SweepLimit{sign * roll, good.at, attempt.reach, attempt.right};
     }
     out.push_back(p);
