@@ -377,3 +377,160 @@ TEST(Report, MinOrMaxOnlyTargetsDrawFiniteBands) {
 
 }  // namespace
 }  // namespace slasim
+
+namespace slasim {
+namespace {
+
+// The band rectangles of a rendered plot, as (left, right) in pixels.
+std::vector<std::pair<double, double>> bandExtents(const pugi::xml_node& svg) {
+  std::vector<std::pair<double, double>> out;
+  for (const pugi::xpath_node& node : svg.select_nodes(".//rect[@class='band']")) {
+    const pugi::xml_node r = node.node();
+    out.emplace_back(r.attribute("x").as_double(), r.attribute("x").as_double() + r.attribute("width").as_double());
+  }
+  return out;
+}
+
+TEST(Report, AWindowedTargetsBandCoversItsWindowOnly) {
+  // Bump steer at most 0.05 deg over [-1, 1] in of the baseline's +-2 in: the band spans the
+  // window, 2 of the axis's 4.4 in (the travel and 5 % padding each side), not the whole travel.
+  const Design d = test::example("fsae_baseline");
+  const Analysis a = test::analyzeDesign(d);
+  Target windowed;
+  windowed.metric = Metric::Toe;
+  windowed.statistic = Statistic::MaxAbsChange;
+  windowed.max = 0.05;
+  windowed.window = Window{-1.0, 1.0};
+  Target whole = windowed;
+  whole.window.reset();
+  const report::Plot plot = report::metricPlot({{"design", &a, "#1f77b4"}}, Motion::Heave, Metric::Toe, d.units, {windowed, whole});
+  Parsed p;
+  parse(report::renderSvg(plot), p);
+  ASSERT_TRUE(p.ok) << p.error;
+  const pugi::xml_node root = p.doc.child("svg");
+  const Axes axes = axesOf(root);
+  const auto x = bandExtents(root);
+  const auto y = bandsOf(root);
+  ASSERT_EQ(x.size(), 2u);
+  EXPECT_NEAR(x[0].first, axes.left + axes.width * 1.2 / 4.4, 0.01);
+  EXPECT_NEAR(x[0].second, axes.left + axes.width * 3.2 / 4.4, 0.01);
+  EXPECT_NEAR(x[0].second - x[0].first, axes.px(1.0) - axes.px(-1.0), 0.01);
+  EXPECT_NEAR(x[1].first, axes.left, 0.01);  // no window: the whole travel
+  EXPECT_NEAR(x[1].second, axes.left + axes.width, 0.01);
+  // Both about the static toe (0): 0.05 deg either way.
+  for (const auto& [top, bottom] : y) {
+    EXPECT_NEAR(top, axes.py(0.05), 0.01);
+    EXPECT_NEAR(bottom, axes.py(-0.05), 0.01);
+  }
+}
+
+TEST(Report, TheFrontViewDrawsHalfTheTravelExactly) {
+  // The baseline's 25 steps of 0.08 in have no position at 1 in; the front view's half jounce and
+  // half rebound are solved there, the ends are the sweep's.
+  const Design d = test::example("fsae_baseline");
+  const Analysis a = test::analyzeDesign(d);
+  Parsed p;
+  parse(report::renderSvg(report::frontViewPlot(d, a, "front", "front")), p);
+  ASSERT_TRUE(p.ok) << p.error;
+  const pugi::xml_node root = p.doc.child("svg");
+  const Axes axes = axesOf(root);
+  const std::vector<std::pair<std::string, double>> expected = {
+      {"ride height", 0.0}, {"half jounce, +1.00 in", 1.0}, {"full jounce, +2.00 in", 2.0},
+      {"half rebound, -1.00 in", -1.0}, {"full rebound, -2.00 in", -2.0}};
+  for (const auto& [label, travel] : expected) {
+    const pugi::xml_node path = root.find_node([&](const pugi::xml_node& n) {
+      return std::string(n.name()) == "path" && n.attribute("data-series").value() == label;
+    });
+    ASSERT_TRUE(path) << label;
+    // The fifth segment is the wheel's vertical diameter from its contact point, whose height
+    // above the ride-height ground is the travel.
+    const auto points = pathPoints(path.attribute("d").value());
+    ASSERT_GE(points.size(), 10u) << label;
+    const double height = axes.y_min + (axes.top + axes.height - points[8].second) / axes.height * (axes.y_max - axes.y_min);
+    EXPECT_NEAR(height, travel, 2e-3) << label;
+  }
+}
+
+TEST(Report, GreyDashedIsTheReferenceDesignOnly) {
+  // The compare report says A is grey and dashed: no view of B (oblique, top, linkage) uses it.
+  const Design da = test::example("fsae_baseline"), db = test::example("fsae_pushrod");
+  const Analysis a = test::analyzeDesign(da), b = test::analyzeDesign(db);
+  Parsed p;
+  parse(report::compareReport(da, a, "base.json", db, b, "pushrod.json", compare(da, a, db, b)), p);
+  ASSERT_TRUE(p.ok) << p.error;
+  int grey = 0;
+  for (const pugi::xpath_node& node : p.doc.select_nodes("//path[@class='series']")) {
+    const pugi::xml_node path = node.node();
+    const std::string stroke = path.attribute("stroke").value();
+    const bool is_grey = stroke == "#8a8a8a" || stroke == "#9a9a9a";
+    if (!is_grey || path.attribute("stroke-dasharray").empty()) continue;
+    ++grey;
+    EXPECT_EQ(std::string(path.attribute("data-series").value()).rfind("A: ", 0), 0u)
+        << path.parent().parent().attribute("id").value() << ": " << path.attribute("data-series").value();
+  }
+  EXPECT_GT(grey, 10);
+  // The oblique view draws B at ride height and in full jounce.
+  const pugi::xml_node oblique = plotById(p.doc, "plot-oblique");
+  ASSERT_TRUE(oblique);
+  EXPECT_TRUE(oblique.select_node(".//path[@data-series='full jounce, +2.00 in']"));
+  EXPECT_TRUE(oblique.select_node(".//path[@data-series='ride height'][@stroke='#1f77b4']"));
+}
+
+TEST(Report, TheParetoTableFitsThePageAndBsTargetIsDrawn) {
+  // 15 coordinates and 12 points: tables of at most ten points, one row per coordinate, so no
+  // table grows with the coordinates; B's target (roll camber -0.6 +- 0.05) is a band.
+  const Design d = test::example("fsae_baseline");
+  Problem problem = io::readProblem(d, std::string(SLASIM_SOURCE_DIR) + "/targets/fsae_tradeoff.json");
+  std::vector<Variable> coordinates = allCoordinates(d);
+  coordinates.resize(15);
+  problem.variables = coordinates;
+  ParetoFront front;
+  front.a = 1;  // camber.gain
+  front.b = 5;  // roll.camber_ground_left.gain
+  const std::vector<double> x0 = problem.start();
+  for (int k = 0; k < 12; ++k) {
+    ParetoPoint pt;
+    pt.a = -2.4 + 0.2 * k;
+    pt.b = 0.06 - 0.09 * k;
+    pt.met = k % 4 != 0;
+    pt.x = x0;
+    pt.x[k] += 0.125;
+    front.points.push_back(pt);
+  }
+  front.a_min = front.points.front().a;
+  front.a_max = front.points.back().a;
+  const std::string html = report::paretoReport(problem, front);
+  Parsed p;
+  ASSERT_NO_FATAL_FAILURE(expectSelfContainedAndLabelled(html, p));
+  const pugi::xpath_node_set tables = p.doc.select_nodes("//table[@class='pareto']");
+  ASSERT_EQ(tables.size(), 2u);
+  std::size_t columns = 0;
+  for (const pugi::xpath_node& t : tables) {
+    const pugi::xpath_node_set rows = t.node().select_nodes("tr");
+    EXPECT_EQ(rows.size(), 1u + 3u + 15u);  // points; A, B, others met; each coordinate
+    const std::size_t n = rows.first().node().select_nodes("th").size();
+    EXPECT_LE(n, 11u);
+    columns += n - 1;
+  }
+  EXPECT_EQ(columns, 12u);
+  // Point 11 (the second table's first column) moved coordinate 10 by 0.125 in.
+  const pugi::xml_node second = tables[1].node();
+  EXPECT_EQ(coordinates[10].label, "lower_front_inner.y");
+  const pugi::xml_node row = second.select_node("tr[td[1]='lower_front_inner.y [in]']").node();
+  ASSERT_TRUE(row);
+  EXPECT_NEAR(row.select_node("td[2]").node().text().as_double(), d.hardpoints[HardPoint::LowerFrontInner].y + 0.125, 1e-9);
+  EXPECT_NEAR(row.select_node("td[3]").node().text().as_double(), d.hardpoints[HardPoint::LowerFrontInner].y, 1e-9);
+  EXPECT_NEAR(second.select_node("tr[td[1]='A: camber.gain [deg/in]']/td[2]").node().text().as_double(), -0.4, 1e-9);
+  // B's band: -0.6 +- 0.05 deg/deg.
+  const pugi::xml_node plot = plotById(p.doc, "plot-pareto");
+  ASSERT_TRUE(plot);
+  const Axes axes = axesOf(plot);
+  const auto bands = bandsOf(plot);
+  ASSERT_EQ(bands.size(), 1u);
+  EXPECT_NEAR(bands[0].first, axes.py(-0.55), 0.01);
+  EXPECT_NEAR(bands[0].second, axes.py(-0.65), 0.01);
+  EXPECT_NE(html.find("B's target roll.camber_ground_left.gain -0.6 ± 0.05"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace slasim

@@ -19,10 +19,16 @@ std::vector<std::size_t> fivePositions(const Sweep& s) {
   return {ride, ride + (last - ride + 1) / 2, last, ride / 2, 0};
 }
 
-std::string positionLabel(double travel, Units u) {
+// "+1.04 in jounce"; with the part of the travel it is: "half jounce, +1.00 in".
+std::string positionLabel(double travel, Units u, const char* part = nullptr) {
   if (std::abs(travel) < 1e-12) return "ride height";
-  return fmt::format("{:+.2f} {} {}", travel, name(u), travel > 0 ? "jounce" : "rebound");
+  const char* way = travel > 0 ? "jounce" : "rebound";
+  if (part) return fmt::format("{} {}, {:+.2f} {}", part, way, travel, name(u));
+  return fmt::format("{:+.2f} {} {}", travel, name(u), way);
 }
+
+// The full jounce of a complete sweep is its last position.
+const char* lastPart(const Sweep& s) { return s.complete() ? "full" : nullptr; }
 
 // Names of the lateral, vertical and longitudinal axes in the design file's frame.
 struct AxisNames {
@@ -80,24 +86,28 @@ Plot motionFrame(Motion motion, Units units, const std::string& id, const std::s
   return p;
 }
 
-// Target bands and gain lines of `targets` on (motion, metric), drawn about the last curve.
+// Target bands and gain lines of `targets` on (motion, metric), drawn about the last curve. A
+// target with a window is drawn over its window only: the curve may leave the band outside it
+// and still meet the target.
 void addTargets(Plot& p, const std::vector<Curve>& curves, Motion motion, Metric metric, const std::vector<Target>& targets) {
   const Sweep* last = curves.empty() ? nullptr : sweepOfCurve(curves.back(), motion);
   const bool has_ride = last && !last->positions.empty() && last->ride().metrics.has(metric);
   for (const Target& t : targets) {
     if (t.metric != metric || t.motion != motion) continue;
     const std::string label = "target " + t.label() + " " + t.desired();
+    const double from = t.window ? t.window->from : kNaN, to = t.window ? t.window->to : kNaN;
     if (t.statistic == Statistic::Static || t.statistic == Statistic::Min || t.statistic == Statistic::Max) {
-      const double lo = t.value ? *t.value - t.tolerance : t.min.value_or(kNaN);
-      const double hi = t.value ? *t.value + t.tolerance : t.max.value_or(kNaN);
-      if (std::isfinite(lo) || std::isfinite(hi)) p.bands.push_back({lo, hi, label, "#2ca02c"});
+      Band band = targetBand(t, label);
+      band.x_from = from;
+      band.x_to = to;
+      if (std::isfinite(band.lo) || std::isfinite(band.hi)) p.bands.push_back(band);
     } else if (t.statistic == Statistic::MaxAbsChange && has_ride) {
       const double ride = last->ride().metrics[metric];
       const double m = t.value ? *t.value + t.tolerance : t.max.value_or(kNaN);
-      if (std::isfinite(m)) p.bands.push_back({ride - m, ride + m, label, "#2ca02c"});
+      if (std::isfinite(m)) p.bands.push_back({ride - m, ride + m, label, "#2ca02c", from, to});
     } else if ((t.statistic == Statistic::Gain || t.statistic == Statistic::Slope) && has_ride) {
       const double ride = last->ride().metrics[metric];
-      const double h0 = last->positions.front().at, h1 = last->positions.back().at;
+      const double h0 = t.window ? from : last->positions.front().at, h1 = t.window ? to : last->positions.back().at;
       std::vector<double> slopes;
       if (t.value) slopes = {*t.value - t.tolerance, *t.value + t.tolerance};
       if (t.min) slopes.push_back(*t.min);
@@ -125,6 +135,12 @@ Series curveSeries(const Curve& c, const Sweep& sweep, Metric metric, const std:
 }  // namespace
 
 std::string axisLabel(const std::string& what, const std::string& unit) { return what + " [" + unit + "]"; }
+
+Band targetBand(const Target& t, const std::string& label) {
+  const double lo = t.value ? *t.value - t.tolerance : t.min.value_or(kNaN);
+  const double hi = t.value ? *t.value + t.tolerance : t.max.value_or(kNaN);
+  return {lo, hi, label, "#2ca02c"};
+}
 
 Plot metricPlot(const std::vector<Curve>& curves, Motion motion, Metric metric, Units units, const std::vector<Target>& targets) {
   const MetricInfo& mi = info(metric);
@@ -162,12 +178,22 @@ Plot frontViewPlot(const Design& d, const Analysis& a, const std::string& title,
   p.equal_aspect = true;
   p.height = 420;
   const HardPoints<double>& h = a.corner.design;
-  const std::vector<std::size_t> rows = fivePositions(a.heave.sweep);
+  // Half jounce and half rebound exactly: the sweep's positions lie on its steps, and with an odd
+  // number of steps none lies at half the travel (the baseline's 25 steps of 0.08 in put the
+  // nearest at 1.04 of its 2 in of jounce). Two steps each way are the five positions.
+  const Sweep& sweep = a.heave.sweep;
+  const Sweep five = sweep.complete() && sweep.positions.size() > 1
+                         ? runHeaveSweep(a.corner, sweep.params, sweep.positions.back().at - sweep.positions.front().at, 2)
+                         : Sweep{};
+  const bool halves = five.complete() && five.positions.size() == 5;
+  const Sweep& drawn = halves ? five : sweep;
+  const char* parts[] = {nullptr, "half", "full", "half", "full"};
+  const std::vector<std::size_t> rows = fivePositions(drawn);
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    const SweepPosition& pos = a.heave.sweep.positions[rows[k]];
+    const SweepPosition& pos = drawn.positions[rows[k]];
     const Pose<double>& q = pos.pose();
     Series s;
-    s.name = positionLabel(pos.at, d.units);
+    s.name = positionLabel(pos.at, d.units, halves ? parts[k] : nullptr);
     s.color = paletteColor(k);
     s.width = k == 0 ? 2.4 : 1.4;
     s.dashed = k != 0;
@@ -244,9 +270,11 @@ Plot obliqueViewPlot(const Design& d, const Analysis& a) {
     s.points.emplace_back(kNaN, kNaN);
     p.series.push_back(s);
   };
-  draw(a.heave.sweep.ride().pose(), "ride height", "#9a9a9a", true);
+  // Not grey and dashed: that is the reference design's style where designs are overlaid. The
+  // colours are the linkage view's.
+  draw(a.heave.sweep.ride().pose(), "ride height", "#1f77b4", true);
   const SweepPosition& top = a.heave.sweep.positions.back();
-  draw(top.pose(), positionLabel(top.at, d.units), "#1f77b4", false);
+  draw(top.pose(), positionLabel(top.at, d.units, lastPart(a.heave.sweep)), "#d62728", false);
   return p;
 }
 
@@ -358,8 +386,9 @@ Plot topViewPlot(const Design& d, const Analysis& a) {
     p.series.push_back(s);
   };
   const Sweep& s = a.steer->sweep;
-  draw(s.ride(), "rack centred", "#9a9a9a", true);
-  draw(s.positions.back(), fmt::format("rack {:+.2f} {}", s.positions.back().at, name(d.units)), "#1f77b4", false);
+  // Not grey and dashed, the reference design's style (as the oblique view).
+  draw(s.ride(), "rack centred", "#1f77b4", true);
+  draw(s.positions.back(), fmt::format("rack {:+.2f} {}", s.positions.back().at, name(d.units)), "#d62728", false);
   return p;
 }
 
@@ -485,7 +514,7 @@ Plot linkagePlot(const Design& d, const Analysis& a) {
   };
   draw(a.heave.sweep.ride(), "ride height", "#1f77b4", false);
   const SweepPosition& top = a.heave.sweep.positions.back();
-  draw(top, positionLabel(top.at, d.units), "#d62728", true);
+  draw(top, positionLabel(top.at, d.units, lastPart(a.heave.sweep)), "#d62728", true);
   return p;
 }
 

@@ -57,6 +57,10 @@ Plot linkagePlot(const Design& design, const Analysis& analysis);
 // linkage, steer and roll where the design has them.
 std::vector<Plot> designPlots(const Design& design, const std::vector<Curve>& curves, const std::vector<Target>& targets = {});
 
+// The band a target asks its statistic to lie in, over the whole x range: value ± tolerance, or
+// [min, max] with a NaN for the edge it lacks.
+Band targetBand(const Target& target, const std::string& label);
+
 // "wheel travel [in]", "camber [deg]".
 std::string axisLabel(const std::string& what, const std::string& unit);
 

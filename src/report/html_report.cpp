@@ -213,7 +213,7 @@ std::string optimizeReport(const Problem& p, const OptimizeResult& r, const Anal
           "</section>\n";
   std::vector<Plot> plots = designPlots(result, {{"start", &start, "#8a8a8a", true}, {"result", &end, "#1f77b4", false}}, p.targets);
   plots.erase(plots.begin());  // the front view is above, side by side
-  body += "<section><h2>Curves: start and result, with the target bands</h2>\n" + figures(rendered(plots)) + "</section>\n";
+  body += "<section><h2>Curves: start (grey, dashed) and result, with the target bands; the views are of the result</h2>\n" + figures(rendered(plots)) + "</section>\n";
   body += "<section><h2>Result hard points</h2>\n" + hardPointTable(result) + "</section>\n";
   return page(d.name + ": optimized", "slasim optimize report; " + frameNote(d), body);
 }
@@ -249,7 +249,7 @@ std::string compareReport(const Design& da, const Analysis& a, const std::string
           "</section>\n";
   std::vector<Plot> plots = designPlots(db, {{"A: " + a_label, &a, "#8a8a8a", true}, {"B: " + b_label, &b, "#1f77b4", false}});
   plots.erase(plots.begin());  // the front views are above, side by side
-  body += "<section><h2>Curves: A (grey, dashed) and B</h2>\n" + figures(rendered(plots)) + "</section>\n";
+  body += "<section><h2>Curves: A (grey, dashed) and B; the views are of B</h2>\n" + figures(rendered(plots)) + "</section>\n";
   return page("Comparison: " + a_label + " and " + b_label, "slasim compare report; " + frameNote(da), body);
 }
 
@@ -273,18 +273,30 @@ std::string paretoReport(const Problem& p, const ParetoFront& f) {
   for (const ParetoPoint& pt : f.points) (pt.met ? met : unmet).points.emplace_back(pt.a, pt.b);
   plot.series = {met};
   if (!unmet.points.empty()) plot.series.push_back(unmet);
-  std::string t = fmt::format("<table class=\"pareto\"><tr><th>point</th><th>A [{}]</th><th>B [{}]</th><th>others met</th>",
-                              esc(a.ref().unit(d.units)), esc(b.ref().unit(d.units)));
-  for (const Variable& v : p.variables) t += fmt::format("<th>{} [{}]</th>", esc(v.label), name(d.units));
-  t += "</tr>\n";
-  for (std::size_t k = 0; k < f.points.size(); ++k) {
-    const ParetoPoint& pt = f.points[k];
-    t += fmt::format("<tr id=\"point-{}\"><td>{}</td><td>{}</td><td>{}</td><td class=\"{}\">{}</td>", k + 1, k + 1, num(pt.a, 4), num(pt.b, 4),
-                     pt.met ? "yes" : "no", pt.met ? "yes" : "no");
-    for (std::size_t i = 0; i < pt.x.size(); ++i) t += fmt::format("<td>{}</td>", num(inFileFrame(d, p.variables[i], pt.x[i])));
+  // Where B is asked to be: the front shows how far from it each held A leaves B.
+  plot.bands.push_back(targetBand(b, "B's target " + b.label() + " " + b.desired()));
+  // One column per point and one row per coordinate, ten points to a table: a table as wide as
+  // its points, not its coordinates, fits the page (and the printed page) with any number of them.
+  constexpr std::size_t kPointsPerTable = 10;
+  std::string t;
+  for (std::size_t first = 0; first < f.points.size(); first += kPointsPerTable) {
+    const std::size_t end = std::min(f.points.size(), first + kPointsPerTable);
+    auto row = [&](const std::string& label, auto cell) {
+      t += "<tr><td class=\"name\">" + esc(label) + "</td>";
+      for (std::size_t k = first; k < end; ++k) t += cell(f.points[k]);
+      t += "</tr>\n";
+    };
+    t += "<table class=\"pareto\"><tr><th class=\"name\">point</th>";
+    for (std::size_t k = first; k < end; ++k) t += fmt::format("<th id=\"point-{0}\">{0}</th>", k + 1);
     t += "</tr>\n";
+    row(axisLabel("A: " + a.label(), a.ref().unit(d.units)), [](const ParetoPoint& pt) { return "<td>" + num(pt.a, 4) + "</td>"; });
+    row(axisLabel("B: " + b.label(), b.ref().unit(d.units)), [](const ParetoPoint& pt) { return "<td>" + num(pt.b, 4) + "</td>"; });
+    row("others met", [](const ParetoPoint& pt) { return fmt::format("<td class=\"{0}\">{0}</td>", pt.met ? "yes" : "no"); });
+    for (std::size_t i = 0; i < p.variables.size(); ++i)
+      row(axisLabel(p.variables[i].label, std::string(name(d.units))),
+          [&](const ParetoPoint& pt) { return "<td>" + num(inFileFrame(d, p.variables[i], pt.x[i])) + "</td>"; });
+    t += "</table>\n";
   }
-  t += "</table>\n";
   const std::string body = fmt::format("<p>A held at {} values across its reachable range {} to {} {} (the designs that meet every other "
                                        "target and constraint within the bounds), B optimised at each; {:.2f} s.</p>\n",
                                        f.points.size(), num(f.a_min, 4), num(f.a_max, 4), esc(a.ref().unit(d.units)), f.seconds) +

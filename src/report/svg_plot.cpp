@@ -241,12 +241,14 @@ std::string renderSvg(const Plot& plot) {
   for (const Band& b : plot.bands) {
     // A missing edge runs to the plot's edge; the rectangle is kept within the plot area (the
     // clip path hides the rest) so that its coordinates stay small.
-    const double bottom = a.top + a.height;
+    const double bottom = a.top + a.height, right = a.left + a.width;
     const double top = plottable(b.hi) ? std::clamp(a.py(b.hi), a.top, bottom) : a.top;
     const double low = plottable(b.lo) ? std::clamp(a.py(b.lo), a.top, bottom) : bottom;
+    const double from = plottable(b.x_from) ? std::clamp(a.px(b.x_from), a.left, right) : a.left;
+    const double to = plottable(b.x_to) ? std::clamp(a.px(b.x_to), a.left, right) : right;
     fmt::format_to(out, "<rect class=\"band\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\" "
                        "fill-opacity=\"0.18\" stroke=\"{}\" stroke-opacity=\"0.5\" stroke-dasharray=\"4 3\"/>\n",
-                       a.left, std::min(top, low), a.width, std::max(1.0, low - top), b.color, b.color);
+                       std::min(from, to), std::min(top, low), std::max(1.0, std::abs(to - from)), std::max(1.0, low - top), b.color, b.color);
   }
   if (plot.marker_x)
     fmt::format_to(out, "<line class=\"ride-height\" x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\" stroke=\"#555555\" "

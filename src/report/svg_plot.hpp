@@ -3,6 +3,7 @@
 // fetch), well-formed XML so that it can be inlined in XHTML.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -20,11 +21,14 @@ struct Series {
   double width = 2.0;
 };
 
-// A horizontal band lo <= y <= hi (a target's tolerance), over the whole x range.
+// A horizontal band lo <= y <= hi (a target's tolerance), over x_from <= x <= x_to (a target's
+// window). A NaN edge runs to the plot's edge.
 struct Band {
   double lo = 0.0, hi = 0.0;
   std::string label;
   std::string color = "#2ca02c";
+  double x_from = std::numeric_limits<double>::quiet_NaN();
+  double x_to = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Plot {
