@@ -35,6 +35,24 @@ if(NOT samples EQUAL 2000 OR NOT failed EQUAL 0 OR NOT dist STREQUAL "uniform" O
   message(SEND_ERROR "tolerance JSON: ${samples} samples, ${failed} failed, ${dist}, linear std ${lin}, std ${std}")
 endif()
 
+# A statistic no coordinate moves (static camber of a wheel given by its angles) is constant: no
+# ratio 0.000 of round-off to a zero linear std.
+file(READ "${design}" base)
+string(REPLACE "\"contact_patch\":     [25.00, 0.00, 0.00]," "" no_patch "${base}")
+string(REPLACE "\"analysis\":" "\"wheel\": {\"static_camber\": -1.5},\n  \"analysis\":" by_angles "${no_patch}")
+file(WRITE "${WORK_DIR}/by_angles.json" "${by_angles}")
+execute_process(COMMAND "${SLASIM}" tolerance "${WORK_DIR}/by_angles.json" --tolerance 0.01 --samples 500 --metrics camber.static,camber.gain
+                        --json "${WORK_DIR}/t_angles.json" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(READ "${WORK_DIR}/t_angles.json" j)
+string(JSON fixed GET "${j}" statistics camber.static constant)
+string(JSON fixed_std GET "${j}" statistics camber.static std)
+string(JSON moving GET "${j}" statistics camber.gain constant)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "camber\\.static +-1\\.5000 +-1\\.5000 +0\\.00000 +0\\.00000 +constant +-1\\.5000 +-1\\.5000"
+   OR NOT out MATCHES "camber\\.gain +-[0-9.]+ +-[0-9.]+ +[0-9.]+ +[0-9.]+ +(0\\.9|1\\.0)[0-9][0-9] "
+   OR NOT fixed OR moving OR NOT fixed_std EQUAL 0)
+  message(SEND_ERROR "tolerance of a constant statistic: rc=${rc} constant ${fixed}/${moving}, std ${fixed_std}\n${out}${err}")
+endif()
+
 execute_process(COMMAND "${SLASIM}" scan "${design}" --point lower_outer --axis x --from 24.07 --to 4.8 --steps 10
                         --csv "${WORK_DIR}/scan.csv" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 file(STRINGS "${WORK_DIR}/scan.csv" rows)

@@ -3,7 +3,9 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include "io/analysis_writer.hpp"
 #include "slasim/studies.hpp"
 #include "test_support.hpp"
 
@@ -106,6 +108,37 @@ TEST(Tolerance, SamplesThatCannotAssembleAreCountedNotDropped) {
   EXPECT_EQ(r.failed, r.failed_by[static_cast<int>(Feasibility::CannotAssemble)] + r.failed_by[static_cast<int>(Feasibility::Degenerate)] +
                           r.failed_by[static_cast<int>(Feasibility::MetricUndefined)]);
   for (const StatisticSummary& x : r.statistics) EXPECT_TRUE(std::isfinite(x.mean) && std::isfinite(x.std));
+}
+
+TEST(Tolerance, AStatisticNoCoordinateMovesIsConstant) {
+  // The wheel given by its angles: static camber is -1.5 deg whatever the hard points, so its
+  // samples differ from it by round-off only, and its ratio to the linear std would be 0/0.
+  nlohmann::json j = nlohmann::json::parse(io::designFileText(test::example("fsae_baseline")));
+  j["hardpoints"].erase("contact_patch");
+  j["wheel"] = {{"static_camber", -1.5}};
+  const Design by_angles = io::parseDesign(j.dump(), "angles.json");
+  const std::vector<StatisticRef> stats = {{Motion::Heave, Metric::Camber, Statistic::Static},
+                                           {Motion::Heave, Metric::Camber, Statistic::Gain}};
+  const ToleranceResult r = toleranceStudy(by_angles, stats, spec(0.01, 2000, 2));
+  ASSERT_EQ(r.failed, 0);
+  const StatisticSummary& fixed = r.statistics[0];
+  EXPECT_TRUE(fixed.constant);
+  EXPECT_NEAR(fixed.nominal, -1.5, 1e-12);
+  EXPECT_EQ(fixed.linear_std, 0.0);
+  EXPECT_EQ(fixed.std, 0.0);
+  for (double v : {fixed.mean, fixed.min, fixed.max, fixed.p05, fixed.p95}) EXPECT_EQ(v, fixed.nominal);
+  EXPECT_TRUE(fixed.histogram.empty());
+  // Its camber gain still spreads, as the linear estimate says.
+  const StatisticSummary& gain = r.statistics[1];
+  EXPECT_FALSE(gain.constant);
+  EXPECT_NEAR(gain.std / gain.linear_std, 1.0, 0.05);
+  int counted = 0;
+  for (int n : gain.histogram) counted += n;
+  EXPECT_EQ(counted, 2000);
+  // With the contact patch given, static camber follows the wheel centre and the patch.
+  const ToleranceResult by_patch = toleranceStudy(test::example("fsae_baseline"), {stats[0]}, spec(0.01, 2000, 2));
+  EXPECT_FALSE(by_patch.statistics[0].constant);
+  EXPECT_NEAR(by_patch.statistics[0].std / by_patch.statistics[0].linear_std, 1.0, 0.05);
 }
 
 TEST(Scan, RowsAreTheReanalysedDesignsAndFailuresAreKeptApart) {

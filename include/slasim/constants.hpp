@@ -18,6 +18,11 @@ inline constexpr double kFarAway = 1e9;
 // is treated as having a = 0: b / a is then not a finite number.
 inline constexpr double kNearlyZeroSquared = 1e-24;
 
+// Two values closer than this, relative to the larger of 1 and their size, differ by round-off:
+// the arithmetic's error, far below any physical effect (a derivative of 1e-16 where a
+// statistic does not depend on a coordinate, samples of a statistic no coordinate moves).
+inline constexpr double kRoundOff = 1e-10;
+
 // How exactly a solve puts a position at its motion value (travel, roll balance), in the
 // design's length unit.
 inline constexpr double kSolveTolerance = 1e-11;

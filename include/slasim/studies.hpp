@@ -60,7 +60,12 @@ struct StatisticSummary {
   double mean = 0, std = 0, min = 0, max = 0, p05 = 0, p95 = 0;
   double nominal = 0;
   double linear_std = 0;  // from the Jacobian: sqrt(sum (dS/dc sigma_c)^2)
-  std::vector<int> histogram;  // kHistogramBins equal bins over [min, max]
+  std::vector<int> histogram;  // kHistogramBins equal bins over [min, max]; empty when constant
+  // No coordinate moves the statistic (static camber of a wheel given by its angles): its exact
+  // Jacobian is zero and every sample equals the nominal value to round-off. The moments and
+  // percentiles are then the nominal value, the std 0, and there is no histogram: the samples'
+  // spread would be round-off, and its ratio to the linear std 0/0.
+  bool constant = false;
 };
 
 inline constexpr int kHistogramBins = 40;

@@ -79,15 +79,19 @@ int runTolerance(const ToleranceArgs& a) {
   fmt::print(console, "failed: {} of {} samples (cannot assemble {}, degenerate {}, undefined {})\n\n", r.failed, r.samples,
              r.failed_by[static_cast<int>(Feasibility::CannotAssemble)], r.failed_by[static_cast<int>(Feasibility::Degenerate)],
              r.failed_by[static_cast<int>(Feasibility::MetricUndefined)]);
-  fmt::print(console, "{:<28} {:>10} {:>10} {:>10} {:>10} {:>7} {:>10} {:>10} {:>10} {:>10}  {}\n", "statistic", "nominal", "mean", "std",
+  fmt::print(console, "{:<28} {:>10} {:>10} {:>10} {:>10} {:>8} {:>10} {:>10} {:>10} {:>10}  {}\n", "statistic", "nominal", "mean", "std",
              "linear std", "ratio", "min", "max", "p05", "p95", "unit");
   for (std::size_t i = 0; i < statistics.size(); ++i) {
     const StatisticSummary& s = r.statistics[i];
-    fmt::print(console, "{:<28} {:>10.4f} {:>10.4f} {:>10.5f} {:>10.5f} {:>7.3f} {:>10.4f} {:>10.4f} {:>10.4f} {:>10.4f}  {}\n",
-               statistics[i].label(), s.nominal, s.mean, s.std, s.linear_std, s.linear_std > 0 ? s.std / s.linear_std : 0.0,
-               s.min, s.max, s.p05, s.p95, statistics[i].unit(design.units));
+    // Constant: no coordinate moves it, and its ratio would be 0/0. A linear std of 0 under a
+    // spread that is not round-off: the statistic moves at second order only.
+    const std::string ratio = s.constant ? "constant" : s.linear_std > 0 ? fmt::format("{:.3f}", s.std / s.linear_std) : "n/a";
+    fmt::print(console, "{:<28} {:>10.4f} {:>10.4f} {:>10.5f} {:>10.5f} {:>8} {:>10.4f} {:>10.4f} {:>10.4f} {:>10.4f}  {}\n",
+               statistics[i].label(), s.nominal, s.mean, s.std, s.linear_std, ratio, s.min, s.max, s.p05, s.p95,
+               statistics[i].unit(design.units));
   }
-  fmt::print(console, "\nratio = Monte Carlo std / linear std (from the exact Jacobian): near 1 where the linear estimate holds\n");
+  fmt::print(console, "\nratio = Monte Carlo std / linear std (from the exact Jacobian): near 1 where the linear estimate holds; "
+                      "constant: no coordinate moves the statistic\n");
   printWritten(console, outputs);
   return kExitOk;
 }

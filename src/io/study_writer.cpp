@@ -53,7 +53,8 @@ std::string toleranceJson(const Design& d, const std::vector<StatisticRef>& stat
     const StatisticSummary& s = r.statistics[i];
     stats[statistics[i].label()] = {{"unit", statisticUnit(statistics[i], d.units)},
                                     {"nominal", s.nominal}, {"mean", s.mean}, {"std", s.std}, {"min", s.min},
-                                    {"max", s.max},         {"p05", s.p05},   {"p95", s.p95}, {"linear_std", s.linear_std}};
+                                    {"max", s.max},         {"p05", s.p05},   {"p95", s.p95}, {"linear_std", s.linear_std},
+                                    {"constant", s.constant}};
   }
   json failed_by = {{"degenerate", r.failed_by[static_cast<int>(Feasibility::Degenerate)]},
                     {"cannot_assemble", r.failed_by[static_cast<int>(Feasibility::CannotAssemble)]},

@@ -377,8 +377,8 @@ std::string toleranceReport(const Design& d, const std::vector<StatisticRef>& st
     const StatisticSummary& s = r.statistics[i];
     const std::string unit = statistics[i].unit(d.units);
     t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"name\">{}</td></tr>\n",
-                     statistics[i].label(), num(s.nominal, 4), num(s.mean, 4), num(s.std, 5), num(s.linear_std, 5), num(s.p05, 4),
-                     num(s.p95, 4), unit);
+                     statistics[i].label(), num(s.nominal, 4), num(s.mean, 4), s.constant ? std::string("0 (constant)") : num(s.std, 5),
+                     num(s.linear_std, 5), num(s.p05, 4), num(s.p95, 4), unit);
     if (s.histogram.empty()) continue;
     Plot p;
     p.id = "hist-" + statistics[i].label();

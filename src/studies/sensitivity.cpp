@@ -3,6 +3,7 @@
 
 #include <ceres/jet.h>
 
+#include "slasim/constants.hpp"
 #include "slasim/jet.hpp"
 #include "slasim/studies.hpp"
 
@@ -44,12 +45,12 @@ std::optional<Sensitivity> sensitivity(const Design& design, const std::vector<S
       for (std::vector<double>& row : s.jacobian) row[i] = -row[i];
   // Round-off is not an influence: a derivative that the arithmetic leaves at 1e-16 where the
   // statistic does not depend on the coordinate (static camber on the arms' points) is an exact
-  // zero. Anything below 1e-10 of the statistic's own scale is far below a physical influence.
+  // zero. Anything below kRoundOff of the statistic's own scale is far below a physical influence.
   for (std::size_t r = 0; r < s.jacobian.size(); ++r) {
     double scale = std::max(1.0, std::abs(s.values[r]));
     for (double d : s.jacobian[r]) scale = std::max(scale, std::abs(d));
     for (double& d : s.jacobian[r])
-      if (std::abs(d) <= 1e-10 * scale) d = 0.0;
+      if (std::abs(d) <= kRoundOff * scale) d = 0.0;
   }
   return s;
 }

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "slasim/constants.hpp"
 #include "slasim/studies.hpp"
 
 namespace slasim {
@@ -138,7 +139,12 @@ ToleranceResult toleranceStudy(const Design& design, const std::vector<Statistic
       linear += std::pow(nominal->jacobian[s][c] * sigma, 2);
     }
     summary.linear_std = std::sqrt(linear);
-    if (!column.empty()) {
+    const double round_off = kRoundOff * std::max(1.0, std::abs(summary.nominal));
+    summary.constant = summary.linear_std == 0.0 && !column.empty() &&
+                       std::all_of(column.begin(), column.end(), [&](double x) { return std::abs(x - summary.nominal) <= round_off; });
+    if (summary.constant) {
+      summary.mean = summary.min = summary.max = summary.p05 = summary.p95 = summary.nominal;
+    } else if (!column.empty()) {
       double sum = 0.0;
       for (double x : column) sum += x;  // in sample order: the same sum for any thread count
       summary.mean = sum / column.size();
