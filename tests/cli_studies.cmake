@@ -128,6 +128,9 @@ function(expect_failure expected)
 endfunction()
 expect_failure("--metrics: unknown statistic \"mean\" in \"camber.mean\"" sensitivity "${design}" --metrics camber.mean)
 expect_failure("--metrics: unknown heave metric \"cambre\"" sensitivity "${design}" --metrics cambre.gain)
+# A motion and a metric without a statistic: the motion syntax, not an unknown heave metric "roll".
+expect_failure("--metrics: \"roll.camber\" names the roll motion but no statistic: write roll.metric.statistic, e.g. roll.camber_ground_left.gain (roll metrics: "
+               tolerance "${design}" --tolerance 0.01 --metrics camber.gain,roll.camber)
 expect_failure("--metrics: anti_squat does not apply" tolerance "${design}" --tolerance 0.01 --metrics anti_squat.static)
 expect_failure("--tolerance" tolerance "${design}" --tolerance 0)
 expect_failure("--tolerance" tolerance "${design}" --tolerance -0.01)

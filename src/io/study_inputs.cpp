@@ -21,6 +21,13 @@ std::vector<StatisticRef> parseStatisticList(const std::string& list, const Desi
       throw InputError(option, "", fmt::format("\"{}\" is not metric.statistic or motion.metric.statistic (e.g. camber.gain, "
                                                "roll.camber_ground_left.gain)", item));
     StatisticRef ref;
+    // "roll.camber": a motion and a metric, no statistic. Read as metric.statistic it would name
+    // an unknown heave metric "roll", which says nothing of the motion syntax.
+    if (const auto motion = parts.size() == 2 ? motionFromName(parts[0]) : std::nullopt)
+      throw InputError(option, "", fmt::format("\"{}\" names the {} motion but no statistic: write {}.metric.statistic, e.g. {}.{}.gain "
+                                               "({} metrics: {})", item, parts[0], parts[0], parts[0],
+                                               *motion == Motion::Roll ? "camber_ground_left" : *motion == Motion::Steer ? "mean_steer" : "camber",
+                                               parts[0], metricList(*motion)));
     if (parts.size() == 3) {
       const auto motion = motionFromName(parts[0]);
       if (!motion) throw InputError(option, "", fmt::format("unknown motion \"{}\" in \"{}\" (heave, steer, roll)", parts[0], item));
