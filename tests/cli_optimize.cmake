@@ -146,7 +146,7 @@ endif()
 
 # --pareto: bad names are refused before any work, exit 2, nothing written.
 foreach(case "camber.gain,camber.gain;names targets\\[1\\] twice"
-             "foo,toe.max_abs_change;\"foo\" is not a target of"
+             "foo,toe.max_abs_change;\"foo\" is not a target of .*fsae_improved.json \\(its targets, by index and label: 0 camber.static, 1 camber.gain, 2 toe.max_abs_change, 3 roll_center_height.static, 4 anti_dive.static\\)\n"
              "0,99;99 is not a target index of .* \\(0 to 4\\)"
              "anti_dive.static;\"anti_dive.static\" is not A,B")
   list(GET case 0 arg)

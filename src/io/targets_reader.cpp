@@ -389,7 +389,11 @@ int targetNamed(const Problem& p, const std::string& given, const std::string& t
       throw InputError(where, "", fmt::format("\"{}\" names two targets of {} ({} and {}): give the index", given, targets_name, found, j));
     found = static_cast<int>(j);
   }
-  if (found < 0) throw InputError(where, "", fmt::format("\"{}\" is not a target of {}", given, targets_name));
+  if (found < 0) {
+    std::string known;
+    for (std::size_t j = 0; j < p.targets.size(); ++j) known += fmt::format("{}{} {}", j == 0 ? "" : ", ", j, p.targets[j].ref().label());
+    throw InputError(where, "", fmt::format("\"{}\" is not a target of {} (its targets, by index and label: {})", given, targets_name, known));
+  }
   return found;
 }
 
