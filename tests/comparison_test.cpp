@@ -1,5 +1,6 @@
 // compare(): two analysed designs side by side.
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -78,6 +79,34 @@ TEST(Comparison, TheSameDesignInAnotherFrameIsTheSame) {
   const Comparison back = compare(db, b, da, a);
   EXPECT_DOUBLE_EQ(*row(back, ComparisonSection::HardPoint, "upper_outer.z").b, 14.85);
   EXPECT_EQ(back.differing(), 0u);
+}
+
+TEST(Comparison, AMirroredCornerIsTheSameCorner) {
+  // The pushrod example (actuation points too) given as a right-hand corner: every lateral
+  // coordinate negated. Compared on A's side, nothing differs, either way round.
+  std::ifstream in(test::examplePath("fsae_pushrod"));
+  nlohmann::json j = nlohmann::json::parse(in);
+  std::function<void(nlohmann::json&)> flip = [&](nlohmann::json& v) {
+    if (v.is_array() && v.size() == 3 && v[0].is_number()) v[0] = -v[0].get<double>();
+    else if (v.is_array() || v.is_object())
+      for (auto& child : v) flip(child);
+  };
+  flip(j["hardpoints"]);
+  flip(j["actuation"]);
+  j["side"] = "right";
+  const Design left = test::example("fsae_pushrod"), right = io::parseDesign(j.dump(), "right.json");
+  ASSERT_EQ(right.side, Side::Right);
+  const Analysis a = analyze(left), b = analyze(right);
+  const Comparison c = compare(left, a, right, b);
+  for (const ComparisonRow& r : c.rows) EXPECT_FALSE(r.differs()) << r.name << ": " << r.a.value_or(-1) << " vs " << r.b.value_or(-1);
+  EXPECT_EQ(c.differing(), 0u);
+  EXPECT_GT(c.rows.size(), 90u);
+  // The other way round, both on the right: the right-hand file's own numbers.
+  const Comparison back = compare(right, b, left, a);
+  EXPECT_EQ(back.differing(), 0u);
+  EXPECT_DOUBLE_EQ(*row(back, ComparisonSection::HardPoint, "upper_outer.x").a, -23.40);
+  EXPECT_DOUBLE_EQ(*row(back, ComparisonSection::HardPoint, "upper_outer.x").b, -23.40);
+  EXPECT_DOUBLE_EQ(*row(c, ComparisonSection::HardPoint, "upper_outer.x").b, 23.40);
 }
 
 TEST(ComparisonWriter, JsonAndCsvCarryEveryRow) {

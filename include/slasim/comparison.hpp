@@ -30,8 +30,8 @@ struct Comparison {
   std::size_t differing() const;
 };
 
-// Hard points in A's frame (each design's own side and unit: both must share the unit), the
-// heave metrics at ride height, and every summary number of either design.
+// Hard points on A's axes and A's side (so a mirrored corner compares equal; both designs must
+// share the unit), the heave metrics at ride height, and every summary number of either design.
 Comparison compare(const Design& a_design, const Analysis& a, const Design& b_design, const Analysis& b);
 
 }  // namespace slasim

@@ -76,8 +76,8 @@ int runCompare(const CompareArgs& o) {
 
   std::FILE* out = io::writesToStdout(outputs) ? stderr : stdout;
   fmt::print(out, "A: {} ({})\nB: {} ({})\n", o.a, a_design.name, o.b, b_design.name);
-  fmt::print(out, "lengths in {}, angles in deg (ISO 8855 signs); hard points in A's frame ({}), each design's own side\n",
-             name(a_design.units), name(a_design.frame));
+  fmt::print(out, "lengths in {}, angles in deg (ISO 8855 signs); hard points on A's axes ({}) and side ({})\n", name(a_design.units),
+             name(a_design.frame), name(a_design.side));
   printSection(out, c, ComparisonSection::HardPoint, "Hard points", true);
   printSection(out, c, ComparisonSection::Static, "Static values at ride height", false);
   printSection(out, c, ComparisonSection::Summary, "Gains and coefficients (exact derivatives)", false);

@@ -10,11 +10,12 @@ namespace slasim {
 
 namespace {
 
-// A hard point as its design file writes it, but on A's axes: the design's own side (a right
-// corner is mirrored back) in the frame `frame`.
-Vec3<double> asWritten(const Design& d, HardPoint p, Frame frame) {
+// A hard point of `d` as A's design file would write it: on A's axes and on A's side. The core
+// holds every design as its left corner, so a corner and its mirror image (the same corner
+// given as a right-hand one) have the same points here, and compare equal.
+Vec3<double> asA(const Design& a, const Design& d, HardPoint p) {
   const Vec3<double> core = d.hardpoints[p];
-  return fromSlasim(frame, d.side == Side::Right ? mirrored(core) : core);
+  return fromSlasim(a.frame, a.side == Side::Right ? mirrored(core) : core);
 }
 
 // Whether the design has the point: given in its file, or its contact patch derived.
@@ -47,7 +48,7 @@ Comparison compare(const Design& da, const Analysis& a, const Design& db, const 
     const HardPoint p = static_cast<HardPoint>(i);
     const bool in_a = hasPoint(da, p), in_b = hasPoint(db, p);
     if (!in_a && !in_b) continue;
-    const Vec3<double> pa = asWritten(da, p, da.frame), pb = asWritten(db, p, da.frame);
+    const Vec3<double> pa = asA(da, da, p), pb = asA(da, db, p);
     for (int axis = 0; axis < 3; ++axis) {
       const std::string coordinate = std::string(kHardPointNames[i]) + "." + kAxes[axis];
       c.rows.push_back({ComparisonSection::HardPoint, coordinate, coordinate, length,

@@ -241,7 +241,7 @@ std::string compareReport(const Design& da, const Analysis& a, const std::string
                                                 : fmt::format("{} of {} values differ (bold).", differing, c.rows.size()));
   body += "<div class=\"columns\">\n<section><h2>Static values at ride height</h2>\n" + table(ComparisonSection::Static, "at ride height") +
           "</section>\n<section><h2>Gains and coefficients</h2>\n" + table(ComparisonSection::Summary, "summary") +
-          "</section>\n<section><h2>Hard points (in A's frame)</h2>\n" + table(ComparisonSection::HardPoint, "coordinate") +
+          "</section>\n<section><h2>Hard points (on A's axes and side)</h2>\n" + table(ComparisonSection::HardPoint, "coordinate") +
           "</section>\n</div>\n";
   body += "<section><h2>Front views</h2>\n" +
           figures({renderSvg(frontViewPlot(da, a, "A: " + a_label + ", front view", "plot-front-view-a")),
