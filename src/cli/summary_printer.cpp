@@ -95,6 +95,10 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, do
   if (applies(Metric::MotionRatio, d))
     fmt::print(out, "  {:<32}{:>10} to {}\n", "motion ratio", formatNumber(a.statistic(Metric::MotionRatio, Statistic::Min), 3),
                formatNumber(a.statistic(Metric::MotionRatio, Statistic::Max), 3));
+  // The rate at ride height can meet its target while the rate at full jounce is a fraction of it.
+  if (applies(Metric::WheelRate, d))
+    fmt::print(out, "  {:<32}{:>10} to {} {}\n", "wheel rate", formatNumber(a.statistic(Metric::WheelRate, Statistic::Min), 3),
+               formatNumber(a.statistic(Metric::WheelRate, Statistic::Max), 3), unit(Metric::WheelRate));
   if (!a.cornering.empty() && a.cornering.back().defined) {
     const CorneringRollCenter& rc = a.cornering.back();
     fmt::print(out, "  {:<32}({:.3f}, {:.3f}) {} (lateral, height) at {:.3f} deg (seed's construction)\n", "cornering roll centre",
