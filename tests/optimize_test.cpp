@@ -91,6 +91,46 @@ TEST(Optimize, SmallCaseWithAKnownOptimum) {
   EXPECT_NEAR(r.result_statistics[0], -1.0, 1e-6);
 }
 
+TEST(Optimize, ACoordinateInAGroupAndAloneTakesBothMovesWithinEachOnesBounds) {
+  // Camber -1 deg on the parallelogram needs the contact patch 8 tan(1 deg) = 0.1396 in outboard
+  // of the wheel centre. The group (the patch with the tie rod's inner joint) and the patch
+  // alone may each move it 0.1 in: neither reaches alone, and moving least relative to the
+  // ranges splits the move equally, 0.0698 in each.
+  using P = HardPoint;
+  Problem p;
+  p.design = test::parallelogram();
+  p.design.analysis.travel = 4.0;
+  p.design.analysis.steps = 10;
+  p.variables = {{P::ContactPatch, 0, 21.9, 22.1, "contact_patch+tie_rod_inner.x", {{P::TieRodInner, 5.0 - 22.0}}},
+                 {P::ContactPatch, 0, 21.9, 22.1, "contact_patch.x", {}}};
+  Target t;
+  t.metric = Metric::Camber;
+  t.statistic = Statistic::Static;
+  t.value = -1.0;
+  t.tolerance = 0.01;
+  p.targets = {t};
+  const double needed = 8.0 * std::tan(M_PI / 180.0);
+  // The exact derivatives see both: static camber depends on the patch, not the tie rod.
+  using J = ceres::Jet<double, 2>;
+  const std::vector<J> xj = {J(22.0, 0), J(22.0, 1)};
+  TargetValues<J> vj;
+  ASSERT_EQ(evaluateTargets(p, xj.data(), vj), Feasibility::Ok);
+  EXPECT_NE(vj.statistics[0].v[1], 0.0);
+  EXPECT_NEAR(vj.statistics[0].v[0], vj.statistics[0].v[1], 1e-12);
+
+  const OptimizeResult r = optimize(p, {});
+  ASSERT_TRUE(r.all_met);
+  EXPECT_NEAR(r.result_statistics[0], -1.0, 1e-6);
+  EXPECT_NEAR(r.x[0] - 22.0, 0.5 * needed, 1e-4);
+  EXPECT_NEAR(r.x[1] - 22.0, 0.5 * needed, 1e-4);
+  const Design out = p.designAt(r.x);
+  EXPECT_NEAR(out.hardpoints[P::ContactPatch].x, 22.0 + needed, 1e-6);
+  EXPECT_NEAR(out.hardpoints[P::TieRodInner].x, 5.0 + (r.x[0] - 22.0), 1e-12);
+  // Every point by how far it moved: the patch by both moves, the tie rod by the group's.
+  EXPECT_NEAR(r.movement_length, std::hypot(out.hardpoints[P::ContactPatch].x - 22.0, r.x[0] - 22.0), 1e-12);
+  EXPECT_NEAR(r.movement_length, std::hypot(needed, 0.5 * needed), 1e-4);
+}
+
 TEST(Optimize, ConflictingTargetsGiveTheBestCompromiseAndSayWhichAreUnmet) {
   Problem p = fsaeProblem();
   Target up = p.targets[0];

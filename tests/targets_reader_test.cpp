@@ -195,9 +195,41 @@ TEST(TargetsReader, LinkedPointsMoveTogether) {
                   "variables[0].points: must list at least two hard points");
   EXPECT_CONTAINS(errorOf([](json& j) {
                     j["variables"][0] = json::parse(R"({ "points": ["upper_outer", "tie_rod_inner"], "axis": "x", "range": 1 })");
+                    j["variables"][1] = json::parse(R"({ "points": ["tie_rod_outer", "tie_rod_inner"], "axis": "x", "range": 1 })");
                   }),
-                  "variables[1]: tie_rod_inner.x is listed twice");
+                  "variables[1]: tie_rod_inner.x is already in the group of variables[0]: a coordinate may be in one group");
   EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][0]["points"] = {"upper_outer"}; }), "variables[0]: give either point or points");
+}
+
+TEST(TargetsReader, ACoordinateInAGroupAndAloneMovesByBoth) {
+  // "Raise both upper pivots, then tilt": the pair by 0.4 in, the front one alone by 0.25 more.
+  for (bool single_first : {false, true}) {
+    json j = goodTargets();
+    const json group = json::parse(R"({ "points": ["upper_front_inner", "upper_rear_inner"], "axis": "y", "range": 1.0 })");
+    const json single = json::parse(R"({ "point": "upper_front_inner", "axis": "y", "min": 11.5, "max": 12.25 })");
+    j["variables"] = single_first ? json::array({single, group}) : json::array({group, single});
+    const Problem p = io::parseProblem(test::example("fsae_baseline"), j.dump(), "t.json");
+    ASSERT_EQ(p.variables.size(), 2u);
+    const Variable& g = p.variables[single_first ? 1 : 0];
+    const Variable& s = p.variables[single_first ? 0 : 1];
+    // Each keeps its own bounds.
+    EXPECT_EQ(g.lower, 10.75);
+    EXPECT_EQ(g.upper, 12.75);
+    EXPECT_EQ(s.lower, 11.5);
+    EXPECT_EQ(s.upper, 12.25);
+    // At the start, the design's own points, exactly.
+    EXPECT_EQ(p.hardpointsAt(p.start())[HardPoint::UpperFrontInner].y, 11.75);
+    std::vector<double> x = p.start();
+    x[single_first ? 1 : 0] += 0.4;
+    x[single_first ? 0 : 1] += 0.25;
+    const HardPoints<double> moved = p.hardpointsAt(x);
+    EXPECT_NEAR(moved[HardPoint::UpperFrontInner].y, 11.75 + 0.65, 1e-12);
+    EXPECT_NEAR(moved[HardPoint::UpperRearInner].y, 11.75 + 0.4, 1e-12);
+    EXPECT_EQ(moved[HardPoint::UpperOuter].y, 14.85);
+  }
+  // Twice alone is still twice.
+  EXPECT_CONTAINS(errorOf([](json& j) { j["variables"][1] = json::parse(R"({ "point": "upper_outer", "axis": "y", "range": 0.5 })"); }),
+                  "variables[1]: upper_outer.y is listed twice");
 }
 
 TEST(TargetsReader, UnknownNames) {

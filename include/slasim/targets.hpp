@@ -17,7 +17,9 @@ struct Follower {
 };
 
 // One free coordinate: axis `axis` (0 = x, 1 = y, 2 = z, slasim frame) of `point`, and of any
-// linked points (both inner pivots of an arm raised together, say).
+// linked points (both inner pivots of an arm raised together, say). A coordinate may belong to
+// two variables, a group and itself alone ("raise both pivots, then tilt"): each moves it by
+// its own displacement from the design, within its own bounds, and the two add.
 struct Variable {
   HardPoint point;
   int axis = 0;
@@ -119,8 +121,14 @@ HardPoints<T> applyVariables(const HardPoints<T>& base, const std::vector<Variab
   HardPoints<T> h = base;
   for (std::size_t i = 0; i < variables.size(); ++i) {
     const Variable& v = variables[i];
-    h.coordinate(v.point, v.axis) = x[i];
-    for (const Follower& f : v.followers) h.coordinate(f.point, v.axis) = x[i] + constant<T>(f.offset);
+    // Each coordinate gets the variable's value plus what another variable has already moved it
+    // by: that is exactly zero for a coordinate of one variable only, which takes x as it is.
+    T& lead = h.coordinate(v.point, v.axis);
+    lead = x[i] + (lead - base[v.point][v.axis]);
+    for (const Follower& f : v.followers) {
+      T& c = h.coordinate(f.point, v.axis);
+      c = x[i] + constant<T>(f.offset) + (c - base[f.point][v.axis]);
+    }
   }
   // The contact patch stays directly below the wheel centre.
   for (const Variable& v : variables) {

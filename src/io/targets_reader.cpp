@@ -114,10 +114,16 @@ Variable variableFrom(const Field& f, const Design& design, const Convention& co
     if (p == HardPoint::ContactPatch && v.axis != 0)
       f.fail(fmt::format("{} cannot move: the contact patch stays on the ground below the wheel centre "
                          "(move wheel_center instead)", coordinate));
-    for (const Variable& e : earlier) {
+    // A coordinate may be in one group and once alone ("raise both pivots, then tilt"), the two
+    // displacements adding; twice alone or in two groups it would be moved twice the same way.
+    for (std::size_t j = 0; j < earlier.size(); ++j) {
+      const Variable& e = earlier[j];
       bool taken = e.point == p;
       for (const Follower& other : e.followers) taken = taken || other.point == p;
-      if (taken && e.axis == v.axis) f.fail(fmt::format("{} is listed twice", coordinate));
+      if (!taken || e.axis != v.axis || e.followers.empty() != (points.size() == 1)) continue;
+      f.fail(points.size() == 1 ? fmt::format("{} is listed twice", coordinate)
+                                : fmt::format("{} is already in the group of variables[{}]: a coordinate may be in one group "
+                                              "(and alone once)", coordinate, j));
     }
   }
   const double start = design.hardpoints[v.point][v.axis];

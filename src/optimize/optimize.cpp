@@ -160,10 +160,14 @@ OptimizeResult optimize(const Problem& problem, const OptimizeOptions& options) 
     r.all_met = r.all_met && r.constraint_met.back();
   }
   r.movement = std::sqrt(search.movement(best.data()));
+  // Every moved point counts, by how far it moved: a linked variable moves each of its points,
+  // and a coordinate in a group and alone moves by both.
+  const HardPoints<double> moved = problem.hardpointsAt(best);
   double length = 0.0;
-  // Every moved point counts: a linked variable moves each of its points by the same amount.
-  for (std::size_t i = 0; i < best.size(); ++i)
-    length += (1.0 + problem.variables[i].followers.size()) * (best[i] - x0[i]) * (best[i] - x0[i]);
+  for (int i = 0; i < kHardPointCount; ++i) {
+    const Vec3<double> change = moved.points[i] - problem.design.hardpoints.points[i];
+    length += dot(change, change);
+  }
   r.movement_length = std::sqrt(length);
   r.evaluations = search.evaluations();
   r.seconds = search.seconds();
