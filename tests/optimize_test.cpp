@@ -16,6 +16,16 @@
 namespace slasim {
 namespace {
 
+// A target on static camber: `value` deg within `tolerance`.
+Target staticCamber(double value, double tolerance) {
+  Target t;
+  t.metric = Metric::Camber;
+  t.statistic = Statistic::Static;
+  t.value = value;
+  t.tolerance = tolerance;
+  return t;
+}
+
 Problem fsaeProblem() {
   const Design d = test::example("fsae_baseline");
   return io::readProblem(d, std::string(SLASIM_SOURCE_DIR) + "/targets/fsae_improved.json");
@@ -78,11 +88,7 @@ TEST(Optimize, SmallCaseWithAKnownOptimum) {
   d.analysis.travel = 4.0;
   d.analysis.steps = 10;
   p.variables = {{P::ContactPatch, 0, 21.0, 23.0, "contact_patch.x", {}}, {P::TieRodInner, 2, 2.0, 4.0, "tie_rod_inner.z", {}}};
-  Target t;
-  t.metric = Metric::Camber;
-  t.statistic = Statistic::Static;
-  t.value = -1.0;
-  t.tolerance = 0.01;
+  const Target t = staticCamber(-1.0, 0.01);
   p.targets = {t};
   const OptimizeResult r = optimize(p, {});
   ASSERT_TRUE(r.all_met);
@@ -103,11 +109,7 @@ TEST(Optimize, ACoordinateInAGroupAndAloneTakesBothMovesWithinEachOnesBounds) {
   p.design.analysis.steps = 10;
   p.variables = {{P::ContactPatch, 0, 21.9, 22.1, "contact_patch+tie_rod_inner.x", {{P::TieRodInner, 5.0 - 22.0}}},
                  {P::ContactPatch, 0, 21.9, 22.1, "contact_patch.x", {}}};
-  Target t;
-  t.metric = Metric::Camber;
-  t.statistic = Statistic::Static;
-  t.value = -1.0;
-  t.tolerance = 0.01;
+  const Target t = staticCamber(-1.0, 0.01);
   p.targets = {t};
   const double needed = 8.0 * std::tan(M_PI / 180.0);
   // The exact derivatives see both: static camber depends on the patch, not the tie rod.

@@ -286,12 +286,14 @@ TEST(SvgPlot, NiceTicksAreRound) {
   EXPECT_EQ(report::xmlEscape("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
 }
 
-// The band rectangles of a rendered plot, as (top, bottom) in pixels.
-std::vector<std::pair<double, double>> bandsOf(const pugi::xml_node& svg) {
+// The band rectangles of a rendered plot along one axis, in pixels: (top, bottom) along "y",
+// (left, right) along "x".
+std::vector<std::pair<double, double>> bandSpans(const pugi::xml_node& svg, const std::string& along = "y") {
+  const char* size = along == "y" ? "height" : "width";
   std::vector<std::pair<double, double>> out;
   for (const pugi::xpath_node& node : svg.select_nodes(".//rect[@class='band']")) {
     const pugi::xml_node r = node.node();
-    out.emplace_back(r.attribute("y").as_double(), r.attribute("y").as_double() + r.attribute("height").as_double());
+    out.emplace_back(r.attribute(along.c_str()).as_double(), r.attribute(along.c_str()).as_double() + r.attribute(size).as_double());
   }
   return out;
 }
@@ -313,7 +315,7 @@ TEST(SvgPlot, OneSidedBandsRunToThePlotsEdge) {
   ASSERT_TRUE(p.ok) << p.error;
   const pugi::xml_node root = p.doc.child("svg");
   const Axes a = axesOf(root);
-  const auto bands = bandsOf(root);
+  const auto bands = bandSpans(root);
   ASSERT_EQ(bands.size(), 2u);
   EXPECT_NEAR(bands[0].first, a.top, 0.01);  // >= 0.25: from the top edge down to 0.25
   EXPECT_NEAR(bands[0].second, a.py(0.25), 0.01);
@@ -340,7 +342,7 @@ TEST(SvgPlot, AxesStayFiniteWhateverTheBandsAndPoints) {
   const Axes a = axesOf(root);
   for (double v : {a.x_min, a.x_max, a.y_min, a.y_max}) EXPECT_TRUE(std::isfinite(v));
   EXPECT_LT(a.y_max, 1.0);  // the curve's finite points set the range
-  for (const auto& [top, bottom] : bandsOf(root)) {
+  for (const auto& [top, bottom] : bandSpans(root)) {
     EXPECT_GE(top, a.top - 0.01);
     EXPECT_LE(bottom, a.top + a.height + 0.01);
   }
@@ -365,7 +367,7 @@ TEST(Report, MinOrMaxOnlyTargetsDrawFiniteBands) {
     ASSERT_TRUE(p.ok) << p.error;
     const pugi::xml_node root = p.doc.child("svg");
     const Axes axes = axesOf(root);
-    const auto bands = bandsOf(root);
+    const auto bands = bandSpans(root);
     ASSERT_EQ(bands.size(), 2u);
     EXPECT_NEAR(bands[0].first, axes.py(2.0), 0.01);  // max 2: from 2 to the bottom edge
     EXPECT_NEAR(bands[0].second, axes.top + axes.height, 0.01);
@@ -380,16 +382,6 @@ TEST(Report, MinOrMaxOnlyTargetsDrawFiniteBands) {
 
 namespace slasim {
 namespace {
-
-// The band rectangles of a rendered plot, as (left, right) in pixels.
-std::vector<std::pair<double, double>> bandExtents(const pugi::xml_node& svg) {
-  std::vector<std::pair<double, double>> out;
-  for (const pugi::xpath_node& node : svg.select_nodes(".//rect[@class='band']")) {
-    const pugi::xml_node r = node.node();
-    out.emplace_back(r.attribute("x").as_double(), r.attribute("x").as_double() + r.attribute("width").as_double());
-  }
-  return out;
-}
 
 TEST(Report, AWindowedTargetsBandCoversItsWindowOnly) {
   // Bump steer at most 0.05 deg over [-1, 1] in of the baseline's +-2 in: the band spans the
@@ -409,8 +401,8 @@ TEST(Report, AWindowedTargetsBandCoversItsWindowOnly) {
   ASSERT_TRUE(p.ok) << p.error;
   const pugi::xml_node root = p.doc.child("svg");
   const Axes axes = axesOf(root);
-  const auto x = bandExtents(root);
-  const auto y = bandsOf(root);
+  const auto x = bandSpans(root, "x");
+  const auto y = bandSpans(root);
   ASSERT_EQ(x.size(), 2u);
   EXPECT_NEAR(x[0].first, axes.left + axes.width * 1.2 / 4.4, 0.01);
   EXPECT_NEAR(x[0].second, axes.left + axes.width * 3.2 / 4.4, 0.01);
@@ -525,7 +517,7 @@ TEST(Report, TheParetoTableFitsThePageAndBsTargetIsDrawn) {
   const pugi::xml_node plot = plotById(p.doc, "plot-pareto");
   ASSERT_TRUE(plot);
   const Axes axes = axesOf(plot);
-  const auto bands = bandsOf(plot);
+  const auto bands = bandSpans(plot);
   ASSERT_EQ(bands.size(), 1u);
   EXPECT_NEAR(bands[0].first, axes.py(-0.55), 0.01);
   EXPECT_NEAR(bands[0].second, axes.py(-0.65), 0.01);
