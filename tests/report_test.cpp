@@ -302,18 +302,23 @@ bool hasNonFinite(const std::string& svg) {
   return svg.find("nan") != std::string::npos || svg.find("inf") != std::string::npos;
 }
 
+// A plot rendered, checked for non-finite numbers and parsed into `p`: its <svg> element.
+pugi::xml_node renderedSvg(const report::Plot& plot, Parsed& p) {
+  const std::string svg = report::renderSvg(plot);
+  EXPECT_FALSE(hasNonFinite(svg)) << svg;
+  parse(svg, p);
+  return p.doc.child("svg");
+}
+
 TEST(SvgPlot, OneSidedBandsRunToThePlotsEdge) {
   report::Plot plot;
   plot.id = "p";
   plot.series.push_back({"curve", {{-1.0, -0.5}, {0.0, 0.0}, {1.0, 0.5}}});
   plot.bands.push_back({0.25, std::numeric_limits<double>::quiet_NaN(), "at least 0.25"});
   plot.bands.push_back({std::numeric_limits<double>::quiet_NaN(), -0.25, "at most -0.25"});
-  const std::string svg = report::renderSvg(plot);
-  EXPECT_FALSE(hasNonFinite(svg)) << svg;
   Parsed p;
-  parse(svg, p);
+  const pugi::xml_node root = renderedSvg(plot, p);
   ASSERT_TRUE(p.ok) << p.error;
-  const pugi::xml_node root = p.doc.child("svg");
   const Axes a = axesOf(root);
   const auto bands = bandSpans(root);
   ASSERT_EQ(bands.size(), 2u);
@@ -333,12 +338,9 @@ TEST(SvgPlot, AxesStayFiniteWhateverTheBandsAndPoints) {
   plot.series.push_back({"curve", {{-1.0, -0.5}, {0.0, 1e308}, {1.0, 0.5}, {2.0, -std::numeric_limits<double>::infinity()}}});
   plot.bands.push_back({-1e308, 1e308, "huge"});
   plot.bands.push_back({-std::numeric_limits<double>::max(), 0.0, "huge below"});
-  const std::string svg = report::renderSvg(plot);
-  EXPECT_FALSE(hasNonFinite(svg)) << svg;
   Parsed p;
-  parse(svg, p);
+  const pugi::xml_node root = renderedSvg(plot, p);
   ASSERT_TRUE(p.ok) << p.error;
-  const pugi::xml_node root = p.doc.child("svg");
   const Axes a = axesOf(root);
   for (double v : {a.x_min, a.x_max, a.y_min, a.y_max}) EXPECT_TRUE(std::isfinite(v));
   EXPECT_LT(a.y_max, 1.0);  // the curve's finite points set the range
