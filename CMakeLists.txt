@@ -84,6 +84,7 @@ add_library(slasim_io
   src/io/study_writer.cpp
   src/io/comparison_writer.cpp
   src/io/motion_limits.cpp
+  src/io/number_text.cpp
 )
 add_library(slasim::io ALIAS slasim_io)
 target_include_directories(slasim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -21,6 +21,16 @@ foreach(expected "caster angle +5.336 deg" "mechanical trail +0.467 in" "kingpin
   endif()
 endforeach()
 
+# A millimetre design's small gains keep three significant digits (-0.04807 deg/mm, 0.000280 deg/mm),
+# where fixed decimals printed -0.048 and 0.000.
+execute_process(COMMAND "${SLASIM}" analyze "${SOURCE_DIR}/examples/fsae_baseline_iso_mm.json"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE mm_out ERROR_VARIABLE err)
+foreach(expected "camber gain +-0.04807 deg/mm" "caster gain +0.000280 deg/mm" "roll centre height gain +-1.064 mm/mm")
+  if(NOT mm_out MATCHES "${expected}")
+    message(SEND_ERROR "millimetre summary lacks '${expected}':\n${mm_out}")
+  endif()
+endforeach()
+
 file(READ "${WORK_DIR}/r.json" j)
 string(JSON n LENGTH "${j}" sweep)
 string(JSON caster GET "${j}" static caster)

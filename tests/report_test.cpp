@@ -185,6 +185,9 @@ TEST(Report, RearAndMillimetreReportsAreWellFormed) {
     ASSERT_NO_FATAL_FAILURE(expectSelfContainedAndLabelled(html, p));
     if (d.units == Units::Millimetre) {
       EXPECT_NE(html.find("camber [deg]"), std::string::npos);
+      // A millimetre gain keeps three significant digits: -0.04807 deg/mm is -0.0481, not -0.048.
+      ASSERT_NEAR(a.heave.gains[Metric::Camber], -0.04807, 5e-6);
+      EXPECT_NE(html.find("camber gain</td><td>-0.0481<"), std::string::npos);
     }
     if (d.vehicle.axle == Axle::Rear) {
       EXPECT_NE(html.find("id=\"plot-anti_squat\""), std::string::npos);

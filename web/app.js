@@ -157,10 +157,17 @@ function showError(e) {
 
 // ---- the design as a table ------------------------------------------------------------------
 
+// At least `digits` decimals (3 by default), and more for a value below 0.1 so that it keeps
+// three significant digits (-0.0276 deg/mm, not -0.028), as the console and the reports write
+// numbers; round-off below 1e-9 is zero, and zero is never "-0.000".
 function fmt(v, digits) {
   if (v === null || v === undefined || !isFinite(v)) return "n/a";
-  const d = digits === undefined ? 3 : digits;
-  const x = Math.abs(v) < 0.5 * Math.pow(10, -d) ? 0 : v;
+  const min = digits === undefined ? 3 : digits;
+  let d = min;
+  let x = v;
+  if (Math.abs(x) < 1e-9) x = 0;
+  else d = Math.min(Math.max(min, 2 - Math.floor(Math.log10(Math.abs(x)))), Math.max(min, 8));
+  if (Math.abs(x) < 0.5 * Math.pow(10, -d)) x = 0;
   return x.toFixed(d);
 }
 

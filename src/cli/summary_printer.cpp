@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "io/motion_limits.hpp"
+#include "io/number_text.hpp"
 
 namespace slasim::cli {
 
@@ -20,11 +21,7 @@ std::optional<double> valueOf(const Metrics<double>& m, Metric k) {
 
 }  // namespace
 
-std::string formatNumber(const std::optional<double>& v, int decimals) {
-  if (!v) return "n/a";
-  const double x = std::abs(*v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : *v;
-  return fmt::format("{:.{}f}", x, decimals);
-}
+std::string formatNumber(const std::optional<double>& v, int decimals) { return v ? io::fixedText(*v, decimals) : "n/a"; }
 
 void printWritten(std::FILE* out, const std::vector<std::pair<std::string, std::string>>& outputs) {
   if (outputs.empty()) return;

@@ -15,7 +15,8 @@ namespace slasim::cli {
 // The static values, gains, ranges, roll and steering summaries and a short sweep table.
 void printAnalysisSummary(std::FILE* out, const Design& design, const Analysis& analysis, double rack = 0.0);
 
-// A value with `decimals` decimals for a console table; "n/a" when absent, and no "-0.000".
+// A value for a console table: at least `decimals` decimals, three significant digits for a
+// small one (io::fixedText); "n/a" when absent, and no "-0.000".
 std::string formatNumber(const std::optional<double>& v, int decimals);
 
 // "wrote PATH" for each output, after a blank line (nothing when there are none).

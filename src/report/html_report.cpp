@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "io/number_text.hpp"
 #include "report/design_plots.hpp"
 #include "report/svg_plot.hpp"
 
@@ -35,11 +36,7 @@ footer { margin-top: 32px; color: #555; font-size: 12px; }
 
 std::string esc(const std::string& s) { return xmlEscape(s); }
 
-std::string num(double v, int decimals = 3) {
-  if (!std::isfinite(v)) return "n/a";
-  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;
-  return fmt::format("{:.{}f}", v, decimals);
-}
+std::string num(double v, int decimals = 3) { return io::fixedText(v, decimals); }
 
 std::string page(const std::string& title, const std::string& meta, const std::string& body) {
   return "<!DOCTYPE html>\n<html xmlns=\"http://www.w3.org/1999/xhtml\" lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n"
