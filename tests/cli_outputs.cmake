@@ -31,6 +31,13 @@ foreach(expected "camber gain +-0.04807 deg/mm" "caster gain +0.000280 deg/mm" "
   endif()
 endforeach()
 
+# Roll stiffness beside its customary unit: 3693.9 lbf·in/deg is 307.8 lbf·ft/deg.
+execute_process(COMMAND "${SLASIM}" analyze "${SOURCE_DIR}/examples/fsae_pushrod.json"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE sprung_out ERROR_VARIABLE err)
+if(NOT sprung_out MATCHES "roll stiffness, springs +3693.9 lbf·in/deg \\(307.8 lbf·ft/deg\\)")
+  message(SEND_ERROR "the roll stiffness lacks its customary unit:\n${sprung_out}")
+endif()
+
 file(READ "${WORK_DIR}/r.json" j)
 string(JSON n LENGTH "${j}" sweep)
 string(JSON caster GET "${j}" static caster)

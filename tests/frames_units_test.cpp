@@ -76,5 +76,21 @@ TEST(FramesAndUnits, FrameConversionRoundTrips) {
   for (int axis = 0; axis < 3; ++axis) EXPECT_EQ(s[slasimAxis(Frame::Iso8855, axis)], iso[axis]);
 }
 
+// Roll stiffness beside its customary unit: the same moment per degree in both design units.
+TEST(FramesAndUnits, RollStiffnessHasACustomaryUnitThatAgreesAcrossUnits) {
+  const auto mm = customaryUnit(Quantity::RollStiffness, Units::Millimetre);
+  const auto in = customaryUnit(Quantity::RollStiffness, Units::Inch);
+  ASSERT_TRUE(mm && in);
+  EXPECT_EQ(mm->name, "N·m/deg");
+  EXPECT_EQ(in->name, "lbf·ft/deg");
+  EXPECT_NEAR(695620.0 * mm->factor, 695.62, 1e-9);  // the user's 695,620 N·mm/deg
+  // 1 lbf·ft = 1.3558179483 N·m, independently of the factors under test.
+  const double k_in = 1000.0;  // lbf·in/deg
+  const double k_mm = k_in * unitScale(Quantity::RollStiffness, Units::Inch, Units::Millimetre);
+  EXPECT_NEAR(k_mm * mm->factor, k_in * in->factor * 1.3558179483, 1e-6);
+  EXPECT_FALSE(customaryUnit(Quantity::Stiffness, Units::Millimetre));
+  EXPECT_FALSE(customaryUnit(Quantity::Angle, Units::Inch));
+}
+
 }  // namespace
 }  // namespace slasim

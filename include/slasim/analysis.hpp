@@ -51,6 +51,7 @@ struct SummaryItem {
   std::string label;  // for people
   std::string unit;
   std::optional<double> value;  // empty: undefined (null)
+  std::optional<Quantity> quantity = std::nullopt;  // where a customary unit may be printed beside (customaryUnit)
 };
 
 // Every summary number of an analysis, in a fixed order.

@@ -176,6 +176,15 @@ std::string metricList(Motion motion);
 // The unit of a quantity in a design's length unit: "deg", "in", "%", "in/in", "lbf/in", ...
 std::string unitName(Quantity q, Units units);
 
+// A second unit a designer reads a quantity in where the design's own makes awkward numbers
+// (roll stiffness: 695.6 N·m/deg beside 695620 N·mm/deg, lbf·ft/deg beside lbf·in/deg): its
+// name and the factor that takes a value into it. Empty for the other quantities.
+struct CustomaryUnit {
+  double factor;
+  std::string_view name;
+};
+std::optional<CustomaryUnit> customaryUnit(Quantity q, Units units);
+
 // The factor that takes a value of quantity q from one design unit to another (lengths, and
 // forces with them: lbf with inches, N with millimetres).
 double unitScale(Quantity q, Units from, Units to);

@@ -109,7 +109,12 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, do
     return nullptr;
   };
   auto summaryRow = [&](const std::string& key, const std::string& label, int decimals = 3) {
-    if (const SummaryItem* i = item(key)) fmt::print(out, "  {:<32}{:>10} {}\n", label, formatNumber(i->value, decimals), i->unit);
+    const SummaryItem* i = item(key);
+    if (!i) return;
+    std::string also;
+    if (const auto c = i->quantity ? customaryUnit(*i->quantity, d.units) : std::nullopt; c && i->value)
+      also = fmt::format(" ({} {})", formatNumber(*i->value * c->factor, decimals), c->name);
+    fmt::print(out, "  {:<32}{:>10} {}{}\n", label, formatNumber(i->value, decimals), i->unit, also);
   };
   if (a.roll && a.roll->complete()) {
     const Sweep& roll = a.roll->sweep;

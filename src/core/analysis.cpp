@@ -91,13 +91,13 @@ std::vector<SummaryItem> summaryItems(const Design& d, const Analysis& a) {
       std::optional<double> k;
       // Both wheels' springs: moment = 2 wheel_rate (dtravel/dphi)^2 phi, phi in radians per degree.
       if (rate && travel) k = 2.0 * *rate * *travel * *travel * kDegreesPerRadian;
-      items.push_back({"roll_stiffness_springs", "roll stiffness of the springs", stiffness, k});
+      items.push_back({"roll_stiffness_springs", "roll stiffness of the springs", stiffness, k, Quantity::RollStiffness});
     }
     if (al.bar && al.bar_rate) {
       const std::optional<double> twist = a.roll->statistic(Metric::BarTwist, Statistic::Gain);
       std::optional<double> k;
       if (twist) k = *al.bar_rate * *twist * *twist;
-      items.push_back({"roll_stiffness_bar", "roll stiffness of the anti-roll bar", stiffness, k});
+      items.push_back({"roll_stiffness_bar", "roll stiffness of the anti-roll bar", stiffness, k, Quantity::RollStiffness});
     }
   }
   if (a.steer && !a.steer->sweep.positions.empty()) {

@@ -71,6 +71,11 @@ std::string unitName(Quantity q, Units units) {
   return "";
 }
 
+std::optional<CustomaryUnit> customaryUnit(Quantity q, Units units) {
+  if (q != Quantity::RollStiffness) return std::nullopt;
+  return units == Units::Inch ? CustomaryUnit{1.0 / 12.0, "lbf·ft/deg"} : CustomaryUnit{1e-3, "N·m/deg"};
+}
+
 double unitScale(Quantity q, Units from, Units to) {
   if (from == to) return 1.0;
   const double length = millimetresPer(from) / millimetresPer(to);

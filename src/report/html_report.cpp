@@ -108,7 +108,8 @@ std::string gainTable(const Design& d, const Analysis& a) {
           m == Metric::SpringLength)
         continue;
     }
-    row(i.label, i.value, i.unit);
+    const auto customary = i.quantity ? customaryUnit(*i.quantity, d.units) : std::nullopt;
+    row(i.label, i.value, customary && i.value ? fmt::format("{} ({} {})", i.unit, num(*i.value * customary->factor), customary->name) : i.unit);
   }
   row("roll-centre height, lowest", a.statistic(Metric::RollCenterHeight, Statistic::Min), unitName(Quantity::Length, d.units));
   row("roll-centre height, highest", a.statistic(Metric::RollCenterHeight, Statistic::Max), unitName(Quantity::Length, d.units));
