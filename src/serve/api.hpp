@@ -12,20 +12,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "serve/http_server.hpp"
 #include "serve/optimize_jobs.hpp"
 #include "slasim/analysis.hpp"
 #include "slasim/design.hpp"
 
 namespace slasim::serve {
 
-struct Reply {
-  Reply(int status_code, std::string content, std::string type = "application/json")
-      : status(status_code), body(std::move(content)), content_type(std::move(type)) {}
-  int status;
-  std::string body;
-  std::string content_type;
-  std::vector<std::pair<std::string, std::string>> headers;  // Server-Timing, Content-Disposition
-};
+using Reply = HttpReply;  // status, body, content type, headers
 
 // What the server was started with.
 struct Session {

@@ -270,9 +270,8 @@ struct HttpServer::Impl {
       }
       if (!makeRoom()) {
         // Every connection has a request being answered: say so rather than hang up.
-        static const std::string busy = serializeReply(
-            HttpReply{503, "application/json", "{\"error\": \"the server is busy: too many connections\", \"field\": \"\"}\n", {}, true},
-            true, {});
+        static const std::string busy =
+            serializeReply(HttpReply{503, "{\"error\": \"the server is busy: too many connections\", \"field\": \"\"}\n"}, true, {});
         [[maybe_unused]] const ssize_t n = ::send(fd, busy.data(), busy.size(), MSG_NOSIGNAL);
         ::close(fd);
         continue;
@@ -313,7 +312,7 @@ struct HttpServer::Impl {
       try {
         bytes = serializeReply(reply, close, options.default_headers, job.request.method == "HEAD");
       } catch (const std::bad_alloc&) {
-        bytes = serializeReply(HttpReply{500, "application/json", "{\"error\": \"out of memory\", \"field\": \"\"}\n", {}, true}, true, {});
+        bytes = serializeReply(HttpReply{500, "{\"error\": \"out of memory\", \"field\": \"\"}\n"}, true, {});
       }
       {
         std::lock_guard<std::mutex> lock(mutex);

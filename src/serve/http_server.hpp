@@ -27,11 +27,14 @@
 
 namespace slasim::serve {
 
+// A reply: what the API's endpoints return (serve/api.hpp calls it Reply) and the server writes.
 struct HttpReply {
-  int status = 200;
-  std::string content_type = "application/json";
+  HttpReply(int status_code = 200, std::string content = {}, std::string type = "application/json")
+      : status(status_code), body(std::move(content)), content_type(std::move(type)) {}
+  int status;
   std::string body;
-  std::vector<std::pair<std::string, std::string>> headers;
+  std::string content_type;
+  std::vector<std::pair<std::string, std::string>> headers;  // Server-Timing, Content-Disposition, ...
   bool close = false;  // close the connection after this reply (refusals)
 };
 

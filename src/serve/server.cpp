@@ -1,6 +1,5 @@
 #include "serve/server.hpp"
 
-#include <algorithm>
 #include <csignal>
 #include <exception>
 #include <new>
@@ -40,16 +39,6 @@ Reply guarded(F&& f) {
   }
 }
 
-// A handler's reply on the wire.
-HttpReply toHttp(Reply r) {
-  HttpReply h;
-  h.status = r.status;
-  h.content_type = std::move(r.content_type);
-  h.body = std::move(r.body);
-  h.headers = std::move(r.headers);
-  return h;
-}
-
 // The page: only what it needs may run, from this server alone.
 const char* kPagePolicy =
     "default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'; connect-src 'self'; "
@@ -67,61 +56,57 @@ bool isAssetPath(const std::string& path) {
   return path.size() > 1 && path.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-", 1) == std::string::npos;
 }
 
-// The endpoints taking a body, each a function of it.
-Reply post(Api& api, const HttpRequest& req, bool* known) {
-  *known = true;
-  const std::string& p = req.path;
-  if (p == "/api/analyze") {
-    const auto plots = req.queryParameter("plots");
-    return api.analyze(req.body, plots && *plots != "0");
-  }
-  if (p == "/api/plots") return api.plots(req.body);
-  if (p == "/api/optimize") return api.startOptimize(req.body);
-  if (p == "/api/sensitivity") return api.sensitivity(req.body);
-  if (p == "/api/scan") return api.scan(req.body);
-  if (p == "/api/design-file") return api.designFile(req.body);
-  if (p == "/api/report") return api.report(req.body);
-  if (p == "/api/csv") return api.csv(req.body);
-  if (p == "/api/save") return api.save(req.body);
-  *known = false;
-  return Reply{404, ""};
+// The endpoints that take a body, each a function of the request.
+struct PostEndpoint {
+  const char* path;
+  Reply (*handle)(Api& api, const HttpRequest& req);
+};
+const PostEndpoint kPostEndpoints[] = {
+    {"/api/analyze",
+     [](Api& a, const HttpRequest& r) {
+       const auto plots = r.queryParameter("plots");
+       return a.analyze(r.body, plots && *plots != "0");
+     }},
+    {"/api/plots", [](Api& a, const HttpRequest& r) { return a.plots(r.body); }},
+    {"/api/optimize", [](Api& a, const HttpRequest& r) { return a.startOptimize(r.body); }},
+    {"/api/sensitivity", [](Api& a, const HttpRequest& r) { return a.sensitivity(r.body); }},
+    {"/api/scan", [](Api& a, const HttpRequest& r) { return a.scan(r.body); }},
+    {"/api/design-file", [](Api& a, const HttpRequest& r) { return a.designFile(r.body); }},
+    {"/api/report", [](Api& a, const HttpRequest& r) { return a.report(r.body); }},
+    {"/api/csv", [](Api& a, const HttpRequest& r) { return a.csv(r.body); }},
+    {"/api/save", [](Api& a, const HttpRequest& r) { return a.save(r.body); }},
+};
+
+const PostEndpoint* postEndpoint(const std::string& path) {
+  for (const PostEndpoint& e : kPostEndpoints)
+    if (path == e.path) return &e;
+  return nullptr;
 }
 
 Reply route(Api& api, const HttpRequest& req) {
   // HEAD is GET without the body (the HTTP layer leaves it out).
   const std::string m = req.method == "HEAD" ? "GET" : req.method;
   const std::string& p = req.path;
-  if (m == "POST") {
-    bool known = false;
-    Reply r = post(api, req, &known);
-    if (known) return r;
-  } else if (m == "GET" && p == "/api/session") {
-    return api.session();
-  } else if (m == "GET" && isJobPath(p)) {
-    return api.optimizeStatus(p.substr(p.rfind('/') + 1));
-  } else if (m == "DELETE" && isJobPath(p)) {
-    return api.cancelOptimize(p.substr(p.rfind('/') + 1));
-  } else if (m == "GET" && isAssetPath(p)) {
-    const std::optional<Asset> asset = findAsset(p);
-    if (asset) {
+  const PostEndpoint* post = postEndpoint(p);
+  if (m == "POST" && post) return post->handle(api, req);
+  if (m == "GET" && p == "/api/session") return api.session();
+  if (m == "GET" && isJobPath(p)) return api.optimizeStatus(p.substr(p.rfind('/') + 1));
+  if (m == "DELETE" && isJobPath(p)) return api.cancelOptimize(p.substr(p.rfind('/') + 1));
+  if (m == "GET" && isAssetPath(p)) {
+    if (const std::optional<Asset> asset = findAsset(p)) {
       Reply r{200, std::string(asset->content), asset->content_type};
       if (asset->content_type.rfind("text/html", 0) == 0) r.headers.emplace_back("Content-Security-Policy", kPagePolicy);
       return r;
     }
   }
-  static const std::vector<std::string> posted = {"/api/analyze", "/api/plots", "/api/optimize", "/api/sensitivity", "/api/scan",
-                                                  "/api/design-file", "/api/report", "/api/csv", "/api/save"};
-  const bool exists = p == "/api/session" || isJobPath(p) || std::find(posted.begin(), posted.end(), p) != posted.end();
-  if (exists) return Reply{405, errorBody("method not allowed: " + m + " " + p, "")};
+  if (post || p == "/api/session" || isJobPath(p)) return Reply{405, errorBody("method not allowed: " + m + " " + p, "")};
   return Reply{404, errorBody("no such page or endpoint: " + m + " " + p, "")};
 }
 
 }  // namespace
 
 HttpReply errorReply(const HttpError& e) {
-  HttpReply r;
-  r.status = e.status;
-  r.body = errorBody(e.message, "");
+  HttpReply r{e.status, errorBody(e.message, "")};
   r.close = true;
   return r;
 }
@@ -141,11 +126,11 @@ HttpReply handleRequest(Api& api, const OriginPolicy& policy, const HttpRequest&
     field = "Origin";
   }
   if (!why.empty()) {
-    HttpReply r = toHttp(Reply{403, errorBody(why, field)});
+    HttpReply r{403, errorBody(why, field)};
     r.close = true;
     return r;
   }
-  return toHttp(guarded([&] { return route(api, req); }));
+  return guarded([&] { return route(api, req); });
 }
 
 void serve(Api& api, const ServeOptions& options, const std::function<void(const std::string& url)>& listening) {
