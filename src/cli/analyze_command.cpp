@@ -81,16 +81,11 @@ Command addAnalyzeCommand(CLI::App& app) {
       "report every metric at every position (docs/metrics.md): static values, exact gains, the roll and\n"
       "steering coefficients, the sweep table and the cornering roll centre.");
   sub->add_option("DESIGN", o->design, "design file (JSON, docs/design-file.md; see examples/)")->required();
-  sub->add_option("--json", o->json, "write the full results (docs/output-files.md, full precision) to this file; - for standard output")
-      ->check(kOutputPath);
-  sub->add_option("--csv", o->csv, "write the heave sweep: one row per position, one column per metric (units in the header)")
-      ->check(kOutputPath);
-  sub->add_option("--steer-csv", o->steer_csv, "write the steer sweep (one row per rack position) as CSV")
-      ->check(kOutputPath);
-  sub->add_option("--roll-csv", o->roll_csv, "write the roll sweep (one row per roll angle) as CSV")
-      ->check(kOutputPath);
-  sub->add_option("--report", o->report, "write a self-contained HTML report (tables and every plot, inline SVG)")
-      ->check(kOutputPath);
+  addOutputOption(*sub, "--json", o->json, "write the full results (docs/output-files.md, full precision) to this file; - for standard output");
+  addOutputOption(*sub, "--csv", o->csv, "write the heave sweep: one row per position, one column per metric (units in the header)");
+  addOutputOption(*sub, "--steer-csv", o->steer_csv, "write the steer sweep (one row per rack position) as CSV");
+  addOutputOption(*sub, "--roll-csv", o->roll_csv, "write the roll sweep (one row per roll angle) as CSV");
+  addOutputOption(*sub, "--report", o->report, "write a self-contained HTML report (tables and every plot, inline SVG)");
   sub->add_option("--steps", o->steps, "steps in each direction, overriding analysis.steps (positions = 2N+1)")
       ->check(CLI::Range(1, kMaxSweepSteps));
   sub->add_option("--travel", o->travel, "total travel in the design's unit, overriding analysis.travel (sweep = +-T/2)")

@@ -26,7 +26,10 @@ inline constexpr int kExitBadInput = 2;  // bad input or arguments: nothing was 
 // Option checks that, unlike CLI11's PositiveNumber, refuse NaN and infinities.
 extern const CLI::Validator kFinite;          // a finite number
 extern const CLI::Validator kPositiveFinite;  // a finite number > 0
-extern const CLI::Validator kOutputPath;      // an output file's path: not empty
+
+// Adds an output-file option to a command: its path may be "-" (standard output) and is never
+// empty (an empty one would read as "not given" and the command would write nothing).
+CLI::Option* addOutputOption(CLI::App& command, const std::string& name, std::string& path, const std::string& help);
 
 // The output paths given among a command's output options (an option not given is empty), for
 // io::checkOutputs before the work starts.

@@ -99,12 +99,9 @@ Command addCompareCommand(CLI::App& app) {
       "must use one length unit; frames and sides may differ.");
   sub->add_option("A", o->a, "the first design file (the reference: grey in the plots)")->required();
   sub->add_option("B", o->b, "the second design file")->required();
-  sub->add_option("--json", o->json, "write every row of the comparison (full precision) to this file; - for standard output")
-      ->check(kOutputPath);
-  sub->add_option("--csv", o->csv, "write the comparison as CSV: section, name, unit, A, B, B - A, differs")
-      ->check(kOutputPath);
-  sub->add_option("--report", o->report, "write a self-contained HTML report: the tables and every plot of both designs overlaid")
-      ->check(kOutputPath);
+  addOutputOption(*sub, "--json", o->json, "write every row of the comparison (full precision) to this file; - for standard output");
+  addOutputOption(*sub, "--csv", o->csv, "write the comparison as CSV: section, name, unit, A, B, B - A, differs");
+  addOutputOption(*sub, "--report", o->report, "write a self-contained HTML report: the tables and every plot of both designs overlaid");
   addStrictFlag(*sub, o->strict);
   return {sub, [o] { return runCompare(*o); }};
 }

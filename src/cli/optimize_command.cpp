@@ -243,20 +243,16 @@ Command addOptimizeCommand(CLI::App& app) {
       "Exit status 0 only when every target is met by re-analysis of the result.");
   sub->add_option("DESIGN", a->design, "starting design file (docs/design-file.md)")->required();
   sub->add_option("TARGETS", a->targets, "targets file (docs/targets-file.md; see targets/)")->required();
-  sub->add_option("--out", a->out, "write the new design here (design-file format; with --pareto, the front's best point)")
-      ->check(kOutputPath);
-  sub->add_option("--json", a->json, "write the result (targets, movement) as JSON here")
-      ->check(kOutputPath);
-  sub->add_option("--report", a->report, "write an HTML report: start vs result curves with target bands, movement")
-      ->check(kOutputPath);
+  addOutputOption(*sub, "--out", a->out, "write the new design here (design-file format; with --pareto, the front's best point)");
+  addOutputOption(*sub, "--json", a->json, "write the result (targets, movement) as JSON here");
+  addOutputOption(*sub, "--report", a->report, "write an HTML report: start vs result curves with target bands, movement");
   sub->add_option("--seed", a->seed, "seed of the global search (same seed, same result)");
   sub->add_option("--max-evals", a->max_evals, "evaluation budget of the global stage")->check(CLI::Range(1, 10000000));
   sub->add_option("--pareto", a->pareto,
                   "trace the trade-off between two targets A,B (index in the file's targets, or metric.statistic):\n"
                   "A held at --points values across its reachable range, B optimised, every other target kept");
   sub->add_option("--points", a->points, "points of a Pareto front (default 10)")->check(CLI::Range(2, 1000));
-  sub->add_option("--csv", a->csv, "with --pareto: write the front (A, B, met, the moved coordinates) as CSV")
-      ->check(kOutputPath);
+  addOutputOption(*sub, "--csv", a->csv, "with --pareto: write the front (A, B, met, the moved coordinates) as CSV");
   sub->add_option("--mode", a->mode, "smallest-change (default) or least-squares")
       ->check(CLI::IsMember({"smallest-change", "least-squares"}));
   addStrictFlag(*sub, a->strict);

@@ -108,12 +108,9 @@ Command addScanCommand(CLI::App& app) {
   sub->add_option("--from", a->from, "first value of the coordinate, design unit")->required()->check(kFinite);
   sub->add_option("--to", a->to, "last value of the coordinate, design unit")->required()->check(kFinite);
   sub->add_option("--steps", a->steps, "equal steps (rows = steps + 1, default 20)")->check(CLI::Range(1, 100000));
-  sub->add_option("--csv", a->csv, "write one row per value that can be evaluated, one column per statistic")
-      ->check(kOutputPath);
-  sub->add_option("--json", a->json, "write every value with its statistics (null, with the reason, where it cannot be evaluated)")
-      ->check(kOutputPath);
-  sub->add_option("--report", a->report, "write an HTML report: each statistic against the coordinate, the design's value marked")
-      ->check(kOutputPath);
+  addOutputOption(*sub, "--csv", a->csv, "write one row per value that can be evaluated, one column per statistic");
+  addOutputOption(*sub, "--json", a->json, "write every value with its statistics (null, with the reason, where it cannot be evaluated)");
+  addOutputOption(*sub, "--report", a->report, "write an HTML report: each statistic against the coordinate, the design's value marked");
   sub->add_option("--metrics", a->metrics, "statistics, metric.statistic separated by commas (default as sensitivity)");
   addStrictFlag(*sub, a->strict);
   return {sub, [a] { return runScan(*a); }};

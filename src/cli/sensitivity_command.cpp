@@ -71,12 +71,9 @@ Command addSensitivityCommand(CLI::App& app) {
                   "statistics to differentiate, metric.statistic separated by commas (e.g. camber.gain,toe.max_abs_change);\n"
                   "default: camber.static, camber.gain, toe.gain, roll_center_height.static and .gain, the anti-features,\n"
                   "caster, kingpin_inclination, scrub_radius, mechanical_trail (static)");
-  sub->add_option("--json", a->json, "write {units, coordinates, statistics, values, jacobian} (rows = statistics)")
-      ->check(kOutputPath);
-  sub->add_option("--csv", a->csv, "write the Jacobian, one row per statistic, one column per coordinate")
-      ->check(kOutputPath);
-  sub->add_option("--report", a->report, "write an HTML report: a ranked bar chart of influences per statistic")
-      ->check(kOutputPath);
+  addOutputOption(*sub, "--json", a->json, "write {units, coordinates, statistics, values, jacobian} (rows = statistics)");
+  addOutputOption(*sub, "--csv", a->csv, "write the Jacobian, one row per statistic, one column per coordinate");
+  addOutputOption(*sub, "--report", a->report, "write an HTML report: a ranked bar chart of influences per statistic");
   sub->add_option("--top", a->top, "how many coordinates to list per statistic")->check(CLI::Range(1, 30));
   addStrictFlag(*sub, a->strict);
   return {sub, [a] { return runSensitivity(*a); }};

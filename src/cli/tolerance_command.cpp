@@ -116,10 +116,8 @@ Command addToleranceCommand(CLI::App& app) {
       ->check(CLI::Range(1, 10000000));
   sub->add_option("--seed", a->seed, "seed: the same seed gives the same result on any number of threads");
   sub->add_option("--threads", a->threads, "worker threads (default: all cores)")->check(CLI::Range(0, 256));
-  sub->add_option("--json", a->json, "write {samples, failed, tolerance, distribution, statistics} here")
-      ->check(kOutputPath);
-  sub->add_option("--report", a->report, "write an HTML report: histograms with the linear prediction")
-      ->check(kOutputPath);
+  addOutputOption(*sub, "--json", a->json, "write {samples, failed, tolerance, distribution, statistics} here");
+  addOutputOption(*sub, "--report", a->report, "write an HTML report: histograms with the linear prediction");
   sub->add_option("--metrics", a->metrics, "statistics to study, metric.statistic separated by commas (default as sensitivity)");
   addStrictFlag(*sub, a->strict);
   return {sub, [a] { return runTolerance(*a); }};

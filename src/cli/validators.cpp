@@ -35,8 +35,10 @@ const CLI::Validator kPositiveFinite(
     },
     "POSITIVE");
 
-// An empty path would otherwise read as "not given": the command would succeed and write nothing.
-const CLI::Validator kOutputPath(
-    [](std::string& s) -> std::string { return s.empty() ? "is empty: give a file, or - for standard output" : ""; }, "PATH");
+CLI::Option* addOutputOption(CLI::App& command, const std::string& name, std::string& path, const std::string& help) {
+  static const CLI::Validator not_empty(
+      [](std::string& s) -> std::string { return s.empty() ? "is empty: give a file, or - for standard output" : ""; }, "PATH");
+  return command.add_option(name, path, help)->check(not_empty);
+}
 
 }  // namespace slasim::cli
