@@ -32,10 +32,10 @@ void requireFinitePoint(const Vec3<double>& p, const std::string& where) {
 
 // The points the JSON writer lists at each position (analysis_writer.cpp, posePoints).
 void requireFinitePose(const Pose<double>& p, const Corner<double>& c, const std::string& where) {
-  requireFinitePoint(p.upper_outer, where + " upper_outer");
-  requireFinitePoint(p.lower_outer, where + " lower_outer");
-  requireFinitePoint(p.tie_rod_outer, where + " tie_rod_outer");
-  requireFinitePoint(p.tie_rod_inner, where + " tie_rod_inner");
+  requireFinitePoint(p.linkage.upper_outer, where + " upper_outer");
+  requireFinitePoint(p.linkage.lower_outer, where + " lower_outer");
+  requireFinitePoint(p.linkage.tie_rod_outer, where + " tie_rod_outer");
+  requireFinitePoint(p.linkage.tie_rod_inner, where + " tie_rod_inner");
   requireFinitePoint(p.wheel_center, where + " wheel_center");
   requireFinitePoint(p.contact, where + " contact_patch");
   if (!c.actuation) return;

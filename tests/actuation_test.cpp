@@ -26,7 +26,7 @@ TEST(Actuation, DirectSpringAlongTheLowerJointsPathMovesAtItsVelocityRatio) {
   // length changes at the joint's speed, so the motion ratio is |dP/dangle| / (dtravel/dangle).
   Design d = test::example("fsae_baseline");
   const Corner<double> plain = makeCorner(d.hardpoints);
-  const Circle<double>& lower = plain.lower_circle;
+  const Circle<double>& lower = plain.linkage.lower_circle;
   const Vec3<double> p = d.hardpoints[P::LowerOuter];
   const Vec3<double> tangent = normalized(cross(lower.normal, p - lower.centre));  // jounce-ward
   d.layout.actuation.kind = ActuationKind::Direct;
@@ -168,7 +168,7 @@ TEST_P(ActuationSweep, VelocityAnalysisMatchesJets) {
     ASSERT_EQ(poseAt(cj, Inputs<J>{J(angle, 0), J(0.0)}, pj), Assembly::Ok);
     const PoseRates<double> r = armRates(c, pose);
     EXPECT_NEAR(travelRate(c, pose, r), pj.travel.v[0], 1e-10);
-    EXPECT_NEAR(r.spring_rate, pj.actuation.spring_length.v[0], 1e-10);
+    EXPECT_NEAR(r.spring_rate, pj.spring_length.v[0], 1e-10);
     // Second derivatives: the Jet of the first-order analysis.
     const PoseRates<J> rj = armRates(cj, pj);
     const PoseAccelerations<double> acc = armAccelerations(c, pose, r);

@@ -1,14 +1,15 @@
-// Corner<T>: the fixed model of one SLA corner, derived once from its hard points.
+// Corner<T>: the fixed model of one corner, derived once from its hard points.
 //
-// It holds what never changes while the suspension moves: the arms' rotation circles, the
-// link lengths, the assembly branches of the design position, the wheel centre and spin axis
-// in the knuckle's own frame, and (with a spring linkage) the rod, rocker, spring and bar.
+// It holds what never changes while the suspension moves: the linkage that holds the knuckle
+// (double_wishbone.hpp), the wheel centre and spin axis in the knuckle's own frame, and (with a
+// spring linkage) the rod, rocker, spring and bar.
 // What a solve writes lives in Pose<T> (pose.hpp).
 #pragma once
 
 #include <optional>
 
 #include "slasim/constants.hpp"
+#include "slasim/double_wishbone.hpp"
 #include "slasim/geometry.hpp"
 #include "slasim/hardpoints.hpp"
 
@@ -53,28 +54,6 @@ struct CornerLayout {
   ActuationLayout actuation;
 };
 
-// Orthonormal frame of the knuckle from its three joints: e1 along the steering axis
-// (lower -> upper outer joint), e2 toward the tie rod outer joint, e3 = e1 x e2.
-template <typename T>
-struct KnuckleFrame {
-  Vec3<T> origin, e1, e2, e3;
-
-  static KnuckleFrame through(const Vec3<T>& lower_outer, const Vec3<T>& upper_outer, const Vec3<T>& tie_rod_outer) {
-    KnuckleFrame f;
-    f.origin = lower_outer;
-    f.e1 = normalized(upper_outer - lower_outer);
-    const Vec3<T> t = tie_rod_outer - lower_outer;
-    f.e2 = normalized(t - f.e1 * dot(t, f.e1));
-    f.e3 = cross(f.e1, f.e2);
-    return f;
-  }
-
-  Vec3<T> toLocal(const Vec3<T>& p) const { return directionToLocal(p - origin); }
-  Vec3<T> directionToLocal(const Vec3<T>& d) const { return {dot(d, e1), dot(d, e2), dot(d, e3)}; }
-  Vec3<T> pointFromLocal(const Vec3<T>& l) const { return origin + e1 * l.x + e2 * l.y + e3 * l.z; }
-  Vec3<T> directionFromLocal(const Vec3<T>& l) const { return e1 * l.x + e2 * l.y + e3 * l.z; }
-};
-
 // The spring linkage of a corner, fixed part.
 template <typename T>
 struct Actuation {
@@ -99,18 +78,7 @@ template <typename T>
 struct Corner {
   HardPoints<T> design;      // the ride-height hard points, slasim frame
   CornerLayout layout;
-  Circle<T> lower_circle;    // lower outer joint about the lower pivot axis; angle > 0 lifts it
-  Circle<T> upper_circle;    // upper outer joint about the upper pivot axis
-  T kingpin_length;          // |upper_outer - lower_outer|
-  T inverse_kingpin_length;
-  T tie_rod_length;          // |tie_rod_outer - tie_rod_inner|
-  // The steering arm: the tie rod outer joint turns about the steering axis on a circle whose
-  // centre lies `steering_arm_along` up the axis from the lower outer joint.
-  T steering_arm_along;
-  T steering_arm_radius;
-  T inverse_steering_arm_radius;
-  int upper_branch = 1;      // circle-sphere solution side of the design position
-  int tie_rod_branch = 1;    // circle-sphere solution side of the design position
+  DoubleWishbone<T> linkage; // how the knuckle is held and steered (double_wishbone.hpp)
   Vec3<T> wheel_center_local;  // wheel centre in the knuckle frame
   Vec3<T> spin_axis_local;     // spin axis (unit, outboard) in the knuckle frame
   T tyre_radius;               // loaded radius: wheel centre to the lowest point of the wheel
@@ -118,24 +86,6 @@ struct Corner {
   Vec3<T> ride_contact;        // the lowest point of the wheel at ride height
   std::optional<Actuation<T>> actuation;
 };
-
-// The circle the tie rod outer joint can turn on about the steering axis, for a knuckle whose
-// lower outer joint is at `lower_outer` with unit steering axis `axis`.
-template <typename T>
-Circle<T> steeringArmCircle(const Corner<T>& c, const Vec3<T>& lower_outer, const Vec3<T>& axis) {
-  Circle<T> circle;
-  circle.centre = lower_outer + axis * c.steering_arm_along;
-  circle.normal = axis;
-  circle.radius = c.steering_arm_radius;
-  return circle;  // u, v unused: circleSphere() needs only centre, normal and radius
-}
-
-// The side of the circle-sphere solution that `point` lies on (+1 or -1).
-template <typename T>
-int branchOf(const Circle<T>& circle, const Vec3<T>& sphere_centre, const T& radius, const Vec3<T>& point) {
-  const CircleSphereSetup<T> s = circleSphereSetup(circle, sphere_centre, radius);
-  return value(dot(point - s.foot, s.across)) >= 0.0 ? 1 : -1;
-}
 
 // The spin axis at ride height, unit and outboard, as the wheel setting gives it.
 template <typename T>
@@ -161,31 +111,14 @@ Corner<T> makeCorner(const HardPoints<T>& hp, const CornerLayout& layout = {}) {
   Corner<T> c;
   c.design = hp;
   c.layout = layout;
-  const Vec3<T>& lower_outer = hp[P::LowerOuter];
-  const Vec3<T>& upper_outer = hp[P::UpperOuter];
-  const Vec3<T>& tie_rod_outer = hp[P::TieRodOuter];
-
-  c.lower_circle = rotationCircle(hp[P::LowerRearInner], hp[P::LowerFrontInner], lower_outer);
-  const bool flip_lower = value(c.lower_circle.v.y) < 0.0;  // orient so that a positive angle is jounce-ward
-  if (flip_lower) c.lower_circle = c.lower_circle.reversed();
-  c.upper_circle = rotationCircle(hp[P::UpperRearInner], hp[P::UpperFrontInner], upper_outer);
-
-  c.kingpin_length = norm(upper_outer - lower_outer);
-  c.tie_rod_length = norm(tie_rod_outer - hp[P::TieRodInner]);
-  const Vec3<T> axis = normalized(upper_outer - lower_outer);
-  c.steering_arm_along = dot(tie_rod_outer - lower_outer, axis);
-  c.steering_arm_radius = norm(tie_rod_outer - lower_outer - axis * c.steering_arm_along);
-  c.inverse_kingpin_length = constant<T>(1) / c.kingpin_length;
-  c.inverse_steering_arm_radius = constant<T>(1) / c.steering_arm_radius;
-  c.upper_branch = branchOf(c.upper_circle, lower_outer, c.kingpin_length, upper_outer);
-  c.tie_rod_branch = branchOf(steeringArmCircle(c, lower_outer, axis), hp[P::TieRodInner], c.tie_rod_length, tie_rod_outer);
+  c.linkage = makeDoubleWishbone(hp);
 
   c.ride_spin_axis = rideSpinAxis(hp, layout.wheel);
   const Vec3<T>& wheel = hp[P::WheelCenter];
   const T level = sqrt(constant<T>(1) - c.ride_spin_axis.y * c.ride_spin_axis.y);  // cos(camber)
   // The contact patch form measures the radius; the others put the lowest point on y = 0.
   c.tyre_radius = layout.wheel.form == WheelForm::ContactPatch ? norm(wheel - hp[P::ContactPatch]) : wheel.y / level;
-  const KnuckleFrame<T> frame = KnuckleFrame<T>::through(lower_outer, upper_outer, tie_rod_outer);
+  const KnuckleFrame<T> frame = designKnuckleFrame(hp);
   c.wheel_center_local = frame.toLocal(wheel);
   c.spin_axis_local = frame.directionToLocal(c.ride_spin_axis);
   c.ride_contact = wheel + normalized(Vec3<T>::of(0, -1, 0) + c.ride_spin_axis * c.ride_spin_axis.y) * c.tyre_radius;
@@ -197,7 +130,7 @@ Corner<T> makeCorner(const HardPoints<T>& hp, const CornerLayout& layout = {}) {
     const P outer = al.kind == ActuationKind::Rocker ? P::RodOuter : P::SpringOuter;
     if (al.body == Body::LowerArm) {
       a.outer_circle = rotationCircle(hp[P::LowerRearInner], hp[P::LowerFrontInner], hp[outer]);
-      if (flip_lower) a.outer_circle = a.outer_circle.reversed();
+      if (c.linkage.lower_reversed) a.outer_circle = a.outer_circle.reversed();
     } else if (al.body == Body::UpperArm) {
       a.outer_circle = rotationCircle(hp[P::UpperRearInner], hp[P::UpperFrontInner], hp[outer]);
     }

@@ -51,14 +51,19 @@ bool nearlyZeroComponent(const T& a, const T& b) {
   return x * x <= kNearlyZeroSquared * (x * x + y * y);
 }
 
-// The instant axis of the knuckle (where the two A-arm planes meet) traced on the front-view
-// plane z = at_z: the front-view instant centre, homogeneous (x, y, w).
+// The knuckle's instant axis traced on the front-view plane z = at_z: the front-view instant
+// centre, homogeneous (x, y, w).
 template <typename T>
-Homogeneous2<T> frontViewInstantCentre(const Corner<T>& c, const Pose<T>& pose, const T& at_z) {
-  using P = HardPoint;
-  const Plane<T> upper = planeThrough(c.design[P::UpperFrontInner], c.design[P::UpperRearInner], pose.upper_outer);
-  const Plane<T> lower = planeThrough(c.design[P::LowerFrontInner], c.design[P::LowerRearInner], pose.lower_outer);
-  return join(trace(upper, 0, 1, 2, at_z), trace(lower, 0, 1, 2, at_z));
+Homogeneous2<T> frontViewInstantCentre(const KnuckleState<T>& k, const T& at_z) {
+  const InstantAxis<T>& axis = k.instant_axis;
+  return join(trace(axis.first, 0, 1, 2, at_z), trace(axis.second, 0, 1, 2, at_z));
+}
+
+// ... and on the side-view plane x = at_x: the side-view instant centre, homogeneous (z, y, w).
+template <typename T>
+Homogeneous2<T> sideViewInstantCentre(const KnuckleState<T>& k, const T& at_x) {
+  const InstantAxis<T>& axis = k.instant_axis;
+  return join(trace(axis.first, 2, 1, 0, at_x), trace(axis.second, 2, 1, 0, at_x));
 }
 
 // atan2(y, x), as atan(y / x) where x > 0 (every angle here but in odd geometry): the same
@@ -89,17 +94,36 @@ inline bool appliesToVehicle(Metric m, const Vehicle& v) {
   }
 }
 
-// The corner's metrics at a pose (the heave metrics; at any rack): camber to anti-squat, the
-// kinematic roll centre, and the spring linkage's metrics. `rates` are the pose's rates for a
-// unit lower-arm angle with the rack held (armRates). Writes into `m` (every other metric
-// undefined), or returns them (cornerMetrics below).
+// What the metrics need of the linkage's motion at a pose (knuckle_state.hpp), from the pose's
+// rates for a unit lower-arm angle with the rack held (armRates). The second derivatives are
+// worked out only where the wheel rate needs them (a spring with a rate).
 template <typename T>
-void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>& pose, const PoseRates<T>& rates, Metrics<T>& m) {
+KnuckleRates<T> knuckleRates(const Corner<T>& c, const Pose<T>& pose, const PoseRates<T>& rates) {
+  KnuckleRates<T> k;
+  k.twist = rates;
+  k.travel_rate = travelRate(c, pose, rates);
+  k.spring_rate = rates.spring_rate;
+  if (c.actuation && c.actuation->layout.rate) {
+    const PoseAccelerations<T> acc = armAccelerations(c, pose, rates);
+    k.second_order = true;
+    k.travel_acceleration = acc.travel_acceleration;
+    k.spring_acceleration = acc.spring_acceleration;
+  }
+  return k;
+}
+
+// The corner's metrics at a knuckle state (the heave metrics; at any rack): camber to
+// anti-squat, the kinematic roll centre, and the spring linkage's metrics, from the state and
+// its rates alone (any linkage). Writes into `m` (every other metric undefined), or returns them
+// (cornerMetrics below).
+template <typename T>
+void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const KnuckleState<T>& pose, const KnuckleRates<T>& rates,
+                       Metrics<T>& m) {
   using std::asin;
   using detail::degrees;
   using P = HardPoint;
-  const Vec3<T>& p = pose.lower_outer;
-  const Vec3<T>& q = pose.upper_outer;
+  const Vec3<T>& p = pose.axis_lower;
+  const Vec3<T>& q = pose.axis_upper;
   const Vec3<T>& w = pose.wheel_center;
   const Vec3<T>& cp = pose.contact;
   const Vec3<T>& s = pose.spin_axis;
@@ -110,7 +134,7 @@ void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>
   const T rise = q.y - p.y;  // steering axis height; the parametric forms below divide by it
   m.set(Metric::Caster, degrees(detail::angleOf(p.z - q.z, rise)));
   m.set(Metric::KingpinInclination, degrees(detail::angleOf(p.x - q.x, rise)));
-  const bool axis_not_level = !detail::nearlyZeroComponent(rise, c.kingpin_length);
+  const bool axis_not_level = !detail::nearlyZeroComponent(rise, c.linkage.kingpin_length);
   const Vec3<T> axis = q - p;
   const Vec3<T> ground_hit = p + axis * ((cp.y - p.y) / rise);
   m.set(Metric::MechanicalTrail, ground_hit.z - cp.z, axis_not_level);
@@ -119,12 +143,10 @@ void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>
   m.set(Metric::TrackChange, constant<T>(2) * (cp.x - c.ride_contact.x));
   m.set(Metric::WheelbaseChange, w.z - c.design[P::WheelCenter].z);
 
-  // Instant axis: the line where the two A-arm planes meet. Its traces in the front view
-  // (plane z = C.z) and side view (plane x = C.x) give the FVIC and SVIC as homogeneous points.
-  const Plane<T> upper = planeThrough(c.design[P::UpperFrontInner], c.design[P::UpperRearInner], q);
-  const Plane<T> lower = planeThrough(c.design[P::LowerFrontInner], c.design[P::LowerRearInner], p);
-  m.fvic = join(detail::trace(upper, 0, 1, 2, cp.z), detail::trace(lower, 0, 1, 2, cp.z));
-  m.svic = join(detail::trace(upper, 2, 1, 0, cp.x), detail::trace(lower, 2, 1, 0, cp.x));
+  // The instant axis's traces in the front view (plane z = C.z) and side view (plane x = C.x)
+  // give the FVIC and SVIC as homogeneous points.
+  m.fvic = detail::frontViewInstantCentre(pose, cp.z);
+  m.svic = detail::sideViewInstantCentre(pose, cp.x);
 
   const bool fvic_finite = !isFarOrInfinite(m.fvic, kFarAway);
   m.set(Metric::FvsaLength, fvic_finite ? cp.x - m.fvic.x / m.fvic.w : constant<T>(0), fvic_finite);
@@ -139,7 +161,7 @@ void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>
 
   // Kinematic roll centre: the knuckle's material point at C moves at v in heave; the
   // front-view line through C perpendicular to v crosses the centreline C.x v.x / v.y above C.
-  const Vec3<T> v = rates.knuckleVelocity(pose, cp);
+  const Vec3<T> v = rates.twist.velocityAt(pose, cp);
   const bool krc_defined = !detail::nearlyZeroComponent(v.y, v.x);
   m.set(Metric::KinematicRollCenterHeight, krc_defined ? cp.x * v.x / v.y : constant<T>(0), krc_defined);
 
@@ -170,26 +192,30 @@ void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>
 
   if (c.actuation) {
     const Actuation<T>& a = *c.actuation;
-    const ActuationPose<T>& sp = pose.actuation;
-    const T spring_travel = a.spring_length - sp.spring_length;  // positive in compression
-    m.set(Metric::SpringLength, sp.spring_length);
+    const T spring_travel = a.spring_length - pose.spring_length;  // positive in compression
+    m.set(Metric::SpringLength, pose.spring_length);
     m.set(Metric::SpringTravel, spring_travel);
-    if (a.layout.kind == ActuationKind::Rocker) m.set(Metric::RockerAngle, degrees(detail::angleOf(sp.rocker_sin, sp.rocker_cos)));
+    if (a.layout.kind == ActuationKind::Rocker) m.set(Metric::RockerAngle, degrees(detail::angleOf(pose.rocker_sin, pose.rocker_cos)));
     // Spring per wheel: d spring_travel / d travel = -(d length / d angle) / (d travel / d angle).
-    const T travel_rate = travelRate(c, pose, rates);
+    const T travel_rate = rates.travel_rate;
     const T ratio_now = -rates.spring_rate / travel_rate;
     m.set(Metric::MotionRatio, ratio_now);
-    if (a.layout.rate) {
+    if (a.layout.rate && rates.second_order) {
       // Virtual work: wheel force = spring force x motion ratio; its derivative in travel
       // needs d motion_ratio / d travel, from the second derivatives.
-      const PoseAccelerations<T> acc = armAccelerations(c, pose, rates);
-      const T ratio_change = -(acc.spring_acceleration * travel_rate - rates.spring_rate * acc.travel_acceleration) /
+      const T ratio_change = -(rates.spring_acceleration * travel_rate - rates.spring_rate * rates.travel_acceleration) /
                              (travel_rate * travel_rate * travel_rate);
       const T k = constant<T>(*a.layout.rate);
       const T force = constant<T>(a.layout.preload) + k * spring_travel;
       m.set(Metric::WheelRate, k * ratio_now * ratio_now + force * ratio_change);
     }
   }
+}
+
+// The same from a pose and its rates for a unit lower-arm angle (armRates).
+template <typename T>
+void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>& pose, const PoseRates<T>& rates, Metrics<T>& m) {
+  cornerMetricsInto(c, vehicle, static_cast<const KnuckleState<T>&>(pose), knuckleRates(c, pose, rates), m);
 }
 
 template <typename T>

@@ -37,16 +37,16 @@ template <typename T>
 Vec3<T> jointDirection(const Corner<T>& c, const Pose<T>& pose, HardPoint joint) {
   using std::cos;
   using std::sin;
-  const Vec3<T> kingpin = (pose.upper_outer - pose.lower_outer) * c.inverse_kingpin_length;
-  const Vec3<T> tie_rod = (pose.tie_rod_inner - pose.tie_rod_outer) / c.tie_rod_length;
+  const Vec3<T> kingpin = (pose.linkage.upper_outer - pose.linkage.lower_outer) * c.linkage.inverse_kingpin_length;
+  const Vec3<T> tie_rod = (pose.linkage.tie_rod_inner - pose.linkage.tie_rod_outer) / c.linkage.tie_rod_length;
   switch (joint) {
     case HardPoint::UpperOuter: {
       T ca, sa;
-      c.upper_circle.cosSinOf(pose.upper_outer, ca, sa);
-      return detail::turnedBack(c.upper_circle.normal, ca, sa, kingpin);
+      c.linkage.upper_circle.cosSinOf(pose.linkage.upper_outer, ca, sa);
+      return detail::turnedBack(c.linkage.upper_circle.normal, ca, sa, kingpin);
     }
     case HardPoint::LowerOuter:
-      return detail::turnedBack(c.lower_circle.normal, cos(pose.inputs.arm_angle), sin(pose.inputs.arm_angle), kingpin);
+      return detail::turnedBack(c.linkage.lower_circle.normal, cos(pose.inputs.arm_angle), sin(pose.inputs.arm_angle), kingpin);
     case HardPoint::TieRodOuter: return pose.frame.directionToLocal(tie_rod);
     default: break;
   }

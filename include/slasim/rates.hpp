@@ -1,7 +1,7 @@
 // Velocity analysis of a solved pose: how fast every part moves for given rates of the
-// generalised inputs (d arm_angle, d rack). Exact and in closed form: each constraint of the
-// linkage (a link of fixed length, a point on a circle) differentiated once is linear in the
-// unknown rates, so there is no iteration and no finite difference.
+// generalised inputs (d arm_angle, d rack). The linkage gives the knuckle's twist
+// (linkageTwist); the wheel's and the spring linkage's rates follow from it here, for any
+// linkage. Exact and in closed form: no iteration and no finite difference.
 //
 // It gives the exact slope d travel / d angle to the travel solver, the knuckle point's
 // velocity to the kinematic roll centre, and the motion ratio of the spring.
@@ -12,26 +12,15 @@
 namespace slasim {
 
 template <typename T>
-struct PoseRates {
-  Vec3<T> lower_velocity;  // of the lower outer joint P
-  Vec3<T> omega;           // the knuckle's angular velocity
+struct PoseRates : KnuckleTwist<T> {
   T upper_rate;            // the upper arm's angular rate about its pivot axis
   T rocker_rate;           // the rocker's angular rate (rocker linkage)
   T spring_rate;           // d spring_length
   Vec3<T> outer_velocity;       // of the rod's (or direct spring's) outer point (with a spring)
   Vec3<T> spring_end_velocity;  // of the spring's moving end (with a spring)
-
-  // Velocity of the knuckle's material point that is at `x` at this pose.
-  Vec3<T> knuckleVelocity(const Pose<T>& pose, const Vec3<T>& x) const { return lower_velocity + cross(omega, x - pose.lower_outer); }
 };
 
 namespace detail {
-
-// The rate of a point turning on `circle` (normal = its rotation axis) at angular rate `rate`.
-template <typename T>
-Vec3<T> circleVelocity(const Circle<T>& circle, const Vec3<T>& x, const T& rate) {
-  return cross(circle.normal, x - circle.centre) * rate;
-}
 
 // Angular rate of a link end B turning on `circle`, driven by the other end A moving at v_a:
 // the link length |B - A| is held, (B - A) . (v_B - v_A) = 0 with v_B = rate * n x (B - c).
@@ -47,24 +36,10 @@ T drivenRate(const Circle<T>& circle, const Vec3<T>& b, const Vec3<T>& a, const 
 // whatever parameter the inputs are functions of).
 template <typename T>
 PoseRates<T> poseRates(const Corner<T>& c, const Pose<T>& pose, const Inputs<T>& rates) {
-  using detail::circleVelocity;
   PoseRates<T> r;
-  const Vec3<T>& p = pose.lower_outer;
-  const Vec3<T>& q = pose.upper_outer;
-  r.lower_velocity = circleVelocity(c.lower_circle, p, rates.arm_angle);
-  // Q turns on the upper arm's circle at rate a; the kingpin Q - P keeps its length.
-  const Vec3<T> k = q - p;
-  const Vec3<T> tangent_q = cross(c.upper_circle.normal, q - c.upper_circle.centre);
-  r.upper_rate = dot(r.lower_velocity, k) / dot(tangent_q, k);
-  const Vec3<T> w = tangent_q * r.upper_rate - r.lower_velocity;  // v_Q - v_P = omega x k
-  // omega's part across the kingpin (|k| is the kingpin length, fixed)
-  const Vec3<T> omega_across = cross(k, w) * (c.inverse_kingpin_length * c.inverse_kingpin_length);
-  // Its part along the kingpin from the tie rod: (v_T - v_inner) . (T - inner) = 0.
-  const Vec3<T> d = pose.tie_rod_outer - p;
-  const Vec3<T> g = pose.tie_rod_outer - pose.tie_rod_inner;
-  const T along = -(dot(r.lower_velocity + cross(omega_across, d), g) - rates.rack * g.x) / dot(cross(k, d), g);
-  r.omega = omega_across + k * along;
-
+  const LinkageTwist<T> l = linkageTwist(c.linkage, pose.linkage, rates);
+  static_cast<KnuckleTwist<T>&>(r) = l.twist;
+  r.upper_rate = l.upper_rate;
   r.rocker_rate = constant<T>(0);
   r.spring_rate = constant<T>(0);
   r.outer_velocity = r.spring_end_velocity = Vec3<T>::of(0, 0, 0);
@@ -75,14 +50,14 @@ PoseRates<T> poseRates(const Corner<T>& c, const Pose<T>& pose, const Inputs<T>&
   switch (a.layout.body) {
     case Body::LowerArm: v_outer = circleVelocity(a.outer_circle, s.outer, rates.arm_angle); break;
     case Body::UpperArm: v_outer = circleVelocity(a.outer_circle, s.outer, r.upper_rate); break;
-    case Body::Upright: v_outer = r.knuckleVelocity(pose, s.outer); break;
+    case Body::Upright: v_outer = r.velocityAt(pose, s.outer); break;
   }
   Vec3<T> v_end = v_outer;
   if (a.layout.kind == ActuationKind::Rocker) {
     r.rocker_rate = detail::drivenRate(a.rocker_rod, s.rod_inner, s.outer, v_outer);
     v_end = circleVelocity(a.rocker_spring, s.spring_end, r.rocker_rate);
   }
-  r.spring_rate = dot(s.spring_end - a.spring_chassis, v_end) / s.spring_length;
+  r.spring_rate = dot(s.spring_end - a.spring_chassis, v_end) / pose.spring_length;
   r.outer_velocity = v_outer;
   r.spring_end_velocity = v_end;
   return r;
@@ -94,16 +69,12 @@ PoseRates<T> armRates(const Corner<T>& c, const Pose<T>& pose) {
   return poseRates(c, pose, Inputs<T>{constant<T>(1), constant<T>(0)});
 }
 
-// The knuckle's rates for a unit rack displacement with the lower-arm angle held (the arms stay
-// put, the knuckle turns about the steering axis): only lower_velocity (zero) and omega are set.
+// The rates for a unit rack displacement with the lower-arm angle held (the arms stay put, the
+// knuckle turns about the steering axis): only the knuckle's twist is set.
 template <typename T>
 PoseRates<T> rackRates(const Pose<T>& pose) {
   PoseRates<T> r;
-  const Vec3<T> k = pose.upper_outer - pose.lower_outer;
-  const Vec3<T> d = pose.tie_rod_outer - pose.lower_outer;
-  const Vec3<T> g = pose.tie_rod_outer - pose.tie_rod_inner;
-  r.lower_velocity = Vec3<T>::of(0, 0, 0);
-  r.omega = k * (g.x / dot(cross(k, d), g));  // (omega x d - x) . g = 0 with omega along k
+  static_cast<KnuckleTwist<T>&>(r) = rackTwist(pose.linkage);
   r.upper_rate = r.rocker_rate = r.spring_rate = constant<T>(0);
   r.outer_velocity = r.spring_end_velocity = Vec3<T>::of(0, 0, 0);
   return r;
@@ -111,14 +82,14 @@ PoseRates<T> rackRates(const Pose<T>& pose) {
 
 // The rate of the spin axis.
 template <typename T>
-Vec3<T> spinAxisRate(const Pose<T>& pose, const PoseRates<T>& r) {
-  return cross(r.omega, pose.spin_axis);
+Vec3<T> spinAxisRate(const KnuckleState<T>& k, const KnuckleTwist<T>& r) {
+  return cross(r.omega, k.spin_axis);
 }
 
 // The velocity of the lowest point of the wheel on a ground of upward unit normal n (fixed):
 // C = W + radius unit(s (n.s) - n). Not the knuckle point at C: the tyre rolls.
 template <typename T>
-Vec3<T> contactVelocity(const Corner<T>& c, const Pose<T>& pose, const PoseRates<T>& r, const Vec3<T>& n) {
+Vec3<T> contactVelocity(const Corner<T>& c, const KnuckleState<T>& pose, const KnuckleTwist<T>& r, const Vec3<T>& n) {
   const Vec3<T>& s = pose.spin_axis;
   const Vec3<T> s_rate = spinAxisRate(pose, r);
   const Vec3<T> d = s * dot(n, s) - n;
@@ -126,19 +97,19 @@ Vec3<T> contactVelocity(const Corner<T>& c, const Pose<T>& pose, const PoseRates
   const T length = norm(d);
   const Vec3<T> u = d / length;
   const Vec3<T> u_rate = (d_rate - u * dot(u, d_rate)) / length;
-  return r.knuckleVelocity(pose, pose.wheel_center) + u_rate * c.tyre_radius;
+  return r.velocityAt(pose, pose.wheel_center) + u_rate * c.tyre_radius;
 }
 
 // The vertical velocity of the lowest point on level ground (contactVelocity(..., y).y): the
 // rate of the wheel travel. Its height is W.y - radius sqrt(1 - s.y^2) (lowestPointOnLevelGround),
 // so its rate is W.y' + radius s.y s.y' / sqrt(1 - s.y^2).
 template <typename T>
-T travelRate(const Corner<T>& c, const Pose<T>& pose, const PoseRates<T>& r) {
+T travelRate(const Corner<T>& c, const KnuckleState<T>& pose, const KnuckleTwist<T>& r) {
   using std::sqrt;
   const Vec3<T>& s = pose.spin_axis;
   const T s_rate_y = r.omega.z * s.x - r.omega.x * s.z;  // (omega x s).y
-  const Vec3<T> arm = pose.wheel_center - pose.lower_outer;
-  const T wheel_rate_y = r.lower_velocity.y + r.omega.z * arm.x - r.omega.x * arm.z;
+  const Vec3<T> arm = pose.wheel_center - pose.frame.origin;
+  const T wheel_rate_y = r.origin_velocity.y + r.omega.z * arm.x - r.omega.x * arm.z;
   return wheel_rate_y + c.tyre_radius * s.y * s_rate_y / sqrt(constant<T>(1) - s.y * s.y);
 }
 
@@ -152,7 +123,7 @@ T travelSlope(const Corner<T>& c, const Pose<T>& pose) {
 // constraints differentiated twice: what the wheel rate needs (the change of the motion ratio).
 template <typename T>
 struct PoseAccelerations {
-  Vec3<T> lower_acceleration;  // of P
+  Vec3<T> origin_acceleration;  // of the knuckle frame's origin
   Vec3<T> epsilon;             // the knuckle's angular acceleration
   T upper_acceleration;        // of the upper arm's angle
   T travel_acceleration;       // d2 travel / d angle2
@@ -194,30 +165,18 @@ PoseAccelerations<T> armAccelerations(const Corner<T>& c, const Pose<T>& pose, c
   using detail::circleAcceleration;
   using std::sqrt;
   PoseAccelerations<T> acc;
-  const Vec3<T>& p = pose.lower_outer;
-  const Vec3<T> k = pose.upper_outer - p;
-  // P turns at a steady unit rate: its acceleration is centripetal only.
-  acc.lower_acceleration = c.lower_circle.centre - p;
-  // The kingpin keeps its length: |k'|^2 + k . k'' = 0 gives the upper arm's acceleration.
-  const Vec3<T> upper_radial = pose.upper_outer - c.upper_circle.centre;
-  const Vec3<T> tangent_q = cross(c.upper_circle.normal, upper_radial);
-  const Vec3<T> k_rate = cross(r.omega, k);  // v_Q - v_P
-  const Vec3<T> centripetal_q = upper_radial * -(r.upper_rate * r.upper_rate);
-  acc.upper_acceleration = -(dot(k_rate, k_rate) + dot(centripetal_q - acc.lower_acceleration, k)) / dot(tangent_q, k);
-  const Vec3<T> q_acceleration = tangent_q * acc.upper_acceleration + centripetal_q;
-  // Knuckle: Q'' - P'' - omega x (omega x k) = epsilon x k; the tie rod fixes epsilon along k.
-  const Vec3<T> w2 = q_acceleration - acc.lower_acceleration - cross(r.omega, k_rate);
-  const Vec3<T> epsilon_across = cross(k, w2) * (c.inverse_kingpin_length * c.inverse_kingpin_length);
-  const Vec3<T> d = pose.tie_rod_outer - p;
-  const Vec3<T> g = pose.tie_rod_outer - pose.tie_rod_inner;
-  const Vec3<T> d_rate = cross(r.omega, d);
-  const Vec3<T> t_rate = r.lower_velocity + d_rate;
-  const Vec3<T> known = acc.lower_acceleration + cross(epsilon_across, d) + cross(r.omega, d_rate);
-  acc.epsilon = epsilon_across + k * (-(dot(t_rate, t_rate) + dot(g, known)) / dot(g, cross(k, d)));
+  const Vec3<T>& p = pose.frame.origin;
+  LinkageTwist<T> twist;
+  twist.twist = r;
+  twist.upper_rate = r.upper_rate;
+  const LinkageAccelerations<T> linkage = linkageAccelerations(c.linkage, pose.linkage, twist);
+  acc.origin_acceleration = linkage.origin_acceleration;
+  acc.epsilon = linkage.epsilon;
+  acc.upper_acceleration = linkage.upper_acceleration;
 
   auto knuckleAcceleration = [&](const Vec3<T>& x) {
     const Vec3<T> arm = x - p;
-    return acc.lower_acceleration + cross(acc.epsilon, arm) + cross(r.omega, cross(r.omega, arm));
+    return acc.origin_acceleration + cross(acc.epsilon, arm) + cross(r.omega, cross(r.omega, arm));
   };
   // The lowest point's height W.y - radius L, L = sqrt(1 - s.y^2): its second derivative is
   // W.y'' + radius (s.y'^2 / L^3 + s.y s.y'' / L), with 1 - s.y^2 + s.y^2 = 1 folded in.
@@ -227,7 +186,7 @@ PoseAccelerations<T> armAccelerations(const Corner<T>& c, const Pose<T>& pose, c
   const T inverse_level = constant<T>(1) / sqrt(constant<T>(1) - s.y * s.y);
   const T contact_y = (s1.y * s1.y * inverse_level * inverse_level + s.y * s2_y) * inverse_level;
   const Vec3<T> wheel_arm = pose.wheel_center - p;
-  const T wheel_acceleration_y = acc.lower_acceleration.y + acc.epsilon.z * wheel_arm.x - acc.epsilon.x * wheel_arm.z +
+  const T wheel_acceleration_y = acc.origin_acceleration.y + acc.epsilon.z * wheel_arm.x - acc.epsilon.x * wheel_arm.z +
                                  r.omega.y * dot(r.omega, wheel_arm) - wheel_arm.y * dot(r.omega, r.omega);
   acc.travel_acceleration = wheel_acceleration_y + contact_y * c.tyre_radius;
 
@@ -250,7 +209,7 @@ PoseAccelerations<T> armAccelerations(const Corner<T>& c, const Pose<T>& pose, c
   }
   // l = |S - K|: l'' = (|S'|^2 - l'^2) / l + e . S''.
   const Vec3<T>& v_end = r.spring_end_velocity;
-  const T inverse_length = constant<T>(1) / sp.spring_length;
+  const T inverse_length = constant<T>(1) / pose.spring_length;
   acc.spring_acceleration = (dot(v_end, v_end) - r.spring_rate * r.spring_rate) * inverse_length +
                             dot(sp.spring_end - a.spring_chassis, a_end) * inverse_length;
   return acc;

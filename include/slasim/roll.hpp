@@ -50,8 +50,8 @@ Metrics<T> rollMetrics(const Corner<T>& c, const Pose<T>& left, const Pose<T>& r
   m.set(Metric::ToeLeft, detail::toeOf(left.spin_axis));
   m.set(Metric::ToeRight, detail::toeOf(right.spin_axis));
   // Roll centre: the two front-view lines from each contact point toward its own FVIC.
-  const Homogeneous2<T> fvic_left = detail::frontViewInstantCentre(c, left, c_left.z);
-  const Homogeneous2<T> fvic_right = mirroredX(detail::frontViewInstantCentre(c, right, c_right_m.z));
+  const Homogeneous2<T> fvic_left = detail::frontViewInstantCentre(left, c_left.z);
+  const Homogeneous2<T> fvic_right = mirroredX(detail::frontViewInstantCentre(right, c_right_m.z));
   const Homogeneous2<T> line_left = join(point2(c_left.x, c_left.y), fvic_left);
   const Homogeneous2<T> line_right = join(point2(-c_right_m.x, c_right_m.y), fvic_right);
   const Homogeneous2<T> centre = join(line_left, line_right);
@@ -64,8 +64,8 @@ Metrics<T> rollMetrics(const Corner<T>& c, const Pose<T>& left, const Pose<T>& r
   m.set(Metric::TrackChangeRight, c_right_m.x - c.ride_contact.x);
   if (c.actuation) {
     const Actuation<T>& a = *c.actuation;
-    m.set(Metric::SpringTravelLeft, a.spring_length - left.actuation.spring_length);
-    m.set(Metric::SpringTravelRight, a.spring_length - right.actuation.spring_length);
+    m.set(Metric::SpringTravelLeft, a.spring_length - left.spring_length);
+    m.set(Metric::SpringTravelRight, a.spring_length - right.spring_length);
     if (a.layout.bar)
       m.set(Metric::BarTwist, degrees(atan2(left.actuation.bar_sin, left.actuation.bar_cos) -
                                       atan2(right.actuation.bar_sin, right.actuation.bar_cos)));

@@ -140,9 +140,9 @@ std::optional<GeometryProblem> checkLinkage(const HardPoints<double>& hp, const 
   const CircleSphereSetup<double> s = circleSphereSetup(upper_circle, lower, norm(upper - lower));
   if (s.height_sq < tiny * tiny)
     return problem(P::UpperOuter, "puts the upper arm in line with the kingpin: the linkage is locked at ride height");
-  const Corner<double> corner = makeCorner(hp, CornerLayout{layout.wheel, {}});
+  const DoubleWishbone<double> linkage = makeDoubleWishbone(hp);
   const Vec3<double> axis = normalized(upper - lower);
-  const CircleSphereSetup<double> t = circleSphereSetup(steeringArmCircle(corner, lower, axis), tie_inner, corner.tie_rod_length);
+  const CircleSphereSetup<double> t = circleSphereSetup(steeringArmCircle(linkage, lower, axis), tie_inner, linkage.tie_rod_length);
   if (t.height_sq < tiny * tiny)
     return problem(P::TieRodOuter, "puts the tie rod in the plane of the ball joints and tie_rod_inner: "
                                    "the steering is locked at ride height");

@@ -49,10 +49,10 @@ json svicPoint(const PointWriter& point, const Metrics<double>& m, const Pose<do
 }
 
 json posePoints(const PointWriter& point, const Pose<double>& p, const Corner<double>& c) {
-  json out = {{"upper_outer", point(p.upper_outer)},
-              {"lower_outer", point(p.lower_outer)},
-              {"tie_rod_outer", point(p.tie_rod_outer)},
-              {"tie_rod_inner", point(p.tie_rod_inner)},
+  json out = {{"upper_outer", point(p.linkage.upper_outer)},
+              {"lower_outer", point(p.linkage.lower_outer)},
+              {"tie_rod_outer", point(p.linkage.tie_rod_outer)},
+              {"tie_rod_inner", point(p.linkage.tie_rod_inner)},
               {"wheel_center", point(p.wheel_center)},
               {"contact_patch", point(p.contact)}};
   if (c.actuation) {

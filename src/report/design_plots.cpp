@@ -198,10 +198,10 @@ Plot frontViewPlot(const Design& d, const Analysis& a, const std::string& title,
     s.width = k == 0 ? 2.4 : 1.4;
     s.dashed = k != 0;
     // Each arm from the midpoint of its pivots.
-    front(s, d, (h[P::UpperFrontInner] + h[P::UpperRearInner]) * 0.5, q.upper_outer);
-    front(s, d, (h[P::LowerFrontInner] + h[P::LowerRearInner]) * 0.5, q.lower_outer);
-    front(s, d, q.lower_outer, q.upper_outer);
-    front(s, d, q.tie_rod_inner, q.tie_rod_outer);
+    front(s, d, (h[P::UpperFrontInner] + h[P::UpperRearInner]) * 0.5, q.linkage.upper_outer);
+    front(s, d, (h[P::LowerFrontInner] + h[P::LowerRearInner]) * 0.5, q.linkage.lower_outer);
+    front(s, d, q.linkage.lower_outer, q.linkage.upper_outer);
+    front(s, d, q.linkage.tie_rod_inner, q.linkage.tie_rod_outer);
     // The wheel's vertical diameter in its centre plane, and its spin axis.
     front(s, d, q.contact, q.wheel_center + (q.wheel_center - q.contact));
     const double half_length = 0.4 * a.corner.tyre_radius;  // drawn length of the spin axis each side
@@ -249,16 +249,16 @@ Plot obliqueViewPlot(const Design& d, const Analysis& a) {
       const auto [x1, y1] = project(y);
       segment(s, x0, y0, x1, y1);
     };
-    seg(h[P::UpperFrontInner], q.upper_outer);
-    seg(q.upper_outer, h[P::UpperRearInner]);
+    seg(h[P::UpperFrontInner], q.linkage.upper_outer);
+    seg(q.linkage.upper_outer, h[P::UpperRearInner]);
     seg(h[P::UpperFrontInner], h[P::UpperRearInner]);
-    seg(h[P::LowerFrontInner], q.lower_outer);
-    seg(q.lower_outer, h[P::LowerRearInner]);
+    seg(h[P::LowerFrontInner], q.linkage.lower_outer);
+    seg(q.linkage.lower_outer, h[P::LowerRearInner]);
     seg(h[P::LowerFrontInner], h[P::LowerRearInner]);
-    seg(q.lower_outer, q.upper_outer);
-    seg(q.upper_outer, q.tie_rod_outer);
-    seg(q.tie_rod_outer, q.lower_outer);
-    seg(q.tie_rod_inner, q.tie_rod_outer);
+    seg(q.linkage.lower_outer, q.linkage.upper_outer);
+    seg(q.linkage.upper_outer, q.linkage.tie_rod_outer);
+    seg(q.linkage.tie_rod_outer, q.linkage.lower_outer);
+    seg(q.linkage.tie_rod_inner, q.linkage.tie_rod_outer);
     // The wheel's centre-plane circle.
     const V a1 = normalized(q.contact - q.wheel_center);
     const V a2 = cross(q.spin_axis, a1);
@@ -377,11 +377,11 @@ Plot topViewPlot(const Design& d, const Analysis& a) {
         segment(s, x0, z0, x1, z1);
       };
       seg(q.contact - heading * r, q.contact + heading * r);
-      seg(q.lower_outer, q.tie_rod_outer);
-      seg(q.tie_rod_outer, q.tie_rod_inner);
+      seg(q.linkage.lower_outer, q.linkage.tie_rod_outer);
+      seg(q.linkage.tie_rod_outer, q.linkage.tie_rod_inner);
     }
     // The rack between the two tie rod inner joints.
-    const V li = pos.state.left.tie_rod_inner, ri = mirrored(pos.state.right.tie_rod_inner);
+    const V li = pos.state.left.linkage.tie_rod_inner, ri = mirrored(pos.state.right.linkage.tie_rod_inner);
     segment(s, lateral(d, li.x), li.z, lateral(d, ri.x), ri.z);
     p.series.push_back(s);
   };
@@ -453,9 +453,9 @@ Plot rolledAxlePlot(const Design& d, const Analysis& a) {
   for (int side = 0; side < 2; ++side) {
     const Pose<double>& q = side == 0 ? pos.state.left : pos.state.right;
     auto m = [&](const V& x) { return side == 0 ? x : mirrored(x); };
-    seg(body, m(upper_inner), m(q.upper_outer));
-    seg(body, m(lower_inner), m(q.lower_outer));
-    seg(body, m(q.lower_outer), m(q.upper_outer));
+    seg(body, m(upper_inner), m(q.linkage.upper_outer));
+    seg(body, m(lower_inner), m(q.linkage.lower_outer));
+    seg(body, m(q.linkage.lower_outer), m(q.linkage.upper_outer));
     const V contact = lowestPoint(q.wheel_center, q.spin_axis, a.corner.tyre_radius, groundNormal(pos.at, side == 1));
     seg(wheels, m(contact), m(q.wheel_center + (q.wheel_center - contact)));
   }
@@ -496,9 +496,9 @@ Plot linkagePlot(const Design& d, const Analysis& a) {
     s.color = color;
     s.dashed = dashed;
     s.width = dashed ? 1.2 : 2.0;
-    front(s, d, (h[P::UpperFrontInner] + h[P::UpperRearInner]) * 0.5, q.upper_outer);
-    front(s, d, (h[P::LowerFrontInner] + h[P::LowerRearInner]) * 0.5, q.lower_outer);
-    front(s, d, q.lower_outer, q.upper_outer);
+    front(s, d, (h[P::UpperFrontInner] + h[P::UpperRearInner]) * 0.5, q.linkage.upper_outer);
+    front(s, d, (h[P::LowerFrontInner] + h[P::LowerRearInner]) * 0.5, q.linkage.lower_outer);
+    front(s, d, q.linkage.lower_outer, q.linkage.upper_outer);
     if (act.layout.kind == ActuationKind::Rocker) {
       const V pivot = (h[P::RockerAxisA] + h[P::RockerAxisB]) * 0.5;
       front(s, d, ap.outer, ap.rod_inner);

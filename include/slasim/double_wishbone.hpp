@@ -1,0 +1,286 @@
+// DoubleWishbone<T>: the short-long-arm linkage, one implementation of the linkage seam.
+//
+// What a linkage provides (the seam; a strut provides the same):
+//   fixed data made once from the hard points          makeDoubleWishbone(hp)
+//   solve(q, rack) -> the knuckle's frame, steering axis   solveLinkage(...)
+//   the instant axis of the knuckle at a solved state    instantAxis(...)
+//   the knuckle's twist per unit q or per unit rack       linkageTwist(...), rackTwist(...)
+//   the knuckle's angular acceleration per unit q^2      linkageAccelerations(...)
+//   its moving points, by hard-point name (outputs, drawings)   movingPoints(...)
+//   its drawing: which points are joined, as what        kDoubleWishboneSegments
+// Everything else (the wheel on the knuckle, the spring linkage, the metrics, the motions)
+// reads only the KnuckleState and the twist (knuckle_state.hpp).
+#pragma once
+
+#include <array>
+#include <utility>
+
+#include "slasim/hardpoints.hpp"
+#include "slasim/knuckle_state.hpp"
+
+namespace slasim {
+
+// The generalised coordinates of one corner.
+template <typename T>
+struct Inputs {
+  T arm_angle;  // lower-arm angle, radians, 0 at the design position, > 0 jounce-ward
+  T rack;       // rack displacement, design length unit, > 0 moves the tie rod inner joint outboard (+X)
+};
+
+enum class Assembly {
+  Ok,
+  UpperArmCannotReach,  // the upper outer joint's circle no longer meets the kingpin sphere
+  TieRodCannotReach,    // the tie rod cannot reach the knuckle's steering arm
+  RodCannotReach,       // the rod cannot reach the rocker: it has gone over centre
+  DropLinkCannotReach,  // the anti-roll bar's drop link cannot reach the bar arm
+};
+
+template <typename T>
+struct DoubleWishbone {
+  Vec3<T> upper_front_inner, upper_rear_inner, lower_front_inner, lower_rear_inner;
+  Vec3<T> tie_rod_inner;     // at the design position, rack centred
+  Circle<T> lower_circle;    // lower outer joint about the lower pivot axis; angle > 0 lifts it
+  Circle<T> upper_circle;    // upper outer joint about the upper pivot axis
+  bool lower_reversed = false;  // lower_circle was turned so that a positive angle is jounce-ward
+  T kingpin_length;          // |upper_outer - lower_outer|
+  T inverse_kingpin_length;
+  T tie_rod_length;          // |tie_rod_outer - tie_rod_inner|
+  // The steering arm: the tie rod outer joint turns about the steering axis on a circle whose
+  // centre lies `steering_arm_along` up the axis from the lower outer joint.
+  T steering_arm_along;
+  T steering_arm_radius;
+  T inverse_steering_arm_radius;
+  int upper_branch = 1;      // circle-sphere solution side of the design position
+  int tie_rod_branch = 1;    // circle-sphere solution side of the design position
+};
+
+// The linkage's own moving points at a solve.
+template <typename T>
+struct DoubleWishboneState {
+  T arm_cos, arm_sin;     // of the lower-arm angle: every point of the lower arm turns by it
+  Vec3<T> lower_outer;    // P
+  Vec3<T> upper_outer;    // Q
+  Vec3<T> tie_rod_outer;
+  Vec3<T> tie_rod_inner;  // moved by the rack
+};
+
+// The circle the tie rod outer joint can turn on about the steering axis, for a knuckle whose
+// lower outer joint is at `lower_outer` with unit steering axis `axis`.
+template <typename T>
+Circle<T> steeringArmCircle(const DoubleWishbone<T>& l, const Vec3<T>& lower_outer, const Vec3<T>& axis) {
+  Circle<T> circle;
+  circle.centre = lower_outer + axis * l.steering_arm_along;
+  circle.normal = axis;
+  circle.radius = l.steering_arm_radius;
+  return circle;  // u, v unused: circleSphere() needs only centre, normal and radius
+}
+
+// The side of the circle-sphere solution that `point` lies on (+1 or -1).
+template <typename T>
+int branchOf(const Circle<T>& circle, const Vec3<T>& sphere_centre, const T& radius, const Vec3<T>& point) {
+  const CircleSphereSetup<T> s = circleSphereSetup(circle, sphere_centre, radius);
+  return value(dot(point - s.foot, s.across)) >= 0.0 ? 1 : -1;
+}
+
+// The fixed linkage from hard points that passed checkLinkage() (design.hpp).
+template <typename T>
+DoubleWishbone<T> makeDoubleWishbone(const HardPoints<T>& hp) {
+  using P = HardPoint;
+  DoubleWishbone<T> l;
+  l.upper_front_inner = hp[P::UpperFrontInner];
+  l.upper_rear_inner = hp[P::UpperRearInner];
+  l.lower_front_inner = hp[P::LowerFrontInner];
+  l.lower_rear_inner = hp[P::LowerRearInner];
+  l.tie_rod_inner = hp[P::TieRodInner];
+  const Vec3<T>& lower_outer = hp[P::LowerOuter];
+  const Vec3<T>& upper_outer = hp[P::UpperOuter];
+  const Vec3<T>& tie_rod_outer = hp[P::TieRodOuter];
+  l.lower_circle = rotationCircle(hp[P::LowerRearInner], hp[P::LowerFrontInner], lower_outer);
+  l.lower_reversed = value(l.lower_circle.v.y) < 0.0;  // orient so that a positive angle is jounce-ward
+  if (l.lower_reversed) l.lower_circle = l.lower_circle.reversed();
+  l.upper_circle = rotationCircle(hp[P::UpperRearInner], hp[P::UpperFrontInner], upper_outer);
+  l.kingpin_length = norm(upper_outer - lower_outer);
+  l.tie_rod_length = norm(tie_rod_outer - hp[P::TieRodInner]);
+  const Vec3<T> axis = normalized(upper_outer - lower_outer);
+  l.steering_arm_along = dot(tie_rod_outer - lower_outer, axis);
+  l.steering_arm_radius = norm(tie_rod_outer - lower_outer - axis * l.steering_arm_along);
+  l.inverse_kingpin_length = constant<T>(1) / l.kingpin_length;
+  l.inverse_steering_arm_radius = constant<T>(1) / l.steering_arm_radius;
+  l.upper_branch = branchOf(l.upper_circle, lower_outer, l.kingpin_length, upper_outer);
+  l.tie_rod_branch = branchOf(steeringArmCircle(l, lower_outer, axis), hp[P::TieRodInner], l.tie_rod_length, tie_rod_outer);
+  return l;
+}
+
+// The knuckle's frame at the design position (the frame the wheel is fixed in).
+template <typename T>
+KnuckleFrame<T> designKnuckleFrame(const HardPoints<T>& hp) {
+  using P = HardPoint;
+  return KnuckleFrame<T>::through(hp[P::LowerOuter], hp[P::UpperOuter], hp[P::TieRodOuter]);
+}
+
+// Solves the linkage exactly at `inputs`: the lower outer joint follows its circle; the upper
+// outer joint is the circle-sphere intersection (its arm's circle, the kingpin's sphere about
+// the lower joint) on the design's branch; the tie rod outer joint likewise (the steering arm's
+// circle about the steering axis, the tie rod's sphere about its rack-displaced inner joint).
+// Writes the knuckle's frame and steering axis into `k`.
+template <typename T>
+Assembly solveLinkage(const DoubleWishbone<T>& l, const Inputs<T>& inputs, DoubleWishboneState<T>& s, KnuckleState<T>& k) {
+  using std::cos;
+  using std::sin;
+  s.arm_cos = cos(inputs.arm_angle);
+  s.arm_sin = sin(inputs.arm_angle);
+  s.lower_outer = l.lower_circle.atCosSin(s.arm_cos, s.arm_sin);
+  if (!circleSphere(l.upper_circle, s.lower_outer, l.kingpin_length, l.upper_branch, s.upper_outer))
+    return Assembly::UpperArmCannotReach;
+  KnuckleFrame<T>& frame = k.frame;
+  frame.origin = s.lower_outer;
+  frame.e1 = (s.upper_outer - s.lower_outer) * l.inverse_kingpin_length;
+  const Circle<T> arm = steeringArmCircle(l, s.lower_outer, frame.e1);
+  s.tie_rod_inner = l.tie_rod_inner;
+  s.tie_rod_inner.x += inputs.rack;
+  if (!circleSphere(arm, s.tie_rod_inner, l.tie_rod_length, l.tie_rod_branch, s.tie_rod_outer))
+    return Assembly::TieRodCannotReach;
+  frame.e2 = (s.tie_rod_outer - arm.centre) * l.inverse_steering_arm_radius;
+  frame.e3 = cross(frame.e1, frame.e2);
+  k.axis_lower = s.lower_outer;
+  k.axis_upper = s.upper_outer;
+  return Assembly::Ok;
+}
+
+// The instant axis: where the two A-arm planes (each through its pivot axis and its outer
+// joint) meet.
+template <typename T>
+InstantAxis<T> instantAxis(const DoubleWishbone<T>& l, const DoubleWishboneState<T>& s) {
+  return {planeThrough(l.upper_front_inner, l.upper_rear_inner, s.upper_outer),
+          planeThrough(l.lower_front_inner, l.lower_rear_inner, s.lower_outer)};
+}
+
+// ---- Velocity analysis --------------------------------------------------------------------
+// Each constraint (a link of fixed length, a point on a circle) differentiated once is linear
+// in the unknown rates: closed form, no iteration, no finite difference.
+
+// The rate of a point turning on `circle` (normal = its rotation axis) at angular rate `rate`.
+template <typename T>
+Vec3<T> circleVelocity(const Circle<T>& circle, const Vec3<T>& x, const T& rate) {
+  return cross(circle.normal, x - circle.centre) * rate;
+}
+
+// The knuckle's twist (about its origin, the lower outer joint) when the inputs change at
+// `rates`, and the upper arm's angular rate about its pivot axis.
+template <typename T>
+struct LinkageTwist {
+  KnuckleTwist<T> twist;
+  T upper_rate;
+};
+
+template <typename T>
+LinkageTwist<T> linkageTwist(const DoubleWishbone<T>& l, const DoubleWishboneState<T>& s, const Inputs<T>& rates) {
+  LinkageTwist<T> r;
+  const Vec3<T>& p = s.lower_outer;
+  const Vec3<T>& q = s.upper_outer;
+  r.twist.origin_velocity = circleVelocity(l.lower_circle, p, rates.arm_angle);
+  // Q turns on the upper arm's circle at rate a; the kingpin Q - P keeps its length.
+  const Vec3<T> k = q - p;
+  const Vec3<T> tangent_q = cross(l.upper_circle.normal, q - l.upper_circle.centre);
+  r.upper_rate = dot(r.twist.origin_velocity, k) / dot(tangent_q, k);
+  const Vec3<T> w = tangent_q * r.upper_rate - r.twist.origin_velocity;  // v_Q - v_P = omega x k
+  // omega's part across the kingpin (|k| is the kingpin length, fixed)
+  const Vec3<T> omega_across = cross(k, w) * (l.inverse_kingpin_length * l.inverse_kingpin_length);
+  // Its part along the kingpin from the tie rod: (v_T - v_inner) . (T - inner) = 0.
+  const Vec3<T> d = s.tie_rod_outer - p;
+  const Vec3<T> g = s.tie_rod_outer - s.tie_rod_inner;
+  const T along = -(dot(r.twist.origin_velocity + cross(omega_across, d), g) - rates.rack * g.x) / dot(cross(k, d), g);
+  r.twist.omega = omega_across + k * along;
+  return r;
+}
+
+// The knuckle's twist for a unit rack displacement with the lower-arm angle held (the arms stay
+// put, the knuckle turns about the steering axis).
+template <typename T>
+KnuckleTwist<T> rackTwist(const DoubleWishboneState<T>& s) {
+  const Vec3<T> k = s.upper_outer - s.lower_outer;
+  const Vec3<T> d = s.tie_rod_outer - s.lower_outer;
+  const Vec3<T> g = s.tie_rod_outer - s.tie_rod_inner;
+  KnuckleTwist<T> t;
+  t.origin_velocity = Vec3<T>::of(0, 0, 0);
+  t.omega = k * (g.x / dot(cross(k, d), g));  // (omega x d - x) . g = 0 with omega along k
+  return t;
+}
+
+// Second derivatives with respect to the lower-arm angle (rack held, unit rate): the knuckle
+// origin's acceleration, the knuckle's angular acceleration, and the upper arm's.
+template <typename T>
+struct LinkageAccelerations {
+  Vec3<T> origin_acceleration;
+  Vec3<T> epsilon;
+  T upper_acceleration;
+};
+
+template <typename T>
+LinkageAccelerations<T> linkageAccelerations(const DoubleWishbone<T>& l, const DoubleWishboneState<T>& s,
+                                             const LinkageTwist<T>& r) {
+  LinkageAccelerations<T> acc;
+  const Vec3<T>& p = s.lower_outer;
+  const Vec3<T>& omega = r.twist.omega;
+  const Vec3<T> k = s.upper_outer - p;
+  // P turns at a steady unit rate: its acceleration is centripetal only.
+  acc.origin_acceleration = l.lower_circle.centre - p;
+  // The kingpin keeps its length: |k'|^2 + k . k'' = 0 gives the upper arm's acceleration.
+  const Vec3<T> upper_radial = s.upper_outer - l.upper_circle.centre;
+  const Vec3<T> tangent_q = cross(l.upper_circle.normal, upper_radial);
+  const Vec3<T> k_rate = cross(omega, k);  // v_Q - v_P
+  const Vec3<T> centripetal_q = upper_radial * -(r.upper_rate * r.upper_rate);
+  acc.upper_acceleration = -(dot(k_rate, k_rate) + dot(centripetal_q - acc.origin_acceleration, k)) / dot(tangent_q, k);
+  const Vec3<T> q_acceleration = tangent_q * acc.upper_acceleration + centripetal_q;
+  // Knuckle: Q'' - P'' - omega x (omega x k) = epsilon x k; the tie rod fixes epsilon along k.
+  const Vec3<T> w2 = q_acceleration - acc.origin_acceleration - cross(omega, k_rate);
+  const Vec3<T> epsilon_across = cross(k, w2) * (l.inverse_kingpin_length * l.inverse_kingpin_length);
+  const Vec3<T> d = s.tie_rod_outer - p;
+  const Vec3<T> g = s.tie_rod_outer - s.tie_rod_inner;
+  const Vec3<T> d_rate = cross(omega, d);
+  const Vec3<T> t_rate = r.twist.origin_velocity + d_rate;
+  const Vec3<T> known = acc.origin_acceleration + cross(epsilon_across, d) + cross(omega, d_rate);
+  acc.epsilon = epsilon_across + k * (-(dot(t_rate, t_rate) + dot(g, known)) / dot(g, cross(k, d)));
+  return acc;
+}
+
+// ---- Bodies, points and drawing ------------------------------------------------------------
+
+// The cosine and sine of the upper arm's angle from design at a solve.
+template <typename T>
+void upperArmCosSin(const DoubleWishbone<T>& l, const DoubleWishboneState<T>& s, T& c, T& sn) {
+  l.upper_circle.cosSinOf(s.upper_outer, c, sn);
+}
+
+// The linkage's moving points by hard-point name, for outputs and drawings.
+template <typename T>
+std::array<std::pair<HardPoint, Vec3<T>>, 4> movingPoints(const DoubleWishboneState<T>& s) {
+  return {{{HardPoint::UpperOuter, s.upper_outer},
+           {HardPoint::LowerOuter, s.lower_outer},
+           {HardPoint::TieRodOuter, s.tie_rod_outer},
+           {HardPoint::TieRodInner, s.tie_rod_inner}}};
+}
+
+// What a drawn segment of a linkage is, for its colour.
+enum class SegmentKind { Arm, Upright, TieRod, Wheel };
+
+struct LinkageSegment {
+  HardPoint a, b;
+  SegmentKind kind;
+};
+
+// The double wishbone as a drawing: each arm's two legs, the upright's triangle, the tie rod and
+// the wheel's spin axis line. (The spring linkage draws its own.)
+inline constexpr std::array<LinkageSegment, 9> kDoubleWishboneSegments = {{
+    {HardPoint::UpperFrontInner, HardPoint::UpperOuter, SegmentKind::Arm},
+    {HardPoint::UpperRearInner, HardPoint::UpperOuter, SegmentKind::Arm},
+    {HardPoint::LowerFrontInner, HardPoint::LowerOuter, SegmentKind::Arm},
+    {HardPoint::LowerRearInner, HardPoint::LowerOuter, SegmentKind::Arm},
+    {HardPoint::UpperOuter, HardPoint::LowerOuter, SegmentKind::Upright},
+    {HardPoint::UpperOuter, HardPoint::TieRodOuter, SegmentKind::Upright},
+    {HardPoint::LowerOuter, HardPoint::TieRodOuter, SegmentKind::Upright},
+    {HardPoint::TieRodInner, HardPoint::TieRodOuter, SegmentKind::TieRod},
+    {HardPoint::WheelCenter, HardPoint::ContactPatch, SegmentKind::Wheel},
+}};
+
+}  // namespace slasim
