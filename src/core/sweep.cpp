@@ -1,5 +1,7 @@
 #include "slasim/sweep.hpp"
 
+#include "slasim/bisection.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -14,22 +16,64 @@ std::vector<double> sweepValues(double half_range, int steps) {
 
 namespace {
 
-// Where a motion binds, between a solved state `good` and the value `bad` at which it could not
-// be solved: bisection, each midpoint solved from the last state that was (so that the rack and
-// roll solves start near their answer). `solveAt(from, value, out)` solves the motion at `value`
-// from the solved state `from` into `out` and says whether it could (a failure's reason is the
-// caller's to keep); `valueOf(state)` is the motion's value at a solved state; the search stops
-// once `near(good's value, bad)` or after `iterations` halvings. Returns the last solved state.
-// (The one bisection of every motion: the rack, the roll and the spring's over-centre angle.)
-template <typename State, typename ValueOf, typename SolveAt, typename Near>
-State locateBinding(State good, double bad, int iterations, ValueOf valueOf, SolveAt solveAt, Near near) {
-  for (int i = 0; i < iterations && !near(valueOf(good), bad); ++i) {
-    const double mid = 0.5 * (valueOf(good) + bad);
-    State m;
-    if (solveAt(good, mid, m)) good = std::move(m);
-    else bad = mid;
+// A solved position as the continuation sees it: the motion variable, the inputs, and the
+// exact tangent d inputs / d variable there (from the motion's constraint Jacobian).
+template <std::size_t N>
+struct Knot {
+  double at = 0.0;
+  std::array<double, N> x{};
+  std::array<double, N> tangent{};
+};
+
+// The predicted inputs at `at` from the last solved knot: along its exact tangent, with the
+// tangent's change since the knot before (when there is one) as the curvature. Near a binding
+// the tangent grows fast and the quadratic term can overshoot; a predicted tangent that
+// disagrees with the last one in sign or by more than a factor of 4 drops the curvature.
+// `tangent_at` receives the tangent predicted at `at` (the last one when the curvature is dropped).
+template <std::size_t N>
+std::array<double, N> predictInputs(const Knot<N>& last, const Knot<N>* before, double at, std::array<double, N>& tangent_at) {
+  const double d = at - last.at;
+  std::array<double, N> curvature{};
+  bool trusted = before != nullptr;
+  for (std::size_t i = 0; i < N && trusted; ++i) {
+    curvature[i] = (last.tangent[i] - before->tangent[i]) / (last.at - before->at);
+    const double predicted = last.tangent[i] + curvature[i] * d;
+    trusted = std::isfinite(predicted) && predicted * last.tangent[i] > 0.0 && std::abs(predicted) < 4.0 * std::abs(last.tangent[i]) &&
+              4.0 * std::abs(predicted) > std::abs(last.tangent[i]);
+    tangent_at[i] = predicted;
   }
-  return good;
+  std::array<double, N> x;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (!trusted) {
+      curvature[i] = 0.0;
+      tangent_at[i] = last.tangent[i];
+    }
+    x[i] = last.x[i] + last.tangent[i] * d + 0.5 * curvature[i] * d * d;
+  }
+  return x;
+}
+
+// ... along the tangent alone (a linear prediction).
+template <std::size_t N>
+std::array<double, N> predictInputs(const Knot<N>& last, double at) {
+  std::array<double, N> tangent;
+  return predictInputs(last, static_cast<const Knot<N>*>(nullptr), at, tangent);
+}
+
+// The one continuation of every motion: outward from the solved ride position in one
+// direction (sign), `steps` equal steps to sign * half. `advance(k, at)` solves position k at
+// the motion variable `at` from the knots before it (predictInputs, then the motion's own
+// correction) and says whether it could; on the first that cannot, `bind(at)` locates where the
+// motion binds (once, with locateBinding) and gives the limit. `solved` counts the positions.
+template <typename Advance, typename Bind>
+std::optional<SweepLimit> continueMotion(double half, int steps, int sign, int& solved, Advance advance, Bind bind) {
+  solved = 0;
+  for (int k = 1; k <= steps; ++k) {
+    const double at = sign * half * k / steps;
+    if (!advance(k, at)) return bind(at);
+    ++solved;
+  }
+  return std::nullopt;
 }
 
 // ---- Heave ------------------------------------------------------------------------------
@@ -58,46 +102,44 @@ double overCentreTravel(const Corner<double>& c, double rack, double good, doubl
   return pose.travel;
 }
 
-// Solves one direction (sign +1 jounce, -1 rebound) outward from ride height, appending each
-// position to `out` in the order solved. Returns the limit where the direction binds, if any.
-// Position k of the direction goes to slot(k) of `out` (sized 2 steps + 1, ride in the middle);
-// returns the number of positions solved and the limit where the direction binds, if any.
+// The heave knot of a travel solution: the angle, and its tangent d angle / d travel.
+Knot<1> heaveKnot(const TravelSolution& s) { return {s.travel, {s.angle}, {1.0 / s.slope}}; }
+
+// One direction of heave (sign +1 jounce, -1 rebound) from ride height. Position k goes to
+// slot steps + sign k of `out` (sized 2 steps + 1, ride in the middle). The travel solver
+// corrects each prediction and, where the linkage binds, finds the binding on the lower-arm
+// angle (where it is exact); the spring going over centre is located along the continuation.
 std::optional<SweepLimit> heaveDirection(const TravelSolver& solver, const HeaveSystem<double>& system,
                                          const TravelSolution& ride, double half_travel, int steps, int sign,
                                          std::vector<SweepPosition>& out, int& solved, double spring_sign) {
-  TravelSolution previous = ride, before = ride;
-  solved = 0;
+  Knot<1> previous = heaveKnot(ride), before;
+  TravelSolution last = ride;
   PoseRates<double> rates;
-  for (int k = 1; k <= steps; ++k) {
-    const double target = sign * half_travel * k / steps;
-    // Predict the angle from the inverse function angle(travel): its slope at the previous
-    // position, and its curvature from the change of that slope since the one before.
-    const double dh = target - previous.travel;
-    double curvature = 0.0;
-    if (k >= 2) curvature = (1.0 / previous.slope - 1.0 / before.slope) / (previous.travel - before.travel);
-    // Near a binding the slope grows fast and the quadratic prediction can overshoot to the
-    // other sign; the solver takes the way the angle must move from that slope's sign, so a
-    // prediction that disagrees with the exact slope here is dropped for the linear one.
-    const double predicted = 1.0 / (1.0 / previous.slope + curvature * dh);
-    const bool trusted = std::isfinite(predicted) && predicted * previous.slope > 0.0 &&
-                         std::abs(predicted) < 4.0 * std::abs(previous.slope) && 4.0 * std::abs(predicted) > std::abs(previous.slope);
-    if (!trusted) curvature = 0.0;
-    const double guess = previous.angle + dh / previous.slope + 0.5 * curvature * dh * dh;
-    TravelSolution from = previous;
-    from.slope = trusted ? predicted : previous.slope;  // predicted slope near the target
+  SweepLimit limit{sign * half_travel, 0.0, Reach::Ok, false};
+  auto advance = [&](int k, double target) {
+    std::array<double, 1> tangent;
+    const double guess = predictInputs(previous, k >= 2 ? &before : static_cast<const Knot<1>*>(nullptr), target, tangent)[0];
+    TravelSolution from = last;
+    from.slope = 1.0 / tangent[0];  // the slope predicted near the target
     SweepPosition& p = out[steps + sign * k];
     const TravelSolution s = solver.solve(target, from, guess, &p.state.left, &rates);
-    if (s.reach != Reach::Ok) return SweepLimit{sign * half_travel, s.travel, s.reach, false};
+    if (s.reach != Reach::Ok) {
+      limit.reached = s.travel;
+      limit.reach = s.reach;
+      return false;
+    }
     if (spring_sign != 0.0 && !(rates.spring_rate * spring_sign > 0.0)) {
-      const double at = overCentreTravel(system.corner, solver.rack(), previous.angle, s.angle, spring_sign);
-      return SweepLimit{sign * half_travel, at, Reach::SpringOverCentre, false};
+      limit.reached = overCentreTravel(system.corner, solver.rack(), last.angle, s.angle, spring_sign);
+      limit.reach = Reach::SpringOverCentre;
+      return false;
     }
     fillHeave(p, system, target, s, rates);
-    ++solved;
     before = previous;
-    previous = s;
-  }
-  return std::nullopt;
+    previous = heaveKnot(s);
+    last = s;
+    return true;
+  };
+  return continueMotion(half_travel, steps, sign, solved, advance, [&](double) { return limit; });
 }
 
 // ---- Steer ------------------------------------------------------------------------------
@@ -136,41 +178,46 @@ Reach solveAtRack(const Corner<double>& c, double rack, double guess, double slo
   return Reach::Ok;
 }
 
-// One direction of the rack from the centre; returns the limit where it binds.
+Knot<1> rackKnot(const RackSolution& r) { return {r.rack, {r.angle}, {r.angle_per_rack}}; }
+
+// One direction of the rack from the centre (each wheel at zero travel); returns the limit
+// where it binds.
 std::optional<SweepLimit> rackDirection(const Corner<double>& c, const RackSolution& centre, double half, int steps, int sign,
                                         std::vector<RackSolution>& out) {
   out.reserve(out.size() + steps);  // `last` points into `out`: it must not reallocate
   const RackSolution* last = &centre;
   const RackSolution* before = nullptr;
-  for (int k = 1; k <= steps; ++k) {
-    const double rack = sign * half * k / steps;
-    // The angle along the rack: its slope at the last position, its curvature from the one before.
-    auto guessAt = [&](double r) {
-      const double dr = r - last->rack;
-      const double curvature = before ? (last->angle_per_rack - before->angle_per_rack) / (last->rack - before->rack) : 0.0;
-      return last->angle + last->angle_per_rack * dr + 0.5 * curvature * dr * dr;
-    };
+  Reach reach = Reach::Ok;
+  auto advance = [&](int, double rack) {
+    const Knot<1> last_knot = rackKnot(*last), before_knot = before ? rackKnot(*before) : Knot<1>{};
+    std::array<double, 1> tangent;
+    const double guess = predictInputs(last_knot, before ? &before_knot : nullptr, rack, tangent)[0];
     // The slope d travel / d angle along the rack, extrapolated from the last two positions.
     const double slope = before ? last->slope + (last->slope - before->slope) / (last->rack - before->rack) * (rack - last->rack) : 0.0;
     RackSolution& s = out.emplace_back();
-    Reach reach = solveAtRack(c, rack, guessAt(rack), slope, s);
+    reach = solveAtRack(c, rack, guess, slope, s);
     if (reach != Reach::Ok) {
       out.pop_back();
-      // Bisect the rack between the last solved position and this one for where it binds.
-      const RackSolution good = locateBinding(
-          *last, rack, 60, [](const RackSolution& r) { return r.rack; },
-          [&](const RackSolution& from, double mid, RackSolution& m) {
-            const Reach r = solveAtRack(c, mid, from.angle + from.angle_per_rack * (mid - from.rack), 0.0, m);
-            if (r != Reach::Ok) reach = r;
-            return r == Reach::Ok;
-          },
-          [](double g, double b) { return std::abs(b - g) <= 1e-12 * (1.0 + std::abs(g)); });
-      return SweepLimit{sign * half, good.rack, reach, false};
+      return false;
     }
     before = last;
     last = &s;
-  }
-  return std::nullopt;
+    return true;
+  };
+  auto bind = [&](double rack) {
+    // Bisect the rack between the last solved position and this one for where it binds.
+    const RackSolution good = locateBinding(
+        *last, rack, 60, [](const RackSolution& r) { return r.rack; },
+        [&](const RackSolution& from, double mid, RackSolution& m) {
+          const Reach r = solveAtRack(c, mid, from.angle + from.angle_per_rack * (mid - from.rack), 0.0, m);
+          if (r != Reach::Ok) reach = r;
+          return r == Reach::Ok;
+        },
+        [](double g, double b) { return std::abs(b - g) <= 1e-12 * (1.0 + std::abs(g)); });
+    return SweepLimit{sign * half, good.rack, reach, false};
+  };
+  int solved = 0;
+  return continueMotion(half, steps, sign, solved, advance, bind);
 }
 
 // ---- Roll -------------------------------------------------------------------------------
@@ -240,18 +287,17 @@ RollAttempt solveRoll(const RollSystem<double>& system, double degrees, std::arr
   return attempt;
 }
 
-// The predicted inputs at `degrees` from a solved position: along the solution's tangent.
-std::array<double, 2> rollGuess(const Corner<double>& c, const SweepPosition& from, double degrees) {
-  const std::array<double, 2> rate = rollRate(c, from.state, from.at);
-  const std::array<double, 2> dx = detail::solveSmall<double, double, 2>(from.jacobian.data(), {-rate[0], -rate[1]});
-  const double dphi = degrees - from.at;
-  return {from.x[0] + dx[0] * dphi, from.x[1] + dx[1] * dphi};
+// The roll knot of a solved position: d inputs / d roll from the velocity analysis,
+// F_x dx/dphi = -F_phi.
+Knot<2> rollKnot(const Corner<double>& c, const SweepPosition& p) {
+  const std::array<double, 2> rate = rollRate(c, p.state, p.at);
+  return {p.at, p.x, detail::solveSmall<double, double, 2>(p.jacobian.data(), {-rate[0], -rate[1]})};
 }
 
-bool rollPosition(const RollSystem<double>& system, const SweepPosition& from, double degrees, SweepPosition& out,
+bool rollPosition(const RollSystem<double>& system, const std::array<double, 2>& guess, double degrees, SweepPosition& out,
                   RollAttempt& attempt) {
   out.at = degrees;
-  out.x = rollGuess(system.corner, from, degrees);
+  out.x = guess;
   attempt = solveRoll(system, degrees, out.x, out.state, out.jacobian);
   if (!attempt.ok) return false;
   out.metrics = system.metrics(out.state, degrees);
@@ -261,28 +307,33 @@ bool rollPosition(const RollSystem<double>& system, const SweepPosition& from, d
 std::optional<SweepLimit> rollDirection(const RollSystem<double>& system, const SweepPosition& ride, double roll, int steps,
                                         int sign, std::vector<SweepPosition>& out) {
   out.reserve(out.size() + steps);  // `last` points into `out`: it must not reallocate
+  const Corner<double>& c = system.corner;
   const SweepPosition* last = &ride;
-  for (int k = 1; k <= steps; ++k) {
-    const double degrees = sign * roll * k / steps;
+  Knot<2> last_knot = rollKnot(c, ride);
+  RollAttempt attempt;
+  auto advance = [&](int, double degrees) {
     SweepPosition p;
-    RollAttempt attempt;
-    if (!rollPosition(system, *last, degrees, p, attempt)) {
-      // Bisect the roll angle for where a corner binds.
-      const SweepPosition good = locateBinding(
-          *last, degrees, 60, [](const SweepPosition& q) { return q.at; },
-          [&](const SweepPosition& from, double mid, SweepPosition& m) {
-            RollAttempt a;
-            if (rollPosition(system, from, mid, m, a)) return true;
-            attempt = a;
-            return false;
-          },
-          [](double g, double b) { return std::abs(b - g) <= 1e-10; });
-      return SweepLimit{sign * roll, good.at, attempt.reach, attempt.right};
-    }
+    if (!rollPosition(system, predictInputs(last_knot, degrees), degrees, p, attempt)) return false;
     out.push_back(p);
     last = &out.back();
-  }
-  return std::nullopt;
+    last_knot = rollKnot(c, *last);
+    return true;
+  };
+  auto bind = [&](double degrees) {
+    // Bisect the roll angle for where a corner binds.
+    const SweepPosition good = locateBinding(
+        *last, degrees, 60, [](const SweepPosition& q) { return q.at; },
+        [&](const SweepPosition& from, double mid, SweepPosition& m) {
+          RollAttempt a;
+          if (rollPosition(system, predictInputs(rollKnot(c, from), mid), mid, m, a)) return true;
+          attempt = a;
+          return false;
+        },
+        [](double g, double b) { return std::abs(b - g) <= 1e-10; });
+    return SweepLimit{sign * roll, good.at, attempt.reach, attempt.right};
+  };
+  int solved = 0;
+  return continueMotion(roll, steps, sign, solved, advance, bind);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "slasim/travel_solver.hpp"
 
+#include "slasim/bisection.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -61,35 +63,37 @@ TravelSolution TravelSolver::rideHeight(Pose<double>* pose) const {
 
 TravelSolution TravelSolver::bindingBetween(double good, double bad) const {
   // Bisect for the assembly limit between the assemblable `good` and the unassemblable `bad`.
+  struct Sample {
+    double angle = 0.0, travel = 0.0, slope = 0.0;
+  };
+  Sample from{good};
+  evaluate(good, from.travel, from.slope, nullptr);
+  const Sample limit = locateBinding(
+      from, bad, 200, [](const Sample& s) { return s.angle; },
+      [&](const Sample&, double mid, Sample& m) {
+        m.angle = mid;
+        return evaluate(mid, m.travel, m.slope, nullptr);
+      },
+      sameAngle, &bad);
   Pose<double> pose;
-  double h_good = 0.0, slope_good = 0.0;
-  evaluate(good, h_good, slope_good, nullptr);
-  for (int i = 0; i < 200 && !sameAngle(good, bad); ++i) {
-    const double mid = 0.5 * (good + bad);
-    double h, slope;
-    if (evaluate(mid, h, slope, nullptr)) {
-      good = mid;
-      h_good = h;
-      slope_good = slope;
-    } else {
-      bad = mid;
-    }
-  }
   Reach reach = reachOf(evaluate(bad, pose));
   if (reach == Reach::Ok) reach = Reach::TravelReverses;  // non-finite travel at the limit
-  return {reach, good, slope_good, h_good};
+  return {reach, limit.angle, limit.slope, limit.travel};
 }
 
 TravelSolution TravelSolver::extremeBetween(double before, double after, double slope_sign) const {
   // Bisect on the sign of the exact slope for the angle where the travel peaks.
-  for (int i = 0; i < 200 && !sameAngle(before, after); ++i) {
-    const double mid = 0.5 * (before + after);
-    const std::optional<double> s = exactSlope(mid);
-    if (s && *s * slope_sign > 0.0) before = mid; else after = mid;
-  }
+  const double peak = locateBinding(
+      before, after, 200, [](double a) { return a; },
+      [&](double, double mid, double& out) {
+        out = mid;
+        const std::optional<double> s = exactSlope(mid);
+        return s && *s * slope_sign > 0.0;
+      },
+      sameAngle);
   double h = 0.0, slope = 0.0;
-  evaluate(before, h, slope, nullptr);
-  return {Reach::TravelReverses, before, slope, h};
+  evaluate(peak, h, slope, nullptr);
+  return {Reach::TravelReverses, peak, slope, h};
 }
 
 TravelSolution TravelSolver::solve(double target, const TravelSolution& from, double guess, Pose<double>* pose,
