@@ -11,13 +11,9 @@ namespace slasim {
 // lifted to T when T carries derivatives (liftInputs).
 template <typename T>
 Metrics<T> rideGains(Motion motion, const Corner<T>& corner, const MotionParams& params, const T* inputs) {
-  const T zero = constant<T>(0);
-  switch (motion) {
-    case Motion::Heave: return exactGains<HeaveSystem>(corner, params, inputs, zero);
-    case Motion::Steer: return exactGains<SteerSystem>(corner, params, inputs, zero);
-    case Motion::Roll: break;
-  }
-  return exactGains<RollSystem>(corner, params, inputs, zero);
+  return withMotionSystem(motion, [&](auto tag) {
+    return exactGains<decltype(tag)::template System>(corner, params, inputs, constant<T>(0));
+  });
 }
 
 }  // namespace slasim

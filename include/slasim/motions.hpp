@@ -15,6 +15,7 @@
 
 #include <ceres/jet.h>
 
+#include "slasim/axle.hpp"
 #include "slasim/jet.hpp"
 #include "slasim/roll.hpp"
 #include "slasim/steer.hpp"
@@ -49,15 +50,17 @@ struct HeaveSystem {
   Metrics<T> metrics(const AxleState<T>& s, const T&) const { return cornerMetrics(corner, params.vehicle, s.left); }
 };
 
+// The axle motions see the two corners through an AxleModel (axle.hpp); the right wheel is a pose
+// of the right corner's left-hand model.
 template <typename T>
 struct SteerSystem {
   static constexpr int kInputs = 2;
-  const Corner<T>& corner;
+  AxleModel<T> axle;
   const MotionParams& params;
 
   Assembly state(const T* x, const T& q, AxleState<T>& s) const {
-    const Assembly a = poseAt(corner, Inputs<T>{x[0], q}, s.left);
-    return a != Assembly::Ok ? a : poseAt(corner, Inputs<T>{x[1], -q}, s.right);
+    const Assembly a = poseAt(*axle.left, Inputs<T>{x[0], q}, s.left);
+    return a != Assembly::Ok ? a : poseAt(*axle.right, Inputs<T>{x[1], -q}, s.right);
   }
   // Both contact points stay on the ride-height ground.
   void residuals(const AxleState<T>& s, const T&, T* f) const {
@@ -65,23 +68,43 @@ struct SteerSystem {
     f[1] = s.right.travel;
   }
   Metrics<T> metrics(const AxleState<T>& s, const T& q) const {
-    return steerMetrics(corner, params.vehicle, params.steer, s.left, s.right, q, steerRates(corner, s.left, s.right));
+    return steerMetrics(*axle.left, params.vehicle, params.steer, s.left, s.right, q, steerRates(*axle.left, s.left, s.right));
   }
 };
 
 template <typename T>
 struct RollSystem {
   static constexpr int kInputs = 2;
-  const Corner<T>& corner;
+  AxleModel<T> axle;
   const MotionParams& params;
 
   Assembly state(const T* x, const T&, AxleState<T>& s) const {
-    const Assembly a = poseAt(corner, Inputs<T>{x[0], constant<T>(0)}, s.left);
-    return a != Assembly::Ok ? a : poseAt(corner, Inputs<T>{x[1], constant<T>(0)}, s.right);
+    const Assembly a = poseAt(*axle.left, Inputs<T>{x[0], constant<T>(0)}, s.left);
+    return a != Assembly::Ok ? a : poseAt(*axle.right, Inputs<T>{x[1], constant<T>(0)}, s.right);
   }
-  void residuals(const AxleState<T>& s, const T& q, T* f) const { rollResiduals(corner, s.left, s.right, q, f); }
-  Metrics<T> metrics(const AxleState<T>& s, const T& q) const { return rollMetrics(corner, s.left, s.right, q); }
+  void residuals(const AxleState<T>& s, const T& q, T* f) const { rollResiduals(*axle.left, s.left, s.right, q, f); }
+  Metrics<T> metrics(const AxleState<T>& s, const T& q) const { return rollMetrics(*axle.left, s.left, s.right, q); }
 };
+
+// The one place where a motion's name meets its constraint set: calls `f` with a tag whose
+// member template `System` is the motion's system (HeaveSystem, ...), so that generic code
+// (gains, the objective's lifts) is written once for every motion. A new motion adds its system
+// above and one case here.
+template <template <typename> class S>
+struct SystemTag {
+  template <typename T>
+  using System = S<T>;
+};
+
+template <typename F>
+decltype(auto) withMotionSystem(Motion motion, F&& f) {
+  switch (motion) {
+    case Motion::Heave: return f(SystemTag<HeaveSystem>{});
+    case Motion::Steer: return f(SystemTag<SteerSystem>{});
+    case Motion::Roll: break;
+  }
+  return f(SystemTag<RollSystem>{});
+}
 
 namespace detail {
 

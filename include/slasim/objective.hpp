@@ -41,20 +41,13 @@ bool liftedMetrics(const Sweep& sweep, const Corner<T>& corner, const SweepPosit
   AxleState<T> local;
   AxleState<T>& s = state ? *state : local;
   const T q = constant<T>(p.at);
-  switch (sweep.motion) {
-    case Motion::Heave:
-      if (!liftInputs<HeaveSystem>(corner, sweep.params, p.x.data(), p.jacobian.data(), p.at, inputs.data(), &s)) return false;
-      m = HeaveSystem<T>{corner, sweep.params}.metrics(s, q);
-      return true;
-    case Motion::Steer:
-      if (!liftInputs<SteerSystem>(corner, sweep.params, p.x.data(), p.jacobian.data(), p.at, inputs.data(), &s)) return false;
-      m = SteerSystem<T>{corner, sweep.params}.metrics(s, q);
-      return true;
-    case Motion::Roll: break;
-  }
-  if (!liftInputs<RollSystem>(corner, sweep.params, p.x.data(), p.jacobian.data(), p.at, inputs.data(), &s)) return false;
-  m = RollSystem<T>{corner, sweep.params}.metrics(s, q);
-  return true;
+  return withMotionSystem(sweep.motion, [&](auto tag) {
+    using Tag = decltype(tag);
+    if (!liftInputs<Tag::template System>(corner, sweep.params, p.x.data(), p.jacobian.data(), p.at, inputs.data(), &s))
+      return false;
+    m = typename Tag::template System<T>{corner, sweep.params}.metrics(s, q);
+    return true;
+  });
 }
 
 // Evaluates every target of `problem` at x (problem.variables.size() values).

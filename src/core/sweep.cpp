@@ -252,13 +252,13 @@ struct RollAttempt {
 // the solution.
 RollAttempt solveRoll(const RollSystem<double>& system, double degrees, std::array<double, 2>& x, AxleState<double>& state,
                       std::array<double, 4>& jacobian) {
-  const Corner<double>& c = system.corner;
+  const Corner<double>& c = *system.axle.left;
   std::array<double, 2> last_good = x;
   bool have_good = false;
   RollAttempt attempt;
   for (int iteration = 0; iteration < 60; ++iteration) {
     const Assembly left = poseAt(c, Inputs<double>{x[0], 0.0}, state.left);
-    const Assembly right = left == Assembly::Ok ? poseAt(c, Inputs<double>{x[1], 0.0}, state.right) : Assembly::Ok;
+    const Assembly right = left == Assembly::Ok ? poseAt(*system.axle.right, Inputs<double>{x[1], 0.0}, state.right) : Assembly::Ok;
     if (left != Assembly::Ok || right != Assembly::Ok) {
       attempt.reach = reachOf(left != Assembly::Ok ? left : right);
       attempt.right = left == Assembly::Ok;
@@ -307,7 +307,7 @@ bool rollPosition(const RollSystem<double>& system, const std::array<double, 2>&
 std::optional<SweepLimit> rollDirection(const RollSystem<double>& system, const SweepPosition& ride, double roll, int steps,
                                         int sign, std::vector<SweepPosition>& out) {
   out.reserve(out.size() + steps);  // `last` points into `out`: it must not reallocate
-  const Corner<double>& c = system.corner;
+  const Corner<double>& c = *system.axle.left;
   const SweepPosition* last = &ride;
   Knot<2> last_knot = rollKnot(c, ride);
   RollAttempt attempt;
