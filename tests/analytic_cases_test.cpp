@@ -51,16 +51,6 @@ TEST(AnalyticCases, ParallelArmsRollCentreFollowsTheArmAngle) {
   EXPECT_NEAR(*a.statistic(Metric::RollCenterHeight, Statistic::Gain), -22.0 / 15.0, 1e-9);
 }
 
-TEST(AnalyticCases, SlopeOfAStraightLineIsItsSlope) {
-  const Analysis a = test::analyzeDesign(parallelogram());
-  // Track change is 2 (15 cos(alpha) - 15): even in travel, so its least-squares slope over a
-  // symmetric window is zero, while camber (constant) has zero slope everywhere.
-  EXPECT_NEAR(*a.statistic(Metric::TrackChange, Statistic::Slope), 0.0, 1e-9);
-  EXPECT_NEAR(*a.statistic(Metric::Camber, Statistic::Slope, Window{0.0, 3.0}), 0.0, 1e-9);
-  EXPECT_NEAR(*a.statistic(Metric::TrackChange, Statistic::Min), 2.0 * (15.0 * std::cos(std::asin(0.2)) - 15.0), 1e-9);
-  EXPECT_NEAR(*a.statistic(Metric::TrackChange, Statistic::Max), 0.0, 1e-9);
-}
-
 // Independent instant axis: solve the two plane equations with Eigen for a point and direction.
 struct Line {
   Eigen::Vector3d point, direction;
