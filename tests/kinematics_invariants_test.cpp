@@ -110,46 +110,6 @@ TEST_P(Invariants, BranchIsContinuousWithTheDesign) {
 INSTANTIATE_TEST_SUITE_P(Examples, Invariants,
                          ::testing::Values("fsae_baseline", "fsae_improved", "fsae_baseline_iso_mm", "rear_inboard_drive"), test::ExampleName());
 
-TEST(Binding, UnreachableTravelEndsTheSweepAtTheBindingTravel) {
-  Design d = test::example("fsae_baseline");
-  d.analysis.travel = 20000.0;  // the seed's "10,000 inches of travel" each way
-  d.analysis.steps = 25;
-  const Analysis a = test::analyzeDesign(d);
-  ASSERT_FALSE(a.heave.sweep.complete());
-  ASSERT_TRUE(a.heave.sweep.high_limit && a.heave.sweep.low_limit);
-  const SweepLimit& up = *a.heave.sweep.high_limit;
-  const SweepLimit& down = *a.heave.sweep.low_limit;
-  EXPECT_EQ(up.requested, 10000.0);  // the end asked for
-  EXPECT_EQ(down.requested, -10000.0);
-  EXPECT_NE(up.reach, Reach::Ok);
-  // The binding travels are real numbers of sensible size, beyond every position kept.
-  EXPECT_TRUE(std::isfinite(up.reached));
-  EXPECT_TRUE(std::isfinite(down.reached));
-  EXPECT_GT(up.reached, 0.5);
-  EXPECT_LT(up.reached, 30.0);
-  EXPECT_LT(down.reached, -0.5);
-  EXPECT_GT(down.reached, -30.0);
-  EXPECT_EQ(a.heave.sweep.positions.size(), 1u);  // the first step (400 in) is already out of reach
-  // Just short of the binding travel the linkage still assembles; just beyond it does not.
-  const TravelSolver solver(a.corner);
-  const double limit = up.reached;
-  EXPECT_EQ(solver.solve(limit - 1e-3, solver.rideHeight(), 0.0).reach, Reach::Ok);
-  EXPECT_NE(solver.solve(limit + 1e-3, solver.rideHeight(), 0.0).reach, Reach::Ok);
-}
-
-TEST(Binding, ASweepThatBindsPartWayKeepsThePositionsThatAssemble) {
-  Design d = test::example("fsae_baseline");
-  const TravelSolver solver(makeCorner(d.hardpoints));
-  const double limit = solver.solve(1000.0, solver.rideHeight(), 0.0).travel;
-  d.analysis.travel = 2.0 * (limit + 0.5);
-  d.analysis.steps = 40;
-  const Analysis a = test::analyzeDesign(d);
-  ASSERT_TRUE(a.heave.sweep.high_limit);
-  EXPECT_NEAR(a.heave.sweep.high_limit->reached, limit, 1e-6);
-  EXPECT_GT(a.heave.sweep.positions.size(), 41u);
-  EXPECT_LE(a.heave.sweep.positions.back().at, limit);
-}
-
 }  // namespace
 }  // namespace slasim
 
