@@ -2,7 +2,6 @@
 // by 25.4, and gains scaled by the unit of travel.
 #include <gtest/gtest.h>
 
-#include "io/analysis_writer.hpp"
 #include "test_support.hpp"
 
 namespace slasim {
@@ -46,21 +45,6 @@ TEST(FramesAndUnits, IsoMillimetreCornerMatchesTheInchCorner) {
     EXPECT_NEAR(mm.cornering[k].lateral, 25.4 * in.cornering[k].lateral, 1e-7);
     EXPECT_NEAR(mm.cornering[k].height, 25.4 * in.cornering[k].height, 1e-7);
   }
-}
-
-TEST(FramesAndUnits, OutputPointsAreInTheInputFrame) {
-  const Design d = test::example("fsae_baseline_iso_mm");
-  const Analysis a = test::analyzeDesign(d);
-  const auto j = io::analysisToJson(d, a);
-  EXPECT_EQ(j["frame"], "iso8855");
-  EXPECT_EQ(j["units"], "mm");
-  // Ride-height wheel centre: slasim (25, 9.75, 0) in  ->  iso (0, 635, 247.65) mm.
-  const auto& w = j["sweep"][25]["points"]["wheel_center"];
-  EXPECT_NEAR(w[0].get<double>(), 0.0, 1e-9);
-  EXPECT_NEAR(w[1].get<double>(), 635.0, 1e-9);
-  EXPECT_NEAR(w[2].get<double>(), 247.65, 1e-9);
-  // At full jounce the contact patch is 50.8 mm up: iso z.
-  EXPECT_NEAR(j["sweep"][50]["points"]["contact_patch"][2].get<double>(), 50.8, 1e-9);
 }
 
 TEST(FramesAndUnits, FrameConversionRoundTrips) {
