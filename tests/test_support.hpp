@@ -10,6 +10,7 @@
 
 #include "io/design_reader.hpp"
 #include "slasim/analysis.hpp"
+#include "slasim/targets.hpp"
 
 namespace slasim::test {
 
@@ -104,6 +105,26 @@ inline Design steeringCorner(double arm, double direction_x, double direction_z,
   h[P::TieRodInner] = {outer.x - tie_rod, 8, outer.z};
   d.steering = SteeringSettings{2.0, 20, 3.5};
   return d;
+}
+
+// A target on motion.metric.statistic: value +- tolerance, or within [min, max].
+inline Target valueTarget(Metric m, Statistic s, double value, double tolerance, Motion motion = Motion::Heave) {
+  Target t;
+  t.motion = motion;
+  t.metric = m;
+  t.statistic = s;
+  t.value = value;
+  t.tolerance = tolerance;
+  return t;
+}
+inline Target boundTarget(Metric m, Statistic s, std::optional<double> min, std::optional<double> max, double tolerance = 0.0) {
+  Target t;
+  t.metric = m;
+  t.statistic = s;
+  t.min = min;
+  t.max = max;
+  t.tolerance = tolerance;
+  return t;
 }
 
 // Vec3 equality to a tolerance, with a readable failure.
