@@ -2,14 +2,13 @@
 // (value, max, min, both) on every kind of statistic (static, gain, slope, max_abs_change, min,
 // max) the rows it becomes, their sign, bound, scale and weight; the margins; windows; the
 // packaging rows; the order; the values of the rows on test::parallelogram(), whose metrics are
-// known in closed form; and the robust shifts z_q sigma against sigma by central differences.
+// known in closed form. (The robust shifts of the rows are in robust_test.cpp.)
 #include <cmath>
 #include <limits>
 
 #include <gtest/gtest.h>
 
 #include "optimize/constraint_plan.hpp"
-#include "optimize/robust.hpp"
 #include "slasim/objective.hpp"
 #include "test_support.hpp"
 
@@ -407,111 +406,6 @@ TEST(ConstraintPlan, PlanValuesOfHandMadeSources) {
   plan.entries = {stat};
   optimizer::residualValues(plan, v, r.data());
   EXPECT_DOUBLE_EQ(r[0], (2.0 + 0.25 - 1.0) / 0.5);
-}
-
-TEST(RobustShifts, NormalQuantiles) {
-  EXPECT_NEAR(optimizer::normalQuantile(0.5), 0.0, 1e-15);
-  EXPECT_NEAR(optimizer::normalQuantile(0.95), 1.6448536269514722, 1e-12);
-  EXPECT_NEAR(optimizer::normalQuantile(0.975), 1.959963984540054, 1e-12);
-  EXPECT_NEAR(optimizer::normalQuantile(0.1), -1.2815515655446004, 1e-12);
-}
-
-TEST(RobustShifts, ARobustValueTargetIsABandShiftedByZSigmaOnBothSides) {
-  // Static camber of the contact-patch form is asin((W.x - C.x) / |W - C|): 180/pi / 8 deg per
-  // in of W.x, minus that of C.x, nothing else to first order. Uniform +-0.03 in on every
-  // coordinate: sigma = 0.03 / sqrt(3) each, so the camber's sigma is sqrt(2) 7.162 0.01732.
-  Target t = valueTarget(Metric::Camber, Statistic::Static, 0.0, 0.4);
-  t.robust = RobustSpec{0.03, Distribution::Uniform, 0.95};
-  const Problem p = problemWith({t});
-  ConstraintPlan plan = optimizer::makePlan(p);
-  ASSERT_EQ(plan.entries.size(), 2u);
-  EXPECT_EQ(plan.inequalities, 2);
-  EXPECT_TRUE(isEntry(plan.entries[0], 0, -1, false, 1.0, 0.4 - 0.04, 0.04, false));
-  EXPECT_TRUE(isEntry(plan.entries[1], 0, -1, false, -1.0, -(-0.4 + 0.04), 0.04, false));
-  ASSERT_TRUE(optimizer::updateRobustShifts(p, p.start(), plan));
-  const double sigma = std::sqrt(2.0) * (kDegreesPerRadian / 8.0) * (0.03 / std::sqrt(3.0));
-  const double shift = 1.6448536269514722 * sigma;
-  EXPECT_NEAR(shift, 0.2886, 1e-4);
-  EXPECT_NEAR(plan.entries[0].shift, shift, 1e-9);
-  EXPECT_NEAR(plan.entries[1].shift, shift, 1e-9);
-  // The rows: (+-camber + shift - bound) / m, camber 0.
-  const std::vector<double> c = rowValues(p, plan);
-  EXPECT_NEAR(c[0], (shift - 0.36) / 0.04, 1e-7);
-  EXPECT_NEAR(c[1], (shift - 0.36) / 0.04, 1e-7);
-  // Normal, 3 sigma = tolerance, at the 90 % quantile.
-  Problem normal = p;
-  normal.targets[0].robust = RobustSpec{0.03, Distribution::Normal, 0.9};
-  ConstraintPlan plan2 = optimizer::makePlan(normal);
-  ASSERT_TRUE(optimizer::updateRobustShifts(normal, normal.start(), plan2));
-  EXPECT_NEAR(plan2.entries[0].shift, 1.2815515655446004 * std::sqrt(2.0) * (kDegreesPerRadian / 8.0) * 0.01, 1e-9);
-  // A plan without robust targets is left alone.
-  const Problem plain = problemWith({valueTarget(Metric::Camber, Statistic::Static, 0.0, 0.4)});
-  ConstraintPlan plan3 = optimizer::makePlan(plain);
-  EXPECT_TRUE(optimizer::updateRobustShifts(plain, plain.start(), plan3));
-  EXPECT_EQ(plan3.entries[0].shift, 0.0);
-}
-
-TEST(RobustShifts, PerPositionShiftsMatchCentralDifferencesOfTheirRows) {
-  // A robust max_abs_change (relative rows: the spread of camber(h) - camber(0)) and a robust
-  // max of the roll centre (plain rows), beside a target that is not robust.
-  Target change = boundTarget(Metric::Camber, Statistic::MaxAbsChange, std::nullopt, 0.5);
-  change.robust = RobustSpec{0.02, Distribution::Uniform, 0.95};
-  Target rc = boundTarget(Metric::RollCenterHeight, Statistic::Max, std::nullopt, 6.0);
-  rc.robust = RobustSpec{0.05, Distribution::Normal, 0.99};
-  Problem p = problemWith({change, rc, valueTarget(Metric::Camber, Statistic::Static, 0.0, 0.1)});
-  p.design.analysis.steps = 3;  // h = -3, -2, ..., 3
-  p.design.analysis.travel = 6.0;
-  ConstraintPlan plan = optimizer::makePlan(p);
-  ASSERT_EQ(plan.entries.size(), 1u + 14u + 7u);
-  ASSERT_TRUE(optimizer::updateRobustShifts(p, p.start(), plan));
-
-  // Every coordinate of the ten points, perturbed by +-h (the contact patch kept below the wheel
-  // centre fore and aft, as the search moves it).
-  Problem study;
-  study.design = p.design;
-  study.targets = p.targets;
-  for (int i = 0; i < kCornerPointCount; ++i)
-    for (int axis = 0; axis < 3; ++axis)
-      study.variables.push_back({static_cast<HardPoint>(i), axis, -1e9, 1e9, "coordinate", {}});
-  const std::vector<double> x0 = study.start();
-  ASSERT_EQ(x0.size(), 30u);
-  std::vector<std::vector<double>> derivative(plan.entries.size(), std::vector<double>(x0.size()));
-  const double h = 1e-5;
-  for (std::size_t i = 0; i < x0.size(); ++i) {
-    std::vector<double> up = x0, down = x0;
-    up[i] += h;
-    down[i] -= h;
-    TargetValues<double> vu, vd;
-    ASSERT_EQ(evaluateTargets(study, up.data(), vu), Feasibility::Ok);
-    ASSERT_EQ(evaluateTargets(study, down.data(), vd), Feasibility::Ok);
-    for (std::size_t r = 0; r < plan.entries.size(); ++r) {
-      PlanEntry e = plan.entries[r];
-      e.shift = 0.0;
-      e.scale = 1.0;
-      derivative[r][i] = (optimizer::planValue(e, vu) - optimizer::planValue(e, vd)) / (2 * h);
-    }
-  }
-  for (std::size_t r = 0; r < plan.entries.size(); ++r) {
-    const PlanEntry& e = plan.entries[r];
-    SCOPED_TRACE(r);
-    if (e.target == 2) {
-      EXPECT_EQ(e.shift, 0.0);
-      continue;
-    }
-    const RobustSpec& spec = *p.targets[e.target].robust;
-    const double sigma_c = spec.distribution == Distribution::Uniform ? spec.tolerance / std::sqrt(3.0) : spec.tolerance / 3.0;
-    double variance = 0.0;
-    for (double d : derivative[r]) variance += d * d * sigma_c * sigma_c;
-    const double expected = optimizer::normalQuantile(spec.quantile) * std::sqrt(variance);
-    EXPECT_NEAR(e.shift, expected, 1e-6 * (1.0 + expected));
-    EXPECT_GE(e.shift, 0.0);
-    // The ride position's change is 0 whatever the hard points: no spread there.
-    if (e.target == 0 && e.position == 3) {
-      EXPECT_NEAR(e.shift, 0.0, 1e-12);
-    } else if (e.target == 0) {
-      EXPECT_GT(e.shift, 1e-4);
-    }
-  }
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
-// The optimizer's packaging constraints, robust targets and trade-off fronts: an active
-// constraint, exact constraint gradients, a robust target met by an independent Monte Carlo,
-// an analytic front traced within 1 %.
+// The optimizer's packaging constraints and trade-off fronts: an active constraint, exact
+// constraint gradients, an analytic front traced within 1 %. (Robust targets are in robust_test.cpp.)
 #include <cmath>
 
 #include <ceres/jet.h>
@@ -14,7 +13,6 @@
 #include "slasim/jet.hpp"
 #include "slasim/objective.hpp"
 #include "slasim/optimize.hpp"
-#include "slasim/studies.hpp"
 #include "test_support.hpp"
 
 namespace slasim {
@@ -92,28 +90,6 @@ TEST(Constraints, RowGradientsMatchCentralDifferences) {
   // The joint rows: one per heave and steer position, zero articulation at ride height.
   EXPECT_EQ(vj.constraints[2].size(), 51u + 41u);
   EXPECT_NEAR(vj.constraints[2][25].a, std::cos(20.0 * M_PI / 180.0) - 1.0, 1e-12);
-}
-
-TEST(Robust, TheResultMeetsItsQuantileByAnIndependentMonteCarlo) {
-  const Problem p = targetsFile("fsae_robust");
-  const OptimizeResult r = optimize(p, {});
-  ASSERT_TRUE(r.all_met);
-  const std::size_t toe = 2;
-  ASSERT_TRUE(r.robust[toe]);
-  EXPECT_LE(r.robust[toe]->monte_carlo, 0.05);
-  // An independent Monte Carlo (another seed, more samples) of the written design.
-  const Design out = p.designAt(r.x);
-  ToleranceSpec spec;
-  spec.tolerance.fill(0.01);
-  spec.samples = 20000;
-  spec.seed = 987;
-  const ToleranceResult t = toleranceStudy(out, {{Motion::Heave, Metric::Toe, Statistic::MaxAbsChange}}, spec);
-  EXPECT_EQ(t.failed, 0);
-  const double se = r.robust[toe]->standard_error;
-  EXPECT_LE(t.statistics[0].p95, 0.05 + 3.0 * se) << "p95 " << t.statistics[0].p95 << " se " << se;
-  // The plain optimum does not hold it (0.070 deg at the 95th percentile).
-  const ToleranceResult plain = toleranceStudy(test::example("fsae_optimized"), {{Motion::Heave, Metric::Toe, Statistic::MaxAbsChange}}, spec);
-  EXPECT_GT(plain.statistics[0].p95, 0.06);
 }
 
 // The parallelogram with the contact patch's lateral place c and the wheel centre's height w
