@@ -1,9 +1,8 @@
-// The optimizer's packaging constraints and trade-off fronts: an active constraint, exact
-// constraint gradients, an analytic front traced within 1 %. (Robust targets are in robust_test.cpp.)
+// The optimizer's packaging constraints: an active constraint, exact constraint gradients, bad
+// input. (Robust targets are in robust_test.cpp, trade-off fronts in pareto_test.cpp.)
 #include <cmath>
 
 #include <ceres/jet.h>
-#include <algorithm>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -90,89 +89,6 @@ TEST(Constraints, RowGradientsMatchCentralDifferences) {
   // The joint rows: one per heave and steer position, zero articulation at ride height.
   EXPECT_EQ(vj.constraints[2].size(), 51u + 41u);
   EXPECT_NEAR(vj.constraints[2][25].a, std::cos(20.0 * M_PI / 180.0) - 1.0, 1e-12);
-}
-
-// The parallelogram with the contact patch's lateral place c and the wheel centre's height w
-// free: camber a = atan((22 - c) / w), scrub b = c - 20 (the kingpin is vertical at x = 20).
-// Holding a, the least scrub is b = 2 - w tan(a) with w as large as the bounds allow (c must stay
-// in [21, 23]): the front b(a) = 2 - 7 tan a (a < 0), 2 - 9 tan a (0 <= a <= atan 1/9), 1 above.
-double analyticFront(double a_deg) {
-  const double t = std::tan(a_deg * M_PI / 180.0);
-  if (t < 0.0) return 2.0 - 7.0 * t;
-  return std::max(1.0, 2.0 - 9.0 * t);
-}
-
-Problem analyticFrontProblem() {
-  Problem p;
-  p.design = test::parallelogram();
-  p.design.analysis.travel = 2.0;
-  p.design.analysis.steps = 4;
-  Variable c{P::ContactPatch, 0, 21.0, 23.0, "contact_patch.x", {}};
-  Variable w{P::WheelCenter, 1, 7.0, 9.0, "wheel_center.y", {}};
-  p.variables = {c, w};
-  Target camber;
-  camber.metric = Metric::Camber;
-  camber.value = 0.0;
-  camber.tolerance = 30.0;  // held by the front
-  Target scrub;
-  scrub.metric = Metric::ScrubRadius;
-  scrub.max = 5.0;  // minimised by the front
-  p.targets = {camber, scrub};
-  return p;
-}
-
-TEST(Pareto, TracesAnAnalyticFrontWithinOnePercent) {
-  const Problem p = analyticFrontProblem();
-  const ParetoFront f = paretoFront(p, 0, 1, 9, {});
-  EXPECT_NEAR(f.a_min, -std::atan(1.0 / 7.0) * 180.0 / M_PI, 1e-3);
-  EXPECT_NEAR(f.a_max, std::atan(1.0 / 7.0) * 180.0 / M_PI, 1e-3);
-  ASSERT_EQ(f.points.size(), 9u);
-  for (const ParetoPoint& pt : f.points) {
-    EXPECT_TRUE(pt.met);
-    EXPECT_NEAR(pt.b, analyticFront(pt.a), 0.01 * analyticFront(pt.a)) << "at A = " << pt.a;
-  }
-  for (std::size_t k = 1; k < f.points.size(); ++k) EXPECT_LT(f.points[k - 1].a, f.points[k].a);
-}
-
-TEST(Pareto, ReportsOneRunAndStopsAtThePointsReached) {
-  const Problem p = analyticFrontProblem();
-  // The whole front heard as one run: evaluations never go back, each report names its search.
-  std::vector<std::string> stages;
-  int last = 0;
-  bool monotonic = true;
-  OptimizeOptions o;
-  o.progress = [&](const OptimizeProgress& r) {
-    monotonic = monotonic && r.evaluations >= last;
-    last = r.evaluations;
-    stages.emplace_back(r.stage);
-  };
-  const ParetoFront whole = paretoFront(p, 0, 1, 5, o);
-  EXPECT_FALSE(whole.cancelled);
-  EXPECT_TRUE(monotonic);
-  // The count runs on across the searches (the last report may precede a stage's last few).
-  int total = 0, first_search = 0;
-  for (const StageSummary& s : whole.stages) {
-    total += s.evaluations;
-    if (s.stage.rfind("feasible: ", 0) == 0) first_search += s.evaluations;
-  }
-  EXPECT_GT(last, first_search);
-  EXPECT_LE(last, total);
-  auto heard = [&](const std::string& prefix) {
-    return std::any_of(stages.begin(), stages.end(), [&](const std::string& s) { return s.rfind(prefix, 0) == 0; });
-  };
-  EXPECT_TRUE(heard("feasible: "));
-  EXPECT_TRUE(heard("range of A: "));
-  EXPECT_TRUE(heard("point 5 of 5: "));
-
-  // Stopped during the third point's search: the two points before it, and no more.
-  bool stop = false;
-  OptimizeOptions s;
-  s.progress = [&](const OptimizeProgress& r) { stop = stop || std::string(r.stage).rfind("point 3 of 5: ", 0) == 0; };
-  s.should_stop = [&] { return stop; };
-  const ParetoFront cut = paretoFront(p, 0, 1, 5, s);
-  EXPECT_TRUE(cut.cancelled);
-  ASSERT_EQ(cut.points.size(), 2u);
-  for (std::size_t k = 0; k < 2; ++k) EXPECT_NEAR(cut.points[k].a, whole.points[k].a, 1e-6);
 }
 
 std::string targetsError(const json& t, const std::string& design = "fsae_baseline") {
