@@ -32,6 +32,7 @@ add_executable(slasim_tests
   search_test.cpp
   robust_test.cpp
   pareto_test.cpp
+  serve_api_unit_test.cpp
 )
 find_package(pugixml REQUIRED)  # an XML parser, to check that reports are well-formed
 target_link_libraries(slasim_tests PRIVATE slasim_io slasim_report slasim_serve pugixml::pugixml GTest::gtest_main)
