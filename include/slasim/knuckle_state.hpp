@@ -30,7 +30,8 @@ struct KnuckleFrame {
   Vec3<T> directionFromLocal(const Vec3<T>& l) const { return e1 * l.x + e2 * l.y + e3 * l.z; }
 };
 
-// The knuckle's instant axis in heave, as the line where two planes meet (a line is any two
+// The knuckle's instant axis in heave (the linkage gives it beside the state, where a metric
+// needs it), as the line where two planes meet (a line is any two
 // planes through it). A double wishbone gives its two arms' planes; a strut its lower arm's
 // plane and the plane through the top mount perpendicular to the strut. The front- and
 // side-view instant centres are this line's traces.
@@ -48,7 +49,6 @@ struct KnuckleState {
   T travel;               // C.y - C.y at ride height, positive in jounce
   // Two points of the steering axis: the lower ball joint and the upper one (or the top mount).
   Vec3<T> axis_lower, axis_upper;
-  InstantAxis<T> instant_axis;
   // The spring linkage's extra lengths and angles (with one): the spring's length, the
   // rocker's angle from design (cos, sin; rocker linkage).
   T spring_length;

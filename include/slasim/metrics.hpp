@@ -54,15 +54,13 @@ bool nearlyZeroComponent(const T& a, const T& b) {
 // The knuckle's instant axis traced on the front-view plane z = at_z: the front-view instant
 // centre, homogeneous (x, y, w).
 template <typename T>
-Homogeneous2<T> frontViewInstantCentre(const KnuckleState<T>& k, const T& at_z) {
-  const InstantAxis<T>& axis = k.instant_axis;
+Homogeneous2<T> frontViewInstantCentre(const InstantAxis<T>& axis, const T& at_z) {
   return join(trace(axis.first, 0, 1, 2, at_z), trace(axis.second, 0, 1, 2, at_z));
 }
 
 // ... and on the side-view plane x = at_x: the side-view instant centre, homogeneous (z, y, w).
 template <typename T>
-Homogeneous2<T> sideViewInstantCentre(const KnuckleState<T>& k, const T& at_x) {
-  const InstantAxis<T>& axis = k.instant_axis;
+Homogeneous2<T> sideViewInstantCentre(const InstantAxis<T>& axis, const T& at_x) {
   return join(trace(axis.first, 2, 1, 0, at_x), trace(axis.second, 2, 1, 0, at_x));
 }
 
@@ -101,8 +99,9 @@ template <typename T>
 KnuckleRates<T> knuckleRates(const Corner<T>& c, const Pose<T>& pose, const PoseRates<T>& rates) {
   KnuckleRates<T> k;
   k.twist = rates;
-  k.travel_rate = travelRate(c, pose, rates);
   k.spring_rate = rates.spring_rate;
+  // Only the spring's metrics read the travel's rates (the heave sweep's hottest path has none).
+  k.travel_rate = c.actuation ? travelRate(c, pose, rates) : constant<T>(0);
   if (c.actuation && c.actuation->layout.rate) {
     const PoseAccelerations<T> acc = armAccelerations(c, pose, rates);
     k.second_order = true;
@@ -114,11 +113,11 @@ KnuckleRates<T> knuckleRates(const Corner<T>& c, const Pose<T>& pose, const Pose
 
 // The corner's metrics at a knuckle state (the heave metrics; at any rack): camber to
 // anti-squat, the kinematic roll centre, and the spring linkage's metrics, from the state and
-// its rates alone (any linkage). Writes into `m` (every other metric undefined), or returns them
+// its instant axis and its rates alone (any linkage). Writes into `m` (every other metric undefined), or returns them
 // (cornerMetrics below).
 template <typename T>
-void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const KnuckleState<T>& pose, const KnuckleRates<T>& rates,
-                       Metrics<T>& m) {
+void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const KnuckleState<T>& pose, const InstantAxis<T>& instant_axis,
+                       const KnuckleRates<T>& rates, Metrics<T>& m) {
   using std::asin;
   using detail::degrees;
   using P = HardPoint;
@@ -145,8 +144,8 @@ void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Knuckle
 
   // The instant axis's traces in the front view (plane z = C.z) and side view (plane x = C.x)
   // give the FVIC and SVIC as homogeneous points.
-  m.fvic = detail::frontViewInstantCentre(pose, cp.z);
-  m.svic = detail::sideViewInstantCentre(pose, cp.x);
+  m.fvic = detail::frontViewInstantCentre(instant_axis, cp.z);
+  m.svic = detail::sideViewInstantCentre(instant_axis, cp.x);
 
   const bool fvic_finite = !isFarOrInfinite(m.fvic, kFarAway);
   m.set(Metric::FvsaLength, fvic_finite ? cp.x - m.fvic.x / m.fvic.w : constant<T>(0), fvic_finite);
@@ -215,7 +214,7 @@ void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Knuckle
 // The same from a pose and its rates for a unit lower-arm angle (armRates).
 template <typename T>
 void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>& pose, const PoseRates<T>& rates, Metrics<T>& m) {
-  cornerMetricsInto(c, vehicle, static_cast<const KnuckleState<T>&>(pose), knuckleRates(c, pose, rates), m);
+  cornerMetricsInto(c, vehicle, static_cast<const KnuckleState<T>&>(pose), instantAxisOf(c, pose), knuckleRates(c, pose, rates), m);
 }
 
 template <typename T>

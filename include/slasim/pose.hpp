@@ -30,6 +30,13 @@ struct Pose : KnuckleState<T> {
   ActuationPose<T> actuation;      // with a spring linkage
 };
 
+// The knuckle's instant axis at a pose, as its linkage gives it (worked out where a metric
+// needs it, not at every solve: a travel solve's iterations never read it).
+template <typename T>
+InstantAxis<T> instantAxisOf(const Corner<T>& c, const Pose<T>& pose) {
+  return instantAxis(c.linkage, pose.linkage);
+}
+
 // The lowest point of a wheel with centre w, unit spin axis s and radius r, on a ground whose
 // upward unit normal is n: from w along the wheel plane's steepest descent, unit(-n + (n.s) s).
 template <typename T>
@@ -92,10 +99,9 @@ Assembly solveActuation(const Corner<T>& c, Pose<T>& pose) {
 
 }  // namespace detail
 
-// Completes a pose solved with PoseParts::Wheel: the instant axis and the spring linkage.
+// Completes a pose solved with PoseParts::Wheel: the spring linkage, if the corner has one.
 template <typename T>
 Assembly completePose(const Corner<T>& c, Pose<T>& pose) {
-  pose.instant_axis = instantAxis(c.linkage, pose.linkage);
   return c.actuation ? detail::solveActuation(c, pose) : Assembly::Ok;
 }
 
@@ -104,7 +110,7 @@ Assembly completePose(const Corner<T>& c, Pose<T>& pose) {
 enum class PoseParts { Wheel, All };
 
 // Solves the corner exactly at `inputs`: the linkage places the knuckle, the wheel follows the
-// knuckle's rigid frame, and (PoseParts::All) the instant axis and the spring linkage follow.
+// knuckle's rigid frame, and (PoseParts::All) the spring linkage follows.
 template <typename T>
 Assembly poseAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose, PoseParts parts = PoseParts::All) {
   pose.inputs = inputs;

@@ -50,8 +50,8 @@ Metrics<T> rollMetrics(const Corner<T>& c, const Pose<T>& left, const Pose<T>& r
   m.set(Metric::ToeLeft, detail::toeOf(left.spin_axis));
   m.set(Metric::ToeRight, detail::toeOf(right.spin_axis));
   // Roll centre: the two front-view lines from each contact point toward its own FVIC.
-  const Homogeneous2<T> fvic_left = detail::frontViewInstantCentre(left, c_left.z);
-  const Homogeneous2<T> fvic_right = mirroredX(detail::frontViewInstantCentre(right, c_right_m.z));
+  const Homogeneous2<T> fvic_left = detail::frontViewInstantCentre(instantAxisOf(c, left), c_left.z);
+  const Homogeneous2<T> fvic_right = mirroredX(detail::frontViewInstantCentre(instantAxisOf(c, right), c_right_m.z));
   const Homogeneous2<T> line_left = join(point2(c_left.x, c_left.y), fvic_left);
   const Homogeneous2<T> line_right = join(point2(-c_right_m.x, c_right_m.y), fvic_right);
   const Homogeneous2<T> centre = join(line_left, line_right);
