@@ -87,7 +87,9 @@ add_library(slasim_io
   src/io/number_text.cpp
 )
 add_library(slasim::io ALIAS slasim_io)
-target_include_directories(slasim_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Its public headers are slasim/io/*.hpp, under its own include root.
+target_include_directories(slasim_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/io/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(slasim_io PUBLIC slasim_core slasim_optimize slasim_studies nlohmann_json::nlohmann_json fmt::fmt)
 
 # Reports: SVG plots and self-contained HTML. Uses the core and the results of the others.

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "io/design_reader.hpp"
+#include "slasim/io/design_reader.hpp"
 #include "report/design_plots.hpp"
 #include "report/html_report.hpp"
 #include "slasim/analysis.hpp"
@@ -12,7 +12,7 @@
 #include "slasim/objective.hpp"
 #include "slasim/optimize.hpp"
 #include "slasim/studies.hpp"
-#include "io/targets_reader.hpp"
+#include "slasim/io/targets_reader.hpp"
 
 namespace {
 

@@ -17,8 +17,8 @@
 
 #include "fuzz_support.hpp"
 #include "json_mutator.hpp"
-#include "io/analysis_writer.hpp"
-#include "io/design_reader.hpp"
+#include "slasim/io/analysis_writer.hpp"
+#include "slasim/io/design_reader.hpp"
 #include "slasim/analysis.hpp"
 
 namespace slasim::fuzz {

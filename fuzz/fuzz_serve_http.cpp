@@ -17,7 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fuzz_support.hpp"
-#include "io/design_reader.hpp"
+#include "slasim/io/design_reader.hpp"
 #include "serve/api.hpp"
 #include "serve/assets.hpp"
 #include "serve/http_request.hpp"

@@ -14,7 +14,7 @@
 
 #include "fuzz_support.hpp"
 #include "json_mutator.hpp"
-#include "io/study_inputs.hpp"
+#include "slasim/io/study_inputs.hpp"
 
 namespace slasim::fuzz {
 namespace {

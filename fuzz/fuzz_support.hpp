@@ -12,8 +12,8 @@
 #include <string_view>
 #include <typeinfo>
 
-#include "io/input_error.hpp"
-#include "io/output_file.hpp"
+#include "slasim/io/input_error.hpp"
+#include "slasim/io/output_file.hpp"
 
 namespace slasim::fuzz {
 

@@ -15,8 +15,8 @@
 
 #include "fuzz_support.hpp"
 #include "json_mutator.hpp"
-#include "io/design_reader.hpp"
-#include "io/targets_reader.hpp"
+#include "slasim/io/design_reader.hpp"
+#include "slasim/io/targets_reader.hpp"
 
 namespace slasim::fuzz {
 namespace {

@@ -35,9 +35,10 @@ def layer_of_include(target):
     """The layer an include names ("io/design_reader.hpp" -> io), or None for a file beside it."""
     if target in PUBLIC_NOT_CORE:
         return PUBLIC_NOT_CORE[target]
-    top = target.split("/")[0]
+    parts = target.split("/")
+    top = parts[0]
     if top == "slasim":
-        return "core"
+        return parts[1] if len(parts) > 2 and parts[1] in ALLOWED else "core"  # slasim/io/X.hpp -> io
     return top if top in ALLOWED else None
 
 

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "io/analysis_writer.hpp"
+#include "slasim/io/analysis_writer.hpp"
 #include "slasim/analysis.hpp"
 #include "slasim/rates.hpp"
 #include "test_support.hpp"

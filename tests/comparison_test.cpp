@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "io/comparison_writer.hpp"
+#include "slasim/io/comparison_writer.hpp"
 #include "slasim/comparison.hpp"
 #include "test_support.hpp"
 

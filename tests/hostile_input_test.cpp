@@ -7,10 +7,10 @@
 #include <nlohmann/json.hpp>
 #include <pugixml.hpp>
 
-#include "io/analysis_writer.hpp"
-#include "io/design_reader.hpp"
-#include "io/input_error.hpp"
-#include "io/targets_reader.hpp"
+#include "slasim/io/analysis_writer.hpp"
+#include "slasim/io/design_reader.hpp"
+#include "slasim/io/input_error.hpp"
+#include "slasim/io/targets_reader.hpp"
 #include "report/html_report.hpp"
 #include "test_support.hpp"
 

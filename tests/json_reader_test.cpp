@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "io/input_error.hpp"
-#include "io/json_reader.hpp"
+#include "slasim/io/input_error.hpp"
+#include "slasim/io/json_reader.hpp"
 
 namespace slasim::io {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "io/number_text.hpp"
+#include "slasim/io/number_text.hpp"
 
 namespace slasim::io {
 namespace {

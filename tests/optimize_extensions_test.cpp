@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "io/input_error.hpp"
-#include "io/targets_reader.hpp"
+#include "slasim/io/input_error.hpp"
+#include "slasim/io/targets_reader.hpp"
 #include "slasim/jet.hpp"
 #include "slasim/objective.hpp"
 #include "slasim/optimize.hpp"

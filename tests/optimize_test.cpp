@@ -5,9 +5,9 @@
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
-#include "io/analysis_writer.hpp"
-#include "io/design_reader.hpp"
-#include "io/targets_reader.hpp"
+#include "slasim/io/analysis_writer.hpp"
+#include "slasim/io/design_reader.hpp"
+#include "slasim/io/targets_reader.hpp"
 #include "slasim/jet.hpp"
 #include "slasim/objective.hpp"
 #include "slasim/optimize.hpp"

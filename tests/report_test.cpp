@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <pugixml.hpp>
 
-#include "io/targets_reader.hpp"
+#include "slasim/io/targets_reader.hpp"
 #include "report/design_plots.hpp"
 #include "report/html_report.hpp"
 #include "report/svg_plot.hpp"

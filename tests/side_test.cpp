@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "io/analysis_writer.hpp"
-#include "io/design_reader.hpp"
-#include "io/input_error.hpp"
+#include "slasim/io/analysis_writer.hpp"
+#include "slasim/io/design_reader.hpp"
+#include "slasim/io/input_error.hpp"
 #include "slasim/studies.hpp"
 #include "test_support.hpp"
 

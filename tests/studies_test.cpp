@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "io/analysis_writer.hpp"
+#include "slasim/io/analysis_writer.hpp"
 #include "slasim/studies.hpp"
 #include "test_support.hpp"
 
@@ -168,7 +168,7 @@ TEST(Scan, RowsAreTheReanalysedDesignsAndFailuresAreKeptApart) {
 
 #include <fstream>
 
-#include "io/study_inputs.hpp"
+#include "slasim/io/study_inputs.hpp"
 
 namespace slasim {
 namespace {

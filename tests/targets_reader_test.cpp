@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "io/input_error.hpp"
-#include "io/targets_reader.hpp"
+#include "slasim/io/input_error.hpp"
+#include "slasim/io/targets_reader.hpp"
 #include "test_support.hpp"
 
 namespace slasim {

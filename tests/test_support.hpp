@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "io/design_reader.hpp"
+#include "slasim/io/design_reader.hpp"
 #include "slasim/analysis.hpp"
 #include "slasim/targets.hpp"
 

@@ -4,8 +4,8 @@
 
 #include <fmt/format.h>
 
-#include "io/design_reader.hpp"
-#include "io/input_error.hpp"
+#include "slasim/io/design_reader.hpp"
+#include "slasim/io/input_error.hpp"
 #include "slasim/plausibility.hpp"
 
 namespace slasim::cli {

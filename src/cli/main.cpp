@@ -9,8 +9,8 @@
 #include <fmt/format.h>
 
 #include "cli/commands.hpp"
-#include "io/input_error.hpp"
-#include "io/output_file.hpp"
+#include "slasim/io/input_error.hpp"
+#include "slasim/io/output_file.hpp"
 
 namespace {
 

@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "io/motion_limits.hpp"
-#include "io/number_text.hpp"
+#include "slasim/io/motion_limits.hpp"
+#include "slasim/io/number_text.hpp"
 
 namespace slasim::cli {
 

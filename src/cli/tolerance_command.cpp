@@ -9,11 +9,11 @@
 #include "cli/design_loading.hpp"
 #include "cli/progress.hpp"
 #include "cli/summary_printer.hpp"
-#include "io/design_reader.hpp"
-#include "io/input_error.hpp"
-#include "io/output_file.hpp"
-#include "io/study_inputs.hpp"
-#include "io/study_writer.hpp"
+#include "slasim/io/design_reader.hpp"
+#include "slasim/io/input_error.hpp"
+#include "slasim/io/output_file.hpp"
+#include "slasim/io/study_inputs.hpp"
+#include "slasim/io/study_writer.hpp"
 #include "report/html_report.hpp"
 
 namespace slasim::cli {

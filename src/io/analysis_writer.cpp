@@ -1,4 +1,4 @@
-#include "io/analysis_writer.hpp"
+#include "slasim/io/analysis_writer.hpp"
 
 #include <cmath>
 

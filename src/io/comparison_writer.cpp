@@ -1,9 +1,9 @@
-#include "io/comparison_writer.hpp"
+#include "slasim/io/comparison_writer.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "io/analysis_writer.hpp"
+#include "slasim/io/analysis_writer.hpp"
 
 namespace slasim::io {
 

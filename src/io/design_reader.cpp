@@ -1,11 +1,11 @@
-#include "io/design_reader.hpp"
+#include "slasim/io/design_reader.hpp"
 
 #include <cmath>
 #include <filesystem>
 
 #include <fmt/format.h>
 
-#include "io/json_reader.hpp"
+#include "slasim/io/json_reader.hpp"
 #include "slasim/plausibility.hpp"
 
 namespace slasim::io {

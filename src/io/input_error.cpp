@@ -1,4 +1,4 @@
-#include "io/input_error.hpp"
+#include "slasim/io/input_error.hpp"
 
 namespace slasim::io {
 
@@ -29,7 +29,11 @@ std::string compose(const std::string& file, const std::string& field, const std
 
 }  // namespace
 
-InputError::InputError(const std::string& file, const std::string& field, const std::string& problem)
-    : std::runtime_error(compose(file, field, problem)) {}
-
 }  // namespace slasim::io
+
+namespace slasim {
+
+InputError::InputError(const std::string& file, const std::string& field, const std::string& problem)
+    : std::runtime_error(io::compose(file, field, problem)) {}
+
+}  // namespace slasim

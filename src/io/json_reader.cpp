@@ -1,4 +1,4 @@
-#include "io/json_reader.hpp"
+#include "slasim/io/json_reader.hpp"
 
 #include <algorithm>
 #include <cerrno>

@@ -1,8 +1,8 @@
-#include "io/motion_limits.hpp"
+#include "slasim/io/motion_limits.hpp"
 
 #include <fmt/format.h>
 
-#include "io/input_error.hpp"
+#include "slasim/io/input_error.hpp"
 
 namespace slasim::io {
 

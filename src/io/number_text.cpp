@@ -1,4 +1,4 @@
-#include "io/number_text.hpp"
+#include "slasim/io/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "io/output_file.hpp"
+#include "slasim/io/output_file.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -1,10 +1,10 @@
-#include "io/study_inputs.hpp"
+#include "slasim/io/study_inputs.hpp"
 
 #include <sstream>
 
 #include <fmt/format.h>
 
-#include "io/json_reader.hpp"
+#include "slasim/io/json_reader.hpp"
 
 namespace slasim::io {
 

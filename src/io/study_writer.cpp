@@ -1,11 +1,11 @@
-#include "io/study_writer.hpp"
+#include "slasim/io/study_writer.hpp"
 
 #include <cmath>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "io/analysis_writer.hpp"
+#include "slasim/io/analysis_writer.hpp"
 
 namespace slasim::io {
 

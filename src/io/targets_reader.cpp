@@ -1,4 +1,4 @@
-#include "io/targets_reader.hpp"
+#include "slasim/io/targets_reader.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "io/json_reader.hpp"
+#include "slasim/io/json_reader.hpp"
 #include "slasim/analysis.hpp"
 
 namespace slasim::io {

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "io/number_text.hpp"
+#include "slasim/io/number_text.hpp"
 #include "report/design_plots.hpp"
 #include "report/svg_plot.hpp"
 

@@ -9,14 +9,14 @@
 
 #include <fmt/format.h>
 
-#include "io/analysis_writer.hpp"
-#include "io/design_reader.hpp"
-#include "io/json_reader.hpp"
-#include "io/motion_limits.hpp"
-#include "io/output_file.hpp"
-#include "io/study_inputs.hpp"
-#include "io/study_writer.hpp"
-#include "io/targets_reader.hpp"
+#include "slasim/io/analysis_writer.hpp"
+#include "slasim/io/design_reader.hpp"
+#include "slasim/io/json_reader.hpp"
+#include "slasim/io/motion_limits.hpp"
+#include "slasim/io/output_file.hpp"
+#include "slasim/io/study_inputs.hpp"
+#include "slasim/io/study_writer.hpp"
+#include "slasim/io/targets_reader.hpp"
 #include "report/design_plots.hpp"
 #include "report/html_report.hpp"
 #include "serve/api_error.hpp"

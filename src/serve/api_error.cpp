@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <regex>
 
-#include "io/analysis_writer.hpp"
+#include "slasim/io/analysis_writer.hpp"
 
 namespace slasim::serve {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "io/input_error.hpp"
+#include "slasim/io/input_error.hpp"
 
 namespace slasim::serve {
 

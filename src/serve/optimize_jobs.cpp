@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/analysis_writer.hpp"
-#include "io/optimize_writer.hpp"
+#include "slasim/io/analysis_writer.hpp"
+#include "slasim/io/optimize_writer.hpp"
 
 namespace slasim::serve {
 

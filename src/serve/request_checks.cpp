@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "io/json_reader.hpp"
+#include "slasim/io/json_reader.hpp"
 #include "serve/api_error.hpp"
 
 namespace slasim::serve {

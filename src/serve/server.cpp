@@ -9,8 +9,8 @@
 
 #include <malloc.h>
 
-#include "io/input_error.hpp"
-#include "io/output_file.hpp"
+#include "slasim/io/input_error.hpp"
+#include "slasim/io/output_file.hpp"
 #include "serve/api_error.hpp"
 #include "serve/assets.hpp"
 #include "serve/request_checks.hpp"

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/input_error.hpp"
+#include "slasim/io/input_error.hpp"
 
 namespace slasim::io {
 
