@@ -54,8 +54,7 @@ add_library(slasim_optimize
   src/optimize/optimize.cpp
 )
 add_library(slasim::optimize ALIAS slasim_optimize)
-# src/ holds its private headers (used by the tests in-tree); its public header is slasim/optimize.hpp.
-target_include_directories(slasim_optimize PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
+# Its public header is slasim/optimize.hpp; its private ones sit beside its sources.
 set_target_properties(slasim_optimize PROPERTIES EXPORT_NAME optimize)
 target_link_libraries(slasim_optimize PUBLIC slasim_core PRIVATE slasim_studies Ceres::ceres NLopt::nlopt fmt::fmt)
 
@@ -99,7 +98,9 @@ add_library(slasim_report
   src/report/html_report.cpp
 )
 add_library(slasim::report ALIAS slasim_report)
-target_include_directories(slasim_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Its public headers are slasim/report/*.hpp, under its own include root.
+target_include_directories(slasim_report PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/report/include>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(slasim_report PUBLIC slasim_io PRIVATE fmt::fmt)
 
 add_executable(slasim
@@ -146,6 +147,11 @@ add_library(slasim_serve
   ${CMAKE_CURRENT_BINARY_DIR}/serve_embedded_files.cpp
 )
 add_library(slasim::serve ALIAS slasim_serve)
+# Its public headers are slasim/serve/*.hpp, under its own include root; its private ones sit
+# beside its sources (src/serve, also the include path of the generated source).
+target_include_directories(slasim_serve PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/serve/include>
+                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/serve)
 target_link_libraries(slasim_serve PUBLIC slasim_io slasim_report PRIVATE Threads::Threads fmt::fmt)
 target_sources(slasim PRIVATE src/cli/serve_command.cpp)
 target_link_libraries(slasim PRIVATE slasim_serve)

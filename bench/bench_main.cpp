@@ -4,8 +4,8 @@
 #include <string>
 
 #include "slasim/io/design_reader.hpp"
-#include "report/design_plots.hpp"
-#include "report/html_report.hpp"
+#include "slasim/report/design_plots.hpp"
+#include "slasim/report/html_report.hpp"
 #include "slasim/analysis.hpp"
 #include "slasim/gains.hpp"
 #include "slasim/jet.hpp"

@@ -18,10 +18,10 @@
 
 #include "fuzz_support.hpp"
 #include "slasim/io/design_reader.hpp"
-#include "serve/api.hpp"
-#include "serve/assets.hpp"
-#include "serve/http_request.hpp"
-#include "serve/server.hpp"
+#include "slasim/serve/api.hpp"
+#include "slasim/serve/assets.hpp"
+#include "slasim/serve/http_request.hpp"
+#include "slasim/serve/server.hpp"
 
 namespace slasim::fuzz {
 namespace {

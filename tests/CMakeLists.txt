@@ -37,6 +37,8 @@ add_executable(slasim_tests
 find_package(pugixml REQUIRED)  # an XML parser, to check that reports are well-formed
 target_link_libraries(slasim_tests PRIVATE slasim_io slasim_report slasim_serve pugixml::pugixml GTest::gtest_main)
 target_compile_definitions(slasim_tests PRIVATE SLASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The tests also reach the layers' private headers (src/optimize/robust.hpp as optimize/robust.hpp).
+target_include_directories(slasim_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 gtest_discover_tests(slasim_tests DISCOVERY_TIMEOUT 60)
 
 # The command line, end to end: every shipped example analyses; bad input fails cleanly.

@@ -11,7 +11,7 @@
 #include "slasim/io/design_reader.hpp"
 #include "slasim/io/input_error.hpp"
 #include "slasim/io/targets_reader.hpp"
-#include "report/html_report.hpp"
+#include "slasim/report/html_report.hpp"
 #include "test_support.hpp"
 
 namespace slasim {

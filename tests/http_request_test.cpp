@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "serve/http_request.hpp"
-#include "serve/http_server.hpp"
+#include "slasim/serve/http_request.hpp"
+#include "slasim/serve/http_server.hpp"
 
 namespace slasim::serve {
 namespace {

@@ -8,9 +8,9 @@
 #include <pugixml.hpp>
 
 #include "slasim/io/targets_reader.hpp"
-#include "report/design_plots.hpp"
-#include "report/html_report.hpp"
-#include "report/svg_plot.hpp"
+#include "slasim/report/design_plots.hpp"
+#include "slasim/report/html_report.hpp"
+#include "slasim/report/svg_plot.hpp"
 #include "slasim/optimize.hpp"
 #include "test_support.hpp"
 

@@ -7,15 +7,15 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.hpp"
-#include "cli/design_loading.hpp"
-#include "cli/summary_printer.hpp"
+#include "commands.hpp"
+#include "design_loading.hpp"
+#include "summary_printer.hpp"
 #include "slasim/io/analysis_writer.hpp"
 #include "slasim/io/design_reader.hpp"
 #include "slasim/io/input_error.hpp"
 #include "slasim/io/motion_limits.hpp"
 #include "slasim/io/output_file.hpp"
-#include "report/html_report.hpp"
+#include "slasim/report/html_report.hpp"
 #include "slasim/analysis.hpp"
 
 namespace slasim::cli {

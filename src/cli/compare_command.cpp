@@ -7,14 +7,14 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.hpp"
-#include "cli/design_loading.hpp"
-#include "cli/summary_printer.hpp"
+#include "commands.hpp"
+#include "design_loading.hpp"
+#include "summary_printer.hpp"
 #include "slasim/io/comparison_writer.hpp"
 #include "slasim/io/input_error.hpp"
 #include "slasim/io/motion_limits.hpp"
 #include "slasim/io/output_file.hpp"
-#include "report/html_report.hpp"
+#include "slasim/report/html_report.hpp"
 #include "slasim/analysis.hpp"
 #include "slasim/comparison.hpp"
 

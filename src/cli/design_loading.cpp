@@ -1,4 +1,4 @@
-#include "cli/design_loading.hpp"
+#include "design_loading.hpp"
 
 #include <cstdio>
 

@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.hpp"
+#include "commands.hpp"
 #include "slasim/io/input_error.hpp"
 #include "slasim/io/output_file.hpp"
 

@@ -8,17 +8,17 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.hpp"
-#include "cli/design_loading.hpp"
-#include "cli/progress.hpp"
-#include "cli/summary_printer.hpp"
+#include "commands.hpp"
+#include "design_loading.hpp"
+#include "progress.hpp"
+#include "summary_printer.hpp"
 #include "slasim/io/analysis_writer.hpp"
 #include "slasim/io/design_reader.hpp"
 #include "slasim/io/input_error.hpp"
 #include "slasim/io/optimize_writer.hpp"
 #include "slasim/io/output_file.hpp"
 #include "slasim/io/targets_reader.hpp"
-#include "report/html_report.hpp"
+#include "slasim/report/html_report.hpp"
 #include "slasim/analysis.hpp"
 #include "slasim/optimize.hpp"
 

@@ -5,16 +5,16 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.hpp"
-#include "cli/design_loading.hpp"
+#include "commands.hpp"
+#include "design_loading.hpp"
 #include "slasim/io/design_reader.hpp"
 #include "slasim/io/input_error.hpp"
 #include "slasim/io/json_reader.hpp"
 #include "slasim/io/motion_limits.hpp"
 #include "slasim/io/targets_reader.hpp"
-#include "serve/api.hpp"
-#include "serve/assets.hpp"
-#include "serve/server.hpp"
+#include "slasim/serve/api.hpp"
+#include "slasim/serve/assets.hpp"
+#include "slasim/serve/server.hpp"
 #include "slasim/analysis.hpp"
 
 namespace slasim::cli {

@@ -1,4 +1,4 @@
-#include "cli/summary_printer.hpp"
+#include "summary_printer.hpp"
 
 #include <cmath>
 #include <string>

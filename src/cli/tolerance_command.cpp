@@ -5,16 +5,16 @@
 
 #include <fmt/format.h>
 
-#include "cli/commands.hpp"
-#include "cli/design_loading.hpp"
-#include "cli/progress.hpp"
-#include "cli/summary_printer.hpp"
+#include "commands.hpp"
+#include "design_loading.hpp"
+#include "progress.hpp"
+#include "summary_printer.hpp"
 #include "slasim/io/design_reader.hpp"
 #include "slasim/io/input_error.hpp"
 #include "slasim/io/output_file.hpp"
 #include "slasim/io/study_inputs.hpp"
 #include "slasim/io/study_writer.hpp"
-#include "report/html_report.hpp"
+#include "slasim/report/html_report.hpp"
 
 namespace slasim::cli {
 

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "cli/commands.hpp"
+#include "commands.hpp"
 
 namespace slasim::cli {
 

@@ -1,4 +1,4 @@
-#include "optimize/constraint_plan.hpp"
+#include "constraint_plan.hpp"
 
 #include <algorithm>
 

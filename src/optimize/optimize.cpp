@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "optimize/robust.hpp"
-#include "optimize/search.hpp"
+#include "robust.hpp"
+#include "search.hpp"
 
 namespace slasim {
 

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "optimize/search.hpp"
+#include "search.hpp"
 #include "slasim/optimize.hpp"
 
 namespace slasim {

@@ -1,4 +1,4 @@
-#include "optimize/robust.hpp"
+#include "robust.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "optimize/constraint_plan.hpp"
+#include "constraint_plan.hpp"
 #include "slasim/optimize.hpp"
 
 namespace slasim::optimizer {

@@ -1,4 +1,4 @@
-#include "optimize/search.hpp"
+#include "search.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,7 +9,7 @@
 
 #include <ceres/ceres.h>
 
-#include "optimize/constraint_plan.hpp"
+#include "constraint_plan.hpp"
 #include "slasim/optimize.hpp"
 
 namespace slasim::optimizer {

@@ -1,4 +1,4 @@
-#include "report/design_plots.hpp"
+#include "slasim/report/design_plots.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "report/html_report.hpp"
+#include "slasim/report/html_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 
 #include "slasim/io/number_text.hpp"
-#include "report/design_plots.hpp"
-#include "report/svg_plot.hpp"
+#include "slasim/report/design_plots.hpp"
+#include "slasim/report/svg_plot.hpp"
 
 namespace slasim::report {
 

@@ -1,4 +1,4 @@
-#include "report/svg_plot.hpp"
+#include "slasim/report/svg_plot.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,4 +1,4 @@
-#include "serve/api.hpp"
+#include "slasim/serve/api.hpp"
 
 #include <cctype>
 #include <chrono>
@@ -17,10 +17,10 @@
 #include "slasim/io/study_inputs.hpp"
 #include "slasim/io/study_writer.hpp"
 #include "slasim/io/targets_reader.hpp"
-#include "report/design_plots.hpp"
-#include "report/html_report.hpp"
-#include "serve/api_error.hpp"
-#include "serve/request_checks.hpp"
+#include "slasim/report/design_plots.hpp"
+#include "slasim/report/html_report.hpp"
+#include "api_error.hpp"
+#include "slasim/serve/request_checks.hpp"
 #include "slasim/studies.hpp"
 
 namespace slasim::serve {

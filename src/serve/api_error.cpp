@@ -1,4 +1,4 @@
-#include "serve/api_error.hpp"
+#include "api_error.hpp"
 
 #include <cstdlib>
 #include <regex>

@@ -1,6 +1,6 @@
-#include "serve/assets.hpp"
+#include "slasim/serve/assets.hpp"
 
-#include "serve/embedded_files.hpp"
+#include "embedded_files.hpp"
 
 namespace slasim::serve {
 

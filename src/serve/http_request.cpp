@@ -1,4 +1,4 @@
-#include "serve/http_request.hpp"
+#include "slasim/serve/http_request.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -1,4 +1,4 @@
-#include "serve/http_server.hpp"
+#include "slasim/serve/http_server.hpp"
 
 #include <algorithm>
 #include <cerrno>

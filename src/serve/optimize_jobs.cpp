@@ -1,4 +1,4 @@
-#include "serve/optimize_jobs.hpp"
+#include "slasim/serve/optimize_jobs.hpp"
 
 #include <atomic>
 #include <cmath>

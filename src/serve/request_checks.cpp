@@ -1,10 +1,10 @@
-#include "serve/request_checks.hpp"
+#include "slasim/serve/request_checks.hpp"
 
 #include <algorithm>
 #include <cctype>
 
 #include "slasim/io/json_reader.hpp"
-#include "serve/api_error.hpp"
+#include "api_error.hpp"
 
 namespace slasim::serve {
 

@@ -1,4 +1,4 @@
-#include "serve/server.hpp"
+#include "slasim/serve/server.hpp"
 
 #include <csignal>
 #include <exception>
@@ -11,10 +11,10 @@
 
 #include "slasim/io/input_error.hpp"
 #include "slasim/io/output_file.hpp"
-#include "serve/api_error.hpp"
-#include "serve/assets.hpp"
-#include "serve/request_checks.hpp"
-#include "serve/stop_signal.hpp"
+#include "api_error.hpp"
+#include "slasim/serve/assets.hpp"
+#include "slasim/serve/request_checks.hpp"
+#include "stop_signal.hpp"
 
 namespace slasim::serve {
 

@@ -1,4 +1,4 @@
-#include "serve/stop_signal.hpp"
+#include "stop_signal.hpp"
 
 #include <atomic>
 #include <cerrno>

@@ -12,8 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "serve/http_server.hpp"
-#include "serve/optimize_jobs.hpp"
+#include "slasim/serve/http_server.hpp"
+#include "slasim/serve/optimize_jobs.hpp"
 #include "slasim/analysis.hpp"
 #include "slasim/design.hpp"
 

@@ -6,10 +6,10 @@
 #include <functional>
 #include <string>
 
-#include "serve/api.hpp"
-#include "serve/http_request.hpp"
-#include "serve/http_server.hpp"
-#include "serve/request_checks.hpp"
+#include "slasim/serve/api.hpp"
+#include "slasim/serve/http_request.hpp"
+#include "slasim/serve/http_server.hpp"
+#include "slasim/serve/request_checks.hpp"
 
 namespace slasim::serve {
 

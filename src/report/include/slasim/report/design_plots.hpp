@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "report/svg_plot.hpp"
+#include "slasim/report/svg_plot.hpp"
 #include "slasim/analysis.hpp"
 #include "slasim/targets.hpp"
 

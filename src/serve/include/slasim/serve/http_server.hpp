@@ -23,7 +23,7 @@
 #include <utility>
 #include <vector>
 
-#include "serve/http_request.hpp"
+#include "slasim/serve/http_request.hpp"
 
 namespace slasim::serve {
 
