@@ -91,6 +91,16 @@ target_include_directories(slasim_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(slasim_io PUBLIC slasim_core slasim_optimize slasim_studies nlohmann_json::nlohmann_json fmt::fmt)
 
+# The facade (slasim/api.hpp): a design in by path, by JSON text or as a Design, with its
+# plausibility warnings; the analysis and its JSON out; errors as slasim::InputError. What the
+# command line, the server and a Python module call; it only calls io and the core.
+add_library(slasim_api src/api/api.cpp)
+add_library(slasim::api ALIAS slasim_api)
+target_include_directories(slasim_api PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/api/include>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+set_target_properties(slasim_api PROPERTIES EXPORT_NAME api)
+target_link_libraries(slasim_api PUBLIC slasim_core slasim_io)  # slasim/api.hpp names slasim::InputError
+
 # Reports: SVG plots and self-contained HTML. Uses the core and the results of the others.
 add_library(slasim_report
   src/report/svg_plot.cpp
@@ -116,7 +126,7 @@ add_executable(slasim
   src/cli/design_loading.cpp
   src/cli/summary_printer.cpp
 )
-target_link_libraries(slasim PRIVATE slasim_io slasim_report CLI11::CLI11 fmt::fmt)
+target_link_libraries(slasim PRIVATE slasim_api slasim_io slasim_report CLI11::CLI11 fmt::fmt)
 
 # slasim serve: a local web page over the same core (docs/serve-api.md), as a library that the
 # executable and the HTTP fuzzer link. Its HTTP/1.1 server is our own (src/serve/http_server.cpp,

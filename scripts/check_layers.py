@@ -23,11 +23,12 @@ ALLOWED = {
     "studies": {"core", "studies"},
     "optimize": {"core", "studies", "optimize"},  # robust targets are checked by Monte Carlo
     "io": {"core", "optimize", "studies", "io"},
+    "api": {"core", "optimize", "studies", "io", "api"},  # the facade
     "report": {"core", "optimize", "studies", "io", "report"},
-    "serve": {"core", "optimize", "studies", "io", "report", "serve"},
-    "cli": {"core", "optimize", "studies", "io", "report", "serve", "cli"},
+    "serve": {"core", "optimize", "studies", "io", "api", "report", "serve"},
+    "cli": {"core", "optimize", "studies", "io", "api", "report", "serve", "cli"},
 }
-PUBLIC_NOT_CORE = {"slasim/optimize.hpp": "optimize", "slasim/studies.hpp": "studies"}
+PUBLIC_NOT_CORE = {"slasim/optimize.hpp": "optimize", "slasim/studies.hpp": "studies", "slasim/api.hpp": "api"}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 
 

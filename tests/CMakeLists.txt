@@ -33,9 +33,10 @@ add_executable(slasim_tests
   robust_test.cpp
   pareto_test.cpp
   serve_api_unit_test.cpp
+  api_test.cpp
 )
 find_package(pugixml REQUIRED)  # an XML parser, to check that reports are well-formed
-target_link_libraries(slasim_tests PRIVATE slasim_io slasim_report slasim_serve pugixml::pugixml GTest::gtest_main)
+target_link_libraries(slasim_tests PRIVATE slasim_api slasim_io slasim_report slasim_serve pugixml::pugixml GTest::gtest_main)
 target_compile_definitions(slasim_tests PRIVATE SLASIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The tests also reach the layers' private headers (src/optimize/robust.hpp as optimize/robust.hpp).
 target_include_directories(slasim_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -10,10 +10,8 @@
 #include "commands.hpp"
 #include "design_loading.hpp"
 #include "summary_printer.hpp"
+#include "slasim/api.hpp"
 #include "slasim/io/analysis_writer.hpp"
-#include "slasim/io/design_reader.hpp"
-#include "slasim/io/input_error.hpp"
-#include "slasim/io/motion_limits.hpp"
 #include "slasim/io/output_file.hpp"
 #include "slasim/report/html_report.hpp"
 #include "slasim/analysis.hpp"
@@ -35,7 +33,7 @@ struct AnalyzeArgs {
 void requireComplete(const AnalyzeArgs& o, const CLI::App& sub, const Design& design, const Analysis& a) {
   const bool at_rack = a.heave.sweep.positions.empty();
   const std::string range = at_rack ? "--rack" : sub.count("--travel") ? "--travel" : "analysis.travel";
-  io::requireWholeMotions(o.design, design, a, range);
+  api::requireWholeMotions(o.design, design, a, range);
 }
 
 int runAnalyze(const AnalyzeArgs& o, const CLI::App& sub) {
@@ -53,12 +51,12 @@ int runAnalyze(const AnalyzeArgs& o, const CLI::App& sub) {
   if (!o.steer_csv.empty() && !design.steering)
     throw io::InputError("--steer-csv", "", "the design has no steering block (steering.rack_travel)");
   io::checkOutputs(givenOutputs({&o.json, &o.csv, &o.steer_csv, &o.roll_csv, &o.report}), {o.design});
-  const Analysis analysis = analyze(design, slasim::AnalyzeOptions{o.rack});
+  const Analysis analysis = api::analyze(design, slasim::AnalyzeOptions{o.rack});
   requireComplete(o, sub, design, analysis);
 
   // Render everything first, then write: a failure leaves no partial output behind.
   io::Outputs outputs;
-  if (!o.json.empty()) outputs.emplace_back(o.json, io::analysisJson(design, analysis));
+  if (!o.json.empty()) outputs.emplace_back(o.json, api::analysisJson(design, analysis));
   if (!o.csv.empty()) outputs.emplace_back(o.csv, io::analysisCsv(design, analysis));
   if (!o.steer_csv.empty()) outputs.emplace_back(o.steer_csv, io::motionCsv(design, *analysis.steer));
   if (!o.roll_csv.empty()) outputs.emplace_back(o.roll_csv, io::motionCsv(design, *analysis.roll));

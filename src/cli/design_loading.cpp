@@ -4,8 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "slasim/io/design_reader.hpp"
-#include "slasim/io/input_error.hpp"
+#include "slasim/api.hpp"
 #include "slasim/plausibility.hpp"
 
 namespace slasim::cli {
@@ -15,9 +14,12 @@ void addStrictFlag(CLI::App& sub, bool& strict) {
 }
 
 Design loadDesign(const std::string& path, bool strict, const std::vector<DesignOverride>& overrides) {
-  Design d = io::readDesign(path);
+  api::CheckedDesign read = api::readDesign(path);
+  Design d = std::move(read.design);
   for (const DesignOverride& o : overrides) o.apply(d);
-  for (const Finding& f : checkPlausibility(d)) {
+  // An option's value is checked with the design's own: its findings are the design's anew.
+  const std::vector<Finding> findings = overrides.empty() ? std::move(read.warnings) : checkPlausibility(d);
+  for (const Finding& f : findings) {
     std::string file = path, field = f.field;
     bool overridden = false;
     for (const DesignOverride& o : overrides)

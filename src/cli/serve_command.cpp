@@ -7,10 +7,8 @@
 
 #include "commands.hpp"
 #include "design_loading.hpp"
-#include "slasim/io/design_reader.hpp"
-#include "slasim/io/input_error.hpp"
+#include "slasim/api.hpp"
 #include "slasim/io/json_reader.hpp"
-#include "slasim/io/motion_limits.hpp"
 #include "slasim/io/targets_reader.hpp"
 #include "slasim/serve/api.hpp"
 #include "slasim/serve/assets.hpp"
@@ -30,11 +28,11 @@ int runServe(const ServeArgs& a, const CLI::App& sub) {
   serve::Session session;
   const std::string label = a.design.empty() ? "fsae_baseline.json (built in)" : a.design;
   // A design file is read as every command reads it, its plausibility warnings on stderr.
-  session.design = a.design.empty() ? io::parseDesign(std::string(serve::seedDesignText()), label) : loadDesign(a.design, false);
+  session.design = a.design.empty() ? api::parseDesign(serve::seedDesignText(), label).design : loadDesign(a.design, false);
   session.design_path = a.design;
   // The start design is every plot's reference: it must analyse, as for `analyze`.
-  const Analysis start = analyze(session.design);
-  io::requireWholeMotions(label, session.design, start, "analysis.travel");
+  const Analysis start = api::analyze(session.design);
+  api::requireWholeMotions(label, session.design, start, "analysis.travel");
   if (!a.targets.empty()) {
     io::readProblem(session.design, a.targets);  // refused here, before the page shows it
     session.targets = io::parseJsonFile(a.targets);

@@ -1,0 +1,58 @@
+// The facade: the few calls through which the command line, `slasim serve` and (next) a Python
+// module read a design and analyse it, so that none of them puts the readers, the checks and the
+// writers together itself. It adds no logic of its own: each call is io's reader or writer and
+// the core's analysis. Bad input is a slasim::InputError: one line naming the file (or the
+// label given), the field path and what is wrong, e.g.
+//   "design.json: hardpoints.upper_outer: must be an array of 3 numbers, not a string".
+//
+// Its target is slasim::api (a layer above io, beside report: docs/architecture.md). Call it
+// qualified, slasim::api::analyze(d): the core's slasim::analyze has the same signature.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "slasim/analysis.hpp"
+#include "slasim/design.hpp"
+#include "slasim/io/input_error.hpp"
+#include "slasim/plausibility.hpp"
+
+namespace slasim::api {
+
+// A design that passed every check a design file must pass (docs/design-file.md), with the
+// plausibility warnings it raises: values that are possible but look like a mistake (a 260 in
+// wheel, a brake bias of 0.65 %), each a Finding with error == false, its field path and its
+// message. Warnings never change a number; the command line prints them, --strict refuses them.
+struct CheckedDesign {
+  Design design;
+  std::vector<Finding> warnings;
+};
+
+// A design file by its path; errors name the path.
+CheckedDesign readDesign(const std::string& path);
+
+// A design file's content as JSON text; errors name `label` as the file.
+CheckedDesign parseDesign(std::string_view text, const std::string& label = "design");
+
+// A Design already parsed, or built in code: its design-file form read back by the same strict
+// reader, so that it meets every rule a file does (geometry, ranges, steps); errors name `label`
+// as the file. The design returned is the one read back: for a design that came from a reader,
+// the same values.
+CheckedDesign checkDesign(const Design& design, const std::string& label = "design");
+
+// The core's analysis of a checked design (slasim::analyze): every motion it has, each of which
+// may stop short where the linkage binds (MotionResult::complete()).
+Analysis analyze(const Design& design, const AnalyzeOptions& options = {});
+
+// Refuses an analysis a motion of which does not reach its whole range, as `slasim analyze`
+// does: InputError(label, FIELD, why), FIELD being `heave_range` when the heave sweep binds on
+// its travel ("analysis.travel", or the option that set it) or the spring linkage's part to blame.
+void requireWholeMotions(const std::string& label, const Design& design, const Analysis& analysis,
+                         const std::string& heave_range = "analysis.travel");
+
+// The analysis as `slasim analyze --json` writes it (docs/output-files.md): every number at full
+// precision, in the design's own frame, unit and side.
+std::string analysisJson(const Design& design, const Analysis& analysis);
+
+}  // namespace slasim::api
