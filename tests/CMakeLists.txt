@@ -66,8 +66,10 @@ add_test(NAME cli.studies
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_studies -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_studies.cmake)
 add_test(NAME cli.output_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_output_paths.sh ${SLASIM_EXE} ${PROJECT_SOURCE_DIR})
 
-# The layers: no #include runs up one (core < studies < optimize < io < report < serve < cli).
+# The layers: no #include runs up one (core < studies < optimize < io < api, report < serve < cli),
+# and the check itself finds every bad include of a small tree made for it.
 add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME layers.self_test COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)
 
 # slasim serve: the HTTP API end to end (python3's standard library), and the page in headless
 # Chromium driven by puppeteer-core (npm, from tests/browser/package-lock.json). The browser test
