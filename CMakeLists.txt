@@ -86,6 +86,7 @@ add_library(slasim_io
   src/io/number_text.cpp
 )
 add_library(slasim::io ALIAS slasim_io)
+set_target_properties(slasim_io PROPERTIES EXPORT_NAME io)
 # Its public headers are slasim/io/*.hpp, under its own include root.
 target_include_directories(slasim_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/io/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -108,6 +109,7 @@ add_library(slasim_report
   src/report/html_report.cpp
 )
 add_library(slasim::report ALIAS slasim_report)
+set_target_properties(slasim_report PROPERTIES EXPORT_NAME report)
 # Its public headers are slasim/report/*.hpp, under its own include root.
 target_include_directories(slasim_report PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/report/include>
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -157,6 +159,7 @@ add_library(slasim_serve
   ${CMAKE_CURRENT_BINARY_DIR}/serve_embedded_files.cpp
 )
 add_library(slasim::serve ALIAS slasim_serve)
+set_target_properties(slasim_serve PROPERTIES EXPORT_NAME serve)
 # Its public headers are slasim/serve/*.hpp, under its own include root; its private ones sit
 # beside its sources (src/serve, also the include path of the generated source).
 target_include_directories(slasim_serve PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/serve/include>
@@ -167,18 +170,22 @@ target_sources(slasim PRIVATE src/cli/serve_command.cpp)
 target_link_libraries(slasim PRIVATE slasim_serve)
 
 # Installation: `cmake --install build --prefix <dir>` installs the executable, the public
-# headers (include/slasim) and the CMake package slasim (docs/library.md), which exports
-# slasim::core, slasim::studies and slasim::optimize: their public headers all live in
-# include/slasim. slasim_io and slasim_report are not exported: their headers are private ones
-# under src/ (and io's interface is nlohmann_json's); the executable covers their use.
+# headers and the CMake package slasim (docs/library.md), which exports every library:
+# slasim::core, studies, optimize, io, api (the facade), report and serve. Each layer's include
+# root (include/, src/LAYER/include/) is installed into the one include/, so that slasim/io/*.hpp,
+# slasim/api.hpp, ... are included by the same names as in the tree. Private headers (beside the
+# sources) are not installed.
 include(CMakePackageConfigHelpers)
 set(SLASIM_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/slasim)
-install(TARGETS slasim_core slasim_studies slasim_optimize EXPORT slasimTargets
+install(TARGETS slasim_core slasim_studies slasim_optimize slasim_io slasim_api slasim_report slasim_serve
+        EXPORT slasimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS slasim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/slasim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY include/slasim src/io/include/slasim src/api/include/slasim src/report/include/slasim
+                  src/serve/include/slasim
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT slasimTargets NAMESPACE slasim:: DESTINATION ${SLASIM_INSTALL_CMAKEDIR})
 configure_package_config_file(cmake/slasimConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/slasimConfig.cmake
                               INSTALL_DESTINATION ${SLASIM_INSTALL_CMAKEDIR})

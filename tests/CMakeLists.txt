@@ -86,9 +86,10 @@ add_test(NAME browser.serve
 set_tests_properties(browser.serve PROPERTIES FIXTURES_REQUIRED browser_deps TIMEOUT 90 RUN_SERIAL TRUE)
 
 # The installed package (docs/library.md): `cmake --install` into a fresh prefix under the build
-# tree, then a consumer project outside the tree finds slasim, links slasim::core and checks
-# the baseline's caster and kingpin inclination.
+# tree, then a consumer project outside the tree finds slasim, links its libraries, checks the
+# baseline's caster and kingpin inclination, and reads the baseline's file through the facade.
 add_test(NAME install.consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -DDESIGN=${PROJECT_SOURCE_DIR}/examples/fsae_baseline.json
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer/run.cmake)
 set_tests_properties(install.consumer PROPERTIES LABELS install TIMEOUT 120)

@@ -1,13 +1,18 @@
 // The seed's baseline corner (examples/fsae_baseline.json), built in code and analysed with the
-// installed library: its caster and kingpin inclination at ride height must be the seed's.
+// installed library: its caster and kingpin inclination at ride height must be the seed's. Then
+// the same corner read from its design file (the first argument) through the facade, which must
+// give the same caster, and a bad design, which must be refused as slasim::InputError.
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "slasim/analysis.hpp"
+#include "slasim/api.hpp"
 #include "slasim/design.hpp"
+#include "slasim/serve/request_checks.hpp"
 #include "slasim/studies.hpp"
 
-int main() {
+int main(int argc, char** argv) {
   using P = slasim::HardPoint;
   slasim::Design d;
   d.name = "fsae_baseline (install consumer)";
@@ -48,6 +53,42 @@ int main() {
   } else {
     std::printf("sensitivity: %zu statistics x %zu coordinates\n", s->statistics.size(), s->coordinates.size());
   }
-  std::printf("%s\n", ok ? "ok" : "FAILED: expected caster 5.336 deg, kingpin inclination 3.891 deg");
+
+  // The facade (slasim::api) and io: the design file, read and analysed.
+  if (argc < 2) {
+    std::printf("design file: none given\n");
+    ok = false;
+  } else {
+    try {
+      const slasim::api::CheckedDesign file = slasim::api::readDesign(argv[1]);
+      const slasim::Analysis fa = slasim::api::analyze(file.design);
+      slasim::api::requireWholeMotions(argv[1], file.design, fa);
+      const double file_caster = fa.ride()[slasim::Metric::Caster];
+      const std::string json = slasim::api::analysisJson(file.design, fa);
+      // run.cmake checks this line's number.
+      std::printf("design file: caster %.3f deg, %zu warnings, analyze --json %zu bytes\n", file_caster,
+                  file.warnings.size(), json.size());
+      if (std::abs(file_caster - caster) > 1e-9 || json.find("\"caster\"") == std::string::npos) {
+        std::printf("design file: not the corner built in code\n");
+        ok = false;
+      }
+    } catch (const slasim::InputError& e) {
+      std::printf("design file: %s\n", e.what());
+      ok = false;
+    }
+  }
+  try {
+    slasim::api::parseDesign("{\"name\": \"no points\"}", "bad.json");
+    std::printf("bad design: not refused\n");
+    ok = false;
+  } catch (const slasim::InputError& e) {
+    std::printf("bad design: %s\n", e.what());
+  }
+  // slasim::serve links from the package too.
+  if (slasim::serve::urlHost("::1") != "[::1]") {
+    std::printf("serve: urlHost(\"::1\") is not [::1]\n");
+    ok = false;
+  }
+  std::printf("%s\n", ok ? "ok" : "FAILED: expected caster 5.336 deg, kingpin inclination 3.891 deg, the same from the file");
   return ok ? 0 : 1;
 }
