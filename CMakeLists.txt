@@ -147,6 +147,7 @@ add_custom_command(
   COMMENT "Embedding the serve page (web/) and the seed design"
   VERBATIM)
 add_library(slasim_serve
+  src/serve/analysis_cache.cpp
   src/serve/api.cpp
   src/serve/api_error.cpp
   src/serve/assets.cpp
@@ -165,7 +166,7 @@ set_target_properties(slasim_serve PROPERTIES EXPORT_NAME serve)
 target_include_directories(slasim_serve PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/serve/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/serve)
-target_link_libraries(slasim_serve PUBLIC slasim_io slasim_report PRIVATE Threads::Threads fmt::fmt)
+target_link_libraries(slasim_serve PUBLIC slasim_io slasim_report PRIVATE slasim_api Threads::Threads fmt::fmt)
 target_sources(slasim PRIVATE src/cli/serve_command.cpp)
 target_link_libraries(slasim PRIVATE slasim_serve)
 

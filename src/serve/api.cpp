@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "slasim/api.hpp"
 #include "slasim/io/analysis_writer.hpp"
 #include "slasim/io/design_reader.hpp"
 #include "slasim/io/json_reader.hpp"
@@ -38,13 +39,13 @@ using io::jsonNumber;
 
 Reply jsonReply(const ojson& j, int status = 200) { return Reply{status, io::jsonText(j)}; }
 
-// A design given as JSON text, read by the design reader; errors name the field under `prefix`
+// A design given as JSON text, read through the facade; errors name the field under `prefix`
 // ("design.hardpoints.upper_outer" in an envelope, "hardpoints.upper_outer" for a bare body).
 Design readDesign(const std::string& text, const std::string& prefix) {
   if (text.size() > kMaxBodyBytes) throw ApiError(413, "", "request body larger than 1 MB");
   const std::string label = prefix.empty() ? "design" : prefix;
   try {
-    return io::parseDesign(text, label);
+    return api::parseDesign(text, label).design;
   } catch (const io::InputError& e) {
     throw fromInputError(e, label, prefix);
   }
@@ -76,14 +77,6 @@ Problem targetsMember(const Design& design, const nlohmann::json& targets) {
   } catch (const io::InputError& e) {
     throw fromInputError(e, "targets", "targets");
   }
-}
-
-// The whole analysis; a motion that binds is bad input naming its field, as for `analyze`.
-Analysis analyseComplete(const Design& design, const std::string& prefix) {
-  Analysis a = analyze(design);
-  if (const auto limit = io::firstMotionLimit(design, a, "analysis.travel"))
-    throw ApiError(400, prefix.empty() ? limit->field : prefix + "." + limit->field, limit->problem);
-  return a;
 }
 
 // Runs a body-checking step of the envelope (unknown keys, wrong types) with the request's label.
@@ -233,8 +226,14 @@ std::string serverTiming(const std::vector<std::pair<const char*, double>>& phas
 
 }  // namespace
 
-Api::Api(Session session)
-    : session_(std::move(session)), start_json_(nlohmann::json::parse(io::designToJson(session_.design).dump())) {}
+Api::Api(Session session) : session_(std::move(session)) {}
+
+std::shared_ptr<const Analysed> Api::complete(const Design& design, const std::string& prefix) const {
+  std::shared_ptr<const Analysed> kept = cache_.analysisOf(design);
+  if (const auto limit = io::firstMotionLimit(design, kept->analysis, "analysis.travel"))
+    throw ApiError(400, prefix.empty() ? limit->field : prefix + "." + limit->field, limit->problem);
+  return kept;
+}
 
 Reply Api::session() const {
   const Design& d = session_.design;
@@ -250,32 +249,19 @@ Reply Api::session() const {
                     {"design", io::designToJson(d)},
                     {"file", has_file ? ojson(std::filesystem::path(session_.design_path).filename().string()) : ojson(nullptr)},
                     {"can_save", has_file},
-                    {"targets", session_.targets ? ojson::parse(session_.targets->dump()) : ojson(nullptr)},
+                    {"targets", session_.targets ? ojson(*session_.targets) : ojson(nullptr)},
                     {"points", points},
                     {"statistics", statistics}});
 }
 
 Reply Api::analyze(const std::string& body, bool with_plots) const {
   const Design design = readDesign(body, "");
-  const Analysis a = analyseComplete(design, "");
-  if (!with_plots) return Reply{200, io::analysisJson(design, a)};
+  const std::shared_ptr<const Analysed> kept = complete(design, "");  // held: another request may evict it
+  const Analysis& a = kept->analysis;
+  if (!with_plots) return Reply{200, api::analysisJson(design, a)};
   ojson j = io::analysisToJson(design, a);
   j["plots"] = renderedPlots(report::designPlots(design, {{"design", &a, "#1f77b4", false}}));
   return jsonReply(j);
-}
-
-std::shared_ptr<const Api::Analysed> Api::referenceFor(const nlohmann::json& reference) const {
-  {
-    std::lock_guard<std::mutex> lock(cache_mutex_);
-    if (cached_ && reference == cached_key_) return cached_;
-  }
-  Design d = parsedDesign(reference, "reference");
-  Analysis a = analyseComplete(d, "reference");
-  auto entry = std::make_shared<const Analysed>(Analysed{std::move(d), std::move(a)});
-  std::lock_guard<std::mutex> lock(cache_mutex_);
-  cached_key_ = reference;
-  cached_ = entry;
-  return entry;
 }
 
 Reply Api::plots(const std::string& body) const {
@@ -291,13 +277,14 @@ Reply Api::plots(const std::string& body) const {
   const Design design = designMember(root, "design");
   // Without a reference the start design is the grey curve.
   const std::shared_ptr<const Analysed> ref =
-      referenceFor(j.contains("reference") ? j["reference"] : start_json_);
+      complete(j.contains("reference") ? parsedDesign(j["reference"], "reference") : session_.design, "reference");
   std::vector<Target> targets;
   if (j.contains("targets")) targets = targetsMember(design, j["targets"]).targets;
   const double parse_ms = msSince(start);
 
   const Clock::time_point analysed = Clock::now();
-  const Analysis a = analyseComplete(design, "design");
+  const std::shared_ptr<const Analysed> mine = complete(design, "design");
+  const Analysis& a = mine->analysis;
   const double analyze_ms = msSince(analysed);
 
   const Clock::time_point drawn = Clock::now();
@@ -534,13 +521,15 @@ Reply Api::designFile(const std::string& body) const {
 
 Reply Api::report(const std::string& body) const {
   const Design design = readDesign(body, "");
-  const Analysis a = analyseComplete(design, "");
+  const std::shared_ptr<const Analysed> kept = complete(design, "");  // held: another request may evict it
+  const Analysis& a = kept->analysis;
   return download(report::analysisReport(design, a), "text/html; charset=utf-8", fileName(design, ".html"));
 }
 
 Reply Api::csv(const std::string& body) const {
   const Design design = readDesign(body, "");
-  const Analysis a = analyseComplete(design, "");
+  const std::shared_ptr<const Analysed> kept = complete(design, "");  // held: another request may evict it
+  const Analysis& a = kept->analysis;
   return download(io::analysisCsv(design, a), "text/csv; charset=utf-8", fileName(design, ".csv"));
 }
 
@@ -548,7 +537,7 @@ Reply Api::save(const std::string& body) const {
   if (session_.design_path.empty())
     throw ApiError(409, "", "the server was started without a design file: there is nothing to save to (download the design instead)");
   const Design design = readDesign(body, "");
-  analyseComplete(design, "");  // a file that `analyze` would refuse is not saved over a good one
+  complete(design, "");  // a file that `analyze` would refuse is not saved over a good one
   // Only ever the file the server was started with, written whole through a temporary file.
   io::writeOutputs({{session_.design_path, io::designFileText(design)}}, {});
   return jsonReply({{"saved", std::filesystem::path(session_.design_path).filename().string()}});

@@ -1,10 +1,10 @@
 // The endpoints of `slasim serve` as plain functions from a request body to a reply: each reads
 // its input through the project's strict readers and answers with the project's writers, so that
-// the HTTP layer (server.cpp) only routes and the core does every computation.
+// the HTTP layer (server.cpp) only routes and the core does every computation. Designs are
+// analysed through the facade (slasim/api.hpp), once while they are kept (AnalysisCache).
 #pragma once
 
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <utility>
@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "slasim/serve/analysis_cache.hpp"
 #include "slasim/serve/http_server.hpp"
 #include "slasim/serve/optimize_jobs.hpp"
 #include "slasim/analysis.hpp"
@@ -38,7 +39,8 @@ class Api {
   // plus "plots": [{"id", "title", "svg"}] of the design alone).
   Reply analyze(const std::string& body, bool with_plots) const;
   // POST /api/plots: {"design", "reference"?, "targets"?}: every plot with the reference as the
-  // grey curve, the static values, gains and targets of both, and the time the server took.
+  // grey curve, the static values, gains and targets of both, and the time the server took. The
+  // page sends the same reference with every edit: its analysis is kept, as the design's is.
   Reply plots(const std::string& body) const;
   // POST /api/optimize, GET and DELETE /api/optimize/ID.
   Reply startOptimize(const std::string& body);
@@ -55,20 +57,17 @@ class Api {
   // POST /api/save: body a design, written over the file the server was started with.
   Reply save(const std::string& body) const;
 
+  // The analyses made and those answered from the cache (for the tests).
+  const AnalysisCache& analyses() const { return cache_; }
+
  private:
-  struct Analysed {
-    Design design;
-    Analysis analysis;
-  };
-  // The reference design of /api/plots, analysed once: the page sends the same one every time.
-  std::shared_ptr<const Analysed> referenceFor(const nlohmann::json& reference) const;
+  // The whole analysis of `design`, from the cache or made: a motion that binds is bad input
+  // naming its field under `prefix` ("design.analysis.travel"), as `analyze` refuses it.
+  std::shared_ptr<const Analysed> complete(const Design& design, const std::string& prefix) const;
 
   Session session_;
-  nlohmann::json start_json_;  // the start design in the design-file form, the default reference
   OptimizeJobs jobs_;
-  mutable std::mutex cache_mutex_;
-  mutable nlohmann::json cached_key_;  // the reference as parsed: compared by value, not as text
-  mutable std::shared_ptr<const Analysed> cached_;
+  AnalysisCache cache_;
 };
 
 }  // namespace slasim::serve
