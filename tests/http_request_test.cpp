@@ -1,4 +1,4 @@
-// The HTTP request parser of slasim serve (src/serve/http_request.hpp) and the reply's bytes.
+// The HTTP request parser of slasim serve (slasim/serve/http_request.hpp) and the reply's bytes.
 #include <string>
 
 #include <gtest/gtest.h>

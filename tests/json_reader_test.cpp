@@ -1,4 +1,4 @@
-// The strict JSON reader under every input file and request body (src/io/json_reader.hpp).
+// The strict JSON reader under every input file and request body (slasim/io/json_reader.hpp).
 #include <chrono>
 #include <cstdio>
 #include <fstream>

@@ -1,4 +1,4 @@
-// Numbers written for people (src/io/number_text.hpp): decimals for inch designs as before,
+// Numbers written for people (slasim/io/number_text.hpp): decimals for inch designs as before,
 // significant digits for the small values of millimetre ones.
 #include <cmath>
 #include <limits>
