@@ -185,7 +185,10 @@ check_no_temporaries "outputs checked before the work"
 
 # --- a signal while the outputs are written: no temporary left beside them -----------------
 # The FIFO holds the write between the temporary of a.json and its rename: opening it waits for
-# a reader that never comes. Job control (set -m) so that the background job takes SIGINT.
+# a reader that never comes. Job control (set -m) so that the background job takes SIGINT. The
+# temporary waited for is the one holding the JSON (-size +0): the empty one that the check of
+# the outputs makes and removes before the analysis (fsync'd, so it can stay long enough on a
+# busy disk for a poll to see it) is gone when the signal comes.
 mkfifo "$dir/stuck"
 for sig in TERM INT; do
   (
@@ -193,10 +196,10 @@ for sig in TERM INT; do
     "$SLASIM" analyze "$EXAMPLE" --json "$dir/a.json" --csv "$dir/stuck" >/dev/null 2>&1 &
     pid=$!
     for _ in $(seq 100); do
-      [ -n "$(find "$dir" -maxdepth 1 -name '.a.json.??????')" ] && break
+      [ -n "$(find "$dir" -maxdepth 1 -name '.a.json.??????' -size +0)" ] && break
       sleep 0.1
     done
-    [ -n "$(find "$dir" -maxdepth 1 -name '.a.json.??????')" ] || echo "no temporary appeared" >"$dir/signal.err"
+    [ -n "$(find "$dir" -maxdepth 1 -name '.a.json.??????' -size +0)" ] || echo "no temporary appeared" >"$dir/signal.err"
     kill -"$sig" "$pid"
     wait "$pid"
     echo "$?" >"$dir/signal.rc"
