@@ -13,8 +13,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "io/analysis_writer.hpp"
-#include "io/design_reader.hpp"
+#include "slasim/io/analysis_writer.hpp"
+#include "slasim/io/design_reader.hpp"
 #include "test_support.hpp"
 
 namespace slasim {

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "io/targets_reader.hpp"
+#include "slasim/io/targets_reader.hpp"
 #include "optimize/constraint_plan.hpp"
 #include "optimize/robust.hpp"
 #include "slasim/objective.hpp"

@@ -16,14 +16,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "io/analysis_writer.hpp"
-#include "io/design_reader.hpp"
-#include "io/input_error.hpp"
-#include "io/study_writer.hpp"
-#include "serve/api.hpp"
+#include "slasim/io/analysis_writer.hpp"
+#include "slasim/io/design_reader.hpp"
+#include "slasim/io/input_error.hpp"
+#include "slasim/io/study_writer.hpp"
+#include "slasim/serve/api.hpp"
 #include "serve/api_error.hpp"
-#include "serve/request_checks.hpp"
-#include "serve/server.hpp"
+#include "slasim/serve/request_checks.hpp"
+#include "slasim/serve/server.hpp"
 #include "slasim/studies.hpp"
 #include "test_support.hpp"
 
