@@ -1,5 +1,6 @@
 // One call that analyses a design: every motion it has (heave; steer with a steering block;
-// roll), each with its ride-position gains, and the seed's cornering roll centre.
+// roll), each with its ride-position gains, and the seed's cornering roll centre; and the
+// summary values of kSummaryInfo.
 #pragma once
 
 #include <optional>
@@ -18,6 +19,7 @@ struct MotionResult {
   Sweep sweep;
   Metrics<double> gains;
 
+  Motion motion() const { return sweep.motion; }
   bool complete() const { return sweep.complete() && !sweep.positions.empty(); }
   std::optional<double> statistic(Metric m, Statistic s, const std::optional<Window>& window = std::nullopt) const {
     return slasim::statistic(sweep, gains, m, s, window);
@@ -44,18 +46,34 @@ struct Analysis {
   }
 };
 
-// One named summary number: the exact gains and the axle's coefficients (roll camber, roll
-// stiffness, Ackermann at full lock, steering ratio), with its unit.
+// One summary value of an analysis (a row of kSummaryInfo; a gain for each heave metric), with
+// its words and unit for the design.
 struct SummaryItem {
   std::string name;   // JSON key: "camber_gain", "roll_camber", ...
   std::string label;  // for people
   std::string unit;
   std::optional<double> value;  // empty: undefined (null)
   std::optional<Quantity> quantity = std::nullopt;  // where a customary unit may be printed beside (customaryUnit)
+  Summary summary = Summary::Gain;  // its row of kSummaryInfo
+  Metric metric = Metric::Camber;   // the metric it is of (a gain's)
+  std::string short_label = {};     // the console's
+
+  const SummaryInfo& info() const { return slasim::info(summary); }
 };
 
-// Every summary number of an analysis, in a fixed order.
+// Every summary value of an analysis, in the order of kSummaryInfo: each row whose motion was
+// analysed (with positions) and that applies to the design, a gain for each heave metric that does.
 std::vector<SummaryItem> summaryItems(const Design& design, const Analysis& analysis);
+
+// The JSON key and the labels of a summary row for a metric ("{metric}" in them replaced).
+std::string summaryKey(Summary s, Metric m);
+std::string summaryLabel(Summary s, Metric m);
+std::string summaryShortLabel(Summary s, Metric m);
+// The unit kind of a summary row's value for a metric: its row's, else its metric's where the
+// statistic has the metric's unit; empty for a value per unit of the motion (a gain).
+std::optional<Quantity> summaryQuantity(Summary s, Metric m);
+// Its unit in a design unit: "deg/in", "%", "lbf·in/deg".
+std::string summaryUnit(Summary s, Metric m, Units units);
 
 // The parameters of the design's motions (vehicle, the rack of the heave sweep).
 MotionParams motionParams(const Design& design, double rack = 0.0);
@@ -64,11 +82,12 @@ MotionParams motionParams(const Design& design, double rack = 0.0);
 // right-hand corner at rack r is the left corner at rack -r.
 double modelRack(const Design& design, double rack);
 
-// A motion's sweep of the design's corner (heave at `rack`, the design's side); empty and
-// incomplete when the design does not have the motion.
+// A motion's sweep of the design's corner (its registry row's sweep; heave at `rack`, the
+// design's side); empty and incomplete when the design does not have the motion.
 Sweep sweepOf(Motion motion, const Corner<double>& corner, const Design& design, double rack = 0.0);
 
-// The values of the motion variable at which a complete sweep of the motion has positions.
+// The values of the motion variable at which a complete sweep of the motion has positions (its
+// registry row's range); none when the design does not have the motion.
 std::vector<double> motionValues(Motion motion, const Design& design);
 
 // The design's hard points must have passed checkGeometry(). Each motion's sweep may be

@@ -53,8 +53,12 @@ struct Design {
 // Whether a metric applies to a design: its vehicle (anti-dive only on a braked front axle),
 // its spring linkage, its steering.
 bool applies(Metric m, const Design& d);
+// Whether the design has what its spring linkage and steering must give (a summary value's
+// needs); a metric's needs of the vehicle are decided by applies(Metric, Design).
+bool applies(Needs needs, const Design& d);
 // ... and is reported by `motion` for it (steer only with a steering block).
 bool applies(Metric m, Motion motion, const Design& d);
+// Whether the design has the motion: its registry row gives it a range (steer: a steering block).
 bool hasMotion(Motion motion, const Design& d);
 
 // A geometric reason why hard points cannot form a corner, naming the point at fault.

@@ -13,12 +13,7 @@
 
 namespace slasim {
 
-enum class Statistic { Static, Gain, Slope, MaxAbsChange, Min, Max };
-inline constexpr int kStatisticCount = 6;
-inline constexpr std::array<std::string_view, kStatisticCount> kStatisticNames = {
-    "static", "gain", "slope", "max_abs_change", "min", "max"};
-
-constexpr std::string_view name(Statistic s) { return kStatisticNames[static_cast<int>(s)]; }
+// Statistic and its names are in the registry (metric_info.hpp).
 std::optional<Statistic> statisticFromName(std::string_view name);
 
 // Whether the statistic has the metric's unit (static, min, max, max_abs_change) or its unit

@@ -28,6 +28,34 @@ MotionParams motionParams(const Design& design, double rack) {
 
 double modelRack(const Design& design, double rack) { return design.side == Side::Right ? -rack : rack; }
 
+// The registry's rows of the motions (metric_info.hpp): each one's range in a design's settings
+// and its sweep.
+namespace motion_rows {
+
+std::optional<MotionRange> heaveRange(const Design& d) { return MotionRange{0.5 * d.analysis.travel, d.analysis.steps}; }
+
+std::optional<MotionRange> steerRange(const Design& d) {
+  if (!d.steering) return std::nullopt;
+  return MotionRange{0.5 * d.steering->rack_travel, d.steering->steps};
+}
+
+std::optional<MotionRange> rollRange(const Design& d) { return MotionRange{d.analysis.roll, d.analysis.roll_steps}; }
+
+Sweep heaveSweep(const Corner<double>& corner, const Design& d, double rack) {
+  return runHeaveSweep(corner, motionParams(d, rack), d.analysis.travel, d.analysis.steps);
+}
+
+Sweep steerSweep(const Corner<double>& corner, const Design& d, double) {
+  const SteeringSettings& s = *d.steering;
+  return runSteerSweep(corner, motionParams(d), s.rack_travel, s.steps, s.c_factor, d.side == Side::Right);
+}
+
+Sweep rollSweep(const Corner<double>& corner, const Design& d, double) {
+  return runRollSweep(corner, motionParams(d), d.analysis.roll, d.analysis.roll_steps);
+}
+
+}  // namespace motion_rows
+
 namespace {
 
 Metrics<double> gainsOf(const Corner<double>& corner, const Sweep& sweep) {
@@ -36,77 +64,87 @@ Metrics<double> gainsOf(const Corner<double>& corner, const Sweep& sweep) {
   return rideGains(sweep.motion, corner, sweep.params, ride.x.data());
 }
 
+std::string withMetric(std::string_view pattern, std::string_view metric) {
+  std::string s(pattern);
+  const std::size_t at = s.find("{metric}");
+  if (at != std::string::npos) s.replace(at, 8, metric);
+  return s;
+}
+
+// A summary row's value for the design, from the analysis of its motion `r`.
+std::optional<double> summaryValue(const SummaryInfo& row, Metric m, const Design& d, const Analysis& a, const MotionResult& r) {
+  switch (row.computed) {
+    case Computed::Statistic: return r.statistic(m, row.statistic);
+    case Computed::AtLastPosition: {
+      const Metrics<double>& end = r.sweep.positions.back().metrics;
+      return end.has(m) ? std::optional<double>(end[m]) : std::nullopt;
+    }
+    case Computed::SpringRollStiffness: {
+      const std::optional<double> rate = a.statistic(Metric::WheelRate, Statistic::Static);
+      const std::optional<double> travel = r.statistic(m, row.statistic);
+      // Both wheels' springs: moment = 2 wheel_rate (dtravel/dphi)^2 phi, phi in radians per degree.
+      if (!rate || !travel) return std::nullopt;
+      return 2.0 * *rate * *travel * *travel * kDegreesPerRadian;
+    }
+    case Computed::BarRollStiffness: {
+      const std::optional<double> twist = r.statistic(m, row.statistic);
+      if (!twist) return std::nullopt;
+      return *d.layout.actuation.bar_rate * *twist * *twist;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::vector<double> motionValues(Motion motion, const Design& d) {
-  switch (motion) {
-    case Motion::Heave: return sweepValues(0.5 * d.analysis.travel, d.analysis.steps);
-    case Motion::Steer:
-      if (!d.steering) return {};
-      return sweepValues(0.5 * d.steering->rack_travel, d.steering->steps);
-    case Motion::Roll: break;
-  }
-  return sweepValues(d.analysis.roll, d.analysis.roll_steps);
+  const std::optional<MotionRange> range = info(motion).range(d);
+  if (!range) return {};
+  return sweepValues(range->half, range->steps);
 }
 
 Sweep sweepOf(Motion motion, const Corner<double>& corner, const Design& d, double rack) {
-  switch (motion) {
-    case Motion::Heave: return runHeaveSweep(corner, motionParams(d, rack), d.analysis.travel, d.analysis.steps);
-    case Motion::Steer: {
-      if (!d.steering) break;
-      const SteeringSettings& s = *d.steering;
-      return runSteerSweep(corner, motionParams(d), s.rack_travel, s.steps, s.c_factor, d.side == Side::Right);
-    }
-    case Motion::Roll: return runRollSweep(corner, motionParams(d), d.analysis.roll, d.analysis.roll_steps);
-  }
+  if (hasMotion(motion, d)) return info(motion).sweep(corner, d, rack);
   Sweep none;  // the design does not have this motion
   none.motion = motion;
   return none;
 }
 
+std::string summaryKey(Summary s, Metric m) { return withMetric(info(s).key, info(m).name); }
+std::string summaryLabel(Summary s, Metric m) { return withMetric(info(s).label, info(m).label); }
+std::string summaryShortLabel(Summary s, Metric m) {
+  if (s == Summary::Gain && !info(m).wording.gain_label.empty()) return std::string(info(m).wording.gain_label);
+  return info(s).short_label.empty() ? summaryLabel(s, m) : std::string(info(s).short_label);
+}
+
+std::optional<Quantity> summaryQuantity(Summary s, Metric m) {
+  if (info(s).quantity) return info(s).quantity;
+  if (isPerMotion(info(s).statistic)) return std::nullopt;
+  return info(m).quantity;
+}
+
+std::string summaryUnit(Summary s, Metric m, Units units) {
+  const SummaryInfo& row = info(s);
+  return row.quantity ? unitName(*row.quantity, units) : statisticUnit(m, row.statistic, row.motion, units);
+}
+
 std::vector<SummaryItem> summaryItems(const Design& d, const Analysis& a) {
   std::vector<SummaryItem> items;
-  const Units u = d.units;
-  for (int i = 0; i < kMetricCount; ++i) {
-    const Metric m = static_cast<Metric>(i);
-    if (!applies(m, Motion::Heave, d)) continue;
-    items.push_back({std::string(info(m).name) + "_gain", std::string(info(m).label) + " gain",
-                     statisticUnit(m, Statistic::Gain, Motion::Heave, u), a.statistic(m, Statistic::Gain)});
-  }
-  items.push_back({"toe_max_abs_change", "largest toe change over the travel", "deg", a.statistic(Metric::Toe, Statistic::MaxAbsChange)});
-  items.push_back({"camber_max_abs_change", "largest camber change over the travel", "deg",
-                   a.statistic(Metric::Camber, Statistic::MaxAbsChange)});
-  if (a.roll) {
-    auto roll = [&](const char* key, const char* label, Metric m) {
-      items.push_back({key, label, statisticUnit(m, Statistic::Gain, Motion::Roll, u), a.roll->statistic(m, Statistic::Gain)});
+  for (const SummaryInfo& row : kSummaryInfo) {
+    const MotionResult* r = a.motion(row.motion);
+    if (!r || r->sweep.positions.empty() || !applies(row.needs, d)) continue;
+    auto add = [&](Metric m) {
+      const std::string unit = summaryUnit(row.summary, m, d.units);
+      const std::optional<Quantity> customary = row.quantity && customaryUnit(*row.quantity, d.units) ? row.quantity : std::nullopt;
+      items.push_back({summaryKey(row.summary, m), summaryLabel(row.summary, m), unit, summaryValue(row, m, d, a, *r), customary,
+                       row.summary, m, summaryShortLabel(row.summary, m)});
     };
-    roll("roll_camber", "roll camber (camber to the ground per degree of roll)", Metric::CamberGroundLeft);
-    roll("roll_steer", "roll steer (left toe per degree of roll)", Metric::ToeLeft);
-    roll("roll_center_migration", "roll-centre lateral migration", Metric::RollCenterLateral);
-    const ActuationLayout& al = d.layout.actuation;
-    const std::string stiffness = unitName(Quantity::RollStiffness, u);
-    if (al.has() && al.rate) {
-      const std::optional<double> rate = a.statistic(Metric::WheelRate, Statistic::Static);
-      const std::optional<double> travel = a.roll->statistic(Metric::TravelLeft, Statistic::Gain);
-      std::optional<double> k;
-      // Both wheels' springs: moment = 2 wheel_rate (dtravel/dphi)^2 phi, phi in radians per degree.
-      if (rate && travel) k = 2.0 * *rate * *travel * *travel * kDegreesPerRadian;
-      items.push_back({"roll_stiffness_springs", "roll stiffness of the springs", stiffness, k, Quantity::RollStiffness});
+    if (row.summary != Summary::Gain) {
+      add(row.metric);
+      continue;
     }
-    if (al.bar && al.bar_rate) {
-      const std::optional<double> twist = a.roll->statistic(Metric::BarTwist, Statistic::Gain);
-      std::optional<double> k;
-      if (twist) k = *al.bar_rate * *twist * *twist;
-      items.push_back({"roll_stiffness_bar", "roll stiffness of the anti-roll bar", stiffness, k, Quantity::RollStiffness});
-    }
-  }
-  if (a.steer && !a.steer->sweep.positions.empty()) {
-    const SweepPosition& end = a.steer->sweep.positions.back();
-    items.push_back({"ackermann_full_lock", "Ackermann at full lock", "%",
-                     end.metrics.has(Metric::Ackermann) ? std::optional<double>(end.metrics[Metric::Ackermann]) : std::nullopt});
-    if (d.steering->c_factor)
-      items.push_back({"steering_ratio", "steering ratio at the centre", "deg/deg",
-                       a.steer->statistic(Metric::SteeringRatio, Statistic::Static)});
+    for (const MetricInfo& m : kMetricInfo)
+      if (applies(m.metric, row.motion, d)) add(m.metric);
   }
   return items;
 }

@@ -99,19 +99,22 @@ std::optional<Units> unitsFromName(std::string_view s) { return lookup<Units>(kU
 std::optional<Axle> axleFromName(std::string_view s) { return lookup<Axle>(kAxleNames, s); }
 std::optional<Reaction> reactionFromName(std::string_view s) { return lookup<Reaction>(kReactionNames, s); }
 
-bool applies(Metric m, const Design& d) {
+bool applies(Needs needs, const Design& d) {
   const ActuationLayout& a = d.layout.actuation;
-  switch (info(m).needs) {
+  switch (needs) {
     case Needs::Actuation: return a.has();
     case Needs::Rocker: return a.kind == ActuationKind::Rocker;
     case Needs::SpringRate: return a.has() && a.rate.has_value();
     case Needs::Bar: return a.bar;
+    case Needs::BarRate: return a.bar && a.bar_rate.has_value();
     case Needs::CFactor: return d.steering && d.steering->c_factor.has_value();
-    default: return appliesToVehicle(m, d.vehicle);
+    default: return true;  // nothing, or the vehicle's (appliesToVehicle)
   }
 }
 
-bool hasMotion(Motion motion, const Design& d) { return motion != Motion::Steer || d.steering.has_value(); }
+bool applies(Metric m, const Design& d) { return applies(info(m).needs, d) && appliesToVehicle(m, d.vehicle); }
+
+bool hasMotion(Motion motion, const Design& d) { return info(motion).range(d).has_value(); }
 
 bool applies(Metric m, Motion motion, const Design& d) { return belongsTo(m, motion) && hasMotion(motion, d) && applies(m, d); }
 
