@@ -29,7 +29,7 @@ void BM_AnalyzeBaseline51(benchmark::State& state) {
   const Design& d = baseline();
   for (auto _ : state) {
     Analysis a = analyze(d, AnalyzeOptions{0.0, kHeave});
-    benchmark::DoNotOptimize(a.heave.sweep.positions.data());
+    benchmark::DoNotOptimize(a.heave().sweep.positions.data());
   }
 }
 BENCHMARK(BM_AnalyzeBaseline51)->Unit(benchmark::kMicrosecond);
@@ -40,7 +40,7 @@ void BM_AnalyzeAllMotions(benchmark::State& state) {
   const Design& d = baseline();
   for (auto _ : state) {
     Analysis a = analyze(d);
-    benchmark::DoNotOptimize(a.heave.sweep.positions.data());
+    benchmark::DoNotOptimize(a.heave().sweep.positions.data());
   }
 }
 BENCHMARK(BM_AnalyzeAllMotions)->Unit(benchmark::kMicrosecond);

@@ -64,7 +64,9 @@ void requireFiniteSweep(const MotionResult& r, const Corner<double>& c, const ch
 // What `slasim analyze` refuses after the analysis (cli/analyze_command.cpp, requireComplete):
 // a motion that binds before the end of its range is bad input, and nothing is written.
 bool complete(const Analysis& a) {
-  return a.heave.complete() && (!a.roll || a.roll->complete()) && (!a.steer || a.steer->complete());
+  for (const MotionResult& r : a.motions)
+    if (!r.complete()) return false;
+  return true;
 }
 
 void checkRoundTrip(const Design& d) {
@@ -122,9 +124,7 @@ void run(const std::string& text) {
       requireFinite(rc.height, "cornering roll centre height");
     }
   }
-  requireFiniteSweep(a.heave, a.corner, "heave");
-  if (a.steer) requireFiniteSweep(*a.steer, a.corner, "steer");
-  if (a.roll) requireFiniteSweep(*a.roll, a.corner, "roll");
+  for (const MotionResult& r : a.motions) requireFiniteSweep(r, a.corner, std::string(info(r.motion()).name).c_str());
 
   const std::string json_text = io::analysisJson(design, a);
   requireNoNonFiniteJsonText(json_text, "analysisJson");
@@ -134,8 +134,9 @@ void run(const std::string& text) {
     finding(std::string("analysisJson wrote text that is not JSON: ") + e.what());
   }
   requireNoNonFiniteCsvText(io::analysisCsv(design, a), "analysisCsv");
-  if (a.steer) requireNoNonFiniteCsvText(io::motionCsv(design, *a.steer), "motionCsv (steer)");
-  if (a.roll) requireNoNonFiniteCsvText(io::motionCsv(design, *a.roll), "motionCsv (roll)");
+  for (const MotionResult& r : a.motions)
+    if (r.motion() != Motion::Heave)
+      requireNoNonFiniteCsvText(io::motionCsv(design, r), "motionCsv (" + std::string(info(r.motion()).name) + ")");
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ TEST(Actuation, DirectSpringAlongTheLowerJointsPathMovesAtItsVelocityRatio) {
   ASSERT_FALSE(checkGeometry(d.hardpoints, d.layout));
   const Analysis a = analyze(d);
   const double speed = lower.radius;  // per radian of the arm
-  EXPECT_NEAR(a.ride()[Metric::MotionRatio], speed / travelSlope(plain, a.heave.sweep.ride().pose()), 1e-12);
+  EXPECT_NEAR(a.ride()[Metric::MotionRatio], speed / travelSlope(plain, a.heave().sweep.ride().pose()), 1e-12);
   EXPECT_NEAR(a.ride()[Metric::SpringLength], 8.0, 1e-12);
   EXPECT_FALSE(a.ride().has(Metric::RockerAngle));  // no rocker
   // ... which the JSON says with null, so that every design with a spring has the same keys.
@@ -71,11 +71,11 @@ TEST(Actuation, EqualArmRockerWithTheRodInLineHasRatioOne) {
   const Design d = equalArmRocker();
   ASSERT_FALSE(checkGeometry(d.hardpoints, d.layout));
   const Analysis a = analyze(d);
-  ASSERT_TRUE(a.heave.complete());
+  ASSERT_TRUE(a.heave().complete());
   EXPECT_NEAR(a.ride()[Metric::MotionRatio], 1.0, 1e-12);
   EXPECT_NEAR(a.ride()[Metric::WheelRate], 100.0, 1e-9);  // rate x ratio^2 with no preload at ride height
   // In jounce the rocker turns positively about axis[0] -> axis[1] (+z) and the spring shortens.
-  const SweepPosition& up = a.heave.sweep.positions.back();
+  const SweepPosition& up = a.heave().sweep.positions.back();
   EXPECT_GT(up.metrics[Metric::RockerAngle], 0.0);
   EXPECT_GT(up.metrics[Metric::SpringTravel], 0.0);
 }
@@ -131,10 +131,10 @@ TEST_P(ActuationSweep, MotionRatioAndWheelRateMatchFiniteDifferences) {
   const double h = 1.0 / 1000;
   ASSERT_FALSE(checkGeometry(d.hardpoints, d.layout));
   const Analysis a = analyze(d);
-  ASSERT_TRUE(a.heave.complete());
+  ASSERT_TRUE(a.heave().complete());
   // Every linkage here really drives its spring.
   EXPECT_GT(std::abs(a.ride()[Metric::MotionRatio]), 0.3);
-  const auto& ps = a.heave.sweep.positions;
+  const auto& ps = a.heave().sweep.positions;
   const ActuationLayout& al = d.layout.actuation;
   for (std::size_t k = 100; k + 100 < ps.size(); k += 100) {
     SCOPED_TRACE(ps[k].at);
@@ -183,12 +183,12 @@ INSTANTIATE_TEST_SUITE_P(Linkages, ActuationSweep, ::testing::Values("fsae_pushr
 TEST(Actuation, BarTwistIsZeroInHeaveAndAntisymmetricInRoll) {
   const Design d = test::example("fsae_pushrod");
   const Analysis a = analyze(d);
-  ASSERT_TRUE(a.roll && a.roll->complete());
+  ASSERT_TRUE(a.result(Motion::Roll) && a.result(Motion::Roll)->complete());
   // Pure heave: both sides at the same pose.
   const Corner<double>& c = a.corner;
-  for (const SweepPosition& p : a.heave.sweep.positions)
+  for (const SweepPosition& p : a.heave().sweep.positions)
     EXPECT_EQ(rollMetrics(c, p.pose(), p.pose(), 0.0)[Metric::BarTwist], 0.0);
-  const auto& ps = a.roll->sweep.positions;
+  const auto& ps = a.result(Motion::Roll)->sweep.positions;
   for (std::size_t k = 0; k < ps.size(); ++k) {
     EXPECT_NEAR(ps[k].metrics[Metric::BarTwist], -ps[ps.size() - 1 - k].metrics[Metric::BarTwist], 1e-9);
     EXPECT_NEAR(ps[k].metrics[Metric::SpringTravelLeft], ps[ps.size() - 1 - k].metrics[Metric::SpringTravelRight], 1e-9);
@@ -200,8 +200,8 @@ TEST(Actuation, RollStiffnessFollowsFromTheWheelRateAndTheBarsTwist) {
   const Design d = test::example("fsae_pushrod");
   const Analysis a = analyze(d);
   const double wheel_rate = a.ride()[Metric::WheelRate];
-  const double travel = *a.roll->statistic(Metric::TravelLeft, Statistic::Gain);
-  const double twist = *a.roll->statistic(Metric::BarTwist, Statistic::Gain);
+  const double travel = *a.result(Motion::Roll)->statistic(Metric::TravelLeft, Statistic::Gain);
+  const double twist = *a.result(Motion::Roll)->statistic(Metric::BarTwist, Statistic::Gain);
   double springs = 0, bar = 0;
   for (const SummaryItem& i : summaryItems(d, a)) {
     if (i.name == "roll_stiffness_springs") springs = *i.value;
@@ -221,8 +221,8 @@ TEST(Actuation, ASpringThatGoesOverCentreEndsTheSweepWhereItDoes) {
   d.hardpoints[P::SpringRocker] = pivot + Vec3<double>{-2.6, 0.6, 0.0};
   ASSERT_FALSE(checkGeometry(d.hardpoints, d.layout));
   const Analysis a = analyze(d);
-  ASSERT_FALSE(a.heave.complete());
-  const auto& limit = a.heave.sweep.high_limit ? a.heave.sweep.high_limit : a.heave.sweep.low_limit;
+  ASSERT_FALSE(a.heave().complete());
+  const auto& limit = a.heave().sweep.high_limit ? a.heave().sweep.high_limit : a.heave().sweep.low_limit;
   ASSERT_TRUE(limit);
   EXPECT_EQ(limit->reach, Reach::SpringOverCentre);
   // At the reported travel the motion ratio is zero.

@@ -20,8 +20,8 @@ TEST(AnalyticCases, EqualParallelArmsKeepCamberAndToeConstant) {
   const Design d = parallelogram();
   ASSERT_FALSE(checkGeometry(d.hardpoints));
   const Analysis a = test::analyzeDesign(d);
-  ASSERT_TRUE(a.heave.sweep.complete());
-  for (const SweepPosition& p : a.heave.sweep.positions) {
+  ASSERT_TRUE(a.heave().sweep.complete());
+  for (const SweepPosition& p : a.heave().sweep.positions) {
     EXPECT_NEAR(p.metrics[Metric::Camber], 0.0, 1e-9);
     EXPECT_NEAR(p.metrics[Metric::Toe], 0.0, 1e-9);
     EXPECT_NEAR(p.metrics[Metric::Caster], 0.0, 1e-9);
@@ -36,7 +36,7 @@ TEST(AnalyticCases, ParallelArmsRollCentreFollowsTheArmAngle) {
   // infinity along the arms, so the roll-centre line from C has slope tan(alpha) and crosses
   // the centreline at RCH = -C.x tan(alpha) above the ground through C.
   const Analysis a = test::analyzeDesign(parallelogram());
-  for (const SweepPosition& p : a.heave.sweep.positions) {
+  for (const SweepPosition& p : a.heave().sweep.positions) {
     const double alpha = std::asin(p.at / 15.0);
     const double cx = 7.0 + 15.0 * std::cos(alpha);
     EXPECT_NEAR(p.pose().contact.x, cx, 1e-9);
@@ -72,7 +72,7 @@ TEST(AnalyticCases, RearAntiSquatUsesTheWheelCentreAndAntiLiftTheContactPatch) {
   ASSERT_EQ(d.vehicle.drive, Reaction::Inboard);
   ASSERT_EQ(d.vehicle.brakes, Reaction::Outboard);
   const Analysis a = test::analyzeDesign(d);
-  for (const SweepPosition& p : a.heave.sweep.positions) {
+  for (const SweepPosition& p : a.heave().sweep.positions) {
     const Line axis = instantAxis(d.hardpoints, p.pose());
     const double t = (p.pose().contact.x - axis.point.x()) / axis.direction.x();
     const Eigen::Vector3d svic = axis.point + t * axis.direction;  // the axis meets x = C.x
@@ -99,7 +99,7 @@ TEST(AnalyticCases, InboardBrakesMoveTheAntiDiveReferenceToTheWheelCentre) {
   const Analysis outboard = test::analyzeDesign(d);
   d.vehicle.brakes = Reaction::Inboard;
   const Analysis inboard = test::analyzeDesign(d);
-  const Line axis = instantAxis(d.hardpoints, inboard.heave.sweep.ride().pose());
+  const Line axis = instantAxis(d.hardpoints, inboard.heave().sweep.ride().pose());
   const Vec3<double> w = d.hardpoints[P::WheelCenter];
   const double cx = d.hardpoints[P::ContactPatch].x;
   const Eigen::Vector3d svic = axis.point + ((cx - axis.point.x()) / axis.direction.x()) * axis.direction;
@@ -122,8 +122,8 @@ TEST(AnalyticCases, KinematicRollCentreIsTheGeometricOneForAPlanarLinkageWithout
   for (const Design& d : {test::parallelogram(), test::planarUnequalArms()}) {
     ASSERT_FALSE(checkGeometry(d.hardpoints, d.layout));
     const Analysis a = analyze(d);
-    ASSERT_TRUE(a.heave.complete());
-    for (const SweepPosition& p : a.heave.sweep.positions) {
+    ASSERT_TRUE(a.heave().complete());
+    for (const SweepPosition& p : a.heave().sweep.positions) {
       EXPECT_NEAR(p.metrics[Metric::Toe], 0.0, 1e-12);  // no bump steer
       EXPECT_NEAR(p.metrics[Metric::KinematicRollCenterHeight], p.metrics[Metric::RollCenterHeight], 1e-9) << d.name << " " << p.at;
     }
@@ -154,8 +154,8 @@ TEST(AnalyticCases, AWheelCentreInboardOfTheSteeringAxisHasANegativeSpindleLengt
   EXPECT_FALSE(findings[0].error);
   EXPECT_EQ(findings[0].field, "hardpoints.wheel_center");
   const Analysis a = analyze(d);
-  ASSERT_TRUE(a.heave.complete() && a.roll && a.roll->complete());
-  for (const SweepPosition& p : a.heave.sweep.positions) {
+  ASSERT_TRUE(a.heave().complete() && a.result(Motion::Roll) && a.result(Motion::Roll)->complete());
+  for (const SweepPosition& p : a.heave().sweep.positions) {
     EXPECT_NEAR(p.metrics[Metric::SpindleLength], -0.5, 1e-9) << p.at;
     EXPECT_NEAR(p.metrics[Metric::ScrubRadius], -0.5, 1e-9) << p.at;
     EXPECT_NEAR(p.metrics[Metric::KingpinInclination], 0.0, 1e-9);
@@ -173,8 +173,8 @@ TEST(AnalyticCases, AWheelCentreInboardOfTheSteeringAxisHasANegativeSpindleLengt
   s.hardpoints[P::WheelCenter] = {19.5, 8, 0};
   s.hardpoints[P::ContactPatch] = {19.5, 0, 0};
   const Analysis sa = analyze(s);
-  ASSERT_TRUE(sa.steer && sa.steer->complete());
-  for (const SweepPosition& p : sa.steer->sweep.positions) {
+  ASSERT_TRUE(sa.result(Motion::Steer) && sa.result(Motion::Steer)->complete());
+  for (const SweepPosition& p : sa.result(Motion::Steer)->sweep.positions) {
     const double steer = p.metrics[Metric::SteerLeft] * M_PI / 180.0;
     EXPECT_NEAR(p.metrics[Metric::SpindleLength], -0.5 * std::cos(steer), 1e-9) << p.at;
     EXPECT_NEAR(p.metrics[Metric::ScrubRadius], -0.5 * std::cos(steer), 1e-9) << p.at;

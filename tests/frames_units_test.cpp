@@ -37,9 +37,9 @@ void expectScaled(const MotionResult& in, const MotionResult& mm) {
 TEST(FramesAndUnits, IsoMillimetreCornerMatchesTheInchCorner) {
   const Analysis in = test::analyzeDesign(test::example("fsae_baseline"));
   const Analysis mm = test::analyzeDesign(test::example("fsae_baseline_iso_mm"));
-  expectScaled(in.heave, mm.heave);
-  ASSERT_TRUE(in.roll && mm.roll);
-  expectScaled(*in.roll, *mm.roll);
+  expectScaled(in.heave(), mm.heave());
+  ASSERT_TRUE(in.result(Motion::Roll) && mm.result(Motion::Roll));
+  expectScaled(*in.result(Motion::Roll), *mm.result(Motion::Roll));
   for (std::size_t k = 0; k < in.cornering.size(); ++k) {
     EXPECT_NEAR(mm.cornering[k].roll_angle, in.cornering[k].roll_angle, 1e-9);
     EXPECT_NEAR(mm.cornering[k].lateral, 25.4 * in.cornering[k].lateral, 1e-7);

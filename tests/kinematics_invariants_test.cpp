@@ -43,8 +43,8 @@ TEST_P(Invariants, RigidLinksAndKnuckleHoldAtEveryPosition) {
   const Analysis a = test::analyzeDesign(d);
   const HardPoints<double>& h = d.hardpoints;
   const double tol = 1e-9 * (d.units == Units::Millimetre ? 25.4 : 1.0);
-  ASSERT_TRUE(a.heave.sweep.complete());
-  for (const SweepPosition& s : a.heave.sweep.positions) {
+  ASSERT_TRUE(a.heave().sweep.complete());
+  for (const SweepPosition& s : a.heave().sweep.positions) {
     const Pose<double>& p = s.pose();
     SCOPED_TRACE(s.at);
     // Arms: outer joints keep their distances to both inner pivots.
@@ -84,7 +84,7 @@ TEST_P(Invariants, RigidLinksAndKnuckleHoldAtEveryPosition) {
     // contact point's lateral move, wheelbase change the wheel centre's fore-aft move, camber
     // and toe from the spin axis, caster and kingpin inclination from the kingpin in side and
     // front view (degrees, signs as the seed prints them).
-    const Pose<double>& ride = a.heave.sweep.ride().pose();
+    const Pose<double>& ride = a.heave().sweep.ride().pose();
     const double deg = 180.0 / M_PI;
     EXPECT_NEAR(s.metrics[Metric::TrackChange], 2.0 * (p.contact.x - ride.contact.x), tol);
     EXPECT_NEAR(s.metrics[Metric::WheelbaseChange], p.wheel_center.z - h[P::WheelCenter].z, tol);
@@ -98,13 +98,13 @@ TEST_P(Invariants, RigidLinksAndKnuckleHoldAtEveryPosition) {
 
 TEST_P(Invariants, BranchIsContinuousWithTheDesign) {
   const Analysis a = test::analyzeDesign(test::example(GetParam()));
-  const auto& ps = a.heave.sweep.positions;
+  const auto& ps = a.heave().sweep.positions;
   const double step = ps[1].at - ps[0].at;
   for (std::size_t i = 1; i < ps.size(); ++i) {
     EXPECT_LT(dist(ps[i].pose().linkage.upper_outer, ps[i - 1].pose().linkage.upper_outer), 3.0 * step);
     EXPECT_LT(dist(ps[i].pose().linkage.tie_rod_outer, ps[i - 1].pose().linkage.tie_rod_outer), 3.0 * step);
   }
-  EXPECT_NEAR(dist(ps[a.heave.sweep.ride_index].pose().linkage.upper_outer, a.corner.design[P::UpperOuter]), 0.0, 1e-12 * 600);
+  EXPECT_NEAR(dist(ps[a.heave().sweep.ride_index].pose().linkage.upper_outer, a.corner.design[P::UpperOuter]), 0.0, 1e-12 * 600);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, Invariants,
@@ -155,7 +155,7 @@ TEST(Robustness, ScatteredDesignsAreRejectedOrSolvedOrBindAtANamedTravel) {
     }
     const Analysis a = test::analyzeDesign(d);
     const HardPoints<double>& h = d.hardpoints;
-    const Sweep& sweep = a.heave.sweep;
+    const Sweep& sweep = a.heave().sweep;
     ASSERT_FALSE(sweep.positions.empty());
     EXPECT_EQ(sweep.ride().at, 0.0);
     const int first = static_cast<int>(std::lround(sweep.positions.front().at / 0.08));
@@ -173,7 +173,7 @@ TEST(Robustness, ScatteredDesignsAreRejectedOrSolvedOrBindAtANamedTravel) {
     if (sweep.complete()) {
       ++complete;
       EXPECT_EQ(sweep.positions.size(), 51u);
-      EXPECT_TRUE(a.heave.gains.has(Metric::Camber));
+      EXPECT_TRUE(a.heave().gains.has(Metric::Camber));
       continue;
     }
     ++bound;
@@ -208,7 +208,7 @@ TEST(Binding, ASweepEndsWhereASolveFromRideHeightEnds) {
     if (checkGeometry(d.hardpoints)) continue;
     const Analysis a = test::analyzeDesign(d);
     const TravelSolver solver(a.corner);
-    for (const std::optional<SweepLimit>* limit : {&a.heave.sweep.low_limit, &a.heave.sweep.high_limit}) {
+    for (const std::optional<SweepLimit>* limit : {&a.heave().sweep.low_limit, &a.heave().sweep.high_limit}) {
       if (!*limit) continue;
       const TravelSolution direct = solver.solve((*limit)->requested, solver.rideHeight(), 0.0);
       EXPECT_EQ(direct.reach, (*limit)->reach);
@@ -232,7 +232,7 @@ TEST(Binding, AMonotonicTravelIsNotAReversal) {
     ASSERT_GT(pose.travel, previous) << i;
     previous = pose.travel;
   }
-  EXPECT_FALSE(a.heave.sweep.high_limit) << "ends at " << a.heave.sweep.high_limit->reached;
+  EXPECT_FALSE(a.heave().sweep.high_limit) << "ends at " << a.heave().sweep.high_limit->reached;
 }
 
 }  // namespace

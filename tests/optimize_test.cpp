@@ -39,7 +39,7 @@ TEST(Optimize, MeetsTheSeedsImprovedDesignGoalsByReanalysisOfTheWrittenFile) {
   // Through the file format, as `slasim analyze NEW.json` would read it.
   const Design reread = io::parseDesign(io::designFileText(out), "new.json");
   const Analysis a = test::analyzeDesign(reread);
-  ASSERT_TRUE(a.heave.sweep.complete());
+  ASSERT_TRUE(a.heave().sweep.complete());
   EXPECT_NEAR(*a.statistic(Metric::Camber, Statistic::Static), -1.50, 0.02);
   EXPECT_NEAR(*a.statistic(Metric::Camber, Statistic::Gain), -2.00, 0.02);
   EXPECT_LE(*a.statistic(Metric::Toe, Statistic::MaxAbsChange), 0.05);

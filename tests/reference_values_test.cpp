@@ -32,15 +32,15 @@ TEST(ReferenceValues, BaselineStaticValuesMatchTheSeedsPrintout) {
 
 TEST(ReferenceValues, BaselineSweep) {
   const Analysis a = analyzeDesign(example("fsae_baseline"));
-  ASSERT_EQ(a.heave.sweep.positions.size(), 51u);
-  ASSERT_TRUE(a.heave.sweep.complete());
+  ASSERT_EQ(a.heave().sweep.positions.size(), 51u);
+  ASSERT_TRUE(a.heave().sweep.complete());
   EXPECT_NEAR(at(a, -2.0).metrics[Metric::Camber], 2.286, 1e-3);
   EXPECT_NEAR(at(a, 2.0).metrics[Metric::Camber], -2.614, 1e-3);
   EXPECT_NEAR(at(a, -2.0).metrics[Metric::Toe], -1.887, 1e-3);
   EXPECT_NEAR(at(a, 2.0).metrics[Metric::Toe], 2.054, 1e-3);
   EXPECT_NEAR(at(a, -2.0).metrics[Metric::RollCenterHeight], 4.516, 1e-3);
   EXPECT_NEAR(at(a, 2.0).metrics[Metric::RollCenterHeight], 0.264, 1e-3);
-  for (const SweepPosition& p : a.heave.sweep.positions) EXPECT_NEAR(p.metrics[Metric::AntiDive], 0.0, 1e-9);
+  for (const SweepPosition& p : a.heave().sweep.positions) EXPECT_NEAR(p.metrics[Metric::AntiDive], 0.0, 1e-9);
 }
 
 TEST(ReferenceValues, BaselineGains) {

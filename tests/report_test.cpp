@@ -82,7 +82,7 @@ void expectCurveMatches(const pugi::xml_document& doc, const std::string& id, co
 
 void expectCurveMatches(const pugi::xml_document& doc, const std::string& id, const std::string& series, const Analysis& a,
                         Metric m) {
-  expectCurveMatches(doc, id, series, a.heave.sweep, m);
+  expectCurveMatches(doc, id, series, a.heave().sweep, m);
 }
 
 // Parses `html` into `p` (it must be well-formed) and checks it: no outside resources, every
@@ -165,10 +165,10 @@ TEST(Report, SteerRollAndSpringPlotsCarryTheData) {
   expectCurveMatches(p.doc, "plot-kinematic_roll_center_height", "design", a, Metric::KinematicRollCenterHeight);
   expectCurveMatches(p.doc, "plot-motion_ratio", "design", a, Metric::MotionRatio);
   expectCurveMatches(p.doc, "plot-wheel_rate", "design", a, Metric::WheelRate);
-  expectCurveMatches(p.doc, "plot-steer-angles", "steer angle, left wheel", a.steer->sweep, Metric::SteerLeft);
-  expectCurveMatches(p.doc, "plot-steer-angles", "steer angle, right wheel", a.steer->sweep, Metric::SteerRight);
-  expectCurveMatches(p.doc, "plot-roll-camber-ground", "camber to the ground, left", a.roll->sweep, Metric::CamberGroundLeft);
-  expectCurveMatches(p.doc, "plot-roll-bar_twist", "design", a.roll->sweep, Metric::BarTwist);
+  expectCurveMatches(p.doc, "plot-steer-angles", "steer angle, left wheel", a.result(Motion::Steer)->sweep, Metric::SteerLeft);
+  expectCurveMatches(p.doc, "plot-steer-angles", "steer angle, right wheel", a.result(Motion::Steer)->sweep, Metric::SteerRight);
+  expectCurveMatches(p.doc, "plot-roll-camber-ground", "camber to the ground, left", a.result(Motion::Roll)->sweep, Metric::CamberGroundLeft);
+  expectCurveMatches(p.doc, "plot-roll-bar_twist", "design", a.result(Motion::Roll)->sweep, Metric::BarTwist);
   for (const char* id : {"plot-linkage", "plot-top-view", "plot-rolled-axle", "plot-roll-center-path", "plot-steer-ackermann",
                          "plot-steer-camber-against-steer", "plot-steer-caster-against-steer", "plot-roll-toe"})
     EXPECT_TRUE(plotById(p.doc, id)) << id;
@@ -186,7 +186,7 @@ TEST(Report, RearAndMillimetreReportsAreWellFormed) {
     if (d.units == Units::Millimetre) {
       EXPECT_NE(html.find("camber [deg]"), std::string::npos);
       // A millimetre gain keeps three significant digits: -0.04807 deg/mm is -0.0481, not -0.048.
-      ASSERT_NEAR(a.heave.gains[Metric::Camber], -0.04807, 5e-6);
+      ASSERT_NEAR(a.heave().gains[Metric::Camber], -0.04807, 5e-6);
       EXPECT_NE(html.find("camber gain</td><td>-0.0481<"), std::string::npos);
     }
     if (d.vehicle.axle == Axle::Rear) {

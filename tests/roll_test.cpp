@@ -22,8 +22,8 @@ class RollSweep : public ::testing::TestWithParam<const char*> {
 TEST_P(RollSweep, BothWheelsTouchTheGroundWithEqualAndOppositeTravel) {
   const Design d = design();
   const Analysis a = analyze(d);
-  ASSERT_TRUE(a.roll && a.roll->complete());
-  const Sweep& s = a.roll->sweep;
+  ASSERT_TRUE(a.result(Motion::Roll) && a.result(Motion::Roll)->complete());
+  const Sweep& s = a.result(Motion::Roll)->sweep;
   ASSERT_EQ(s.positions.size(), 2u * d.analysis.roll_steps + 1);
   for (const SweepPosition& p : s.positions) {
     SCOPED_TRACE(p.at);
@@ -43,7 +43,7 @@ TEST_P(RollSweep, BothWheelsTouchTheGroundWithEqualAndOppositeTravel) {
 
 TEST_P(RollSweep, PlusRollIsMinusRollMirrored) {
   const Analysis a = analyze(design());
-  const Sweep& s = a.roll->sweep;
+  const Sweep& s = a.result(Motion::Roll)->sweep;
   const std::size_t n = s.positions.size();
   for (std::size_t k = 0; k < n; ++k) {
     const Metrics<double>& plus = s.positions[k].metrics;
@@ -61,7 +61,7 @@ TEST_P(RollSweep, PlusRollIsMinusRollMirrored) {
 
 TEST_P(RollSweep, WithoutRollTheRollCentreIsTheHeaveRollCentreOnTheCentreline) {
   const Analysis a = analyze(design());
-  const Metrics<double>& none = a.roll->sweep.ride().metrics;
+  const Metrics<double>& none = a.result(Motion::Roll)->sweep.ride().metrics;
   EXPECT_NEAR(none[Metric::RollCenterLateral], 0.0, 1e-9);
   EXPECT_NEAR(none[Metric::RollCenterHeight], a.ride()[Metric::RollCenterHeight], 1e-9);
   EXPECT_NEAR(none[Metric::CamberGroundLeft], a.ride()[Metric::Camber], 1e-12);
@@ -74,13 +74,13 @@ TEST(Roll, EqualParallelArmsLeanWithTheBodyOneForOne) {
   // The knuckle keeps its camber relative to the body, so relative to the ground each wheel
   // leans with the body: the left (inner, for phi > 0) wheel's top toward the centreline.
   const Analysis a = analyze(test::parallelogram());
-  for (const SweepPosition& p : a.roll->sweep.positions) {
+  for (const SweepPosition& p : a.result(Motion::Roll)->sweep.positions) {
     EXPECT_NEAR(p.metrics[Metric::CamberGroundLeft], -p.at, 1e-9);
     EXPECT_NEAR(p.metrics[Metric::CamberGroundRight], p.at, 1e-9);
     EXPECT_NEAR(p.metrics[Metric::ToeLeft], 0.0, 1e-9);
   }
-  EXPECT_NEAR(*a.roll->statistic(Metric::CamberGroundLeft, Statistic::Gain), -1.0, 1e-9);
-  EXPECT_NEAR(*a.roll->statistic(Metric::ToeLeft, Statistic::Gain), 0.0, 1e-9);
+  EXPECT_NEAR(*a.result(Motion::Roll)->statistic(Metric::CamberGroundLeft, Statistic::Gain), -1.0, 1e-9);
+  EXPECT_NEAR(*a.result(Motion::Roll)->statistic(Metric::ToeLeft, Statistic::Gain), 0.0, 1e-9);
 }
 
 TEST(Roll, BaselineCoefficientsFollowFromTheHeaveGainsToFirstOrder) {
@@ -89,11 +89,11 @@ TEST(Roll, BaselineCoefficientsFollowFromTheHeaveGainsToFirstOrder) {
   // equal: the contact points also move sideways and the ground tilts under them.
   const Analysis a = analyze(test::example("fsae_baseline"));
   const double dh = -25.0 * M_PI / 180.0;
-  const double roll_camber = *a.roll->statistic(Metric::CamberGroundLeft, Statistic::Gain);
-  const double roll_steer = *a.roll->statistic(Metric::ToeLeft, Statistic::Gain);
+  const double roll_camber = *a.result(Motion::Roll)->statistic(Metric::CamberGroundLeft, Statistic::Gain);
+  const double roll_steer = *a.result(Motion::Roll)->statistic(Metric::ToeLeft, Statistic::Gain);
   EXPECT_NEAR(roll_camber, *a.statistic(Metric::Camber, Statistic::Gain) * dh - 1.0, 0.01);
   EXPECT_NEAR(roll_steer, *a.statistic(Metric::Toe, Statistic::Gain) * dh, 0.01);
-  EXPECT_NEAR(*a.roll->statistic(Metric::TravelLeft, Statistic::Gain), dh, 0.005);
+  EXPECT_NEAR(*a.result(Motion::Roll)->statistic(Metric::TravelLeft, Statistic::Gain), dh, 0.005);
 }
 
 TEST(Roll, ARollTheAxleCannotReachEndsTheSweepNamingTheSide) {
@@ -102,16 +102,16 @@ TEST(Roll, ARollTheAxleCannotReachEndsTheSweepNamingTheSide) {
   d.analysis.roll = 44.0;
   d.analysis.roll_steps = 22;
   const Analysis a = analyze(d);
-  ASSERT_FALSE(a.roll->complete());
-  ASSERT_TRUE(a.roll->sweep.high_limit && a.roll->sweep.low_limit);
+  ASSERT_FALSE(a.result(Motion::Roll)->complete());
+  ASSERT_TRUE(a.result(Motion::Roll)->sweep.high_limit && a.result(Motion::Roll)->sweep.low_limit);
   // Rolling left side up puts the left wheel in rebound: one corner binds before 44 deg.
-  const SweepLimit& up = *a.roll->sweep.high_limit;
+  const SweepLimit& up = *a.result(Motion::Roll)->sweep.high_limit;
   EXPECT_NE(up.reach, Reach::Ok);
   EXPECT_GT(up.reached, 3.0);
   EXPECT_LT(up.reached, 44.0);
-  EXPECT_LE(a.roll->sweep.positions.back().at, up.reached + 1e-9);
+  EXPECT_LE(a.result(Motion::Roll)->sweep.positions.back().at, up.reached + 1e-9);
   // The mirror image binds at the mirrored angle, on the other side.
-  const SweepLimit& down = *a.roll->sweep.low_limit;
+  const SweepLimit& down = *a.result(Motion::Roll)->sweep.low_limit;
   EXPECT_NEAR(down.reached, -up.reached, 1e-6);
   EXPECT_NE(down.right, up.right);
 }

@@ -79,8 +79,8 @@ TEST(Side, SteerMetricsOfARightHandDesignAreItsOwnCorners) {
   // r is the left one at -r.
   const Analysis a = analyze(test::example("fsae_baseline"));
   const Analysis b = analyze(io::parseDesign(mirroredFile("fsae_baseline").dump(), "right.json"));
-  const auto& pa = a.steer->sweep.positions;
-  const auto& pb = b.steer->sweep.positions;
+  const auto& pa = a.result(Motion::Steer)->sweep.positions;
+  const auto& pb = b.result(Motion::Steer)->sweep.positions;
   for (std::size_t k = 0; k < pa.size(); ++k) {
     EXPECT_NEAR(pb[k].metrics[Metric::Camber], pa[pa.size() - 1 - k].metrics[Metric::Camber], 1e-12);
     EXPECT_NEAR(pb[k].metrics[Metric::SteerLeft], pa[k].metrics[Metric::SteerLeft], 1e-12);  // the axle is the same axle
@@ -121,7 +121,7 @@ TEST(Side, StudiesOfARightHandCornerAreInTheFilesCoordinates) {
   auto gainWith = [&](double value) {
     json f = file;
     f["hardpoints"]["upper_front_inner"][0] = value;
-    return analyze(io::parseDesign(f.dump(), "f.json")).heave.gains[Metric::Camber];
+    return analyze(io::parseDesign(f.dump(), "f.json")).heave().gains[Metric::Camber];
   };
   const double h = 1e-5;
   const double fd = (gainWith(x + h) - gainWith(x - h)) / (2 * h);

@@ -45,8 +45,8 @@ TEST(Steer, ClosedFormCornerSteersAsTheLinkageEquationSays) {
   const Design d = test::steeringCorner(a, 0.0, 1.0, tie_rod);  // arm points forward (+z)
   ASSERT_FALSE(checkGeometry(d.hardpoints, d.layout));
   const Analysis an = analyze(d);
-  ASSERT_TRUE(an.steer && an.steer->complete());
-  const Sweep& s = an.steer->sweep;
+  ASSERT_TRUE(an.result(Motion::Steer) && an.result(Motion::Steer)->complete());
+  const Sweep& s = an.result(Motion::Steer)->sweep;
   ASSERT_EQ(s.positions.size(), 41u);
   for (const SweepPosition& p : s.positions) {
     SCOPED_TRACE(p.at);
@@ -63,8 +63,8 @@ TEST(Steer, ClosedFormCornerSteersAsTheLinkageEquationSays) {
   }
   // Mean steer per rack at the centre: 1 / a rad per length; ratio = (360 / c) / that.
   const double mean_rate = 180.0 / M_PI / a;
-  EXPECT_NEAR(*an.steer->statistic(Metric::MeanSteer, Statistic::Gain), mean_rate, 1e-9);
-  EXPECT_NEAR(*an.steer->statistic(Metric::SteeringRatio, Statistic::Static), 360.0 / 3.5 / mean_rate, 1e-9);
+  EXPECT_NEAR(*an.result(Motion::Steer)->statistic(Metric::MeanSteer, Statistic::Gain), mean_rate, 1e-9);
+  EXPECT_NEAR(*an.result(Motion::Steer)->statistic(Metric::SteeringRatio, Statistic::Static), 360.0 / 3.5 / mean_rate, 1e-9);
   EXPECT_NEAR(s.positions.back().metrics[Metric::SteeringWheelAngle], 360.0 * 1.0 / 3.5, 1e-9);
   EXPECT_FALSE(s.ride().metrics.has(Metric::Ackermann));  // no steer, no Ackermann
 }
@@ -81,9 +81,9 @@ TEST(Steer, AckermannOfAngledArmsMatchesTheClosedForm) {
     d.vehicle.wheelbase = wheelbase;
     d.steering = SteeringSettings{1.0, 10, std::nullopt};
     const Analysis an = analyze(d);
-    ASSERT_TRUE(an.steer->complete());
+    ASSERT_TRUE(an.result(Motion::Steer)->complete());
     const double len = std::hypot(aim.x, aim.z);
-    for (const SweepPosition& p : an.steer->sweep.positions) {
+    for (const SweepPosition& p : an.result(Motion::Steer)->sweep.positions) {
       if (p.at == 0.0) continue;
       const double left = closedFormSteer(a, tie_rod, p.at, aim.x / len, aim.z / len);
       const double right = -closedFormSteer(a, tie_rod, -p.at, aim.x / len, aim.z / len);
@@ -106,13 +106,13 @@ TEST(Steer, IdealAndParallelGeometryReadHundredAndZeroPercent) {
     d->steering = SteeringSettings{0.1, 2, std::nullopt};  // small steer: +-0.05 in of rack
   }
   const Analysis a = analyze(ideal), b = analyze(parallel);
-  ASSERT_TRUE(a.steer->complete() && b.steer->complete());
-  const Metrics<double>& end_ideal = a.steer->sweep.positions.back().metrics;
+  ASSERT_TRUE(a.result(Motion::Steer)->complete() && b.result(Motion::Steer)->complete());
+  const Metrics<double>& end_ideal = a.result(Motion::Steer)->sweep.positions.back().metrics;
   EXPECT_NEAR(end_ideal[Metric::Ackermann], 100.0, 1.0);
   EXPECT_NEAR(end_ideal[Metric::AckermannError], 0.0, 1e-4);
-  EXPECT_NEAR(b.steer->sweep.positions.back().metrics[Metric::Ackermann], 0.0, 0.1);
+  EXPECT_NEAR(b.result(Motion::Steer)->sweep.positions.back().metrics[Metric::Ackermann], 0.0, 0.1);
   // Both ends give the same Ackermann (the right wheel is the mirror).
-  EXPECT_NEAR(a.steer->sweep.positions.front().metrics[Metric::Ackermann], end_ideal[Metric::Ackermann], 1e-9);
+  EXPECT_NEAR(a.result(Motion::Steer)->sweep.positions.front().metrics[Metric::Ackermann], end_ideal[Metric::Ackermann], 1e-9);
 }
 
 TEST(Steer, TheRightWheelIsTheMirroredLeftCornerAtTheOppositeRack) {
@@ -141,19 +141,19 @@ TEST(Steer, TheRightWheelIsTheMirroredLeftCornerAtTheOppositeRack) {
 TEST(Steer, RackHeldInHeave) {
   Design d = test::example("fsae_baseline");
   const Analysis none = analyze(d), zero = analyze(d, AnalyzeOptions{0.0});
-  ASSERT_EQ(none.heave.sweep.positions.size(), zero.heave.sweep.positions.size());
-  for (std::size_t k = 0; k < none.heave.sweep.positions.size(); ++k)
+  ASSERT_EQ(none.heave().sweep.positions.size(), zero.heave().sweep.positions.size());
+  for (std::size_t k = 0; k < none.heave().sweep.positions.size(); ++k)
     for (int i = 0; i < kMetricCount; ++i)
-      EXPECT_EQ(none.heave.sweep.positions[k].metrics.values[i], zero.heave.sweep.positions[k].metrics.values[i]);
+      EXPECT_EQ(none.heave().sweep.positions[k].metrics.values[i], zero.heave().sweep.positions[k].metrics.values[i]);
   // With the rack displaced, the ride position is at zero travel with the wheel steered, and
   // its toe is the steer sweep's toe at that rack.
   const Analysis moved = analyze(d, AnalyzeOptions{0.5});
-  ASSERT_TRUE(moved.heave.complete());
-  const SweepPosition& ride = moved.heave.sweep.ride();
+  ASSERT_TRUE(moved.heave().complete());
+  const SweepPosition& ride = moved.heave().sweep.ride();
   EXPECT_NEAR(ride.pose().travel, 0.0, 1e-11);
   EXPECT_NEAR(ride.pose().linkage.tie_rod_inner.x, d.hardpoints[P::TieRodInner].x + 0.5, 1e-12);
-  EXPECT_NEAR(ride.metrics[Metric::Toe], test::at(none.steer->sweep, 0.5).metrics[Metric::Toe], 1e-9);
-  for (const SweepPosition& p : moved.heave.sweep.positions) EXPECT_NEAR(p.pose().travel, p.at, 1e-11);
+  EXPECT_NEAR(ride.metrics[Metric::Toe], test::at(none.result(Motion::Steer)->sweep, 0.5).metrics[Metric::Toe], 1e-9);
+  for (const SweepPosition& p : moved.heave().sweep.positions) EXPECT_NEAR(p.pose().travel, p.at, 1e-11);
   // Bump steer at lock differs from bump steer at the centre.
   EXPECT_GT(std::abs(*moved.statistic(Metric::Toe, Statistic::Gain) - *none.statistic(Metric::Toe, Statistic::Gain)), 1e-3);
 }
@@ -162,15 +162,15 @@ TEST(Steer, ARackTheLinkageCannotReachEndsTheSweepThere) {
   Design d = test::example("fsae_baseline");
   d.steering->rack_travel = 40.0;  // +-20 in: far beyond the steering arm
   const Analysis a = analyze(d);
-  ASSERT_TRUE(a.steer);
-  EXPECT_FALSE(a.steer->complete());
-  ASSERT_TRUE(a.steer->sweep.high_limit && a.steer->sweep.low_limit);
-  EXPECT_EQ(a.steer->sweep.high_limit->reach, Reach::TieRodCannotReach);
+  ASSERT_TRUE(a.result(Motion::Steer));
+  EXPECT_FALSE(a.result(Motion::Steer)->complete());
+  ASSERT_TRUE(a.result(Motion::Steer)->sweep.high_limit && a.result(Motion::Steer)->sweep.low_limit);
+  EXPECT_EQ(a.result(Motion::Steer)->sweep.high_limit->reach, Reach::TieRodCannotReach);
   // The binding rack lies beyond every position kept, and just inside it the corner solves.
-  const double bind = a.steer->sweep.high_limit->reached;
+  const double bind = a.result(Motion::Steer)->sweep.high_limit->reached;
   EXPECT_GT(bind, 1.0);
   EXPECT_LT(bind, 20.0);
-  EXPECT_LE(a.steer->sweep.positions.back().at, bind + 1e-12);
+  EXPECT_LE(a.result(Motion::Steer)->sweep.positions.back().at, bind + 1e-12);
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ namespace {
 // the evaluator the studies use.
 double reanalysed(const Design& d, const StatisticRef& s) {
   const Analysis a = test::analyzeDesign(d);
-  EXPECT_TRUE(a.heave.sweep.complete());
+  EXPECT_TRUE(a.heave().sweep.complete());
   return a.statistic(s.metric, s.statistic).value_or(NAN);
 }
 

@@ -33,7 +33,7 @@ inline Analysis analyzeDesign(const Design& d) { return analyze(d); }
 
 // The heave position at `travel` (the sweeps of the examples hit it exactly).
 inline const SweepPosition& at(const Analysis& a, double travel) {
-  for (const SweepPosition& p : a.heave.sweep.positions)
+  for (const SweepPosition& p : a.heave().sweep.positions)
     if (std::abs(p.at - travel) < 1e-9) return p;
   throw std::runtime_error("no sweep position at that travel");
 }

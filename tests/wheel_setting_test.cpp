@@ -31,18 +31,18 @@ std::string errorOf(const json& j) {
 }
 
 void expectSameAnalysis(const Analysis& a, const Analysis& b, double tolerance) {
-  ASSERT_EQ(a.heave.sweep.positions.size(), b.heave.sweep.positions.size());
-  for (std::size_t k = 0; k < a.heave.sweep.positions.size(); ++k)
+  ASSERT_EQ(a.heave().sweep.positions.size(), b.heave().sweep.positions.size());
+  for (std::size_t k = 0; k < a.heave().sweep.positions.size(); ++k)
     for (int i = 0; i < kMetricCount; ++i) {
-      ASSERT_EQ(a.heave.sweep.positions[k].metrics.defined[i], b.heave.sweep.positions[k].metrics.defined[i]);
-      if (a.heave.sweep.positions[k].metrics.defined[i])
-        EXPECT_NEAR(a.heave.sweep.positions[k].metrics.values[i], b.heave.sweep.positions[k].metrics.values[i], tolerance)
+      ASSERT_EQ(a.heave().sweep.positions[k].metrics.defined[i], b.heave().sweep.positions[k].metrics.defined[i]);
+      if (a.heave().sweep.positions[k].metrics.defined[i])
+        EXPECT_NEAR(a.heave().sweep.positions[k].metrics.values[i], b.heave().sweep.positions[k].metrics.values[i], tolerance)
             << kMetricInfo[i].name;
     }
   for (int i = 0; i < kMetricCount; ++i)
-    if (a.heave.gains.defined[i]) EXPECT_NEAR(a.heave.gains.values[i], b.heave.gains.values[i], tolerance) << kMetricInfo[i].name;
+    if (a.heave().gains.defined[i]) EXPECT_NEAR(a.heave().gains.values[i], b.heave().gains.values[i], tolerance) << kMetricInfo[i].name;
   for (int i = 0; i < kMetricCount; ++i)
-    if (a.roll->gains.defined[i]) EXPECT_NEAR(a.roll->gains.values[i], b.roll->gains.values[i], tolerance) << kMetricInfo[i].name;
+    if (a.result(Motion::Roll)->gains.defined[i]) EXPECT_NEAR(a.result(Motion::Roll)->gains.values[i], b.result(Motion::Roll)->gains.values[i], tolerance) << kMetricInfo[i].name;
 }
 
 TEST(WheelSetting, ContactPatchSpindleAndAnglesGiveOneWheel) {
@@ -96,11 +96,11 @@ TEST(WheelSetting, StaticToeIsTheZeroToeDesignYawedAboutTheContactPatch) {
   toed.erase("steering");
   const Design d = read(toed);
   const Analysis a = analyze(zero), b = analyze(d);
-  auto p = [](const Analysis& x, std::size_t k) { return x.heave.sweep.positions[k].pose(); };
+  auto p = [](const Analysis& x, std::size_t k) { return x.heave().sweep.positions[k].pose(); };
   EXPECT_NEAR(b.ride()[Metric::Toe], t, 1e-12);
-  for (std::size_t k = 0; k < a.heave.sweep.positions.size(); ++k) {
-    const Metrics<double>& ma = a.heave.sweep.positions[k].metrics;
-    const Metrics<double>& mb = b.heave.sweep.positions[k].metrics;
+  for (std::size_t k = 0; k < a.heave().sweep.positions.size(); ++k) {
+    const Metrics<double>& ma = a.heave().sweep.positions[k].metrics;
+    const Metrics<double>& mb = b.heave().sweep.positions[k].metrics;
     EXPECT_NEAR(mb[Metric::Toe], ma[Metric::Toe] + t, 1e-9);
     EXPECT_NEAR(mb[Metric::Camber], ma[Metric::Camber], 1e-9);
     EXPECT_NEAR(p(b, k).travel, p(a, k).travel, 1e-12);
@@ -121,8 +121,8 @@ TEST(WheelSetting, StaticToeIsTheZeroToeDesignYawedAboutTheContactPatch) {
   // Steer angles count from the static toe: with the rack centred both wheels are straight.
   toed["steering"] = {{"rack_travel", 2.0}};
   const Analysis steered = analyze(read(toed));
-  EXPECT_NEAR(steered.steer->sweep.ride().metrics[Metric::SteerLeft], 0.0, 1e-12);
-  EXPECT_NEAR(steered.steer->sweep.ride().metrics[Metric::Toe], t, 1e-12);
+  EXPECT_NEAR(steered.result(Motion::Steer)->sweep.ride().metrics[Metric::SteerLeft], 0.0, 1e-12);
+  EXPECT_NEAR(steered.result(Motion::Steer)->sweep.ride().metrics[Metric::Toe], t, 1e-12);
 }
 
 TEST(WheelSetting, TheWheelGivenTwoWaysThatDisagreeIsAnError) {

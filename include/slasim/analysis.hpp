@@ -28,18 +28,20 @@ struct MotionResult {
 
 struct AnalyzeOptions {
   double rack = 0.0;           // the rack displacement held in the heave sweep (the design's side)
-  unsigned motions = kHeave | kSteer | kRoll;  // which motions to run (those the design has)
+  unsigned motions = kHeave | kSteer | kRoll;  // which motions to run (those the design has); heave always
 };
 
 struct Analysis {
   Corner<double> corner;
-  MotionResult heave;
-  std::optional<MotionResult> steer;  // with a steering block
-  std::optional<MotionResult> roll;
+  // One result per motion analysed, in the registry's order (kMotionInfo): heave first, always;
+  // the others that were asked for and that the design has (steer with a steering block).
+  std::vector<MotionResult> motions;
   std::vector<CorneringRollCenter> cornering;
 
-  const Metrics<double>& ride() const { return heave.sweep.ride().metrics; }
-  const MotionResult* motion(Motion m) const;
+  const MotionResult& heave() const { return motions.front(); }
+  // The result of a motion, or null when it was not analysed.
+  const MotionResult* result(Motion m) const;
+  const Metrics<double>& ride() const { return heave().sweep.ride().metrics; }
   std::optional<double> statistic(Motion motion, Metric m, Statistic s, const std::optional<Window>& window = std::nullopt) const;
   std::optional<double> statistic(Metric m, Statistic s, const std::optional<Window>& window = std::nullopt) const {
     return statistic(Motion::Heave, m, s, window);

@@ -31,7 +31,7 @@ struct AnalyzeArgs {
 
 // Every motion must reach its whole range: a binding linkage is bad input, named by where.
 void requireComplete(const AnalyzeArgs& o, const CLI::App& sub, const Design& design, const Analysis& a) {
-  const bool at_rack = a.heave.sweep.positions.empty();
+  const bool at_rack = a.heave().sweep.positions.empty();
   const std::string range = at_rack ? "--rack" : sub.count("--travel") ? "--travel" : "analysis.travel";
   api::requireWholeMotions(o.design, design, a, range);
 }
@@ -58,8 +58,8 @@ int runAnalyze(const AnalyzeArgs& o, const CLI::App& sub) {
   io::Outputs outputs;
   if (!o.json.empty()) outputs.emplace_back(o.json, api::analysisJson(design, analysis));
   if (!o.csv.empty()) outputs.emplace_back(o.csv, io::analysisCsv(design, analysis));
-  if (!o.steer_csv.empty()) outputs.emplace_back(o.steer_csv, io::motionCsv(design, *analysis.steer));
-  if (!o.roll_csv.empty()) outputs.emplace_back(o.roll_csv, io::motionCsv(design, *analysis.roll));
+  if (!o.steer_csv.empty()) outputs.emplace_back(o.steer_csv, io::motionCsv(design, *analysis.result(Motion::Steer)));
+  if (!o.roll_csv.empty()) outputs.emplace_back(o.roll_csv, io::motionCsv(design, *analysis.result(Motion::Roll)));
   if (!o.report.empty()) outputs.emplace_back(o.report, report::analysisReport(design, analysis));
   io::writeOutputs(outputs, {o.design});
 

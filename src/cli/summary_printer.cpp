@@ -32,7 +32,7 @@ void printWritten(std::FILE* out, const std::vector<std::pair<std::string, std::
 void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, double rack) {
   const std::string len = std::string(name(d.units));
   const auto unit = [&](Metric m) { return unitName(info(m).quantity, d.units); };
-  const Sweep& sweep = a.heave.sweep;
+  const Sweep& sweep = a.heave().sweep;
   const double from = sweep.positions.front().at, to = sweep.positions.back().at;
 
   fmt::print(out, "{}\n", d.name);
@@ -116,8 +116,8 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, do
       also = fmt::format(" ({} {})", formatNumber(*i->value * c->factor, decimals), c->name);
     fmt::print(out, "  {:<32}{:>10} {}{}\n", label, formatNumber(i->value, decimals), i->unit, also);
   };
-  if (a.roll && a.roll->complete()) {
-    const Sweep& roll = a.roll->sweep;
+  if (a.result(Motion::Roll) && a.result(Motion::Roll)->complete()) {
+    const Sweep& roll = a.result(Motion::Roll)->sweep;
     fmt::print(out, "\nRoll of the axle (±{:g} deg in {} positions; both wheels on the ground, equal and opposite travel)\n",
                d.analysis.roll, roll.positions.size());
     summaryRow("roll_camber", "roll camber (to the ground)");
@@ -132,8 +132,8 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, do
                formatNumber(valueOf(end, Metric::ToeRight), 3), formatNumber(valueOf(end, Metric::RollCenterLateral), 3),
                formatNumber(valueOf(end, Metric::RollCenterHeight), 3), len);
   }
-  if (a.steer && a.steer->complete()) {
-    const Sweep& steer = a.steer->sweep;
+  if (a.result(Motion::Steer) && a.result(Motion::Steer)->complete()) {
+    const Sweep& steer = a.result(Motion::Steer)->sweep;
     fmt::print(out, "\nSteering (rack ±{:g} {} in {} positions, each wheel on the ride-height ground)\n", 0.5 * d.steering->rack_travel,
                len, steer.positions.size());
     summaryRow("ackermann_full_lock", "Ackermann at full lock", 1);

@@ -4,17 +4,14 @@
 
 namespace slasim {
 
-const MotionResult* Analysis::motion(Motion m) const {
-  switch (m) {
-    case Motion::Heave: return &heave;
-    case Motion::Steer: return steer ? &*steer : nullptr;
-    case Motion::Roll: break;
-  }
-  return roll ? &*roll : nullptr;
+const MotionResult* Analysis::result(Motion m) const {
+  for (const MotionResult& r : motions)
+    if (r.motion() == m) return &r;
+  return nullptr;
 }
 
 std::optional<double> Analysis::statistic(Motion motion_kind, Metric m, Statistic s, const std::optional<Window>& window) const {
-  const MotionResult* r = motion(motion_kind);
+  const MotionResult* r = result(motion_kind);
   if (!r) return std::nullopt;
   return r->statistic(m, s, window);
 }
@@ -131,7 +128,7 @@ std::string summaryUnit(Summary s, Metric m, Units units) {
 std::vector<SummaryItem> summaryItems(const Design& d, const Analysis& a) {
   std::vector<SummaryItem> items;
   for (const SummaryInfo& row : kSummaryInfo) {
-    const MotionResult* r = a.motion(row.motion);
+    const MotionResult* r = a.result(row.motion);
     if (!r || r->sweep.positions.empty() || !applies(row.needs, d)) continue;
     auto add = [&](Metric m) {
       const std::string unit = summaryUnit(row.summary, m, d.units);
@@ -152,16 +149,16 @@ std::vector<SummaryItem> summaryItems(const Design& d, const Analysis& a) {
 Analysis analyze(const Design& design, const AnalyzeOptions& options) {
   Analysis a;
   a.corner = makeCorner(design.hardpoints, design.layout);
-  auto run = [&](Motion m) {
+  a.motions.reserve(kMotionCount);
+  for (const MotionInfo& mi : kMotionInfo) {
+    const Motion m = mi.motion;
+    if (m != Motion::Heave && (!(options.motions & bitOf(m)) || !hasMotion(m, design))) continue;
     MotionResult r;
     r.sweep = sweepOf(m, a.corner, design, m == Motion::Heave ? options.rack : 0.0);
     r.gains = gainsOf(a.corner, r.sweep);
-    return r;
-  };
-  a.heave = run(Motion::Heave);
-  a.cornering = corneringRollCenters(a.corner, a.heave.sweep);
-  if ((options.motions & kSteer) && hasMotion(Motion::Steer, design)) a.steer = run(Motion::Steer);
-  if (options.motions & kRoll) a.roll = run(Motion::Roll);
+    a.motions.push_back(std::move(r));
+  }
+  a.cornering = corneringRollCenters(a.corner, a.heave().sweep);
   return a;
 }
 

@@ -87,7 +87,7 @@ json analysisToJson(const Design& design, const Analysis& a) {
   out["side"] = std::string(name(design.side));
 
   const std::vector<Metric> heave = columns(Motion::Heave, design);
-  const SweepPosition& ride = a.heave.sweep.ride();
+  const SweepPosition& ride = a.heave().sweep.ride();
   json statics = metricValues(ride.metrics, heave);
   statics["fvic"] = fvicPoint(point, ride.metrics, ride.pose());
   statics["svic"] = svicPoint(point, ride.metrics, ride.pose());
@@ -98,7 +98,7 @@ json analysisToJson(const Design& design, const Analysis& a) {
   out["summary"] = summary;
 
   json sweep = json::array();
-  for (const SweepPosition& p : a.heave.sweep.positions) {
+  for (const SweepPosition& p : a.heave().sweep.positions) {
     json entry = {{"travel", number(p.at)}};
     entry.update(metricValues(p.metrics, heave));
     entry["fvic"] = fvicPoint(point, p.metrics, p.pose());
@@ -108,10 +108,10 @@ json analysisToJson(const Design& design, const Analysis& a) {
   }
   out["sweep"] = sweep;
 
-  if (a.steer) {
+  if (a.result(Motion::Steer)) {
     const std::vector<Metric> steer = columns(Motion::Steer, design);
     json list = json::array();
-    for (const SweepPosition& p : a.steer->sweep.positions) {
+    for (const SweepPosition& p : a.result(Motion::Steer)->sweep.positions) {
       json entry = {{"rack", number(p.at)}};
       entry.update(metricValues(p.metrics, steer));
       entry["points"] = posePoints(point, design.side == Side::Right ? p.state.right : p.state.left, a.corner);
@@ -119,10 +119,10 @@ json analysisToJson(const Design& design, const Analysis& a) {
     }
     out["steer"] = list;
   }
-  if (a.roll) {
+  if (a.result(Motion::Roll)) {
     const std::vector<Metric> roll = columns(Motion::Roll, design);
     json list = json::array();
-    for (const SweepPosition& p : a.roll->sweep.positions) {
+    for (const SweepPosition& p : a.result(Motion::Roll)->sweep.positions) {
       json entry = {{"roll_angle", number(p.at)}};
       entry.update(metricValues(p.metrics, roll));
       list.push_back(entry);
@@ -162,7 +162,7 @@ std::string motionCsv(const Design& design, const MotionResult& r) {
   return out;
 }
 
-std::string analysisCsv(const Design& design, const Analysis& a) { return motionCsv(design, a.heave); }
+std::string analysisCsv(const Design& design, const Analysis& a) { return motionCsv(design, a.heave()); }
 
 json designToJson(const Design& d) {
   const PointWriter point(d);

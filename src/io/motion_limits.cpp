@@ -1,5 +1,7 @@
 #include "slasim/io/motion_limits.hpp"
 
+#include <vector>
+
 #include <fmt/format.h>
 
 #include "slasim/io/input_error.hpp"
@@ -70,12 +72,15 @@ std::string describeSweepLimits(const Sweep& sweep, Units units) {
 }
 
 std::optional<MotionLimit> firstMotionLimit(const Design& design, const Analysis& a, const std::string& heave_range) {
-  if (!a.heave.complete())
-    return MotionLimit{blamedField(a.heave.sweep, design, heave_range), describeSweepLimits(a.heave.sweep, design.units)};
-  if (a.roll && !a.roll->complete())
-    return MotionLimit{blamedField(a.roll->sweep, design, "analysis.roll"), describeSweepLimits(a.roll->sweep, design.units)};
-  if (a.steer && !a.steer->complete())
-    return MotionLimit{blamedField(a.steer->sweep, design, "steering.rack_travel"), describeSweepLimits(a.steer->sweep, design.units)};
+  // Heave first; then roll before steer, the order this has always named them in; then any other.
+  std::vector<const MotionResult*> order = {&a.heave(), a.result(Motion::Roll)};
+  for (const MotionResult& r : a.motions)
+    if (r.motion() != Motion::Heave && r.motion() != Motion::Roll) order.push_back(&r);
+  for (const MotionResult* r : order) {
+    if (!r || r->complete()) continue;
+    const std::string range = r->motion() == Motion::Heave ? heave_range : std::string(info(r->motion()).range_field);
+    return MotionLimit{blamedField(r->sweep, design, range), describeSweepLimits(r->sweep, design.units)};
+  }
   return std::nullopt;
 }
 

@@ -22,11 +22,11 @@ std::vector<double> reanalyseTargets(const Problem& problem, const std::vector<d
   unsigned motions = 0;
   for (const Target& t : problem.targets) motions |= bitOf(t.motion);
   const Analysis a = analyze(d, AnalyzeOptions{0.0, motions});
-  for (int m = 0; m < kMotionCount; ++m) {
-    const MotionResult* r = a.motion(static_cast<Motion>(m));
-    if ((motions & (1u << m)) && (!r || !r->complete())) return out;
+  for (const MotionInfo& m : kMotionInfo) {
+    const MotionResult* r = a.result(m.motion);
+    if ((motions & bitOf(m.motion)) && (!r || !r->complete())) return out;
   }
-  if (!a.heave.complete()) return out;
+  if (!a.heave().complete()) return out;
   if (assembles) *assembles = true;
   for (std::size_t j = 0; j < problem.targets.size(); ++j) {
     const Target& t = problem.targets[j];
@@ -52,13 +52,12 @@ std::vector<double> constraintMargins(const Problem& problem, const std::vector<
       continue;
     }
     if (!sweeps) sweeps = analyze(d, AnalyzeOptions{0.0, kHeave | kSteer});
-    if (!sweeps->heave.complete() || (sweeps->steer && !sweeps->steer->complete())) continue;
+    if (!std::all_of(sweeps->motions.begin(), sweeps->motions.end(), [](const MotionResult& m) { return m.complete(); })) continue;
     const HardPoint joint = k.points.front();
-    const Vec3<double> ride = jointDirection(corner, sweeps->heave.sweep.ride().pose(), joint);
+    const Vec3<double> ride = jointDirection(corner, sweeps->heave().sweep.ride().pose(), joint);
     double largest = 0.0;
-    for (const MotionResult* m : {&sweeps->heave, sweeps->steer ? &*sweeps->steer : nullptr}) {
-      if (!m) continue;
-      for (const SweepPosition& p : m->sweep.positions) {
+    for (const MotionResult& m : sweeps->motions) {
+      for (const SweepPosition& p : m.sweep.positions) {
         const double c = std::clamp(jointCosine(corner, p.pose(), joint, ride), -1.0, 1.0);
         largest = std::max(largest, std::acos(c) * kDegreesPerRadian);
       }

@@ -71,7 +71,7 @@ const char* zeroLabel(Motion m) {
 }
 
 const Sweep* sweepOfCurve(const Curve& c, Motion m) {
-  const MotionResult* r = c.analysis->motion(m);
+  const MotionResult* r = c.analysis->result(m);
   return r ? &r->sweep : nullptr;
 }
 
@@ -181,7 +181,7 @@ Plot frontViewPlot(const Design& d, const Analysis& a, const std::string& title,
   // Half jounce and half rebound exactly: the sweep's positions lie on its steps, and with an odd
   // number of steps none lies at half the travel (the baseline's 25 steps of 0.08 in put the
   // nearest at 1.04 of its 2 in of jounce). Two steps each way are the five positions.
-  const Sweep& sweep = a.heave.sweep;
+  const Sweep& sweep = a.heave().sweep;
   const Sweep five = sweep.complete() && sweep.positions.size() > 1
                          ? runHeaveSweep(a.corner, sweep.params, sweep.positions.back().at - sweep.positions.front().at, 2)
                          : Sweep{};
@@ -272,9 +272,9 @@ Plot obliqueViewPlot(const Design& d, const Analysis& a) {
   };
   // Not grey and dashed: that is the reference design's style where designs are overlaid. The
   // colours are the linkage view's.
-  draw(a.heave.sweep.ride().pose(), "ride height", "#1f77b4", true);
-  const SweepPosition& top = a.heave.sweep.positions.back();
-  draw(top.pose(), positionLabel(top.at, d.units, lastPart(a.heave.sweep)), "#d62728", false);
+  draw(a.heave().sweep.ride().pose(), "ride height", "#1f77b4", true);
+  const SweepPosition& top = a.heave().sweep.positions.back();
+  draw(top.pose(), positionLabel(top.at, d.units, lastPart(a.heave().sweep)), "#d62728", false);
   return p;
 }
 
@@ -358,7 +358,7 @@ Plot topViewPlot(const Design& d, const Analysis& a) {
   p.y_label = axisLabel(axes.longitudinal, std::string(name(d.units)));
   p.equal_aspect = true;
   p.height = 460;
-  if (!a.steer || a.steer->sweep.positions.empty()) return p;
+  if (!a.result(Motion::Steer) || a.result(Motion::Steer)->sweep.positions.empty()) return p;
   const double r = a.corner.tyre_radius;
   auto draw = [&](const SweepPosition& pos, const std::string& label, const std::string& color, bool dashed) {
     Series s;
@@ -385,7 +385,7 @@ Plot topViewPlot(const Design& d, const Analysis& a) {
     segment(s, lateral(d, li.x), li.z, lateral(d, ri.x), ri.z);
     p.series.push_back(s);
   };
-  const Sweep& s = a.steer->sweep;
+  const Sweep& s = a.result(Motion::Steer)->sweep;
   // Not grey and dashed, the reference design's style (as the oblique view).
   draw(s.ride(), "rack centred", "#1f77b4", true);
   draw(s.positions.back(), fmt::format("rack {:+.2f} {}", s.positions.back().at, name(d.units)), "#d62728", false);
@@ -422,8 +422,8 @@ Plot rolledAxlePlot(const Design& d, const Analysis& a) {
   p.height = 420;
   p.x_label = axisLabel("along the ground, + left", std::string(name(d.units)));
   p.y_label = axisLabel("above the ground", std::string(name(d.units)));
-  if (!a.roll || a.roll->sweep.positions.empty()) return p;
-  const SweepPosition& pos = a.roll->sweep.positions.back();
+  if (!a.result(Motion::Roll) || a.result(Motion::Roll)->sweep.positions.empty()) return p;
+  const SweepPosition& pos = a.result(Motion::Roll)->sweep.positions.back();
   const double phi = pos.at * kRadiansPerDegree;
   p.title = fmt::format("the axle at {:+g} deg of roll, seen from the front over level ground", pos.at);
   // Body axes turned by phi so that the ground's normal is vertical, the ground at height 0.
@@ -512,9 +512,9 @@ Plot linkagePlot(const Design& d, const Analysis& a) {
     front(s, d, ap.spring_end, act.spring_chassis);
     p.series.push_back(s);
   };
-  draw(a.heave.sweep.ride(), "ride height", "#1f77b4", false);
-  const SweepPosition& top = a.heave.sweep.positions.back();
-  draw(top, positionLabel(top.at, d.units, lastPart(a.heave.sweep)), "#d62728", true);
+  draw(a.heave().sweep.ride(), "ride height", "#1f77b4", false);
+  const SweepPosition& top = a.heave().sweep.positions.back();
+  draw(top, positionLabel(top.at, d.units, lastPart(a.heave().sweep)), "#d62728", true);
   return p;
 }
 
@@ -535,14 +535,14 @@ std::vector<Plot> designPlots(const Design& d, const std::vector<Curve>& curves,
     for (Metric m : {Metric::MotionRatio, Metric::WheelRate, Metric::RockerAngle, Metric::SpringTravel})
       if (applies(m, d)) plots.push_back(metricPlot(curves, Motion::Heave, m, u, targets));
   }
-  if (main.steer) {
+  if (main.result(Motion::Steer)) {
     plots.push_back(steerAnglesPlot(curves, d));
     plots.push_back(metricPlot(curves, Motion::Steer, Metric::Ackermann, u, targets));
     plots.push_back(againstSteerPlot(curves, Metric::Camber, u));
     plots.push_back(againstSteerPlot(curves, Metric::Caster, u));
     plots.push_back(topViewPlot(d, main));
   }
-  if (main.roll) {
+  if (main.result(Motion::Roll)) {
     Plot camber = metricsPlot(curves, Motion::Roll, {Metric::CamberGroundLeft, Metric::CamberGroundRight}, u, "plot-roll-camber-ground",
                               "camber to the ground against roll angle", axisLabel("camber to the ground", "deg"));
     addTargets(camber, curves, Motion::Roll, Metric::CamberGroundLeft, targets);
