@@ -86,9 +86,8 @@ json analysisToJson(const Design& design, const Analysis& a) {
   out["frame"] = std::string(name(design.frame));
   out["side"] = std::string(name(design.side));
 
-  const std::vector<Metric> heave = columns(Motion::Heave, design);
   const SweepPosition& ride = a.heave().sweep.ride();
-  json statics = metricValues(ride.metrics, heave);
+  json statics = metricValues(ride.metrics, columns(Motion::Heave, design));
   statics["fvic"] = fvicPoint(point, ride.metrics, ride.pose());
   statics["svic"] = svicPoint(point, ride.metrics, ride.pose());
   out["static"] = statics;
@@ -97,37 +96,24 @@ json analysisToJson(const Design& design, const Analysis& a) {
   for (const SummaryItem& item : summaryItems(design, a)) summary[item.name] = jsonNumber(item.value);
   out["summary"] = summary;
 
-  json sweep = json::array();
-  for (const SweepPosition& p : a.heave().sweep.positions) {
-    json entry = {{"travel", number(p.at)}};
-    entry.update(metricValues(p.metrics, heave));
-    entry["fvic"] = fvicPoint(point, p.metrics, p.pose());
-    entry["svic"] = svicPoint(point, p.metrics, p.pose());
-    entry["points"] = posePoints(point, p.pose(), a.corner);
-    sweep.push_back(entry);
-  }
-  out["sweep"] = sweep;
-
-  if (a.result(Motion::Steer)) {
-    const std::vector<Metric> steer = columns(Motion::Steer, design);
+  // Each motion's sweep under its registry key: its variable, its metrics, and what its row
+  // says each position writes besides.
+  for (const MotionResult& r : a.motions) {
+    const MotionInfo& mi = info(r.motion());
+    const std::vector<Metric> which = columns(r.motion(), design);
     json list = json::array();
-    for (const SweepPosition& p : a.result(Motion::Steer)->sweep.positions) {
-      json entry = {{"rack", number(p.at)}};
-      entry.update(metricValues(p.metrics, steer));
-      entry["points"] = posePoints(point, design.side == Side::Right ? p.state.right : p.state.left, a.corner);
+    for (const SweepPosition& p : r.sweep.positions) {
+      json entry = {{std::string(mi.variable), number(p.at)}};
+      entry.update(metricValues(p.metrics, which));
+      if (mi.writes & kWritesInstantCentres) {
+        entry["fvic"] = fvicPoint(point, p.metrics, p.pose());
+        entry["svic"] = svicPoint(point, p.metrics, p.pose());
+      }
+      if (mi.writes & kWritesPoints)
+        entry["points"] = posePoints(point, mi.both_wheels && design.side == Side::Right ? p.state.right : p.state.left, a.corner);
       list.push_back(entry);
     }
-    out["steer"] = list;
-  }
-  if (a.result(Motion::Roll)) {
-    const std::vector<Metric> roll = columns(Motion::Roll, design);
-    json list = json::array();
-    for (const SweepPosition& p : a.result(Motion::Roll)->sweep.positions) {
-      json entry = {{"roll_angle", number(p.at)}};
-      entry.update(metricValues(p.metrics, roll));
-      list.push_back(entry);
-    }
-    out["roll"] = list;
+    out[std::string(mi.json_key)] = list;
   }
 
   json cornering = json::array();

@@ -33,7 +33,8 @@ std::string jsonText(const nlohmann::ordered_json& j);
 
 nlohmann::ordered_json analysisToJson(const Design& design, const Analysis& analysis);
 std::string analysisJson(const Design& design, const Analysis& analysis);
-// The heave sweep as CSV; motionCsv() for any motion (steer, roll).
+// The heave sweep as CSV; motionCsv() for any motion (steer, roll): its variable and every
+// metric it has, with units in the header.
 std::string analysisCsv(const Design& design, const Analysis& analysis);
 std::string motionCsv(const Design& design, const MotionResult& motion);
 
