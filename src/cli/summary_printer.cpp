@@ -1,5 +1,6 @@
 #include "summary_printer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -13,10 +14,54 @@ namespace slasim::cli {
 
 namespace {
 
-int decimalsFor(Quantity q) { return q == Quantity::Percent ? 2 : 3; }
-
 std::optional<double> valueOf(const Metrics<double>& m, Metric k) {
   return m.has(k) ? std::optional<double>(m[k]) : std::nullopt;
+}
+
+// A motion's console line (its registry row's console_title or console_end) with its fields
+// filled in: {half}, {unit}, {positions}, {at}, {length}, and a metric at the sweep's last
+// position by name, {camber} or {steer_left:2} (to 2 decimals; 3 without).
+std::string consoleLine(std::string_view text, const Design& d, const MotionResult& r) {
+  const MotionInfo& mi = info(r.motion());
+  const Sweep& sweep = r.sweep;
+  const SweepPosition& end = sweep.positions.back();
+  std::string out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t open = text.find('{', i), close = open == std::string_view::npos ? open : text.find('}', open);
+    if (close == std::string_view::npos) {
+      out += text.substr(i);
+      break;
+    }
+    out += text.substr(i, open - i);
+    std::string_view field = text.substr(open + 1, close - open - 1);
+    int decimals = 3;
+    if (const std::size_t colon = field.find(':'); colon != std::string_view::npos) {
+      decimals = std::stoi(std::string(field.substr(colon + 1)));
+      field = field.substr(0, colon);
+    }
+    if (field == "half") out += fmt::format("{:g}", mi.range(d)->half);
+    else if (field == "unit") out += unitName(mi.quantity, d.units);
+    else if (field == "positions") out += std::to_string(sweep.positions.size());
+    else if (field == "at") out += fmt::format("{:+g}", end.at);
+    else if (field == "length") out += std::string(name(d.units));
+    else if (const std::optional<Metric> m = metricFromName(field)) out += formatNumber(valueOf(end.metrics, *m), decimals);
+    else out += text.substr(open, close - open + 1);
+    i = close + 1;
+  }
+  return out;
+}
+
+// The motions with a console section, in the order of their summary values (kSummaryInfo),
+// then any other in the registry's order.
+std::vector<Motion> sectionOrder() {
+  std::vector<Motion> order;
+  auto add = [&](Motion m) {
+    if (!info(m).console_title.empty() && std::find(order.begin(), order.end(), m) == order.end()) order.push_back(m);
+  };
+  for (const SummaryInfo& s : kSummaryInfo) add(s.motion);
+  for (const MotionInfo& m : kMotionInfo) add(m.motion);
+  return order;
 }
 
 }  // namespace
@@ -41,107 +86,77 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, do
   fmt::print(out, "sweep: {} positions from {:+g} {} (rebound) to {:+g} {} (jounce){}\n\n", sweep.positions.size(), from, len, to,
              len, rack != 0.0 ? fmt::format(", rack held at {:+g} {}", rack, len) : "");
 
+  // The static values: the metrics a designer reads first, in the registry's words.
   const Metrics<double>& ride = a.ride();
   fmt::print(out, "Static values at ride height\n");
-  auto row = [&](const std::string& label, const std::optional<double>& v, Quantity q) {
-    fmt::print(out, "  {:<32}{:>10} {}\n", label, formatNumber(v, decimalsFor(q)), unitName(q, d.units));
+  auto staticLabel = [](Metric m) {
+    const MetricInfo& mi = info(m);
+    return std::string(mi.wording.static_label.empty() ? mi.label : mi.wording.static_label);
   };
-  auto metricRow = [&](const std::string& label, Metric m) { row(label, valueOf(ride, m), info(m).quantity); };
-  metricRow("caster angle", Metric::Caster);
-  metricRow("mechanical trail", Metric::MechanicalTrail);
-  metricRow("kingpin inclination", Metric::KingpinInclination);
-  metricRow("scrub radius", Metric::ScrubRadius);
-  metricRow("spindle length", Metric::SpindleLength);
-  metricRow("camber", Metric::Camber);
-  metricRow("toe", Metric::Toe);
-  metricRow("roll centre height (geometric)", Metric::RollCenterHeight);
-  metricRow("roll centre height (kinematic)", Metric::KinematicRollCenterHeight);
-  if (ride.has(Metric::FvsaLength)) metricRow("FVSA length", Metric::FvsaLength);
-  else fmt::print(out, "  {:<32}{:>10}\n", "FVSA length", "infinite (FVIC at infinity)");
+  auto metricRow = [&](Metric m) {
+    fmt::print(out, "  {:<32}{:>10} {}\n", staticLabel(m), formatNumber(valueOf(ride, m), tableDecimals(info(m).quantity)), unit(m));
+  };
+  for (Metric m : {Metric::Caster, Metric::MechanicalTrail, Metric::KingpinInclination, Metric::ScrubRadius, Metric::SpindleLength,
+                   Metric::Camber, Metric::Toe, Metric::RollCenterHeight, Metric::KinematicRollCenterHeight})
+    metricRow(m);
+  if (ride.has(Metric::FvsaLength)) metricRow(Metric::FvsaLength);
+  else fmt::print(out, "  {:<32}{:>10}\n", staticLabel(Metric::FvsaLength), "infinite (FVIC at infinity)");
   for (Metric m : {Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat})
-    if (applies(m, d)) metricRow(std::string(info(m).label), m);
+    if (applies(m, d)) metricRow(m);
   if (isFarOrInfinite(ride.svic, kFarAway)) fmt::print(out, "  {:<32}{:>10}\n", "side-view IC", "at infinity");
   for (Metric m : {Metric::SpringLength, Metric::RockerAngle, Metric::MotionRatio, Metric::WheelRate})
-    if (applies(m, d)) metricRow(std::string(info(m).label), m);
+    if (applies(m, d)) metricRow(m);
+
+  // The summary values, each in the console's words (short_label) from the registry.
+  const std::vector<SummaryItem> items = summaryItems(d, a);
+  auto item = [&](Summary s, Metric m) -> const SummaryItem* {
+    for (const SummaryItem& i : items)
+      if (i.summary == s && i.metric == m) return &i;
+    return nullptr;
+  };
+  auto summaryRow = [&](const SummaryItem& i, int decimals) {
+    std::string also;
+    if (const auto c = i.quantity ? customaryUnit(*i.quantity, d.units) : std::nullopt; c && i.value)
+      also = fmt::format(" ({} {})", formatNumber(*i.value * c->factor, decimals), c->name);
+    fmt::print(out, "  {:<32}{:>10} {}{}\n", i.short_label, formatNumber(i.value, decimals), i.unit, also);
+  };
 
   fmt::print(out, "\nGains at ride height (exact derivatives, per {} of jounce)\n", len);
-  auto gain = [&](const std::string& label, Metric m) {
-    const std::optional<double> g = a.statistic(m, Statistic::Gain);
+  for (Metric m : {Metric::Camber, Metric::Toe, Metric::RollCenterHeight, Metric::KinematicRollCenterHeight, Metric::Caster,
+                   Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat, Metric::MotionRatio, Metric::WheelRate}) {
     // Per millimetre, angles and percentages are small numbers: show more decimals.
     const bool small = d.units == Units::Millimetre && info(m).quantity != Quantity::Length;
-    fmt::print(out, "  {:<32}{:>10} {}\n", label, formatNumber(g, small ? 5 : 3), statisticUnit(m, Statistic::Gain, Motion::Heave, d.units));
-  };
-  gain("camber gain", Metric::Camber);
-  gain("bump steer (toe gain)", Metric::Toe);
-  gain("roll centre height gain", Metric::RollCenterHeight);
-  gain("kinematic roll centre gain", Metric::KinematicRollCenterHeight);
-  gain("caster gain", Metric::Caster);
-  for (Metric m : {Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat})
-    if (applies(m, d)) gain(std::string(info(m).label) + " gain", m);
-  if (applies(Metric::MotionRatio, d)) gain("motion ratio gain (progression)", Metric::MotionRatio);
-  if (applies(Metric::WheelRate, d)) gain("wheel rate gain", Metric::WheelRate);
+    if (const SummaryItem* i = item(Summary::Gain, m)) summaryRow(*i, small ? 5 : info(Summary::Gain).decimals);
+  }
 
   fmt::print(out, "\nOver the sweep\n");
-  fmt::print(out, "  {:<32}{:>10} deg\n", "largest toe change", formatNumber(a.statistic(Metric::Toe, Statistic::MaxAbsChange), 3));
-  fmt::print(out, "  {:<32}{:>10} deg\n", "largest camber change", formatNumber(a.statistic(Metric::Camber, Statistic::MaxAbsChange), 3));
-  fmt::print(out, "  {:<32}{:>10} {} to {} {}\n", "roll centre height", formatNumber(a.statistic(Metric::RollCenterHeight, Statistic::Min), 3),
-             len, formatNumber(a.statistic(Metric::RollCenterHeight, Statistic::Max), 3), len);
-  if (applies(Metric::SpringTravel, d))
-    fmt::print(out, "  {:<32}{:>10} {} to {} {}\n", "spring travel", formatNumber(a.statistic(Metric::SpringTravel, Statistic::Min), 3), len,
-               formatNumber(a.statistic(Metric::SpringTravel, Statistic::Max), 3), len);
-  if (applies(Metric::MotionRatio, d))
-    fmt::print(out, "  {:<32}{:>10} to {}\n", "motion ratio", formatNumber(a.statistic(Metric::MotionRatio, Statistic::Min), 3),
-               formatNumber(a.statistic(Metric::MotionRatio, Statistic::Max), 3));
+  for (Summary s : {Summary::ToeMaxAbsChange, Summary::CamberMaxAbsChange})
+    if (const SummaryItem* i = item(s, info(s).metric)) summaryRow(*i, info(s).decimals);
+  auto range = [&](Metric m, const std::string& format) {
+    if (applies(m, d))
+      fmt::print(out, fmt::runtime(format), std::string(info(m).label), formatNumber(a.statistic(m, Statistic::Min), 3),
+                 formatNumber(a.statistic(m, Statistic::Max), 3), unit(m));
+  };
+  range(Metric::RollCenterHeight, "  {0:<32}{1:>10} {3} to {2} {3}\n");
+  range(Metric::SpringTravel, "  {0:<32}{1:>10} {3} to {2} {3}\n");
+  range(Metric::MotionRatio, "  {0:<32}{1:>10} to {2}\n");
   // The rate at ride height can meet its target while the rate at full jounce is a fraction of it.
-  if (applies(Metric::WheelRate, d))
-    fmt::print(out, "  {:<32}{:>10} to {} {}\n", "wheel rate", formatNumber(a.statistic(Metric::WheelRate, Statistic::Min), 3),
-               formatNumber(a.statistic(Metric::WheelRate, Statistic::Max), 3), unit(Metric::WheelRate));
+  range(Metric::WheelRate, "  {0:<32}{1:>10} to {2} {3}\n");
   if (!a.cornering.empty() && a.cornering.back().defined) {
     const CorneringRollCenter& rc = a.cornering.back();
     fmt::print(out, "  {:<32}({:.3f}, {:.3f}) {} (lateral, height) at {:.3f} deg (seed's construction)\n", "cornering roll centre",
                rc.lateral, rc.height, len, rc.roll_angle);
   }
 
-  const std::vector<SummaryItem> items = summaryItems(d, a);
-  auto item = [&](const std::string& key) -> const SummaryItem* {
+  // A section per motion with one (its registry row's title and last-position line): its
+  // summary values between.
+  for (Motion m : sectionOrder()) {
+    const MotionResult* r = a.result(m);
+    if (!r || !r->complete()) continue;
+    fmt::print(out, "\n{}\n", consoleLine(info(m).console_title, d, *r));
     for (const SummaryItem& i : items)
-      if (i.name == key) return &i;
-    return nullptr;
-  };
-  auto summaryRow = [&](const std::string& key, const std::string& label, int decimals = 3) {
-    const SummaryItem* i = item(key);
-    if (!i) return;
-    std::string also;
-    if (const auto c = i->quantity ? customaryUnit(*i->quantity, d.units) : std::nullopt; c && i->value)
-      also = fmt::format(" ({} {})", formatNumber(*i->value * c->factor, decimals), c->name);
-    fmt::print(out, "  {:<32}{:>10} {}{}\n", label, formatNumber(i->value, decimals), i->unit, also);
-  };
-  if (a.result(Motion::Roll) && a.result(Motion::Roll)->complete()) {
-    const Sweep& roll = a.result(Motion::Roll)->sweep;
-    fmt::print(out, "\nRoll of the axle (±{:g} deg in {} positions; both wheels on the ground, equal and opposite travel)\n",
-               d.analysis.roll, roll.positions.size());
-    summaryRow("roll_camber", "roll camber (to the ground)");
-    summaryRow("roll_steer", "roll steer (left toe)");
-    summaryRow("roll_center_migration", "roll centre lateral migration");
-    summaryRow("roll_stiffness_springs", "roll stiffness, springs", 1);
-    summaryRow("roll_stiffness_bar", "roll stiffness, anti-roll bar", 1);
-    const Metrics<double>& end = roll.positions.back().metrics;
-    fmt::print(out, "  at {:+g} deg: camber to the ground {} (left) {} (right) deg, toe {} / {} deg, roll centre ({}, {}) {}\n",
-               roll.positions.back().at, formatNumber(valueOf(end, Metric::CamberGroundLeft), 3),
-               formatNumber(valueOf(end, Metric::CamberGroundRight), 3), formatNumber(valueOf(end, Metric::ToeLeft), 3),
-               formatNumber(valueOf(end, Metric::ToeRight), 3), formatNumber(valueOf(end, Metric::RollCenterLateral), 3),
-               formatNumber(valueOf(end, Metric::RollCenterHeight), 3), len);
-  }
-  if (a.result(Motion::Steer) && a.result(Motion::Steer)->complete()) {
-    const Sweep& steer = a.result(Motion::Steer)->sweep;
-    fmt::print(out, "\nSteering (rack ±{:g} {} in {} positions, each wheel on the ride-height ground)\n", 0.5 * d.steering->rack_travel,
-               len, steer.positions.size());
-    summaryRow("ackermann_full_lock", "Ackermann at full lock", 1);
-    summaryRow("steering_ratio", "steering ratio at the centre", 2);
-    const Metrics<double>& end = steer.positions.back().metrics;
-    fmt::print(out, "  at rack {:+g} {}: steer {} (left) {} (right) deg, camber {} deg, caster {} deg\n", steer.positions.back().at, len,
-               formatNumber(valueOf(end, Metric::SteerLeft), 2), formatNumber(valueOf(end, Metric::SteerRight), 2),
-               formatNumber(valueOf(end, Metric::Camber), 3), formatNumber(valueOf(end, Metric::Caster), 3));
+      if (i.info().motion == m) summaryRow(i, i.info().decimals);
+    fmt::print(out, "  {}\n", consoleLine(info(m).console_end, d, *r));
   }
 
   // A short table: full and half rebound, ride height, half and full jounce.
@@ -156,24 +171,14 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, do
   for (std::size_t i : rows)
     if (unique.empty() || unique.back() != i) unique.push_back(i);
   fmt::print(out, "\nSweep ({} of {} positions; the full sweep with --json or --csv)\n", unique.size(), sweep.positions.size());
-  auto shortName = [](Metric m) -> std::string {
-    switch (m) {
-      case Metric::KingpinInclination: return "KPI";
-      case Metric::RollCenterHeight: return "RCH";
-      case Metric::KinematicRollCenterHeight: return "kin. RCH";
-      case Metric::MechanicalTrail: return "trail";
-      case Metric::ScrubRadius: return "scrub";
-      case Metric::MotionRatio: return "MR";
-      default: return std::string(info(m).name);
-    }
-  };
-  std::string header = fmt::format("  {:>12}", fmt::format("travel [{}]", len));
-  for (Metric m : columns) header += fmt::format(" {:>13}", fmt::format("{} [{}]", shortName(m), unit(m)));
+  const MotionInfo& heave = info(Motion::Heave);
+  std::string header = fmt::format("  {:>12}", fmt::format("{} [{}]", heave.variable, unitName(heave.quantity, d.units)));
+  for (Metric m : columns) header += fmt::format(" {:>13}", fmt::format("{} [{}]", shortLabel(m), unit(m)));
   fmt::print(out, "{}\n", header);
   for (std::size_t i : unique) {
     const SweepPosition& p = sweep.positions[i];
     std::string line = fmt::format("  {:>12}", formatNumber(p.at, 3));
-    for (Metric m : columns) line += fmt::format(" {:>13}", formatNumber(valueOf(p.metrics, m), decimalsFor(info(m).quantity)));
+    for (Metric m : columns) line += fmt::format(" {:>13}", formatNumber(valueOf(p.metrics, m), tableDecimals(info(m).quantity)));
     fmt::print(out, "{}\n", line);
   }
 }
