@@ -21,7 +21,7 @@ std::vector<std::size_t> fivePositions(const Sweep& s) {
 
 // "+1.04 in jounce"; with the part of the travel it is: "half jounce, +1.00 in".
 std::string positionLabel(double travel, Units u, const char* part = nullptr) {
-  if (std::abs(travel) < 1e-12) return "ride height";
+  if (std::abs(travel) < 1e-12) return std::string(info(Motion::Heave).zero);
   const char* way = travel > 0 ? "jounce" : "rebound";
   if (part) return fmt::format("{} {}, {:+.2f} {}", part, way, travel, name(u));
   return fmt::format("{:+.2f} {} {}", travel, name(u), way);
@@ -52,23 +52,8 @@ void segment(Series& s, double x0, double y0, double x1, double y1) {
 // Front view (lateral, vertical) of a segment between two core points.
 void front(Series& s, const Design& d, const V& a, const V& b) { segment(s, lateral(d, a.x), a.y, lateral(d, b.x), b.y); }
 
-std::string motionAxis(Motion m, Units u) {
-  switch (m) {
-    case Motion::Heave: return axisLabel("wheel travel, + jounce", unitName(Quantity::Length, u));
-    case Motion::Steer: return axisLabel("rack, + toward the left", unitName(Quantity::Length, u));
-    case Motion::Roll: break;
-  }
-  return axisLabel("roll angle, + left side up", "deg");
-}
-
-const char* zeroLabel(Motion m) {
-  switch (m) {
-    case Motion::Heave: return "ride height";
-    case Motion::Steer: return "rack centred";
-    case Motion::Roll: break;
-  }
-  return "no roll";
-}
+// The axis of a motion's variable and what its 0 is, from its registry row.
+std::string motionAxis(Motion m, Units u) { return axisLabel(std::string(info(m).axis), unitName(info(m).quantity, u)); }
 
 const Sweep* sweepOfCurve(const Curve& c, Motion m) {
   const MotionResult* r = c.analysis->result(m);
@@ -82,7 +67,7 @@ Plot motionFrame(Motion motion, Units units, const std::string& id, const std::s
   p.x_label = motionAxis(motion, units);
   p.y_label = y_label;
   p.marker_x = 0.0;
-  p.marker_label = zeroLabel(motion);
+  p.marker_label = std::string(info(motion).zero);
   return p;
 }
 
@@ -144,7 +129,7 @@ Band targetBand(const Target& t, const std::string& label) {
 
 Plot metricPlot(const std::vector<Curve>& curves, Motion motion, Metric metric, Units units, const std::vector<Target>& targets) {
   const MetricInfo& mi = info(metric);
-  const std::string what = metric == Metric::Toe && motion == Motion::Heave ? "toe (bump steer)" : std::string(mi.label);
+  const std::string what(motion == Motion::Heave && !mi.wording.heave_title.empty() ? mi.wording.heave_title : mi.label);
   const std::string id = motion == Motion::Heave ? "plot-" + std::string(mi.name)
                                                  : fmt::format("plot-{}-{}", info(motion).name, mi.name);
   Plot p = motionFrame(motion, units, id, what + " against " + std::string(info(motion).label), axisLabel(std::string(mi.label), unitName(mi.quantity, units)));
@@ -272,9 +257,10 @@ Plot obliqueViewPlot(const Design& d, const Analysis& a) {
   };
   // Not grey and dashed: that is the reference design's style where designs are overlaid. The
   // colours are the linkage view's.
-  draw(a.heave().sweep.ride().pose(), "ride height", "#1f77b4", true);
-  const SweepPosition& top = a.heave().sweep.positions.back();
-  draw(top.pose(), positionLabel(top.at, d.units, lastPart(a.heave().sweep)), "#d62728", false);
+  const Sweep& heave = a.heave().sweep;
+  draw(heave.ride().pose(), std::string(info(Motion::Heave).zero), "#1f77b4", true);
+  const SweepPosition& top = heave.positions.back();
+  draw(top.pose(), positionLabel(top.at, d.units, lastPart(heave)), "#d62728", false);
   return p;
 }
 
@@ -300,7 +286,8 @@ Plot corneringPlot(const std::vector<Curve>& curves, Units units) {
 
 Plot steerAnglesPlot(const std::vector<Curve>& curves, const Design& d) {
   Plot p = metricsPlot(curves, Motion::Steer, {Metric::SteerLeft, Metric::SteerRight}, d.units, "plot-steer-angles",
-                       "steer angle of each wheel against rack", axisLabel("steer angle, + to the left", "deg"));
+                       "steer angle of each wheel against rack",
+                       axisLabel("steer angle, + to the left", unitName(info(Metric::SteerLeft).quantity, d.units)));
   // The outer wheel's angle that ideal Ackermann asks for, for the last curve's inner wheel.
   const Curve& main = curves.back();
   const Sweep* s = sweepOfCurve(main, Motion::Steer);
@@ -330,8 +317,9 @@ Plot againstSteerPlot(const std::vector<Curve>& curves, Metric metric, Units uni
   const MetricInfo& mi = info(metric);
   Plot p;
   p.id = "plot-steer-" + std::string(mi.name) + "-against-steer";
-  p.title = std::string(mi.label) + " against mean steer angle";
-  p.x_label = axisLabel("mean steer angle, + to the left", "deg");
+  const MetricInfo& mean = info(Metric::MeanSteer);
+  p.title = std::string(mi.label) + " against " + std::string(mean.label);
+  p.x_label = axisLabel(std::string(mean.label) + ", + to the left", unitName(mean.quantity, units));
   p.y_label = axisLabel(std::string(mi.label), unitName(mi.quantity, units));
   p.marker_x = 0.0;
   p.marker_label = "straight ahead";
@@ -358,7 +346,8 @@ Plot topViewPlot(const Design& d, const Analysis& a) {
   p.y_label = axisLabel(axes.longitudinal, std::string(name(d.units)));
   p.equal_aspect = true;
   p.height = 460;
-  if (!a.result(Motion::Steer) || a.result(Motion::Steer)->sweep.positions.empty()) return p;
+  const MotionResult* steer = a.result(Motion::Steer);
+  if (!steer || steer->sweep.positions.empty()) return p;
   const double r = a.corner.tyre_radius;
   auto draw = [&](const SweepPosition& pos, const std::string& label, const std::string& color, bool dashed) {
     Series s;
@@ -385,9 +374,9 @@ Plot topViewPlot(const Design& d, const Analysis& a) {
     segment(s, lateral(d, li.x), li.z, lateral(d, ri.x), ri.z);
     p.series.push_back(s);
   };
-  const Sweep& s = a.result(Motion::Steer)->sweep;
+  const Sweep& s = steer->sweep;
   // Not grey and dashed, the reference design's style (as the oblique view).
-  draw(s.ride(), "rack centred", "#1f77b4", true);
+  draw(s.ride(), std::string(info(Motion::Steer).zero), "#1f77b4", true);
   draw(s.positions.back(), fmt::format("rack {:+.2f} {}", s.positions.back().at, name(d.units)), "#d62728", false);
   return p;
 }
@@ -422,8 +411,9 @@ Plot rolledAxlePlot(const Design& d, const Analysis& a) {
   p.height = 420;
   p.x_label = axisLabel("along the ground, + left", std::string(name(d.units)));
   p.y_label = axisLabel("above the ground", std::string(name(d.units)));
-  if (!a.result(Motion::Roll) || a.result(Motion::Roll)->sweep.positions.empty()) return p;
-  const SweepPosition& pos = a.result(Motion::Roll)->sweep.positions.back();
+  const MotionResult* roll = a.result(Motion::Roll);
+  if (!roll || roll->sweep.positions.empty()) return p;
+  const SweepPosition& pos = roll->sweep.positions.back();
   const double phi = pos.at * kRadiansPerDegree;
   p.title = fmt::format("the axle at {:+g} deg of roll, seen from the front over level ground", pos.at);
   // Body axes turned by phi so that the ground's normal is vertical, the ground at height 0.
@@ -512,14 +502,19 @@ Plot linkagePlot(const Design& d, const Analysis& a) {
     front(s, d, ap.spring_end, act.spring_chassis);
     p.series.push_back(s);
   };
-  draw(a.heave().sweep.ride(), "ride height", "#1f77b4", false);
-  const SweepPosition& top = a.heave().sweep.positions.back();
-  draw(top, positionLabel(top.at, d.units, lastPart(a.heave().sweep)), "#d62728", true);
+  const Sweep& heave = a.heave().sweep;
+  draw(heave.ride(), std::string(info(Motion::Heave).zero), "#1f77b4", false);
+  const SweepPosition& top = heave.positions.back();
+  draw(top, positionLabel(top.at, d.units, lastPart(heave)), "#d62728", true);
   return p;
 }
 
-std::vector<Plot> designPlots(const Design& d, const std::vector<Curve>& curves, const std::vector<Target>& targets) {
-  std::vector<Plot> plots;
+namespace {
+
+// The plots of one motion of the last curve's analysis, appended to `plots`.
+using MotionPlots = void (*)(std::vector<Plot>& plots, const Design& d, const std::vector<Curve>& curves, const std::vector<Target>& targets);
+
+void heavePlots(std::vector<Plot>& plots, const Design& d, const std::vector<Curve>& curves, const std::vector<Target>& targets) {
   const Analysis& main = *curves.back().analysis;
   const Units u = d.units;
   plots.push_back(frontViewPlot(d, main, "suspension positions, front view", "plot-front-view"));
@@ -535,25 +530,58 @@ std::vector<Plot> designPlots(const Design& d, const std::vector<Curve>& curves,
     for (Metric m : {Metric::MotionRatio, Metric::WheelRate, Metric::RockerAngle, Metric::SpringTravel})
       if (applies(m, d)) plots.push_back(metricPlot(curves, Motion::Heave, m, u, targets));
   }
-  if (main.result(Motion::Steer)) {
-    plots.push_back(steerAnglesPlot(curves, d));
-    plots.push_back(metricPlot(curves, Motion::Steer, Metric::Ackermann, u, targets));
-    plots.push_back(againstSteerPlot(curves, Metric::Camber, u));
-    plots.push_back(againstSteerPlot(curves, Metric::Caster, u));
-    plots.push_back(topViewPlot(d, main));
-  }
-  if (main.result(Motion::Roll)) {
-    Plot camber = metricsPlot(curves, Motion::Roll, {Metric::CamberGroundLeft, Metric::CamberGroundRight}, u, "plot-roll-camber-ground",
-                              "camber to the ground against roll angle", axisLabel("camber to the ground", "deg"));
-    addTargets(camber, curves, Motion::Roll, Metric::CamberGroundLeft, targets);
-    plots.push_back(camber);
-    Plot toe = metricsPlot(curves, Motion::Roll, {Metric::ToeLeft, Metric::ToeRight}, u, "plot-roll-toe", "toe against roll angle (roll steer)",
-                           axisLabel("toe", "deg"));
-    addTargets(toe, curves, Motion::Roll, Metric::ToeLeft, targets);
-    plots.push_back(toe);
-    plots.push_back(rollCentrePathPlot(curves, u));
-    plots.push_back(rolledAxlePlot(d, main));
-    if (applies(Metric::BarTwist, d)) plots.push_back(metricPlot(curves, Motion::Roll, Metric::BarTwist, u, targets));
+}
+
+void steerPlots(std::vector<Plot>& plots, const Design& d, const std::vector<Curve>& curves, const std::vector<Target>& targets) {
+  const Units u = d.units;
+  plots.push_back(steerAnglesPlot(curves, d));
+  plots.push_back(metricPlot(curves, Motion::Steer, Metric::Ackermann, u, targets));
+  plots.push_back(againstSteerPlot(curves, Metric::Camber, u));
+  plots.push_back(againstSteerPlot(curves, Metric::Caster, u));
+  plots.push_back(topViewPlot(d, *curves.back().analysis));
+}
+
+void rollPlots(std::vector<Plot>& plots, const Design& d, const std::vector<Curve>& curves, const std::vector<Target>& targets) {
+  const Units u = d.units;
+  const std::string against = " against " + std::string(info(Motion::Roll).label);
+  Plot camber = metricsPlot(curves, Motion::Roll, {Metric::CamberGroundLeft, Metric::CamberGroundRight}, u, "plot-roll-camber-ground",
+                            "camber to the ground" + against,
+                            axisLabel("camber to the ground", unitName(info(Metric::CamberGroundLeft).quantity, u)));
+  addTargets(camber, curves, Motion::Roll, Metric::CamberGroundLeft, targets);
+  plots.push_back(camber);
+  Plot toe = metricsPlot(curves, Motion::Roll, {Metric::ToeLeft, Metric::ToeRight}, u, "plot-roll-toe",
+                         std::string(info(Metric::Toe).label) + against + " (roll steer)",
+                         axisLabel(std::string(info(Metric::Toe).label), unitName(info(Metric::ToeLeft).quantity, u)));
+  addTargets(toe, curves, Motion::Roll, Metric::ToeLeft, targets);
+  plots.push_back(toe);
+  plots.push_back(rollCentrePathPlot(curves, u));
+  plots.push_back(rolledAxlePlot(d, *curves.back().analysis));
+  if (applies(Metric::BarTwist, d)) plots.push_back(metricPlot(curves, Motion::Roll, Metric::BarTwist, u, targets));
+}
+
+// The motions with plots of their own; any other gets one plot per metric it has.
+const std::pair<Motion, MotionPlots> kMotionPlots[] = {
+    {Motion::Heave, heavePlots},
+    {Motion::Steer, steerPlots},
+    {Motion::Roll, rollPlots},
+};
+
+void everyMetricPlot(Motion motion, std::vector<Plot>& plots, const Design& d, const std::vector<Curve>& curves,
+                     const std::vector<Target>& targets) {
+  for (const MetricInfo& m : kMetricInfo)
+    if (applies(m.metric, motion, d)) plots.push_back(metricPlot(curves, motion, m.metric, d.units, targets));
+}
+
+}  // namespace
+
+std::vector<Plot> designPlots(const Design& d, const std::vector<Curve>& curves, const std::vector<Target>& targets) {
+  std::vector<Plot> plots;
+  for (const MotionResult& r : curves.back().analysis->motions) {
+    MotionPlots own = nullptr;
+    for (const auto& [motion, f] : kMotionPlots)
+      if (motion == r.motion()) own = f;
+    if (own) own(plots, d, curves, targets);
+    else everyMetricPlot(r.motion(), plots, d, curves, targets);
   }
   return plots;
 }

@@ -85,7 +85,7 @@ std::string staticTable(const Design& d, const Analysis& a) {
     if (!applies(m, Motion::Heave, d) || m == Metric::TrackChange || m == Metric::WheelbaseChange) continue;
     const bool has = a.ride().has(m);
     t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td class=\"name\">{}</td></tr>\n", esc(std::string(info(m).label)),
-                     has ? num(a.ride()[m], info(m).quantity == Quantity::Percent ? 2 : 3) : "n/a",
+                     has ? num(a.ride()[m], tableDecimals(info(m).quantity)) : "n/a",
                      esc(unitName(info(m).quantity, d.units)));
   }
   return t + "</table>\n";
@@ -99,20 +99,17 @@ std::string gainTable(const Design& d, const Analysis& a) {
                      esc(unit));
   };
   for (const SummaryItem& i : summaryItems(d, a)) {
-    const bool gain = i.name.size() > 5 && i.name.compare(i.name.size() - 5, 5, "_gain") == 0;
-    if (gain) {
-      // Every gain is in the JSON; the table keeps those a designer reads.
-      const std::string metric = i.name.substr(0, i.name.size() - 5);
-      const auto m = metricFromName(metric);
-      if (!m || m == Metric::TrackChange || m == Metric::WheelbaseChange || m == Metric::SpindleLength || m == Metric::FvsaLength ||
-          m == Metric::SpringLength)
-        continue;
-    }
+    // Every gain is in the JSON; the table keeps those a designer reads.
+    const Metric m = i.metric;
+    if (i.summary == Summary::Gain && (m == Metric::TrackChange || m == Metric::WheelbaseChange || m == Metric::SpindleLength ||
+                                       m == Metric::FvsaLength || m == Metric::SpringLength))
+      continue;
     const auto customary = i.quantity ? customaryUnit(*i.quantity, d.units) : std::nullopt;
     row(i.label, i.value, customary && i.value ? fmt::format("{} ({} {})", i.unit, num(*i.value * customary->factor), customary->name) : i.unit);
   }
-  row("roll-centre height, lowest", a.statistic(Metric::RollCenterHeight, Statistic::Min), unitName(Quantity::Length, d.units));
-  row("roll-centre height, highest", a.statistic(Metric::RollCenterHeight, Statistic::Max), unitName(Quantity::Length, d.units));
+  const std::string rch_unit = unitName(info(Metric::RollCenterHeight).quantity, d.units);
+  row("roll-centre height, lowest", a.statistic(Metric::RollCenterHeight, Statistic::Min), rch_unit);
+  row("roll-centre height, highest", a.statistic(Metric::RollCenterHeight, Statistic::Max), rch_unit);
   return t + "</table>\n";
 }
 

@@ -52,9 +52,10 @@ Plot rolledAxlePlot(const Design& design, const Analysis& analysis);
 // The spring linkage in the front view at ride height and full jounce.
 Plot linkagePlot(const Design& design, const Analysis& analysis);
 
-// Every plot of the design's motions: heave (front and oblique views, camber, toe, roll centres,
-// caster, kingpin inclination, scrub, trail, cornering roll centre, anti-features), the spring
-// linkage, steer and roll where the design has them.
+// Every plot of the motions the last curve's analysis has, in the registry's order: heave
+// (front and oblique views, camber, toe, roll centres, caster, kingpin inclination, scrub, trail,
+// cornering roll centre, anti-features, the spring linkage), steer, roll; a motion without plots
+// of its own gets one per metric it has.
 std::vector<Plot> designPlots(const Design& design, const std::vector<Curve>& curves, const std::vector<Target>& targets = {});
 
 // The band a target asks its statistic to lie in, over the whole x range: value ± tolerance, or
