@@ -151,6 +151,38 @@ def run():
     check("plots: targets judged", [t["met"] for t in j["targets"]] == [False] * 5, j["targets"])
     summary = {r["name"]: r["value"] for r in j["summary"]}
     check("plots: camber gain as analyze", summary["camber_gain"] == expected["summary"]["camber_gain"], summary)
+    # --- metadata: the registry, from which the page labels these tables; every row the plots'
+    # reply lists (and every key of analyze --json) is described there, in the same words
+    s, h, b = request(port, "GET", "/api/metadata")
+    meta = as_json(b)
+    check("metadata", s == 200 and h.get("content-type", "").startswith("application/json") and meta
+          and {"quantities", "motions", "metrics", "statistics", "summary"} <= set(meta), (s, b[:300]))
+    metrics = {m["name"]: m for m in meta["metrics"]}
+    values = {v["key"]: v for v in meta["summary"]}
+    check("metadata: every metric, once", len(metrics) == len(meta["metrics"]) == 39, len(meta["metrics"]))
+    check("metadata: the motions in order", [m["name"] for m in meta["motions"]] == ["heave", "steer", "roll"], meta["motions"])
+    check("metadata: every metric has a description and motions",
+          all(m["description"].endswith(".") and m["motions"] and m["unit"]["in"] and m["unit"]["mm"] for m in meta["metrics"]),
+          [m["name"] for m in meta["metrics"] if not m["description"]])
+    for r in j["static"]:
+        m = metrics.get(r["name"])
+        check(f"metadata: static {r['name']}", m and m["label"] == r["label"] and m["unit"]["in"] == r["unit"], (r, m))
+    for r in j["summary"]:
+        v = values.get(r["name"])
+        check(f"metadata: summary {r['name']}", v and v["label"] == r["label"] and v["unit"]["in"] == r["unit"], (r, v))
+    check("metadata: every key of analyze --json", set(expected["static"]) - {"fvic", "svic"} <= set(metrics)
+          and set(expected["summary"]) <= set(values), set(expected["summary"]) - set(values))
+    check("metadata: camber", metrics["camber"]["label"] == "camber" and metrics["camber"]["unit"] == {"in": "deg", "mm": "deg"}
+          and metrics["kingpin_inclination"]["short_label"] == "KPI", metrics["camber"])
+    check("metadata: units per design unit", values["camber_gain"]["unit"] == {"in": "deg/in", "mm": "deg/mm"}
+          and values["roll_stiffness_springs"]["unit"] == {"in": "lbf·in/deg", "mm": "N·mm/deg"}, values["camber_gain"])
+    check("metadata: percentages to 2 decimals", metrics["anti_dive"]["decimals"] == 2 and values["ackermann_full_lock"]["decimals"] == 2
+          and values["anti_dive_gain"]["decimals"] == 3 and metrics["camber"]["decimals"] == 3, values["ackermann_full_lock"])
+    s, h, b = request(port, "POST", "/api/metadata", b"{}")
+    check("POST /api/metadata is 405", s == 405 and error_of(s, b) is not None, (s, b[:200]))
+    s, h, b = request(port, "HEAD", "/api/metadata")
+    check("HEAD /api/metadata", s == 200 and b == b"", (s, b[:100]))
+
     timings = []
     for _ in range(20):
         s, h, b = request(port, "POST", "/api/plots", {"design": baseline, "reference": baseline})

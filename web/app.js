@@ -17,6 +17,7 @@ const state = {
   result: null,        // {design, start, job, point?}: an optimization result (or a front's point) shown over its start
   front: null,         // {result, start, job}: the last trade-off front traced
   lastGood: null,      // the last successful /api/plots reply
+  meta: null,          // GET /api/metadata: the words and units of every metric and summary value, by name
 };
 
 // ---- talking to the server -------------------------------------------------------------
@@ -383,16 +384,23 @@ function showPlots(reply) {
     }
   }
   for (const fig of Array.from(box.children)) if (!wanted.has(fig.id)) fig.remove();
-  valueTable($("static"), reply.static, "at ride height");
-  valueTable($("summary"), reply.summary, "summary");
+  valueTable($("static"), reply.static, "at ride height", state.meta.metrics, reply.units);
+  valueTable($("summary"), reply.summary, "summary", state.meta.summary, reply.units);
   targetTable($("targets"), reply.targets);
 }
 
-function valueTable(table, rows, head) {
+// The registry's entry of a row (a metric or a summary value, by its name): its label, its unit
+// in the design's unit and the decimals it is shown to, from GET /api/metadata.
+function described(r, entries, units) {
+  const e = entries.get(r.name);
+  return e ? { label: e.label, unit: e.unit[units], decimals: e.decimals } : { label: r.name, unit: "", decimals: 3 };
+}
+
+function valueTable(table, rows, head, entries, units) {
   // The same rows as last time (every edit but one that adds a block): only the numbers change.
-  const key = rows.map((r) => r.name).join(",");
+  const key = units + ":" + rows.map((r) => r.name).join(",");
   if (table.dataset.rows === key) {
-    table.querySelectorAll("tbody tr").forEach((row, i) => fillValueRow(row, rows[i]));
+    table.querySelectorAll("tbody tr").forEach((row, i) => fillValueRow(row, rows[i], described(rows[i], entries, units)));
     return;
   }
   table.dataset.rows = key;
@@ -408,14 +416,15 @@ function valueTable(table, rows, head) {
     const row = body.insertRow();
     row.dataset.name = r.name;
     for (let i = 0; i < 4; ++i) row.insertCell().className = i === 0 || i === 3 ? "name" : "";
-    row.cells[0].textContent = r.label;
-    row.cells[3].textContent = r.unit;
-    fillValueRow(row, r);
+    const d = described(r, entries, units);
+    row.cells[0].textContent = d.label;
+    row.cells[3].textContent = d.unit;
+    fillValueRow(row, r, d);
   }
 }
 
-function fillValueRow(row, r) {
-  const digits = r.unit === "%" ? 2 : 3;
+function fillValueRow(row, r, d) {
+  const digits = d.decimals;
   const changed = r.value !== null && r.reference !== null && fmt(r.value, digits) !== fmt(r.reference, digits);
   const value = row.cells[1];
   value.textContent = fmt(r.value, digits);
@@ -792,11 +801,15 @@ function refresh() {
 }
 
 async function start() {
-  const r = await api("/api/session");
-  if (!r.ok) {
-    showError(r.payload);
+  const [r, m] = await Promise.all([api("/api/session"), api("/api/metadata")]);
+  if (!r.ok || !m.ok) {
+    showError((r.ok ? m : r).payload);
     return;
   }
+  state.meta = {
+    metrics: new Map(m.payload.metrics.map((e) => [e.name, e])),
+    summary: new Map(m.payload.summary.map((e) => [e.key, e])),
+  };
   const s = r.payload;
   state.session = s;
   state.design = JSON.parse(JSON.stringify(s.design));

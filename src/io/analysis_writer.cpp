@@ -1,6 +1,7 @@
 #include "slasim/io/analysis_writer.hpp"
 
 #include <cmath>
+#include <functional>
 
 #include <fmt/format.h>
 
@@ -149,6 +150,75 @@ std::string motionCsv(const Design& design, const MotionResult& r) {
 }
 
 std::string analysisCsv(const Design& design, const Analysis& a) { return motionCsv(design, a.heave()); }
+
+namespace {
+
+json unitsOf(const std::function<std::string(Units)>& unit) {
+  json out = json::object();
+  for (Units u : {Units::Inch, Units::Millimetre}) out[std::string(name(u))] = unit(u);
+  return out;
+}
+
+json quantityName(const std::optional<Quantity>& q) { return q ? json(std::string(name(*q))) : json(nullptr); }
+
+}  // namespace
+
+json metadataToJson() {
+  json quantities = json::array();
+  for (int i = 0; i < kQuantityCount; ++i) {
+    const Quantity q = static_cast<Quantity>(i);
+    quantities.push_back({{"name", std::string(name(q))}, {"unit", unitsOf([q](Units u) { return unitName(q, u); })},
+                          {"decimals", tableDecimals(q)}});
+  }
+  json motions = json::array();
+  for (const MotionInfo& m : kMotionInfo)
+    motions.push_back({{"name", std::string(m.name)},
+                       {"variable", std::string(m.variable)},
+                       {"label", std::string(m.label)},
+                       {"quantity", std::string(name(m.quantity))},
+                       {"unit", unitsOf([&m](Units u) { return unitName(m.quantity, u); })},
+                       {"axis", std::string(m.axis)},
+                       {"zero", std::string(m.zero)}});
+  json metrics = json::array();
+  for (const MetricInfo& m : kMetricInfo) {
+    json of = json::array();
+    for (const MotionInfo& motion : kMotionInfo)
+      if (belongsTo(m.metric, motion.motion)) of.push_back(std::string(motion.name));
+    metrics.push_back({{"name", std::string(m.name)},
+                       {"label", std::string(m.label)},
+                       {"short_label", std::string(shortLabel(m.metric))},
+                       {"quantity", std::string(name(m.quantity))},
+                       {"unit", unitsOf([&m](Units u) { return unitName(m.quantity, u); })},
+                       {"decimals", tableDecimals(m.quantity)},
+                       {"motions", of},
+                       {"description", std::string(m.description)}});
+  }
+  json summary = json::array();
+  for (const SummaryInfo& row : kSummaryInfo) {
+    auto add = [&](Metric m) {
+      const std::optional<Quantity> q = summaryQuantity(row.summary, m);
+      summary.push_back({{"key", summaryKey(row.summary, m)},
+                         {"label", summaryLabel(row.summary, m)},
+                         {"short_label", summaryShortLabel(row.summary, m)},
+                         {"motion", std::string(info(row.motion).name)},
+                         {"metric", std::string(info(m).name)},
+                         {"statistic", std::string(name(row.statistic))},
+                         {"quantity", quantityName(q)},
+                         {"unit", unitsOf([&](Units u) { return summaryUnit(row.summary, m, u); })},
+                         {"decimals", tableDecimals(q)},
+                         {"description", std::string(row.description)}});
+    };
+    if (row.summary != Summary::Gain) {
+      add(row.metric);
+      continue;
+    }
+    for (const MetricInfo& m : kMetricInfo)
+      if (belongsTo(m.metric, row.motion)) add(m.metric);
+  }
+  json statistics = json::array();
+  for (std::string_view s : kStatisticNames) statistics.push_back(std::string(s));
+  return {{"quantities", quantities}, {"motions", motions}, {"metrics", metrics}, {"statistics", statistics}, {"summary", summary}};
+}
 
 json designToJson(const Design& d) {
   const PointWriter point(d);

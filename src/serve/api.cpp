@@ -254,6 +254,11 @@ Reply Api::session() const {
                     {"statistics", statistics}});
 }
 
+Reply Api::metadata() const {
+  static const std::string text = io::jsonText(io::metadataToJson());  // the same for every design and session
+  return Reply{200, text};
+}
+
 Reply Api::analyze(const std::string& body, bool with_plots) const {
   const Design design = readDesign(body, "");
   const std::shared_ptr<const Analysed> kept = complete(design, "");  // held: another request may evict it

@@ -90,6 +90,7 @@ Reply route(Api& api, const HttpRequest& req) {
   const PostEndpoint* post = postEndpoint(p);
   if (m == "POST" && post) return post->handle(api, req);
   if (m == "GET" && p == "/api/session") return api.session();
+  if (m == "GET" && p == "/api/metadata") return api.metadata();
   if (m == "GET" && isJobPath(p)) return api.optimizeStatus(p.substr(p.rfind('/') + 1));
   if (m == "DELETE" && isJobPath(p)) return api.cancelOptimize(p.substr(p.rfind('/') + 1));
   if (m == "GET" && isAssetPath(p)) {
@@ -99,7 +100,7 @@ Reply route(Api& api, const HttpRequest& req) {
       return r;
     }
   }
-  if (post || p == "/api/session" || isJobPath(p)) return Reply{405, errorBody("method not allowed: " + m + " " + p, "")};
+  if (post || p == "/api/session" || p == "/api/metadata" || isJobPath(p)) return Reply{405, errorBody("method not allowed: " + m + " " + p, "")};
   return Reply{404, errorBody("no such page or endpoint: " + m + " " + p, "")};
 }
 

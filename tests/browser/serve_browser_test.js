@@ -161,6 +161,25 @@ async function run() {
     const cli0 = analyzeWithCli(designPath);
     check("camber gain at start is analyze's", (await summaryValue(page, "camber_gain")) === cli0.summary.camber_gain,
           [await summaryValue(page, "camber_gain"), cli0.summary.camber_gain]);
+    // The value tables are worded from GET /api/metadata (the registry), by each row's name: the
+    // same labels and units the server's rows carry.
+    const worded = await page.evaluate(async () => {
+      const meta = await (await fetch("/api/metadata")).json();
+      const byName = new Map(meta.metrics.map((m) => [m.name, m]).concat(meta.summary.map((v) => [v.key, v])));
+      const rows = Array.from(document.querySelectorAll("#static tbody tr, #summary tbody tr"));
+      const sent = state.lastGood.static.concat(state.lastGood.summary);
+      const bad = rows.filter((tr, i) => {
+        const e = byName.get(tr.dataset.name);
+        return !e || tr.cells[0].textContent !== e.label || tr.cells[3].textContent !== e.unit.in ||
+               sent[i].name !== tr.dataset.name || sent[i].label !== e.label || sent[i].unit !== e.unit.in;
+      });
+      return { rows: rows.length, bad: bad.map((tr) => tr.dataset.name),
+               caster: document.querySelector('#static tr[data-name="caster"]').cells[0].textContent,
+               gain: Array.from(document.querySelector('#summary tr[data-name="camber_gain"]').cells).map((c) => c.textContent) };
+    });
+    check("the value tables take their words and units from /api/metadata", worded.rows > 20 && worded.bad.length === 0, worded);
+    check("the tables read as before", worded.caster === "caster" && worded.gain[0] === "camber gain" && worded.gain[3] === "deg/in",
+          worded);
     check("the three views", (await page.$$("svg.corner-view")).length === 3, "");
     check("Save is on (started with a file)", await page.$eval("#save", (b) => !b.disabled), "");
 

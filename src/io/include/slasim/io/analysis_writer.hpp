@@ -38,6 +38,11 @@ std::string analysisJson(const Design& design, const Analysis& analysis);
 std::string analysisCsv(const Design& design, const Analysis& analysis);
 std::string motionCsv(const Design& design, const MotionResult& motion);
 
+// The registry as JSON for the page (GET /api/metadata): every quantity with its unit in each
+// design unit, every motion, metric and summary value with its words, unit kind and units, in
+// the registry's order (docs/serve-api.md).
+nlohmann::ordered_json metadataToJson();
+
 // The design in the design-file format, in its own frame, unit and side.
 nlohmann::ordered_json designToJson(const Design& design);
 // The same as text laid out like the shipped examples: one line per hard point, full precision.

@@ -35,6 +35,9 @@ class Api {
 
   // GET /api/session: the start design (design-file form), whether Save can write, the targets.
   Reply session() const;
+  // GET /api/metadata: the registry (every metric, motion and summary value with its words and
+  // units), from which the page labels its tables.
+  Reply metadata() const;
   // POST /api/analyze: body a design; the analysis as `analyze --json` writes it (with_plots:
   // plus "plots": [{"id", "title", "svg"}] of the design alone).
   Reply analyze(const std::string& body, bool with_plots) const;
