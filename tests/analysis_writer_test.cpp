@@ -189,24 +189,24 @@ TEST(AnalysisJson, EveryNumberOfTheBaselineIsTheAnalysisAtFullPrecision) {
   EXPECT_NEAR(j["static"]["fvic"][2].get<double>(), 0.0, 1e-15);
   EXPECT_TRUE(j["static"]["svic"].is_null());  // the pivot axes are parallel in side view
   EXPECT_NEAR(j["static"]["fvic"][0].get<double>(), -25.673, 1e-3);  // docs/output-files.md
-  ASSERT_EQ(j["sweep"].size(), a.heave.sweep.positions.size());
+  ASSERT_EQ(j["sweep"].size(), a.heave().sweep.positions.size());
   for (std::size_t k = 0; k < j["sweep"].size(); ++k) {
-    EXPECT_EQ(j["sweep"][k]["travel"].get<double>(), a.heave.sweep.positions[k].at);
-    expectMetrics(j["sweep"][k], a.heave.sweep.positions[k].metrics, baselineColumns(Motion::Heave));
+    EXPECT_EQ(j["sweep"][k]["travel"].get<double>(), a.heave().sweep.positions[k].at);
+    expectMetrics(j["sweep"][k], a.heave().sweep.positions[k].metrics, baselineColumns(Motion::Heave));
   }
-  ASSERT_TRUE(a.steer && a.roll);
+  ASSERT_TRUE(a.result(Motion::Steer) && a.result(Motion::Roll));
   ASSERT_EQ(j["steer"].size(), 41u);
   for (std::size_t k = 0; k < j["steer"].size(); ++k) {
-    EXPECT_EQ(j["steer"][k]["rack"].get<double>(), a.steer->sweep.positions[k].at);
-    expectMetrics(j["steer"][k], a.steer->sweep.positions[k].metrics, baselineColumns(Motion::Steer));
+    EXPECT_EQ(j["steer"][k]["rack"].get<double>(), a.result(Motion::Steer)->sweep.positions[k].at);
+    expectMetrics(j["steer"][k], a.result(Motion::Steer)->sweep.positions[k].metrics, baselineColumns(Motion::Steer));
   }
   // No Ackermann with the rack centred: null there, a number elsewhere.
   EXPECT_TRUE(j["steer"][20]["ackermann"].is_null());
   EXPECT_TRUE(j["steer"][40]["ackermann"].is_number());
   ASSERT_EQ(j["roll"].size(), 21u);
   for (std::size_t k = 0; k < j["roll"].size(); ++k) {
-    EXPECT_EQ(j["roll"][k]["roll_angle"].get<double>(), a.roll->sweep.positions[k].at);
-    expectMetrics(j["roll"][k], a.roll->sweep.positions[k].metrics, baselineColumns(Motion::Roll));
+    EXPECT_EQ(j["roll"][k]["roll_angle"].get<double>(), a.result(Motion::Roll)->sweep.positions[k].at);
+    expectMetrics(j["roll"][k], a.result(Motion::Roll)->sweep.positions[k].metrics, baselineColumns(Motion::Roll));
   }
   // The summary: every item, in order, with its value.
   const std::vector<SummaryItem> items = summaryItems(d, a);
@@ -220,7 +220,7 @@ TEST(AnalysisJson, EveryNumberOfTheBaselineIsTheAnalysisAtFullPrecision) {
     ++i;
   }
   EXPECT_EQ(j["summary"]["camber_gain"].get<double>(), *a.statistic(Metric::Camber, Statistic::Gain));
-  EXPECT_EQ(j["summary"]["steering_ratio"].get<double>(), *a.steer->statistic(Metric::SteeringRatio, Statistic::Static));
+  EXPECT_EQ(j["summary"]["steering_ratio"].get<double>(), *a.result(Motion::Steer)->statistic(Metric::SteeringRatio, Statistic::Static));
   ASSERT_EQ(j["cornering_roll_center"].size(), a.cornering.size());
   for (std::size_t k = 0; k < a.cornering.size(); ++k) {
     EXPECT_EQ(j["cornering_roll_center"][k]["lateral"].get<double>(), a.cornering[k].lateral);
@@ -350,7 +350,7 @@ TEST(AnalysisCsv, TheParallelogramsColumnsUnitsAndRows) {
             "travel [in],camber [deg],toe [deg],caster [deg],kingpin_inclination [deg],mechanical_trail [in],scrub_radius [in],"
             "spindle_length [in],track_change [in],wheelbase_change [in],fvsa_length [in],roll_center_height [in],"
             "kinematic_roll_center_height [in],anti_dive [%],anti_lift [%],anti_squat [%]");
-  expectRows(cells, a.heave.sweep, kCornerColumns);
+  expectRows(cells, a.heave().sweep, kCornerColumns);
   // The first row by hand: full rebound, h = -3; FVSA and the rear axle's anti-features empty.
   const std::vector<std::string>& first = cells[1];
   EXPECT_EQ(first[0], "-3");
@@ -369,7 +369,7 @@ TEST(AnalysisCsv, MillimetresSpringsSteerAndRoll) {
   const std::string csv = io::analysisCsv(mm, am);
   EXPECT_EQ(csv.substr(0, csv.find(',', csv.find(',') + 1)), "travel [mm],camber [deg]");
   EXPECT_CONTAINS(csv.substr(0, csv.find('\n')), ",mechanical_trail [mm],");
-  expectRows(csvCells(csv), am.heave.sweep, kCornerColumns);
+  expectRows(csvCells(csv), am.heave().sweep, kCornerColumns);
   // The pushrod: its spring columns after the corner's, with their units.
   const Design pushrod = test::example("fsae_pushrod");
   const Analysis ap = test::analyzeDesign(pushrod);
@@ -378,22 +378,22 @@ TEST(AnalysisCsv, MillimetresSpringsSteerAndRoll) {
                   ",anti_squat [%],spring_length [in],spring_travel [in],rocker_angle [deg],motion_ratio [in/in],wheel_rate [lbf/in]");
   std::vector<Metric> spring = kCornerColumns;
   spring.insert(spring.end(), {Metric::SpringLength, Metric::SpringTravel, Metric::RockerAngle, Metric::MotionRatio, Metric::WheelRate});
-  expectRows(csvCells(heave), ap.heave.sweep, spring);
+  expectRows(csvCells(heave), ap.heave().sweep, spring);
   // Steer and roll of the baseline.
   const Design d = test::example("fsae_baseline");
   const Analysis a = test::analyzeDesign(d);
-  const std::string steer = io::motionCsv(d, *a.steer);
+  const std::string steer = io::motionCsv(d, *a.result(Motion::Steer));
   EXPECT_EQ(steer.substr(0, steer.find(',')), "rack [in]");
   EXPECT_CONTAINS(steer.substr(0, steer.find('\n')),
                   ",steer_left [deg],steer_right [deg],mean_steer [deg],ackermann [%],ackermann_error [deg],steering_wheel_angle [deg],"
                   "steering_ratio [deg/deg]");
-  expectRows(csvCells(steer), a.steer->sweep, baselineColumns(Motion::Steer));
-  const std::string roll = io::motionCsv(d, *a.roll);
+  expectRows(csvCells(steer), a.result(Motion::Steer)->sweep, baselineColumns(Motion::Steer));
+  const std::string roll = io::motionCsv(d, *a.result(Motion::Roll));
   EXPECT_EQ(roll.substr(0, roll.find('\n')),
             "roll_angle [deg],roll_center_height [in],travel_left [in],travel_right [in],camber_ground_left [deg],"
             "camber_ground_right [deg],toe_left [deg],toe_right [deg],roll_center_lateral [in],track_change_left [in],"
             "track_change_right [in]");
-  expectRows(csvCells(roll), a.roll->sweep, baselineColumns(Motion::Roll));
+  expectRows(csvCells(roll), a.result(Motion::Roll)->sweep, baselineColumns(Motion::Roll));
 }
 
 TEST(DesignFile, KeysInTheExamplesOrderAndARoundTrip) {

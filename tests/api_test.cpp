@@ -89,7 +89,7 @@ TEST(Api, ErrorsNameTheLabelAndTheField) {
   d = test::example("fsae_baseline");
   d.analysis.travel = 20000.0;
   const Analysis a = api::analyze(d);
-  EXPECT_FALSE(a.heave.complete());
+  EXPECT_FALSE(a.heave().complete());
   EXPECT_EQ(errorOf([&] { api::requireWholeMotions("far.json", d, a); }).rfind("far.json: analysis.travel: cannot reach", 0), 0u);
 }
 

@@ -222,7 +222,7 @@ double leastSquaresSlope(F f, int first, int last) {
 
 TEST(SweepStatistic, TheParallelogramsStatisticsInClosedForm) {
   const Analysis a = test::analyzeDesign(test::parallelogram());
-  ASSERT_EQ(a.heave.sweep.positions.size(), 61u);
+  ASSERT_EQ(a.heave().sweep.positions.size(), 61u);
   const double end = trackChange(3.0);  // 30 (sqrt(0.96) - 1) = -0.6061
   EXPECT_NEAR(*a.statistic(Metric::TrackChange, S::Static), 0.0, 1e-12);
   EXPECT_NEAR(*a.statistic(Metric::TrackChange, S::Gain), 0.0, 1e-12);
@@ -297,7 +297,7 @@ ByHand byHand(const Sweep& s, Metric m, const std::optional<Window>& w) {
 }
 
 void expectAsByHand(const Analysis& a, Motion motion, const std::optional<Window>& w) {
-  const MotionResult& r = *a.motion(motion);
+  const MotionResult& r = *a.result(motion);
   int checked = 0;
   for (int i = 0; i < kMetricCount; ++i) {
     const Metric m = static_cast<Metric>(i);

@@ -93,9 +93,9 @@ TEST_P(HeaveSweep, SortedWithTheRideAtZeroAndEachPositionAtItsTravel) {
   EXPECT_NEAR(s.ride().metrics[Metric::WheelbaseChange], 0.0, 1e-12);
   // What analyze() runs is this sweep.
   const Analysis a = test::analyzeDesign(d);
-  ASSERT_EQ(a.heave.sweep.positions.size(), s.positions.size());
+  ASSERT_EQ(a.heave().sweep.positions.size(), s.positions.size());
   for (std::size_t k = 0; k < s.positions.size(); ++k)
-    for (int i = 0; i < kMetricCount; ++i) EXPECT_EQ(a.heave.sweep.positions[k].metrics.values[i], s.positions[k].metrics.values[i]);
+    for (int i = 0; i < kMetricCount; ++i) EXPECT_EQ(a.heave().sweep.positions[k].metrics.values[i], s.positions[k].metrics.values[i]);
 }
 
 INSTANTIATE_TEST_SUITE_P(Designs, HeaveSweep,
@@ -157,10 +157,10 @@ TEST(HeaveSweep, UnreachableTravelEndsTheSweepAtTheBindingTravel) {
   d.analysis.travel = 20000.0;  // the seed's "10,000 inches of travel" each way
   d.analysis.steps = 25;
   const Analysis a = test::analyzeDesign(d);
-  ASSERT_FALSE(a.heave.sweep.complete());
-  ASSERT_TRUE(a.heave.sweep.high_limit && a.heave.sweep.low_limit);
-  const SweepLimit& up = *a.heave.sweep.high_limit;
-  const SweepLimit& down = *a.heave.sweep.low_limit;
+  ASSERT_FALSE(a.heave().sweep.complete());
+  ASSERT_TRUE(a.heave().sweep.high_limit && a.heave().sweep.low_limit);
+  const SweepLimit& up = *a.heave().sweep.high_limit;
+  const SweepLimit& down = *a.heave().sweep.low_limit;
   EXPECT_EQ(up.requested, 10000.0);  // the end asked for
   EXPECT_EQ(down.requested, -10000.0);
   EXPECT_NE(up.reach, Reach::Ok);
@@ -171,7 +171,7 @@ TEST(HeaveSweep, UnreachableTravelEndsTheSweepAtTheBindingTravel) {
   EXPECT_LT(up.reached, 30.0);
   EXPECT_LT(down.reached, -0.5);
   EXPECT_GT(down.reached, -30.0);
-  EXPECT_EQ(a.heave.sweep.positions.size(), 1u);  // the first step (400 in) is already out of reach
+  EXPECT_EQ(a.heave().sweep.positions.size(), 1u);  // the first step (400 in) is already out of reach
   // Just short of the binding travel the linkage still assembles; just beyond it does not.
   const TravelSolver solver(a.corner);
   const double limit = up.reached;
@@ -187,10 +187,10 @@ TEST(HeaveSweep, ASweepThatBindsPartWayKeepsThePositionsThatAssemble) {
   d.analysis.travel = 2.0 * (limit + 0.5);
   d.analysis.steps = 40;
   const Analysis a = test::analyzeDesign(d);
-  ASSERT_TRUE(a.heave.sweep.high_limit);
-  EXPECT_NEAR(a.heave.sweep.high_limit->reached, limit, 1e-6);
-  EXPECT_GT(a.heave.sweep.positions.size(), 41u);
-  EXPECT_LE(a.heave.sweep.positions.back().at, limit);
+  ASSERT_TRUE(a.heave().sweep.high_limit);
+  EXPECT_NEAR(a.heave().sweep.high_limit->reached, limit, 1e-6);
+  EXPECT_GT(a.heave().sweep.positions.size(), 41u);
+  EXPECT_LE(a.heave().sweep.positions.back().at, limit);
 }
 
 class SteerSweep : public ::testing::TestWithParam<const char*> {};
