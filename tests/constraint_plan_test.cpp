@@ -10,6 +10,7 @@
 
 #include "optimize/constraint_plan.hpp"
 #include "slasim/objective.hpp"
+#include "plan_support.hpp"
 #include "test_support.hpp"
 
 namespace slasim {
@@ -52,29 +53,6 @@ Target boundTarget(Metric m, Statistic s, std::optional<double> min, std::option
   return t;
 }
 
-// The parallelogram with one variable (the contact patch's x, as in optimize_test) and `targets`.
-Problem problemWith(std::vector<Target> targets) {
-  Problem p;
-  p.design = test::parallelogram();
-  p.variables = {{P::ContactPatch, 0, 21.0, 23.0, "contact_patch.x", {}}};
-  p.targets = std::move(targets);
-  return p;
-}
-
-// Checks one entry's fields.
-::testing::AssertionResult isEntry(const PlanEntry& e, int target, int position, bool relative, double sign, double bound,
-                                   double scale, bool equality) {
-  const bool ok = e.target == target && e.constraint == -1 && e.position == position && e.relative_to_ride == relative &&
-                  e.sign == sign && std::abs(e.bound - bound) <= 1e-12 && std::abs(e.scale - scale) <= 1e-12 &&
-                  e.equality == equality && e.shift == 0.0;
-  if (ok) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "entry {target " << e.target << ", constraint " << e.constraint << ", position "
-                                       << e.position << ", relative " << e.relative_to_ride << ", sign " << e.sign << ", bound "
-                                       << e.bound << ", scale " << e.scale << ", equality " << e.equality << ", shift " << e.shift
-                                       << "}, expected {" << target << ", -1, " << position << ", " << relative << ", " << sign
-                                       << ", " << bound << ", " << scale << ", " << equality << ", 0}";
-}
-
 // The values of the plan's rows at the start design.
 std::vector<double> rowValues(const Problem& p, const ConstraintPlan& plan, TargetValues<double>* out = nullptr) {
   TargetValues<double> v;
@@ -113,15 +91,15 @@ TEST(Margins, ATargetsToleranceElseTenPercentOfItsBoundAtLeastOneThousandth) {
 TEST(ConstraintPlan, ValueTargetsOnSmoothStatisticsAreOneEqualityEach) {
   Target gain = valueTarget(Metric::RollCenterHeight, Statistic::Gain, -0.5, 0.05);
   gain.weight = 9.0;
-  const Problem p = problemWith({valueTarget(Metric::Camber, Statistic::Static, -1.0, 0.01), gain,
+  const Problem p = test::problemWith({valueTarget(Metric::Camber, Statistic::Static, -1.0, 0.01), gain,
                                  valueTarget(Metric::TrackChange, Statistic::Slope, 0.1, 0.01)});
   const ConstraintPlan plan = optimizer::makePlan(p);
   ASSERT_EQ(plan.entries.size(), 3u);
   EXPECT_EQ(plan.equalities, 3);
   EXPECT_EQ(plan.inequalities, 0);
-  EXPECT_TRUE(isEntry(plan.entries[0], 0, -1, false, 1.0, -1.0, 0.01, true));
-  EXPECT_TRUE(isEntry(plan.entries[1], 1, -1, false, 1.0, -0.5, 0.05, true));
-  EXPECT_TRUE(isEntry(plan.entries[2], 2, -1, false, 1.0, 0.1, 0.01, true));
+  EXPECT_TRUE(test::isEntry(plan.entries[0], 0, -1, false, 1.0, -1.0, 0.01, true));
+  EXPECT_TRUE(test::isEntry(plan.entries[1], 1, -1, false, 1.0, -0.5, 0.05, true));
+  EXPECT_TRUE(test::isEntry(plan.entries[2], 2, -1, false, 1.0, 0.1, 0.01, true));
   EXPECT_EQ(plan.entries[0].weight, 1.0);
   EXPECT_EQ(plan.entries[1].weight, 9.0);
   // Values: (statistic - value) / tolerance. Camber is 0, the roll-centre gain -22/15, the
@@ -142,7 +120,7 @@ TEST(ConstraintPlan, ValueTargetsOnSmoothStatisticsAreOneEqualityEach) {
 
 TEST(ConstraintPlan, BoundsOnSmoothStatisticsAreOneInequalityPerSide) {
   // min and max on a static: two rows, each tightened by 10 % of its own bound.
-  const Problem p = problemWith({boundTarget(Metric::Camber, Statistic::Static, -0.5, 2.0),
+  const Problem p = test::problemWith({boundTarget(Metric::Camber, Statistic::Static, -0.5, 2.0),
                                  boundTarget(Metric::RollCenterHeight, Statistic::Gain, std::nullopt, -2.0, 0.1),
                                  boundTarget(Metric::TrackChange, Statistic::Slope, 0.3, std::nullopt)});
   const ConstraintPlan plan = optimizer::makePlan(p);
@@ -150,10 +128,10 @@ TEST(ConstraintPlan, BoundsOnSmoothStatisticsAreOneInequalityPerSide) {
   EXPECT_EQ(plan.equalities, 0);
   EXPECT_EQ(plan.inequalities, 4);
   // c = (s - (max - margin)) / margin <= 0, and c = (-s + (min + margin)) / margin <= 0.
-  EXPECT_TRUE(isEntry(plan.entries[0], 0, -1, false, 1.0, 2.0 - 0.2, 0.2, false));
-  EXPECT_TRUE(isEntry(plan.entries[1], 0, -1, false, -1.0, -(-0.5 + 0.05), 0.05, false));
-  EXPECT_TRUE(isEntry(plan.entries[2], 1, -1, false, 1.0, -2.0 - 0.1, 0.1, false));
-  EXPECT_TRUE(isEntry(plan.entries[3], 2, -1, false, -1.0, -(0.3 + 0.03), 0.03, false));
+  EXPECT_TRUE(test::isEntry(plan.entries[0], 0, -1, false, 1.0, 2.0 - 0.2, 0.2, false));
+  EXPECT_TRUE(test::isEntry(plan.entries[1], 0, -1, false, -1.0, -(-0.5 + 0.05), 0.05, false));
+  EXPECT_TRUE(test::isEntry(plan.entries[2], 1, -1, false, 1.0, -2.0 - 0.1, 0.1, false));
+  EXPECT_TRUE(test::isEntry(plan.entries[3], 2, -1, false, -1.0, -(0.3 + 0.03), 0.03, false));
   const std::vector<double> c = rowValues(p, plan);
   EXPECT_NEAR(c[0], (0.0 - 1.8) / 0.2, 1e-9);    // camber 0: inside its max
   EXPECT_NEAR(c[1], (-0.0 - 0.45) / 0.05, 1e-9);  // ... and above min + margin
@@ -164,7 +142,7 @@ TEST(ConstraintPlan, BoundsOnSmoothStatisticsAreOneInequalityPerSide) {
 TEST(ConstraintPlan, AnUpperBoundOnAMaximumIsOneRowPerPosition) {
   Target t = boundTarget(Metric::RollCenterHeight, Statistic::Max, std::nullopt, 0.3, 0.02);
   t.weight = 4.0;
-  const Problem p = problemWith({t});
+  const Problem p = test::problemWith({t});
   const ConstraintPlan plan = optimizer::makePlan(p);
   ASSERT_EQ(plan.entries.size(), std::size_t(kPositions));
   EXPECT_EQ(plan.inequalities, kPositions);
@@ -175,7 +153,7 @@ TEST(ConstraintPlan, AnUpperBoundOnAMaximumIsOneRowPerPosition) {
   optimizer::residualValues(plan, v, r.data());
   for (int k = 0; k < kPositions; ++k) {
     SCOPED_TRACE(k);
-    EXPECT_TRUE(isEntry(plan.entries[k], 0, k, false, 1.0, 0.28, 0.02, false));
+    EXPECT_TRUE(test::isEntry(plan.entries[k], 0, k, false, 1.0, 0.28, 0.02, false));
     EXPECT_EQ(plan.entries[k].weight, 4.0);
     const double expected = (rollCentre(travelAt(k)) - 0.28) / 0.02;
     EXPECT_NEAR(c[k], expected, 1e-6);
@@ -192,7 +170,7 @@ TEST(ConstraintPlan, AnUpperBoundOnAMaximumIsOneRowPerPosition) {
 }
 
 TEST(ConstraintPlan, MaxAbsChangeIsTwoRowsPerPositionRelativeToRide) {
-  const Problem p = problemWith({boundTarget(Metric::TrackChange, Statistic::MaxAbsChange, std::nullopt, 0.5),
+  const Problem p = test::problemWith({boundTarget(Metric::TrackChange, Statistic::MaxAbsChange, std::nullopt, 0.5),
                                  boundTarget(Metric::RollCenterHeight, Statistic::MaxAbsChange, 0.2, 1.0, 0.05)});
   const ConstraintPlan plan = optimizer::makePlan(p);
   // Track change: 2 x 61 rows (margin 0.05); roll centre: 2 x 61 rows for the max, and its min
@@ -203,25 +181,25 @@ TEST(ConstraintPlan, MaxAbsChangeIsTwoRowsPerPositionRelativeToRide) {
   const std::vector<double> c = rowValues(p, plan, &v);
   for (int k = 0; k < kPositions; ++k) {
     SCOPED_TRACE(k);
-    EXPECT_TRUE(isEntry(plan.entries[2 * k], 0, k, true, 1.0, 0.45, 0.05, false));
-    EXPECT_TRUE(isEntry(plan.entries[2 * k + 1], 0, k, true, -1.0, 0.45, 0.05, false));
+    EXPECT_TRUE(test::isEntry(plan.entries[2 * k], 0, k, true, 1.0, 0.45, 0.05, false));
+    EXPECT_TRUE(test::isEntry(plan.entries[2 * k + 1], 0, k, true, -1.0, 0.45, 0.05, false));
     const double change = trackChange(travelAt(k)) - trackChange(0.0);
     EXPECT_NEAR(c[2 * k], (change - 0.45) / 0.05, 1e-6);
     EXPECT_NEAR(c[2 * k + 1], (-change - 0.45) / 0.05, 1e-6);
     const int j = 2 * kPositions + 2 * k;
-    EXPECT_TRUE(isEntry(plan.entries[j], 1, k, true, 1.0, 0.95, 0.05, false));
-    EXPECT_TRUE(isEntry(plan.entries[j + 1], 1, k, true, -1.0, 0.95, 0.05, false));
+    EXPECT_TRUE(test::isEntry(plan.entries[j], 1, k, true, 1.0, 0.95, 0.05, false));
+    EXPECT_TRUE(test::isEntry(plan.entries[j + 1], 1, k, true, -1.0, 0.95, 0.05, false));
     const double rc = rollCentre(travelAt(k)) - rollCentre(0.0);
     EXPECT_NEAR(c[j], (rc - 0.95) / 0.05, 1e-6);
     EXPECT_NEAR(c[j + 1], (-rc - 0.95) / 0.05, 1e-6);
   }
-  EXPECT_TRUE(isEntry(plan.entries.back(), 1, -1, false, -1.0, -(0.2 + 0.05), 0.05, false));
+  EXPECT_TRUE(test::isEntry(plan.entries.back(), 1, -1, false, -1.0, -(0.2 + 0.05), 0.05, false));
   // The statistic is the largest |change|: 4.429 in at either end.
   EXPECT_NEAR(c.back(), (-std::abs(rollCentre(3.0)) + 0.25) / 0.05, 1e-6);
 }
 
 TEST(ConstraintPlan, ALowerBoundOnAMinimumIsPerPositionItsOtherSideOnTheStatistic) {
-  const Problem p = problemWith({boundTarget(Metric::TrackChange, Statistic::Min, -0.7, std::nullopt),
+  const Problem p = test::problemWith({boundTarget(Metric::TrackChange, Statistic::Min, -0.7, std::nullopt),
                                  boundTarget(Metric::TrackChange, Statistic::Min, std::nullopt, 0.2),
                                  boundTarget(Metric::RollCenterHeight, Statistic::Max, -0.1, std::nullopt)});
   const ConstraintPlan plan = optimizer::makePlan(p);
@@ -230,23 +208,23 @@ TEST(ConstraintPlan, ALowerBoundOnAMinimumIsPerPositionItsOtherSideOnTheStatisti
   const std::vector<double> c = rowValues(p, plan, &v);
   for (int k = 0; k < kPositions; ++k) {
     // -TC + (min + margin) <= 0, margin 10 % of 0.7.
-    EXPECT_TRUE(isEntry(plan.entries[k], 0, k, false, -1.0, 0.63, 0.07, false)) << k;
+    EXPECT_TRUE(test::isEntry(plan.entries[k], 0, k, false, -1.0, 0.63, 0.07, false)) << k;
     EXPECT_NEAR(c[k], (-trackChange(travelAt(k)) - 0.63) / 0.07, 1e-6) << k;
   }
   // The least track change, at either end: 30 (cos(asin 0.2) - 1) = -0.606 in.
   EXPECT_NEAR(v.statistics[0], trackChange(3.0), 1e-9);
   EXPECT_NEAR(trackChange(3.0), -0.6061, 1e-4);
   // A max on a minimum, a min on a maximum: on the statistic (its non-smooth side).
-  EXPECT_TRUE(isEntry(plan.entries[kPositions], 1, -1, false, 1.0, 0.2 - 0.02, 0.02, false));
+  EXPECT_TRUE(test::isEntry(plan.entries[kPositions], 1, -1, false, 1.0, 0.2 - 0.02, 0.02, false));
   EXPECT_NEAR(c[kPositions], (trackChange(3.0) - 0.18) / 0.02, 1e-6);
-  EXPECT_TRUE(isEntry(plan.entries[kPositions + 1], 2, -1, false, -1.0, -(-0.1 + 0.01), 0.01, false));
+  EXPECT_TRUE(test::isEntry(plan.entries[kPositions + 1], 2, -1, false, -1.0, -(-0.1 + 0.01), 0.01, false));
   EXPECT_NEAR(c[kPositions + 1], (-rollCentre(-3.0) - 0.09) / 0.01, 1e-5);
 }
 
 TEST(ConstraintPlan, ValueTargetsOnExtremesSplitTheBandInHalves) {
   // value +- tol on max / max_abs_change: every position under value + tol/2 (margin tol/2),
   // the statistic above value - tol/2; on min the other way round. Windows count positions.
-  const Problem p = problemWith({valueTarget(Metric::RollCenterHeight, Statistic::Max, 0.4, 0.1),
+  const Problem p = test::problemWith({valueTarget(Metric::RollCenterHeight, Statistic::Max, 0.4, 0.1),
                                  valueTarget(Metric::TrackChange, Statistic::Min, -0.2, 0.1),
                                  valueTarget(Metric::RollCenterHeight, Statistic::MaxAbsChange, 0.5, 0.1)});
   Problem windowed = p;
@@ -264,25 +242,25 @@ TEST(ConstraintPlan, ValueTargetsOnExtremesSplitTheBandInHalves) {
     ASSERT_EQ(v.curves[0].size(), std::size_t(n0));
     std::size_t i = 0;
     for (int k = 0; k < n0; ++k, ++i) {
-      ASSERT_TRUE(isEntry(plan.entries[i], 0, k, false, 1.0, 0.45, 0.05, false)) << k;
+      ASSERT_TRUE(test::isEntry(plan.entries[i], 0, k, false, 1.0, 0.45, 0.05, false)) << k;
       EXPECT_NEAR(c[i], (rollCentre(travelAt(first0 + k)) - 0.45) / 0.05, 1e-6) << k;
     }
-    EXPECT_TRUE(isEntry(plan.entries[i], 0, -1, false, -1.0, -0.35, 0.05, false));
+    EXPECT_TRUE(test::isEntry(plan.entries[i], 0, -1, false, -1.0, -0.35, 0.05, false));
     EXPECT_NEAR(c[i++], (-rollCentre(travelAt(first0)) + 0.35) / 0.05, 1e-6);  // the max is at the window's low end
     for (int k = 0; k < kPositions; ++k, ++i) {
-      ASSERT_TRUE(isEntry(plan.entries[i], 1, k, false, -1.0, 0.25, 0.05, false)) << k;
+      ASSERT_TRUE(test::isEntry(plan.entries[i], 1, k, false, -1.0, 0.25, 0.05, false)) << k;
       EXPECT_NEAR(c[i], (-trackChange(travelAt(k)) - 0.25) / 0.05, 1e-6) << k;
     }
-    EXPECT_TRUE(isEntry(plan.entries[i], 1, -1, false, 1.0, -0.15, 0.05, false));
+    EXPECT_TRUE(test::isEntry(plan.entries[i], 1, -1, false, 1.0, -0.15, 0.05, false));
     EXPECT_NEAR(c[i++], (trackChange(3.0) + 0.15) / 0.05, 1e-6);
     for (int k = 0; k < n2; ++k, i += 2) {
-      ASSERT_TRUE(isEntry(plan.entries[i], 2, k, true, 1.0, 0.55, 0.05, false)) << k;
-      ASSERT_TRUE(isEntry(plan.entries[i + 1], 2, k, true, -1.0, 0.55, 0.05, false)) << k;
+      ASSERT_TRUE(test::isEntry(plan.entries[i], 2, k, true, 1.0, 0.55, 0.05, false)) << k;
+      ASSERT_TRUE(test::isEntry(plan.entries[i + 1], 2, k, true, -1.0, 0.55, 0.05, false)) << k;
       const double change = rollCentre(travelAt(first2 + k));
       EXPECT_NEAR(c[i], (change - 0.55) / 0.05, 1e-6) << k;
       EXPECT_NEAR(c[i + 1], (-change - 0.55) / 0.05, 1e-6) << k;
     }
-    EXPECT_TRUE(isEntry(plan.entries[i], 2, -1, false, -1.0, -0.45, 0.05, false));
+    EXPECT_TRUE(test::isEntry(plan.entries[i], 2, -1, false, -1.0, -0.45, 0.05, false));
     EXPECT_NEAR(c[i], (-std::abs(rollCentre(3.0)) + 0.45) / 0.05, 1e-6);
   }
 }
@@ -356,7 +334,7 @@ TEST(ConstraintPlan, PackagingRowsCountsBoundsAndTheEqualitiesFirst) {
 }
 
 TEST(ConstraintPlan, SkippedTargetsLeaveNoRowsAndTheRestKeepTheirIndices) {
-  const Problem p = problemWith({valueTarget(Metric::Camber, Statistic::Static, -1.0, 0.01),
+  const Problem p = test::problemWith({valueTarget(Metric::Camber, Statistic::Static, -1.0, 0.01),
                                  boundTarget(Metric::TrackChange, Statistic::Min, -0.7, std::nullopt),
                                  boundTarget(Metric::RollCenterHeight, Statistic::Gain, std::nullopt, 0.0)});
   const ConstraintPlan all = optimizer::makePlan(p);
@@ -365,7 +343,7 @@ TEST(ConstraintPlan, SkippedTargetsLeaveNoRowsAndTheRestKeepTheirIndices) {
   ASSERT_EQ(some.entries.size(), 1u);
   EXPECT_EQ(some.equalities, 0);
   EXPECT_EQ(some.inequalities, 1);
-  EXPECT_TRUE(isEntry(some.entries[0], 2, -1, false, 1.0, -1e-3, 1e-3, false));
+  EXPECT_TRUE(test::isEntry(some.entries[0], 2, -1, false, 1.0, -1e-3, 1e-3, false));
   EXPECT_TRUE(optimizer::makePlan(p, {0, 1, 2}).entries.empty());
 }
 

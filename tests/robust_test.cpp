@@ -14,6 +14,7 @@
 #include "slasim/objective.hpp"
 #include "slasim/optimize.hpp"
 #include "slasim/studies.hpp"
+#include "plan_support.hpp"
 #include "test_support.hpp"
 
 namespace slasim {
@@ -24,29 +25,6 @@ using optimizer::PlanEntry;
 using test::boundTarget;
 using test::valueTarget;
 using P = HardPoint;
-
-// The parallelogram with one variable (the contact patch's x, as in optimize_test) and `targets`.
-Problem problemWith(std::vector<Target> targets) {
-  Problem p;
-  p.design = test::parallelogram();
-  p.variables = {{P::ContactPatch, 0, 21.0, 23.0, "contact_patch.x", {}}};
-  p.targets = std::move(targets);
-  return p;
-}
-
-// Checks one entry's fields.
-::testing::AssertionResult isEntry(const PlanEntry& e, int target, int position, bool relative, double sign, double bound,
-                                   double scale, bool equality) {
-  const bool ok = e.target == target && e.constraint == -1 && e.position == position && e.relative_to_ride == relative &&
-                  e.sign == sign && std::abs(e.bound - bound) <= 1e-12 && std::abs(e.scale - scale) <= 1e-12 &&
-                  e.equality == equality && e.shift == 0.0;
-  if (ok) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "entry {target " << e.target << ", constraint " << e.constraint << ", position "
-                                       << e.position << ", relative " << e.relative_to_ride << ", sign " << e.sign << ", bound "
-                                       << e.bound << ", scale " << e.scale << ", equality " << e.equality << ", shift " << e.shift
-                                       << "}, expected {" << target << ", -1, " << position << ", " << relative << ", " << sign
-                                       << ", " << bound << ", " << scale << ", " << equality << ", 0}";
-}
 
 // The values of the plan's rows at the start design.
 std::vector<double> rowValues(const Problem& p, const ConstraintPlan& plan) {
@@ -79,12 +57,12 @@ TEST(RobustShifts, ARobustValueTargetIsABandShiftedByZSigmaOnBothSides) {
   // coordinate: sigma = 0.03 / sqrt(3) each, so the camber's sigma is sqrt(2) 7.162 0.01732.
   Target t = valueTarget(Metric::Camber, Statistic::Static, 0.0, 0.4);
   t.robust = RobustSpec{0.03, Distribution::Uniform, 0.95};
-  const Problem p = problemWith({t});
+  const Problem p = test::problemWith({t});
   ConstraintPlan plan = optimizer::makePlan(p);
   ASSERT_EQ(plan.entries.size(), 2u);
   EXPECT_EQ(plan.inequalities, 2);
-  EXPECT_TRUE(isEntry(plan.entries[0], 0, -1, false, 1.0, 0.4 - 0.04, 0.04, false));
-  EXPECT_TRUE(isEntry(plan.entries[1], 0, -1, false, -1.0, -(-0.4 + 0.04), 0.04, false));
+  EXPECT_TRUE(test::isEntry(plan.entries[0], 0, -1, false, 1.0, 0.4 - 0.04, 0.04, false));
+  EXPECT_TRUE(test::isEntry(plan.entries[1], 0, -1, false, -1.0, -(-0.4 + 0.04), 0.04, false));
   ASSERT_TRUE(optimizer::updateRobustShifts(p, p.start(), plan));
   const double sigma = std::sqrt(2.0) * (kDegreesPerRadian / 8.0) * (0.03 / std::sqrt(3.0));
   const double shift = 1.6448536269514722 * sigma;
@@ -102,7 +80,7 @@ TEST(RobustShifts, ARobustValueTargetIsABandShiftedByZSigmaOnBothSides) {
   ASSERT_TRUE(optimizer::updateRobustShifts(normal, normal.start(), plan2));
   EXPECT_NEAR(plan2.entries[0].shift, 1.2815515655446004 * std::sqrt(2.0) * (kDegreesPerRadian / 8.0) * 0.01, 1e-9);
   // A plan without robust targets is left alone.
-  const Problem plain = problemWith({valueTarget(Metric::Camber, Statistic::Static, 0.0, 0.4)});
+  const Problem plain = test::problemWith({valueTarget(Metric::Camber, Statistic::Static, 0.0, 0.4)});
   ConstraintPlan plan3 = optimizer::makePlan(plain);
   EXPECT_TRUE(optimizer::updateRobustShifts(plain, plain.start(), plan3));
   EXPECT_EQ(plan3.entries[0].shift, 0.0);
@@ -116,7 +94,7 @@ TEST(RobustShifts, PerPositionShiftsMatchCentralDifferencesOfTheirRows) {
   change.robust = RobustSpec{0.02, Distribution::Uniform, 0.95};
   Target rc = boundTarget(Metric::RollCenterHeight, Statistic::Max, std::nullopt, 6.0);
   rc.robust = RobustSpec{0.05, Distribution::Normal, 0.99};
-  Problem p = problemWith({change, rc, valueTarget(Metric::Camber, Statistic::Static, 0.0, 0.1)});
+  Problem p = test::problemWith({change, rc, valueTarget(Metric::Camber, Statistic::Static, 0.0, 0.1)});
   p.design.analysis.steps = 3;  // h = -3, -2, ..., 3
   p.design.analysis.travel = 6.0;
   ConstraintPlan plan = optimizer::makePlan(p);
@@ -176,7 +154,7 @@ TEST(RobustShifts, ADesignThatCannotBeEvaluatedLeavesTheShiftsAsTheyWere) {
   // The upper outer joint moved down onto the lower one: no knuckle.
   Target t = boundTarget(Metric::Camber, Statistic::Static, std::nullopt, 0.5);
   t.robust = RobustSpec{0.01, Distribution::Uniform, 0.95};
-  Problem p = problemWith({t});
+  Problem p = test::problemWith({t});
   p.variables = {{P::UpperOuter, 1, 0.0, 20.0, "upper_outer.y", {}}};
   ConstraintPlan plan = optimizer::makePlan(p);
   plan.entries[0].shift = 0.125;
@@ -193,7 +171,7 @@ TEST(MonteCarloCheck, TheQuantileOfATriangularSpreadAndItsLinearEstimate) {
   const double T = 0.01, k = kDegreesPerRadian / 8.0;
   Target t = boundTarget(Metric::Camber, Statistic::Static, std::nullopt, 0.12);
   t.robust = RobustSpec{T, Distribution::Uniform, 0.95};
-  Problem p = problemWith({t});
+  Problem p = test::problemWith({t});
   p.design.analysis.travel = 2.0;
   p.design.analysis.steps = 4;
   const RobustCheck c = optimizer::monteCarloCheck(p, p.start(), 0, 4000, 11);
