@@ -37,7 +37,8 @@ Design withRange(Design d, Motion motion, double q) {
 
 // The metrics of `motion` at +q (or -q), for any scalar: solved in double, lifted to T.
 template <typename T>
-Metrics<T> metricsAt(const Design& d, const HardPoints<T>& h, Motion motion, double q, bool negative = false) {
+Metrics<T> metricsAt(const Design& d, const HardPoints<T>& h, Motion motion, double q, bool negative = false,
+                     const MetricSet& wanted = {}) {
   const Corner<double> cd = makeCorner(h.template valuesAs<double>(), d.layout);
   Design e = withRange(d, motion, q);
   e.hardpoints = h.template valuesAs<double>();
@@ -47,13 +48,13 @@ Metrics<T> metricsAt(const Design& d, const HardPoints<T>& h, Motion motion, dou
   const Corner<T> c = makeCorner(h, d.layout);
   Metrics<T> m;
   std::array<T, 2> inputs;
-  EXPECT_TRUE(liftedMetrics(s, c, p, m, inputs));
+  EXPECT_TRUE(liftedMetrics(s, c, p, wanted, m, inputs));
   return m;
 }
 
 // The exact gains of `motion` at its ride position, for any scalar.
 template <typename T>
-Metrics<T> gainsAt(const Design& d, const HardPoints<T>& h, Motion motion) {
+Metrics<T> gainsAt(const Design& d, const HardPoints<T>& h, Motion motion, const MetricSet& wanted = {}) {
   const Corner<double> cd = makeCorner(h.template valuesAs<double>(), d.layout);
   Design e = withRange(d, motion, motion == Motion::Roll ? 1.0 : 0.1);
   e.hardpoints = h.template valuesAs<double>();
@@ -61,8 +62,8 @@ Metrics<T> gainsAt(const Design& d, const HardPoints<T>& h, Motion motion) {
   const Corner<T> c = makeCorner(h, d.layout);
   Metrics<T> m;
   std::array<T, 2> inputs;
-  EXPECT_TRUE(liftedMetrics(s, c, s.ride(), m, inputs));
-  return rideGains(motion, c, s.params, inputs.data());
+  EXPECT_TRUE(liftedMetrics(s, c, s.ride(), wanted, m, inputs));
+  return rideGains(motion, c, s.params, inputs.data(), wanted);
 }
 
 struct Case {
@@ -147,6 +148,39 @@ TEST_P(Derivatives, JetDerivativesWithRespectToHardPointsMatchCentralDifferences
       }
     }
   }
+}
+
+// A metric asked for alone (as a target's metric is under Jets) has the value and the derivatives
+// it has among all the metrics, and its gain too; each metric the set leaves out is worked out
+// only where another asked-for metric needs it.
+TEST_P(Derivatives, AMetricAskedForAloneHasItsValueAndDerivativesAmongAll) {
+  const Design d = design();
+  const HardPoints<Jet30> hj = seeded(d.hardpoints);
+  const double q = 0.8 * scale(d);
+  const Metrics<Jet30> all = metricsAt(d, hj, motion(), q);
+  const Metrics<Jet30> all_gains = gainsAt(d, hj, motion());
+  int checked = 0;
+  for (int i = 0; i < kMetricCount; ++i) {
+    const Metric metric = static_cast<Metric>(i);
+    if (!all.defined[i]) continue;
+    const MetricSet alone = MetricSet::none().add(metric);
+    const Metrics<Jet30> one = metricsAt(d, hj, motion(), q, false, alone);
+    const Metrics<Jet30> gain = gainsAt(d, hj, motion(), alone);
+    ASSERT_TRUE(one.has(metric)) << kMetricInfo[i].name;
+    EXPECT_DOUBLE_EQ(one[metric].a, all[metric].a) << kMetricInfo[i].name;
+    for (int c = 0; c < kCoordinates; ++c) EXPECT_DOUBLE_EQ(one[metric].v[c], all[metric].v[c]) << kMetricInfo[i].name << " d/d " << c;
+    ASSERT_EQ(gain.has(metric), all_gains.has(metric)) << kMetricInfo[i].name;
+    if (gain.has(metric)) {
+      EXPECT_DOUBLE_EQ(gain[metric].a, all_gains[metric].a) << kMetricInfo[i].name << " gain";
+      for (int c = 0; c < kCoordinates; ++c) EXPECT_DOUBLE_EQ(gain[metric].v[c], all_gains[metric].v[c]) << kMetricInfo[i].name << " gain d/d " << c;
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 8);
+  // Camber alone leaves the roll-centre group and the rates' metrics undefined: they were skipped.
+  const Metrics<Jet30> camber = metricsAt(d, hj, motion(), q, false, MetricSet::none().add(Metric::Camber).add(Metric::CamberGroundLeft));
+  EXPECT_FALSE(camber.has(Metric::RollCenterHeight));
+  EXPECT_FALSE(camber.has(Metric::KinematicRollCenterHeight));
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, Derivatives,

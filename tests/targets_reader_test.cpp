@@ -60,7 +60,7 @@ TEST(TargetsReader, TargetsOnTheSteerAndRollMotions) {
   EXPECT_EQ(p.targets[3].ref().unit(Units::Inch), "deg/deg");
   // A steer target needs a steering block; a metric belongs to its motion; Ackermann is undefined at rack 0.
   EXPECT_CONTAINS(errorOf([](json& t) { t["targets"][0]["motion"] = "steer"; t["targets"][0]["metric"] = "mean_steer"; }, "rear_inboard_drive"),
-                  "t.json: targets[0]: a steer target needs a design with a steering block");
+                  "t.json: targets[0]: a steer target needs a design that has the steer motion (steering.rack_travel is not given)");
   EXPECT_CONTAINS(errorOf([](json& t) { t["targets"][0]["motion"] = "roll"; }), "targets[0].metric: unknown roll metric \"camber\" (expected one of: ");
   EXPECT_CONTAINS(errorOf([](json& t) { t["targets"][0]["motion"] = "yaw"; }), "targets[0].motion: \"yaw\" is not one of");
   EXPECT_CONTAINS(errorOf([](json& t) {

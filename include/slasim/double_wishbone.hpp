@@ -7,6 +7,7 @@
 //   the knuckle's twist per unit q or per unit rack       linkageTwist(...), rackTwist(...)
 //   the knuckle's angular acceleration per unit q^2      linkageAccelerations(...)
 //   its moving points, by hard-point name (outputs, drawings)   movingPoints(...)
+//   the direction a ball joint's articulation measures    jointDirection(...)
 //   its drawing: which points are joined, as what        kDoubleWishboneSegments
 // Everything else (the wheel on the knuckle, the spring linkage, the metrics, the motions)
 // reads only the KnuckleState and the twist (knuckle_state.hpp).
@@ -122,9 +123,10 @@ KnuckleFrame<T> designKnuckleFrame(const HardPoints<T>& hp) {
 // outer joint is the circle-sphere intersection (its arm's circle, the kingpin's sphere about
 // the lower joint) on the design's branch; the tie rod outer joint likewise (the steering arm's
 // circle about the steering axis, the tie rod's sphere about its rack-displaced inner joint).
-// Writes the knuckle's frame and steering axis into `k`.
+// Writes the knuckle's frame and steering axis into `k`. Inlined into the pose's solve (the
+// sweeps' hottest call): called, it stores the frame only to load it again (5-8 % of a sweep).
 template <typename T>
-Assembly solveLinkage(const DoubleWishbone<T>& l, const Inputs<T>& inputs, DoubleWishboneState<T>& s, KnuckleState<T>& k) {
+SLASIM_ALWAYS_INLINE Assembly solveLinkage(const DoubleWishbone<T>& l, const Inputs<T>& inputs, DoubleWishboneState<T>& s, KnuckleState<T>& k) {
   using std::cos;
   using std::sin;
   s.arm_cos = cos(inputs.arm_angle);
@@ -252,6 +254,34 @@ void upperArmCosSin(const DoubleWishbone<T>& l, const DoubleWishboneState<T>& s,
   l.upper_circle.cosSinOf(s.upper_outer, c, sn);
 }
 
+// v turned by the angle whose cosine and sine are c and s about the unit axis n, backwards
+// (by -angle): Rodrigues' formula.
+template <typename T>
+Vec3<T> turnedBack(const Vec3<T>& n, const T& c, const T& s, const Vec3<T>& v) {
+  return v * c - cross(n, v) * s + n * (dot(n, v) * (constant<T>(1) - c));
+}
+
+// The direction whose turning a ball joint's articulation measures, in the frame of the body it
+// turns against: the kingpin in the arm's frame (an A-arm's ball joint; turning about the
+// kingpin is the stud spinning, not articulation), the tie rod in the knuckle's frame (its
+// outer joint) or the chassis's (its inner joint).
+template <typename T>
+Vec3<T> jointDirection(const DoubleWishbone<T>& l, const DoubleWishboneState<T>& s, const KnuckleFrame<T>& knuckle, HardPoint joint) {
+  const Vec3<T> kingpin = (s.upper_outer - s.lower_outer) * l.inverse_kingpin_length;
+  const Vec3<T> tie_rod = (s.tie_rod_inner - s.tie_rod_outer) / l.tie_rod_length;
+  switch (joint) {
+    case HardPoint::UpperOuter: {
+      T ca, sa;
+      l.upper_circle.cosSinOf(s.upper_outer, ca, sa);
+      return turnedBack(l.upper_circle.normal, ca, sa, kingpin);
+    }
+    case HardPoint::LowerOuter: return turnedBack(l.lower_circle.normal, s.arm_cos, s.arm_sin, kingpin);
+    case HardPoint::TieRodOuter: return knuckle.directionToLocal(tie_rod);
+    default: break;
+  }
+  return tie_rod;  // TieRodInner: in the chassis's axes
+}
+
 // The linkage's moving points by hard-point name, for outputs and drawings.
 template <typename T>
 std::array<std::pair<HardPoint, Vec3<T>>, 4> movingPoints(const DoubleWishboneState<T>& s) {
@@ -261,24 +291,36 @@ std::array<std::pair<HardPoint, Vec3<T>>, 4> movingPoints(const DoubleWishboneSt
            {HardPoint::TieRodInner, s.tie_rod_inner}}};
 }
 
-// What a drawn segment of a linkage is, for its colour.
-enum class SegmentKind { Arm, Upright, TieRod, Wheel };
+// What a drawn segment of a linkage is: how views draw it and its colour. A front view draws an
+// arm's legs as one line from the midpoint of their chassis ends (they overlap there), the
+// steering axis and the tie rod; a top view the steering arm and the tie rod; a 3D view all.
+enum class SegmentKind {
+  Arm,           // a leg of a control arm: chassis pivot to outer joint
+  PivotAxis,     // an arm's pivot axis on the chassis
+  SteeringAxis,  // the knuckle's steering axis between its two points
+  SteeringArm,   // the knuckle from its lower point to the tie rod outer joint
+  Upright,       // the knuckle's other edges
+  TieRod,
+  Wheel,         // the wheel's centre to its contact point
+};
 
 struct LinkageSegment {
-  HardPoint a, b;
+  HardPoint a, b;  // for an arm's leg, a is the chassis end
   SegmentKind kind;
 };
 
-// The double wishbone as a drawing: each arm's two legs, the upright's triangle, the tie rod and
-// the wheel's spin axis line. (The spring linkage draws its own.)
-inline constexpr std::array<LinkageSegment, 9> kDoubleWishboneSegments = {{
+// The double wishbone as a drawing: each arm's two legs and pivot axis, the upright's triangle,
+// the tie rod and the wheel. (The spring linkage draws its own.)
+inline constexpr std::array<LinkageSegment, 11> kDoubleWishboneSegments = {{
     {HardPoint::UpperFrontInner, HardPoint::UpperOuter, SegmentKind::Arm},
     {HardPoint::UpperRearInner, HardPoint::UpperOuter, SegmentKind::Arm},
+    {HardPoint::UpperFrontInner, HardPoint::UpperRearInner, SegmentKind::PivotAxis},
     {HardPoint::LowerFrontInner, HardPoint::LowerOuter, SegmentKind::Arm},
     {HardPoint::LowerRearInner, HardPoint::LowerOuter, SegmentKind::Arm},
-    {HardPoint::UpperOuter, HardPoint::LowerOuter, SegmentKind::Upright},
+    {HardPoint::LowerFrontInner, HardPoint::LowerRearInner, SegmentKind::PivotAxis},
+    {HardPoint::LowerOuter, HardPoint::UpperOuter, SegmentKind::SteeringAxis},
     {HardPoint::UpperOuter, HardPoint::TieRodOuter, SegmentKind::Upright},
-    {HardPoint::LowerOuter, HardPoint::TieRodOuter, SegmentKind::Upright},
+    {HardPoint::LowerOuter, HardPoint::TieRodOuter, SegmentKind::SteeringArm},
     {HardPoint::TieRodInner, HardPoint::TieRodOuter, SegmentKind::TieRod},
     {HardPoint::WheelCenter, HardPoint::ContactPatch, SegmentKind::Wheel},
 }};

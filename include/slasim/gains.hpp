@@ -8,11 +8,11 @@
 namespace slasim {
 
 // `inputs` are the ride position's lower-arm angles (one for heave, two for steer and roll),
-// lifted to T when T carries derivatives (liftInputs).
+// lifted to T when T carries derivatives (liftInputs). Only the `wanted` metrics' gains.
 template <typename T>
-Metrics<T> rideGains(Motion motion, const Corner<T>& corner, const MotionParams& params, const T* inputs) {
+Metrics<T> rideGains(Motion motion, const Corner<T>& corner, const MotionParams& params, const T* inputs, const MetricSet& wanted = {}) {
   return withMotionSystem(motion, [&](auto tag) {
-    return exactGains<decltype(tag)::template System>(corner, params, inputs, constant<T>(0));
+    return exactGains<decltype(tag)::template System>(corner, params, inputs, constant<T>(0), wanted);
   });
 }
 

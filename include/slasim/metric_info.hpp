@@ -8,9 +8,12 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "slasim/frame.hpp"
 
@@ -64,7 +67,7 @@ struct MotionRange {
 inline constexpr unsigned kWritesInstantCentres = 1u;  // "fvic", "svic"
 inline constexpr unsigned kWritesPoints = 2u;          // "points": the design's corner's moving points
 
-// Each motion's settings and sweep (src/core/analysis.cpp), named in its registry row.
+// Each motion's settings and sweep (src/core/sweep.cpp, beside the sweep), named in its registry row.
 namespace motion_rows {
 std::optional<MotionRange> heaveRange(const Design& d);
 std::optional<MotionRange> steerRange(const Design& d);
@@ -96,25 +99,38 @@ struct MotionInfo {
   // Empty: no section (heave's console tables are its own).
   std::string_view console_title;
   std::string_view console_end;
+  // A position in words, for the messages of a motion that binds: {at} the value (signed, 3
+  // decimals), {unit} its unit, {direction} the first of `directions` at or above 0, else the
+  // second ("+15.600 mm of jounce").
+  std::string_view position;
+  std::array<std::string_view, 2> directions;
+  std::string_view example_metric;  // named in messages that show the statistic syntax
+  std::string_view csv_option;      // analyze's option writing its sweep as CSV
 };
 
 inline constexpr std::array<MotionInfo, kMotionCount> kMotionInfo = {{
     {Motion::Heave, "heave", "travel", "wheel travel", Quantity::Length, "wheel travel, + jounce", "ride height",
      "analysis.travel", "sweep", kWritesInstantCentres | kWritesPoints, false, motion_rows::heaveRange,
-     motion_rows::heaveSweep, "", ""},
+     motion_rows::heaveSweep, "", "", "{at} {unit} of {direction}", {"jounce", "rebound"}, "camber", "--csv"},
     {Motion::Steer, "steer", "rack", "rack travel", Quantity::Length, "rack, + toward the left", "rack centred",
      "steering.rack_travel", "steer", kWritesPoints, true, motion_rows::steerRange, motion_rows::steerSweep,
      "Steering (rack ±{half} {unit} in {positions} positions, each wheel on the ride-height ground)",
-     "at rack {at} {unit}: steer {steer_left:2} (left) {steer_right:2} (right) deg, camber {camber} deg, caster {caster} deg"},
+     "at rack {at} {unit}: steer {steer_left:2} (left) {steer_right:2} (right) deg, camber {camber} deg, caster {caster} deg",
+     "rack {at} {unit}", {}, "mean_steer", "--steer-csv"},
     {Motion::Roll, "roll", "roll_angle", "roll angle", Quantity::Angle, "roll angle, + left side up", "no roll",
      "analysis.roll", "roll", 0u, true, motion_rows::rollRange, motion_rows::rollSweep,
      "Roll of the axle (±{half} {unit} in {positions} positions; both wheels on the ground, equal and opposite travel)",
      "at {at} {unit}: camber to the ground {camber_ground_left} (left) {camber_ground_right} (right) deg, toe {toe_left} / "
-     "{toe_right} deg, roll centre ({roll_center_lateral}, {roll_center_height}) {length}"},
+     "{toe_right} deg, roll centre ({roll_center_lateral}, {roll_center_height}) {length}",
+     "{at} {unit} of roll", {}, "camber_ground_left", "--roll-csv"},
 }};
 
 constexpr const MotionInfo& info(Motion m) { return kMotionInfo[static_cast<int>(m)]; }
 std::optional<Motion> motionFromName(std::string_view name);
+std::string motionList();                    // "heave, steer, roll"
+std::vector<std::string_view> motionNames();  // in registry order
+// A position of a motion in its words (its row's `position`): "+15.600 mm of jounce".
+std::string describePosition(Motion motion, double at, Units units);
 
 // Bit masks of motions.
 inline constexpr unsigned kHeave = 1u << static_cast<int>(Motion::Heave);
@@ -184,6 +200,30 @@ enum class Metric {
   BarTwist,
 };
 inline constexpr int kMetricCount = 39;
+
+// A set of metrics: what a caller reads of a position, so that the metric code can skip the rest
+// (under Jets each metric costs its derivatives too). Every metric unless narrowed.
+class MetricSet {
+ public:
+  constexpr MetricSet() = default;
+  static constexpr MetricSet none() { return MetricSet(0); }
+  constexpr bool has(Metric m) const { return (bits_ >> static_cast<int>(m)) & 1u; }
+  constexpr bool hasAny(std::initializer_list<Metric> ms) const {
+    for (Metric m : ms)
+      if (has(m)) return true;
+    return false;
+  }
+  constexpr bool empty() const { return bits_ == 0; }
+  constexpr MetricSet& add(Metric m) {
+    bits_ |= std::uint64_t{1} << static_cast<int>(m);
+    return *this;
+  }
+
+ private:
+  constexpr explicit MetricSet(std::uint64_t bits) : bits_(bits) {}
+  std::uint64_t bits_ = ~std::uint64_t{0};
+};
+static_assert(kMetricCount <= 64, "a MetricSet holds each metric in one bit of 64");
 
 // Where the console and the plots word a metric other than by its label (empty: the label).
 struct MetricWording {

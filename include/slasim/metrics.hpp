@@ -83,26 +83,37 @@ T toeOf(const Vec3<T>& s) {
 
 // Whether a metric applies to this vehicle at all (anti-dive only on a braked front axle, ...);
 // the needs of the spring linkage and steering are decided with the design (design.hpp).
-inline bool appliesToVehicle(Metric m, const Vehicle& v) {
-  switch (info(m).needs) {
+inline bool appliesToVehicle(Needs needs, const Vehicle& v) {
+  switch (needs) {
     case Needs::AntiDive: return v.axle == Axle::Front && v.brakes != Reaction::None;
     case Needs::AntiLift: return v.axle == Axle::Rear && v.brakes != Reaction::None;
     case Needs::AntiSquat: return v.axle == Axle::Rear && v.drive != Reaction::None;
     default: return true;
   }
 }
+inline bool appliesToVehicle(Metric m, const Vehicle& v) { return appliesToVehicle(info(m).needs, v); }
+
+// Which metrics read the instant axis, and which the linkage's rates: a caller that wants none
+// of them (a Jet evaluation of a few targets) skips working them out.
+inline bool needsInstantAxis(const MetricSet& wanted) {
+  return wanted.hasAny({Metric::FvsaLength, Metric::RollCenterHeight, Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat});
+}
+inline bool needsRates(const MetricSet& wanted) {
+  return wanted.hasAny({Metric::KinematicRollCenterHeight, Metric::MotionRatio, Metric::WheelRate});
+}
 
 // What the metrics need of the linkage's motion at a pose (knuckle_state.hpp), from the pose's
 // rates for a unit lower-arm angle with the rack held (armRates). The second derivatives are
 // worked out only where the wheel rate needs them (a spring with a rate).
 template <typename T>
-KnuckleRates<T> knuckleRates(const Corner<T>& c, const Pose<T>& pose, const PoseRates<T>& rates) {
+KnuckleRates<T> knuckleRates(const Corner<T>& c, const Pose<T>& pose, const PoseRates<T>& rates, const MetricSet& wanted = {}) {
   KnuckleRates<T> k;
   k.twist = rates;
   k.spring_rate = rates.spring_rate;
   // Only the spring's metrics read the travel's rates (the heave sweep's hottest path has none).
-  k.travel_rate = c.actuation ? travelRate(c, pose, rates) : constant<T>(0);
-  if (c.actuation && c.actuation->layout.rate) {
+  const bool spring = c.actuation && wanted.hasAny({Metric::MotionRatio, Metric::WheelRate});
+  k.travel_rate = spring ? travelRate(c, pose, rates) : constant<T>(0);
+  if (spring && c.actuation->layout.rate && wanted.has(Metric::WheelRate)) {
     const PoseAccelerations<T> acc = armAccelerations(c, pose, rates);
     k.second_order = true;
     k.travel_acceleration = acc.travel_acceleration;
@@ -111,13 +122,41 @@ KnuckleRates<T> knuckleRates(const Corner<T>& c, const Pose<T>& pose, const Pose
   return k;
 }
 
+// The spring linkage's metrics at a state (the `wanted` ones): its length and travel, the rocker's
+// angle, and from the rates the motion ratio and the wheel rate.
+template <typename T>
+void springMetricsInto(const Actuation<T>& a, const KnuckleState<T>& pose, const KnuckleRates<T>& rates, Metrics<T>& m,
+                       const MetricSet& wanted) {
+  using detail::degrees;
+  const T spring_travel = a.spring_length - pose.spring_length;  // positive in compression
+  m.set(Metric::SpringLength, pose.spring_length);
+  m.set(Metric::SpringTravel, spring_travel);
+  if (a.layout.kind == ActuationKind::Rocker && wanted.has(Metric::RockerAngle))
+    m.set(Metric::RockerAngle, degrees(detail::angleOf(pose.rocker_sin, pose.rocker_cos)));
+  if (!wanted.hasAny({Metric::MotionRatio, Metric::WheelRate})) return;
+  // Spring per wheel: d spring_travel / d travel = -(d length / d angle) / (d travel / d angle).
+  const T travel_rate = rates.travel_rate;
+  const T ratio_now = -rates.spring_rate / travel_rate;
+  m.set(Metric::MotionRatio, ratio_now);
+  if (a.layout.rate && rates.second_order) {
+    // Virtual work: wheel force = spring force x motion ratio; its derivative in travel
+    // needs d motion_ratio / d travel, from the second derivatives.
+    const T ratio_change = -(rates.spring_acceleration * travel_rate - rates.spring_rate * rates.travel_acceleration) /
+                           (travel_rate * travel_rate * travel_rate);
+    const T k = constant<T>(*a.layout.rate);
+    const T force = constant<T>(a.layout.preload) + k * spring_travel;
+    m.set(Metric::WheelRate, k * ratio_now * ratio_now + force * ratio_change);
+  }
+}
+
 // The corner's metrics at a knuckle state (the heave metrics; at any rack): camber to
 // anti-squat, the kinematic roll centre, and the spring linkage's metrics, from the state and
 // its instant axis and its rates alone (any linkage). Writes into `m` (every other metric undefined), or returns them
-// (cornerMetrics below).
+// (cornerMetrics below). Only the `wanted` metrics are worked out; the instant axis is read only
+// when needsInstantAxis(wanted), the rates only when needsRates(wanted).
 template <typename T>
 void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const KnuckleState<T>& pose, const InstantAxis<T>& instant_axis,
-                       const KnuckleRates<T>& rates, Metrics<T>& m) {
+                       const KnuckleRates<T>& rates, Metrics<T>& m, const MetricSet& wanted = {}) {
   using std::asin;
   using detail::degrees;
   using P = HardPoint;
@@ -128,19 +167,31 @@ void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Knuckle
   const Vec3<T>& s = pose.spin_axis;
   m.defined.fill(false);
 
-  m.set(Metric::Camber, degrees(-asin(s.y)));
-  m.set(Metric::Toe, detail::toeOf(s));
+  if (wanted.has(Metric::Camber)) m.set(Metric::Camber, degrees(-asin(s.y)));
+  if (wanted.has(Metric::Toe)) m.set(Metric::Toe, detail::toeOf(s));
   const T rise = q.y - p.y;  // steering axis height; the parametric forms below divide by it
-  m.set(Metric::Caster, degrees(detail::angleOf(p.z - q.z, rise)));
-  m.set(Metric::KingpinInclination, degrees(detail::angleOf(p.x - q.x, rise)));
-  const bool axis_not_level = !detail::nearlyZeroComponent(rise, c.linkage.kingpin_length);
-  const Vec3<T> axis = q - p;
-  const Vec3<T> ground_hit = p + axis * ((cp.y - p.y) / rise);
-  m.set(Metric::MechanicalTrail, ground_hit.z - cp.z, axis_not_level);
-  m.set(Metric::ScrubRadius, cp.x - ground_hit.x, axis_not_level);
-  m.set(Metric::SpindleLength, w.x - (p.x + axis.x * ((w.y - p.y) / rise)), axis_not_level);
+  if (wanted.has(Metric::Caster)) m.set(Metric::Caster, degrees(detail::angleOf(p.z - q.z, rise)));
+  if (wanted.has(Metric::KingpinInclination)) m.set(Metric::KingpinInclination, degrees(detail::angleOf(p.x - q.x, rise)));
+  if (wanted.hasAny({Metric::MechanicalTrail, Metric::ScrubRadius, Metric::SpindleLength})) {
+    const bool axis_not_level = !detail::nearlyZeroComponent(rise, c.linkage.kingpin_length);
+    const Vec3<T> axis = q - p;
+    const Vec3<T> ground_hit = p + axis * ((cp.y - p.y) / rise);
+    m.set(Metric::MechanicalTrail, ground_hit.z - cp.z, axis_not_level);
+    m.set(Metric::ScrubRadius, cp.x - ground_hit.x, axis_not_level);
+    m.set(Metric::SpindleLength, w.x - (p.x + axis.x * ((w.y - p.y) / rise)), axis_not_level);
+  }
   m.set(Metric::TrackChange, constant<T>(2) * (cp.x - c.ride_contact.x));
   m.set(Metric::WheelbaseChange, w.z - c.design[P::WheelCenter].z);
+
+  if (needsRates(wanted)) {
+    // Kinematic roll centre: the knuckle's material point at C moves at v in heave; the
+    // front-view line through C perpendicular to v crosses the centreline C.x v.x / v.y above C.
+    const Vec3<T> v = rates.twist.velocityAt(pose, cp);
+    const bool krc_defined = !detail::nearlyZeroComponent(v.y, v.x);
+    m.set(Metric::KinematicRollCenterHeight, krc_defined ? cp.x * v.x / v.y : constant<T>(0), krc_defined);
+  }
+  if (c.actuation) springMetricsInto(*c.actuation, pose, rates, m, wanted);
+  if (!needsInstantAxis(wanted)) return;
 
   // The instant axis's traces in the front view (plane z = C.z) and side view (plane x = C.x)
   // give the FVIC and SVIC as homogeneous points.
@@ -158,12 +209,6 @@ void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Knuckle
   const bool rc_defined = !detail::nearlyZeroComponent(dx, dy);
   m.set(Metric::RollCenterHeight, rc_defined ? -cp.x * dy / dx : constant<T>(0), rc_defined);
 
-  // Kinematic roll centre: the knuckle's material point at C moves at v in heave; the
-  // front-view line through C perpendicular to v crosses the centreline C.x v.x / v.y above C.
-  const Vec3<T> v = rates.twist.velocityAt(pose, cp);
-  const bool krc_defined = !detail::nearlyZeroComponent(v.y, v.x);
-  m.set(Metric::KinematicRollCenterHeight, krc_defined ? cp.x * v.x / v.y : constant<T>(0), krc_defined);
-
   // Anti-features: tan of the side-view angle from the reference point to the SVIC, positive
   // with the SVIC above the reference on the wheelbase side (behind a front wheel).
   const T toward_wheelbase = constant<T>(vehicle.axle == Axle::Front ? -1.0 : 1.0);
@@ -176,57 +221,42 @@ void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Knuckle
   };
   const T ratio = constant<T>(vehicle.wheelbase / vehicle.cg_height);
   bool ok = false;
-  if (appliesToVehicle(Metric::AntiDive, vehicle)) {
+  if (appliesToVehicle(Needs::AntiDive, vehicle)) {
     const T t = tan_theta(vehicle.brakes, ok);
     m.set(Metric::AntiDive, t * constant<T>(vehicle.brake_bias_front) * ratio, ok);
   }
-  if (appliesToVehicle(Metric::AntiLift, vehicle)) {
+  if (appliesToVehicle(Needs::AntiLift, vehicle)) {
     const T t = tan_theta(vehicle.brakes, ok);
     m.set(Metric::AntiLift, t * constant<T>(100.0 - vehicle.brake_bias_front) * ratio, ok);
   }
-  if (appliesToVehicle(Metric::AntiSquat, vehicle)) {
+  if (appliesToVehicle(Needs::AntiSquat, vehicle)) {
     const T t = tan_theta(vehicle.drive, ok);
     m.set(Metric::AntiSquat, t * constant<T>(100.0) * ratio, ok);
   }
 
-  if (c.actuation) {
-    const Actuation<T>& a = *c.actuation;
-    const T spring_travel = a.spring_length - pose.spring_length;  // positive in compression
-    m.set(Metric::SpringLength, pose.spring_length);
-    m.set(Metric::SpringTravel, spring_travel);
-    if (a.layout.kind == ActuationKind::Rocker) m.set(Metric::RockerAngle, degrees(detail::angleOf(pose.rocker_sin, pose.rocker_cos)));
-    // Spring per wheel: d spring_travel / d travel = -(d length / d angle) / (d travel / d angle).
-    const T travel_rate = rates.travel_rate;
-    const T ratio_now = -rates.spring_rate / travel_rate;
-    m.set(Metric::MotionRatio, ratio_now);
-    if (a.layout.rate && rates.second_order) {
-      // Virtual work: wheel force = spring force x motion ratio; its derivative in travel
-      // needs d motion_ratio / d travel, from the second derivatives.
-      const T ratio_change = -(rates.spring_acceleration * travel_rate - rates.spring_rate * rates.travel_acceleration) /
-                             (travel_rate * travel_rate * travel_rate);
-      const T k = constant<T>(*a.layout.rate);
-      const T force = constant<T>(a.layout.preload) + k * spring_travel;
-      m.set(Metric::WheelRate, k * ratio_now * ratio_now + force * ratio_change);
-    }
-  }
 }
 
-// The same from a pose and its rates for a unit lower-arm angle (armRates).
+// The same from a pose and its rates for a unit lower-arm angle (armRates); the instant axis is
+// worked out here when a wanted metric reads it.
 template <typename T>
-void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>& pose, const PoseRates<T>& rates, Metrics<T>& m) {
-  cornerMetricsInto(c, vehicle, static_cast<const KnuckleState<T>&>(pose), instantAxisOf(c, pose), knuckleRates(c, pose, rates), m);
+void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>& pose, const PoseRates<T>& rates, Metrics<T>& m,
+                       const MetricSet& wanted = {}) {
+  const InstantAxis<T> axis = needsInstantAxis(wanted) ? instantAxisOf(c, pose) : InstantAxis<T>{};
+  cornerMetricsInto(c, vehicle, static_cast<const KnuckleState<T>&>(pose), axis, knuckleRates(c, pose, rates, wanted), m, wanted);
 }
 
 template <typename T>
-Metrics<T> cornerMetrics(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>& pose, const PoseRates<T>& rates) {
+Metrics<T> cornerMetrics(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>& pose, const PoseRates<T>& rates,
+                         const MetricSet& wanted = {}) {
   Metrics<T> m;
-  cornerMetricsInto(c, vehicle, pose, rates, m);
+  cornerMetricsInto(c, vehicle, pose, rates, m, wanted);
   return m;
 }
 
+// ... with the rates worked out here where a wanted metric reads them.
 template <typename T>
-Metrics<T> cornerMetrics(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>& pose) {
-  return cornerMetrics(c, vehicle, pose, armRates(c, pose));
+Metrics<T> cornerMetrics(const Corner<T>& c, const Vehicle& vehicle, const Pose<T>& pose, const MetricSet& wanted = {}) {
+  return cornerMetrics(c, vehicle, pose, needsRates(wanted) ? armRates(c, pose) : PoseRates<T>{}, wanted);
 }
 
 }  // namespace slasim

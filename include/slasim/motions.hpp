@@ -4,7 +4,8 @@
 //
 //   Assembly state(const T* x, const T& q, AxleState<T>&)   the poses at x (closed form)
 //   void residuals(const AxleState<T>&, const T& q, T* F)     the held constraints
-//   Metrics<T> metrics(const AxleState<T>&, const T& q)       what the motion reports
+//   Metrics<T> metrics(const AxleState<T>&, const T& q, const MetricSet& wanted)
+//                                                             what the motion reports (the wanted metrics)
 //
 // Solving is done in double (sweep.cpp); the generic functions below then give, for any
 // scalar, the exact implicit-function derivatives: a position lifted to Jets by one Newton
@@ -47,7 +48,9 @@ struct HeaveSystem {
     return poseAt(corner, Inputs<T>{x[0], constant<T>(params.rack)}, s.left);
   }
   void residuals(const AxleState<T>& s, const T& q, T* f) const { f[0] = s.left.travel - q; }
-  Metrics<T> metrics(const AxleState<T>& s, const T&) const { return cornerMetrics(corner, params.vehicle, s.left); }
+  Metrics<T> metrics(const AxleState<T>& s, const T&, const MetricSet& wanted = {}) const {
+    return cornerMetrics(corner, params.vehicle, s.left, wanted);
+  }
 };
 
 // The axle motions see the two corners through an AxleModel (axle.hpp); the right wheel is a pose
@@ -67,8 +70,9 @@ struct SteerSystem {
     f[0] = s.left.travel;
     f[1] = s.right.travel;
   }
-  Metrics<T> metrics(const AxleState<T>& s, const T& q) const {
-    return steerMetrics(*axle.left, params.vehicle, params.steer, s.left, s.right, q, steerRates(*axle.left, s.left, s.right));
+  Metrics<T> metrics(const AxleState<T>& s, const T& q, const MetricSet& wanted = {}) const {
+    return steerMetrics(*axle.left, params.vehicle, params.steer, s.left, s.right, q, steerRates(*axle.left, s.left, s.right, wanted),
+                        wanted);
   }
 };
 
@@ -83,7 +87,9 @@ struct RollSystem {
     return a != Assembly::Ok ? a : poseAt(*axle.right, Inputs<T>{x[1], constant<T>(0)}, s.right);
   }
   void residuals(const AxleState<T>& s, const T& q, T* f) const { rollResiduals(*axle.left, s.left, s.right, q, f); }
-  Metrics<T> metrics(const AxleState<T>& s, const T& q) const { return rollMetrics(*axle.left, s.left, s.right, q); }
+  Metrics<T> metrics(const AxleState<T>& s, const T& q, const MetricSet& wanted = {}) const {
+    return rollMetrics(*axle.left, s.left, s.right, q, wanted);
+  }
 };
 
 // The one place where a motion's name meets its constraint set: calls `f` with a tag whose
@@ -146,7 +152,7 @@ bool liftInputs(const Corner<T>& corner, const MotionParams& params, const doubl
 // position, its inputs in T), exact: with a Jet over (x, q), F_x dx/dq = -F_q and
 // dm/dq = m_x dx/dq + m_q. For T = Jet this nests, so gains carry hard-point derivatives too.
 template <template <typename> class System, typename T>
-Metrics<T> exactGains(const Corner<T>& corner, const MotionParams& params, const T* x, const T& q) {
+Metrics<T> exactGains(const Corner<T>& corner, const MotionParams& params, const T* x, const T& q, const MetricSet& wanted = {}) {
   constexpr int N = System<T>::kInputs;
   using J = ceres::Jet<T, N + 1>;
   const Corner<J> lifted = makeCorner(corner.design.template cast<J>(), corner.layout);
@@ -166,7 +172,7 @@ Metrics<T> exactGains(const Corner<T>& corner, const MotionParams& params, const
     minus_fq[i] = -f[i].v[N];
   }
   const std::array<T, N> dxdq = detail::solveSmall<T, T, N>(fx, minus_fq);
-  const Metrics<J> m = system.metrics(s, qj);
+  const Metrics<J> m = system.metrics(s, qj, wanted);
   for (int k = 0; k < kMetricCount; ++k) {
     if (!m.defined[k]) continue;
     T g = m.values[k].v[N];

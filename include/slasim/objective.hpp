@@ -33,10 +33,10 @@ struct TargetValues {
   std::vector<std::vector<T>> constraints;  // per constraint: its rows g (<= 0 holds; on_plane: = 0)
 };
 
-// The metrics at a solved double position, lifted to T (its inputs by one Newton step).
-// Also returns the lifted inputs (for gains at the ride position).
+// The `wanted` metrics at a solved double position, lifted to T (its inputs by one Newton
+// step). Also returns the lifted inputs (for gains at the ride position).
 template <typename T>
-bool liftedMetrics(const Sweep& sweep, const Corner<T>& corner, const SweepPosition& p, Metrics<T>& m,
+bool liftedMetrics(const Sweep& sweep, const Corner<T>& corner, const SweepPosition& p, const MetricSet& wanted, Metrics<T>& m,
                    std::array<T, 2>& inputs, AxleState<T>* state = nullptr) {
   AxleState<T> local;
   AxleState<T>& s = state ? *state : local;
@@ -45,7 +45,7 @@ bool liftedMetrics(const Sweep& sweep, const Corner<T>& corner, const SweepPosit
     using Tag = decltype(tag);
     if (!liftInputs<Tag::template System>(corner, sweep.params, p.x.data(), p.jacobian.data(), p.at, inputs.data(), &s))
       return false;
-    m = typename Tag::template System<T>{corner, sweep.params}.metrics(s, q);
+    m = typename Tag::template System<T>{corner, sweep.params}.metrics(s, q, wanted);
     return true;
   });
 }
@@ -65,6 +65,9 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
   // target needs the curve) and the gains when a target needs them.
   struct MotionValues {
     bool used = false, need_curve = false, need_gain = false, need_states = false;
+    // The metrics its targets read at ride height, at the other positions of their curves, and
+    // those whose gains they read: under Jets only these are worked out.
+    MetricSet at_ride = MetricSet::none(), on_curve = MetricSet::none(), gained = MetricSet::none();
     Sweep sweep;
     std::vector<Metrics<T>> metrics;   // every position's with need_curve, else the ride's alone
     std::vector<AxleState<T>> states;  // lifted, for the joint angles (T != double)
@@ -80,6 +83,9 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
     mv.used = true;
     mv.need_curve = mv.need_curve || (t.statistic != Statistic::Static && t.statistic != Statistic::Gain);
     mv.need_gain = mv.need_gain || t.statistic == Statistic::Gain;
+    mv.at_ride.add(t.metric);  // every target reports its metric's value at ride height too
+    if (t.statistic == Statistic::Gain) mv.gained.add(t.metric);
+    else if (t.statistic != Statistic::Static) mv.on_curve.add(t.metric);
   }
   // Joint articulation is checked over the heave sweep, and the steer sweep where the design steers.
   for (const Constraint& k : problem.constraints)
@@ -99,18 +105,18 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
     if constexpr (std::is_same_v<T, double>) {
       for (std::size_t k = 0; k < n; ++k)
         if (mv.need_curve || k == ride) mv.metrics[mv.slot(k)] = mv.sweep.positions[k].metrics;
-      if (mv.need_gain) mv.gains = rideGains(mv.sweep.motion, corner, mv.sweep.params, mv.sweep.ride().x.data());
+      if (mv.need_gain) mv.gains = rideGains(mv.sweep.motion, corner, mv.sweep.params, mv.sweep.ride().x.data(), mv.gained);
     } else {
       std::array<T, 2> inputs, ride_inputs;
       if (mv.need_states) mv.states.resize(n);
       for (std::size_t k = 0; k < n; ++k) {
         if (!mv.need_curve && k != ride) continue;
-        if (!liftedMetrics(mv.sweep, *corner_t, mv.sweep.positions[k], mv.metrics[mv.slot(k)], inputs,
+        if (!liftedMetrics(mv.sweep, *corner_t, mv.sweep.positions[k], k == ride ? mv.at_ride : mv.on_curve, mv.metrics[mv.slot(k)], inputs,
                            mv.need_states ? &mv.states[k] : nullptr))
           return Feasibility::CannotAssemble;
         if (k == ride) ride_inputs = inputs;
       }
-      if (mv.need_gain) mv.gains = rideGains(mv.sweep.motion, *corner_t, mv.sweep.params, ride_inputs.data());
+      if (mv.need_gain) mv.gains = rideGains(mv.sweep.motion, *corner_t, mv.sweep.params, ride_inputs.data(), mv.gained);
     }
   }
 

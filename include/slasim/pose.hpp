@@ -37,6 +37,23 @@ InstantAxis<T> instantAxisOf(const Corner<T>& c, const Pose<T>& pose) {
   return instantAxis(c.linkage, pose.linkage);
 }
 
+// The linkage's drawing (double_wishbone.hpp's segments): which points each segment joins.
+template <typename T>
+constexpr const auto& linkageSegments(const Corner<T>&) {
+  return kDoubleWishboneSegments;
+}
+
+// Where hard point `p` is at `pose`: one of the linkage's moving points, the wheel's centre or
+// contact point, else a chassis point, where it was designed.
+template <typename T>
+Vec3<T> pointAt(const Corner<T>& c, const Pose<T>& pose, HardPoint p) {
+  if (p == HardPoint::WheelCenter) return pose.wheel_center;
+  if (p == HardPoint::ContactPatch) return pose.contact;
+  for (const auto& [name, x] : movingPoints(pose.linkage))
+    if (name == p) return x;
+  return c.design[p];
+}
+
 // The lowest point of a wheel with centre w, unit spin axis s and radius r, on a ground whose
 // upward unit normal is n: from w along the wheel plane's steepest descent, unit(-n + (n.s) s).
 template <typename T>

@@ -31,9 +31,10 @@ void rollResiduals(const Corner<T>& c, const Pose<T>& left, const Pose<T>& right
   f[1] = dot(n, c_left - c_right);
 }
 
-// Every roll metric at roll angle `roll` (deg); `right` is the right wheel as a pose of the left model.
+// Every roll metric at roll angle `roll` (deg), the `wanted` ones; `right` is the right wheel as
+// a pose of the left model.
 template <typename T>
-Metrics<T> rollMetrics(const Corner<T>& c, const Pose<T>& left, const Pose<T>& right, const T& roll) {
+Metrics<T> rollMetrics(const Corner<T>& c, const Pose<T>& left, const Pose<T>& right, const T& roll, const MetricSet& wanted = {}) {
   using std::asin;
   using std::atan2;
   using detail::degrees;
@@ -50,15 +51,17 @@ Metrics<T> rollMetrics(const Corner<T>& c, const Pose<T>& left, const Pose<T>& r
   m.set(Metric::ToeLeft, detail::toeOf(left.spin_axis));
   m.set(Metric::ToeRight, detail::toeOf(right.spin_axis));
   // Roll centre: the two front-view lines from each contact point toward its own FVIC.
-  const Homogeneous2<T> fvic_left = detail::frontViewInstantCentre(instantAxisOf(c, left), c_left.z);
-  const Homogeneous2<T> fvic_right = mirroredX(detail::frontViewInstantCentre(instantAxisOf(c, right), c_right_m.z));
-  const Homogeneous2<T> line_left = join(point2(c_left.x, c_left.y), fvic_left);
-  const Homogeneous2<T> line_right = join(point2(-c_right_m.x, c_right_m.y), fvic_right);
-  const Homogeneous2<T> centre = join(line_left, line_right);
-  if (!isFarOrInfinite(centre, kFarAway)) {
-    const T x = centre.x / centre.w, y = centre.y / centre.w;
-    m.set(Metric::RollCenterLateral, x);
-    m.set(Metric::RollCenterHeight, n.x * (x - c_left.x) + n.y * (y - c_left.y));
+  if (wanted.hasAny({Metric::RollCenterLateral, Metric::RollCenterHeight})) {
+    const Homogeneous2<T> fvic_left = detail::frontViewInstantCentre(instantAxisOf(c, left), c_left.z);
+    const Homogeneous2<T> fvic_right = mirroredX(detail::frontViewInstantCentre(instantAxisOf(c, right), c_right_m.z));
+    const Homogeneous2<T> line_left = join(point2(c_left.x, c_left.y), fvic_left);
+    const Homogeneous2<T> line_right = join(point2(-c_right_m.x, c_right_m.y), fvic_right);
+    const Homogeneous2<T> centre = join(line_left, line_right);
+    if (!isFarOrInfinite(centre, kFarAway)) {
+      const T x = centre.x / centre.w, y = centre.y / centre.w;
+      m.set(Metric::RollCenterLateral, x);
+      m.set(Metric::RollCenterHeight, n.x * (x - c_left.x) + n.y * (y - c_left.y));
+    }
   }
   m.set(Metric::TrackChangeLeft, c_left.x - c.ride_contact.x);
   m.set(Metric::TrackChangeRight, c_right_m.x - c.ride_contact.x);

@@ -54,9 +54,11 @@ struct SteerRates {
   T toe_left, toe_right;     // toeRackRate
 };
 
+// (None of them, zeros, when no `wanted` metric reads them.)
 template <typename T>
-SteerRates<T> steerRates(const Corner<T>& c, const Pose<T>& left, const Pose<T>& right) {
-  SteerRates<T> r;
+SteerRates<T> steerRates(const Corner<T>& c, const Pose<T>& left, const Pose<T>& right, const MetricSet& wanted = {}) {
+  SteerRates<T> r{};
+  if (!needsRates(wanted) && !wanted.has(Metric::SteeringRatio)) return r;
   r.left = armRates(c, left);
   r.right = armRates(c, right);
   r.toe_left = toeRackRate(c, left, r.left);
@@ -64,16 +66,18 @@ SteerRates<T> steerRates(const Corner<T>& c, const Pose<T>& left, const Pose<T>&
   return r;
 }
 
-// Every steer metric at rack `rack`: `left` is the left corner at rack r, `right` the left
-// corner model at rack -r (the right wheel, mirrored), both at zero wheel travel.
+// Every steer metric at rack `rack` (the `wanted` ones): `left` is the left corner at rack r,
+// `right` the left corner model at rack -r (the right wheel, mirrored), both at zero wheel travel.
 template <typename T>
 void steerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const SteerGeometry& g, const Pose<T>& left,
-                      const Pose<T>& right, const T& rack, const SteerRates<T>& rates, Metrics<T>& m) {
+                      const Pose<T>& right, const T& rack, const SteerRates<T>& rates, Metrics<T>& m, const MetricSet& wanted = {}) {
   using std::atan;
   using std::tan;
   using detail::degrees;
-  if (g.report_right) cornerMetricsInto(c, vehicle, right, rates.right, m);
-  else cornerMetricsInto(c, vehicle, left, rates.left, m);
+  MetricSet corner = wanted;
+  corner.add(Metric::Toe);  // the steer angles start from it
+  if (g.report_right) cornerMetricsInto(c, vehicle, right, rates.right, m, corner);
+  else cornerMetricsInto(c, vehicle, left, rates.left, m, corner);
   const T toe0 = detail::toeOf(c.ride_spin_axis);
   const T track_per_wheelbase = constant<T>(2.0 / g.wheelbase) * c.ride_contact.x;
   // The reported corner's toe is already in m.
@@ -85,7 +89,7 @@ void steerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const SteerGeo
   m.set(Metric::SteerLeft, steer_left);
   m.set(Metric::SteerRight, steer_right);
   m.set(Metric::MeanSteer, mean);
-  if (value(rack) != 0.0 && value(mean) != 0.0) {
+  if (value(rack) != 0.0 && value(mean) != 0.0 && wanted.hasAny({Metric::Ackermann, Metric::AckermannError})) {
     // Ideal Ackermann with the turning centre on the rear-axle line: cot(outer) = cot(inner) + t / L.
     const double sign = value(mean) > 0.0 ? 1.0 : -1.0;
     const T inner = constant<T>(sign) * (sign > 0.0 ? steer_left : steer_right);
@@ -106,9 +110,9 @@ void steerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const SteerGeo
 
 template <typename T>
 Metrics<T> steerMetrics(const Corner<T>& c, const Vehicle& vehicle, const SteerGeometry& g, const Pose<T>& left,
-                        const Pose<T>& right, const T& rack, const SteerRates<T>& rates) {
+                        const Pose<T>& right, const T& rack, const SteerRates<T>& rates, const MetricSet& wanted = {}) {
   Metrics<T> m;
-  steerMetricsInto(c, vehicle, g, left, right, rack, rates, m);
+  steerMetricsInto(c, vehicle, g, left, right, rack, rates, m, wanted);
   return m;
 }
 

@@ -1,5 +1,6 @@
-// slasim analyze DESIGN.json [--json OUT] [--csv OUT] [--steer-csv OUT] [--roll-csv OUT]
+// slasim analyze DESIGN.json [--json OUT] [--csv OUT] [--steer-csv OUT] [--roll-csv OUT] (a CSV option per motion)
 //                [--report OUT] [--steps N] [--travel T] [--rack R]
+#include <array>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -22,7 +23,8 @@ namespace {
 
 struct AnalyzeArgs {
   std::string design;
-  std::string json, csv, steer_csv, roll_csv, report;
+  std::string json, report;
+  std::array<std::string, kMotionCount> csv;  // each motion's sweep as CSV (its registry row's csv_option)
   int steps = 0;
   double travel = 0.0;
   double rack = 0.0;
@@ -48,18 +50,25 @@ int runAnalyze(const AnalyzeArgs& o, const CLI::App& sub) {
       // Shortest round-trip digits: 1.0000001 must not read as 1 (beyond ±1).
       throw io::InputError("--rack", "", fmt::format("{} lies beyond the rack travel ±{} {}", o.rack, half, name(design.units)));
   }
-  if (!o.steer_csv.empty() && !design.steering)
-    throw io::InputError("--steer-csv", "", "the design has no steering block (steering.rack_travel)");
-  io::checkOutputs(givenOutputs({&o.json, &o.csv, &o.steer_csv, &o.roll_csv, &o.report}), {o.design});
+  std::vector<const std::string*> paths = {&o.json, &o.report};
+  for (const MotionInfo& row : kMotionInfo) {
+    const std::string& path = o.csv[static_cast<int>(row.motion)];
+    if (!path.empty() && !hasMotion(row.motion, design))
+      throw io::InputError(std::string(row.csv_option), "", fmt::format("the design has no {} motion ({} is not given)", row.name, row.range_field));
+    paths.push_back(&path);
+  }
+  io::checkOutputs(givenOutputs(paths), {o.design});
   const Analysis analysis = api::analyze(design, slasim::AnalyzeOptions{o.rack});
   requireComplete(o, sub, design, analysis);
 
   // Render everything first, then write: a failure leaves no partial output behind.
   io::Outputs outputs;
   if (!o.json.empty()) outputs.emplace_back(o.json, api::analysisJson(design, analysis));
-  if (!o.csv.empty()) outputs.emplace_back(o.csv, io::analysisCsv(design, analysis));
-  if (!o.steer_csv.empty()) outputs.emplace_back(o.steer_csv, io::motionCsv(design, *analysis.result(Motion::Steer)));
-  if (!o.roll_csv.empty()) outputs.emplace_back(o.roll_csv, io::motionCsv(design, *analysis.result(Motion::Roll)));
+  for (const MotionResult& r : analysis.motions) {
+    const std::string& path = o.csv[static_cast<int>(r.motion())];
+    if (path.empty()) continue;
+    outputs.emplace_back(path, r.motion() == Motion::Heave ? io::analysisCsv(design, analysis) : io::motionCsv(design, r));
+  }
   if (!o.report.empty()) outputs.emplace_back(o.report, report::analysisReport(design, analysis));
   io::writeOutputs(outputs, {o.design});
 
@@ -80,9 +89,10 @@ Command addAnalyzeCommand(CLI::App& app) {
       "steering coefficients, the sweep table and the cornering roll centre.");
   sub->add_option("DESIGN", o->design, "design file (JSON, docs/design-file.md; see examples/)")->required();
   addOutputOption(*sub, "--json", o->json, "write the full results (docs/output-files.md, full precision) to this file; - for standard output");
-  addOutputOption(*sub, "--csv", o->csv, "write the heave sweep: one row per position, one column per metric (units in the header)");
-  addOutputOption(*sub, "--steer-csv", o->steer_csv, "write the steer sweep (one row per rack position) as CSV");
-  addOutputOption(*sub, "--roll-csv", o->roll_csv, "write the roll sweep (one row per roll angle) as CSV");
+  for (const MotionInfo& row : kMotionInfo)
+    addOutputOption(*sub, std::string(row.csv_option), o->csv[static_cast<int>(row.motion)],
+                    fmt::format("write the {} sweep as CSV: one row per position of the {}, one column per metric (units in the header)",
+                                row.name, row.label));
   addOutputOption(*sub, "--report", o->report, "write a self-contained HTML report (tables and every plot, inline SVG)");
   sub->add_option("--steps", o->steps, "steps in each direction, overriding analysis.steps (positions = 2N+1)")
       ->check(CLI::Range(1, kMaxSweepSteps));

@@ -33,7 +33,7 @@ CLI::Option* addOutputOption(CLI::App& command, const std::string& name, std::st
 
 // The output paths given among a command's output options (an option not given is empty), for
 // io::checkOutputs before the work starts.
-inline std::vector<std::string> givenOutputs(std::initializer_list<const std::string*> options) {
+inline std::vector<std::string> givenOutputs(const std::vector<const std::string*>& options) {
   std::vector<std::string> given;
   for (const std::string* o : options)
     if (!o->empty()) given.push_back(*o);

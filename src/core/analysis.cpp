@@ -25,34 +25,6 @@ MotionParams motionParams(const Design& design, double rack) {
 
 double modelRack(const Design& design, double rack) { return design.side == Side::Right ? -rack : rack; }
 
-// The registry's rows of the motions (metric_info.hpp): each one's range in a design's settings
-// and its sweep.
-namespace motion_rows {
-
-std::optional<MotionRange> heaveRange(const Design& d) { return MotionRange{0.5 * d.analysis.travel, d.analysis.steps}; }
-
-std::optional<MotionRange> steerRange(const Design& d) {
-  if (!d.steering) return std::nullopt;
-  return MotionRange{0.5 * d.steering->rack_travel, d.steering->steps};
-}
-
-std::optional<MotionRange> rollRange(const Design& d) { return MotionRange{d.analysis.roll, d.analysis.roll_steps}; }
-
-Sweep heaveSweep(const Corner<double>& corner, const Design& d, double rack) {
-  return runHeaveSweep(corner, motionParams(d, rack), d.analysis.travel, d.analysis.steps);
-}
-
-Sweep steerSweep(const Corner<double>& corner, const Design& d, double) {
-  const SteeringSettings& s = *d.steering;
-  return runSteerSweep(corner, motionParams(d), s.rack_travel, s.steps, s.c_factor, d.side == Side::Right);
-}
-
-Sweep rollSweep(const Corner<double>& corner, const Design& d, double) {
-  return runRollSweep(corner, motionParams(d), d.analysis.roll, d.analysis.roll_steps);
-}
-
-}  // namespace motion_rows
-
 namespace {
 
 Metrics<double> gainsOf(const Corner<double>& corner, const Sweep& sweep) {

@@ -2,6 +2,8 @@
 // rules of which metric a design has.
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "slasim/design.hpp"
 #include "slasim/frame.hpp"
 #include "slasim/hardpoints.hpp"
@@ -48,6 +50,31 @@ std::optional<Motion> motionFromName(std::string_view s) {
   for (int i = 0; i < kMotionCount; ++i)
     if (kMotionInfo[i].name == s) return static_cast<Motion>(i);
   return std::nullopt;
+}
+
+std::string motionList() {
+  std::string list;
+  for (const MotionInfo& row : kMotionInfo) list += (list.empty() ? "" : ", ") + std::string(row.name);
+  return list;
+}
+
+std::vector<std::string_view> motionNames() {
+  std::vector<std::string_view> names;
+  for (const MotionInfo& row : kMotionInfo) names.push_back(row.name);
+  return names;
+}
+
+std::string describePosition(Motion motion, double at, Units units) {
+  const MotionInfo& row = info(motion);
+  std::string s(row.position);
+  auto fill = [&s](std::string_view key, const std::string& text) {
+    const std::size_t k = s.find(key);
+    if (k != std::string::npos) s.replace(k, key.size(), text);
+  };
+  fill("{at}", fmt::format("{:+.3f}", at));
+  fill("{unit}", unitName(row.quantity, units));
+  fill("{direction}", std::string(at >= 0.0 ? row.directions[0] : row.directions[1]));
+  return s;
 }
 
 std::string metricList(Motion motion) {

@@ -1,5 +1,6 @@
 #include "slasim/sweep.hpp"
 
+#include "slasim/analysis.hpp"
 #include "slasim/bisection.hpp"
 
 #include <algorithm>
@@ -439,6 +440,34 @@ Sweep runRollSweep(const Corner<double>& corner, const MotionParams& params, dou
   sweep.high_limit = rollDirection(system, ride, roll, steps, +1, positions);
   return sweep;
 }
+
+// The registry's rows of the motions (metric_info.hpp): each one's range in a design's settings
+// and its sweep.
+namespace motion_rows {
+
+std::optional<MotionRange> heaveRange(const Design& d) { return MotionRange{0.5 * d.analysis.travel, d.analysis.steps}; }
+
+std::optional<MotionRange> steerRange(const Design& d) {
+  if (!d.steering) return std::nullopt;
+  return MotionRange{0.5 * d.steering->rack_travel, d.steering->steps};
+}
+
+std::optional<MotionRange> rollRange(const Design& d) { return MotionRange{d.analysis.roll, d.analysis.roll_steps}; }
+
+Sweep heaveSweep(const Corner<double>& corner, const Design& d, double rack) {
+  return runHeaveSweep(corner, motionParams(d, rack), d.analysis.travel, d.analysis.steps);
+}
+
+Sweep steerSweep(const Corner<double>& corner, const Design& d, double) {
+  const SteeringSettings& s = *d.steering;
+  return runSteerSweep(corner, motionParams(d), s.rack_travel, s.steps, s.c_factor, d.side == Side::Right);
+}
+
+Sweep rollSweep(const Corner<double>& corner, const Design& d, double) {
+  return runRollSweep(corner, motionParams(d), d.analysis.roll, d.analysis.roll_steps);
+}
+
+}  // namespace motion_rows
 
 std::vector<CorneringRollCenter> corneringRollCenters(const Corner<double>& corner, const Sweep& sweep) {
   std::vector<CorneringRollCenter> out;

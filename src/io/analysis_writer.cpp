@@ -50,12 +50,10 @@ json svicPoint(const PointWriter& point, const Metrics<double>& m, const Pose<do
 }
 
 json posePoints(const PointWriter& point, const Pose<double>& p, const Corner<double>& c) {
-  json out = {{"upper_outer", point(p.linkage.upper_outer)},
-              {"lower_outer", point(p.linkage.lower_outer)},
-              {"tie_rod_outer", point(p.linkage.tie_rod_outer)},
-              {"tie_rod_inner", point(p.linkage.tie_rod_inner)},
-              {"wheel_center", point(p.wheel_center)},
-              {"contact_patch", point(p.contact)}};
+  json out = json::object();
+  for (const auto& [hp, x] : movingPoints(p.linkage)) out[std::string(name(hp))] = point(x);
+  out["wheel_center"] = point(p.wheel_center);
+  out["contact_patch"] = point(p.contact);
   if (c.actuation) {
     const ActuationPose<double>& a = p.actuation;
     const bool rocker = c.actuation->layout.kind == ActuationKind::Rocker;

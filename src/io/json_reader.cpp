@@ -228,6 +228,10 @@ std::string Field::string() const {
 }
 
 std::string Field::word(std::initializer_list<std::string_view> words) const {
+  return word(std::vector<std::string_view>(words));
+}
+
+std::string Field::word(const std::vector<std::string_view>& words) const {
   const std::string s = string();
   std::string list;
   for (std::string_view w : words) {

@@ -39,20 +39,9 @@ std::string describeReach(Reach r) {
   return "";
 }
 
-std::string describeValue(Motion motion, double at, Units units) {
-  switch (motion) {
-    case Motion::Heave: return describeTravel(at, units);
-    case Motion::Steer: return fmt::format("rack {:+.3f} {}", at, name(units));
-    case Motion::Roll: break;
-  }
-  return fmt::format("{:+.3f} deg of roll", at);
-}
-
 }  // namespace
 
-std::string describeTravel(double travel, Units units) {
-  return fmt::format("{:+.3f} {} of {}", travel, name(units), travel >= 0.0 ? "jounce" : "rebound");
-}
+std::string describeTravel(double travel, Units units) { return describePosition(Motion::Heave, travel, units); }
 
 std::string describeSweepLimits(const Sweep& sweep, Units units) {
   std::string out;
@@ -60,13 +49,13 @@ std::string describeSweepLimits(const Sweep& sweep, Units units) {
     if (!*limit) continue;
     const SweepLimit& l = **limit;
     if (!out.empty()) out += "; ";
-    const std::string side = sweep.motion == Motion::Heave ? "the linkage" : l.right ? "the right corner" : "the left corner";
+    const std::string side = !info(sweep.motion).both_wheels ? "the linkage" : l.right ? "the right corner" : "the left corner";
     if (l.requested == 0.0) {
-      out += fmt::format("{} cannot be assembled at {} ({})", side, describeValue(sweep.motion, 0.0, units), describeReach(l.reach));
+      out += fmt::format("{} cannot be assembled at {} ({})", side, describePosition(sweep.motion, 0.0, units), describeReach(l.reach));
       continue;
     }
-    out += fmt::format("cannot reach {}: {} binds at {} ({})", describeValue(sweep.motion, l.requested, units), side,
-                       describeValue(sweep.motion, l.reached, units), describeReach(l.reach));
+    out += fmt::format("cannot reach {}: {} binds at {} ({})", describePosition(sweep.motion, l.requested, units), side,
+                       describePosition(sweep.motion, l.reached, units), describeReach(l.reach));
   }
   return out;
 }

@@ -26,11 +26,11 @@ std::vector<StatisticRef> parseStatisticList(const std::string& list, const Desi
     if (const auto motion = parts.size() == 2 ? motionFromName(parts[0]) : std::nullopt)
       throw InputError(option, "", fmt::format("\"{}\" names the {} motion but no statistic: write {}.metric.statistic, e.g. {}.{}.gain "
                                                "({} metrics: {})", item, parts[0], parts[0], parts[0],
-                                               *motion == Motion::Roll ? "camber_ground_left" : *motion == Motion::Steer ? "mean_steer" : "camber",
+                                               info(*motion).example_metric,
                                                parts[0], metricList(*motion)));
     if (parts.size() == 3) {
       const auto motion = motionFromName(parts[0]);
-      if (!motion) throw InputError(option, "", fmt::format("unknown motion \"{}\" in \"{}\" (heave, steer, roll)", parts[0], item));
+      if (!motion) throw InputError(option, "", fmt::format("unknown motion \"{}\" in \"{}\" ({})", parts[0], item, motionList()));
       ref.motion = *motion;
       parts.erase(parts.begin());
     }

@@ -169,10 +169,10 @@ Variable variableFrom(const Field& f, const Design& design, const Convention& co
 Target targetFrom(const Field& f, const Design& design, const Convention& conv) {
   f.allowOnly({"motion", "metric", "statistic", "value", "tolerance", "min", "max", "weight", "window", "robust"});
   Target t;
-  if (auto m = f.optional("motion")) t.motion = *motionFromName(m->word({"heave", "steer", "roll"}));
+  if (auto m = f.optional("motion")) t.motion = *motionFromName(m->word(motionNames()));
   const std::string motion_name(info(t.motion).name);
-  if (t.motion == Motion::Steer && !design.steering)
-    f.fail("a steer target needs a design with a steering block (steering.rack_travel)");
+  if (!hasMotion(t.motion, design))
+    f.fail(fmt::format("a {0} target needs a design that has the {0} motion ({1} is not given)", motion_name, info(t.motion).range_field));
   const Field metric = f["metric"];
   const std::string metric_name = metric.string();
   const auto m = metricFromName(metric_name);

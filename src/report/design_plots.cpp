@@ -1,6 +1,8 @@
 #include "slasim/report/design_plots.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
 #include <fmt/format.h>
@@ -51,6 +53,36 @@ void segment(Series& s, double x0, double y0, double x1, double y1) {
 
 // Front view (lateral, vertical) of a segment between two core points.
 void front(Series& s, const Design& d, const V& a, const V& b) { segment(s, lateral(d, a.x), a.y, lateral(d, b.x), b.y); }
+
+// The linkage at pose `q` as the segments of `kinds` its drawing has (linkageSegments), each
+// passed to `seg(a, b)` as core points. With `arms_as_lines`, an arm's legs are one line from the
+// midpoint of their chassis ends, as front views draw them (the legs overlap there).
+template <typename Seg>
+void drawLinkage(const Corner<double>& c, const Pose<double>& q, std::initializer_list<SegmentKind> kinds, bool arms_as_lines, Seg&& seg) {
+  const auto& segments = linkageSegments(c);
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const LinkageSegment& g = segments[i];
+    if (std::find(kinds.begin(), kinds.end(), g.kind) == kinds.end()) continue;
+    if (g.kind != SegmentKind::Arm || !arms_as_lines) {
+      seg(pointAt(c, q, g.a), pointAt(c, q, g.b));
+      continue;
+    }
+    // The arm's line, drawn at its first leg: from the mean of its legs' chassis ends.
+    bool first = true;
+    V chassis{0, 0, 0};
+    int legs = 0;
+    for (std::size_t j = 0; j < segments.size(); ++j) {
+      if (segments[j].kind != SegmentKind::Arm || segments[j].b != g.b) continue;
+      first = first && j >= i;
+      chassis = chassis + pointAt(c, q, segments[j].a);
+      ++legs;
+    }
+    if (first) seg(chassis * (1.0 / legs), pointAt(c, q, g.b));
+  }
+}
+
+// What a front view draws of the linkage: the arms as lines, the steering axis and the tie rod.
+constexpr std::initializer_list<SegmentKind> kFrontViewKinds = {SegmentKind::Arm, SegmentKind::SteeringAxis, SegmentKind::TieRod};
 
 // The axis of a motion's variable and what its 0 is, from its registry row.
 std::string motionAxis(Motion m, Units u) { return axisLabel(std::string(info(m).axis), unitName(info(m).quantity, u)); }
@@ -162,7 +194,6 @@ Plot frontViewPlot(const Design& d, const Analysis& a, const std::string& title,
   p.y_label = axisLabel(axes.vertical, std::string(name(d.units)));
   p.equal_aspect = true;
   p.height = 420;
-  const HardPoints<double>& h = a.corner.design;
   // Half jounce and half rebound exactly: the sweep's positions lie on its steps, and with an odd
   // number of steps none lies at half the travel (the baseline's 25 steps of 0.08 in put the
   // nearest at 1.04 of its 2 in of jounce). Two steps each way are the five positions.
@@ -182,11 +213,7 @@ Plot frontViewPlot(const Design& d, const Analysis& a, const std::string& title,
     s.color = paletteColor(k);
     s.width = k == 0 ? 2.4 : 1.4;
     s.dashed = k != 0;
-    // Each arm from the midpoint of its pivots.
-    front(s, d, (h[P::UpperFrontInner] + h[P::UpperRearInner]) * 0.5, q.linkage.upper_outer);
-    front(s, d, (h[P::LowerFrontInner] + h[P::LowerRearInner]) * 0.5, q.linkage.lower_outer);
-    front(s, d, q.linkage.lower_outer, q.linkage.upper_outer);
-    front(s, d, q.linkage.tie_rod_inner, q.linkage.tie_rod_outer);
+    drawLinkage(a.corner, q, kFrontViewKinds, true, [&](const V& x, const V& y) { front(s, d, x, y); });
     // The wheel's vertical diameter in its centre plane, and its spin axis.
     front(s, d, q.contact, q.wheel_center + (q.wheel_center - q.contact));
     const double half_length = 0.4 * a.corner.tyre_radius;  // drawn length of the spin axis each side
@@ -222,7 +249,6 @@ Plot obliqueViewPlot(const Design& d, const Analysis& a) {
   const V right = normalized(cross(V{0, 1, 0}, toward_camera));
   const V up = cross(toward_camera, right);
   auto project = [&](const V& x) { return std::pair{dot(x, right), dot(x, up)}; };
-  const HardPoints<double>& h = a.corner.design;
   auto draw = [&](const Pose<double>& q, const std::string& label, const std::string& color, bool dashed) {
     Series s;
     s.name = label;
@@ -234,16 +260,10 @@ Plot obliqueViewPlot(const Design& d, const Analysis& a) {
       const auto [x1, y1] = project(y);
       segment(s, x0, y0, x1, y1);
     };
-    seg(h[P::UpperFrontInner], q.linkage.upper_outer);
-    seg(q.linkage.upper_outer, h[P::UpperRearInner]);
-    seg(h[P::UpperFrontInner], h[P::UpperRearInner]);
-    seg(h[P::LowerFrontInner], q.linkage.lower_outer);
-    seg(q.linkage.lower_outer, h[P::LowerRearInner]);
-    seg(h[P::LowerFrontInner], h[P::LowerRearInner]);
-    seg(q.linkage.lower_outer, q.linkage.upper_outer);
-    seg(q.linkage.upper_outer, q.linkage.tie_rod_outer);
-    seg(q.linkage.tie_rod_outer, q.linkage.lower_outer);
-    seg(q.linkage.tie_rod_inner, q.linkage.tie_rod_outer);
+    drawLinkage(a.corner, q,
+                {SegmentKind::Arm, SegmentKind::PivotAxis, SegmentKind::SteeringAxis, SegmentKind::SteeringArm, SegmentKind::Upright,
+                 SegmentKind::TieRod},
+                false, seg);
     // The wheel's centre-plane circle.
     const V a1 = normalized(q.contact - q.wheel_center);
     const V a2 = cross(q.spin_axis, a1);
@@ -366,8 +386,7 @@ Plot topViewPlot(const Design& d, const Analysis& a) {
         segment(s, x0, z0, x1, z1);
       };
       seg(q.contact - heading * r, q.contact + heading * r);
-      seg(q.linkage.lower_outer, q.linkage.tie_rod_outer);
-      seg(q.linkage.tie_rod_outer, q.linkage.tie_rod_inner);
+      drawLinkage(a.corner, q, {SegmentKind::SteeringArm, SegmentKind::TieRod}, false, seg);
     }
     // The rack between the two tie rod inner joints.
     const V li = pos.state.left.linkage.tie_rod_inner, ri = mirrored(pos.state.right.linkage.tie_rod_inner);
@@ -423,7 +442,6 @@ Plot rolledAxlePlot(const Design& d, const Analysis& a) {
   const V c_left = lowestPoint(left.wheel_center, left.spin_axis, a.corner.tyre_radius, n);
   const double ground = c_left.x * s + c_left.y * c;
   auto g = [&](const V& x) { return std::pair{x.x * c - x.y * s, x.x * s + x.y * c - ground}; };
-  const HardPoints<double>& h = a.corner.design;
   Series body, wheels, ground_line;
   body.name = "body and arms";
   body.color = "#1f77b4";
@@ -436,16 +454,12 @@ Plot rolledAxlePlot(const Design& d, const Analysis& a) {
     const auto [x1, y1] = g(y);
     segment(series, x0, y0, x1, y1);
   };
-  const V upper_inner = (h[P::UpperFrontInner] + h[P::UpperRearInner]) * 0.5;
-  const V lower_inner = (h[P::LowerFrontInner] + h[P::LowerRearInner]) * 0.5;
-  seg(body, upper_inner, mirrored(upper_inner));
-  seg(body, lower_inner, mirrored(lower_inner));
+  // The body across the axle between each arm's chassis ends (the arms drawn as lines).
+  drawLinkage(a.corner, left, {SegmentKind::Arm}, true, [&](const V& chassis, const V&) { seg(body, chassis, mirrored(chassis)); });
   for (int side = 0; side < 2; ++side) {
     const Pose<double>& q = side == 0 ? pos.state.left : pos.state.right;
     auto m = [&](const V& x) { return side == 0 ? x : mirrored(x); };
-    seg(body, m(upper_inner), m(q.linkage.upper_outer));
-    seg(body, m(lower_inner), m(q.linkage.lower_outer));
-    seg(body, m(q.linkage.lower_outer), m(q.linkage.upper_outer));
+    drawLinkage(a.corner, q, {SegmentKind::Arm, SegmentKind::SteeringAxis}, true, [&](const V& x, const V& y) { seg(body, m(x), m(y)); });
     const V contact = lowestPoint(q.wheel_center, q.spin_axis, a.corner.tyre_radius, groundNormal(pos.at, side == 1));
     seg(wheels, m(contact), m(q.wheel_center + (q.wheel_center - contact)));
   }
@@ -486,9 +500,7 @@ Plot linkagePlot(const Design& d, const Analysis& a) {
     s.color = color;
     s.dashed = dashed;
     s.width = dashed ? 1.2 : 2.0;
-    front(s, d, (h[P::UpperFrontInner] + h[P::UpperRearInner]) * 0.5, q.linkage.upper_outer);
-    front(s, d, (h[P::LowerFrontInner] + h[P::LowerRearInner]) * 0.5, q.linkage.lower_outer);
-    front(s, d, q.linkage.lower_outer, q.linkage.upper_outer);
+    drawLinkage(a.corner, q, {SegmentKind::Arm, SegmentKind::SteeringAxis}, true, [&](const V& x, const V& y) { front(s, d, x, y); });
     if (act.layout.kind == ActuationKind::Rocker) {
       const V pivot = (h[P::RockerAxisA] + h[P::RockerAxisB]) * 0.5;
       front(s, d, ap.outer, ap.rod_inner);

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -55,6 +56,7 @@ class Field {
 
   // A string that must be one of `words`.
   std::string word(std::initializer_list<std::string_view> words) const;
+  std::string word(const std::vector<std::string_view>& words) const;
 
  private:
   std::string child(std::string_view key) const;
