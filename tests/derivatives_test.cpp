@@ -183,6 +183,39 @@ TEST_P(Derivatives, AMetricAskedForAloneHasItsValueAndDerivativesAmongAll) {
   EXPECT_FALSE(camber.has(Metric::KinematicRollCenterHeight));
 }
 
+// A corner carried to a wider scalar (widen) is the corner made in that scalar from its hard
+// points: the same poses and metrics, values and derivatives, at every input. A member widen()
+// forgot would show here.
+TEST(WidenedCorner, SolvesAsTheCornerMadeInTheWiderScalar) {
+  using J = ceres::Jet<Jet30, 2>;
+  for (const char* example : {"fsae_baseline", "fsae_pushrod", "fsae_baseline_iso_mm"}) {
+    const Design d = test::example(example);
+    const Corner<Jet30> c = makeCorner(seeded(d.hardpoints), d.layout);
+    const Corner<J> widened = widen<J>(c);
+    const Corner<J> made = makeCorner(c.design.template cast<J>(), d.layout);
+    ASSERT_EQ(widened.actuation.has_value(), made.actuation.has_value()) << example;
+    for (double angle : {-0.08, 0.0, 0.05}) {
+      for (double rack : {-0.3, 0.0, 0.4}) {
+        const Inputs<J> in{J(Jet30(angle), 0), J(Jet30(rack), 1)};
+        Pose<J> a, b;
+        ASSERT_EQ(poseAt(widened, in, a), Assembly::Ok) << example;
+        ASSERT_EQ(poseAt(made, in, b), Assembly::Ok) << example;
+        const Metrics<J> ma = cornerMetrics(widened, d.vehicle, a), mb = cornerMetrics(made, d.vehicle, b);
+        for (int i = 0; i < kMetricCount; ++i) {
+          ASSERT_EQ(ma.defined[i], mb.defined[i]) << example << " " << kMetricInfo[i].name;
+          if (!ma.defined[i]) continue;
+          const J& x = ma.values[i];
+          const J& y = mb.values[i];
+          const double scale = 1e-9 * (1.0 + std::abs(y.a.a));
+          EXPECT_NEAR(x.a.a, y.a.a, scale) << example << " " << kMetricInfo[i].name;
+          for (int k = 0; k < 2; ++k) EXPECT_NEAR(x.v[k].a, y.v[k].a, 1e-9 * (1.0 + std::abs(y.v[k].a))) << kMetricInfo[i].name;
+          for (int k = 0; k < kCoordinates; ++k) EXPECT_NEAR(x.a.v[k], y.a.v[k], 1e-9 * (1.0 + std::abs(y.a.v[k]))) << kMetricInfo[i].name;
+        }
+      }
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Examples, Derivatives,
                          ::testing::Values(Case{"fsae_baseline", Motion::Heave}, Case{"fsae_improved", Motion::Heave},
                                            Case{"rear_inboard_drive", Motion::Heave}, Case{"fsae_baseline_iso_mm", Motion::Heave},

@@ -125,7 +125,7 @@ Corner<T> makeCorner(const HardPoints<T>& hp, const CornerLayout& layout = {}) {
 
   const ActuationLayout& al = layout.actuation;
   if (al.has()) {
-    Actuation<T> a;
+    Actuation<T> a{};  // the parts of other layouts zero, not indeterminate (widen() copies them)
     a.layout = al;
     const P outer = al.kind == ActuationKind::Rocker ? P::RodOuter : P::SpringOuter;
     if (al.body == Body::LowerArm) {
@@ -154,6 +154,42 @@ Corner<T> makeCorner(const HardPoints<T>& hp, const CornerLayout& layout = {}) {
     c.actuation = a;
   }
   return c;
+}
+
+// The same corner in a wider scalar U (a Jet over T), derivative parts zero: what makeCorner
+// would make of hard points cast to U, without making it again (vec3.hpp's widen()). The exact
+// gains of a Jet evaluation differentiate a corner again by its motion; making it anew in the
+// nested Jet cost a third of a sensitivity Jacobian.
+template <typename U, typename T>
+Corner<U> widen(const Corner<T>& c) {
+  Corner<U> w;
+  w.design = c.design.template cast<U>();
+  w.layout = c.layout;
+  w.linkage = widen<U>(c.linkage);
+  w.wheel_center_local = widen<U>(c.wheel_center_local);
+  w.spin_axis_local = widen<U>(c.spin_axis_local);
+  w.tyre_radius = U(c.tyre_radius);
+  w.ride_spin_axis = widen<U>(c.ride_spin_axis);
+  w.ride_contact = widen<U>(c.ride_contact);
+  if (c.actuation) {
+    const Actuation<T>& a = *c.actuation;
+    Actuation<U> b;
+    b.layout = a.layout;
+    b.outer_circle = widen<U>(a.outer_circle);
+    b.outer_local = widen<U>(a.outer_local);
+    b.rod_length = U(a.rod_length);
+    b.rocker_rod = widen<U>(a.rocker_rod);
+    b.rocker_branch = a.rocker_branch;
+    b.rocker_spring = widen<U>(a.rocker_spring);
+    b.rocker_bar = widen<U>(a.rocker_bar);
+    b.spring_chassis = widen<U>(a.spring_chassis);
+    b.spring_length = U(a.spring_length);
+    b.bar_arm = widen<U>(a.bar_arm);
+    b.drop_link_length = U(a.drop_link_length);
+    b.bar_branch = a.bar_branch;
+    w.actuation = b;
+  }
+  return w;
 }
 
 }  // namespace slasim

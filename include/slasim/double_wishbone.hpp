@@ -112,6 +112,29 @@ DoubleWishbone<T> makeDoubleWishbone(const HardPoints<T>& hp) {
   return l;
 }
 
+// The same linkage in a wider scalar U (vec3.hpp's widen()).
+template <typename U, typename T>
+DoubleWishbone<U> widen(const DoubleWishbone<T>& l) {
+  DoubleWishbone<U> w;
+  w.upper_front_inner = widen<U>(l.upper_front_inner);
+  w.upper_rear_inner = widen<U>(l.upper_rear_inner);
+  w.lower_front_inner = widen<U>(l.lower_front_inner);
+  w.lower_rear_inner = widen<U>(l.lower_rear_inner);
+  w.tie_rod_inner = widen<U>(l.tie_rod_inner);
+  w.lower_circle = widen<U>(l.lower_circle);
+  w.upper_circle = widen<U>(l.upper_circle);
+  w.lower_reversed = l.lower_reversed;
+  w.kingpin_length = U(l.kingpin_length);
+  w.inverse_kingpin_length = U(l.inverse_kingpin_length);
+  w.tie_rod_length = U(l.tie_rod_length);
+  w.steering_arm_along = U(l.steering_arm_along);
+  w.steering_arm_radius = U(l.steering_arm_radius);
+  w.inverse_steering_arm_radius = U(l.inverse_steering_arm_radius);
+  w.upper_branch = l.upper_branch;
+  w.tie_rod_branch = l.tie_rod_branch;
+  return w;
+}
+
 // The knuckle's frame at the design position (the frame the wheel is fixed in).
 template <typename T>
 KnuckleFrame<T> designKnuckleFrame(const HardPoints<T>& hp) {

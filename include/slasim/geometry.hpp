@@ -91,6 +91,11 @@ SLASIM_ALWAYS_INLINE PlaneCut<T> planeCut(const Circle<T>& circle, const Vec3<T>
 // sphere's centre projected into the circle's plane, `across` is perpendicular to it in that
 // plane (its length is that line's, d), and height_sq = scale_sq * d^2 is the squared distance
 // of each solution from `foot`, negative when they do not meet.
+template <typename U, typename T>
+Circle<U> widen(const Circle<T>& c) {
+  return {widen<U>(c.centre), widen<U>(c.normal), widen<U>(c.u), widen<U>(c.v), U(c.radius)};
+}
+
 template <typename T>
 struct CircleSphereSetup {
   Vec3<T> foot;

@@ -155,7 +155,7 @@ template <template <typename> class System, typename T>
 Metrics<T> exactGains(const Corner<T>& corner, const MotionParams& params, const T* x, const T& q, const MetricSet& wanted = {}) {
   constexpr int N = System<T>::kInputs;
   using J = ceres::Jet<T, N + 1>;
-  const Corner<J> lifted = makeCorner(corner.design.template cast<J>(), corner.layout);
+  const Corner<J> lifted = widen<J>(corner);
   const System<J> system{lifted, params};
   J xj[N];
   for (int i = 0; i < N; ++i) xj[i] = J(x[i], i);

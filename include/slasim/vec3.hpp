@@ -34,6 +34,14 @@ struct Vec3 {
   Vec3<U> valuesAs() const { return {valueAs<U>(x), valueAs<U>(y), valueAs<U>(z)}; }
 };
 
+// The same vector in a wider scalar U (a Jet over T), derivative parts zero. With the widen()
+// of each model type (geometry, linkage, corner) a model made in T is carried to U without
+// making it again from its hard points.
+template <typename U, typename T>
+Vec3<U> widen(const Vec3<T>& v) {
+  return {U(v.x), U(v.y), U(v.z)};
+}
+
 template <typename T>
 T dot(const Vec3<T>& a, const Vec3<T>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
