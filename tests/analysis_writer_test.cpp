@@ -52,7 +52,8 @@ const std::vector<Metric> kCornerColumns = {Metric::Camber,          Metric::Toe
                                             Metric::KingpinInclination, Metric::MechanicalTrail, Metric::ScrubRadius,
                                             Metric::SpindleLength,   Metric::TrackChange,   Metric::WheelbaseChange,
                                             Metric::FvsaLength,      Metric::RollCenterHeight, Metric::KinematicRollCenterHeight,
-                                            Metric::AntiDive,        Metric::AntiLift,      Metric::AntiSquat};
+                                            Metric::AntiDive,        Metric::AntiLift,      Metric::AntiSquat,
+                                            Metric::MechanicalTrailWheel, Metric::ScrubRadiusWheel, Metric::CamberFrontView};
 
 TEST(AnalysisJson, KeysOfTheParallelogramInOrder) {
   const Design d = test::parallelogram();
@@ -349,7 +350,8 @@ TEST(AnalysisCsv, TheParallelogramsColumnsUnitsAndRows) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "travel [in],camber [deg],toe [deg],caster [deg],kingpin_inclination [deg],mechanical_trail [in],scrub_radius [in],"
             "spindle_length [in],track_change [in],wheelbase_change [in],fvsa_length [in],roll_center_height [in],"
-            "kinematic_roll_center_height [in],anti_dive [%],anti_lift [%],anti_squat [%]");
+            "kinematic_roll_center_height [in],anti_dive [%],anti_lift [%],anti_squat [%],mechanical_trail_wheel [in],"
+            "scrub_radius_wheel [in],camber_front_view [deg]");
   expectRows(cells, a.heave().sweep, kCornerColumns);
   // The first row by hand: full rebound, h = -3; FVSA and the rear axle's anti-features empty.
   const std::vector<std::string>& first = cells[1];
@@ -375,7 +377,7 @@ TEST(AnalysisCsv, MillimetresSpringsSteerAndRoll) {
   const Analysis ap = test::analyzeDesign(pushrod);
   const std::string heave = io::analysisCsv(pushrod, ap);
   EXPECT_CONTAINS(heave.substr(0, heave.find('\n')),
-                  ",anti_squat [%],spring_length [in],spring_travel [in],rocker_angle [deg],motion_ratio [in/in],wheel_rate [lbf/in]");
+                  ",camber_front_view [deg],spring_length [in],spring_travel [in],rocker_angle [deg],motion_ratio [in/in],wheel_rate [lbf/in]");
   std::vector<Metric> spring = kCornerColumns;
   spring.insert(spring.end(), {Metric::SpringLength, Metric::SpringTravel, Metric::RockerAngle, Metric::MotionRatio, Metric::WheelRate});
   expectRows(csvCells(heave), ap.heave().sweep, spring);

@@ -179,7 +179,7 @@ execute_process(COMMAND "${SLASIM}" compare "${design}" "${design}" --json "${WO
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 file(READ "${WORK_DIR}/same.json" j)
 string(JSON differing GET "${j}" differing)
-if(NOT rc EQUAL 0 OR NOT out MATCHES "No differences: all 63 values are equal" OR NOT differing EQUAL 0)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "No differences: all 69 values are equal" OR NOT differing EQUAL 0)
   message(SEND_ERROR "compare with itself: rc=${rc} differing=${differing}\n${out}${err}")
 endif()
 execute_process(COMMAND "${SLASIM}" compare "${design}" "${SOURCE_DIR}/examples/fsae_improved.json" --report "${WORK_DIR}/cmp.html"

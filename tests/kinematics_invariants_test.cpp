@@ -19,14 +19,15 @@ using V = Vec3<double>;
 
 double dist(const V& a, const V& b) { return norm(a - b); }
 
-// The metrics defined at every heave position of each example, by hand: the corner's twelve
+// The metrics defined at every heave position of each example, by hand: the corner's fifteen
 // (the FVIC is finite in all of them) and the anti-features of its axle: anti-dive for a braked
 // front axle; anti-lift and anti-squat for a braked, driven rear axle.
 std::set<Metric> definedInHeave(const std::string& example) {
   using M = Metric;
   std::set<M> m = {M::Camber,      M::Toe,         M::Caster,          M::KingpinInclination, M::MechanicalTrail,
                    M::ScrubRadius, M::SpindleLength, M::TrackChange,   M::WheelbaseChange,    M::FvsaLength,
-                   M::RollCenterHeight, M::KinematicRollCenterHeight};
+                   M::RollCenterHeight, M::KinematicRollCenterHeight, M::MechanicalTrailWheel, M::ScrubRadiusWheel,
+                   M::CamberFrontView};
   if (example == "rear_inboard_drive") {
     m.insert(M::AntiLift);
     m.insert(M::AntiSquat);

@@ -152,7 +152,7 @@ TEST(Report, CompareReportOverlaysBothDesigns) {
   expectCurveMatches(p.doc, "plot-camber", "B: improved.json", b, Metric::Camber);
   expectCurveMatches(p.doc, "plot-toe", "B: improved.json", b, Metric::Toe);
   for (const char* id : {"plot-front-view-a", "plot-front-view-b"}) EXPECT_TRUE(plotById(p.doc, id)) << id;
-  EXPECT_NE(html.find("41 of 63 values differ"), std::string::npos);
+  EXPECT_NE(html.find("47 of 69 values differ"), std::string::npos);
   EXPECT_NE(html.find("-1.4688"), std::string::npos);  // the improved design's static camber
 }
 

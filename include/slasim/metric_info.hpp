@@ -155,6 +155,11 @@ enum class Metric {
   AntiDive,
   AntiLift,
   AntiSquat,
+  // The corner in the tyre's own axes and in the front view (heave and steer), beside their
+  // chassis-axis twins mechanical_trail, scrub_radius and camber, which they equal at zero toe.
+  MechanicalTrailWheel,
+  ScrubRadiusWheel,
+  CamberFrontView,
   // The spring linkage in heave.
   SpringLength,
   SpringTravel,
@@ -183,7 +188,7 @@ enum class Metric {
   SpringTravelRight,
   BarTwist,
 };
-inline constexpr int kMetricCount = 39;
+inline constexpr int kMetricCount = 42;
 
 // Where the console and the plots word a metric other than by its label (empty: the label).
 struct MetricWording {
@@ -255,6 +260,21 @@ inline constexpr std::array<MetricInfo, kMetricCount> kMetricInfo = {{
     {Metric::AntiSquat, "anti_squat", "anti-squat", "", Quantity::Percent, kCornerMotions, Needs::AntiSquat,
      "A driven rear axle's tan θ_d × 100 × wheelbase / cg_height: positive with the side-view instant centre above the "
      "reference point, ahead of the wheel.",
+     {}},
+    {Metric::MechanicalTrailWheel, "mechanical_trail_wheel", "mechanical trail, wheel axes", "trail (wheel)",
+     Quantity::Length, kCornerMotions, Needs::Nothing,
+     "The trail along the tyre's heading h = (−s_z, 0, s_x)/√(s_x² + s_z²), the wheel plane's line on the ground, "
+     "(G − C)·h: positive with the steering axis meeting the ground ahead of the contact point.",
+     {}},
+    {Metric::ScrubRadiusWheel, "scrub_radius_wheel", "scrub radius, wheel axes", "scrub (wheel)", Quantity::Length,
+     kCornerMotions, Needs::Nothing,
+     "The scrub radius along the tyre's lateral axis on the ground l = (s_x, 0, s_z)/√(s_x² + s_z²), (C − G)·l: "
+     "positive with the contact point outboard of where the steering axis meets the ground.",
+     {}},
+    {Metric::CamberFrontView, "camber_front_view", "camber, front view", "camber (FV)", Quantity::Angle,
+     kCornerMotions, Needs::Nothing,
+     "The front-view angle from vertical of the wheel plane's trace on the plane z = const, atan2(−s_y, s_x): positive "
+     "when the top of the wheel leans outboard.",
      {}},
     {Metric::SpringLength, "spring_length", "spring length", "", Quantity::Length, kHeave, Needs::Actuation,
      "The distance between the spring's moving end and spring.chassis.", {}},

@@ -138,6 +138,18 @@ void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Knuckle
   const Vec3<T> ground_hit = p + axis * ((cp.y - p.y) / rise);
   m.set(Metric::MechanicalTrail, ground_hit.z - cp.z, axis_not_level);
   m.set(Metric::ScrubRadius, cp.x - ground_hit.x, axis_not_level);
+  // The same offset G − C (horizontal: G lies on the ground through C) in the tyre's axes on the
+  // ground: its heading h = (−s_z, 0, s_x)/n, the wheel plane's line on the ground pointing
+  // forward, and its lateral axis l = (s_x, 0, s_z)/n pointing outboard, n = √(s_x² + s_z²).
+  // At zero toe h = z and l = x, and they are the two above.
+  using std::sqrt;
+  const T ground_spin = sqrt(s.x * s.x + s.z * s.z);
+  const T ahead = ground_hit.z - cp.z, outboard = cp.x - ground_hit.x;
+  m.set(Metric::MechanicalTrailWheel, (ahead * s.x + outboard * s.z) / ground_spin, axis_not_level);
+  m.set(Metric::ScrubRadiusWheel, (outboard * s.x - ahead * s.z) / ground_spin, axis_not_level);
+  // The wheel plane's trace in the front view (z = const) runs along (−s_y, s_x) upward: its
+  // angle from vertical, top outboard positive; −asin(s_y) (camber) at zero toe.
+  m.set(Metric::CamberFrontView, degrees(detail::angleOf(-s.y, s.x)));
   m.set(Metric::SpindleLength, w.x - (p.x + axis.x * ((w.y - p.y) / rise)), axis_not_level);
   m.set(Metric::TrackChange, constant<T>(2) * (cp.x - c.ride_contact.x));
   m.set(Metric::WheelbaseChange, w.z - c.design[P::WheelCenter].z);
