@@ -17,6 +17,7 @@ add_executable(slasim_tests
   roll_test.cpp
   actuation_test.cpp
   wheel_setting_test.cpp
+  wheel_axes_metrics_test.cpp
   side_test.cpp
   hostile_input_test.cpp
   geometry_test.cpp
