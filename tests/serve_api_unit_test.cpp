@@ -286,6 +286,27 @@ TEST(ServePlots, StaticSummaryAndTargetRowsAreTheCoresNumbers) {
   EXPECT_CONTAINS(reply.headers[0].second, "total;dur=");
 }
 
+// The corner's drawing is the linkage's own list (cornerSegments): every segment by the design
+// fields of its two points, in order, with its kind; the spring linkage's after the linkage's.
+TEST(ServeDrawing, TheSegmentsOfTheLinkageAndTheSpringLinkage) {
+  const json s = bodyOf(baselineApi().session());
+  ASSERT_EQ(s["drawing"].size(), kDoubleWishboneSegments.size());
+  for (std::size_t i = 0; i < kDoubleWishboneSegments.size(); ++i) {
+    EXPECT_EQ(s["drawing"][i]["a"], io::designField(kDoubleWishboneSegments[i].a));
+    EXPECT_EQ(s["drawing"][i]["b"], io::designField(kDoubleWishboneSegments[i].b));
+    EXPECT_EQ(s["drawing"][i]["kind"], std::string(name(kDoubleWishboneSegments[i].kind)));
+  }
+  EXPECT_EQ(s["drawing"][0], json::parse(R"({"a": "hardpoints.upper_front_inner", "b": "hardpoints.upper_outer", "kind": "arm"})"));
+  EXPECT_EQ(s["drawing"][7]["kind"], "tie_rod");
+  const Design pushrod = io::parseDesign(fileText(test::example("fsae_pushrod")), "design");
+  const json j = bodyOf(baselineApi().plots(plotsBody(designJson(pushrod)).dump()));
+  const std::vector<LinkageSegment> expected = cornerSegments(pushrod.layout);
+  ASSERT_EQ(expected.size(), 16u);  // nine of the linkage, the rod, rocker axis, two rocker arms, spring, drop link, bar axis
+  ASSERT_EQ(j["drawing"].size(), expected.size());
+  EXPECT_EQ(j["drawing"][9], json::parse(R"({"a": "actuation.rod.outer", "b": "actuation.rod.inner", "kind": "rod"})"));
+  EXPECT_EQ(j["drawing"][15], json::parse(R"({"a": "actuation.anti_roll_bar.axis[0]", "b": "actuation.anti_roll_bar.axis[1]", "kind": "axis"})"));
+}
+
 TEST(ServePlots, WithoutAReferenceTheStartDesignIsTheReference) {
   const Api api = baselineApi();
   Design moved = baseline();

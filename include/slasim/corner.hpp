@@ -7,6 +7,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "slasim/constants.hpp"
 #include "slasim/double_wishbone.hpp"
@@ -101,6 +102,32 @@ Vec3<T> rideSpinAxis(const HardPoints<T>& hp, const WheelSetting& wheel) {
   }
   // s0 = unit((W0 - C0) x z): perpendicular to the fore-aft axis, zero static toe.
   return normalized(cross(hp[P::WheelCenter] - hp[P::ContactPatch], Vec3<T>::of(0, 0, 1)));
+}
+
+// The corner as a drawing, for the page's views: the linkage's segments
+// (kDoubleWishboneSegments), the wheel's spindle line when a spindle point gives the spin axis,
+// and the spring linkage's rod, rocker, spring and bar. A segment joins two named hard points;
+// one whose point a design does not give (a derived contact patch) is left out by whoever draws.
+inline std::vector<LinkageSegment> cornerSegments(const CornerLayout& layout) {
+  using P = HardPoint;
+  using K = SegmentKind;
+  std::vector<LinkageSegment> s(kDoubleWishboneSegments.begin(), kDoubleWishboneSegments.end());
+  if (layout.wheel.form == WheelForm::Spindle) s.push_back({P::WheelCenter, P::Spindle, K::Wheel});
+  const ActuationLayout& a = layout.actuation;
+  if (a.kind == ActuationKind::Rocker) {
+    s.push_back({P::RodOuter, P::RodInner, K::Rod});
+    s.push_back({P::RockerAxisA, P::RockerAxisB, K::Axis});
+    s.push_back({P::RodInner, P::SpringRocker, K::Rocker});
+    if (a.bar) s.push_back({P::RodInner, P::BarRocker, K::Rocker});
+    s.push_back({P::SpringRocker, P::SpringChassis, K::Spring});
+    if (a.bar) {
+      s.push_back({P::BarRocker, P::BarArmEnd, K::Rod});
+      s.push_back({P::BarAxisA, P::BarAxisB, K::Axis});
+    }
+  } else if (a.kind == ActuationKind::Direct) {
+    s.push_back({P::SpringOuter, P::SpringChassis, K::Spring});
+  }
+  return s;
 }
 
 // Builds the model. The hard points must have passed checkLinkage() (design.hpp).

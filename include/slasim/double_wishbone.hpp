@@ -13,6 +13,7 @@
 #pragma once
 
 #include <array>
+#include <string_view>
 #include <utility>
 
 #include "slasim/hardpoints.hpp"
@@ -261,8 +262,25 @@ std::array<std::pair<HardPoint, Vec3<T>>, 4> movingPoints(const DoubleWishboneSt
            {HardPoint::TieRodInner, s.tie_rod_inner}}};
 }
 
-// What a drawn segment of a linkage is, for its colour.
-enum class SegmentKind { Arm, Upright, TieRod, Wheel };
+// What a drawn segment of a corner is, for its colour: the linkage's (an arm, the upright, the
+// tie rod, the wheel's line) and the spring linkage's (a rod or drop link, a rocker, a spring, a
+// pivot or twist axis).
+enum class SegmentKind { Arm, Upright, TieRod, Wheel, Rod, Rocker, Spring, Axis };
+
+// The kind's name in outputs ("tie_rod"): the page's views colour a segment by it.
+constexpr std::string_view name(SegmentKind k) {
+  switch (k) {
+    case SegmentKind::Arm: return "arm";
+    case SegmentKind::Upright: return "upright";
+    case SegmentKind::TieRod: return "tie_rod";
+    case SegmentKind::Wheel: return "wheel";
+    case SegmentKind::Rod: return "rod";
+    case SegmentKind::Rocker: return "rocker";
+    case SegmentKind::Spring: return "spring";
+    case SegmentKind::Axis: return "axis";
+  }
+  return "";
+}
 
 struct LinkageSegment {
   HardPoint a, b;

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "slasim/api.hpp"
+#include "slasim/corner.hpp"
 #include "slasim/io/analysis_writer.hpp"
 #include "slasim/io/design_reader.hpp"
 #include "slasim/io/json_reader.hpp"
@@ -218,6 +219,15 @@ std::string plotsJson(const std::vector<report::Plot>& plots) {
   return out;
 }
 
+// The design's corner as the page's views draw it: each segment joins two hard points, named by
+// their design-file fields, and has a kind for its colour (cornerSegments, corner.hpp).
+ojson drawingJson(const Design& d) {
+  ojson out = ojson::array();
+  for (const LinkageSegment& s : cornerSegments(d.layout))
+    out.push_back({{"a", io::designField(s.a)}, {"b", io::designField(s.b)}, {"kind", std::string(name(s.kind))}});
+  return out;
+}
+
 std::string serverTiming(const std::vector<std::pair<const char*, double>>& phases) {
   std::string s;
   for (const auto& [name, ms] : phases) s += fmt::format("{}{};dur={:.3f}", s.empty() ? "" : ", ", name, ms);
@@ -251,6 +261,7 @@ Reply Api::session() const {
                     {"can_save", has_file},
                     {"targets", session_.targets ? ojson(*session_.targets) : ojson(nullptr)},
                     {"points", points},
+                    {"drawing", drawingJson(d)},
                     {"statistics", statistics}});
 }
 
@@ -302,7 +313,8 @@ Reply Api::plots(const std::string& body) const {
                {"frame", std::string(name(design.frame))},
                {"static", staticRows(design, a, ref->design, ref->analysis)},
                {"summary", summaryRows(design, a, ref->design, ref->analysis)},
-               {"targets", targetRows(design, targets, a, ref->analysis)}};
+               {"targets", targetRows(design, targets, a, ref->analysis)},
+               {"drawing", drawingJson(design)}};
   out["timing"] = {{"parse_ms", parse_ms}, {"analyze_ms", analyze_ms}, {"plots_ms", plots_ms}, {"server_ms", msSince(start)}};
   // The plots go last, spliced in as text (see appendJsonString).
   std::string text = io::jsonText(out);
