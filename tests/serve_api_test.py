@@ -237,6 +237,9 @@ def run():
     s, h, b = request(port, "POST", "/api/plots", {"design": baseline, "targets": bad_targets})
     check("bad targets name targets.", s == 400 and error_of(s, b)["field"].startswith("targets.targets[0]"), b[:300])
 
+    page_edit_checks(port)
+    drawing_checks(port, baseline)
+
     # --- size, origin, host
     big = b'{"name": "' + b"x" * (1 << 20) + b'"}'
     s, h, b = request(port, "POST", "/api/analyze", big)
@@ -466,6 +469,119 @@ def run():
     code = stop(proc)
     check("SIGTERM stops it cleanly", code == 0, code)
     signal_checks()
+
+
+def close_to(a, b, rel=1e-9):
+    return isinstance(a, (int, float)) and isinstance(b, (int, float)) and abs(a - b) <= rel * max(1.0, abs(b))
+
+
+def page_edit_checks(port):
+    """The numbers the page edits besides hard points: the wheel's static camber and toe, the
+    spring's rate and preload, the bar's rate. Each edit is a design sent whole; its analysis must
+    move as the physics says, and a bad value is refused naming the field, as the reader does."""
+    pushrod = load(os.path.join(EXAMPLES, "fsae_pushrod.json"))
+
+    def analysed(design):
+        s, h, b = request(port, "POST", "/api/analyze", design)
+        j = as_json(b)
+        check("an edited design analyses", s == 200 and j and "static" in j, (s, b[:300]))
+        return j if s == 200 else {"static": {}, "summary": {}}
+
+    def edited(base, mutate):
+        d = json.loads(json.dumps(base))
+        mutate(d)
+        return d
+
+    # Spring rate: with no preload the wheel rate at ride height is rate x MR^2, so doubling the
+    # rate doubles it (and the springs' roll stiffness).
+    no_preload = edited(pushrod, lambda d: d["actuation"]["spring"].pop("preload"))
+    a200 = analysed(no_preload)
+    a400 = analysed(edited(no_preload, lambda d: d["actuation"]["spring"].__setitem__("rate", 400.0)))
+    w200, w400 = a200["static"].get("wheel_rate"), a400["static"].get("wheel_rate")
+    mr = a200["static"].get("motion_ratio")
+    check("spring rate: wheel rate = rate x MR^2 without preload", close_to(w200, 200.0 * mr * mr), (w200, mr))
+    check("spring rate 200 -> 400 doubles the wheel rate at ride height", close_to(w400, 2.0 * w200) and w200 > 0, (w200, w400))
+    check("spring rate 200 -> 400 doubles the springs' roll stiffness",
+          close_to(a400["summary"].get("roll_stiffness_springs"), 2.0 * a200["summary"].get("roll_stiffness_springs")),
+          (a200["summary"].get("roll_stiffness_springs"), a400["summary"].get("roll_stiffness_springs")))
+    check("spring rate leaves the motion ratio", close_to(a400["static"].get("motion_ratio"), mr), a400["static"].get("motion_ratio"))
+    # Preload: wheel rate = rate x MR^2 + preload x dMR/dtravel at ride height.
+    a_pre = analysed(edited(pushrod, lambda d: d["actuation"]["spring"].__setitem__("preload", 120.0)))
+    gain = a200["summary"].get("motion_ratio_gain")
+    w_pre = a_pre["static"].get("wheel_rate")
+    check("preload 120: wheel rate gains preload x motion_ratio_gain", close_to(w_pre, w200 + 120.0 * gain, 1e-7) and gain != 0,
+          (w_pre, w200, gain))
+    # Bar rate: the bar's roll stiffness is rate x (d twist / d roll)^2.
+    b30 = analysed(pushrod)
+    b45 = analysed(edited(pushrod, lambda d: d["actuation"]["anti_roll_bar"].__setitem__("rate", 45.0)))
+    k30, k45 = b30["summary"].get("roll_stiffness_bar"), b45["summary"].get("roll_stiffness_bar")
+    check("bar rate 30 -> 45: the bar's roll stiffness x 1.5", close_to(k45, 1.5 * k30) and k30 > 0, (k30, k45))
+    check("bar rate leaves the springs' roll stiffness",
+          close_to(b45["summary"].get("roll_stiffness_springs"), b30["summary"].get("roll_stiffness_springs")), "")
+    # Static camber and toe: the wheel given by angles (the contact patch then derived).
+    angles = edited(pushrod, lambda d: (d["hardpoints"].pop("contact_patch"),
+                                        d.__setitem__("wheel", {"static_camber": -1.5, "static_toe": 0.0})))
+    c15 = analysed(angles)
+    check("static camber -1.5 is camber.static", close_to(c15["static"].get("camber"), -1.5), c15["static"].get("camber"))
+    c25 = analysed(edited(angles, lambda d: d["wheel"].__setitem__("static_camber", -2.5)))
+    check("static camber -2.5 is camber.static", close_to(c25["static"].get("camber"), -2.5), c25["static"].get("camber"))
+    t = analysed(edited(angles, lambda d: d["wheel"].__setitem__("static_toe", 0.25)))
+    check("static toe 0.25 is toe.static", close_to(t["static"].get("toe"), 0.25), t["static"].get("toe"))
+    check("static toe leaves camber.static", close_to(t["static"].get("camber"), -1.5), t["static"].get("camber"))
+    s, h, b = request(port, "POST", "/api/plots", {"design": edited(angles, lambda d: d["wheel"].__setitem__("static_camber", -2.5))})
+    j = as_json(b)
+    row = next((r for r in (j or {}).get("static", []) if r["name"] == "camber"), None)
+    check("plots: the static camber row is the edited camber", s == 200 and row and close_to(row["value"], -2.5), (s, row))
+
+    # Bad values: one line, naming the field, as the design reader names it in a file.
+    bad_cases = [
+        (edited(pushrod, lambda d: d["actuation"]["spring"].__setitem__("rate", 0)), "actuation.spring.rate", "positive"),
+        (edited(pushrod, lambda d: d["actuation"]["spring"].__setitem__("rate", 1e9)), "actuation.spring.rate", "plausible"),
+        (edited(pushrod, lambda d: d["actuation"]["spring"].__setitem__("preload", 1e6)), "actuation.spring.preload", "plausible"),
+        (edited(no_preload, lambda d: (d["actuation"]["spring"].pop("rate"), d["actuation"]["spring"].__setitem__("preload", 10))),
+         "actuation.spring.preload", "needs a rate"),
+        (edited(pushrod, lambda d: d["actuation"]["anti_roll_bar"].__setitem__("rate", -3)), "actuation.anti_roll_bar.rate", "positive"),
+        (edited(pushrod, lambda d: d["actuation"]["spring"].__setitem__("rate", "200")), "actuation.spring.rate", "number"),
+        (edited(angles, lambda d: d["wheel"].__setitem__("static_camber", 50)), "wheel.static_camber", "45"),
+        (edited(angles, lambda d: d["wheel"].__setitem__("static_toe", -46)), "wheel.static_toe", "45"),
+        (edited(angles, lambda d: d["wheel"].__setitem__("camber", -1)), "wheel.camber", ""),
+    ]
+    for design, field, words in bad_cases:
+        for path, body, prefix in [("/api/analyze", design, ""), ("/api/plots", {"design": design}, "design.")]:
+            s, h, b = request(port, "POST", path, body)
+            e = error_of(s, b)
+            check(f"{path}: a bad {field} is refused naming it", s == 400 and e and e["field"] == prefix + field
+                  and words in e["error"] and "\n" not in e["error"], (s, b[:300]))
+
+
+def drawing_checks(port, baseline):
+    """The corner's drawing comes from the server: which named points each segment joins, and as
+    what; the double wishbone's nine, then the spring linkage's."""
+    s, h, b = request(port, "GET", "/api/session")
+    drawing = (as_json(b) or {}).get("drawing")
+    dw = [("hardpoints.upper_front_inner", "hardpoints.upper_outer", "arm"), ("hardpoints.upper_rear_inner", "hardpoints.upper_outer", "arm"),
+          ("hardpoints.lower_front_inner", "hardpoints.lower_outer", "arm"), ("hardpoints.lower_rear_inner", "hardpoints.lower_outer", "arm"),
+          ("hardpoints.upper_outer", "hardpoints.lower_outer", "upright"), ("hardpoints.upper_outer", "hardpoints.tie_rod_outer", "upright"),
+          ("hardpoints.lower_outer", "hardpoints.tie_rod_outer", "upright"), ("hardpoints.tie_rod_inner", "hardpoints.tie_rod_outer", "tie_rod"),
+          ("hardpoints.wheel_center", "hardpoints.contact_patch", "wheel")]
+    as_tuples = lambda d: [(x["a"], x["b"], x["kind"]) for x in d or []]
+    check("session: the double wishbone's nine segments", as_tuples(drawing) == dw, drawing)
+    s, h, b = request(port, "POST", "/api/plots", {"design": baseline})
+    check("plots: the same drawing", as_tuples((as_json(b) or {}).get("drawing")) == dw, b[:200])
+    pushrod = load(os.path.join(EXAMPLES, "fsae_pushrod.json"))
+    s, h, b = request(port, "POST", "/api/plots", {"design": pushrod})
+    spring = as_tuples((as_json(b) or {}).get("drawing"))[9:]
+    check("plots: a pushrod's rod, rocker, spring and bar", spring == [
+        ("actuation.rod.outer", "actuation.rod.inner", "rod"), ("actuation.rocker.axis[0]", "actuation.rocker.axis[1]", "axis"),
+        ("actuation.rod.inner", "actuation.spring.rocker", "rocker"), ("actuation.rod.inner", "actuation.anti_roll_bar.rocker", "rocker"),
+        ("actuation.spring.rocker", "actuation.spring.chassis", "spring"), ("actuation.anti_roll_bar.rocker", "actuation.anti_roll_bar.arm_end", "rod"),
+        ("actuation.anti_roll_bar.axis[0]", "actuation.anti_roll_bar.axis[1]", "axis")], spring)
+    spindle = json.loads(json.dumps(baseline))
+    spindle["hardpoints"].pop("contact_patch")
+    spindle["hardpoints"]["spindle"] = [23.0, 9.75, 0.0]
+    s, h, b = request(port, "POST", "/api/plots", {"design": spindle})
+    segs = as_tuples((as_json(b) or {}).get("drawing"))
+    check("plots: a spindle's line", s == 200 and segs[9:] == [("hardpoints.wheel_center", "hardpoints.spindle", "wheel")], (s, segs[9:]))
 
 
 def raw_exchange(port, data, wait=5.0):

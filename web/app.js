@@ -178,9 +178,17 @@ function axisHeads(design) {
   return slasim ? [`x, left [${u}]`, `y, up [${u}]`, `z, forward [${u}]`] : [`x, forward [${u}]`, `y, left [${u}]`, `z, up [${u}]`];
 }
 
+// The hard points the shown design gives, by field (a wheel given by angles has no contact patch).
+function presentFields() {
+  const shown = state.result ? state.result.design : state.design;
+  return state.fields.filter((f) => Array.isArray(designPath.get(shown, f)));
+}
+
 function buildHardpointTable() {
   const t = $("hardpoints");
   t.innerHTML = "";
+  const fields = presentFields();
+  t.dataset.fields = fields.join();
   const head = t.createTHead().insertRow();
   for (const h of ["hard point"].concat(axisHeads(state.design))) {
     const th = document.createElement("th");
@@ -188,7 +196,7 @@ function buildHardpointTable() {
     head.appendChild(th);
   }
   const body = t.createTBody();
-  for (const field of state.fields) {
+  for (const field of fields) {
     const row = body.insertRow();
     row.dataset.field = field;
     const name = row.insertCell();
@@ -203,8 +211,9 @@ function buildHardpointTable() {
       input.setAttribute("aria-label", `${name.textContent}.${"xyz"[axis]}`);
       editable(input, (text) => {
         const v = Number(text);
-        if (text.trim() === "" || !isFinite(v)) return false;
-        const p = designPath.get(state.design, field).slice();
+        const old = designPath.get(state.design, field);
+        if (text.trim() === "" || !isFinite(v) || !Array.isArray(old)) return false;
+        const p = old.slice();
         p[axis] = v;
         designPath.set(state.design, field, p);
         return true;
@@ -229,25 +238,29 @@ function fillHardpointTable() {
   }
 }
 
-// An input that edits the design live (every keystroke updates the plots) and makes one undo
-// step per edit (from focus to change). `apply(text)` changes state.design, false if invalid.
+// An input that edits the design when its value is committed (Enter, or leaving the field; the
+// arrows of a number field commit each step), not at every keystroke: typing 15.2 is not sent
+// as 1, which would put the upper ball joint below the lower one. Each commit is one undo step.
+// `apply(text)` changes state.design, false if the text is not a value (the field is marked).
 function editable(input, apply) {
-  let before = null;
-  input.addEventListener("focus", () => { before = JSON.stringify(state.design); });
-  input.addEventListener("input", () => {
-    if (state.result) return;
-    if (apply(input.value)) {
-      input.classList.remove("invalid");
-      drawViews();
-      scheduleUpdate();
-    } else {
+  let committed = null;  // the text last applied (or shown when the field was entered)
+  input.addEventListener("focus", () => { committed = input.value; });
+  input.addEventListener("input", () => input.classList.remove("invalid"));
+  const commit = () => {
+    if (state.result || input.value === committed) return;
+    committed = input.value;
+    const before = JSON.stringify(state.design);
+    if (!apply(input.value)) {
       input.classList.add("invalid");
+      return;
     }
-  });
-  input.addEventListener("change", () => {
-    if (before !== null && before !== JSON.stringify(state.design)) pushHistory(before);
-    before = JSON.stringify(state.design);
-  });
+    input.classList.remove("invalid");
+    if (before !== JSON.stringify(state.design)) pushHistory(before);
+    refresh();
+    scheduleUpdate();
+  };
+  input.addEventListener("change", commit);
+  input.addEventListener("keydown", (ev) => { if (ev.key === "Enter") commit(); });
 }
 
 // ---- vehicle and analysis settings --------------------------------------------------------
@@ -308,14 +321,109 @@ function buildSettings() {
     }
     box.appendChild(group);
   }
+  buildWheelAndSprings();
+}
+
+// The wheel's static camber and toe, the spring's rate and preload and the anti-roll bar's rate:
+// each a number of the design file (docs/design-file.md), checked by the server as a file's is.
+const UNITS = {
+  in: { angle: "deg", rate: "lbf/in", force: "lbf", bar: "lbf·in/deg" },
+  mm: { angle: "deg", rate: "N/mm", force: "N", bar: "N·mm/deg" },
+};
+
+function numberSetting(group, field, text, unit, apply) {
+  const label = document.createElement("label");
+  label.dataset.field = field;
+  label.appendChild(document.createTextNode(`${text} [${unit}] `));
+  const input = document.createElement("input");
+  input.type = "number";
+  input.step = "any";
+  input.dataset.setting = field;
+  editable(input, apply);
+  label.appendChild(input);
+  group.appendChild(label);
+  return input;
+}
+
+function fieldset(box, title) {
+  const group = document.createElement("fieldset");
+  const legend = document.createElement("legend");
+  legend.textContent = title;
+  group.appendChild(legend);
+  box.appendChild(group);
+  return group;
+}
+
+// A design whose wheel is given by its contact patch or a spindle point takes the angles from
+// its first edit of camber or toe on: the point is dropped (the server derives the contact
+// patch from the angles) and the other angle keeps its analysed value. Undo brings it back.
+function setWheelAngle(key, text) {
+  const v = Number(text);
+  if (text.trim() === "" || !isFinite(v)) return false;
+  const d = state.design;
+  if (!d.wheel) {
+    const rows = state.lastGood ? state.lastGood.static : [];
+    const now = (name) => { const r = rows.find((x) => x.name === name); return r && r.value !== null ? r.value : 0; };
+    d.wheel = { static_camber: now("camber"), static_toe: now("toe") };
+    delete d.hardpoints.contact_patch;
+    delete d.hardpoints.spindle;
+  }
+  d.wheel[key] = v;
+  return true;
+}
+
+// An optional number of the actuation block: empty removes it (the server then says what it
+// was needed for, as for a file without it).
+function setOptional(field, text) {
+  if (text.trim() === "") {
+    const tokens = designPath.tokens(field);
+    const parent = designPath.get(state.design, tokens.slice(0, -1).join("."));
+    if (parent) delete parent[tokens[tokens.length - 1]];
+    return true;
+  }
+  const v = Number(text);
+  if (!isFinite(v)) return false;
+  designPath.set(state.design, field, v);
+  return true;
+}
+
+function buildWheelAndSprings() {
+  const box = $("settings");
+  const u = UNITS[state.design.units || "in"] || UNITS.in;
+  const wheel = fieldset(box, "wheel");
+  wheel.title = "static camber and toe (ISO signs); a wheel given by a contact patch or spindle point is given by these angles once edited";
+  numberSetting(wheel, "wheel.static_camber", "static camber", u.angle, (t) => setWheelAngle("static_camber", t));
+  numberSetting(wheel, "wheel.static_toe", "static toe", u.angle, (t) => setWheelAngle("static_toe", t));
+  const a = state.design.actuation;
+  if (!a || !a.spring) return;
+  const springs = fieldset(box, "spring and bar");
+  numberSetting(springs, "actuation.spring.rate", "spring rate", u.rate, (t) => setOptional("actuation.spring.rate", t));
+  numberSetting(springs, "actuation.spring.preload", "spring preload", u.force, (t) => setOptional("actuation.spring.preload", t));
+  if (a.anti_roll_bar)
+    numberSetting(springs, "actuation.anti_roll_bar.rate", "bar rate", u.bar, (t) => setOptional("actuation.anti_roll_bar.rate", t));
+}
+
+// The wheel's angles: the design's own, or (contact patch, spindle) the analysed static values.
+function fillWheel() {
+  const shown = state.result ? state.result.design : state.design;
+  const rows = state.lastGood ? state.lastGood.static : [];
+  for (const [key, name] of [["static_camber", "camber"], ["static_toe", "toe"]]) {
+    const input = document.querySelector(`[data-setting="wheel.${key}"]`);
+    if (!input || document.activeElement === input) continue;
+    const r = rows.find((x) => x.name === name);
+    input.value = shown.wheel ? String(shown.wheel[key] === undefined ? 0 : shown.wheel[key]) : r ? fmt(r.value, 4) : "";
+    input.classList.toggle("derived", !shown.wheel);
+  }
 }
 
 function fillSettings() {
   for (const input of $("settings").querySelectorAll("[data-setting]")) {
     if (document.activeElement === input) continue;
+    if (input.dataset.setting.startsWith("wheel.")) continue;
     const v = designPath.get(state.design, input.dataset.setting);
     input.value = v === undefined ? "" : String(v);
   }
+  fillWheel();
 }
 
 // ---- undo and redo ------------------------------------------------------------------------
@@ -365,6 +473,11 @@ function drawViews() {
 
 function showPlots(reply) {
   state.lastGood = reply;
+  if (reply.drawing && JSON.stringify(reply.drawing) !== JSON.stringify(views.segments)) {
+    views.segments = reply.drawing;  // the shown design's linkage, as the server draws it
+    drawViews();
+  }
+  fillWheel();
   const box = $("plots");
   const wanted = new Set();
   for (const p of reply.plots) {
@@ -838,6 +951,7 @@ async function start() {
       if (moved && views.before !== JSON.stringify(state.design)) pushHistory(views.before);
     },
   });
+  views.segments = s.drawing;
   for (const radio of document.querySelectorAll("input[name=lock]")) radio.addEventListener("change", () => { views.lock = radio.value; });
 
   buildHardpointTable();

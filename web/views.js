@@ -1,5 +1,6 @@
 // The corner in front, side and top views, drawn from the hard points alone (no kinematics
-// here: the server does all of that), with points that can be dragged in a view's plane.
+// here: the server does all of that, and says which points its linkage joins), with points
+// that can be dragged in a view's plane.
 "use strict";
 
 // Where a design-file path points: "hardpoints.upper_outer" or "actuation.rocker.axis[0]".
@@ -49,28 +50,6 @@ function viewSpecs(frame) {
     { id: "top", title: "top view", h: a.lateral, hs: 1, v: a.forward, vs: 1, hWord: "left", vWord: "forward" },
   ];
 }
-
-// The links drawn between points (by their design-file fields), and how.
-const LINKS = [
-  ["hardpoints.upper_front_inner", "hardpoints.upper_outer", "arm"],
-  ["hardpoints.upper_rear_inner", "hardpoints.upper_outer", "arm"],
-  ["hardpoints.lower_front_inner", "hardpoints.lower_outer", "arm"],
-  ["hardpoints.lower_rear_inner", "hardpoints.lower_outer", "arm"],
-  ["hardpoints.upper_outer", "hardpoints.lower_outer", "upright"],
-  ["hardpoints.upper_outer", "hardpoints.tie_rod_outer", "upright"],
-  ["hardpoints.lower_outer", "hardpoints.tie_rod_outer", "upright"],
-  ["hardpoints.tie_rod_inner", "hardpoints.tie_rod_outer", "tierod"],
-  ["hardpoints.wheel_center", "hardpoints.contact_patch", "wheel"],
-  ["hardpoints.wheel_center", "hardpoints.spindle", "wheel"],
-  ["actuation.rod.outer", "actuation.rod.inner", "rod"],
-  ["actuation.rocker.axis[0]", "actuation.rocker.axis[1]", "axis"],
-  ["actuation.rod.inner", "actuation.spring.rocker", "rocker"],
-  ["actuation.rod.inner", "actuation.anti_roll_bar.rocker", "rocker"],
-  ["actuation.spring.rocker", "actuation.spring.chassis", "spring"],
-  ["actuation.spring.outer", "actuation.spring.chassis", "spring"],
-  ["actuation.anti_roll_bar.rocker", "actuation.anti_roll_bar.arm_end", "rod"],
-  ["actuation.anti_roll_bar.axis[0]", "actuation.anti_roll_bar.axis[1]", "axis"],
-];
 
 const SVG_NS = "http://www.w3.org/2000/svg";
 
@@ -126,7 +105,7 @@ class CornerView {
     return p;
   }
 
-  draw(points, reference, units, marked) {
+  draw(points, reference, units, marked, segments) {
     const svg = this.svg;
     while (svg.firstChild) svg.removeChild(svg.firstChild);
     svgEl("rect", { x: 0, y: 0, width: this.width, height: this.height, fill: "#ffffff" }, svg);
@@ -141,11 +120,14 @@ class CornerView {
       const ground = this.px([0, 0, 0]);  // the ground is height 0 in both frames
       svgEl("line", { x1: 0, y1: ground[1], x2: this.width, y2: ground[1], class: "ground" }, svg);
     }
+    // The corner's segments as the server describes its linkage (GET /api/session "drawing"):
+    // each joins two points by their design-file fields; one whose point the design does not
+    // give (a derived contact patch) is left out.
     const drawLinks = (pts, cls) => {
-      for (const [a, b, kind] of LINKS) {
+      for (const { a, b, kind } of segments) {
         if (!pts[a] || !pts[b]) continue;
         const pa = this.px(pts[a]), pb = this.px(pts[b]);
-        svgEl("line", { x1: pa[0], y1: pa[1], x2: pb[0], y2: pb[1], class: `link ${kind} ${cls}` }, svg);
+        svgEl("line", { x1: pa[0], y1: pa[1], x2: pb[0], y2: pb[1], class: `link ${kind} ${cls}`, "data-a": a, "data-b": b }, svg);
       }
     };
     drawLinks(reference, "reference");
@@ -172,6 +154,7 @@ class CornerViews {
     this.views = [];
     this.lock = "free";  // free | h | v: the toggle; Shift locks to the larger motion
     this.drag = null;
+    this.segments = [];  // [{a, b, kind}]: what joins which points (set from the server)
     window.addEventListener("pointermove", (ev) => this.moveDrag(ev));
     window.addEventListener("pointerup", (ev) => this.endDrag(ev));
     window.addEventListener("pointercancel", (ev) => this.endDrag(ev));
@@ -201,7 +184,7 @@ class CornerViews {
     this.lastArgs = [design, reference, fields, marked];
     for (const v of this.views) {
       if (!v.map) v.fit(Object.values(ref).concat(Object.values(points)));
-      v.draw(points, ref, design.units || "in", marked);
+      v.draw(points, ref, design.units || "in", marked, this.segments);
     }
   }
 
