@@ -1,6 +1,6 @@
 // The slasim serve page: the design is edited here, every number and plot comes from the server
 // (docs/serve-api.md). One request is in flight at a time; edits made meanwhile are coalesced
-// into the next one (requestAnimationFrame), so a drag never queues up stale work.
+// into the next one, sent when the reply is in, so a drag never queues up stale work.
 "use strict";
 
 const $ = (id) => document.getElementById(id);
@@ -41,19 +41,29 @@ function serverTotal(headers) {
   return m ? Number(m[1]) : NaN;
 }
 
+// The browser's timing of the last /api/plots exchange (Resource Timing): when the request
+// went out, the first byte of the reply came in and its last byte did.
+function resourceTiming() {
+  const entries = performance.getEntriesByType("resource").filter((e) => e.name.endsWith("/api/plots"));
+  if (performance.getEntriesByType("resource").length > 100) performance.clearResourceTimings();
+  return entries.length ? entries[entries.length - 1] : null;
+}
+
 // ---- the update loop ---------------------------------------------------------------------
 
 const loop = { inFlight: false, dirty: false, frame: false, editAt: 0 };
-const timing = { samples: [], last: null };
+const timing = { samples: [], last: null, patched: 0, replaced: 0 };  // plots updated in place, plots replaced
 window.slasimTiming = timing;  // read by the browser test
 let updateCount = 0;
 
+// An edit is sent at once, once the code that made it has run (a microtask: the edits of one
+// event are one request); waiting for the next frame would add half a frame on average.
 function scheduleUpdate() {
   if (!loop.dirty) loop.editAt = performance.now();
   loop.dirty = true;
   if (!loop.inFlight && !loop.frame) {
     loop.frame = true;
-    requestAnimationFrame(sendUpdate);
+    queueMicrotask(sendUpdate);
   }
 }
 
@@ -71,6 +81,7 @@ async function sendUpdate() {
   try {
     const r = await api("/api/plots", body);
     const receivedAt = performance.now();
+    const net = resourceTiming();
     if (r.ok) {
       showPlots(r.payload);
       clearError();
@@ -87,6 +98,12 @@ async function sendUpdate() {
           swap_ms: swappedAt - receivedAt,
           paint_ms: paintedAt - swappedAt,
         };
+        if (net) Object.assign(sample, {
+          queue_ms: net.requestStart - sentAt,
+          ttfb_ms: net.responseStart - net.requestStart,
+          download_ms: net.responseEnd - net.responseStart,
+          read_ms: receivedAt - net.responseEnd,
+        });
         timing.last = sample;
         timing.samples.push(sample);
         if (timing.samples.length > 200) timing.samples.shift();
@@ -104,7 +121,7 @@ async function sendUpdate() {
     loop.inFlight = false;
     if (loop.dirty && !loop.frame) {
       loop.frame = true;
-      requestAnimationFrame(sendUpdate);
+      queueMicrotask(sendUpdate);
     }
   }
 }
@@ -490,16 +507,80 @@ function showPlots(reply) {
       box.appendChild(fig);
     }
     // Our own renderer's SVG (no scripts), from our own server; a plot the edit did not change
-    // (the anti-dive curve when the rack moves, say) is not parsed and painted again.
+    // (the anti-dive curve when the rack moves, say) is not touched, and one that changed only
+    // in some of its elements has only those elements updated.
     if (fig.svgText !== p.svg) {
-      fig.innerHTML = p.svg;
-      fig.svgText = p.svg;
+      if (patchSvg(fig, p.svg)) {
+        timing.patched += 1;
+      } else {
+        fig.innerHTML = p.svg;
+        fig.svgLines = p.svg.split("\n");
+        fig.lineElements = lineElements(fig.firstElementChild, fig.svgLines);
+        timing.replaced += 1;
+      }
     }
+    fig.svgText = p.svg;
   }
   for (const fig of Array.from(box.children)) if (!wanted.has(fig.id)) fig.remove();
   valueTable($("static"), reply.static, "at ride height", state.meta.metrics, reply.units);
   valueTable($("summary"), reply.summary, "summary", state.meta.summary, reply.units);
   targetTable($("targets"), reply.targets);
+}
+
+// ---- a plot updated in place ----------------------------------------------------------------
+// The renderer writes one element per line (a legend entry or a clip path: a few), so a plot
+// redrawn after an edit is the last one with some lines changed: the moved curve, the ticks and
+// grid of a rescaled axis. Those elements get their new attributes and text; everything else,
+// and what the browser knows of it (style, layout, shaped text), stays.
+
+const START_TAG = /<([a-zA-Z][\w:-]*)((?:\s+[\w:-]+="[^"]*")*)\s*(\/?)>([^<]*)/g;
+const ATTRIBUTE = /([\w:-]+)="([^"]*)"/g;
+const ENTITIES = { amp: "&", lt: "<", gt: ">", quot: '"', apos: "'" };
+const decoded = (t) => t.replace(/&(amp|lt|gt|quot|apos|#(\d+)|#x([0-9a-fA-F]+));/g,
+  (m, name, dec, hex) => ENTITIES[name] || String.fromCodePoint(dec ? Number(dec) : parseInt(hex, 16)));
+
+// The elements each line of `lines` starts, in document order, from the SVG parsed from them.
+function lineElements(svg, lines) {
+  if (!svg) return null;
+  const all = [svg, ...svg.querySelectorAll("*")];
+  let next = 0;
+  const out = lines.map((line) => {
+    const n = (line.match(/<[a-zA-Z]/g) || []).length;
+    const els = all.slice(next, next + n);
+    next += n;
+    return els;
+  });
+  return next === all.length ? out : null;
+}
+
+// Updates fig's SVG to `text` element by element; false (nothing changed) when the two differ in
+// their lines' elements, and the SVG must be replaced whole.
+function patchSvg(fig, text) {
+  const old = fig.svgLines, els = fig.lineElements;
+  const lines = text.split("\n");
+  if (!old || !els || old.length !== lines.length) return false;
+  const changes = [];
+  for (let i = 0; i < lines.length; ++i) {
+    if (lines[i] === old[i]) continue;
+    const tags = Array.from(lines[i].matchAll(START_TAG));
+    if (tags.length !== els[i].length || !tags.every((t, k) => t[1] === els[i][k].tagName)) return false;
+    if ((lines[i].match(/<[a-zA-Z]/g) || []).length !== tags.length) return false;
+    changes.push([i, tags]);
+  }
+  for (const [i, tags] of changes) {
+    tags.forEach((t, k) => {
+      const el = els[i][k];
+      const attrs = new Map(Array.from(t[2].matchAll(ATTRIBUTE), (a) => [a[1], decoded(a[2])]));
+      for (const a of Array.from(el.attributes)) if (!attrs.has(a.name)) el.removeAttribute(a.name);
+      for (const [name, value] of attrs) if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+      if (el.tagName === "text") {
+        const words = decoded(t[4]);
+        if (el.textContent !== words) el.textContent = words;
+      }
+    });
+    old[i] = lines[i];
+  }
+  return true;
 }
 
 // The registry's entry of a row (a metric or a summary value, by its name): its label, its unit
@@ -907,6 +988,7 @@ async function save() {
 // ---- start -------------------------------------------------------------------------------
 
 function refresh() {
+  if (presentFields().join() !== $("hardpoints").dataset.fields) buildHardpointTable();
   fillHardpointTable();
   fillSettings();
   updateButtons();

@@ -281,6 +281,22 @@ async function run() {
     check("every edit was timed", samples.length === 25 && samples.every((s) => s && isFinite(s.edit_to_redraw_ms) && isFinite(s.server_ms)),
           samples.slice(0, 2));
 
+    // The plots were updated in place (only the elements that changed): each must be what its
+    // SVG text parses to, element by element, attribute by attribute.
+    const inPlace = await page.evaluate(() => {
+      const canonical = (svg) => [svg, ...svg.querySelectorAll("*")].map((el) => el.tagName + " " +
+        Array.from(el.attributes, (a) => `${a.name}=${a.value}`).sort().join(" ") + (el.tagName === "text" ? " | " + el.textContent : "")).join("\n");
+      const differ = Array.from(document.querySelectorAll("#plots figure")).filter((fig) => {
+        const t = document.createElement("template");
+        t.innerHTML = fig.svgText;
+        return canonical(t.content.firstElementChild) !== canonical(fig.firstElementChild);
+      }).map((fig) => fig.id);
+      return { patched: window.slasimTiming.patched, replaced: window.slasimTiming.replaced, differ };
+    });
+    console.log(`plots updated in place ${inPlace.patched} times, replaced whole ${inPlace.replaced} times`);
+    check("the edits updated plots in place", inPlace.patched >= 25 * 10, inPlace);
+    check("every plot updated in place is its SVG, element for element", inPlace.differ.length === 0, inPlace.differ);
+
     // --- drag a point in the front view
     await settle(page);
     const before = await curve(page, "plot-camber", "design");
