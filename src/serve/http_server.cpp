@@ -96,11 +96,13 @@ struct HttpServer::Impl {
   };
   struct Job {
     long id;
+    int fd;  // the connection's socket: open while its request is handled (nothing else closes it then)
     HttpRequest request;
   };
   struct Done {
     long id;
     std::string bytes;
+    std::size_t sent;  // how much of it the worker wrote itself
     bool close;
   };
   Clock::time_point accept_paused_until;  // out of descriptors: the listening socket waits
@@ -151,7 +153,7 @@ struct HttpServer::Impl {
       case RequestParser::State::Complete: {
         std::lock_guard<std::mutex> lock(mutex);
         if (jobs.size() >= options.max_queued) break;
-        jobs.push_back({id, c.parser.take()});
+        jobs.push_back({id, c.fd, c.parser.take()});
         c.phase = Phase::Handling;
         c.request_started = false;
         work_ready.notify_one();
@@ -314,9 +316,19 @@ struct HttpServer::Impl {
       } catch (const std::bad_alloc&) {
         bytes = serializeReply(HttpReply{500, "{\"error\": \"out of memory\", \"field\": \"\"}\n"}, true, {});
       }
+      // The reply goes out from here, as far as the socket takes it at once (all of it, for a
+      // client that reads): handing it to the poll thread first would add a thread's wake-up to
+      // every request, which is milliseconds on a loaded machine. The poll thread writes the rest.
+      std::size_t sent = 0;
+      while (sent < bytes.size()) {
+        const ssize_t n = ::send(job.fd, bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;  // full (EAGAIN) or failed: the poll thread sees which
+        sent += static_cast<std::size_t>(n);
+      }
       {
         std::lock_guard<std::mutex> lock(mutex);
-        done.push_back({job.id, std::move(bytes), close});
+        done.push_back({job.id, std::move(bytes), sent, close});
       }
       wake.wake();
     }
@@ -332,7 +344,8 @@ struct HttpServer::Impl {
     for (Done& d : ready) {
       Connection& c = connections.at(d.id);
       c.out = std::move(d.bytes);
-      c.sent = 0;
+      c.sent = d.sent;
+      if (d.sent > 0) c.last_active = Clock::now();
       c.close_after = d.close;
       c.phase = Phase::Writing;
       c.deadline = Clock::now() + options.write_deadline;
