@@ -14,6 +14,7 @@
 #pragma once
 
 #include <array>
+#include <string_view>
 #include <utility>
 
 #include "slasim/hardpoints.hpp"
@@ -314,9 +315,11 @@ std::array<std::pair<HardPoint, Vec3<T>>, 4> movingPoints(const DoubleWishboneSt
            {HardPoint::TieRodInner, s.tie_rod_inner}}};
 }
 
-// What a drawn segment of a linkage is: how views draw it and its colour. A front view draws an
+// What a drawn segment of a corner is: how views draw it and its colour. A front view draws an
 // arm's legs as one line from the midpoint of their chassis ends (they overlap there), the
 // steering axis and the tie rod; a top view the steering arm and the tie rod; a 3D view all.
+// The spring linkage's segments (corner.hpp's cornerSegments) are a rod or drop link, a rocker,
+// a spring, a pivot or twist axis.
 enum class SegmentKind {
   Arm,           // a leg of a control arm: chassis pivot to outer joint
   PivotAxis,     // an arm's pivot axis on the chassis
@@ -324,8 +327,30 @@ enum class SegmentKind {
   SteeringArm,   // the knuckle from its lower point to the tie rod outer joint
   Upright,       // the knuckle's other edges
   TieRod,
-  Wheel,         // the wheel's centre to its contact point
+  Wheel,         // the wheel's centre to its contact point (or spindle)
+  Rod,
+  Rocker,
+  Spring,
+  Axis,
 };
+
+// The kind's name in outputs ("tie_rod"): the page's views colour a segment by it.
+constexpr std::string_view name(SegmentKind k) {
+  switch (k) {
+    case SegmentKind::Arm: return "arm";
+    case SegmentKind::PivotAxis: return "pivot_axis";
+    case SegmentKind::SteeringAxis: return "steering_axis";
+    case SegmentKind::SteeringArm: return "steering_arm";
+    case SegmentKind::Upright: return "upright";
+    case SegmentKind::TieRod: return "tie_rod";
+    case SegmentKind::Wheel: return "wheel";
+    case SegmentKind::Rod: return "rod";
+    case SegmentKind::Rocker: return "rocker";
+    case SegmentKind::Spring: return "spring";
+    case SegmentKind::Axis: return "axis";
+  }
+  return "";
+}
 
 struct LinkageSegment {
   HardPoint a, b;  // for an arm's leg, a is the chassis end
