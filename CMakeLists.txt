@@ -41,10 +41,18 @@ add_library(slasim::core ALIAS slasim_core)
 target_include_directories(slasim_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(slasim_core PROPERTIES EXPORT_NAME core)
-# Only ceres' header-only Jet is used by the core; Ceres::ceres brings its include path.
-target_link_libraries(slasim_core PUBLIC Ceres::ceres PRIVATE fmt::fmt)
+# Only ceres' header-only Jet is used by the core: Ceres' include path and Eigen, not its library
+# (whose dependencies, loaded with the program, were most of `slasim analyze`'s time).
+target_include_directories(slasim_core SYSTEM PUBLIC $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(slasim_core PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
 
 # The optimizer: NLopt global and local stages, Ceres refinement, on the core's evaluator.
+# Ceres' solver is in a module of its own, loaded when a refine stage first runs
+# (src/optimize/ceres_module.hpp): beside the program, at its place in this build, or installed
+# in LIBDIR/slasim.
+add_library(slasim_ceres MODULE src/optimize/ceres_module.cpp)
+set_target_properties(slasim_ceres PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_link_libraries(slasim_ceres PRIVATE Ceres::ceres)
 add_library(slasim_optimize
   src/optimize/constraint_plan.cpp
   src/optimize/search.cpp
@@ -56,7 +64,13 @@ add_library(slasim_optimize
 add_library(slasim::optimize ALIAS slasim_optimize)
 # Its public header is slasim/optimize.hpp; its private ones sit beside its sources.
 set_target_properties(slasim_optimize PROPERTIES EXPORT_NAME optimize)
-target_link_libraries(slasim_optimize PUBLIC slasim_core PRIVATE slasim_studies Ceres::ceres NLopt::nlopt fmt::fmt)
+target_link_libraries(slasim_optimize PUBLIC slasim_core PRIVATE slasim_studies NLopt::nlopt fmt::fmt ${CMAKE_DL_LIBS})
+target_compile_definitions(slasim_optimize PRIVATE
+  SLASIM_CERES_MODULE_NAME="$<TARGET_FILE_NAME:slasim_ceres>"
+  SLASIM_CERES_MODULE_BUILD_PATH="$<TARGET_FILE:slasim_ceres>"
+  SLASIM_CERES_MODULE_INSTALL_RELATIVE="${CMAKE_INSTALL_LIBDIR}/slasim"
+  SLASIM_CERES_MODULE_INSTALL_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/slasim")
+add_dependencies(slasim_optimize slasim_ceres)  # whatever links the optimizer has its module built
 
 # Studies: exact sensitivities, Monte Carlo tolerance, one-at-a-time scans.
 find_package(Threads REQUIRED)
@@ -184,6 +198,7 @@ install(TARGETS slasim_core slasim_studies slasim_optimize slasim_io slasim_api 
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS slasim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS slasim_ceres LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/slasim)
 install(DIRECTORY include/slasim src/io/include/slasim src/api/include/slasim src/report/include/slasim
                   src/serve/include/slasim
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")

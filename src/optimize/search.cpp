@@ -1,11 +1,18 @@
 #include "search.hpp"
 
+#include <dlfcn.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include <ceres/jet.h>
 #include <fmt/format.h>
 #include <nlopt.hpp>
+
+#include "ceres_module.hpp"
+#include "slasim/jet.hpp"
 
 namespace slasim::optimizer {
 
@@ -83,17 +90,69 @@ nlopt::result runNlopt(nlopt::opt& opt, std::vector<double>& x, double& f) {
   }
 }
 
-// Ends a Ceres solve when the caller asks to stop.
-class StopCallback : public ceres::IterationCallback {
- public:
-  explicit StopCallback(const std::function<bool()>& stop) : stop_(stop) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
-    return stop_ && stop_() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+// A functor's values at x (one parameter block of n values, m rows) and, unless `jacobian` is
+// null, its exact Jacobian (row-major): passes of Jets over kStride parameters at a time, the values
+// from the last pass. The same arithmetic as Ceres' DynamicAutoDiffCostFunction, without its
+// library (ceres_module.hpp).
+template <typename Functor>
+bool jetEvaluate(const Functor& functor, int n, int m, const double* x, double* values, double* jacobian) {
+  if (!jacobian) {
+    const double* parameters[] = {x};
+    return functor(parameters, values);
   }
+  using J = ceres::Jet<double, kStride>;
+  std::vector<J> in(n), out(m);
+  for (int i = 0; i < n; ++i) in[i].a = x[i];
+  const J* parameters[] = {in.data()};
+  for (int first = 0; first < n; first += kStride) {
+    const int count = std::min(kStride, n - first);
+    for (int i = 0; i < n; ++i) in[i].v.setZero();
+    for (int j = 0; j < count; ++j) in[first + j].v[j] = 1.0;
+    if (!functor(parameters, out.data())) return false;
+    for (int k = 0; k < m; ++k)
+      for (int j = 0; j < count; ++j) jacobian[k * n + first + j] = out[k].v[j];
+  }
+  for (int k = 0; k < m; ++k) values[k] = out[k].a;
+  return true;
+}
 
- private:
-  const std::function<bool()>& stop_;
+// The Ceres module, loaded once, on first use: beside the running program, where this build put
+// it, and where `cmake --install` puts it (relative to the program, then the configured prefix).
+struct CeresModule {
+  SlasimSolveLeastSquares solve = nullptr;
+  std::string error;
 };
+
+const CeresModule& ceresModule() {
+  static const CeresModule module = [] {
+    CeresModule m;
+    std::vector<std::string> candidates;
+    std::string self(4096, '\0');
+    const ssize_t length = readlink("/proc/self/exe", self.data(), self.size() - 1);
+    const std::string dir = length > 0 ? self.substr(0, self.rfind('/', static_cast<std::size_t>(length))) : ".";
+    candidates.push_back(dir + "/" SLASIM_CERES_MODULE_NAME);
+    candidates.push_back(SLASIM_CERES_MODULE_BUILD_PATH);
+    candidates.push_back(dir + "/../" SLASIM_CERES_MODULE_INSTALL_RELATIVE "/" SLASIM_CERES_MODULE_NAME);
+    candidates.push_back(SLASIM_CERES_MODULE_INSTALL_DIR "/" SLASIM_CERES_MODULE_NAME);
+    for (const std::string& path : candidates) {
+      if (access(path.c_str(), R_OK) != 0) continue;
+      void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (!handle) {
+        m.error = dlerror();
+        continue;
+      }
+      m.solve = reinterpret_cast<SlasimSolveLeastSquares>(dlsym(handle, kSlasimSolveLeastSquaresSymbol));
+      if (m.solve) return m;
+      m.error = fmt::format("{} has no {}", path, kSlasimSolveLeastSquaresSymbol);
+      dlclose(handle);
+    }
+    if (m.error.empty())
+      m.error = fmt::format("{} is neither beside the program, nor at {}, nor in {}", SLASIM_CERES_MODULE_NAME,
+                            SLASIM_CERES_MODULE_BUILD_PATH, SLASIM_CERES_MODULE_INSTALL_DIR);
+    return m;
+  }();
+  return module;
+}
 
 }  // namespace
 
@@ -109,10 +168,6 @@ Search::Search(const Problem& problem, const OptimizeOptions& options, const std
 
 void Search::setObjective(const Objective& o) {
   objective_ = o;
-  constraints_ = std::make_unique<ceres::DynamicAutoDiffCostFunction<ConstraintFunctor, kStride>>(
-      new ConstraintFunctor{&problem_, &plan_, &objective_});
-  constraints_->AddParameterBlock(static_cast<int>(x0_.size()));
-  constraints_->SetNumResiduals(rows());
   cache_valid_ = false;
 }
 
@@ -147,13 +202,9 @@ bool Search::constraintsAt(const double* x, std::vector<double>& c, std::vector<
     if (jacobian) jacobian->clear();
     return evaluateTargets(problem_, x, v) == Feasibility::Ok;
   }
-  const double* parameters[] = {x};
-  double* jacobians[] = {nullptr};
-  if (jacobian) {
-    jacobian->assign(c.size() * x0_.size(), 0.0);
-    jacobians[0] = jacobian->data();
-  }
-  return constraints_->Evaluate(parameters, c.data(), jacobian ? jacobians : nullptr);
+  if (jacobian) jacobian->assign(c.size() * x0_.size(), 0.0);
+  const ConstraintFunctor functor{&problem_, &plan_, &objective_};
+  return jetEvaluate(functor, static_cast<int>(x0_.size()), rows(), x, c.data(), jacobian ? jacobian->data() : nullptr);
 }
 
 // Squared violation of the plan's rows (equalities squared, inequalities as hinges squared).
@@ -304,37 +355,40 @@ void Search::cachedConstraints(const double* x, unsigned n) {
 
 std::vector<double> Search::refine(const std::vector<double>& from, double pull) {
   begin("refine (Ceres Levenberg-Marquardt)", from);
-  auto* cost = new ceres::DynamicAutoDiffCostFunction<ResidualFunctor, kStride>(new ResidualFunctor{&problem_, &plan_, from, pull});
-  cost->AddParameterBlock(static_cast<int>(from.size()));
-  cost->SetNumResiduals(static_cast<int>(plan_.entries.size() + from.size()));
-  std::vector<double> x = from;
-  ceres::Problem problem;
-  problem.AddResidualBlock(cost, nullptr, x.data());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    problem.SetParameterLowerBound(x.data(), static_cast<int>(i), lower_[i]);
-    problem.SetParameterUpperBound(x.data(), static_cast<int>(i), upper_[i]);
-  }
-  ceres::Solver::Options o;
-  o.linear_solver_type = ceres::DENSE_QR;
-  o.max_num_iterations = 60;
-  o.function_tolerance = 1e-14;
-  o.gradient_tolerance = 1e-14;
-  o.parameter_tolerance = 1e-14;
-  o.num_threads = 1;
-  o.logging_type = ceres::SILENT;
-  StopCallback stop(options_.should_stop);
-  o.callbacks.push_back(&stop);
-  std::string invalid;
-  if (!o.IsValid(&invalid)) {
-    end(from, "INVALID_OPTIONS", invalid);
+  const CeresModule& module = ceresModule();
+  if (!module.solve) {
+    end(from, "UNAVAILABLE", "the Ceres module could not be loaded: " + module.error);
     return from;
   }
-  ceres::Solver::Summary summary;
-  ceres::Solve(o, &problem, &summary);
-  evaluations_ += summary.num_residual_evaluations;
-  if (summary.termination_type == ceres::USER_FAILURE) stopped_ = true;
-  end(x, ceres::TerminationTypeToString(summary.termination_type), summary.message);
-  return x;
+  struct Context {
+    ResidualFunctor functor;
+    int n, m;
+    const std::function<bool()>& stop;
+  } context{{&problem_, &plan_, from, pull}, static_cast<int>(from.size()),
+            static_cast<int>(plan_.entries.size() + from.size()), options_.should_stop};
+  std::vector<double> x = from;
+  SlasimLeastSquares p;
+  p.parameters = context.n;
+  p.residuals = context.m;
+  p.lower = lower_.data();
+  p.upper = upper_.data();
+  p.max_iterations = 60;
+  p.tolerance = 1e-14;
+  p.evaluate = [](void* c, const double* at, double* residuals, double* jacobian) {
+    const Context& k = *static_cast<const Context*>(c);
+    return jetEvaluate(k.functor, k.n, k.m, at, residuals, jacobian) ? 1 : 0;
+  };
+  p.stop = [](void* c) {
+    const Context& k = *static_cast<const Context*>(c);
+    return k.stop && k.stop() ? 1 : 0;
+  };
+  p.context = &context;
+  p.x = x.data();
+  const bool solved = module.solve(&p) != 0;
+  evaluations_ += p.evaluations;
+  if (std::string(p.termination) == "USER_FAILURE") stopped_ = true;
+  end(solved ? x : from, p.termination, p.message);
+  return solved ? x : from;
 }
 
 }  // namespace slasim::optimizer

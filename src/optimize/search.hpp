@@ -3,13 +3,11 @@
 #pragma once
 
 #include <chrono>
-#include <memory>
 #include <optional>
 #include <vector>
 
-#include <ceres/ceres.h>
-
 #include "constraint_plan.hpp"
+#include "slasim/objective.hpp"
 #include "slasim/optimize.hpp"
 
 namespace slasim::optimizer {
@@ -25,7 +23,8 @@ struct Objective {
 };
 
 // The plan's constraint values [equalities..., inequalities..., objective] as a Ceres-style
-// functor, so one DynamicAutoDiffCostFunction gives both values and exact Jacobians.
+// functor (one parameter block), so that its Jet instantiation gives exact Jacobians
+// (jetEvaluate in search.cpp).
 struct ConstraintFunctor {
   const Problem* problem;
   const ConstraintPlan* plan;
@@ -90,7 +89,6 @@ class Search {
   ConstraintPlan plan_;
   Objective objective_;
   std::vector<double> x0_, lower_, upper_;
-  std::unique_ptr<ceres::DynamicAutoDiffCostFunction<ConstraintFunctor, kStride>> constraints_;
   std::chrono::steady_clock::time_point started_;
   int evaluations_ = 0;
   double best_merit_ = 0.0;
