@@ -25,7 +25,8 @@ namespace {
 // removed on every other way out, only not on a signal.
 struct TemporarySlot {
   std::atomic<int> state{0};  // kFree, kClaimed (its path being filled in), kLive
-  char path[4096];            // PATH_MAX
+  char path[4096] = {};       // PATH_MAX (initialised, so that the table is constant-initialised:
+                              // zeros in .bss, not a start-up loop touching its 64 pages)
 };
 constexpr int kFree = 0, kClaimed = 1, kLive = 2;
 TemporarySlot g_temporaries[64];
