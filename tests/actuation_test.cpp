@@ -2,11 +2,13 @@
 // rate against finite differences, the anti-roll bar in heave and roll, over-centre checks.
 #include <cmath>
 
+#include <ceres/jet.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "slasim/io/analysis_writer.hpp"
 #include "slasim/analysis.hpp"
+#include "slasim/jet.hpp"
 #include "slasim/rates.hpp"
 #include "test_support.hpp"
 

@@ -8,15 +8,13 @@
 //
 // Solving is done in double (sweep.cpp); the generic functions below then give, for any
 // scalar, the exact implicit-function derivatives: a position lifted to Jets by one Newton
-// step (liftInputs), and d metric / d q at a position (exactGains).
+// step (liftInputs), and d metric / d q at a position (exactGains, in gains.hpp: the one user of
+// ceres/jet.h here, which brings Eigen; the files that only name motions do not parse it).
 #pragma once
 
 #include <array>
 
-#include <ceres/jet.h>
-
 #include "slasim/axle.hpp"
-#include "slasim/jet.hpp"
 #include "slasim/roll.hpp"
 #include "slasim/steer.hpp"
 
@@ -140,40 +138,6 @@ bool liftInputs(const Corner<T>& corner, const MotionParams& params, const doubl
   for (int i = 0; i < N; ++i) x[i] = start[i] - step[i];
   if (!state) return true;
   return system.state(x, qt, *state) == Assembly::Ok;
-}
-
-// d metric / d q of every metric of the motion at inputs x and motion variable q (a solved
-// position, its inputs in T), exact: with a Jet over (x, q), F_x dx/dq = -F_q and
-// dm/dq = m_x dx/dq + m_q. For T = Jet this nests, so gains carry hard-point derivatives too.
-template <template <typename> class System, typename T>
-Metrics<T> exactGains(const Corner<T>& corner, const MotionParams& params, const T* x, const T& q) {
-  constexpr int N = System<T>::kInputs;
-  using J = ceres::Jet<T, N + 1>;
-  const Corner<J> lifted = makeCorner(corner.design.template cast<J>(), corner.layout);
-  const System<J> system{lifted, params};
-  J xj[N];
-  for (int i = 0; i < N; ++i) xj[i] = J(x[i], i);
-  const J qj(q, N);
-  AxleState<J> s;
-  Metrics<T> gains;
-  if (system.state(xj, qj, s) != Assembly::Ok) return gains;  // all undefined
-  std::array<J, N> f;
-  system.residuals(s, qj, f.data());
-  T fx[N * N];
-  std::array<T, N> minus_fq;
-  for (int i = 0; i < N; ++i) {
-    for (int j = 0; j < N; ++j) fx[i * N + j] = f[i].v[j];
-    minus_fq[i] = -f[i].v[N];
-  }
-  const std::array<T, N> dxdq = detail::solveSmall<T, T, N>(fx, minus_fq);
-  const Metrics<J> m = system.metrics(s, qj);
-  for (int k = 0; k < kMetricCount; ++k) {
-    if (!m.defined[k]) continue;
-    T g = m.values[k].v[N];
-    for (int j = 0; j < N; ++j) g += m.values[k].v[j] * dxdq[j];
-    gains.set(static_cast<Metric>(k), g);
-  }
-  return gains;
 }
 
 }  // namespace slasim

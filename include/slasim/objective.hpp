@@ -170,4 +170,8 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
   return Feasibility::Ok;
 }
 
+// The double evaluation is compiled once, in src/core/objective.cpp: the studies, the optimizer
+// and the tests call it without each instantiating the kinematics (and the gains' Jets) again.
+extern template Feasibility evaluateTargets(const Problem&, const double*, TargetValues<double>&);
+
 }  // namespace slasim

@@ -162,4 +162,7 @@ Analysis analyze(const Design& design, const AnalyzeOptions& options) {
   return a;
 }
 
+// The double gains' one instantiation (declared extern in gains.hpp).
+template Metrics<double> rideGains(Motion, const Corner<double>&, const MotionParams&, const double*);
+
 }  // namespace slasim

@@ -1,6 +1,9 @@
 #include "slasim/sweep.hpp"
 
+#include <ceres/jet.h>
+
 #include "slasim/bisection.hpp"
+#include "slasim/jet.hpp"
 
 #include <algorithm>
 #include <cmath>
