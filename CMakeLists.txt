@@ -35,6 +35,7 @@ add_library(slasim_core
   src/core/statistics.cpp
   src/core/analysis.cpp
   src/core/targets.cpp
+  src/core/objective.cpp
   src/core/comparison.cpp
 )
 add_library(slasim::core ALIAS slasim_core)
@@ -143,6 +144,11 @@ add_executable(slasim
   src/cli/summary_printer.cpp
 )
 target_link_libraries(slasim PRIVATE slasim_api slasim_io slasim_report CLI11::CLI11 fmt::fmt)
+# The command line's files are compiled in two batches (one per core) rather than one by one:
+# CLI/CLI.hpp (CLI11 2.1, header-only) defines its validators in every file that includes it,
+# some 8 s of compiling per file before the file's own code (scripts/tu-times.sh). The files keep
+# their helpers in anonymous namespaces, so a batch needs their names distinct.
+set_target_properties(slasim PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH UNITY_BUILD_BATCH_SIZE 6)
 
 # slasim serve: a local web page over the same core (docs/serve-api.md), as a library that the
 # executable and the HTTP fuzzer link. Its HTTP/1.1 server is our own (src/serve/http_server.cpp,
