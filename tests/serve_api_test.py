@@ -752,11 +752,25 @@ def attack_checks(proc, port, design_path, baseline, targets):
 
 def signal_checks():
     """5. SIGINT and SIGTERM stop the server with exit 0, with OpenBLAS's threads running
-    (where it is installed, Ceres loads it and it starts them before main)."""
+    (where it is installed, Ceres' solver loads it, and it starts them as it loads: the optimizer's
+    refine stage loads that module on first use, so an optimize job runs first)."""
     import glob
+    baseline = load(os.path.join(EXAMPLES, "fsae_baseline.json"))
+    targets = load(TARGETS)
     for sig in [signal.SIGTERM, signal.SIGINT]:
         proc, _, port = start_server()
         s, _, _ = request(port, "GET", "/api/session")
+        _, _, b = request(port, "POST", "/api/optimize", {"design": baseline, "targets": targets, "options": {"max_evaluations": 100}})
+        job = as_json(b)["job"]
+        deadline = time.time() + 30
+        while time.time() < deadline:
+            st = as_json(request(port, "GET", f"/api/optimize/{job}")[2])
+            if st["state"] != "running":
+                break
+            time.sleep(0.02)
+        stages = [x["stage"] for x in ((st.get("result") or {}).get("stages") or [])]
+        check("the optimize job before the signal ran its refine stage", st["state"] == "done" and any(x.startswith("refine") for x in stages),
+              (st["state"], stages))
         with open(f"/proc/{proc.pid}/maps") as f:
             blas = "openblas" in f.read()
         threads = len(os.listdir(f"/proc/{proc.pid}/task"))
