@@ -134,4 +134,7 @@ Analysis analyze(const Design& design, const AnalyzeOptions& options) {
   return a;
 }
 
+// The double gains' one instantiation (declared extern in gains.hpp).
+template Metrics<double> rideGains(Motion, const Corner<double>&, const MotionParams&, const double*, const MetricSet&);
+
 }  // namespace slasim

@@ -1,7 +1,10 @@
 #include "slasim/sweep.hpp"
 
+#include <ceres/jet.h>
+
 #include "slasim/analysis.hpp"
 #include "slasim/bisection.hpp"
+#include "slasim/jet.hpp"
 
 #include <algorithm>
 #include <cmath>
