@@ -583,7 +583,7 @@ def drawing_checks(port, baseline):
     spindle["hardpoints"]["spindle"] = [23.0, 9.75, 0.0]
     s, h, b = request(port, "POST", "/api/plots", {"design": spindle})
     segs = as_tuples((as_json(b) or {}).get("drawing"))
-    check("plots: a spindle's line", s == 200 and segs[9:] == [("hardpoints.wheel_center", "hardpoints.spindle", "wheel")], (s, segs[9:]))
+    check("plots: a spindle's line", s == 200 and segs[11:] == [("hardpoints.wheel_center", "hardpoints.spindle", "wheel")], (s, segs[11:]))
 
 
 def raw_exchange(port, data, wait=5.0):

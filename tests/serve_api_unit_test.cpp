@@ -304,7 +304,7 @@ TEST(ServeDrawing, TheSegmentsOfTheLinkageAndTheSpringLinkage) {
   ASSERT_EQ(expected.size(), 18u);  // eleven of the linkage, the rod, rocker axis, two rocker arms, spring, drop link, bar axis
   ASSERT_EQ(j["drawing"].size(), expected.size());
   EXPECT_EQ(j["drawing"][11], json::parse(R"({"a": "actuation.rod.outer", "b": "actuation.rod.inner", "kind": "rod"})"));
-  EXPECT_EQ(j["drawing"][15], json::parse(R"({"a": "actuation.anti_roll_bar.axis[0]", "b": "actuation.anti_roll_bar.axis[1]", "kind": "axis"})"));
+  EXPECT_EQ(j["drawing"][17], json::parse(R"({"a": "actuation.anti_roll_bar.axis[0]", "b": "actuation.anti_roll_bar.axis[1]", "kind": "axis"})"));
 }
 
 TEST(ServePlots, WithoutAReferenceTheStartDesignIsTheReference) {
