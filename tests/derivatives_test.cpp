@@ -48,7 +48,8 @@ Metrics<T> metricsAt(const Design& d, const HardPoints<T>& h, Motion motion, dou
   const Corner<T> c = makeCorner(h, d.layout);
   Metrics<T> m;
   std::array<T, 2> inputs;
-  EXPECT_TRUE(liftedMetrics(s, c, p, wanted, m, inputs));
+  AxleState<T> state;
+  EXPECT_TRUE(liftedMetrics(s, c, p, wanted, m, inputs, state));
   return m;
 }
 
@@ -62,7 +63,8 @@ Metrics<T> gainsAt(const Design& d, const HardPoints<T>& h, Motion motion, const
   const Corner<T> c = makeCorner(h, d.layout);
   Metrics<T> m;
   std::array<T, 2> inputs;
-  EXPECT_TRUE(liftedMetrics(s, c, s.ride(), wanted, m, inputs));
+  AxleState<T> state;
+  EXPECT_TRUE(liftedMetrics(s, c, s.ride(), wanted, m, inputs, state));
   return rideGains(motion, c, s.params, inputs.data(), wanted);
 }
 

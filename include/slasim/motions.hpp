@@ -128,22 +128,22 @@ std::array<T, N> solveSmall(const A* a, const std::array<T, N>& b) {
 // The position x0 (solved in double, with Jacobian dF/dx `jacobian`, row-major) lifted to the
 // scalar T by one Newton step in T: the value moves by ~1e-12, the derivative parts become the
 // exact derivatives of the inputs with respect to whatever T differentiates (the hard points).
+// `s` is the solve's workspace, and holds the state at the lifted inputs on return: a state of
+// Jets is kilobytes of zeros to construct, so a caller lifting many positions passes one.
 template <template <typename> class System, typename T>
 bool liftInputs(const Corner<T>& corner, const MotionParams& params, const double* x0, const double* jacobian, double q,
-                T* x, AxleState<T>* state = nullptr) {
+                T* x, AxleState<T>& s) {
   constexpr int N = System<T>::kInputs;
   const System<T> system{corner, params};
   T start[N];
   for (int i = 0; i < N; ++i) start[i] = constant<T>(x0[i]);
-  AxleState<T> s;
   const T qt = constant<T>(q);
   if (system.state(start, qt, s) != Assembly::Ok) return false;
   std::array<T, N> f;
   system.residuals(s, qt, f.data());
   const std::array<T, N> step = detail::solveSmall<T, double, N>(jacobian, f);
   for (int i = 0; i < N; ++i) x[i] = start[i] - step[i];
-  if (!state) return true;
-  return system.state(x, qt, *state) == Assembly::Ok;
+  return system.state(x, qt, s) == Assembly::Ok;
 }
 
 }  // namespace slasim

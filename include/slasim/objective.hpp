@@ -34,16 +34,15 @@ struct TargetValues {
 };
 
 // The `wanted` metrics at a solved double position, lifted to T (its inputs by one Newton
-// step). Also returns the lifted inputs (for gains at the ride position).
+// step). Also returns the lifted inputs (for gains at the ride position) and, in `s` (the
+// lift's workspace, liftInputs), the lifted state.
 template <typename T>
 bool liftedMetrics(const Sweep& sweep, const Corner<T>& corner, const SweepPosition& p, const MetricSet& wanted, Metrics<T>& m,
-                   std::array<T, 2>& inputs, AxleState<T>* state = nullptr) {
-  AxleState<T> local;
-  AxleState<T>& s = state ? *state : local;
+                   std::array<T, 2>& inputs, AxleState<T>& s) {
   const T q = constant<T>(p.at);
   return withMotionSystem(sweep.motion, [&](auto tag) {
     using Tag = decltype(tag);
-    if (!liftInputs<Tag::template System>(corner, sweep.params, p.x.data(), p.jacobian.data(), p.at, inputs.data(), &s))
+    if (!liftInputs<Tag::template System>(corner, sweep.params, p.x.data(), p.jacobian.data(), p.at, inputs.data(), s))
       return false;
     m = typename Tag::template System<T>{corner, sweep.params}.metrics(s, q, wanted);
     return true;
@@ -109,10 +108,11 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
     } else {
       std::array<T, 2> inputs, ride_inputs;
       if (mv.need_states) mv.states.resize(n);
+      AxleState<T> scratch;  // one workspace for every position whose state is not kept
       for (std::size_t k = 0; k < n; ++k) {
         if (!mv.need_curve && k != ride) continue;
         if (!liftedMetrics(mv.sweep, *corner_t, mv.sweep.positions[k], k == ride ? mv.at_ride : mv.on_curve, mv.metrics[mv.slot(k)], inputs,
-                           mv.need_states ? &mv.states[k] : nullptr))
+                           mv.need_states ? mv.states[k] : scratch))
           return Feasibility::CannotAssemble;
         if (k == ride) ride_inputs = inputs;
       }
