@@ -113,14 +113,14 @@ TEST_P(Derivatives, DoubleAndJetGiveTheSameValues) {
     const Metrics<Jet30> mj = metricsAt(d, hj, motion(), q * scale(d));
     for (int i = 0; i < kMetricCount; ++i) {
       ASSERT_EQ(md.defined[i], mj.defined[i]) << kMetricInfo[i].name;
-      if (md.defined[i]) EXPECT_NEAR(mj.values[i].a, md.values[i], 1e-10 * (1 + std::abs(md.values[i]))) << kMetricInfo[i].name;
+      if (md.defined[i]) { EXPECT_NEAR(mj.values[i].a, md.values[i], 1e-10 * (1 + std::abs(md.values[i]))) << kMetricInfo[i].name; }
     }
   }
   const Metrics<double> gd = gainsAt(d, d.hardpoints, motion());
   const Metrics<Jet30> gj = gainsAt(d, hj, motion());
   for (int i = 0; i < kMetricCount; ++i) {
     ASSERT_EQ(gd.defined[i], gj.defined[i]) << kMetricInfo[i].name;
-    if (gd.defined[i]) EXPECT_NEAR(gj.values[i].a, gd.values[i], 1e-10 * (1 + std::abs(gd.values[i]))) << kMetricInfo[i].name;
+    if (gd.defined[i]) { EXPECT_NEAR(gj.values[i].a, gd.values[i], 1e-10 * (1 + std::abs(gd.values[i]))) << kMetricInfo[i].name; }
   }
 }
 

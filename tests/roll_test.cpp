@@ -37,7 +37,7 @@ TEST_P(RollSweep, BothWheelsTouchTheGroundWithEqualAndOppositeTravel) {
     EXPECT_NEAR(dot(n, cross(p.state.left.spin_axis, c_left - p.state.left.wheel_center)), 0.0, 1e-10);
     EXPECT_NEAR(p.metrics[Metric::TravelLeft] + p.metrics[Metric::TravelRight], 0.0, 1e-10);
     // For phi > 0 (left side up) the left wheel is in rebound.
-    if (p.at > 0) EXPECT_LT(p.metrics[Metric::TravelLeft], 0.0);
+    if (p.at > 0) { EXPECT_LT(p.metrics[Metric::TravelLeft], 0.0); }
   }
 }
 

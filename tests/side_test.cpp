@@ -24,15 +24,17 @@ json mirroredFile(const std::string& example) {
   for (auto& [name, xyz] : j["hardpoints"].items()) flip(xyz);
   if (j.contains("actuation")) {
     json& a = j["actuation"];
-    for (const char* part : {"rod", "spring", "anti_roll_bar"})
-      if (a.contains(part))
-        for (auto& [key, value] : a[part].items())
-          if (key == "axis") {
-            flip(value[0]);
-            flip(value[1]);
-          } else if (value.is_array()) {
-            flip(value);
-          }
+    for (const char* part : {"rod", "spring", "anti_roll_bar"}) {
+      if (!a.contains(part)) continue;
+      for (auto& [key, value] : a[part].items()) {
+        if (key == "axis") {
+          flip(value[0]);
+          flip(value[1]);
+        } else if (value.is_array()) {
+          flip(value);
+        }
+      }
+    }
     if (a.contains("rocker")) {
       flip(a["rocker"]["axis"][0]);
       flip(a["rocker"]["axis"][1]);

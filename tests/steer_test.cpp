@@ -59,7 +59,7 @@ TEST(Steer, ClosedFormCornerSteersAsTheLinkageEquationSays) {
     EXPECT_NEAR(p.metrics[Metric::Camber], 0.0, 1e-9);
     EXPECT_NEAR(p.metrics[Metric::Caster], 0.0, 1e-9);
     // Positive rack (toward the left) turns this forward-arm corner to the left.
-    if (p.at > 0) EXPECT_GT(p.metrics[Metric::MeanSteer], 0.0);
+    if (p.at > 0) { EXPECT_GT(p.metrics[Metric::MeanSteer], 0.0); }
   }
   // Mean steer per rack at the centre: 1 / a rad per length; ratio = (360 / c) / that.
   const double mean_rate = 180.0 / M_PI / a;

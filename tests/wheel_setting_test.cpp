@@ -35,14 +35,15 @@ void expectSameAnalysis(const Analysis& a, const Analysis& b, double tolerance) 
   for (std::size_t k = 0; k < a.heave().sweep.positions.size(); ++k)
     for (int i = 0; i < kMetricCount; ++i) {
       ASSERT_EQ(a.heave().sweep.positions[k].metrics.defined[i], b.heave().sweep.positions[k].metrics.defined[i]);
-      if (a.heave().sweep.positions[k].metrics.defined[i])
+      if (a.heave().sweep.positions[k].metrics.defined[i]) {
         EXPECT_NEAR(a.heave().sweep.positions[k].metrics.values[i], b.heave().sweep.positions[k].metrics.values[i], tolerance)
             << kMetricInfo[i].name;
+      }
     }
   for (int i = 0; i < kMetricCount; ++i)
-    if (a.heave().gains.defined[i]) EXPECT_NEAR(a.heave().gains.values[i], b.heave().gains.values[i], tolerance) << kMetricInfo[i].name;
+    if (a.heave().gains.defined[i]) { EXPECT_NEAR(a.heave().gains.values[i], b.heave().gains.values[i], tolerance) << kMetricInfo[i].name; }
   for (int i = 0; i < kMetricCount; ++i)
-    if (a.result(Motion::Roll)->gains.defined[i]) EXPECT_NEAR(a.result(Motion::Roll)->gains.values[i], b.result(Motion::Roll)->gains.values[i], tolerance) << kMetricInfo[i].name;
+    if (a.result(Motion::Roll)->gains.defined[i]) { EXPECT_NEAR(a.result(Motion::Roll)->gains.values[i], b.result(Motion::Roll)->gains.values[i], tolerance) << kMetricInfo[i].name; }
 }
 
 TEST(WheelSetting, ContactPatchSpindleAndAnglesGiveOneWheel) {

@@ -22,7 +22,9 @@ Metrics<T> exactGains(const Corner<T>& corner, const MotionParams& params, const
   J xj[N];
   for (int i = 0; i < N; ++i) xj[i] = J(x[i], i);
   const J qj(q, N);
-  AxleState<J> s;
+  // The state's workspace, one per thread: a state of nested Jets is some 100 kB of zeros to
+  // construct, as much as the solve that fills it (each solve writes every part it reads).
+  thread_local AxleState<J> s;
   Metrics<T> gains;
   if (system.state(xj, qj, s) != Assembly::Ok) return gains;  // all undefined
   std::array<J, N> f;
