@@ -183,6 +183,26 @@ Corner<T> makeCorner(const HardPoints<T>& hp, const CornerLayout& layout = {}) {
   return c;
 }
 
+// The same spring linkage in a wider scalar U (vec3.hpp's widen()).
+template <typename U, typename T>
+Actuation<U> widen(const Actuation<T>& a) {
+  Actuation<U> b;
+  b.layout = a.layout;
+  b.outer_circle = widen<U>(a.outer_circle);
+  b.outer_local = widen<U>(a.outer_local);
+  b.rod_length = U(a.rod_length);
+  b.rocker_rod = widen<U>(a.rocker_rod);
+  b.rocker_branch = a.rocker_branch;
+  b.rocker_spring = widen<U>(a.rocker_spring);
+  b.rocker_bar = widen<U>(a.rocker_bar);
+  b.spring_chassis = widen<U>(a.spring_chassis);
+  b.spring_length = U(a.spring_length);
+  b.bar_arm = widen<U>(a.bar_arm);
+  b.drop_link_length = U(a.drop_link_length);
+  b.bar_branch = a.bar_branch;
+  return b;
+}
+
 // The same corner in a wider scalar U (a Jet over T), derivative parts zero: what makeCorner
 // would make of hard points cast to U, without making it again (vec3.hpp's widen()). The exact
 // gains of a Jet evaluation differentiate a corner again by its motion; making it anew in the
@@ -198,24 +218,7 @@ Corner<U> widen(const Corner<T>& c) {
   w.tyre_radius = U(c.tyre_radius);
   w.ride_spin_axis = widen<U>(c.ride_spin_axis);
   w.ride_contact = widen<U>(c.ride_contact);
-  if (c.actuation) {
-    const Actuation<T>& a = *c.actuation;
-    Actuation<U> b;
-    b.layout = a.layout;
-    b.outer_circle = widen<U>(a.outer_circle);
-    b.outer_local = widen<U>(a.outer_local);
-    b.rod_length = U(a.rod_length);
-    b.rocker_rod = widen<U>(a.rocker_rod);
-    b.rocker_branch = a.rocker_branch;
-    b.rocker_spring = widen<U>(a.rocker_spring);
-    b.rocker_bar = widen<U>(a.rocker_bar);
-    b.spring_chassis = widen<U>(a.spring_chassis);
-    b.spring_length = U(a.spring_length);
-    b.bar_arm = widen<U>(a.bar_arm);
-    b.drop_link_length = U(a.drop_link_length);
-    b.bar_branch = a.bar_branch;
-    w.actuation = b;
-  }
+  if (c.actuation) w.actuation = widen<U>(*c.actuation);
   return w;
 }
 
