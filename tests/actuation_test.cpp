@@ -28,7 +28,7 @@ TEST(Actuation, DirectSpringAlongTheLowerJointsPathMovesAtItsVelocityRatio) {
   // length changes at the joint's speed, so the motion ratio is |dP/dangle| / (dtravel/dangle).
   Design d = test::example("fsae_baseline");
   const Corner<double> plain = makeCorner(d.hardpoints);
-  const Circle<double>& lower = plain.linkage.lower_circle;
+  const Circle<double>& lower = lowerCircle(plain);
   const Vec3<double> p = d.hardpoints[P::LowerOuter];
   const Vec3<double> tangent = normalized(cross(lower.normal, p - lower.centre));  // jounce-ward
   d.layout.actuation.kind = ActuationKind::Direct;

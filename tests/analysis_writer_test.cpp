@@ -171,7 +171,7 @@ std::vector<Metric> baselineColumns(Motion motion) {
     const Metric m = static_cast<Metric>(i);
     if (!belongsTo(m, motion)) continue;
     const Needs n = info(m).needs;
-    if (n == Needs::Actuation || n == Needs::Rocker || n == Needs::SpringRate || n == Needs::Bar) continue;
+    if (n == Needs::Actuation || n == Needs::Rocker || n == Needs::SpringRate || n == Needs::Bar || n == Needs::Strut) continue;
     out.push_back(m);
   }
   return out;

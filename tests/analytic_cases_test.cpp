@@ -58,8 +58,8 @@ struct Line {
 
 Line instantAxis(const HardPoints<double>& h, const Pose<double>& pose) {
   auto v = [](const Vec3<double>& p) { return Eigen::Vector3d(p.x, p.y, p.z); };
-  const Eigen::Vector3d n1 = (v(h[P::UpperRearInner]) - v(h[P::UpperFrontInner])).cross(v(pose.linkage.upper_outer) - v(h[P::UpperFrontInner]));
-  const Eigen::Vector3d n2 = (v(h[P::LowerRearInner]) - v(h[P::LowerFrontInner])).cross(v(pose.linkage.lower_outer) - v(h[P::LowerFrontInner]));
+  const Eigen::Vector3d n1 = (v(h[P::UpperRearInner]) - v(h[P::UpperFrontInner])).cross(v(wishboneState(pose).upper_outer) - v(h[P::UpperFrontInner]));
+  const Eigen::Vector3d n2 = (v(h[P::LowerRearInner]) - v(h[P::LowerFrontInner])).cross(v(wishboneState(pose).lower_outer) - v(h[P::LowerFrontInner]));
   Eigen::Matrix<double, 2, 3> A;
   A.row(0) = n1.transpose();
   A.row(1) = n2.transpose();

@@ -49,17 +49,17 @@ TEST_P(Invariants, RigidLinksAndKnuckleHoldAtEveryPosition) {
     const Pose<double>& p = s.pose();
     SCOPED_TRACE(s.at);
     // Arms: outer joints keep their distances to both inner pivots.
-    EXPECT_NEAR(dist(p.linkage.upper_outer, h[P::UpperFrontInner]), dist(h[P::UpperOuter], h[P::UpperFrontInner]), tol);
-    EXPECT_NEAR(dist(p.linkage.upper_outer, h[P::UpperRearInner]), dist(h[P::UpperOuter], h[P::UpperRearInner]), tol);
-    EXPECT_NEAR(dist(p.linkage.lower_outer, h[P::LowerFrontInner]), dist(h[P::LowerOuter], h[P::LowerFrontInner]), tol);
-    EXPECT_NEAR(dist(p.linkage.lower_outer, h[P::LowerRearInner]), dist(h[P::LowerOuter], h[P::LowerRearInner]), tol);
-    EXPECT_NEAR(dist(p.linkage.tie_rod_outer, h[P::TieRodInner]), dist(h[P::TieRodOuter], h[P::TieRodInner]), tol);
+    EXPECT_NEAR(dist(wishboneState(p).upper_outer, h[P::UpperFrontInner]), dist(h[P::UpperOuter], h[P::UpperFrontInner]), tol);
+    EXPECT_NEAR(dist(wishboneState(p).upper_outer, h[P::UpperRearInner]), dist(h[P::UpperOuter], h[P::UpperRearInner]), tol);
+    EXPECT_NEAR(dist(wishboneState(p).lower_outer, h[P::LowerFrontInner]), dist(h[P::LowerOuter], h[P::LowerFrontInner]), tol);
+    EXPECT_NEAR(dist(wishboneState(p).lower_outer, h[P::LowerRearInner]), dist(h[P::LowerOuter], h[P::LowerRearInner]), tol);
+    EXPECT_NEAR(dist(wishboneState(p).tie_rod_outer, h[P::TieRodInner]), dist(h[P::TieRodOuter], h[P::TieRodInner]), tol);
     // Knuckle: rigid body through the three outer joints, carrying the wheel centre.
-    EXPECT_NEAR(dist(p.linkage.upper_outer, p.linkage.lower_outer), dist(h[P::UpperOuter], h[P::LowerOuter]), tol);
-    EXPECT_NEAR(dist(p.linkage.tie_rod_outer, p.linkage.lower_outer), dist(h[P::TieRodOuter], h[P::LowerOuter]), tol);
-    EXPECT_NEAR(dist(p.linkage.tie_rod_outer, p.linkage.upper_outer), dist(h[P::TieRodOuter], h[P::UpperOuter]), tol);
+    EXPECT_NEAR(dist(wishboneState(p).upper_outer, wishboneState(p).lower_outer), dist(h[P::UpperOuter], h[P::LowerOuter]), tol);
+    EXPECT_NEAR(dist(wishboneState(p).tie_rod_outer, wishboneState(p).lower_outer), dist(h[P::TieRodOuter], h[P::LowerOuter]), tol);
+    EXPECT_NEAR(dist(wishboneState(p).tie_rod_outer, wishboneState(p).upper_outer), dist(h[P::TieRodOuter], h[P::UpperOuter]), tol);
     for (P joint : {P::LowerOuter, P::UpperOuter, P::TieRodOuter}) {
-      const V& now = joint == P::LowerOuter ? p.linkage.lower_outer : joint == P::UpperOuter ? p.linkage.upper_outer : p.linkage.tie_rod_outer;
+      const V& now = joint == P::LowerOuter ? wishboneState(p).lower_outer : joint == P::UpperOuter ? wishboneState(p).upper_outer : wishboneState(p).tie_rod_outer;
       EXPECT_NEAR(dist(p.wheel_center, now), dist(h[P::WheelCenter], h[joint]), tol);
       // The spin axis turns with the knuckle: its angle to each knuckle direction is fixed.
       EXPECT_NEAR(dot(p.spin_axis, now - p.wheel_center), dot(a.corner.ride_spin_axis, h[joint] - h[P::WheelCenter]), tol);
@@ -91,7 +91,7 @@ TEST_P(Invariants, RigidLinksAndKnuckleHoldAtEveryPosition) {
     EXPECT_NEAR(s.metrics[Metric::WheelbaseChange], p.wheel_center.z - h[P::WheelCenter].z, tol);
     EXPECT_NEAR(s.metrics[Metric::Camber], -std::asin(p.spin_axis.y) * deg, 1e-9);
     EXPECT_NEAR(s.metrics[Metric::Toe], std::atan2(p.spin_axis.z, p.spin_axis.x) * deg, 1e-9);
-    const V kingpin = p.linkage.upper_outer - p.linkage.lower_outer;
+    const V kingpin = wishboneState(p).upper_outer - wishboneState(p).lower_outer;
     EXPECT_NEAR(s.metrics[Metric::Caster], std::atan2(-kingpin.z, kingpin.y) * deg, 1e-9);
     EXPECT_NEAR(s.metrics[Metric::KingpinInclination], std::atan2(-kingpin.x, kingpin.y) * deg, 1e-9);
   }
@@ -102,10 +102,10 @@ TEST_P(Invariants, BranchIsContinuousWithTheDesign) {
   const auto& ps = a.heave().sweep.positions;
   const double step = ps[1].at - ps[0].at;
   for (std::size_t i = 1; i < ps.size(); ++i) {
-    EXPECT_LT(dist(ps[i].pose().linkage.upper_outer, ps[i - 1].pose().linkage.upper_outer), 3.0 * step);
-    EXPECT_LT(dist(ps[i].pose().linkage.tie_rod_outer, ps[i - 1].pose().linkage.tie_rod_outer), 3.0 * step);
+    EXPECT_LT(dist(wishboneState(ps[i].pose()).upper_outer, wishboneState(ps[i - 1].pose()).upper_outer), 3.0 * step);
+    EXPECT_LT(dist(wishboneState(ps[i].pose()).tie_rod_outer, wishboneState(ps[i - 1].pose()).tie_rod_outer), 3.0 * step);
   }
-  EXPECT_NEAR(dist(ps[a.heave().sweep.ride_index].pose().linkage.upper_outer, a.corner.design[P::UpperOuter]), 0.0, 1e-12 * 600);
+  EXPECT_NEAR(dist(wishboneState(ps[a.heave().sweep.ride_index].pose()).upper_outer, a.corner.design[P::UpperOuter]), 0.0, 1e-12 * 600);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, Invariants,
@@ -165,10 +165,10 @@ TEST(Robustness, ScatteredDesignsAreRejectedOrSolvedOrBindAtANamedTravel) {
       const Pose<double>& p = s.pose();
       EXPECT_NEAR(s.at, 0.08 * (first + static_cast<int>(k)), 1e-12);
       EXPECT_NEAR(p.travel, s.at, 1e-9);
-      EXPECT_NEAR(dist(p.linkage.upper_outer, h[P::UpperFrontInner]), dist(h[P::UpperOuter], h[P::UpperFrontInner]), 1e-9);
-      EXPECT_NEAR(dist(p.linkage.lower_outer, h[P::LowerRearInner]), dist(h[P::LowerOuter], h[P::LowerRearInner]), 1e-9);
-      EXPECT_NEAR(dist(p.linkage.upper_outer, p.linkage.lower_outer), dist(h[P::UpperOuter], h[P::LowerOuter]), 1e-9);
-      EXPECT_NEAR(dist(p.linkage.tie_rod_outer, h[P::TieRodInner]), dist(h[P::TieRodOuter], h[P::TieRodInner]), 1e-9);
+      EXPECT_NEAR(dist(wishboneState(p).upper_outer, h[P::UpperFrontInner]), dist(h[P::UpperOuter], h[P::UpperFrontInner]), 1e-9);
+      EXPECT_NEAR(dist(wishboneState(p).lower_outer, h[P::LowerRearInner]), dist(h[P::LowerOuter], h[P::LowerRearInner]), 1e-9);
+      EXPECT_NEAR(dist(wishboneState(p).upper_outer, wishboneState(p).lower_outer), dist(h[P::UpperOuter], h[P::LowerOuter]), 1e-9);
+      EXPECT_NEAR(dist(wishboneState(p).tie_rod_outer, h[P::TieRodInner]), dist(h[P::TieRodOuter], h[P::TieRodInner]), 1e-9);
       for (Metric m : always) EXPECT_TRUE(s.metrics.has(m)) << info(m).name << " at " << s.at;
     }
     if (sweep.complete()) {

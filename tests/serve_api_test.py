@@ -159,7 +159,7 @@ def run():
           and {"quantities", "motions", "metrics", "statistics", "summary"} <= set(meta), (s, b[:300]))
     metrics = {m["name"]: m for m in meta["metrics"]}
     values = {v["key"]: v for v in meta["summary"]}
-    check("metadata: every metric, once", len(metrics) == len(meta["metrics"]) == 42, len(meta["metrics"]))
+    check("metadata: every metric, once", len(metrics) == len(meta["metrics"]) == 46, len(meta["metrics"]))
     check("metadata: the motions in order", [m["name"] for m in meta["motions"]] == ["heave", "steer", "roll"], meta["motions"])
     check("metadata: every metric has a description and motions",
           all(m["description"].endswith(".") and m["motions"] and m["unit"]["in"] and m["unit"]["mm"] for m in meta["metrics"]),

@@ -128,8 +128,8 @@ TEST(Steer, TheRightWheelIsTheMirroredLeftCornerAtTheOppositeRack) {
       ASSERT_EQ(poseAt(left, Inputs<double>{angle, -r}, l), Assembly::Ok);
       // The mirrored model's lower circle is oriented by the same rule (angle > 0 lifts).
       ASSERT_EQ(poseAt(right, Inputs<double>{angle, r}, m), Assembly::Ok);
-      EXPECT_TRUE(test::near(m.linkage.upper_outer, mirrored(l.linkage.upper_outer), 1e-12));
-      EXPECT_TRUE(test::near(m.linkage.tie_rod_outer, mirrored(l.linkage.tie_rod_outer), 1e-12));
+      EXPECT_TRUE(test::near(wishboneState(m).upper_outer, mirrored(wishboneState(l).upper_outer), 1e-12));
+      EXPECT_TRUE(test::near(wishboneState(m).tie_rod_outer, mirrored(wishboneState(l).tie_rod_outer), 1e-12));
       EXPECT_TRUE(test::near(m.wheel_center, mirrored(l.wheel_center), 1e-12));
       // The spin axis of a contact-patch wheel points +x on either side (the core's corner is
       // the left one; a right corner is mirrored into it on reading): compare it as a line.
@@ -151,7 +151,7 @@ TEST(Steer, RackHeldInHeave) {
   ASSERT_TRUE(moved.heave().complete());
   const SweepPosition& ride = moved.heave().sweep.ride();
   EXPECT_NEAR(ride.pose().travel, 0.0, 1e-11);
-  EXPECT_NEAR(ride.pose().linkage.tie_rod_inner.x, d.hardpoints[P::TieRodInner].x + 0.5, 1e-12);
+  EXPECT_NEAR(wishboneState(ride.pose()).tie_rod_inner.x, d.hardpoints[P::TieRodInner].x + 0.5, 1e-12);
   EXPECT_NEAR(ride.metrics[Metric::Toe], test::at(none.result(Motion::Steer)->sweep, 0.5).metrics[Metric::Toe], 1e-9);
   for (const SweepPosition& p : moved.heave().sweep.positions) EXPECT_NEAR(p.pose().travel, p.at, 1e-11);
   // Bump steer at lock differs from bump steer at the centre.

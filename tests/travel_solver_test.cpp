@@ -142,7 +142,7 @@ TEST(TravelSolver, ATravelWithinReachIsSolvedExactlyAtItsClosedFormAngle) {
     // The pose written is the solution's: the lower joint on its circle at that angle, the
     // contact point h above its ride height and 7 + 15 cos(alpha) out.
     EXPECT_NEAR(pose.travel, h, kSolveTolerance);
-    EXPECT_NEAR(pose.linkage.lower_outer.y, 4.0 + h, 1e-10);
+    EXPECT_NEAR(wishboneState(pose).lower_outer.y, 4.0 + h, 1e-10);
     EXPECT_NEAR(pose.contact.x, 7.0 + 15.0 * std::cos(s.angle), 1e-10);
     EXPECT_NEAR(travelRate(c, pose, rates), s.slope, 1e-12);
   }
@@ -295,7 +295,7 @@ TEST(TravelSolver, RideHeightWithTheRackDisplacedPutsTheWheelBackOnTheGround) {
   Pose<double> check;
   ASSERT_EQ(poseAt(c, Inputs<double>{ride.angle, 1.0}, check), Assembly::Ok);
   EXPECT_NEAR(check.travel, 0.0, kSolveTolerance);
-  EXPECT_NEAR(check.linkage.tie_rod_inner.x, d.hardpoints[P::TieRodInner].x + 1.0, 1e-15);
+  EXPECT_NEAR(wishboneState(check).tie_rod_inner.x, d.hardpoints[P::TieRodInner].x + 1.0, 1e-15);
   // A rack the tie rod cannot follow: the ride position itself cannot be assembled.
   const TravelSolver far(c, 100.0);
   EXPECT_EQ(far.rideHeight().reach, Reach::TieRodCannotReach);

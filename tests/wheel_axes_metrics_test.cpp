@@ -38,7 +38,7 @@ struct WheelAxes {
 // forward; its lateral axis square to that on the ground, pointed outboard; the wheel plane cut
 // by the transverse plane through the wheel centre, that line's lean from vertical.
 WheelAxes byConstruction(const Pose<double>& pose) {
-  const Point lower = pointOf(pose.linkage.lower_outer), upper = pointOf(pose.linkage.upper_outer);
+  const Point lower = pointOf(wishboneState(pose).lower_outer), upper = pointOf(wishboneState(pose).upper_outer);
   const Point contact = pointOf(pose.contact), spin = pointOf(pose.spin_axis);
   const Point up{0, 1, 0}, forward{0, 0, 1};
   // The steering axis's ground point: lower + t (upper - lower) at the contact point's height.

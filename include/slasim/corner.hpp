@@ -1,18 +1,20 @@
 // Corner<T>: the fixed model of one corner, derived once from its hard points.
 //
 // It holds what never changes while the suspension moves: the linkage that holds the knuckle
-// (double_wishbone.hpp), the wheel centre and spin axis in the knuckle's own frame, and (with a
+// (double_wishbone.hpp or macpherson.hpp), the wheel centre and spin axis in the knuckle's own frame, and (with a
 // spring linkage) the rod, rocker, spring and bar.
 // What a solve writes lives in Pose<T> (pose.hpp).
 #pragma once
 
 #include <optional>
+#include <variant>
 #include <vector>
 
 #include "slasim/constants.hpp"
 #include "slasim/double_wishbone.hpp"
 #include "slasim/geometry.hpp"
 #include "slasim/hardpoints.hpp"
+#include "slasim/macpherson.hpp"
 
 namespace slasim {
 
@@ -36,6 +38,7 @@ enum class ActuationKind {
   None,
   Rocker,  // a pushrod or pullrod turns a rocker (bell crank), which works the spring
   Direct,  // the spring runs from a point on an arm or the upright straight to the chassis
+  Strut,   // a MacPherson strut's coil-over: the spring is the strut (its length, its travel)
 };
 
 // What the spring linkage consists of; its points are hard points (RodOuter ... BarAxisB).
@@ -53,7 +56,12 @@ struct ActuationLayout {
 struct CornerLayout {
   WheelSetting wheel;
   ActuationLayout actuation;
+  Suspension suspension = Suspension::DoubleWishbone;
 };
+
+// The linkage of a corner: one of the seam's implementations, picked once per solve.
+template <typename T>
+using Linkage = std::variant<DoubleWishbone<T>, MacPherson<T>>;
 
 // The spring linkage of a corner, fixed part.
 template <typename T>
@@ -79,14 +87,30 @@ template <typename T>
 struct Corner {
   HardPoints<T> design;      // the ride-height hard points, slasim frame
   CornerLayout layout;
-  DoubleWishbone<T> linkage; // how the knuckle is held and steered (double_wishbone.hpp)
+  Linkage<T> linkage;        // how the knuckle is held and steered (double_wishbone.hpp, macpherson.hpp)
   Vec3<T> wheel_center_local;  // wheel centre in the knuckle frame
   Vec3<T> spin_axis_local;     // spin axis (unit, outboard) in the knuckle frame
   T tyre_radius;               // loaded radius: wheel centre to the lowest point of the wheel
   Vec3<T> ride_spin_axis;      // s0, unit, outboard
   Vec3<T> ride_contact;        // the lowest point of the wheel at ride height
+  T steering_axis_length;      // at ride height: the scale of "nearly zero" for the axis's metrics
   std::optional<Actuation<T>> actuation;
 };
+
+// Calls f(linkage) with the corner's linkage as its own type. std::visit's table costs an
+// indirect call per visit, and these are in the sweeps' inner loops: a branch on the index,
+// which predicts perfectly for a given corner, costs nothing measurable.
+template <typename T, typename F>
+SLASIM_ALWAYS_INLINE decltype(auto) withLinkage(const Corner<T>& c, F&& f) {
+  if (const auto* strut = std::get_if<MacPherson<T>>(&c.linkage)) return f(*strut);
+  return f(*std::get_if<DoubleWishbone<T>>(&c.linkage));
+}
+
+// The double wishbone's lower-arm circle, or the strut's: the arm that drives both.
+template <typename T>
+const Circle<T>& lowerCircle(const Corner<T>& c) {
+  return withLinkage(c, [](const auto& l) -> const Circle<T>& { return l.lower_circle; });
+}
 
 // The spin axis at ride height, unit and outboard, as the wheel setting gives it.
 template <typename T>
@@ -104,14 +128,15 @@ Vec3<T> rideSpinAxis(const HardPoints<T>& hp, const WheelSetting& wheel) {
   return normalized(cross(hp[P::WheelCenter] - hp[P::ContactPatch], Vec3<T>::of(0, 0, 1)));
 }
 
-// The corner as a drawing, for the page's views: the linkage's segments
-// (kDoubleWishboneSegments), the wheel's spindle line when a spindle point gives the spin axis,
+// The corner as a drawing, for the page's views: the linkage's segments (its header's
+// segments()), the wheel's spindle line when a spindle point gives the spin axis,
 // and the spring linkage's rod, rocker, spring and bar. A segment joins two named hard points;
 // one whose point a design does not give (a derived contact patch) is left out by whoever draws.
 inline std::vector<LinkageSegment> cornerSegments(const CornerLayout& layout) {
   using P = HardPoint;
   using K = SegmentKind;
-  std::vector<LinkageSegment> s(kDoubleWishboneSegments.begin(), kDoubleWishboneSegments.end());
+  const SegmentList linkage = layout.suspension == Suspension::MacPherson ? segments(MacPherson<double>{}) : segments(DoubleWishbone<double>{});
+  std::vector<LinkageSegment> s(linkage.begin(), linkage.end());
   if (layout.wheel.form == WheelForm::Spindle) s.push_back({P::WheelCenter, P::Spindle, K::Wheel});
   const ActuationLayout& a = layout.actuation;
   if (a.kind == ActuationKind::Rocker) {
@@ -138,14 +163,16 @@ Corner<T> makeCorner(const HardPoints<T>& hp, const CornerLayout& layout = {}) {
   Corner<T> c;
   c.design = hp;
   c.layout = layout;
-  c.linkage = makeDoubleWishbone(hp);
+  if (layout.suspension == Suspension::MacPherson) c.linkage = makeMacPherson(hp);
+  else c.linkage = makeDoubleWishbone(hp);
 
   c.ride_spin_axis = rideSpinAxis(hp, layout.wheel);
   const Vec3<T>& wheel = hp[P::WheelCenter];
   const T level = sqrt(constant<T>(1) - c.ride_spin_axis.y * c.ride_spin_axis.y);  // cos(camber)
   // The contact patch form measures the radius; the others put the lowest point on y = 0.
   c.tyre_radius = layout.wheel.form == WheelForm::ContactPatch ? norm(wheel - hp[P::ContactPatch]) : wheel.y / level;
-  const KnuckleFrame<T> frame = designKnuckleFrame(hp);
+  const KnuckleFrame<T> frame = withLinkage(c, [&](const auto& l) { return designKnuckleFrame(l, hp); });
+  c.steering_axis_length = withLinkage(c, [](const auto& l) { return steeringAxisLength(l); });
   c.wheel_center_local = frame.toLocal(wheel);
   c.spin_axis_local = frame.directionToLocal(c.ride_spin_axis);
   c.ride_contact = wheel + normalized(Vec3<T>::of(0, -1, 0) + c.ride_spin_axis * c.ride_spin_axis.y) * c.tyre_radius;
@@ -154,10 +181,16 @@ Corner<T> makeCorner(const HardPoints<T>& hp, const CornerLayout& layout = {}) {
   if (al.has()) {
     Actuation<T> a{};  // the parts of other layouts zero, not indeterminate (widen() copies them)
     a.layout = al;
+    if (al.kind == ActuationKind::Strut) {
+      a.spring_length = std::get<MacPherson<T>>(c.linkage).strut_length;
+      c.actuation = a;
+      return c;
+    }
+    const bool lower_reversed = withLinkage(c, [](const auto& l) { return l.lower_reversed; });
     const P outer = al.kind == ActuationKind::Rocker ? P::RodOuter : P::SpringOuter;
     if (al.body == Body::LowerArm) {
       a.outer_circle = rotationCircle(hp[P::LowerRearInner], hp[P::LowerFrontInner], hp[outer]);
-      if (c.linkage.lower_reversed) a.outer_circle = a.outer_circle.reversed();
+      if (lower_reversed) a.outer_circle = a.outer_circle.reversed();
     } else if (al.body == Body::UpperArm) {
       a.outer_circle = rotationCircle(hp[P::UpperRearInner], hp[P::UpperFrontInner], hp[outer]);
     }
@@ -212,12 +245,13 @@ Corner<U> widen(const Corner<T>& c) {
   Corner<U> w;
   w.design = c.design.template cast<U>();
   w.layout = c.layout;
-  w.linkage = widen<U>(c.linkage);
+  withLinkage(c, [&](const auto& l) { w.linkage = widen<U>(l); });
   w.wheel_center_local = widen<U>(c.wheel_center_local);
   w.spin_axis_local = widen<U>(c.spin_axis_local);
   w.tyre_radius = U(c.tyre_radius);
   w.ride_spin_axis = widen<U>(c.ride_spin_axis);
   w.ride_contact = widen<U>(c.ride_contact);
+  w.steering_axis_length = U(c.steering_axis_length);
   if (c.actuation) w.actuation = widen<U>(*c.actuation);
   return w;
 }

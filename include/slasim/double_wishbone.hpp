@@ -9,33 +9,19 @@
 //   its moving points, by hard-point name (outputs, drawings)   movingPoints(...)
 //   the direction a ball joint's articulation measures    jointDirection(...)
 //   its drawing: which points are joined, as what        kDoubleWishboneSegments
+//   its scale: the steering axis's length at design     steeringAxisLength(...)
 // Everything else (the wheel on the knuckle, the spring linkage, the metrics, the motions)
-// reads only the KnuckleState and the twist (knuckle_state.hpp).
+// reads only the KnuckleState and the twist (knuckle_state.hpp); the shared types are in
+// linkage.hpp.
 #pragma once
 
 #include <array>
-#include <string_view>
 #include <utility>
 
-#include "slasim/hardpoints.hpp"
-#include "slasim/knuckle_state.hpp"
+#include "slasim/linkage.hpp"
 
 namespace slasim {
 
-// The generalised coordinates of one corner.
-template <typename T>
-struct Inputs {
-  T arm_angle;  // lower-arm angle, radians, 0 at the design position, > 0 jounce-ward
-  T rack;       // rack displacement, design length unit, > 0 moves the tie rod inner joint outboard (+X)
-};
-
-enum class Assembly {
-  Ok,
-  UpperArmCannotReach,  // the upper outer joint's circle no longer meets the kingpin sphere
-  TieRodCannotReach,    // the tie rod cannot reach the knuckle's steering arm
-  RodCannotReach,       // the rod cannot reach the rocker: it has gone over centre
-  DropLinkCannotReach,  // the anti-roll bar's drop link cannot reach the bar arm
-};
 
 template <typename T>
 struct DoubleWishbone {
@@ -77,12 +63,6 @@ Circle<T> steeringArmCircle(const DoubleWishbone<T>& l, const Vec3<T>& lower_out
   return circle;  // u, v unused: circleSphere() needs only centre, normal and radius
 }
 
-// The side of the circle-sphere solution that `point` lies on (+1 or -1).
-template <typename T>
-int branchOf(const Circle<T>& circle, const Vec3<T>& sphere_centre, const T& radius, const Vec3<T>& point) {
-  const CircleSphereSetup<T> s = circleSphereSetup(circle, sphere_centre, radius);
-  return value(dot(point - s.foot, s.across)) >= 0.0 ? 1 : -1;
-}
 
 // The fixed linkage from hard points that passed checkLinkage() (design.hpp).
 template <typename T>
@@ -136,9 +116,15 @@ DoubleWishbone<U> widen(const DoubleWishbone<T>& l) {
   return w;
 }
 
+// The steering axis's length at design: the scale of "nearly zero" for its metrics.
+template <typename T>
+const T& steeringAxisLength(const DoubleWishbone<T>& l) {
+  return l.kingpin_length;
+}
+
 // The knuckle's frame at the design position (the frame the wheel is fixed in).
 template <typename T>
-KnuckleFrame<T> designKnuckleFrame(const HardPoints<T>& hp) {
+KnuckleFrame<T> designKnuckleFrame(const DoubleWishbone<T>&, const HardPoints<T>& hp) {
   using P = HardPoint;
   return KnuckleFrame<T>::through(hp[P::LowerOuter], hp[P::UpperOuter], hp[P::TieRodOuter]);
 }
@@ -185,23 +171,12 @@ InstantAxis<T> instantAxis(const DoubleWishbone<T>& l, const DoubleWishboneState
 // Each constraint (a link of fixed length, a point on a circle) differentiated once is linear
 // in the unknown rates: closed form, no iteration, no finite difference.
 
-// The rate of a point turning on `circle` (normal = its rotation axis) at angular rate `rate`.
-template <typename T>
-Vec3<T> circleVelocity(const Circle<T>& circle, const Vec3<T>& x, const T& rate) {
-  return cross(circle.normal, x - circle.centre) * rate;
-}
 
-// The knuckle's twist (about its origin, the lower outer joint) when the inputs change at
-// `rates`, and the upper arm's angular rate about its pivot axis.
-template <typename T>
-struct LinkageTwist {
-  KnuckleTwist<T> twist;
-  T upper_rate;
-};
 
 template <typename T>
 LinkageTwist<T> linkageTwist(const DoubleWishbone<T>& l, const DoubleWishboneState<T>& s, const Inputs<T>& rates) {
   LinkageTwist<T> r;
+  r.strut_rate = constant<T>(0);
   const Vec3<T>& p = s.lower_outer;
   const Vec3<T>& q = s.upper_outer;
   r.twist.origin_velocity = circleVelocity(l.lower_circle, p, rates.arm_angle);
@@ -223,7 +198,7 @@ LinkageTwist<T> linkageTwist(const DoubleWishbone<T>& l, const DoubleWishboneSta
 // The knuckle's twist for a unit rack displacement with the lower-arm angle held (the arms stay
 // put, the knuckle turns about the steering axis).
 template <typename T>
-KnuckleTwist<T> rackTwist(const DoubleWishboneState<T>& s) {
+KnuckleTwist<T> rackTwist(const DoubleWishbone<T>&, const DoubleWishboneState<T>& s) {
   const Vec3<T> k = s.upper_outer - s.lower_outer;
   const Vec3<T> d = s.tie_rod_outer - s.lower_outer;
   const Vec3<T> g = s.tie_rod_outer - s.tie_rod_inner;
@@ -233,19 +208,12 @@ KnuckleTwist<T> rackTwist(const DoubleWishboneState<T>& s) {
   return t;
 }
 
-// Second derivatives with respect to the lower-arm angle (rack held, unit rate): the knuckle
-// origin's acceleration, the knuckle's angular acceleration, and the upper arm's.
-template <typename T>
-struct LinkageAccelerations {
-  Vec3<T> origin_acceleration;
-  Vec3<T> epsilon;
-  T upper_acceleration;
-};
 
 template <typename T>
 LinkageAccelerations<T> linkageAccelerations(const DoubleWishbone<T>& l, const DoubleWishboneState<T>& s,
                                              const LinkageTwist<T>& r) {
   LinkageAccelerations<T> acc;
+  acc.strut_acceleration = constant<T>(0);
   const Vec3<T>& p = s.lower_outer;
   const Vec3<T>& omega = r.twist.omega;
   const Vec3<T> k = s.upper_outer - p;
@@ -278,12 +246,6 @@ void upperArmCosSin(const DoubleWishbone<T>& l, const DoubleWishboneState<T>& s,
   l.upper_circle.cosSinOf(s.upper_outer, c, sn);
 }
 
-// v turned by the angle whose cosine and sine are c and s about the unit axis n, backwards
-// (by -angle): Rodrigues' formula.
-template <typename T>
-Vec3<T> turnedBack(const Vec3<T>& n, const T& c, const T& s, const Vec3<T>& v) {
-  return v * c - cross(n, v) * s + n * (dot(n, v) * (constant<T>(1) - c));
-}
 
 // The direction whose turning a ball joint's articulation measures, in the frame of the body it
 // turns against: the kingpin in the arm's frame (an A-arm's ball joint; turning about the
@@ -315,47 +277,6 @@ std::array<std::pair<HardPoint, Vec3<T>>, 4> movingPoints(const DoubleWishboneSt
            {HardPoint::TieRodInner, s.tie_rod_inner}}};
 }
 
-// What a drawn segment of a corner is: how views draw it and its colour. A front view draws an
-// arm's legs as one line from the midpoint of their chassis ends (they overlap there), the
-// steering axis and the tie rod; a top view the steering arm and the tie rod; a 3D view all.
-// The spring linkage's segments (corner.hpp's cornerSegments) are a rod or drop link, a rocker,
-// a spring, a pivot or twist axis.
-enum class SegmentKind {
-  Arm,           // a leg of a control arm: chassis pivot to outer joint
-  PivotAxis,     // an arm's pivot axis on the chassis
-  SteeringAxis,  // the knuckle's steering axis between its two points
-  SteeringArm,   // the knuckle from its lower point to the tie rod outer joint
-  Upright,       // the knuckle's other edges
-  TieRod,
-  Wheel,         // the wheel's centre to its contact point (or spindle)
-  Rod,
-  Rocker,
-  Spring,
-  Axis,
-};
-
-// The kind's name in outputs ("tie_rod"): the page's views colour a segment by it.
-constexpr std::string_view name(SegmentKind k) {
-  switch (k) {
-    case SegmentKind::Arm: return "arm";
-    case SegmentKind::PivotAxis: return "pivot_axis";
-    case SegmentKind::SteeringAxis: return "steering_axis";
-    case SegmentKind::SteeringArm: return "steering_arm";
-    case SegmentKind::Upright: return "upright";
-    case SegmentKind::TieRod: return "tie_rod";
-    case SegmentKind::Wheel: return "wheel";
-    case SegmentKind::Rod: return "rod";
-    case SegmentKind::Rocker: return "rocker";
-    case SegmentKind::Spring: return "spring";
-    case SegmentKind::Axis: return "axis";
-  }
-  return "";
-}
-
-struct LinkageSegment {
-  HardPoint a, b;  // for an arm's leg, a is the chassis end
-  SegmentKind kind;
-};
 
 // The double wishbone as a drawing: each arm's two legs and pivot axis, the upright's triangle,
 // the tie rod and the wheel. (The spring linkage draws its own.)
@@ -372,5 +293,10 @@ inline constexpr std::array<LinkageSegment, 11> kDoubleWishboneSegments = {{
     {HardPoint::TieRodInner, HardPoint::TieRodOuter, SegmentKind::TieRod},
     {HardPoint::WheelCenter, HardPoint::ContactPatch, SegmentKind::Wheel},
 }};
+
+template <typename T>
+SegmentList segments(const DoubleWishbone<T>&) {
+  return {kDoubleWishboneSegments.data(), kDoubleWishboneSegments.size()};
+}
 
 }  // namespace slasim

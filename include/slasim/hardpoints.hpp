@@ -28,6 +28,8 @@ enum class HardPoint {
   TieRodInner,
   TieRodOuter,
   Spindle,        // a second point on the spin axis, inboard of the wheel centre (optional)
+  StrutTop,       // MacPherson strut: the top mount's pivot centre (chassis)
+  StrutLower,     // ... and a point of the strut axis fixed to the knuckle, below it
   RodOuter,       // pushrod or pullrod: the end on the arm or upright
   RodInner,       // ... and the end on the rocker
   RockerAxisA,    // the rocker's pivot axis, from A to B
@@ -41,19 +43,28 @@ enum class HardPoint {
   BarAxisB,
 };
 
-inline constexpr int kHardPointCount = 22;
-inline constexpr int kCornerPointCount = 10;  // the seed's ten, always present
+inline constexpr int kHardPointCount = 24;
+inline constexpr int kCornerPointCount = 10;  // the seed's ten: a double wishbone's, always present
 
-// Names as they appear in files, messages and variable labels, in enum order. The actuation
-// points are named by their place in the design file's `actuation` block.
+// Names as they appear in files, messages and variable labels, in enum order. The points up to
+// strut_lower go in the design file's `hardpoints`; the actuation points are named by their
+// place in its `actuation` block.
 inline constexpr std::array<std::string_view, kHardPointCount> kHardPointNames = {
     "upper_front_inner",     "upper_rear_inner",     "upper_outer",    "lower_front_inner", "lower_rear_inner",
     "lower_outer",           "wheel_center",         "contact_patch",  "tie_rod_inner",     "tie_rod_outer",
-    "spindle",               "rod.outer",            "rod.inner",      "rocker.axis[0]",    "rocker.axis[1]",
+    "spindle",               "strut_top",            "strut_lower",    "rod.outer",            "rod.inner",      "rocker.axis[0]",    "rocker.axis[1]",
     "spring.rocker",         "spring.outer",         "spring.chassis", "anti_roll_bar.rocker",
     "anti_roll_bar.arm_end", "anti_roll_bar.axis[0]", "anti_roll_bar.axis[1]"};
 
 constexpr std::string_view name(HardPoint p) { return kHardPointNames[static_cast<int>(p)]; }
+
+// Whether a point goes in the design file's `hardpoints` block (else in `actuation`).
+constexpr bool inHardpointsBlock(HardPoint p) { return static_cast<int>(p) <= static_cast<int>(HardPoint::StrutLower); }
+
+// The linkage that holds the knuckle: the design file's "suspension".
+enum class Suspension { DoubleWishbone, MacPherson };
+inline constexpr std::array<std::string_view, 2> kSuspensionNames = {"double_wishbone", "macpherson"};
+constexpr std::string_view name(Suspension s) { return kSuspensionNames[static_cast<int>(s)]; }
 
 std::optional<HardPoint> hardPointFromName(std::string_view name);
 
@@ -68,6 +79,17 @@ class PointSet {
   static PointSet corner() {
     PointSet s;
     for (int i = 0; i < kCornerPointCount; ++i) s.add(static_cast<HardPoint>(i));
+    return s;
+  }
+  // The points a linkage's corner always has: a double wishbone's ten; a strut's nine (the lower
+  // arm, the strut's two points, the wheel and the tie rod; no upper arm).
+  static PointSet corner(Suspension suspension) {
+    PointSet s = corner();
+    if (suspension == Suspension::MacPherson) {
+      for (HardPoint p : {HardPoint::UpperFrontInner, HardPoint::UpperRearInner, HardPoint::UpperOuter}) s.remove(p);
+      s.add(HardPoint::StrutTop);
+      s.add(HardPoint::StrutLower);
+    }
     return s;
   }
   void add(HardPoint p) { bits_ |= bit(p); }

@@ -1,5 +1,5 @@
 // KnuckleState<T>: what any linkage's solve gives the rest of slasim, and all that the metrics
-// read. A linkage (the double wishbone today, a strut next) maps its generalised coordinates
+// read. A linkage (the double wishbone, the MacPherson strut) maps its generalised coordinates
 // to this state; the metrics, the motions' constraints and the velocity analysis of the wheel
 // never ask which linkage produced it.
 #pragma once
@@ -53,6 +53,7 @@ struct KnuckleState {
   // rocker's angle from design (cos, sin; rocker linkage).
   T spring_length;
   T rocker_cos, rocker_sin;
+  T strut_length;  // a strut's: top mount to strut_lower (strut linkage only)
 };
 
 // The knuckle's velocity state (its twist) for a unit rate of whatever drives it: the velocity

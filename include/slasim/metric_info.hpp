@@ -152,6 +152,7 @@ enum class Needs {
   Bar,          // an anti-roll bar
   BarRate,      // an anti-roll bar with a rate
   CFactor,      // a steering block with c_factor
+  Strut,        // a MacPherson strut
 };
 
 enum class Metric {
@@ -176,6 +177,9 @@ enum class Metric {
   MechanicalTrailWheel,
   ScrubRadiusWheel,
   CamberFrontView,
+  // A MacPherson strut's length and travel (heave and steer).
+  StrutLength,
+  StrutTravel,
   // The spring linkage in heave.
   SpringLength,
   SpringTravel,
@@ -200,11 +204,13 @@ enum class Metric {
   RollCenterLateral,
   TrackChangeLeft,
   TrackChangeRight,
+  StrutTravelLeft,
+  StrutTravelRight,
   SpringTravelLeft,
   SpringTravelRight,
   BarTwist,
 };
-inline constexpr int kMetricCount = 42;
+inline constexpr int kMetricCount = 46;
 
 // A set of metrics: what a caller reads of a position, so that the metric code can skip the rest
 // (under Jets each metric costs its derivatives too). Every metric unless narrowed.
@@ -316,6 +322,10 @@ inline constexpr std::array<MetricInfo, kMetricCount> kMetricInfo = {{
      "The front-view angle from vertical of the wheel plane's trace on the plane z = const, atan2(−s_y, s_x): positive "
      "when the top of the wheel leans outboard.",
      {}},
+    {Metric::StrutLength, "strut_length", "strut length", "", Quantity::Length, kCornerMotions, Needs::Strut,
+     "A MacPherson strut's length, from strut_top to strut_lower along its axis.", {}},
+    {Metric::StrutTravel, "strut_travel", "strut travel", "", Quantity::Length, kCornerMotions, Needs::Strut,
+     "The strut's length at ride height less its current length: positive in compression.", {}},
     {Metric::SpringLength, "spring_length", "spring length", "", Quantity::Length, kHeave, Needs::Actuation,
      "The distance between the spring's moving end and spring.chassis.", {}},
     {Metric::SpringTravel, "spring_travel", "spring travel", "", Quantity::Length, kHeave, Needs::Actuation,
@@ -369,6 +379,10 @@ inline constexpr std::array<MetricInfo, kMetricCount> kMetricInfo = {{
      "The left contact point's own lateral movement in body axes, C_x − C_x,ride: positive outboard.", {}},
     {Metric::TrackChangeRight, "track_change_right", "track change, right", "", Quantity::Length, kRoll, Needs::Nothing,
      "The right contact point's own lateral movement in body axes: positive outboard.", {}},
+    {Metric::StrutTravelLeft, "strut_travel_left", "strut travel, left", "", Quantity::Length, kRoll, Needs::Strut,
+     "The left strut's travel: positive in compression.", {}},
+    {Metric::StrutTravelRight, "strut_travel_right", "strut travel, right", "", Quantity::Length, kRoll, Needs::Strut,
+     "The right strut's travel: positive in compression.", {}},
     {Metric::SpringTravelLeft, "spring_travel_left", "spring travel, left", "", Quantity::Length, kRoll, Needs::Actuation,
      "The left spring's travel: positive in compression.", {}},
     {Metric::SpringTravelRight, "spring_travel_right", "spring travel, right", "", Quantity::Length, kRoll, Needs::Actuation,

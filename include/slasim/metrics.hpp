@@ -174,7 +174,7 @@ void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Knuckle
   if (wanted.has(Metric::KingpinInclination)) m.set(Metric::KingpinInclination, degrees(detail::angleOf(p.x - q.x, rise)));
   if (wanted.hasAny({Metric::MechanicalTrail, Metric::ScrubRadius, Metric::SpindleLength, Metric::MechanicalTrailWheel,
                      Metric::ScrubRadiusWheel})) {
-    const bool axis_not_level = !detail::nearlyZeroComponent(rise, c.linkage.kingpin_length);
+    const bool axis_not_level = !detail::nearlyZeroComponent(rise, c.steering_axis_length);
     const Vec3<T> axis = q - p;
     const Vec3<T> ground_hit = p + axis * ((cp.y - p.y) / rise);
     m.set(Metric::MechanicalTrail, ground_hit.z - cp.z, axis_not_level);
@@ -197,6 +197,10 @@ void cornerMetricsInto(const Corner<T>& c, const Vehicle& vehicle, const Knuckle
   if (wanted.has(Metric::CamberFrontView)) m.set(Metric::CamberFrontView, degrees(detail::angleOf(-s.y, s.x)));
   m.set(Metric::TrackChange, constant<T>(2) * (cp.x - c.ride_contact.x));
   m.set(Metric::WheelbaseChange, w.z - c.design[P::WheelCenter].z);
+  if (const auto* strut = std::get_if<MacPherson<T>>(&c.linkage)) {
+    m.set(Metric::StrutLength, pose.strut_length);
+    m.set(Metric::StrutTravel, strut->strut_length - pose.strut_length);
+  }
 
   if (needsRates(wanted)) {
     // Kinematic roll centre: the knuckle's material point at C moves at v in heave; the

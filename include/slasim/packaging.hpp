@@ -22,7 +22,7 @@ T distanceFromSpinAxis(const Corner<T>& c, const Vec3<T>& x) {
 // gives it (jointDirection in its header).
 template <typename T>
 Vec3<T> jointDirection(const Corner<T>& c, const Pose<T>& pose, HardPoint joint) {
-  return jointDirection(c.linkage, pose.linkage, pose.frame, joint);
+  return withLinkage(c, pose, [&](const auto& l, const auto& s) { return jointDirection(l, s, pose.frame, joint); });
 }
 
 // The cosine of a joint's articulation at `pose` from its ride-height direction `ride`.

@@ -8,6 +8,9 @@
 // drive and which constraint to hold (motions.hpp).
 #pragma once
 
+#include <type_traits>
+#include <variant>
+
 #include "slasim/corner.hpp"
 
 namespace slasim {
@@ -23,24 +26,59 @@ struct ActuationPose {
   T bar_cos, bar_sin;    // the bar arm's angle from design
 };
 
+// The linkage's own points at a pose: the state of the corner's linkage (corner.hpp's Linkage).
+template <typename T>
+using LinkageState = std::variant<DoubleWishboneState<T>, MacPhersonState<T>>;
+
 template <typename T>
 struct Pose : KnuckleState<T> {
   Inputs<T> inputs;
-  DoubleWishboneState<T> linkage;  // the linkage's own points
-  ActuationPose<T> actuation;      // with a spring linkage
+  LinkageState<T> linkage;    // the linkage's own points, of the corner's linkage
+  ActuationPose<T> actuation; // with a spring linkage
 };
+
+// The state type of a linkage type.
+template <typename L>
+struct StateOf;
+template <typename T>
+struct StateOf<DoubleWishbone<T>> {
+  using type = DoubleWishboneState<T>;
+};
+template <typename T>
+struct StateOf<MacPherson<T>> {
+  using type = MacPhersonState<T>;
+};
+
+// Calls f(linkage, state) with the corner's linkage and the pose's state of it as their own
+// types (a pose solved for that corner holds its linkage's state).
+template <typename T, typename F>
+SLASIM_ALWAYS_INLINE decltype(auto) withLinkage(const Corner<T>& c, const Pose<T>& pose, F&& f) {
+  if (const auto* strut = std::get_if<MacPherson<T>>(&c.linkage)) return f(*strut, *std::get_if<MacPhersonState<T>>(&pose.linkage));
+  return f(*std::get_if<DoubleWishbone<T>>(&c.linkage), *std::get_if<DoubleWishboneState<T>>(&pose.linkage));
+}
+
+// The double wishbone's state at a pose of a double-wishbone corner (tests and drawings that
+// ask for its upper joint).
+template <typename T>
+const DoubleWishboneState<T>& wishboneState(const Pose<T>& pose) {
+  return std::get<DoubleWishboneState<T>>(pose.linkage);
+}
+template <typename T>
+const MacPhersonState<T>& strutState(const Pose<T>& pose) {
+  return std::get<MacPhersonState<T>>(pose.linkage);
+}
 
 // The knuckle's instant axis at a pose, as its linkage gives it (worked out where a metric
 // needs it, not at every solve: a travel solve's iterations never read it).
 template <typename T>
 InstantAxis<T> instantAxisOf(const Corner<T>& c, const Pose<T>& pose) {
-  return instantAxis(c.linkage, pose.linkage);
+  return withLinkage(c, pose, [](const auto& l, const auto& s) { return instantAxis(l, s); });
 }
 
-// The linkage's drawing (double_wishbone.hpp's segments): which points each segment joins.
+// The linkage's drawing (its header's segments()): which points each segment joins.
 template <typename T>
-constexpr const auto& linkageSegments(const Corner<T>&) {
-  return kDoubleWishboneSegments;
+SegmentList linkageSegments(const Corner<T>& c) {
+  return withLinkage(c, [](const auto& l) { return segments(l); });
 }
 
 // Where hard point `p` is at `pose`: one of the linkage's moving points, the wheel's centre or
@@ -49,9 +87,12 @@ template <typename T>
 Vec3<T> pointAt(const Corner<T>& c, const Pose<T>& pose, HardPoint p) {
   if (p == HardPoint::WheelCenter) return pose.wheel_center;
   if (p == HardPoint::ContactPatch) return pose.contact;
-  for (const auto& [name, x] : movingPoints(pose.linkage))
-    if (name == p) return x;
-  return c.design[p];
+  if (p == HardPoint::StrutTop) return c.design[p];
+  return withLinkage(c, pose, [&](const auto&, const auto& s) {
+    for (const auto& [name, x] : movingPoints(s))
+      if (name == p) return x;
+    return c.design[p];
+  });
 }
 
 // The lowest point of a wheel with centre w, unit spin axis s and radius r, on a ground whose
@@ -80,10 +121,13 @@ namespace detail {
 template <typename T>
 Vec3<T> actuationOuter(const Corner<T>& c, const Actuation<T>& a, const Pose<T>& pose) {
   switch (a.layout.body) {
-    case Body::LowerArm: return a.outer_circle.atCosSin(pose.linkage.arm_cos, pose.linkage.arm_sin);
+    case Body::LowerArm: {
+      const DoubleWishboneState<T>& s = *std::get_if<DoubleWishboneState<T>>(&pose.linkage);
+      return a.outer_circle.atCosSin(s.arm_cos, s.arm_sin);
+    }
     case Body::UpperArm: {
       T cu, su;
-      upperArmCosSin(c.linkage, pose.linkage, cu, su);
+      upperArmCosSin(*std::get_if<DoubleWishbone<T>>(&c.linkage), *std::get_if<DoubleWishboneState<T>>(&pose.linkage), cu, su);
       return a.outer_circle.atCosSin(cu, su);
     }
     case Body::Upright: break;
@@ -95,6 +139,10 @@ template <typename T>
 Assembly solveActuation(const Corner<T>& c, Pose<T>& pose) {
   using std::sqrt;
   const Actuation<T>& a = *c.actuation;
+  if (a.layout.kind == ActuationKind::Strut) {  // the spring is the strut
+    pose.spring_length = pose.strut_length;
+    return Assembly::Ok;
+  }
   ActuationPose<T>& s = pose.actuation;
   s.outer = actuationOuter(c, a, pose);
   if (a.layout.kind == ActuationKind::Direct) {
@@ -131,7 +179,12 @@ enum class PoseParts { Wheel, All };
 template <typename T>
 Assembly poseAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose, PoseParts parts = PoseParts::All) {
   pose.inputs = inputs;
-  const Assembly placed = solveLinkage(c.linkage, inputs, pose.linkage, pose);
+  const Assembly placed = withLinkage(c, [&](const auto& l) {
+    using State = typename StateOf<std::decay_t<decltype(l)>>::type;
+    State* s = std::get_if<State>(&pose.linkage);
+    if (!s) s = &pose.linkage.template emplace<State>();
+    return solveLinkage(l, inputs, *s, pose);
+  });
   if (placed != Assembly::Ok) return placed;
   pose.wheel_center = pose.frame.pointFromLocal(c.wheel_center_local);
   pose.spin_axis = pose.frame.directionFromLocal(c.spin_axis_local);

@@ -13,7 +13,8 @@ namespace slasim {
 
 template <typename T>
 struct PoseRates : KnuckleTwist<T> {
-  T upper_rate;            // the upper arm's angular rate about its pivot axis
+  T upper_rate;            // the upper arm's angular rate about its pivot axis (double wishbone)
+  T strut_rate;            // d strut_length (strut)
   T rocker_rate;           // the rocker's angular rate (rocker linkage)
   T spring_rate;           // d spring_length
   Vec3<T> outer_velocity;       // of the rod's (or direct spring's) outer point (with a spring)
@@ -37,14 +38,19 @@ T drivenRate(const Circle<T>& circle, const Vec3<T>& b, const Vec3<T>& a, const 
 template <typename T>
 PoseRates<T> poseRates(const Corner<T>& c, const Pose<T>& pose, const Inputs<T>& rates) {
   PoseRates<T> r;
-  const LinkageTwist<T> l = linkageTwist(c.linkage, pose.linkage, rates);
+  const LinkageTwist<T> l = withLinkage(c, pose, [&](const auto& linkage, const auto& s) { return linkageTwist(linkage, s, rates); });
   static_cast<KnuckleTwist<T>&>(r) = l.twist;
   r.upper_rate = l.upper_rate;
+  r.strut_rate = l.strut_rate;
   r.rocker_rate = constant<T>(0);
   r.spring_rate = constant<T>(0);
   r.outer_velocity = r.spring_end_velocity = Vec3<T>::of(0, 0, 0);
   if (!c.actuation) return r;
   const Actuation<T>& a = *c.actuation;
+  if (a.layout.kind == ActuationKind::Strut) {  // the spring is the strut
+    r.spring_rate = r.strut_rate;
+    return r;
+  }
   const ActuationPose<T>& s = pose.actuation;
   Vec3<T> v_outer;
   switch (a.layout.body) {
@@ -72,10 +78,10 @@ PoseRates<T> armRates(const Corner<T>& c, const Pose<T>& pose) {
 // The rates for a unit rack displacement with the lower-arm angle held (the arms stay put, the
 // knuckle turns about the steering axis): only the knuckle's twist is set.
 template <typename T>
-PoseRates<T> rackRates(const Pose<T>& pose) {
+PoseRates<T> rackRates(const Corner<T>& c, const Pose<T>& pose) {
   PoseRates<T> r;
-  static_cast<KnuckleTwist<T>&>(r) = rackTwist(pose.linkage);
-  r.upper_rate = r.rocker_rate = r.spring_rate = constant<T>(0);
+  static_cast<KnuckleTwist<T>&>(r) = withLinkage(c, pose, [](const auto& l, const auto& s) { return rackTwist(l, s); });
+  r.upper_rate = r.strut_rate = r.rocker_rate = r.spring_rate = constant<T>(0);
   r.outer_velocity = r.spring_end_velocity = Vec3<T>::of(0, 0, 0);
   return r;
 }
@@ -125,7 +131,8 @@ template <typename T>
 struct PoseAccelerations {
   Vec3<T> origin_acceleration;  // of the knuckle frame's origin
   Vec3<T> epsilon;             // the knuckle's angular acceleration
-  T upper_acceleration;        // of the upper arm's angle
+  T upper_acceleration;        // of the upper arm's angle (double wishbone)
+  T strut_acceleration;        // d2 strut_length / d angle2 (strut)
   T travel_acceleration;       // d2 travel / d angle2
   T spring_acceleration;       // d2 spring_length / d angle2
 };
@@ -169,10 +176,13 @@ PoseAccelerations<T> armAccelerations(const Corner<T>& c, const Pose<T>& pose, c
   LinkageTwist<T> twist;
   twist.twist = r;
   twist.upper_rate = r.upper_rate;
-  const LinkageAccelerations<T> linkage = linkageAccelerations(c.linkage, pose.linkage, twist);
+  twist.strut_rate = r.strut_rate;
+  const LinkageAccelerations<T> linkage =
+      withLinkage(c, pose, [&](const auto& l, const auto& s) { return linkageAccelerations(l, s, twist); });
   acc.origin_acceleration = linkage.origin_acceleration;
   acc.epsilon = linkage.epsilon;
   acc.upper_acceleration = linkage.upper_acceleration;
+  acc.strut_acceleration = linkage.strut_acceleration;
 
   auto knuckleAcceleration = [&](const Vec3<T>& x) {
     const Vec3<T> arm = x - p;
@@ -193,6 +203,10 @@ PoseAccelerations<T> armAccelerations(const Corner<T>& c, const Pose<T>& pose, c
   acc.spring_acceleration = constant<T>(0);
   if (!c.actuation) return acc;
   const Actuation<T>& a = *c.actuation;
+  if (a.layout.kind == ActuationKind::Strut) {  // the spring is the strut
+    acc.spring_acceleration = acc.strut_acceleration;
+    return acc;
+  }
   const ActuationPose<T>& sp = pose.actuation;
   const Vec3<T>& v_outer = r.outer_velocity;
   Vec3<T> a_outer;

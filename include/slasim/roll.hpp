@@ -65,6 +65,10 @@ Metrics<T> rollMetrics(const Corner<T>& c, const Pose<T>& left, const Pose<T>& r
   }
   m.set(Metric::TrackChangeLeft, c_left.x - c.ride_contact.x);
   m.set(Metric::TrackChangeRight, c_right_m.x - c.ride_contact.x);
+  if (const auto* strut = std::get_if<MacPherson<T>>(&c.linkage)) {
+    m.set(Metric::StrutTravelLeft, strut->strut_length - left.strut_length);
+    m.set(Metric::StrutTravelRight, strut->strut_length - right.strut_length);
+  }
   if (c.actuation) {
     const Actuation<T>& a = *c.actuation;
     m.set(Metric::SpringTravelLeft, a.spring_length - left.spring_length);

@@ -32,7 +32,7 @@ struct RackRate {
 
 template <typename T>
 RackRate<T> rackRate(const Corner<T>& c, const Pose<T>& pose, const PoseRates<T>& by_angle, const T& travel_slope) {
-  const PoseRates<T> by_rack = rackRates(pose);
+  const PoseRates<T> by_rack = rackRates(c, pose);
   RackRate<T> r;
   r.angle = -travelRate(c, pose, by_rack) / travel_slope;
   const Vec3<T> omega = by_rack.omega + by_angle.omega * r.angle;

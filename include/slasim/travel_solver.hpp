@@ -21,6 +21,7 @@ enum class Reach {
   TieRodCannotReach,
   RodCannotReach,
   DropLinkCannotReach,
+  StrutCannotReach,
   TravelReverses,  // the wheel stops rising (or falling) before the asked travel
   SpringOverCentre,  // the spring's motion reverses: its line passes through the rocker's axis
 };

@@ -135,6 +135,7 @@ bool applies(Needs needs, const Design& d) {
     case Needs::Bar: return a.bar;
     case Needs::BarRate: return a.bar && a.bar_rate.has_value();
     case Needs::CFactor: return d.steering && d.steering->c_factor.has_value();
+    case Needs::Strut: return d.layout.suspension == Suspension::MacPherson;
     default: return true;  // nothing, or the vehicle's (appliesToVehicle)
   }
 }

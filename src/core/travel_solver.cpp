@@ -19,6 +19,7 @@ Reach reachOf(Assembly a) {
     case Assembly::TieRodCannotReach: return Reach::TieRodCannotReach;
     case Assembly::RodCannotReach: return Reach::RodCannotReach;
     case Assembly::DropLinkCannotReach: return Reach::DropLinkCannotReach;
+    case Assembly::StrutCannotReach: return Reach::StrutCannotReach;
     case Assembly::Ok: break;
   }
   return Reach::Ok;

@@ -51,10 +51,12 @@ json svicPoint(const PointWriter& point, const Metrics<double>& m, const Pose<do
 
 json posePoints(const PointWriter& point, const Pose<double>& p, const Corner<double>& c) {
   json out = json::object();
-  for (const auto& [hp, x] : movingPoints(p.linkage)) out[std::string(name(hp))] = point(x);
+  withLinkage(c, p, [&](const auto&, const auto& s) {
+    for (const auto& [hp, x] : movingPoints(s)) out[std::string(name(hp))] = point(x);
+  });
   out["wheel_center"] = point(p.wheel_center);
   out["contact_patch"] = point(p.contact);
-  if (c.actuation) {
+  if (c.actuation && c.actuation->layout.kind != ActuationKind::Strut) {
     const ActuationPose<double>& a = p.actuation;
     const bool rocker = c.actuation->layout.kind == ActuationKind::Rocker;
     out[rocker ? "rod.outer" : "spring.outer"] = point(a.outer);

@@ -32,6 +32,7 @@ std::string describeReach(Reach r) {
     case Reach::TieRodCannotReach: return "the tie rod cannot reach the steering arm, or the arm goes over centre";
     case Reach::RodCannotReach: return "actuation.rod cannot reach the rocker: it goes over centre";
     case Reach::DropLinkCannotReach: return "the anti-roll bar's drop link cannot reach the bar arm: it goes over centre";
+    case Reach::StrutCannotReach: return "the strut cannot reach the top mount";
     case Reach::TravelReverses: return "the wheel moves no further that way: its travel reverses";
     case Reach::SpringOverCentre: return "the spring goes over centre: its motion ratio passes through zero";
     case Reach::Ok: break;

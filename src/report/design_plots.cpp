@@ -389,7 +389,7 @@ Plot topViewPlot(const Design& d, const Analysis& a) {
       drawLinkage(a.corner, q, {SegmentKind::SteeringArm, SegmentKind::TieRod}, false, seg);
     }
     // The rack between the two tie rod inner joints.
-    const V li = pos.state.left.linkage.tie_rod_inner, ri = mirrored(pos.state.right.linkage.tie_rod_inner);
+    const V li = pointAt(a.corner, pos.state.left, HardPoint::TieRodInner), ri = mirrored(pointAt(a.corner, pos.state.right, HardPoint::TieRodInner));
     segment(s, lateral(d, li.x), li.z, lateral(d, ri.x), ri.z);
     p.series.push_back(s);
   };
