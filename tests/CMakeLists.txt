@@ -7,6 +7,7 @@ add_executable(slasim_tests
   analytic_cases_test.cpp
   frames_units_test.cpp
   derivatives_test.cpp
+  macpherson_test.cpp
   design_reader_test.cpp
   optimize_test.cpp
   optimize_extensions_test.cpp

@@ -2,6 +2,7 @@
 // variable; double and Jet giving the same values; Jet derivatives with respect to the hard
 // points (through each motion's implicit solve) against central differences of re-solved designs.
 #include <cmath>
+#include <vector>
 
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
@@ -14,16 +15,27 @@
 namespace slasim {
 namespace {
 
-constexpr int kCoordinates = 3 * kCornerPointCount;  // the ten points' coordinates
+constexpr int kCoordinates = 3 * kCornerPointCount;  // the linkage's points' coordinates (ten points at most)
 using Jet30 = ceres::Jet<double, kCoordinates>;
 
-HardPoints<Jet30> seeded(const HardPoints<double>& h) {
-  HardPoints<Jet30> out;
+// The points whose coordinates are seeded: the linkage's own (a double wishbone's ten, a strut's
+// nine), in enum order; point k's coordinates are the Jet's slots 3k, 3k+1, 3k+2.
+std::vector<HardPoint> seededPoints(const Design& d) {
+  std::vector<HardPoint> out;
+  const PointSet linkage = PointSet::corner(d.layout.suspension);
   for (int i = 0; i < kHardPointCount; ++i)
-    for (int axis = 0; axis < 3; ++axis)
-      out.points[i][axis] = i < kCornerPointCount ? Jet30(h.points[i][axis], 3 * i + axis) : Jet30(h.points[i][axis]);
+    if (linkage.has(static_cast<HardPoint>(i))) out.push_back(static_cast<HardPoint>(i));
   return out;
 }
+
+HardPoints<Jet30> seeded(const Design& d, const HardPoints<double>& h) {
+  HardPoints<Jet30> out = h.cast<Jet30>();
+  const std::vector<HardPoint> points = seededPoints(d);
+  for (std::size_t k = 0; k < points.size(); ++k)
+    for (int axis = 0; axis < 3; ++axis) out[points[k]][axis] = Jet30(h[points[k]][axis], static_cast<int>(3 * k) + axis);
+  return out;
+}
+HardPoints<Jet30> seeded(const Design& d) { return seeded(d, d.hardpoints); }
 
 // The design with its `motion` swept over +-q in one step each way.
 Design withRange(Design d, Motion motion, double q) {
@@ -107,7 +119,7 @@ TEST_P(Derivatives, GainMatchesACentralDifferenceOverTheMotion) {
 
 TEST_P(Derivatives, DoubleAndJetGiveTheSameValues) {
   const Design d = design();
-  const HardPoints<Jet30> hj = seeded(d.hardpoints);
+  const HardPoints<Jet30> hj = seeded(d);
   for (double q : {0.7, 1.5}) {
     const Metrics<double> md = metricsAt(d, d.hardpoints, motion(), q * scale(d));
     const Metrics<Jet30> mj = metricsAt(d, hj, motion(), q * scale(d));
@@ -128,15 +140,17 @@ TEST_P(Derivatives, JetDerivativesWithRespectToHardPointsMatchCentralDifferences
   const Design d = design();
   const double unit = d.units == Units::Millimetre ? 25.4 : 1.0;
   const double q = 0.8 * scale(d);
-  const HardPoints<Jet30> hj = seeded(d.hardpoints);
+  const HardPoints<Jet30> hj = seeded(d);
   const Metrics<Jet30> mj = metricsAt(d, hj, motion(), q);
   const Metrics<Jet30> gj = gainsAt(d, hj, motion());
   const double step = 1e-5 * unit;
-  for (int c = 0; c < kCoordinates; ++c) {
-    if (c / 3 == static_cast<int>(HardPoint::ContactPatch) && c % 3 != 0) continue;  // stays on the ground below the wheel
+  const std::vector<HardPoint> points = seededPoints(d);
+  for (int c = 0; c < 3 * static_cast<int>(points.size()); ++c) {
+    const HardPoint point = points[c / 3];
+    if (point == HardPoint::ContactPatch && c % 3 != 0) continue;  // stays on the ground below the wheel
     HardPoints<double> plus = d.hardpoints, minus = d.hardpoints;
-    plus.points[c / 3][c % 3] += step;
-    minus.points[c / 3][c % 3] -= step;
+    plus[point][c % 3] += step;
+    minus[point][c % 3] -= step;
     const Metrics<double> mp = metricsAt(d, plus, motion(), q), mm = metricsAt(d, minus, motion(), q);
     const Metrics<double> gp = gainsAt(d, plus, motion()), gm = gainsAt(d, minus, motion());
     for (int i = 0; i < kMetricCount; ++i) {
@@ -157,7 +171,7 @@ TEST_P(Derivatives, JetDerivativesWithRespectToHardPointsMatchCentralDifferences
 // only where another asked-for metric needs it.
 TEST_P(Derivatives, AMetricAskedForAloneHasItsValueAndDerivativesAmongAll) {
   const Design d = design();
-  const HardPoints<Jet30> hj = seeded(d.hardpoints);
+  const HardPoints<Jet30> hj = seeded(d);
   const double q = 0.8 * scale(d);
   const Metrics<Jet30> all = metricsAt(d, hj, motion(), q);
   const Metrics<Jet30> all_gains = gainsAt(d, hj, motion());
@@ -190,9 +204,9 @@ TEST_P(Derivatives, AMetricAskedForAloneHasItsValueAndDerivativesAmongAll) {
 // forgot would show here.
 TEST(WidenedCorner, SolvesAsTheCornerMadeInTheWiderScalar) {
   using J = ceres::Jet<Jet30, 2>;
-  for (const char* example : {"fsae_baseline", "fsae_pushrod", "fsae_baseline_iso_mm"}) {
+  for (const char* example : {"fsae_baseline", "fsae_pushrod", "fsae_baseline_iso_mm", "macpherson_front"}) {
     const Design d = test::example(example);
-    const Corner<Jet30> c = makeCorner(seeded(d.hardpoints), d.layout);
+    const Corner<Jet30> c = makeCorner(seeded(d), d.layout);
     const Corner<J> widened = widen<J>(c);
     const Corner<J> made = makeCorner(c.design.template cast<J>(), d.layout);
     ASSERT_EQ(widened.actuation.has_value(), made.actuation.has_value()) << example;
@@ -222,7 +236,8 @@ INSTANTIATE_TEST_SUITE_P(Examples, Derivatives,
                          ::testing::Values(Case{"fsae_baseline", Motion::Heave}, Case{"fsae_improved", Motion::Heave},
                                            Case{"rear_inboard_drive", Motion::Heave}, Case{"fsae_baseline_iso_mm", Motion::Heave},
                                            Case{"fsae_baseline", Motion::Steer}, Case{"fsae_baseline", Motion::Roll},
-                                           Case{"rear_inboard_drive", Motion::Roll}),
+                                           Case{"rear_inboard_drive", Motion::Roll}, Case{"macpherson_front", Motion::Heave},
+                                           Case{"macpherson_front", Motion::Steer}, Case{"macpherson_front", Motion::Roll}),
                          caseName);
 
 }  // namespace

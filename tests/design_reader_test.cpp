@@ -235,5 +235,67 @@ TEST(DesignReader, MissingFileIsAClearError) {
   }
 }
 
+
+// ---- A MacPherson strut's file ----------------------------------------------------------------
+
+std::string strutErrorOfEdit(const std::function<void(json&)>& edit) {
+  std::ifstream in(test::examplePath("macpherson_front"));
+  json j = json::parse(in);
+  edit(j);
+  return errorOf(j.dump());
+}
+
+TEST(DesignReader, ReadsAStrut) {
+  const Design d = test::example("macpherson_front");
+  EXPECT_EQ(d.layout.suspension, Suspension::MacPherson);
+  EXPECT_EQ(d.layout.actuation.kind, ActuationKind::Strut);
+  EXPECT_EQ(*d.layout.actuation.rate, 30.0);
+  EXPECT_TRUE(d.points.has(HardPoint::StrutTop) && d.points.has(HardPoint::StrutLower));
+  EXPECT_FALSE(d.points.has(HardPoint::UpperOuter));
+  // ISO 8855 (x forward, y left, z up) into slasim axes (x outboard, y up, z forward).
+  EXPECT_EQ(d.hardpoints[HardPoint::StrutTop].x, 570.0);
+  EXPECT_EQ(d.hardpoints[HardPoint::StrutTop].y, 700.0);
+  EXPECT_EQ(d.hardpoints[HardPoint::StrutTop].z, -30.0);
+}
+
+TEST(DesignReader, AStrutsBadInputNamesTheField) {
+  // The top mount must be above the ball joint; strut_lower between the two, on the knuckle.
+  EXPECT_CONTAINS(strutErrorOfEdit([](json& j) { j["hardpoints"]["strut_top"][2] = 120; }),
+                  "hardpoints.strut_top: lies 30 below lower_outer: a strut's top mount must be above the lower ball joint");
+  EXPECT_CONTAINS(strutErrorOfEdit([](json& j) { j["hardpoints"]["strut_lower"][2] = 100; }),
+                  "hardpoints.strut_lower: lies at or below lower_outer");
+  EXPECT_CONTAINS(strutErrorOfEdit([](json& j) { j["hardpoints"]["strut_lower"][2] = 750; }),
+                  "hardpoints.strut_lower: lies at or above strut_top");
+  EXPECT_CONTAINS(strutErrorOfEdit([](json& j) { j["hardpoints"]["strut_lower"] = j["hardpoints"]["strut_top"]; }),
+                  "hardpoints.strut_lower: coincides with strut_top");
+  EXPECT_CONTAINS(strutErrorOfEdit([](json& j) { j["hardpoints"].erase("strut_top"); }), "hardpoints.strut_top: missing");
+  // The other linkage's points, named with the linkage.
+  const std::string upper = strutErrorOfEdit([](json& j) { j["hardpoints"]["upper_outer"] = {0, 650, 600}; });
+  EXPECT_CONTAINS(upper, "hardpoints.upper_outer: is a double wishbone's point: a MacPherson corner");
+  EXPECT_CONTAINS(upper, "strut_top, strut_lower");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["hardpoints"]["strut_top"] = {23, 27, 0}; }),
+                  "hardpoints.strut_top: is a MacPherson strut's point: this corner is a double wishbone");
+  EXPECT_CONTAINS(strutErrorOfEdit([](json& j) { j["suspension"] = "trailing_arm"; }), "suspension: \"trailing_arm\" is not one of \"double_wishbone\", \"macpherson\"");
+  // A strut's only spring is on the strut.
+  EXPECT_CONTAINS(strutErrorOfEdit([](json& j) { j["actuation"]["rod"] = {{"on", "lower_arm"}}; }),
+                  "actuation.rod: is not part of a MacPherson corner");
+  EXPECT_CONTAINS(strutErrorOfEdit([](json& j) { j["actuation"]["anti_roll_bar"] = json::object(); }),
+                  "actuation.anti_roll_bar: is not part of a MacPherson corner");
+  EXPECT_CONTAINS(strutErrorOfEdit([](json& j) { j["actuation"]["spring"]["on"] = "lower_arm"; }),
+                  "actuation.spring.on: is \"lower_arm\", but a MacPherson corner's spring sits on its strut");
+  EXPECT_CONTAINS(strutErrorOfEdit([](json& j) { j["actuation"]["spring"]["outer"] = {1, 2, 3}; }), "actuation.spring.outer: unknown key");
+  EXPECT_CONTAINS(errorOfEdit([](json& j) { j["actuation"] = {{"spring", {{"on", "strut"}, {"chassis", {1, 12, 0}}}}}; }),
+                  "actuation.spring.on: is \"strut\", but this corner is a double wishbone");
+}
+
+// A strut axis through the ball joint (no offset) is a strut all the same: allowed.
+TEST(DesignReader, AStrutWithoutOffsetIsAllowed) {
+  std::ifstream in(test::examplePath("macpherson_front"));
+  json j = json::parse(in);
+  j["hardpoints"]["strut_lower"] = {-15, 635, 425};  // halfway from lower_outer to strut_top
+  const Design d = io::parseDesign(j.dump(), "no_offset.json");
+  EXPECT_EQ(d.layout.suspension, Suspension::MacPherson);
+}
+
 }  // namespace
 }  // namespace slasim

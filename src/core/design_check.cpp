@@ -72,6 +72,42 @@ std::optional<GeometryProblem> checkActuation(const HardPoints<double>& hp, cons
   return std::nullopt;
 }
 
+// A MacPherson strut: a lower arm, a strut axis through the top mount that the lower joint is
+// not nearer than its offset, a steering arm off the steering axis (lower_outer to strut_top),
+// and a design position where the tie rod is not locked.
+std::optional<GeometryProblem> checkStrut(const HardPoints<double>& hp, double tiny) {
+  const V& lower = hp[P::LowerOuter];
+  const V& top = hp[P::StrutTop];
+  const V& strut_lower = hp[P::StrutLower];
+  const V& tie_outer = hp[P::TieRodOuter];
+  const V& tie_inner = hp[P::TieRodInner];
+  if (norm(top - strut_lower) < tiny) return problem(P::StrutLower, "coincides with strut_top: the strut axis is undefined");
+  if (norm(top - lower) < tiny) return problem(P::StrutTop, "coincides with lower_outer (a steering axis of zero length)");
+  if (std::abs(top.y - lower.y) < tiny)
+    return problem(P::StrutTop, "is level with lower_outer: the steering axis would be horizontal");
+  if (top.y < lower.y - tiny)
+    return problem(P::StrutTop, fmt::format("lies {:g} below lower_outer: a strut's top mount must be above the lower ball joint",
+                                            lower.y - top.y));
+  if (strut_lower.y >= top.y)
+    return problem(P::StrutLower, "lies at or above strut_top: it is a point of the strut axis on the knuckle, below the top mount");
+  const V u = normalized(top - strut_lower);
+  if (dot(top - lower, u) < tiny)
+    return problem(P::StrutLower, "puts the strut axis across the line from lower_outer to strut_top: the strut would not reach");
+  if (norm(tie_outer - tie_inner) < tiny) return problem(P::TieRodOuter, "coincides with tie_rod_inner (a tie rod of zero length)");
+  if (distanceToLine(tie_outer, lower, top) < tiny)
+    return problem(P::TieRodOuter, "lies on the steering axis (a steering arm of zero length)");
+  if (distanceToLine(tie_inner, lower, top) < tiny) return problem(P::TieRodInner, "lies on the steering axis");
+  const V e = normalized(top - lower);
+  Circle<double> arm;
+  arm.centre = lower + e * dot(tie_outer - lower, e);
+  arm.normal = e;
+  arm.radius = norm(tie_outer - arm.centre);
+  if (circleSphereSetup(arm, tie_inner, norm(tie_outer - tie_inner)).height_sq < tiny * tiny)
+    return problem(P::TieRodOuter, "puts the tie rod in the plane of the steering axis and tie_rod_inner: "
+                                   "the steering is locked at ride height");
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<GeometryProblem> checkGeometry(const HardPoints<double>& hp, const CornerLayout& layout) {
@@ -110,8 +146,10 @@ std::optional<GeometryProblem> checkLinkage(const HardPoints<double>& hp, const 
       break;
   }
   struct Arm { P front, rear, outer; const char* label; };
+  const bool strut = layout.suspension == Suspension::MacPherson;
   for (const Arm& arm : {Arm{P::UpperFrontInner, P::UpperRearInner, P::UpperOuter, "upper"},
                          Arm{P::LowerFrontInner, P::LowerRearInner, P::LowerOuter, "lower"}}) {
+    if (strut && arm.outer == P::UpperOuter) continue;
     if (norm(hp[arm.front] - hp[arm.rear]) < tiny)
       return problem(arm.rear, fmt::format("coincides with {}: the {} arm's pivot axis is undefined",
                                            named(arm.front), arm.label));
@@ -119,6 +157,11 @@ std::optional<GeometryProblem> checkLinkage(const HardPoints<double>& hp, const 
       return problem(arm.outer, fmt::format("lies on the {} arm's pivot axis (an arm of zero length)", arm.label));
   }
 
+  if (strut) {
+    if (auto p = checkStrut(hp, tiny)) return p;
+    return layout.actuation.has() && layout.actuation.kind != ActuationKind::Strut ? checkActuation(hp, layout.actuation, tiny)
+                                                                                    : std::nullopt;
+  }
   const V& lower = hp[P::LowerOuter];
   const V& upper = hp[P::UpperOuter];
   const V& tie_outer = hp[P::TieRodOuter];
@@ -146,7 +189,7 @@ std::optional<GeometryProblem> checkLinkage(const HardPoints<double>& hp, const 
   if (t.height_sq < tiny * tiny)
     return problem(P::TieRodOuter, "puts the tie rod in the plane of the ball joints and tie_rod_inner: "
                                    "the steering is locked at ride height");
-  if (layout.actuation.has()) return checkActuation(hp, layout.actuation, tiny);
+  if (layout.actuation.has() && layout.actuation.kind != ActuationKind::Strut) return checkActuation(hp, layout.actuation, tiny);
   return std::nullopt;
 }
 

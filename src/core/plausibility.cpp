@@ -1,6 +1,7 @@
 #include "slasim/plausibility.hpp"
 
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -25,14 +26,29 @@ std::vector<Finding> checkPlausibility(const Design& d) {
   auto error = [&](std::string f, std::string m) { out.push_back({true, std::move(f), std::move(m)}); };
   auto warn = [&](std::string f, std::string m) { out.push_back({false, std::move(f), std::move(m)}); };
 
-  // Impossible layouts. (Points are those of the left corner: +x is outboard.)
-  const V& upper = h[P::UpperOuter];
+  // Impossible layouts. (Points are those of the left corner: +x is outboard.) The steering
+  // axis runs from lower_outer up to the upper ball joint, or a strut's top mount.
+  const bool strut = d.layout.suspension == Suspension::MacPherson;
+  const P top = strut ? P::StrutTop : P::UpperOuter;
+  const V& upper = h[top];
   const V& lower = h[P::LowerOuter];
-  if (upper.y <= lower.y)
-    error(field(P::UpperOuter), fmt::format("lies {:g} {} below lower_outer: the upper and lower outer joints look swapped",
-                                            lower.y - upper.y, unit));
+  if (strut && upper.y <= lower.y)
+    error(field(top), fmt::format("lies {:g} {} below lower_outer: a strut's top mount must be above the lower ball joint",
+                                  lower.y - upper.y, unit));
+  else if (upper.y <= lower.y)
+    error(field(top), fmt::format("lies {:g} {} below lower_outer: the upper and lower outer joints look swapped",
+                                  lower.y - upper.y, unit));
+  // strut_lower is on the knuckle, between the ball joint and the top mount (the damper body's
+  // lower mount): below the ball joint or above the top mount it is not on this strut.
+  const V& strut_lower = h[P::StrutLower];
+  if (strut && upper.y > lower.y && (strut_lower.y <= lower.y || strut_lower.y >= upper.y))
+    error(field(P::StrutLower), fmt::format("lies {} (height {:g} {}): a point of the strut fixed to the knuckle lies between "
+                                            "lower_outer ({:g}) and strut_top ({:g})",
+                                            strut_lower.y <= lower.y ? "at or below lower_outer" : "at or above strut_top",
+                                            strut_lower.y, unit, lower.y, upper.y));
   for (P inner : {P::UpperFrontInner, P::UpperRearInner, P::LowerFrontInner, P::LowerRearInner}) {
     const bool is_upper = inner == P::UpperFrontInner || inner == P::UpperRearInner;
+    if (strut && is_upper) continue;
     const V& outer = is_upper ? upper : lower;
     if (h[inner].x >= outer.x)
       error(field(inner), fmt::format("lies {:g} {} outboard of {}: an arm's inner pivots must be inboard of its ball joint "
@@ -51,7 +67,7 @@ std::vector<Finding> checkPlausibility(const Design& d) {
     warn(field(P::WheelCenter), fmt::format("lies {:g} {} inboard of the steering axis (a negative spindle length): unusual, "
                                             "as with a hub motor or a wide kingpin; are the wheel centre and the ball joints right?",
                                             axis_x - h[P::WheelCenter].x, unit));
-  const Corner<double> corner = makeCorner(h, CornerLayout{d.layout.wheel, {}});
+  const Corner<double> corner = makeCorner(h, CornerLayout{d.layout.wheel, {}, d.layout.suspension});
   if (corner.ride_contact.x <= 0.0)
     error(field(P::ContactPatch), fmt::format("lies at or across the vehicle's centreline (lateral {:g} {}): the wheel's lowest "
                                               "point must be on its own side", corner.ride_contact.x, unit));
@@ -68,8 +84,12 @@ std::vector<Finding> checkPlausibility(const Design& d) {
                                             unit, 6.0 * inch, 20.0 * inch, unit, hint));
   }
   struct Link { P a, b; const char* what; };
-  for (const Link& l : {Link{P::UpperFrontInner, P::UpperOuter, "the upper arm"}, Link{P::LowerFrontInner, P::LowerOuter, "the lower arm"},
-                        Link{P::TieRodInner, P::TieRodOuter, "the tie rod"}, Link{P::LowerOuter, P::UpperOuter, "the kingpin"}}) {
+  const std::vector<Link> links =
+      strut ? std::vector<Link>{{P::LowerFrontInner, P::LowerOuter, "the lower arm"}, {P::TieRodInner, P::TieRodOuter, "the tie rod"},
+                                {P::LowerOuter, P::StrutTop, "the steering axis (lower_outer to strut_top)"}}
+            : std::vector<Link>{{P::UpperFrontInner, P::UpperOuter, "the upper arm"}, {P::LowerFrontInner, P::LowerOuter, "the lower arm"},
+                                {P::TieRodInner, P::TieRodOuter, "the tie rod"}, {P::LowerOuter, P::UpperOuter, "the kingpin"}};
+  for (const Link& l : links) {
     const double length = norm(h[l.b] - h[l.a]);
     if (length < 2.0 * inch || length > 40.0 * inch)
       warn(field(l.b), fmt::format("makes {} {:g} {} long, outside the {:g}-{:g} {} of car suspensions", l.what, length, unit, 2.0 * inch,

@@ -223,9 +223,9 @@ json metadataToJson() {
 json designToJson(const Design& d) {
   const PointWriter point(d);
   json points = json::object();
-  for (int i = 0; i <= static_cast<int>(HardPoint::Spindle); ++i) {
+  for (int i = 0; i < kHardPointCount; ++i) {
     const HardPoint p = static_cast<HardPoint>(i);
-    if (d.points.has(p)) points[std::string(kHardPointNames[i])] = point(d.hardpoints[p]);
+    if (inHardpointsBlock(p) && d.points.has(p)) points[std::string(kHardPointNames[i])] = point(d.hardpoints[p]);
   }
   json vehicle = {{"axle", std::string(name(d.vehicle.axle))},
                   {"wheelbase", d.vehicle.wheelbase},
@@ -239,6 +239,7 @@ json designToJson(const Design& d) {
   out["units"] = std::string(name(d.units));
   out["frame"] = std::string(name(d.frame));
   if (d.side == Side::Right) out["side"] = "right";
+  if (d.layout.suspension != Suspension::DoubleWishbone) out["suspension"] = std::string(name(d.layout.suspension));
   out["hardpoints"] = points;
   if (d.layout.wheel.form == WheelForm::Angles)
     out["wheel"] = {{"static_camber", d.layout.wheel.static_camber}, {"static_toe", d.layout.wheel.static_toe}};
@@ -257,7 +258,9 @@ json designToJson(const Design& d) {
     const char* body = al.body == Body::LowerArm ? "lower_arm" : al.body == Body::UpperArm ? "upper_arm" : "upright";
     json a;
     json spring;
-    if (al.kind == ActuationKind::Rocker) {
+    if (al.kind == ActuationKind::Strut) {
+      spring = {{"on", "strut"}};
+    } else if (al.kind == ActuationKind::Rocker) {
       a["rod"] = {{"on", body}, {"outer", point(h[P::RodOuter])}, {"inner", point(h[P::RodInner])}};
       a["rocker"] = {{"axis", {point(h[P::RockerAxisA]), point(h[P::RockerAxisB])}}};
       spring = {{"rocker", point(h[P::SpringRocker])}, {"chassis", point(h[P::SpringChassis])}};

@@ -88,7 +88,7 @@ void readWheel(const Field& root, const Field& points, const PointReader& read, 
 // given as well must be that point.
 void deriveContact(const Field& points, Design& d, const std::string& path) {
   if (d.layout.wheel.form == WheelForm::ContactPatch) return;
-  const Vec3<double> lowest = makeCorner(d.hardpoints, CornerLayout{d.layout.wheel, {}}).ride_contact;
+  const Vec3<double> lowest = makeCorner(d.hardpoints, CornerLayout{d.layout.wheel, {}, d.layout.suspension}).ride_contact;
   if (points.has("contact_patch")) {
     const double off = norm(lowest - d.hardpoints[P::ContactPatch]);
     if (off > 1e-6)
@@ -119,7 +119,33 @@ void readPoint(const Field& f, const PointReader& read, Design& d, P p) {
   d.points.add(p);
 }
 
+// The spring's rate and preload (either linkage).
+void readSpringRate(const Field& spring, Design& d) {
+  ActuationLayout& al = d.layout.actuation;
+  if (auto r = spring.optional("rate")) al.rate = plausibleNumber(*r, kSpringRate, d.units);
+  if (auto p = spring.optional("preload")) {
+    if (!al.rate) p->fail("a preload needs a rate");
+    al.preload = plausibleNumber(*p, kPreload, d.units);
+  }
+}
+
+// A strut's coil-over sits on the strut: its only actuation is the spring on it.
+void readStrutActuation(const Field& a, Design& d) {
+  for (const char* part : {"rod", "rocker", "anti_roll_bar"})
+    if (a.has(part))
+      a[part].fail("is not part of a MacPherson corner: its spring sits on the strut (actuation.spring: on \"strut\", rate, preload)");
+  a.allowOnly({"spring"});
+  const Field spring = a["spring"];
+  spring.allowOnly({"on", "rate", "preload"});
+  const Field on = spring["on"];
+  if (on.string() != "strut")
+    on.fail(fmt::format("is \"{}\", but a MacPherson corner's spring sits on its strut: \"on\": \"strut\"", on.string()));
+  d.layout.actuation.kind = ActuationKind::Strut;
+  readSpringRate(spring, d);
+}
+
 void readActuation(const Field& a, const PointReader& read, Design& d) {
+  if (d.layout.suspension == Suspension::MacPherson) return readStrutActuation(a, d);
   a.allowOnly({"rod", "rocker", "spring", "anti_roll_bar"});
   ActuationLayout& al = d.layout.actuation;
   const Field spring = a["spring"];
@@ -138,16 +164,14 @@ void readActuation(const Field& a, const PointReader& read, Design& d) {
     if (a.has("rocker")) a["rocker"].fail("a rocker needs a rod (actuation.rod: on, outer, inner)");
     spring.allowOnly({"on", "outer", "chassis", "rate", "preload"});
     if (!spring.has("on")) spring.fail("needs a rod and rocker (actuation.rod, actuation.rocker), or is direct acting: on, outer, chassis");
+    if (spring["on"].raw().is_string() && spring["on"].string() == "strut")
+      spring["on"].fail("is \"strut\", but this corner is a double wishbone: a spring on a strut needs \"suspension\": \"macpherson\"");
     al.kind = ActuationKind::Direct;
     al.body = bodyFrom(spring["on"]);
     readPoint(spring["outer"], read, d, P::SpringOuter);
   }
   readPoint(spring["chassis"], read, d, P::SpringChassis);
-  if (auto r = spring.optional("rate")) al.rate = plausibleNumber(*r, kSpringRate, d.units);
-  if (auto p = spring.optional("preload")) {
-    if (!al.rate) p->fail("a preload needs a rate");
-    al.preload = plausibleNumber(*p, kPreload, d.units);
-  }
+  readSpringRate(spring, d);
   if (auto bar = a.optional("anti_roll_bar")) {
     if (al.kind != ActuationKind::Rocker) bar->fail("an anti-roll bar needs a rocker to drive its drop link");
     bar->allowOnly({"rocker", "arm_end", "axis", "rate"});
@@ -161,33 +185,49 @@ void readActuation(const Field& a, const PointReader& read, Design& d) {
 
 // The field path of a hard point in the design file.
 std::string fieldOf(HardPoint p) {
-  const int i = static_cast<int>(p);
-  if (i <= static_cast<int>(P::Spindle)) return "hardpoints." + std::string(name(p));
+  if (inHardpointsBlock(p)) return "hardpoints." + std::string(name(p));
   return "actuation." + std::string(name(p));
 }
 
 Design designFrom(const Field& root, const std::string& path) {
-  root.allowOnly({"name", "description", "units", "frame", "side", "hardpoints", "wheel", "vehicle", "analysis", "steering", "actuation"});
+  root.allowOnly({"name", "description", "units", "frame", "side", "suspension", "hardpoints", "wheel", "vehicle", "analysis", "steering",
+                  "actuation"});
   Design d;
   d.name = root.optional("name") ? root["name"].string() : std::filesystem::path(path).stem().string();
   if (auto s = root.optional("description")) d.description = s->string();
   if (auto u = root.optional("units")) d.units = *unitsFromName(u->word({"in", "mm"}));
   if (auto f = root.optional("frame")) d.frame = *frameFromName(f->word({"slasim", "iso8855"}));
   if (auto s = root.optional("side")) d.side = s->word({"left", "right"}) == "right" ? Side::Right : Side::Left;
+  if (auto s = root.optional("suspension"))
+    d.layout.suspension = s->word({"double_wishbone", "macpherson"}) == "macpherson" ? Suspension::MacPherson : Suspension::DoubleWishbone;
+  const Suspension suspension = d.layout.suspension;
   const PointReader read(d.frame, d.side);
 
   const Field points = root["hardpoints"];
   points.requireObject();
+  const PointSet linkage_points = PointSet::corner(suspension);
+  const PointSet other_points = PointSet::corner(suspension == Suspension::MacPherson ? Suspension::DoubleWishbone : Suspension::MacPherson);
+  auto expected = [&] {
+    std::string list;
+    for (int i = 0; i < kHardPointCount; ++i)
+      if (const P p = static_cast<P>(i); linkage_points.has(p) || p == P::Spindle) list += (list.empty() ? "" : ", ") + std::string(name(p));
+    return list;
+  };
   for (const auto& [key, value] : points.raw().items()) {
     const auto p = hardPointFromName(key);
-    if (!p || static_cast<int>(*p) > static_cast<int>(P::Spindle))
-      points[key].fail("unknown hard point (expected: " + hardPointList(P::UpperFrontInner, P::Spindle) +
-                        "; the spring linkage's points go in actuation)");
+    if (p && inHardpointsBlock(*p) && !linkage_points.has(*p) && other_points.has(*p))
+      points[key].fail(suspension == Suspension::MacPherson
+                           ? "is a double wishbone's point: a MacPherson corner (\"suspension\": \"macpherson\") has no upper arm (its hard "
+                             "points: " + expected() + ")"
+                           : "is a MacPherson strut's point: this corner is a double wishbone (set \"suspension\": \"macpherson\" for a "
+                             "strut; a double wishbone's hard points: " + expected() + ")");
+    if (!p || !inHardpointsBlock(*p))
+      points[key].fail("unknown hard point (expected: " + expected() + "; the spring linkage's points go in actuation)");
   }
-  d.points = PointSet::corner();
-  for (int i = 0; i < kCornerPointCount; ++i) {
+  d.points = linkage_points;
+  for (int i = 0; i < kHardPointCount; ++i) {
     const P p = static_cast<P>(i);
-    if (p == P::ContactPatch) continue;
+    if (!linkage_points.has(p) || p == P::ContactPatch) continue;
     d.hardpoints[p] = read(points[kHardPointNames[i]]);
   }
   // The file's side: a left corner's wheel lies at +x (slasim), a right corner's at -x; after

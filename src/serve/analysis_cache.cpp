@@ -26,6 +26,7 @@ void eachValue(F&& f, const D&... d) {
   f(d.units...);
   f(d.frame...);
   f(d.side...);
+  f(d.layout.suspension...);
   for (int i = 0; i < kHardPointCount; ++i) {
     const HardPoint p = static_cast<HardPoint>(i);
     f(d.points.has(p)...);
