@@ -69,6 +69,22 @@ void BM_HeaveSweep51Actuation(benchmark::State& state) {
 }
 BENCHMARK(BM_HeaveSweep51Actuation)->Unit(benchmark::kMicrosecond);
 
+// The same sweep of examples/macpherson_front.json: a MacPherson strut with its spring on the
+// strut, every metric (the motion ratio and wheel rate along the strut) at every position; over
+// the example's own travel (160 mm, a road car's) and over the double wishbone's (101.6 mm, 4 in).
+void BM_HeaveSweep51Strut(benchmark::State& state) {
+  static const Design d = io::readDesign(std::string(SLASIM_SOURCE_DIR) + "/examples/macpherson_front.json");
+  const Corner<double> c = makeCorner(d.hardpoints, d.layout);
+  Design d51 = d;
+  d51.analysis.steps = 25;  // 51 positions, as the double wishbone's
+  d51.analysis.travel = state.range(0) / 10.0;
+  for (auto _ : state) {
+    Sweep s = sweepOf(Motion::Heave, c, d51);
+    benchmark::DoNotOptimize(s.positions.data());
+  }
+}
+BENCHMARK(BM_HeaveSweep51Strut)->Unit(benchmark::kMicrosecond)->ArgName("travel_tenths_mm")->Arg(1600)->Arg(1016);
+
 void BM_SteerSweep41(benchmark::State& state) {
   const Design& d = baseline();
   const Corner<double> c = makeCorner(d.hardpoints, d.layout);

@@ -1,5 +1,6 @@
 // The optimizer: the seed's improved-design goals met (judged by re-analysis of the written
 // design file), an analytic optimum, determinism, conflicting targets, exact Jacobians.
+#include <algorithm>
 #include <cmath>
 
 #include <ceres/jet.h>
@@ -51,6 +52,29 @@ TEST(Optimize, MeetsTheSeedsImprovedDesignGoalsByReanalysisOfTheWrittenFile) {
     EXPECT_GE(r.x[i], p.variables[i].lower);
     EXPECT_LE(r.x[i], p.variables[i].upper);
   }
+}
+
+// The strut's targets (targets/macpherson_front.json) are met, the top mount among the moved
+// points, and hold when the written file is analysed again.
+TEST(Optimize, MeetsAStrutsTargetsByReanalysisOfTheWrittenFile) {
+  const Design d = test::example("macpherson_front");
+  const Problem p = io::readProblem(d, std::string(SLASIM_SOURCE_DIR) + "/targets/macpherson_front.json");
+  const OptimizeResult r = optimize(p, {});
+  ASSERT_TRUE(r.all_met);
+  const Design reread = io::parseDesign(io::designFileText(p.designAt(r.x)), "new.json");
+  ASSERT_EQ(reread.layout.suspension, Suspension::MacPherson);
+  ASSERT_EQ(reread.layout.actuation.kind, ActuationKind::Strut);
+  EXPECT_NE(reread.hardpoints[HardPoint::StrutTop].x, d.hardpoints[HardPoint::StrutTop].x);  // ISO y is slasim x
+  const Analysis a = test::analyzeDesign(reread);
+  ASSERT_TRUE(a.heave().sweep.complete());
+  EXPECT_NEAR(*a.statistic(Metric::Camber, Statistic::Gain), -0.02, 0.0005);
+  EXPECT_NEAR(*a.statistic(Metric::RollCenterHeight, Statistic::Static), 90.0, 2.0);
+  const double kpi = *a.statistic(Metric::KingpinInclination, Statistic::Static);
+  EXPECT_TRUE(kpi >= 11.0 && kpi <= 15.0) << kpi;
+  double toe_change = 0.0;  // over [-40, 40] mm
+  for (const SweepPosition& at : a.heave().sweep.positions)
+    if (std::abs(at.at) <= 40.0 + 1e-9) toe_change = std::max(toe_change, std::abs(at.metrics[Metric::Toe] - a.ride()[Metric::Toe]));
+  EXPECT_LE(toe_change, 0.05);
 }
 
 TEST(Optimize, TheSeedsHandRedesignMissesAllFiveTargetsWhenAnalysedExactly) {

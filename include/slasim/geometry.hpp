@@ -73,15 +73,20 @@ struct PlaneCut {
 };
 
 template <typename T>
-SLASIM_ALWAYS_INLINE PlaneCut<T> planeCut(const Circle<T>& circle, const Vec3<T>& sphere_centre, const T& sphere_radius) {
-  const Vec3<T> relative = sphere_centre - circle.centre;
-  const T offset = dot(relative, circle.normal);
+SLASIM_ALWAYS_INLINE PlaneCut<T> planeCut(const Vec3<T>& centre, const Vec3<T>& normal, const T& radius_sq, const Vec3<T>& sphere_centre,
+                                          const T& sphere_radius) {
+  const Vec3<T> relative = sphere_centre - centre;
+  const T offset = dot(relative, normal);
   PlaneCut<T> cut;
-  cut.line = relative - circle.normal * offset;
+  cut.line = relative - normal * offset;
   cut.d_sq = squaredNorm(cut.line);
-  cut.half_power =
-      (circle.radius * circle.radius - sphere_radius * sphere_radius + offset * offset + cut.d_sq) * constant<T>(0.5);
+  cut.half_power = (radius_sq - sphere_radius * sphere_radius + offset * offset + cut.d_sq) * constant<T>(0.5);
   return cut;
+}
+
+template <typename T>
+SLASIM_ALWAYS_INLINE PlaneCut<T> planeCut(const Circle<T>& circle, const Vec3<T>& sphere_centre, const T& sphere_radius) {
+  return planeCut(circle.centre, circle.normal, circle.radius * circle.radius, sphere_centre, sphere_radius);
 }
 
 }  // namespace detail
@@ -127,17 +132,25 @@ CircleSphereSetup<T> circleSphereSetup(const Circle<T>& circle, const Vec3<T>& s
 // Always inlined: called, its arguments (the points the pose solve has just written) go through
 // memory, and depending on where the stack falls those loads were falsely held behind the
 // sweep's stores, making some runs 20 % slower than others.
+// ... of the circle about `centre` with unit `normal` and squared radius `radius_sq`: a caller
+// that has the square need not wait for its root.
+template <typename T>
+SLASIM_ALWAYS_INLINE bool circleSphere(const Vec3<T>& centre, const Vec3<T>& normal, const T& radius_sq, const Vec3<T>& sphere_centre,
+                                       const T& sphere_radius, int branch, Vec3<T>& out) {
+  using std::sqrt;
+  const detail::PlaneCut<T> cut = detail::planeCut(centre, normal, radius_sq, sphere_centre, sphere_radius);
+  const T discriminant = radius_sq * cut.d_sq - cut.half_power * cut.half_power;
+  if (!(value(discriminant) > 0.0)) return false;
+  const T inverse_d_sq = constant<T>(1) / cut.d_sq;
+  const Vec3<T> across = cross(normal, cut.line);
+  out = centre + (cut.line * cut.half_power + across * (constant<T>(branch) * sqrt(discriminant))) * inverse_d_sq;
+  return true;
+}
+
 template <typename T>
 SLASIM_ALWAYS_INLINE bool circleSphere(const Circle<T>& circle, const Vec3<T>& sphere_centre, const T& sphere_radius,
                   int branch, Vec3<T>& out) {
-  using std::sqrt;
-  const detail::PlaneCut<T> cut = detail::planeCut(circle, sphere_centre, sphere_radius);
-  const T discriminant = circle.radius * circle.radius * cut.d_sq - cut.half_power * cut.half_power;
-  if (!(value(discriminant) > 0.0)) return false;
-  const T inverse_d_sq = constant<T>(1) / cut.d_sq;
-  const Vec3<T> across = cross(circle.normal, cut.line);
-  out = circle.centre + (cut.line * cut.half_power + across * (constant<T>(branch) * sqrt(discriminant))) * inverse_d_sq;
-  return true;
+  return circleSphere(circle.centre, circle.normal, circle.radius * circle.radius, sphere_centre, sphere_radius, branch, out);
 }
 
 // A plane n . x = d through three points (n not normalised).

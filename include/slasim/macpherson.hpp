@@ -36,7 +36,9 @@ struct MacPherson {
   Vec3<T> offset_local;        // o = P - F, perpendicular to u (zero with no offset)
   T offset_sq;                 // |o|^2
   Vec3<T> tie_rod_local;       // T - P
-  Vec3<T> strut_lower_local;   // L - P
+  T tie_rod_along_strut;       // (T - P) . u
+  T tie_rod_along_offset;      // (T - P) . o
+  T tie_rod_local_sq;          // |T - P|^2
   T strut_lower_along;         // (L - F) . u: where L sits on the axis
   T tie_rod_length;
   T strut_length;              // |S - L| at the design position
@@ -63,22 +65,6 @@ KnuckleFrame<T> designKnuckleFrame(const MacPherson<T>&, const HardPoints<T>& hp
   return KnuckleFrame<T>::through(hp[P::LowerOuter], hp[P::StrutTop], hp[P::TieRodOuter]);
 }
 
-namespace detail {
-
-// The knuckle-local unit vector from P toward S when the top mount is rho_sq^(1/2) from P,
-// written into `a`; false where S is nearer P than the strut's offset.
-template <typename T>
-bool strutDirectionLocal(const MacPherson<T>& l, const T& rho_sq, const T& inverse_rho, T& h, Vec3<T>& a) {
-  using std::sqrt;
-  const T h_sq = rho_sq - l.offset_sq;
-  if (!(value(h_sq) > 0.0)) return false;
-  h = sqrt(h_sq);
-  a = (l.strut_axis_local * h - l.offset_local) * inverse_rho;
-  return true;
-}
-
-}  // namespace detail
-
 // The fixed strut from hard points that passed checkLinkage() (design.hpp).
 template <typename T>
 MacPherson<T> makeMacPherson(const HardPoints<T>& hp) {
@@ -101,7 +87,9 @@ MacPherson<T> makeMacPherson(const HardPoints<T>& hp) {
   l.offset_local = frame.directionToLocal(lower_outer - foot);
   l.offset_sq = squaredNorm(l.offset_local);
   l.tie_rod_local = frame.toLocal(tie_rod_outer);
-  l.strut_lower_local = frame.toLocal(strut_lower);
+  l.tie_rod_along_strut = dot(l.tie_rod_local, l.strut_axis_local);
+  l.tie_rod_along_offset = dot(l.tie_rod_local, l.offset_local);
+  l.tie_rod_local_sq = squaredNorm(l.tie_rod_local);
   l.strut_lower_along = dot(strut_lower - foot, u);
   l.tie_rod_length = norm(tie_rod_outer - hp[P::TieRodInner]);
   l.strut_length = norm(l.strut_top - strut_lower);
@@ -130,7 +118,9 @@ MacPherson<U> widen(const MacPherson<T>& l) {
   w.offset_local = widen<U>(l.offset_local);
   w.offset_sq = U(l.offset_sq);
   w.tie_rod_local = widen<U>(l.tie_rod_local);
-  w.strut_lower_local = widen<U>(l.strut_lower_local);
+  w.tie_rod_along_strut = U(l.tie_rod_along_strut);
+  w.tie_rod_along_offset = U(l.tie_rod_along_offset);
+  w.tie_rod_local_sq = U(l.tie_rod_local_sq);
   w.strut_lower_along = U(l.strut_lower_along);
   w.tie_rod_length = U(l.tie_rod_length);
   w.strut_length = U(l.strut_length);
@@ -149,6 +139,9 @@ const T& steeringAxisLength(const MacPherson<T>& l) {
 // its circle, the knuckle's direction toward the top mount from the strut's length, the tie rod
 // outer joint on its circle about the steering axis (the design's branch), the knuckle's frame
 // from the two triads. Writes the frame, the steering axis and the strut's length into `k`.
+// The tie rod's circle needs only scalars of a ((T - P) . a from constants) and its squared
+// radius: the square roots of the knuckle's own direction and of that radius run beside the
+// circle-sphere solve, not before it (this is the sweeps' hottest path).
 template <typename T>
 SLASIM_ALWAYS_INLINE Assembly solveLinkage(const MacPherson<T>& l, const Inputs<T>& inputs, MacPhersonState<T>& s, KnuckleState<T>& k) {
   using std::cos;
@@ -159,24 +152,23 @@ SLASIM_ALWAYS_INLINE Assembly solveLinkage(const MacPherson<T>& l, const Inputs<
   const Vec3<T>& p = s.lower_outer = l.lower_circle.atCosSin(s.arm_cos, s.arm_sin);
   const Vec3<T> to_top = l.strut_top - p;
   const T rho_sq = squaredNorm(to_top);
+  const T h_sq = rho_sq - l.offset_sq;
+  if (!(value(h_sq) > 0.0)) return Assembly::StrutCannotReach;  // S nearer P than the strut's offset
   const T inverse_rho = constant<T>(1) / sqrt(rho_sq);
-  T h;
-  Vec3<T> a;  // P toward S, knuckle axes
-  if (!detail::strutDirectionLocal(l, rho_sq, inverse_rho, h, a)) return Assembly::StrutCannotReach;
-  const Vec3<T> e = to_top * inverse_rho;  // ... world axes
-  const T along = dot(l.tie_rod_local, a);
-  const Vec3<T> radial_local = l.tie_rod_local - a * along;
-  const T inverse_radius = constant<T>(1) / norm(radial_local);
-  Circle<T> arm;
-  arm.centre = p + e * along;
-  arm.normal = e;
-  arm.radius = constant<T>(1) / inverse_radius;
+  const T h = sqrt(h_sq);
+  const Vec3<T> e = to_top * inverse_rho;  // P toward S, world axes
+  const T along = (l.tie_rod_along_strut * h - l.tie_rod_along_offset) * inverse_rho;  // (T - P) . a
+  const T radius_sq = l.tie_rod_local_sq - along * along;
+  const Vec3<T> centre = p + e * along;
   s.tie_rod_inner = l.tie_rod_inner;
   s.tie_rod_inner.x += inputs.rack;
-  if (!circleSphere(arm, s.tie_rod_inner, l.tie_rod_length, l.tie_rod_branch, s.tie_rod_outer))
+  if (!circleSphere(centre, e, radius_sq, s.tie_rod_inner, l.tie_rod_length, l.tie_rod_branch, s.tie_rod_outer))
     return Assembly::TieRodCannotReach;
+  const T inverse_radius = constant<T>(1) / sqrt(radius_sq);
+  const Vec3<T> a = (l.strut_axis_local * h - l.offset_local) * inverse_rho;  // P toward S, knuckle axes
+  const Vec3<T> radial_local = l.tie_rod_local - a * along;
   // Rotation R = [e b c] [a b_l c_l]^T: frame.e_i = R's column i.
-  const Vec3<T> b = (s.tie_rod_outer - arm.centre) * inverse_radius;
+  const Vec3<T> b = (s.tie_rod_outer - centre) * inverse_radius;
   const Vec3<T> c = cross(e, b);
   const Vec3<T> b_l = radial_local * inverse_radius;
   const Vec3<T> c_l = cross(a, b_l);
@@ -186,10 +178,10 @@ SLASIM_ALWAYS_INLINE Assembly solveLinkage(const MacPherson<T>& l, const Inputs<
   frame.e2 = e * a.y + b * b_l.y + c * c_l.y;
   frame.e3 = e * a.z + b * b_l.z + c * c_l.z;
   s.strut_axis = frame.directionFromLocal(l.strut_axis_local);
-  s.strut_lower = frame.pointFromLocal(l.strut_lower_local);
+  k.strut_length = h - l.strut_lower_along;  // S and L both on the axis: S at h from the foot
+  s.strut_lower = l.strut_top - s.strut_axis * k.strut_length;
   k.axis_lower = p;
   k.axis_upper = l.strut_top;
-  k.strut_length = h - l.strut_lower_along;  // S and L both on the axis: S at h from the foot
   return Assembly::Ok;
 }
 
@@ -213,12 +205,15 @@ InstantAxis<T> instantAxis(const MacPherson<T>& l, const MacPhersonState<T>& s) 
 namespace detail {
 
 // omega's component along s that keeps the tie rod's length, given its other part `across`.
+// (The divisor is inverted beside the rest: the twist's three divisions then do not wait on
+// one another.)
 template <typename T>
 T alongSteeringAxis(const MacPhersonState<T>& s, const Vec3<T>& axis, const Vec3<T>& origin_velocity, const Vec3<T>& across,
                     const T& rack_rate) {
   const Vec3<T> d = s.tie_rod_outer - s.lower_outer;
   const Vec3<T> g = s.tie_rod_outer - s.tie_rod_inner;
-  return -(dot(origin_velocity + cross(across, d), g) - rack_rate * g.x) / dot(cross(axis, d), g);
+  const T inverse = constant<T>(1) / dot(cross(axis, d), g);
+  return -(dot(origin_velocity + cross(across, d), g) - rack_rate * g.x) * inverse;
 }
 
 }  // namespace detail
@@ -229,8 +224,10 @@ LinkageTwist<T> linkageTwist(const MacPherson<T>& l, const MacPhersonState<T>& s
   r.upper_rate = constant<T>(0);
   const Vec3<T> axis = l.strut_top - s.lower_outer;
   const Vec3<T>& v_p = r.twist.origin_velocity = circleVelocity(l.lower_circle, s.lower_outer, rates.arm_angle);
-  const T slide = dot(v_p, axis) / dot(s.strut_axis, axis);
-  const Vec3<T> across = cross(axis, s.strut_axis * slide - v_p) / squaredNorm(axis);
+  const T inverse_along = constant<T>(1) / dot(s.strut_axis, axis);
+  const T inverse_sq = constant<T>(1) / squaredNorm(axis);
+  const T slide = dot(v_p, axis) * inverse_along;
+  const Vec3<T> across = (cross(axis, s.strut_axis) * slide - cross(axis, v_p)) * inverse_sq;
   r.twist.omega = across + axis * detail::alongSteeringAxis(s, axis, v_p, across, rates.rack);
   r.strut_rate = -slide;
   return r;

@@ -297,11 +297,14 @@ Constraint constraintFrom(const Field& f, const Design& design, const Convention
     const ActuationLayout& al = design.layout.actuation;
     for (std::size_t i = 0; i < c.points.size(); ++i) {
       const HardPoint p = c.points[i];
+      const bool strut = design.layout.suspension == Suspension::MacPherson;
       const bool knuckle = p == HardPoint::UpperOuter || p == HardPoint::LowerOuter || p == HardPoint::TieRodOuter ||
-                           (al.body == Body::Upright && (p == HardPoint::RodOuter || p == HardPoint::SpringOuter));
+                           p == HardPoint::StrutLower ||
+                           (al.has() && al.body == Body::Upright && (p == HardPoint::RodOuter || p == HardPoint::SpringOuter));
       if (!knuckle)
-        f["points"].at(i).fail(fmt::format("{} is not a point of the knuckle (upper_outer, lower_outer, tie_rod_outer, or the rod's "
-                                           "outer point on the upright)", name(p)));
+        f["points"].at(i).fail(fmt::format("{} is not a point of the knuckle ({})", name(p),
+                                           strut ? "lower_outer, strut_lower, tie_rod_outer"
+                                                 : "upper_outer, lower_outer, tie_rod_outer, or the rod's outer point on the upright"));
     }
     if (auto cl = f.optional("clearance")) {
       c.value = cl->numberIn(conv.length);
@@ -337,8 +340,11 @@ Constraint constraintFrom(const Field& f, const Design& design, const Convention
     c.type = ConstraintType::JointAngle;
     const Field where = f["point"];
     const HardPoint p = pointAt(where, design);
-    if (p != HardPoint::UpperOuter && p != HardPoint::LowerOuter && p != HardPoint::TieRodOuter && p != HardPoint::TieRodInner)
-      where.fail(fmt::format("{} is not a ball joint (upper_outer, lower_outer, tie_rod_outer, tie_rod_inner)", name(p)));
+    if (p != HardPoint::UpperOuter && p != HardPoint::LowerOuter && p != HardPoint::TieRodOuter && p != HardPoint::TieRodInner &&
+        p != HardPoint::StrutTop)
+      where.fail(fmt::format("{} is not a ball joint ({})", name(p),
+                             design.layout.suspension == Suspension::MacPherson ? "lower_outer, strut_top (the top mount), tie_rod_outer, tie_rod_inner"
+                                                                                : "upper_outer, lower_outer, tie_rod_outer, tie_rod_inner"));
     c.points = {p};
     const Field mx = f["max"];
     c.value = mx.positiveNumber();

@@ -81,8 +81,10 @@ void drawLinkage(const Corner<double>& c, const Pose<double>& q, std::initialize
   }
 }
 
-// What a front view draws of the linkage: the arms as lines, the steering axis and the tie rod.
-constexpr std::initializer_list<SegmentKind> kFrontViewKinds = {SegmentKind::Arm, SegmentKind::SteeringAxis, SegmentKind::TieRod};
+// What a front view draws of the linkage: the arms as lines, the steering axis, a strut and the
+// tie rod.
+constexpr std::initializer_list<SegmentKind> kFrontViewKinds = {SegmentKind::Arm, SegmentKind::SteeringAxis, SegmentKind::Strut,
+                                                                SegmentKind::TieRod};
 
 // The axis of a motion's variable and what its 0 is, from its registry row.
 std::string motionAxis(Motion m, Units u) { return axisLabel(std::string(info(m).axis), unitName(info(m).quantity, u)); }
@@ -220,7 +222,7 @@ Plot frontViewPlot(const Design& d, const Analysis& a, const std::string& title,
     front(s, d, q.wheel_center - q.spin_axis * half_length, q.wheel_center + q.spin_axis * half_length);
     // The ground under the contact point.
     front(s, d, q.contact - V{half_length, 0, 0}, q.contact + V{half_length, 0, 0});
-    if (a.corner.actuation) {
+    if (a.corner.actuation && a.corner.actuation->layout.kind != ActuationKind::Strut) {  // (a strut's is drawn above)
       const ActuationPose<double>& ap = q.actuation;
       const bool rocker = a.corner.actuation->layout.kind == ActuationKind::Rocker;
       if (rocker) {
@@ -262,7 +264,7 @@ Plot obliqueViewPlot(const Design& d, const Analysis& a) {
     };
     drawLinkage(a.corner, q,
                 {SegmentKind::Arm, SegmentKind::PivotAxis, SegmentKind::SteeringAxis, SegmentKind::SteeringArm, SegmentKind::Upright,
-                 SegmentKind::TieRod},
+                 SegmentKind::Strut, SegmentKind::TieRod},
                 false, seg);
     // The wheel's centre-plane circle.
     const V a1 = normalized(q.contact - q.wheel_center);
@@ -459,7 +461,8 @@ Plot rolledAxlePlot(const Design& d, const Analysis& a) {
   for (int side = 0; side < 2; ++side) {
     const Pose<double>& q = side == 0 ? pos.state.left : pos.state.right;
     auto m = [&](const V& x) { return side == 0 ? x : mirrored(x); };
-    drawLinkage(a.corner, q, {SegmentKind::Arm, SegmentKind::SteeringAxis}, true, [&](const V& x, const V& y) { seg(body, m(x), m(y)); });
+    drawLinkage(a.corner, q, {SegmentKind::Arm, SegmentKind::SteeringAxis, SegmentKind::Strut}, true,
+                [&](const V& x, const V& y) { seg(body, m(x), m(y)); });
     const V contact = lowestPoint(q.wheel_center, q.spin_axis, a.corner.tyre_radius, groundNormal(pos.at, side == 1));
     seg(wheels, m(contact), m(q.wheel_center + (q.wheel_center - contact)));
   }
@@ -500,7 +503,12 @@ Plot linkagePlot(const Design& d, const Analysis& a) {
     s.color = color;
     s.dashed = dashed;
     s.width = dashed ? 1.2 : 2.0;
-    drawLinkage(a.corner, q, {SegmentKind::Arm, SegmentKind::SteeringAxis}, true, [&](const V& x, const V& y) { front(s, d, x, y); });
+    drawLinkage(a.corner, q, {SegmentKind::Arm, SegmentKind::SteeringAxis, SegmentKind::Strut}, true,
+                [&](const V& x, const V& y) { front(s, d, x, y); });
+    if (act.layout.kind == ActuationKind::Strut) {  // the spring is the strut, drawn with the linkage
+      p.series.push_back(s);
+      return;
+    }
     if (act.layout.kind == ActuationKind::Rocker) {
       const V pivot = (h[P::RockerAxisA] + h[P::RockerAxisB]) * 0.5;
       front(s, d, ap.outer, ap.rod_inner);
