@@ -307,6 +307,26 @@ TEST(ServeDrawing, TheSegmentsOfTheLinkageAndTheSpringLinkage) {
   EXPECT_EQ(j["drawing"][17], json::parse(R"({"a": "actuation.anti_roll_bar.axis[0]", "b": "actuation.anti_roll_bar.axis[1]", "kind": "axis"})"));
 }
 
+// A strut design is edited like a wishbone one: its drawing is the strut's segments, and a
+// moved top mount comes back with the numbers the analysis of the moved design gives.
+TEST(ServeDrawing, AStrutIsDrawnAndEditedLikeAWishbone) {
+  const Design strut = io::parseDesign(fileText(test::example("macpherson_front")), "design");
+  Design moved = strut;
+  moved.hardpoints[HardPoint::StrutTop].x += 10.0;  // the top mount 10 mm outboard (slasim x): less kingpin inclination
+  const json j = bodyOf(baselineApi().plots(plotsBody(designJson(moved)).dump()));
+  ASSERT_EQ(j["drawing"].size(), kMacPhersonSegments.size());
+  EXPECT_EQ(j["drawing"][4], json::parse(R"({"a": "hardpoints.strut_lower", "b": "hardpoints.strut_top", "kind": "strut"})"));
+  const Analysis now = analyze(moved);
+  bool found = false;
+  for (const json& row : j["static"]) {
+    if (row["name"] != "kingpin_inclination") continue;
+    EXPECT_EQ(row["value"].get<double>(), now.ride()[Metric::KingpinInclination]);
+    found = true;
+  }
+  EXPECT_TRUE(found);
+  EXPECT_LT(now.ride()[Metric::KingpinInclination], analyze(strut).ride()[Metric::KingpinInclination] - 0.5);
+}
+
 TEST(ServePlots, WithoutAReferenceTheStartDesignIsTheReference) {
   const Api api = baselineApi();
   Design moved = baseline();
