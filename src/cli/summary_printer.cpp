@@ -104,7 +104,7 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, do
   for (Metric m : {Metric::AntiDive, Metric::AntiLift, Metric::AntiSquat})
     if (applies(m, d)) metricRow(m);
   if (isFarOrInfinite(ride.svic, kFarAway)) fmt::print(out, "  {:<32}{:>10}\n", "side-view IC", "at infinity");
-  for (Metric m : {Metric::SpringLength, Metric::RockerAngle, Metric::MotionRatio, Metric::WheelRate})
+  for (Metric m : {Metric::StrutLength, Metric::SpringLength, Metric::RockerAngle, Metric::MotionRatio, Metric::WheelRate})
     if (applies(m, d)) metricRow(m);
 
   // The summary values, each in the console's words (short_label) from the registry.
@@ -138,6 +138,7 @@ void printAnalysisSummary(std::FILE* out, const Design& d, const Analysis& a, do
                  formatNumber(a.statistic(m, Statistic::Max), 3), unit(m));
   };
   range(Metric::RollCenterHeight, "  {0:<32}{1:>10} {3} to {2} {3}\n");
+  range(Metric::StrutTravel, "  {0:<32}{1:>10} {3} to {2} {3}\n");
   range(Metric::SpringTravel, "  {0:<32}{1:>10} {3} to {2} {3}\n");
   range(Metric::MotionRatio, "  {0:<32}{1:>10} to {2}\n");
   // The rate at ride height can meet its target while the rate at full jounce is a fraction of it.
