@@ -11,6 +11,19 @@ endif()
 option(SLASIM_BUILD_TESTS "Build the tests" ON)
 option(SLASIM_BUILD_BENCH "Build the benchmark executable" ON)
 option(SLASIM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang and sanitizers: scripts/fuzz.sh)" OFF)
+option(SLASIM_PYTHON "Build the Python module (python/: import slasim; python3-pybind11, python3-numpy)" ON)
+if(SLASIM_PYTHON)
+  # The module is a shared object that links the static libraries below, so they are compiled as
+  # position-independent code; without semantic interposition, so that calls within a library
+  # are still inlined as in an executable (docs/python.md, how it is built).
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+  # Debian's interpreter, which has python3-numpy, rather than whatever python3 comes first on
+  # PATH (a pyenv shim, say); every find_package(Python3) of the build then agrees on it.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the module is built for")
+  endif()
+endif()
 
 find_package(Ceres REQUIRED)
 find_package(NLopt REQUIRED)
@@ -219,6 +232,11 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/slasimConfig.cmake ${CMAKE_CURRENT_BIN
 if(SLASIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# The Python module, built into build/python/slasim (PYTHONPATH=build/python; docs/python.md).
+if(SLASIM_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(SLASIM_BUILD_BENCH)

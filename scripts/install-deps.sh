@@ -12,11 +12,13 @@ esac
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
 # The build: the libraries, and what configuring the tests' targets finds (GoogleTest, Google
-# Benchmark, pugixml, python3), so that one build folder serves both commands.
+# Benchmark, pugixml, python3), so that one build folder serves both commands; and the Python
+# module's (pybind11, numpy, the headers of python3) with pytest, which runs its tests.
 apt-get install -y -qq --no-install-recommends \
   build-essential cmake \
   libeigen3-dev libceres-dev libnlopt-cxx-dev nlohmann-json3-dev \
-  libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev libpugixml-dev python3 >/dev/null
+  libcli11-dev libfmt-dev libgtest-dev libbenchmark-dev libpugixml-dev python3 \
+  python3-dev python3-pybind11 python3-numpy python3-pytest >/dev/null
 [ "${1:-all}" = build ] && exit 0
 # clang and libclang-rt-14-dev (libFuzzer, the sanitizers' runtimes) are for scripts/fuzz.sh.
 # The tests of slasim serve: Chromium and Node.js with npm (the browser test). OpenBLAS, because

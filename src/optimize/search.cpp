@@ -116,8 +116,10 @@ bool jetEvaluate(const Functor& functor, int n, int m, const double* x, double* 
   return true;
 }
 
-// The Ceres module, loaded once, on first use: beside the running program, where this build put
-// it, and where `cmake --install` puts it (relative to the program, then the configured prefix).
+// The Ceres module, loaded once, on first use: beside the running program, beside the shared
+// object that holds this code (the Python module, whose program is the interpreter), where this
+// build put it, and where `cmake --install` puts it (relative to the program, then the
+// configured prefix).
 struct CeresModule {
   SlasimSolveLeastSquares solve = nullptr;
   std::string error;
@@ -131,6 +133,12 @@ const CeresModule& ceresModule() {
     const ssize_t length = readlink("/proc/self/exe", self.data(), self.size() - 1);
     const std::string dir = length > 0 ? self.substr(0, self.rfind('/', static_cast<std::size_t>(length))) : ".";
     candidates.push_back(dir + "/" SLASIM_CERES_MODULE_NAME);
+    Dl_info here{};
+    if (dladdr(reinterpret_cast<void*>(&ceresModule), &here) != 0 && here.dli_fname) {
+      const std::string object = here.dli_fname;
+      const std::size_t slash = object.rfind('/');
+      if (slash != std::string::npos) candidates.push_back(object.substr(0, slash) + "/" SLASIM_CERES_MODULE_NAME);
+    }
     candidates.push_back(SLASIM_CERES_MODULE_BUILD_PATH);
     candidates.push_back(dir + "/../" SLASIM_CERES_MODULE_INSTALL_RELATIVE "/" SLASIM_CERES_MODULE_NAME);
     candidates.push_back(SLASIM_CERES_MODULE_INSTALL_DIR "/" SLASIM_CERES_MODULE_NAME);
@@ -147,7 +155,7 @@ const CeresModule& ceresModule() {
       dlclose(handle);
     }
     if (m.error.empty())
-      m.error = fmt::format("{} is neither beside the program, nor at {}, nor in {}", SLASIM_CERES_MODULE_NAME,
+      m.error = fmt::format("{} is neither beside the program or its library, nor at {}, nor in {}", SLASIM_CERES_MODULE_NAME,
                             SLASIM_CERES_MODULE_BUILD_PATH, SLASIM_CERES_MODULE_INSTALL_DIR);
     return m;
   }();

@@ -1,0 +1,76 @@
+# Type stubs of the slasim package (docs/python.md has the reference and the mapping to --json).
+import os
+from typing import Any, Iterable, Literal, Optional, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+PathLike = Union[str, "os.PathLike[str]"]
+# A design: a design file's path, its content as a dict (docs/design-file.md), or a Design.
+DesignLike = Union[PathLike, dict[str, Any], "Design"]
+Point = Union[Sequence[float], npt.NDArray[np.float64]]
+
+class InputError(ValueError):
+    """Bad input: str(e) is the command line's line, FILE: FIELD: problem."""
+
+    file: Optional[str]  # the path, "design" or "targets" for a dict, or the keyword at fault
+    field: Optional[str]  # the field path, e.g. "vehicle.cg_height"; None when none is named
+    problem: str
+
+class PlausibilityWarning(UserWarning):
+    """A value that is possible but looks like a mistake; never changes a number."""
+
+class Design:
+    """A design that passed every check of a design file."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def units(self) -> Literal["in", "mm"]: ...
+    @property
+    def frame(self) -> Literal["slasim", "iso8855"]: ...
+    @property
+    def side(self) -> Literal["left", "right"]: ...
+    @property
+    def label(self) -> str: ...
+    @property
+    def warnings(self) -> list[str]: ...
+    @property
+    def points(self) -> list[str]: ...
+    def point(self, name: str) -> npt.NDArray[np.float64]: ...
+    def with_point(self, name: str, xyz: Point, *, strict: bool = False) -> "Design": ...
+    def to_dict(self) -> dict[str, Any]: ...
+
+# The result of analyze(): the keys of `slasim analyze --json` (name, units, frame, side, static,
+# summary, sweep, steer, roll, cornering_roll_center); sweep, steer and roll as dicts of columns,
+# each numeric column a float64 array over the positions (NaN where the JSON has null), points,
+# fvic and svic a list with one JSON value per position.
+Analysis = dict[str, Any]
+
+def load_design(design: DesignLike, *, strict: bool = False) -> Design: ...
+def analyze(design: DesignLike, *, strict: bool = False) -> Analysis: ...
+def analyze_many(designs: Iterable[DesignLike], *, threads: Optional[int] = None, strict: bool = False) -> list[Analysis]: ...
+def optimize(
+    design: DesignLike,
+    targets: Union[PathLike, dict[str, Any]],
+    *,
+    mode: Literal["smallest-change", "least-squares"] = "smallest-change",
+    seed: int = 1,
+    max_evals: int = 3000,
+    strict: bool = False,
+) -> dict[str, Any]: ...
+def sensitivity(design: DesignLike, *, metrics: Union[None, str, Sequence[str]] = None, strict: bool = False) -> dict[str, Any]: ...
+def tolerance(
+    design: DesignLike,
+    tolerance: float,
+    *,
+    per_point: Optional[PathLike] = None,
+    distribution: Literal["uniform", "normal"] = "uniform",
+    samples: int = 10000,
+    seed: int = 1,
+    threads: int = 0,
+    metrics: Union[None, str, Sequence[str]] = None,
+    strict: bool = False,
+) -> dict[str, Any]: ...

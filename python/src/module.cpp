@@ -1,0 +1,718 @@
+// slasim's Python module (`import slasim`, docs/python.md): the facade (slasim/api.hpp) and io's
+// readers and JSON writers, with the results handed to Python as the command line's `--json`
+// holds them: the same keys, nesting, units and numbers (the writer's own tree, converted node by
+// node, never a second serialiser), the curves of each motion as numpy arrays.
+//
+// Threads: every computation runs with the GIL released; Python objects are built or read only
+// while it is held. Bad input is slasim.InputError (a ValueError) with the command line's one
+// line; plausibility warnings go through Python's warnings module as slasim.PlausibilityWarning.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <optional>
+#include <regex>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "slasim/api.hpp"
+#include "slasim/geometry.hpp"
+#include "slasim/io/analysis_writer.hpp"
+#include "slasim/io/design_reader.hpp"
+#include "slasim/io/input_error.hpp"
+#include "slasim/io/optimize_writer.hpp"
+#include "slasim/io/study_inputs.hpp"
+#include "slasim/io/study_writer.hpp"
+#include "slasim/io/targets_reader.hpp"
+#include "slasim/optimize.hpp"
+#include "slasim/studies.hpp"
+
+namespace py = pybind11;
+using json = nlohmann::ordered_json;
+
+namespace slasim::python {
+
+namespace {
+
+// The module's exception and warning classes (created in PYBIND11_MODULE, alive with it).
+PyObject* g_input_error = nullptr;
+PyObject* g_plausibility_warning = nullptr;
+
+// The label a design given as a dict (or built from one) carries in messages, as the command
+// line names a file.
+const char* const kDictLabel = "design";
+const char* const kTargetsDictLabel = "targets";
+// Deeper than this a Python container is refused (the file readers refuse JSON nested deeper
+// than 64 levels; a dict that contains itself would otherwise recurse for ever).
+constexpr int kMaxDepth = 64;
+
+// ---- errors ---------------------------------------------------------------------------------
+
+// Whether the head of a message names a field ("hardpoints.upper_outer[1]") or a place in a text
+// ("line 3, column 7"): the same rule as the server's error replies (src/serve/api_error.cpp).
+bool isField(const std::string& head) {
+  static const std::regex path(R"([A-Za-z_][A-Za-z0-9_.\[\]+-]*)");
+  static const std::regex place(R"(line [0-9]+, column [0-9]+)");
+  return std::regex_match(head, path) || std::regex_match(head, place);
+}
+
+// Raises slasim.InputError(message) with .file, .field and .problem split from the one line,
+// `labels` being the files (paths or the dict labels) the call was given.
+[[noreturn]] void raiseInputError(const std::string& message, const std::vector<std::string>& labels) {
+  py::object file = py::none(), field = py::none();
+  std::string rest = message;
+  for (const std::string& label : labels)
+    if (!label.empty() && rest.compare(0, label.size() + 2, label + ": ") == 0) {
+      file = py::str(label);
+      rest.erase(0, label.size() + 2);
+      break;
+    }
+  if (file.is_none()) {  // an option named as the file ("options: ...", "metrics: ...")
+    const auto colon = rest.find(": ");
+    if (colon != std::string::npos && isField(rest.substr(0, colon))) {
+      file = py::str(rest.substr(0, colon));
+      rest.erase(0, colon + 2);
+    }
+  }
+  const auto colon = rest.find(": ");
+  if (colon != std::string::npos && isField(rest.substr(0, colon))) {
+    field = py::str(rest.substr(0, colon));
+    rest.erase(0, colon + 2);
+  }
+  py::object cls = py::reinterpret_borrow<py::object>(g_input_error);
+  py::object error = cls(message);
+  error.attr("file") = file;
+  error.attr("field") = field;
+  error.attr("problem") = py::str(rest);
+  PyErr_SetObject(g_input_error, error.ptr());
+  throw py::error_already_set();
+}
+
+// Runs f, turning slasim::InputError into slasim.InputError.
+template <class F>
+auto guarded(const std::vector<std::string>& labels, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    raiseInputError(e.what(), labels);
+  }
+}
+
+// ---- Python -> JSON (designs and targets given as dicts) ------------------------------------
+
+std::string member(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+json toJson(py::handle h, const std::string& label, const std::string& path, int depth) {
+  if (depth > kMaxDepth)
+    throw InputError(label, path, fmt::format("nested deeper than {} levels (does a dict or list contain itself?)", kMaxDepth));
+  if (h.is_none()) return nullptr;
+  if (PyBool_Check(h.ptr())) return h.cast<bool>();
+  if (PyLong_Check(h.ptr())) {
+    // Integers a double holds exactly are numbers; larger ones are refused rather than rounded.
+    const long long v = PyLong_AsLongLong(h.ptr());
+    if (v == -1 && PyErr_Occurred()) {
+      PyErr_Clear();
+      throw InputError(label, path, "is an integer too large for a number of a design file");
+    }
+    return v;
+  }
+  if (PyFloat_Check(h.ptr())) {
+    const double v = PyFloat_AsDouble(h.ptr());
+    if (!std::isfinite(v)) throw InputError(label, path, fmt::format("must be a finite number, not {}", v));
+    return v;
+  }
+  if (PyUnicode_Check(h.ptr())) return h.cast<std::string>();
+  if (PyDict_Check(h.ptr())) {
+    json out = json::object();
+    for (auto item : py::reinterpret_borrow<py::dict>(h)) {
+      if (!PyUnicode_Check(item.first.ptr()))
+        throw InputError(label, path, fmt::format("has a key that is not a string: {}", py::repr(item.first).cast<std::string>()));
+      const std::string key = item.first.cast<std::string>();
+      out[key] = toJson(item.second, label, member(path, key), depth + 1);
+    }
+    return out;
+  }
+  if (PyList_Check(h.ptr()) || PyTuple_Check(h.ptr())) {
+    json out = json::array();
+    std::size_t i = 0;
+    for (py::handle e : py::reinterpret_borrow<py::sequence>(h)) out.push_back(toJson(e, label, fmt::format("{}[{}]", path, i++), depth + 1));
+    return out;
+  }
+  // numpy arrays and scalars (and anything else with tolist()): as the Python values they hold.
+  if (py::hasattr(h, "tolist") && !py::isinstance<py::str>(h)) {
+    py::object value = h.attr("tolist")();
+    if (!value.is(h)) return toJson(value, label, path, depth + 1);
+  }
+  throw InputError(label, path, fmt::format("must be a JSON value (dict, list, str, number, bool or None), not {}",
+                                            py::str(py::type::handle_of(h).attr("__name__")).cast<std::string>()));
+}
+
+// ---- JSON -> Python -------------------------------------------------------------------------
+
+py::object toPython(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return py::none();
+    case json::value_t::boolean: return py::bool_(j.get<bool>());
+    case json::value_t::number_integer: return py::int_(j.get<long long>());
+    case json::value_t::number_unsigned: return py::int_(j.get<unsigned long long>());
+    case json::value_t::number_float: return py::float_(j.get<double>());
+    case json::value_t::string: return py::str(j.get_ref<const std::string&>());
+    case json::value_t::array: {
+      py::list out(j.size());
+      std::size_t i = 0;
+      for (const json& e : j) out[i++] = toPython(e);
+      return std::move(out);
+    }
+    case json::value_t::object: {
+      py::dict out;
+      for (const auto& [key, value] : j.items()) out[py::str(key)] = toPython(value);
+      return std::move(out);
+    }
+    default: return py::none();  // binary and discarded values: never in slasim's documents
+  }
+}
+
+// A list of numbers and nulls as a float64 array (NaN for null); std::nullopt if it holds
+// anything else.
+std::optional<py::array_t<double>> numericArray(const std::vector<const json*>& values) {
+  for (const json* v : values)
+    if (v && !v->is_number() && !v->is_null()) return std::nullopt;
+  py::array_t<double> out(static_cast<py::ssize_t>(values.size()));
+  double* data = out.mutable_data();
+  for (std::size_t i = 0; i < values.size(); ++i)
+    data[i] = values[i] && values[i]->is_number() ? values[i]->get<double>() : std::nan("");
+  return out;
+}
+
+// The entries of a motion (one object per position) as a dict of columns: each numeric key a
+// numpy array over the positions (NaN where the JSON has null), `points`, `fvic` and `svic` (and
+// any key that is not numeric) a list of the JSON's values, one per position.
+py::dict columns(const json& entries) {
+  // The entries share their keys, in one order: each value goes to its column by position, a key
+  // out of that order (or new) by name.
+  std::vector<std::string> keys;
+  std::vector<std::vector<const json*>> values;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    std::size_t j = 0;
+    for (const auto& [key, value] : entries[i].items()) {
+      std::size_t c = j < keys.size() && keys[j] == key ? j : std::find(keys.begin(), keys.end(), key) - keys.begin();
+      if (c == keys.size()) {
+        keys.push_back(key);
+        values.emplace_back(entries.size(), nullptr);
+      }
+      values[c][i] = &value;
+      ++j;
+    }
+  }
+  py::dict out;
+  for (std::size_t c = 0; c < keys.size(); ++c) {
+    const std::string& key = keys[c];
+    std::optional<py::array_t<double>> numbers;
+    if (key != "points" && key != "fvic" && key != "svic") numbers = numericArray(values[c]);
+    if (numbers) {
+      out[py::str(key)] = std::move(*numbers);
+    } else {
+      py::list list(values[c].size());
+      for (std::size_t i = 0; i < values[c].size(); ++i) list[i] = values[c][i] ? toPython(*values[c][i]) : py::none();
+      out[py::str(key)] = std::move(list);
+    }
+  }
+  return out;
+}
+
+// The analysis document as Python: `sweep`, `steer` and `roll` as dicts of columns.
+py::dict analysisToPython(const json& doc) {
+  py::dict out;
+  for (const auto& [key, value] : doc.items()) {
+    if ((key == "sweep" || key == "steer" || key == "roll") && value.is_array())
+      out[py::str(key)] = columns(value);
+    else
+      out[py::str(key)] = toPython(value);
+  }
+  return out;
+}
+
+// ---- designs --------------------------------------------------------------------------------
+
+// A design that passed every check of a design file, and the label its messages name: the path
+// it was read from, or "design" for one given as a dict.
+struct PyDesign {
+  Design design;
+  std::vector<Finding> warnings;
+  std::string label;
+};
+
+// Emits each warning as slasim.PlausibilityWarning, or with strict refuses the design at the
+// first, as `--strict` does. A design already loaded (emit false) was warned about then.
+void emitWarnings(const PyDesign& d, bool strict, bool emit = true) {
+  for (const Finding& f : d.warnings) {
+    if (strict) throw InputError(d.label, f.field, f.message + " (a warning, an error with strict=True)");
+    if (!emit) continue;
+    const std::string line = InputError(d.label, f.field, f.message).what();
+    if (PyErr_WarnEx(g_plausibility_warning, line.c_str(), 1) != 0) throw py::error_already_set();  // a filter made it an error
+  }
+}
+
+// What a design argument is before it is read: a path, a dict's JSON text, or a design already read.
+struct DesignSource {
+  std::string path;  // when read from a file
+  std::string text;  // when given as a dict
+  const PyDesign* design = nullptr;
+  std::string label;
+};
+
+bool isPathLike(py::handle h) { return PyUnicode_Check(h.ptr()) || py::hasattr(h, "__fspath__"); }
+
+std::string fspath(py::handle h) {
+  py::object p = py::module_::import("os").attr("fspath")(h);
+  if (!PyUnicode_Check(p.ptr())) throw py::type_error("a design path must be a str or an os.PathLike giving a str");
+  return p.cast<std::string>();
+}
+
+DesignSource sourceOf(py::handle h) {
+  DesignSource s;
+  if (py::isinstance<PyDesign>(h)) {
+    s.design = &h.cast<const PyDesign&>();
+    s.label = s.design->label;
+  } else if (isPathLike(h)) {
+    s.path = fspath(h);
+    s.label = s.path;
+  } else if (PyDict_Check(h.ptr())) {
+    s.label = kDictLabel;
+    s.text = guarded({s.label}, [&] { return toJson(h, s.label, "", 0).dump(); });
+  } else {
+    throw py::type_error(fmt::format("a design must be a path (str or os.PathLike), a dict or a slasim.Design, not {}",
+                                     py::str(py::type::handle_of(h).attr("__name__")).cast<std::string>()));
+  }
+  return s;
+}
+
+// Reads a source (no Python objects touched: may run without the GIL).
+PyDesign readSource(const DesignSource& s) {
+  if (s.design) return *s.design;
+  api::CheckedDesign c = s.path.empty() ? api::parseDesign(s.text, s.label) : api::readDesign(s.path);
+  return {std::move(c.design), std::move(c.warnings), s.label};
+}
+
+// A design argument read and checked, its warnings emitted (a Design given as such warned when it
+// was loaded, and is not warned about again).
+PyDesign load(py::handle h, bool strict) {
+  const DesignSource s = sourceOf(h);
+  if (s.design) {
+    guarded({s.label}, [&] { emitWarnings(*s.design, strict, false); });
+    return *s.design;
+  }
+  PyDesign d = guarded({s.label}, [&] {
+    py::gil_scoped_release nogil;
+    return readSource(s);
+  });
+  guarded({d.label}, [&] { emitWarnings(d, strict); });
+  return d;
+}
+
+// A point in the design file's frame and side (what the file holds).
+Vec3<double> fileFrame(const Design& d, const Vec3<double>& p) {
+  return fromSlasim(d.frame, d.side == Side::Right ? mirrored(p) : p);
+}
+
+HardPoint pointNamed(const PyDesign& d, const std::string& name) {
+  const std::optional<HardPoint> p = hardPointFromName(name);
+  if (!p) throw InputError(d.label, "", fmt::format("unknown hard point \"{}\" (expected one of: {})", name, hardPointList()));
+  if (!d.design.points.has(*p))
+    throw InputError(d.label, io::designField(*p), fmt::format("the design does not give {}", name));
+  return *p;
+}
+
+Vec3<double> vec3(py::handle h, const std::string& label, const std::string& field) {
+  const json j = toJson(h, label, field, 0);
+  if (!j.is_array() || j.size() != 3 || !std::all_of(j.begin(), j.end(), [](const json& c) { return c.is_number(); }))
+    throw InputError(label, field, "must be 3 finite numbers [x, y, z]");
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
+
+// The design with one hard point moved, checked again by the design file's reader; its
+// warnings are emitted as for a design loaded anew.
+PyDesign withPoint(const PyDesign& d, const std::string& name, py::handle xyz, bool strict) {
+  return guarded({d.label}, [&] {
+    const HardPoint p = pointNamed(d, name);
+    const Vec3<double> v = toSlasim(d.design.frame, vec3(xyz, d.label, io::designField(p)));
+    Design moved = d.design;
+    moved.hardpoints[p] = d.design.side == Side::Right ? mirrored(v) : v;
+    api::CheckedDesign c = [&] {
+      py::gil_scoped_release nogil;
+      return api::checkDesign(moved, d.label);
+    }();
+    PyDesign out{std::move(c.design), std::move(c.warnings), d.label};
+    emitWarnings(out, strict);
+    return out;
+  });
+}
+
+// ---- analyses -------------------------------------------------------------------------------
+
+// What `slasim analyze --json` writes, as io's writer builds it (runs without the GIL).
+json analysisDocument(const PyDesign& d) {
+  const Analysis a = api::analyze(d.design);
+  api::requireWholeMotions(d.label, d.design, a);
+  return io::analysisToJson(d.design, a);
+}
+
+py::dict analyzeOne(py::handle h, bool strict) {
+  const PyDesign d = load(h, strict);
+  json doc = guarded({d.label}, [&] {
+    py::gil_scoped_release nogil;
+    return analysisDocument(d);
+  });
+  return analysisToPython(doc);
+}
+
+int threadCount(std::optional<int> threads) {
+  if (threads && *threads < 0) throw py::value_error(fmt::format("threads must be 0 (all cores) or more, not {}", *threads));
+  const int all = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return !threads || *threads == 0 ? all : *threads;
+}
+
+py::list analyzeMany(py::iterable designs, std::optional<int> threads, bool strict) {
+  const int n_threads = threadCount(threads);
+  // With the GIL: what each argument is (a dict becomes its JSON text here).
+  std::vector<py::object> keep;  // the Design objects referred to stay alive
+  std::vector<DesignSource> sources;
+  for (py::handle h : designs) {
+    keep.push_back(py::reinterpret_borrow<py::object>(h));
+    sources.push_back(sourceOf(h));
+  }
+  const std::size_t n = sources.size();
+  struct Outcome {
+    std::optional<PyDesign> design;  // read (its warnings are emitted in order afterwards)
+    json doc;
+    std::string error;  // an InputError's line
+    std::exception_ptr other;
+  };
+  std::vector<Outcome> out(n);
+  {
+    py::gil_scoped_release nogil;
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      for (std::size_t i; (i = next.fetch_add(1)) < n;) {
+        try {
+          out[i].design = readSource(sources[i]);
+          // A design refused by strict is not analysed (its warnings are known once read).
+          if (strict && !out[i].design->warnings.empty()) continue;
+          out[i].doc = analysisDocument(*out[i].design);
+        } catch (const InputError& e) {
+          out[i].error = e.what();
+        } catch (...) {
+          out[i].other = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    const int extra = std::min<int>(n_threads, static_cast<int>(n)) - 1;
+    for (int t = 0; t < extra; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+  }
+  // In order, as a loop of analyze() would: warnings, then the first failure raises.
+  py::list results(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Outcome& o = out[i];
+    if (o.design) guarded({sources[i].label}, [&] { emitWarnings(*o.design, strict, !sources[i].design); });
+    if (!o.error.empty()) raiseInputError(o.error, {sources[i].label});
+    if (o.other) std::rethrow_exception(o.other);
+    results[i] = analysisToPython(o.doc);
+    o.doc = json();  // free as we go
+  }
+  return results;
+}
+
+// ---- optimize, sensitivity, tolerance -------------------------------------------------------
+
+// The label of targets given as a path or a dict.
+std::string targetsLabel(py::handle targets) {
+  if (isPathLike(targets)) return fspath(targets);
+  if (PyDict_Check(targets.ptr())) return kTargetsDictLabel;
+  throw py::type_error("targets must be a path (str or os.PathLike) or a dict");
+}
+
+// Targets given as a path or a dict, read against the design.
+Problem readTargets(const PyDesign& d, py::handle targets, const std::string& label) {
+  if (PyDict_Check(targets.ptr())) return io::parseProblem(d.design, toJson(targets, label, "", 0).dump(), label);
+  py::gil_scoped_release nogil;
+  return io::readProblem(d.design, label);
+}
+
+py::dict optimizeCall(py::handle design, py::handle targets, const std::string& mode, unsigned seed, int max_evals, bool strict) {
+  const PyDesign d = load(design, strict);
+  const std::string targets_label = targetsLabel(targets);
+  const std::vector<std::string> labels = {d.label, targets_label};
+  OptimizeResult result;
+  Problem problem = guarded(labels, [&] { return readTargets(d, targets, targets_label); });
+  bool interrupted = false;
+  guarded(labels, [&] {
+    if (mode != "smallest-change" && mode != "least-squares")
+      throw InputError("mode", "", fmt::format("must be \"smallest-change\" or \"least-squares\", not \"{}\"", mode));
+    OptimizeOptions options;
+    options.mode = mode == "least-squares" ? OptimizeMode::LeastSquares : OptimizeMode::SmallestChange;
+    options.seed = seed;
+    options.max_evaluations = max_evals;
+    std::string invalid;
+    if (!options.isValid(&invalid)) throw InputError("options", "", invalid);
+    // Ctrl+C: the search polls Python's signal handlers now and then, with the GIL taken only
+    // for that.
+    int polls = 0;
+    options.should_stop = [&] {
+      if (interrupted) return true;
+      if (++polls % 512 != 0) return false;
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) interrupted = true;
+      return interrupted;
+    };
+    py::gil_scoped_release nogil;
+    // The start must be measurable, as `slasim optimize` requires.
+    bool assembles = false;
+    const std::vector<double> at_start = reanalyseTargets(problem, problem.start(), &assembles);
+    if (!assembles)
+      throw InputError(d.label, "", "the start design cannot be analysed over the travel of the targeted motions "
+                                    "(`slasim analyze` says where it binds)");
+    for (std::size_t j = 0; j < at_start.size(); ++j)
+      if (!std::isfinite(at_start[j]))
+        throw InputError(targets_label, fmt::format("targets[{}]", j),
+                         fmt::format("{} has no finite value for the start design", problem.targets[j].label()));
+    result = optimize(problem, options);
+  });
+  if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt the handler raised
+  py::dict out = toPython(json::parse(io::optimizeResultJson(problem, result, mode, seed)));
+  // The design `--out` writes, as a slasim.Design (result["design"].to_dict() is that file).
+  Design moved = problem.designAt(result.x);
+  moved.name = d.design.name + " (optimized by slasim)";
+  PyDesign nd = guarded({d.label}, [&] {
+    api::CheckedDesign c = api::checkDesign(moved, d.label);
+    return PyDesign{std::move(c.design), std::move(c.warnings), d.label};
+  });
+  out["design"] = py::cast(std::move(nd));
+  return out;
+}
+
+std::vector<StatisticRef> statisticsOf(const PyDesign& d, py::handle metrics) {
+  if (metrics.is_none()) return defaultStatistics(d.design.vehicle);
+  std::string list;
+  if (PyUnicode_Check(metrics.ptr())) {
+    list = metrics.cast<std::string>();
+  } else {
+    for (py::handle m : metrics.cast<py::iterable>()) list += (list.empty() ? "" : ",") + m.cast<std::string>();
+  }
+  return io::parseStatisticList(list, d.design, "metrics");
+}
+
+py::dict sensitivityCall(py::handle design, py::handle metrics, bool strict) {
+  const PyDesign d = load(design, strict);
+  return guarded({d.label}, [&] {
+    const std::vector<StatisticRef> statistics = statisticsOf(d, metrics);
+    std::string text;
+    {
+      py::gil_scoped_release nogil;
+      Feasibility why = Feasibility::Ok;
+      const std::optional<Sensitivity> s = sensitivity(d.design, statistics, &why);
+      if (!s) throw InputError(d.label, "", std::string("cannot evaluate the design: ") + std::string(describe(why)));
+      text = io::sensitivityJson(d.design, *s);
+    }
+    const json doc = json::parse(text);
+    py::dict out = toPython(doc);
+    // The Jacobian as a 2-D array (rows: statistics, columns: coordinates), the values as 1-D.
+    const std::size_t rows = doc["jacobian"].size(), cols = doc["coordinates"].size();
+    py::array_t<double> jac({static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(cols)});
+    auto m = jac.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < rows; ++i)
+      for (std::size_t k = 0; k < cols; ++k) {
+        const json& v = doc["jacobian"][i][k];
+        m(i, k) = v.is_number() ? v.get<double>() : std::nan("");
+      }
+    out["jacobian"] = jac;
+    std::vector<const json*> values;
+    for (const json& v : doc["values"]) values.push_back(&v);
+    out["values"] = *numericArray(values);
+    return out;
+  });
+}
+
+py::dict toleranceCall(py::handle design, double tolerance, py::handle per_point, const std::string& distribution, int samples,
+                       std::uint64_t seed, int threads, py::handle metrics, bool strict) {
+  const PyDesign d = load(design, strict);
+  std::vector<std::string> labels = {d.label};
+  std::string per_point_path;
+  if (!per_point.is_none()) {
+    if (!isPathLike(per_point)) throw py::type_error("per_point must be a path (str or os.PathLike) of a per-point tolerance file");
+    per_point_path = fspath(per_point);
+    labels.push_back(per_point_path);
+  }
+  return guarded(labels, [&] {
+    // The command line's option checks, with the keywords' names.
+    if (!(std::isfinite(tolerance) && tolerance > 0.0))
+      throw InputError("tolerance", "", fmt::format("must be a positive finite number, not {}", tolerance));
+    if (distribution != "uniform" && distribution != "normal")
+      throw InputError("distribution", "", fmt::format("must be \"uniform\" or \"normal\", not \"{}\"", distribution));
+    if (samples < 1 || samples > 10000000) throw InputError("samples", "", fmt::format("must be in [1, 10000000], not {}", samples));
+    if (threads < 0 || threads > 256) throw InputError("threads", "", fmt::format("must be in [0, 256], not {}", threads));
+    const std::vector<StatisticRef> statistics = statisticsOf(d, metrics);
+    const double radius = makeCorner(d.design.hardpoints, d.design.layout).tyre_radius;
+    if (tolerance > radius)
+      throw InputError("tolerance", "", fmt::format("{:g} {} is larger than the wheel itself (its loaded radius is {:g} {})", tolerance,
+                                                    name(d.design.units), radius, name(d.design.units)));
+    ToleranceSpec spec;
+    spec.distribution = distribution == "normal" ? Distribution::Normal : Distribution::Uniform;
+    spec.samples = samples;
+    spec.seed = seed;
+    spec.threads = threads;
+    std::string text;
+    {
+      py::gil_scoped_release nogil;
+      spec.tolerance = io::readTolerances(tolerance, per_point_path, radius);
+      ToleranceResult r;
+      try {
+        r = toleranceStudy(d.design, statistics, spec);
+      } catch (const InputError&) {
+        throw;
+      } catch (const std::runtime_error& e) {
+        throw InputError(d.label, "", e.what());
+      }
+      for (std::size_t i = 0; i < statistics.size(); ++i) {
+        const StatisticSummary& st = r.statistics[i];
+        for (double v : {st.nominal, st.mean, st.std, st.linear_std, st.min, st.max, st.p05, st.p95})
+          if (!std::isfinite(v))
+            throw InputError(d.label, "", fmt::format("{} has no finite spread at this tolerance", statistics[i].label()));
+      }
+      text = io::toleranceJson(d.design, statistics, spec, tolerance, r);
+    }
+    return py::dict(toPython(json::parse(text)));
+  });
+}
+
+// Where the time of analyze() goes, for the benchmark of docs/python.md: the mean seconds of
+// the core's analysis, of io's writer building the JSON tree, of turning it into Python objects,
+// and of api::analysisJson (the text `--json` writes), over n calls.
+py::dict profileAnalyze(py::handle h, int n) {
+  const PyDesign d = load(h, false);
+  using clock = std::chrono::steady_clock;
+  double t_analyze = 0, t_tree = 0, t_python = 0, t_text = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto t0 = clock::now();
+    const Analysis a = api::analyze(d.design);
+    const auto t1 = clock::now();
+    json doc = io::analysisToJson(d.design, a);
+    const auto t2 = clock::now();
+    py::dict out = analysisToPython(doc);
+    doc = json();
+    out = py::dict();
+    const auto t3 = clock::now();
+    const std::string text = api::analysisJson(d.design, a);
+    const auto t4 = clock::now();
+    t_analyze += std::chrono::duration<double>(t1 - t0).count();
+    t_tree += std::chrono::duration<double>(t2 - t1).count();
+    t_python += std::chrono::duration<double>(t3 - t2).count();
+    t_text += std::chrono::duration<double>(t4 - t3).count();
+  }
+  py::dict r;
+  r["analysis"] = t_analyze / n;
+  r["json_tree"] = t_tree / n;
+  r["to_python"] = t_python / n;
+  r["json_text"] = t_text / n;
+  return r;
+}
+
+}  // namespace
+
+}  // namespace slasim::python
+
+PYBIND11_MODULE(_slasim, m) {
+  using namespace slasim;
+  using namespace slasim::python;
+  m.doc() = "slasim: exact suspension kinematics (docs/python.md)";
+
+  g_input_error = PyErr_NewExceptionWithDoc(
+      "slasim.InputError",
+      "Bad input: the command line's one line (FILE: FIELD: problem). Attributes: file, field (None when the message names no field) "
+      "and problem.",
+      PyExc_ValueError, nullptr);
+  m.add_object("InputError", py::handle(g_input_error));
+  g_plausibility_warning = PyErr_NewExceptionWithDoc(
+      "slasim.PlausibilityWarning",
+      "A value that is possible but looks like a mistake (the command line's warning line); never changes a number.",
+      PyExc_UserWarning, nullptr);
+  m.add_object("PlausibilityWarning", py::handle(g_plausibility_warning));
+
+  py::class_<PyDesign>(m, "Design", "A design that passed every check of a design file (slasim.load_design).")
+      .def_property_readonly("name", [](const PyDesign& d) { return d.design.name; })
+      .def_property_readonly("units", [](const PyDesign& d) { return std::string(name(d.design.units)); })
+      .def_property_readonly("frame", [](const PyDesign& d) { return std::string(name(d.design.frame)); })
+      .def_property_readonly("side", [](const PyDesign& d) { return std::string(name(d.design.side)); })
+      .def_property_readonly("label", [](const PyDesign& d) { return d.label; }, "the file the design's messages name")
+      .def_property_readonly(
+          "warnings",
+          [](const PyDesign& d) {
+            std::vector<std::string> out;
+            for (const Finding& f : d.warnings) out.push_back(InputError(d.label, f.field, f.message).what());
+            return out;
+          },
+          "its plausibility warnings, each the command line's line")
+      .def_property_readonly(
+          "points",
+          [](const PyDesign& d) {
+            std::vector<std::string> out;
+            for (int i = 0; i < kHardPointCount; ++i)
+              if (d.design.points.has(static_cast<HardPoint>(i))) out.emplace_back(name(static_cast<HardPoint>(i)));
+            return out;
+          },
+          "the names of the hard points the design gives")
+      .def(
+          "point",
+          [](const PyDesign& d, const std::string& point) {
+            const Vec3<double> v = guarded({d.label}, [&] { return fileFrame(d.design, d.design.hardpoints[pointNamed(d, point)]); });
+            py::array_t<double> out(3);
+            out.mutable_at(0) = v.x + 0.0;
+            out.mutable_at(1) = v.y + 0.0;
+            out.mutable_at(2) = v.z + 0.0;
+            return out;
+          },
+          py::arg("name"), "a hard point [x, y, z] in the design file's frame, unit and side")
+      .def(
+          "with_point",
+          [](const PyDesign& d, const std::string& point, py::handle xyz, bool strict) { return withPoint(d, point, xyz, strict); },
+          py::arg("name"), py::arg("xyz"), py::kw_only(), py::arg("strict") = false,
+          "a new design with one hard point moved (the file's frame, unit and side), checked like a design file")
+      .def(
+          "to_dict", [](const PyDesign& d) { return toPython(io::designToJson(d.design)); },
+          "the design in the design-file format (what `slasim optimize --out` writes)")
+      .def("__repr__", [](const PyDesign& d) {
+        return fmt::format("<slasim.Design '{}' ({}, {}, {} corner)>", d.design.name, name(d.design.units), name(d.design.frame),
+                           name(d.design.side));
+      });
+
+  m.def(
+      "load_design", [](py::handle design, bool strict) { return load(design, strict); }, py::arg("design"), py::kw_only(),
+      py::arg("strict") = false, "Reads and checks a design file (a path) or a design given as a dict.");
+  m.def(
+      "analyze", [](py::handle design, bool strict) { return analyzeOne(design, strict); }, py::arg("design"), py::kw_only(),
+      py::arg("strict") = false, "Every motion of a design, as `slasim analyze --json` writes it, the curves as numpy arrays.");
+  m.def("analyze_many", &analyzeMany, py::arg("designs"), py::kw_only(), py::arg("threads") = py::none(), py::arg("strict") = false,
+        "analyze() of each design on `threads` threads (None or 0: every core), the results in order.");
+  m.def("_profile_analyze", &profileAnalyze, py::arg("design"), py::arg("n") = 100);
+  m.def("optimize", &optimizeCall, py::arg("design"), py::arg("targets"), py::kw_only(), py::arg("mode") = "smallest-change",
+        py::arg("seed") = 1u, py::arg("max_evals") = 3000, py::arg("strict") = false,
+        "`slasim optimize`: the result as `--json` writes it, and the new design under \"design\".");
+  m.def("sensitivity", &sensitivityCall, py::arg("design"), py::kw_only(), py::arg("metrics") = py::none(), py::arg("strict") = false,
+        "`slasim sensitivity`: exact derivatives of the statistics in every hard-point coordinate, as `--json` writes them.");
+  m.def("tolerance", &toleranceCall, py::arg("design"), py::arg("tolerance"), py::kw_only(), py::arg("per_point") = py::none(),
+        py::arg("distribution") = "uniform", py::arg("samples") = 10000, py::arg("seed") = 1u, py::arg("threads") = 0,
+        py::arg("metrics") = py::none(), py::arg("strict") = false,
+        "`slasim tolerance`: Monte Carlo of manufacturing tolerances beside the linear prediction, as `--json` writes it.");
+}

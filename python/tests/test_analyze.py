@@ -1,0 +1,63 @@
+"""slasim.analyze gives the numbers of `slasim analyze --json`, for every shipped example."""
+import json
+import os
+
+import numpy as np
+import pytest
+
+import slasim
+from conftest import BASELINE, EXAMPLES, cli_json, compare_analysis
+
+
+@pytest.mark.parametrize("example", EXAMPLES, ids=lambda p: p.stem)
+def test_every_number_equals_the_command_line(example):
+    want = cli_json("analyze", example)
+    got = slasim.analyze(example)
+    assert compare_analysis(got, want, tol=1e-12) == []
+
+
+@pytest.mark.parametrize("example", EXAMPLES, ids=lambda p: p.stem)
+def test_a_dict_a_path_and_a_loaded_design_agree(example):
+    by_path = slasim.analyze(str(example))
+    by_dict = slasim.analyze(json.loads(example.read_text()))
+    by_design = slasim.analyze(slasim.load_design(example))
+    want = cli_json("analyze", example)
+    for got in (by_dict, by_design):
+        assert compare_analysis(got, want, tol=0.0) == []
+    assert compare_analysis(by_path, want, tol=0.0) == []
+
+
+def test_the_baseline_curves_are_arrays_over_the_positions():
+    r = slasim.analyze(BASELINE)
+    sweep = r["sweep"]
+    assert sweep["travel"].shape == (51,)
+    assert sweep["travel"][0] == pytest.approx(-2.0) and sweep["travel"][-1] == pytest.approx(2.0)
+    # The README's figures for the baseline.
+    assert r["static"]["caster"] == pytest.approx(5.336, abs=5e-4)
+    assert r["summary"]["camber_gain"] == pytest.approx(-1.221, abs=5e-4)
+    assert r["static"]["kinematic_roll_center_height"] == pytest.approx(2.563, abs=5e-4)
+    assert r["summary"]["roll_camber"] == pytest.approx(-0.467, abs=5e-4)
+    # Camber at ride height is the static camber; null in the JSON is NaN in a column.
+    mid = int(np.argmin(np.abs(sweep["travel"])))
+    assert sweep["camber"][mid] == pytest.approx(r["static"]["camber"], abs=1e-12)
+    assert np.isnan(sweep["anti_lift"]).all()
+    assert r["steer"]["rack"].shape == (41,) and r["roll"]["roll_angle"].shape == (21,)
+    assert len(r["sweep"]["points"]) == 51 and isinstance(r["sweep"]["points"][0], dict)
+    assert len(r["sweep"]["fvic"][0]) == 3
+    assert isinstance(r["cornering_roll_center"], list)
+
+
+def test_os_pathlike_and_str_paths(tmp_path):
+    assert slasim.analyze(os.fspath(BASELINE))["static"] == slasim.analyze(BASELINE)["static"]
+
+
+def test_a_design_that_binds_is_refused_as_the_command_line_refuses_it(tmp_path):
+    from conftest import baseline_dict, cli_error, write_design
+    d = baseline_dict()
+    d["analysis"]["travel"] = 20000.0
+    path = write_design(tmp_path / "binds.json", d)
+    line = cli_error("analyze", path)
+    with pytest.raises(slasim.InputError) as e:
+        slasim.analyze(path)
+    assert str(e.value) == line
+    assert e.value.field == "analysis.travel"
