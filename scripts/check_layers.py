@@ -15,6 +15,7 @@ layer has on its include path):
   report    src/report; public headers src/report/include/slasim/report/*.hpp
   serve     src/serve; public headers src/serve/include/slasim/serve/*.hpp
   cli       src/cli: the command line, no public headers
+  python    python/src: the Python module, no public headers (beside serve and cli, without report)
 A private header sits beside the sources of its layer and is included by its bare name
 ("api_error.hpp"). Any other quoted include, or <slasim/...>, must name a public header that
 exists under a layer's include root. Prints each offending include as FILE:LINE, then
@@ -34,7 +35,10 @@ ALLOWED = {
     "report": {"core", "studies", "optimize", "io", "report"},
     "serve": {"core", "studies", "optimize", "io", "api", "report", "serve"},
     "cli": {"core", "studies", "optimize", "io", "api", "report", "serve", "cli"},
+    "python": {"core", "studies", "optimize", "io", "api", "python"},
 }
+# Where a layer's sources are, when not in src/LAYER.
+SOURCES = {"python": "python/src"}
 # Public headers directly in slasim/ that are not the core's, and where each lives.
 PUBLIC_NOT_CORE = {
     "slasim/optimize.hpp": ("optimize", "include"),
@@ -66,7 +70,7 @@ def files_of(root):
             rel = os.path.relpath(os.path.join(dirpath, n), os.path.join(root, "include")).replace(os.sep, "/")
             yield os.path.join(dirpath, n), PUBLIC_NOT_CORE.get(rel, ("core",))[0]
     for layer in ALLOWED:
-        for dirpath, _, names in os.walk(os.path.join(root, "src", layer)):
+        for dirpath, _, names in os.walk(os.path.join(root, SOURCES.get(layer, os.path.join("src", layer)))):
             for n in names:
                 if n.endswith((".hpp", ".cpp", ".h")):
                     yield os.path.join(dirpath, n), layer
@@ -127,10 +131,12 @@ def self_test():
         "src/serve/server.cpp": '#include "slasim/serve/server.hpp"\n#include "private.hpp"\n#include "reader.hpp"\n',  # not beside
         "src/cli/main.cpp": '#include "slasim/serve/server.hpp"\n#include "io/reader.hpp"\n'  # the old spelling
                             '#include "slasim/io/missing.hpp"\n',  # no such public header
+        "python/src/module.cpp": '#include "slasim/api.hpp"\n#include "slasim/report/plot.hpp"\n',  # up: python -> report
     }
     expected = {
         "include/slasim/bad_core.hpp:1", "src/io/reader.cpp:3", "src/io/reader.cpp:4", "src/api/api.cpp:2",
         "src/report/include/slasim/report/plot.hpp:1", "src/serve/server.cpp:3", "src/cli/main.cpp:2", "src/cli/main.cpp:3",
+        "python/src/module.cpp:2",
     }
     with tempfile.TemporaryDirectory() as root:
         for rel, text in tree.items():
