@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -31,9 +32,13 @@ std::vector<Metric> columns(Motion motion, const Design& d) {
   return out;
 }
 
+void addMetricValues(json& out, const Metrics<double>& m, const std::vector<Metric>& which) {
+  for (Metric k : which) out[std::string(info(k).name)] = m.has(k) ? number(m[k]) : json(nullptr);
+}
+
 json metricValues(const Metrics<double>& m, const std::vector<Metric>& which) {
   json out = json::object();
-  for (Metric k : which) out[std::string(info(k).name)] = m.has(k) ? number(m[k]) : json(nullptr);
+  addMetricValues(out, m, which);
   return out;
 }
 
@@ -91,11 +96,11 @@ json analysisToJson(const Design& design, const Analysis& a) {
   json statics = metricValues(ride.metrics, columns(Motion::Heave, design));
   statics["fvic"] = fvicPoint(point, ride.metrics, ride.pose());
   statics["svic"] = svicPoint(point, ride.metrics, ride.pose());
-  out["static"] = statics;
+  out["static"] = std::move(statics);
 
   json summary = json::object();
   for (const SummaryItem& item : summaryItems(design, a)) summary[item.name] = jsonNumber(item.value);
-  out["summary"] = summary;
+  out["summary"] = std::move(summary);
 
   // Each motion's sweep under its registry key: its variable, its metrics, and what its row
   // says each position writes besides.
@@ -105,16 +110,16 @@ json analysisToJson(const Design& design, const Analysis& a) {
     json list = json::array();
     for (const SweepPosition& p : r.sweep.positions) {
       json entry = {{std::string(mi.variable), number(p.at)}};
-      entry.update(metricValues(p.metrics, which));
+      addMetricValues(entry, p.metrics, which);
       if (mi.writes & kWritesInstantCentres) {
         entry["fvic"] = fvicPoint(point, p.metrics, p.pose());
         entry["svic"] = svicPoint(point, p.metrics, p.pose());
       }
       if (mi.writes & kWritesPoints)
         entry["points"] = posePoints(point, mi.both_wheels && design.side == Side::Right ? p.state.right : p.state.left, a.corner);
-      list.push_back(entry);
+      list.push_back(std::move(entry));
     }
-    out[std::string(mi.json_key)] = list;
+    out[std::string(mi.json_key)] = std::move(list);
   }
 
   json cornering = json::array();
@@ -124,7 +129,7 @@ json analysisToJson(const Design& design, const Analysis& a) {
                          {"lateral", rc.defined ? number(rc.lateral) : json(nullptr)},
                          {"height", rc.defined ? number(rc.height) : json(nullptr)}});
   }
-  out["cornering_roll_center"] = cornering;
+  out["cornering_roll_center"] = std::move(cornering);
   return out;
 }
 
