@@ -19,6 +19,7 @@
 #include <regex>
 #include <string>
 #include <thread>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -159,28 +160,72 @@ json toJson(py::handle h, const std::string& label, const std::string& path, int
 
 // ---- JSON -> Python -------------------------------------------------------------------------
 
-py::object toPython(const json& j) {
-  switch (j.type()) {
-    case json::value_t::null: return py::none();
-    case json::value_t::boolean: return py::bool_(j.get<bool>());
-    case json::value_t::number_integer: return py::int_(j.get<long long>());
-    case json::value_t::number_unsigned: return py::int_(j.get<unsigned long long>());
-    case json::value_t::number_float: return py::float_(j.get<double>());
-    case json::value_t::string: return py::str(j.get_ref<const std::string&>());
-    case json::value_t::array: {
-      py::list out(j.size());
-      std::size_t i = 0;
-      for (const json& e : j) out[i++] = toPython(e);
-      return std::move(out);
-    }
-    case json::value_t::object: {
-      py::dict out;
-      for (const auto& [key, value] : j.items()) out[py::str(key)] = toPython(value);
-      return std::move(out);
-    }
-    default: return py::none();  // binary and discarded values: never in slasim's documents
+// Builds Python objects from JSON with the C API directly (a result holds thousands: every
+// point of every position is a list of three floats), each key of an object made once per
+// document rather than once per position.
+class PythonBuilder {
+ public:
+  py::object operator()(const json& j) {
+    PyObject* o = build(j);
+    if (!o) throw py::error_already_set();
+    return py::reinterpret_steal<py::object>(o);
   }
-}
+  py::str key(const std::string& k) { return py::reinterpret_borrow<py::str>(keyObject(k)); }
+
+ private:
+  PyObject* keyObject(const std::string& k) {
+    auto it = keys_.find(k);
+    if (it == keys_.end()) it = keys_.emplace(k, py::str(k)).first;
+    return it->second.ptr();
+  }
+
+  // A new reference, or nullptr with a Python error set (only when memory runs out).
+  PyObject* build(const json& j) {
+    switch (j.type()) {
+      case json::value_t::boolean: return PyBool_FromLong(j.get<bool>() ? 1 : 0);
+      case json::value_t::number_integer: return PyLong_FromLongLong(j.get<long long>());
+      case json::value_t::number_unsigned: return PyLong_FromUnsignedLongLong(j.get<unsigned long long>());
+      case json::value_t::number_float: return PyFloat_FromDouble(j.get<double>());
+      case json::value_t::string: {
+        const std::string& t = j.get_ref<const std::string&>();
+        return PyUnicode_DecodeUTF8(t.data(), static_cast<Py_ssize_t>(t.size()), "replace");
+      }
+      case json::value_t::array: {
+        PyObject* list = PyList_New(static_cast<Py_ssize_t>(j.size()));
+        if (!list) return nullptr;
+        Py_ssize_t i = 0;
+        for (const json& e : j) {
+          PyObject* item = build(e);
+          if (!item) {
+            Py_DECREF(list);
+            return nullptr;
+          }
+          PyList_SET_ITEM(list, i++, item);
+        }
+        return list;
+      }
+      case json::value_t::object: {
+        PyObject* dict = PyDict_New();
+        if (!dict) return nullptr;
+        for (const auto& [k, v] : j.items()) {
+          PyObject* item = build(v);
+          const int failed = item ? PyDict_SetItem(dict, keyObject(k), item) : -1;
+          Py_XDECREF(item);
+          if (failed) {
+            Py_DECREF(dict);
+            return nullptr;
+          }
+        }
+        return dict;
+      }
+      default: Py_INCREF(Py_None); return Py_None;  // null (binary and discarded values are never written)
+    }
+  }
+
+  std::unordered_map<std::string, py::str> keys_;
+};
+
+py::object toPython(const json& j) { return PythonBuilder()(j); }
 
 // A list of numbers and nulls as a float64 array (NaN for null); std::nullopt if it holds
 // anything else.
@@ -194,52 +239,103 @@ std::optional<py::array_t<double>> numericArray(const std::vector<const json*>& 
   return out;
 }
 
-// The entries of a motion (one object per position) as a dict of columns: each numeric key a
-// numpy array over the positions (NaN where the JSON has null), `points`, `fvic` and `svic` (and
-// any key that is not numeric) a list of the JSON's values, one per position.
-py::dict columns(const json& entries) {
-  // The entries share their keys, in one order: each value goes to its column by position, a key
-  // out of that order (or new) by name.
-  std::vector<std::string> keys;
-  std::vector<std::vector<const json*>> values;
-  for (std::size_t i = 0; i < entries.size(); ++i) {
+// One column of a motion: a numeric key's numbers (NaN for null), or the JSON's values.
+struct Column {
+  std::string key;
+  bool numeric = true;
+  std::vector<double> numbers;
+  std::vector<json> values;
+};
+
+// The analysis document with each motion's entries (one object per position) turned into
+// columns, which needs no Python object and so is done without the GIL: `doc` keeps the
+// document's keys in order, a motion's entries replaced by null.
+struct PreparedAnalysis {
+  json doc;
+  std::vector<std::pair<std::string, std::vector<Column>>> motions;
+};
+
+bool isMotionKey(const std::string& key) { return key == "sweep" || key == "steer" || key == "roll"; }
+
+std::vector<Column> toColumns(json& entries) {
+  // The entries share their keys, in one order: each value goes to its column by position, a
+  // key out of that order (or new) by name.
+  std::vector<Column> cols;
+  const std::size_t n = entries.size();
+  for (std::size_t i = 0; i < n; ++i) {
     std::size_t j = 0;
-    for (const auto& [key, value] : entries[i].items()) {
-      std::size_t c = j < keys.size() && keys[j] == key ? j : std::find(keys.begin(), keys.end(), key) - keys.begin();
-      if (c == keys.size()) {
-        keys.push_back(key);
-        values.emplace_back(entries.size(), nullptr);
+    for (auto& [key, value] : entries[i].items()) {
+      std::size_t c = j;
+      if (c >= cols.size() || cols[c].key != key) {
+        c = 0;
+        while (c < cols.size() && cols[c].key != key) ++c;
       }
-      values[c][i] = &value;
+      if (c == cols.size()) {
+        Column col;
+        col.key = key;
+        col.numeric = key != "points" && key != "fvic" && key != "svic";
+        col.values.resize(n);  // null where an entry lacks the key
+        cols.push_back(std::move(col));
+      }
+      cols[c].values[i] = std::move(value);
       ++j;
     }
   }
+  for (Column& col : cols) {
+    for (const json& v : col.values) col.numeric = col.numeric && (v.is_number() || v.is_null());
+    if (!col.numeric) continue;
+    col.numbers.resize(n);
+    for (std::size_t i = 0; i < n; ++i) col.numbers[i] = col.values[i].is_number() ? col.values[i].get<double>() : std::nan("");
+    col.values.clear();
+  }
+  return cols;
+}
+
+PreparedAnalysis prepare(json doc) {
+  PreparedAnalysis p;
+  for (auto& [key, value] : doc.items())
+    if (isMotionKey(key) && value.is_array()) {
+      p.motions.emplace_back(key, toColumns(value));
+      value = nullptr;
+    }
+  p.doc = std::move(doc);
+  return p;
+}
+
+// A prepared analysis as Python: `sweep`, `steer` and `roll` as dicts of columns, each numeric
+// key a numpy array over the positions (NaN where the JSON has null), `points`, `fvic` and
+// `svic` (and any key that is not numeric) a list of the JSON's values, one per position.
+py::dict analysisToPython(const PreparedAnalysis& p) {
+  PythonBuilder python;
   py::dict out;
-  for (std::size_t c = 0; c < keys.size(); ++c) {
-    const std::string& key = keys[c];
-    std::optional<py::array_t<double>> numbers;
-    if (key != "points" && key != "fvic" && key != "svic") numbers = numericArray(values[c]);
-    if (numbers) {
-      out[py::str(key)] = std::move(*numbers);
+  std::size_t next = 0;
+  for (const auto& [key, value] : p.doc.items()) {
+    if (next < p.motions.size() && p.motions[next].first == key) {
+      py::dict cols;
+      for (const Column& col : p.motions[next].second) {
+        if (col.numeric) {
+          py::array_t<double> a(static_cast<py::ssize_t>(col.numbers.size()));
+          std::copy(col.numbers.begin(), col.numbers.end(), a.mutable_data());
+          cols[python.key(col.key)] = std::move(a);
+        } else {
+          py::list list(col.values.size());
+          for (std::size_t i = 0; i < col.values.size(); ++i) list[i] = python(col.values[i]);
+          cols[python.key(col.key)] = std::move(list);
+        }
+      }
+      out[python.key(key)] = std::move(cols);
+      ++next;
     } else {
-      py::list list(values[c].size());
-      for (std::size_t i = 0; i < values[c].size(); ++i) list[i] = values[c][i] ? toPython(*values[c][i]) : py::none();
-      out[py::str(key)] = std::move(list);
+      out[python.key(key)] = python(value);
     }
   }
   return out;
 }
 
-// The analysis document as Python: `sweep`, `steer` and `roll` as dicts of columns.
-py::dict analysisToPython(const json& doc) {
-  py::dict out;
-  for (const auto& [key, value] : doc.items()) {
-    if ((key == "sweep" || key == "steer" || key == "roll") && value.is_array())
-      out[py::str(key)] = columns(value);
-    else
-      out[py::str(key)] = toPython(value);
-  }
-  return out;
+// Frees a prepared analysis (thousands of small allocations) with the GIL released.
+void release(PreparedAnalysis&& p) {
+  py::gil_scoped_release nogil;
+  PreparedAnalysis gone = std::move(p);
 }
 
 // ---- designs --------------------------------------------------------------------------------
@@ -360,20 +456,23 @@ PyDesign withPoint(const PyDesign& d, const std::string& name, py::handle xyz, b
 
 // ---- analyses -------------------------------------------------------------------------------
 
-// What `slasim analyze --json` writes, as io's writer builds it (runs without the GIL).
-json analysisDocument(const PyDesign& d) {
+// What `slasim analyze --json` writes, as io's writer builds it, its motions in columns (runs
+// without the GIL).
+PreparedAnalysis analysisDocument(const PyDesign& d) {
   const Analysis a = api::analyze(d.design);
   api::requireWholeMotions(d.label, d.design, a);
-  return io::analysisToJson(d.design, a);
+  return prepare(io::analysisToJson(d.design, a));
 }
 
 py::dict analyzeOne(py::handle h, bool strict) {
   const PyDesign d = load(h, strict);
-  json doc = guarded({d.label}, [&] {
+  PreparedAnalysis doc = guarded({d.label}, [&] {
     py::gil_scoped_release nogil;
     return analysisDocument(d);
   });
-  return analysisToPython(doc);
+  py::dict out = analysisToPython(doc);
+  release(std::move(doc));
+  return out;
 }
 
 int threadCount(std::optional<int> threads) {
@@ -394,7 +493,7 @@ py::list analyzeMany(py::iterable designs, std::optional<int> threads, bool stri
   const std::size_t n = sources.size();
   struct Outcome {
     std::optional<PyDesign> design;  // read (its warnings are emitted in order afterwards)
-    json doc;
+    PreparedAnalysis doc;
     std::string error;  // an InputError's line
     std::exception_ptr other;
   };
@@ -430,7 +529,10 @@ py::list analyzeMany(py::iterable designs, std::optional<int> threads, bool stri
     if (!o.error.empty()) raiseInputError(o.error, {sources[i].label});
     if (o.other) std::rethrow_exception(o.other);
     results[i] = analysisToPython(o.doc);
-    o.doc = json();  // free as we go
+  }
+  {
+    py::gil_scoped_release nogil;
+    out.clear();
   }
   return results;
 }
@@ -598,33 +700,37 @@ py::dict toleranceCall(py::handle design, double tolerance, py::handle per_point
 }
 
 // Where the time of analyze() goes, for the benchmark of docs/python.md: the mean seconds of
-// the core's analysis, of io's writer building the JSON tree, of turning it into Python objects,
-// and of api::analysisJson (the text `--json` writes), over n calls.
+// the core's analysis, of io's writer building the JSON tree (and its motions' columns), of
+// turning it into Python objects, of freeing both, and of api::analysisJson (the text `--json`
+// writes), over n calls.
 py::dict profileAnalyze(py::handle h, int n) {
   const PyDesign d = load(h, false);
   using clock = std::chrono::steady_clock;
-  double t_analyze = 0, t_tree = 0, t_python = 0, t_text = 0;
+  double t_analyze = 0, t_tree = 0, t_python = 0, t_free = 0, t_text = 0;
   for (int i = 0; i < n; ++i) {
     const auto t0 = clock::now();
     const Analysis a = api::analyze(d.design);
     const auto t1 = clock::now();
-    json doc = io::analysisToJson(d.design, a);
+    PreparedAnalysis doc = prepare(io::analysisToJson(d.design, a));
     const auto t2 = clock::now();
     py::dict out = analysisToPython(doc);
-    doc = json();
+    const auto t2b = clock::now();
+    release(std::move(doc));
     out = py::dict();
     const auto t3 = clock::now();
     const std::string text = api::analysisJson(d.design, a);
     const auto t4 = clock::now();
     t_analyze += std::chrono::duration<double>(t1 - t0).count();
     t_tree += std::chrono::duration<double>(t2 - t1).count();
-    t_python += std::chrono::duration<double>(t3 - t2).count();
+    t_python += std::chrono::duration<double>(t2b - t2).count();
+    t_free += std::chrono::duration<double>(t3 - t2b).count();
     t_text += std::chrono::duration<double>(t4 - t3).count();
   }
   py::dict r;
   r["analysis"] = t_analyze / n;
   r["json_tree"] = t_tree / n;
   r["to_python"] = t_python / n;
+  r["free"] = t_free / n;
   r["json_text"] = t_text / n;
   return r;
 }
