@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <cmath>
 #include <exception>
 #include <optional>
@@ -291,21 +293,43 @@ std::vector<Column> toColumns(json& entries) {
   return cols;
 }
 
-PreparedAnalysis prepare(json doc) {
+// `points` false leaves each motion's `points` column out (a batch's results are a third the size).
+PreparedAnalysis prepare(json doc, bool points) {
   PreparedAnalysis p;
   for (auto& [key, value] : doc.items())
     if (isMotionKey(key) && value.is_array()) {
       p.motions.emplace_back(key, toColumns(value));
+      if (!points) {
+        std::vector<Column>& cols = p.motions.back().second;
+        cols.erase(std::remove_if(cols.begin(), cols.end(), [](const Column& c) { return c.key == "points"; }), cols.end());
+      }
       value = nullptr;
     }
   p.doc = std::move(doc);
   return p;
 }
 
+// Python's cyclic garbage collector paused while a result is built: a result is thousands of
+// lists and dicts, none in a cycle, and each collection they trigger would walk every object
+// alive (every earlier result of a batch too).
+class CollectorPause {
+ public:
+  CollectorPause() : was_enabled_(PyGC_Disable() != 0) {}
+  ~CollectorPause() {
+    if (was_enabled_) PyGC_Enable();
+  }
+  CollectorPause(const CollectorPause&) = delete;
+  CollectorPause& operator=(const CollectorPause&) = delete;
+
+ private:
+  bool was_enabled_;
+};
+
 // A prepared analysis as Python: `sweep`, `steer` and `roll` as dicts of columns, each numeric
 // key a numpy array over the positions (NaN where the JSON has null), `points`, `fvic` and
 // `svic` (and any key that is not numeric) a list of the JSON's values, one per position.
 py::dict analysisToPython(const PreparedAnalysis& p) {
+  CollectorPause no_collections;
   PythonBuilder python;
   py::dict out;
   std::size_t next = 0;
@@ -458,17 +482,17 @@ PyDesign withPoint(const PyDesign& d, const std::string& name, py::handle xyz, b
 
 // What `slasim analyze --json` writes, as io's writer builds it, its motions in columns (runs
 // without the GIL).
-PreparedAnalysis analysisDocument(const PyDesign& d) {
+PreparedAnalysis analysisDocument(const PyDesign& d, bool points) {
   const Analysis a = api::analyze(d.design);
   api::requireWholeMotions(d.label, d.design, a);
-  return prepare(io::analysisToJson(d.design, a));
+  return prepare(io::analysisToJson(d.design, a), points);
 }
 
-py::dict analyzeOne(py::handle h, bool strict) {
+py::dict analyzeOne(py::handle h, bool strict, bool points) {
   const PyDesign d = load(h, strict);
   PreparedAnalysis doc = guarded({d.label}, [&] {
     py::gil_scoped_release nogil;
-    return analysisDocument(d);
+    return analysisDocument(d, points);
   });
   py::dict out = analysisToPython(doc);
   release(std::move(doc));
@@ -481,7 +505,11 @@ int threadCount(std::optional<int> threads) {
   return !threads || *threads == 0 ? all : *threads;
 }
 
-py::list analyzeMany(py::iterable designs, std::optional<int> threads, bool strict) {
+// analyze() of every design, in order. Worker threads read and analyse the designs without the
+// GIL while this thread, with it, turns each finished analysis into Python objects and frees
+// it; the workers keep at most kAhead analyses ahead of it, so that a batch of ten thousand
+// never holds ten thousand of io's trees at once.
+py::list analyzeMany(py::iterable designs, std::optional<int> threads, bool strict, bool points) {
   const int n_threads = threadCount(threads);
   // With the GIL: what each argument is (a dict becomes its JSON text here).
   std::vector<py::object> keep;  // the Design objects referred to stay alive
@@ -496,43 +524,75 @@ py::list analyzeMany(py::iterable designs, std::optional<int> threads, bool stri
     PreparedAnalysis doc;
     std::string error;  // an InputError's line
     std::exception_ptr other;
+    bool done = false;  // guarded by `mutex`
   };
   std::vector<Outcome> out(n);
-  {
-    py::gil_scoped_release nogil;
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-      for (std::size_t i; (i = next.fetch_add(1)) < n;) {
-        try {
-          out[i].design = readSource(sources[i]);
-          // A design refused by strict is not analysed (its warnings are known once read).
-          if (strict && !out[i].design->warnings.empty()) continue;
-          out[i].doc = analysisDocument(*out[i].design);
-        } catch (const InputError& e) {
-          out[i].error = e.what();
-        } catch (...) {
-          out[i].other = std::current_exception();
-        }
+  const std::size_t ahead = 16 * static_cast<std::size_t>(n_threads);
+  std::mutex mutex;
+  std::condition_variable finished, room;
+  std::size_t converted = 0;  // guarded by `mutex`
+  bool stop = false;          // guarded by `mutex`: the batch raised, the workers leave
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < n;) {
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        room.wait(lock, [&] { return stop || i < converted + ahead; });
+        if (stop) return;
       }
-    };
-    std::vector<std::thread> pool;
-    const int extra = std::min<int>(n_threads, static_cast<int>(n)) - 1;
-    for (int t = 0; t < extra; ++t) pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool) t.join();
-  }
+      Outcome& o = out[i];
+      try {
+        o.design = readSource(sources[i]);
+        // A design refused by strict is not analysed (its warnings are known once read).
+        if (!(strict && !o.design->warnings.empty())) o.doc = analysisDocument(*o.design, points);
+      } catch (const InputError& e) {
+        o.error = e.what();
+      } catch (...) {
+        o.other = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      o.done = true;
+      finished.notify_all();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::min<int>(n_threads, static_cast<int>(n)); ++t) pool.emplace_back(work);
+  // Whichever way this function leaves, the workers stop and are joined first.
+  struct Joiner {
+    std::vector<std::thread>& pool;
+    std::mutex& mutex;
+    bool& stop;
+    std::condition_variable& room;
+    ~Joiner() {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        stop = true;
+      }
+      room.notify_all();
+      py::gil_scoped_release nogil;
+      for (std::thread& t : pool) t.join();
+    }
+  } joiner{pool, mutex, stop, room};
+
   // In order, as a loop of analyze() would: warnings, then the first failure raises.
   py::list results(n);
   for (std::size_t i = 0; i < n; ++i) {
     Outcome& o = out[i];
+    {
+      py::gil_scoped_release nogil;
+      if (i > 0) out[i - 1] = Outcome();  // freed without the GIL
+      std::unique_lock<std::mutex> lock(mutex);
+      finished.wait(lock, [&] { return o.done; });
+    }
     if (o.design) guarded({sources[i].label}, [&] { emitWarnings(*o.design, strict, !sources[i].design); });
     if (!o.error.empty()) raiseInputError(o.error, {sources[i].label});
     if (o.other) std::rethrow_exception(o.other);
     results[i] = analysisToPython(o.doc);
-  }
-  {
-    py::gil_scoped_release nogil;
-    out.clear();
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      converted = i + 1;
+    }
+    room.notify_all();
   }
   return results;
 }
@@ -711,7 +771,7 @@ py::dict profileAnalyze(py::handle h, int n) {
     const auto t0 = clock::now();
     const Analysis a = api::analyze(d.design);
     const auto t1 = clock::now();
-    PreparedAnalysis doc = prepare(io::analysisToJson(d.design, a));
+    PreparedAnalysis doc = prepare(io::analysisToJson(d.design, a), true);
     const auto t2 = clock::now();
     py::dict out = analysisToPython(doc);
     const auto t2b = clock::now();
@@ -806,11 +866,11 @@ PYBIND11_MODULE(_slasim, m) {
   m.def(
       "load_design", [](py::handle design, bool strict) { return load(design, strict); }, py::arg("design"), py::kw_only(),
       py::arg("strict") = false, "Reads and checks a design file (a path) or a design given as a dict.");
-  m.def(
-      "analyze", [](py::handle design, bool strict) { return analyzeOne(design, strict); }, py::arg("design"), py::kw_only(),
-      py::arg("strict") = false, "Every motion of a design, as `slasim analyze --json` writes it, the curves as numpy arrays.");
+  m.def("analyze", &analyzeOne, py::arg("design"), py::kw_only(), py::arg("strict") = false, py::arg("points") = true,
+        "Every motion of a design, as `slasim analyze --json` writes it, the curves as numpy arrays (points=False: without "
+        "each motion's `points`).");
   m.def("analyze_many", &analyzeMany, py::arg("designs"), py::kw_only(), py::arg("threads") = py::none(), py::arg("strict") = false,
-        "analyze() of each design on `threads` threads (None or 0: every core), the results in order.");
+        py::arg("points") = true, "analyze() of each design on `threads` threads (None or 0: every core), the results in order.");
   m.def("_profile_analyze", &profileAnalyze, py::arg("design"), py::arg("n") = 100);
   m.def("optimize", &optimizeCall, py::arg("design"), py::arg("targets"), py::kw_only(), py::arg("mode") = "smallest-change",
         py::arg("seed") = 1u, py::arg("max_evals") = 3000, py::arg("strict") = false,

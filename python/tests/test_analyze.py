@@ -57,7 +57,7 @@ def test_a_design_that_binds_is_refused_as_the_command_line_refuses_it(tmp_path)
     d["analysis"]["travel"] = 20000.0
     path = write_design(tmp_path / "binds.json", d)
     line = cli_error("analyze", path)
-    with pytest.raises(slasim.InputError) as e:
-        slasim.analyze(path)
+    with pytest.warns(slasim.PlausibilityWarning), pytest.raises(slasim.InputError) as e:
+        slasim.analyze(path)  # warned first (a travel larger than the tyre), as the command line warns
     assert str(e.value) == line
     assert e.value.field == "analysis.travel"

@@ -81,3 +81,16 @@ def test_a_batch_is_faster_on_two_threads_than_a_loop():
     slasim.analyze_many(designs, threads=2)
     t2 = time.perf_counter()
     print(f"300 designs: {t1 - t0:.3f} s on 1 thread, {t2 - t1:.3f} s on 2")
+
+
+def test_points_false_leaves_only_the_points_out():
+    designs = doe(5)
+    full = slasim.analyze_many(designs, threads=2)
+    lean = slasim.analyze_many(designs, threads=2, points=False)
+    for a, b in zip(full, lean):
+        for m in ("sweep", "steer"):
+            assert "points" not in b[m]
+            a[m].pop("points")
+        assert same(a, b)
+    one = slasim.analyze(designs[0], points=False)
+    assert "points" not in one["sweep"] and same(one, lean[0])
