@@ -32,6 +32,11 @@ def median_time(call, repeats):
     return statistics.median(times)
 
 
+def cpu():
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    return r.ru_utime + r.ru_stime
+
+
 def doe(n):
     """n designs: the baseline with three ball joints moved at random within ±0.2 in."""
     base = slasim.load_design(BASELINE)
@@ -65,9 +70,13 @@ def main():
         designs = doe(n)
     made = time.perf_counter() - t0
     print(f"{n} designs made with with_point (3 points each): {made:.2f} s")
-    for threads in (1, 2):
-        t = median_time(lambda: slasim.analyze_many(designs, threads=threads), max(1, repeats // 2))
-        print(f"analyze_many({n} designs, threads={threads}): {t:.2f} s ({t / n * 1e6:.0f} us per design)")
+    for points in (True, False):
+        for threads in (1, 2):
+            c0 = cpu()
+            t = median_time(lambda: slasim.analyze_many(designs, threads=threads, points=points), max(1, repeats // 2))
+            c = (cpu() - c0) / max(1, repeats // 2)
+            print(f"analyze_many({n} designs, threads={threads}, points={points}): {t:.2f} s"
+                  f" ({t / n * 1e6:.0f} us per design; {c:.2f} s of CPU)")
     t = median_time(lambda: [slasim.analyze(d) for d in designs], 1)
     print(f"a loop of analyze() over the {n}: {t:.2f} s")
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
