@@ -619,7 +619,7 @@ py::dict optimizeCall(py::handle design, py::handle targets, const std::string& 
   const std::vector<std::string> labels = {d.label, targets_label};
   OptimizeResult result;
   Problem problem = guarded(labels, [&] { return readTargets(d, targets, targets_label); });
-  bool interrupted = false;
+  std::atomic<bool> interrupted{false};
   guarded(labels, [&] {
     if (mode != "smallest-change" && mode != "least-squares")
       throw InputError("mode", "", fmt::format("must be \"smallest-change\" or \"least-squares\", not \"{}\"", mode));
@@ -631,13 +631,13 @@ py::dict optimizeCall(py::handle design, py::handle targets, const std::string& 
     if (!options.isValid(&invalid)) throw InputError("options", "", invalid);
     // Ctrl+C: the search polls Python's signal handlers now and then, with the GIL taken only
     // for that.
-    int polls = 0;
+    std::atomic<int> polls{0};
     options.should_stop = [&] {
       if (interrupted) return true;
       if (++polls % 512 != 0) return false;
       py::gil_scoped_acquire gil;
-      if (PyErr_CheckSignals() != 0) interrupted = true;
-      return interrupted;
+      if (PyErr_CheckSignals() != 0) interrupted = true;  // the handler's exception stays set
+      return interrupted.load();
     };
     py::gil_scoped_release nogil;
     // The start must be measurable, as `slasim optimize` requires.

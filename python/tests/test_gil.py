@@ -50,3 +50,18 @@ def test_a_thread_counts_during_analyze_many():
     _, during, seconds = counted(lambda: slasim.analyze_many(designs, threads=1))
     print(f"analyze_many {seconds:.2f} s: the thread counted {during} ({during / seconds:.3g}/s; {during_idle / idle:.3g}/s idle)")
     assert during > 0
+
+
+def test_ctrl_c_stops_a_long_optimize():
+    import _thread
+
+    import pytest
+
+    targets = SOURCE / "targets" / "fsae_improved.json"
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    timer.start()
+    t0 = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        slasim.optimize(BASELINE, targets, max_evals=3_000_000)  # about a minute if not stopped
+    timer.join()
+    assert time.perf_counter() - t0 < 5.0
