@@ -511,6 +511,8 @@ int threadCount(std::optional<int> threads) {
 // never holds ten thousand of io's trees at once.
 py::list analyzeMany(py::iterable designs, std::optional<int> threads, bool strict, bool points) {
   const int n_threads = threadCount(threads);
+  if (PyUnicode_Check(designs.ptr()) || PyDict_Check(designs.ptr()) || py::hasattr(designs, "__fspath__"))
+    throw py::type_error("analyze_many takes a list of designs (paths, dicts or slasim.Design), not one design");
   // With the GIL: what each argument is (a dict becomes its JSON text here).
   std::vector<py::object> keep;  // the Design objects referred to stay alive
   std::vector<DesignSource> sources;

@@ -59,6 +59,10 @@ def test_the_first_bad_design_raises_as_a_loop_would():
     with pytest.raises(ValueError):
         slasim.analyze_many([BASELINE], threads=-1)
     assert slasim.analyze_many([]) == []
+    for one in (str(BASELINE), BASELINE, baseline_dict()):
+        with pytest.raises(TypeError):
+            slasim.analyze_many(one)
+    assert len(slasim.analyze_many(d for d in [BASELINE, BASELINE])) == 2  # any iterable
 
 
 def test_warnings_come_in_order():
