@@ -860,6 +860,17 @@ PYBIND11_MODULE(_slasim, m) {
       .def(
           "to_dict", [](const PyDesign& d) { return toPython(io::designToJson(d.design)); },
           "the design in the design-file format (what `slasim optimize --out` writes)")
+      // Pickled as its design-file form and label (multiprocessing, copy.deepcopy): read back by
+      // the same reader, its warnings kept but not emitted again.
+      .def(py::pickle([](const PyDesign& d) { return py::make_tuple(io::designFileText(d.design), d.label); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 2) throw py::value_error("a pickled slasim.Design is (design-file text, label)");
+                        const std::string text = t[0].cast<std::string>(), label = t[1].cast<std::string>();
+                        return guarded({label}, [&] {
+                          api::CheckedDesign c = api::parseDesign(text, label);
+                          return PyDesign{std::move(c.design), std::move(c.warnings), label};
+                        });
+                      }))
       .def("__repr__", [](const PyDesign& d) {
         return fmt::format("<slasim.Design '{}' ({}, {}, {} corner)>", d.design.name, name(d.design.units), name(d.design.frame),
                            name(d.design.side));

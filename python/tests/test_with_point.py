@@ -95,3 +95,25 @@ def test_to_dict_round_trips():
     assert slasim.analyze(d)["summary"] == slasim.analyze(design)["summary"]
     assert design.name.startswith("2009-10 Formula Buckeyes") and design.units == "in" and design.side == "left"
     assert "upper_outer" in design.points
+
+
+def test_a_design_pickles_to_the_same_numbers():
+    import copy
+    import pickle
+
+    design = slasim.load_design(BASELINE).with_point("upper_outer", [23.4, 15.0, -0.9])
+    back = pickle.loads(pickle.dumps(design))
+    assert back.label == design.label and back.to_dict() == design.to_dict()
+    assert compare_analysis(slasim.analyze(back), json.loads(json.dumps(as_json(slasim.analyze(design)))), tol=0.0) == []
+    assert copy.deepcopy(design).to_dict() == design.to_dict()
+
+
+def as_json(result):
+    """A result with its columns back as the JSON's entries (for compare_analysis)."""
+    from conftest import MOTIONS, as_entries
+
+    out = dict(result)
+    for m in MOTIONS:
+        if m in out:
+            out[m] = as_entries(out[m])
+    return out
