@@ -21,7 +21,7 @@ sanitize="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=unde
 start=$(date +%s)
 cmake -S . -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS="$sanitize" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g" \
-  -DSLASIM_BUILD_TESTS=OFF -DSLASIM_BUILD_BENCH=OFF -DSLASIM_BUILD_FUZZERS=ON >/dev/null
+  -DSLASIM_BUILD_TESTS=OFF -DSLASIM_BUILD_BENCH=OFF -DSLASIM_BUILD_FUZZERS=ON -DSLASIM_PYTHON=OFF >/dev/null
 cmake --build "$build" --target fuzzers -j2
 echo "fuzz.sh: built in $(($(date +%s) - start)) s"
 
