@@ -499,8 +499,10 @@ py::dict analyzeOne(py::handle h, bool strict, bool points) {
   return out;
 }
 
+// As `slasim tolerance --threads`: 0 (or None) for every core, at most 256.
 int threadCount(std::optional<int> threads) {
-  if (threads && *threads < 0) throw py::value_error(fmt::format("threads must be 0 (all cores) or more, not {}", *threads));
+  if (threads && (*threads < 0 || *threads > 256))
+    throw InputError("threads", "", fmt::format("must be in [0, 256] (0: every core), not {}", *threads));
   const int all = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return !threads || *threads == 0 ? all : *threads;
 }
@@ -510,7 +512,7 @@ int threadCount(std::optional<int> threads) {
 // it; the workers keep at most kAhead analyses ahead of it, so that a batch of ten thousand
 // never holds ten thousand of io's trees at once.
 py::list analyzeMany(py::iterable designs, std::optional<int> threads, bool strict, bool points) {
-  const int n_threads = threadCount(threads);
+  const int n_threads = guarded({}, [&] { return threadCount(threads); });
   if (PyUnicode_Check(designs.ptr()) || PyDict_Check(designs.ptr()) || py::hasattr(designs, "__fspath__"))
     throw py::type_error("analyze_many takes a list of designs (paths, dicts or slasim.Design), not one design");
   // With the GIL: what each argument is (a dict becomes its JSON text here).

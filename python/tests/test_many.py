@@ -56,8 +56,10 @@ def test_the_first_bad_design_raises_as_a_loop_would():
     with pytest.raises(slasim.InputError) as e:
         slasim.analyze_many([BASELINE, bad, worse], threads=2)
     assert e.value.field == "vehicle.cg_height"
-    with pytest.raises(ValueError):
-        slasim.analyze_many([BASELINE], threads=-1)
+    for threads in (-1, 257):
+        with pytest.raises(slasim.InputError) as e:
+            slasim.analyze_many([BASELINE], threads=threads)
+        assert e.value.file == "threads"
     assert slasim.analyze_many([]) == []
     for one in (str(BASELINE), BASELINE, baseline_dict()):
         with pytest.raises(TypeError):
