@@ -115,6 +115,17 @@ auto guarded(const std::vector<std::string>& labels, F&& f) -> decltype(f()) {
 
 std::string member(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
+// A str as UTF-8; one that has none (a lone surrogate) is bad input, not a UnicodeEncodeError.
+std::string utf8(py::handle h, const std::string& label, const std::string& path) {
+  Py_ssize_t size = 0;
+  const char* text = PyUnicode_AsUTF8AndSize(h.ptr(), &size);
+  if (!text) {
+    PyErr_Clear();
+    throw InputError(label, path, "holds a string that is not valid Unicode (a lone surrogate)");
+  }
+  return std::string(text, static_cast<std::size_t>(size));
+}
+
 json toJson(py::handle h, const std::string& label, const std::string& path, int depth) {
   if (depth > kMaxDepth)
     throw InputError(label, path, fmt::format("nested deeper than {} levels (does a dict or list contain itself?)", kMaxDepth));
@@ -134,13 +145,13 @@ json toJson(py::handle h, const std::string& label, const std::string& path, int
     if (!std::isfinite(v)) throw InputError(label, path, fmt::format("must be a finite number, not {}", v));
     return v;
   }
-  if (PyUnicode_Check(h.ptr())) return h.cast<std::string>();
+  if (PyUnicode_Check(h.ptr())) return utf8(h, label, path);
   if (PyDict_Check(h.ptr())) {
     json out = json::object();
     for (auto item : py::reinterpret_borrow<py::dict>(h)) {
       if (!PyUnicode_Check(item.first.ptr()))
         throw InputError(label, path, fmt::format("has a key that is not a string: {}", py::repr(item.first).cast<std::string>()));
-      const std::string key = item.first.cast<std::string>();
+      const std::string key = utf8(item.first, label, path);
       out[key] = toJson(item.second, label, member(path, key), depth + 1);
     }
     return out;

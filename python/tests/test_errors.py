@@ -76,6 +76,15 @@ def test_a_dict_that_contains_itself():
     assert "nested deeper" in e.problem
 
 
+def test_text_that_is_not_unicode():
+    d = baseline_dict()
+    d["name"] = "front \ud800"
+    assert refused(d).field == "name"
+    d = baseline_dict()
+    d["vehicle"]["\udcff"] = 1.0
+    assert refused(d).field == "vehicle"
+
+
 def test_a_key_that_is_not_a_string():
     d = baseline_dict()
     d["vehicle"][3] = 1.0
@@ -114,7 +123,7 @@ def test_random_damage_never_crashes():
         leaves.append(path)
 
     walk(base, [])
-    replacements = [None, True, -1, 0, 1e300, -1e-300, "", "mm", [], [1.0], {}, {"x": 1}, 1e6, -25.0, 3]
+    replacements = [None, True, -1, 0, 1e300, -1e-300, "", "mm", "\ud800", [], [1.0], {}, {"x": 1}, 1e6, -25.0, 3, math.nan, 2**70]
     outcomes = {"analysed": 0, "refused": 0}
     for _ in range(500):
         d = copy.deepcopy(base)
