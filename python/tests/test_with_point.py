@@ -22,6 +22,7 @@ CASES = {
     "iso_mm": lambda: json.loads((SOURCE / "examples" / "fsae_baseline_iso_mm.json").read_text()),
     "right": lambda: mirrored_right(baseline_dict()),
     "pushrod": lambda: json.loads((SOURCE / "examples" / "fsae_pushrod.json").read_text()),
+    "macpherson": lambda: json.loads((SOURCE / "examples" / "macpherson_front.json").read_text()),
 }
 
 
@@ -38,7 +39,7 @@ def point_field(d, name):
 
 
 @pytest.mark.parametrize("case, point", [("baseline", "upper_outer"), ("iso_mm", "upper_front_inner"), ("right", "tie_rod_outer"),
-                                         ("pushrod", "rod.outer")])
+                                         ("pushrod", "rod.outer"), ("macpherson", "strut_top")])
 def test_the_moved_design_is_the_edited_file(tmp_path, case, point):
     d = CASES[case]()
     design = slasim.load_design(d)
