@@ -37,6 +37,7 @@ add_library(slasim_core
   src/core/targets.cpp
   src/core/objective.cpp
   src/core/comparison.cpp
+  src/core/loads.cpp
 )
 add_library(slasim::core ALIAS slasim_core)
 target_include_directories(slasim_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

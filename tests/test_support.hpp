@@ -107,6 +107,73 @@ inline Design steeringCorner(double arm, double direction_x, double direction_z,
   return d;
 }
 
+// Designs with a spring linkage of each kind the loads meet (the loads' tests): the
+// parallelogram with a vertical coil-over straight from its lower arm, two thirds of the way out,
+// to the chassis above; the baseline with a pullrod from its upper arm down to a rocker low on
+// the chassis; the baseline with a coil-over from its upright to the chassis; and the baseline
+// with a pushrod on its upright.
+inline Design parallelogramWithSpring() {
+  using P = HardPoint;
+  Design d = parallelogram();
+  d.name = "parallelogram with a spring";
+  d.layout.actuation.kind = ActuationKind::Direct;
+  d.layout.actuation.body = Body::LowerArm;
+  d.layout.actuation.rate = 100.0;
+  d.hardpoints[P::SpringOuter] = {15, 4, 0};
+  d.hardpoints[P::SpringChassis] = {15, 14, 0};
+  d.points.add(P::SpringOuter);
+  d.points.add(P::SpringChassis);
+  d.analysis.travel = 4.0;
+  d.analysis.steps = 20;
+  return d;
+}
+
+inline Design withRockerPoints(Design d, Body body) {
+  using P = HardPoint;
+  d.layout.actuation.kind = ActuationKind::Rocker;
+  d.layout.actuation.body = body;
+  for (P p : {P::RodOuter, P::RodInner, P::RockerAxisA, P::RockerAxisB, P::SpringRocker, P::SpringChassis}) d.points.add(p);
+  return d;
+}
+
+inline Design pullrodCorner() {
+  using P = HardPoint;
+  Design d = withRockerPoints(example("fsae_baseline"), Body::UpperArm);
+  d.name = "baseline with a pullrod";
+  auto& h = d.hardpoints;
+  h[P::RodOuter] = {22.0, 14.5, -0.8};
+  h[P::RodInner] = {9.5, 2.5, -0.8};
+  h[P::RockerAxisA] = {8.5, 4.0, -1.8};
+  h[P::RockerAxisB] = {8.5, 4.0, 0.2};
+  h[P::SpringRocker] = {7.5, 1.0, -0.8};
+  h[P::SpringChassis] = {14.0, 1.0, -0.8};
+  d.layout.actuation.rate = 150.0;
+  return d;
+}
+
+inline Design uprightSpringCorner() {
+  using P = HardPoint;
+  Design d = example("fsae_baseline");
+  d.name = "baseline with a coil-over on the upright";
+  d.layout.actuation.kind = ActuationKind::Direct;
+  d.layout.actuation.body = Body::Upright;
+  d.hardpoints[P::SpringOuter] = {22.5, 8.0, 1.0};
+  d.hardpoints[P::SpringChassis] = {12.0, 16.0, 1.0};
+  d.points.add(P::SpringOuter);
+  d.points.add(P::SpringChassis);
+  d.layout.actuation.rate = 120.0;
+  return d;
+}
+
+inline Design uprightPushrodCorner() {
+  using P = HardPoint;
+  Design d = withRockerPoints(example("fsae_pushrod"), Body::Upright);
+  d.name = "baseline with a pushrod on the upright";
+  d.hardpoints[P::RodOuter] = {23.0, 6.0, -1.0};
+  d.hardpoints[P::RodInner] = {9.63, 16.65, 0.00};
+  return d;
+}
+
 // A target on motion.metric.statistic: value +- tolerance, or within [min, max].
 inline Target valueTarget(Metric m, Statistic s, double value, double tolerance, Motion motion = Motion::Heave) {
   Target t;

@@ -3,10 +3,12 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "slasim/corner.hpp"
 #include "slasim/frame.hpp"
 #include "slasim/hardpoints.hpp"
+#include "slasim/load_case.hpp"
 #include "slasim/metric_info.hpp"
 #include "slasim/vehicle.hpp"
 
@@ -48,6 +50,8 @@ struct Design {
   Vehicle vehicle;
   AnalysisSettings analysis;
   std::optional<SteeringSettings> steering;
+  std::vector<LoadCase> loads;  // the `loads` block: forces on the tyre (slasim frame, left corner)
+  Tubes tubes;                  // the `tubes` block: the members' tubes, for stress and buckling
 };
 
 // Whether a metric applies to a design: its vehicle (anti-dive only on a braked front axle),
