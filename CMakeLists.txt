@@ -100,6 +100,7 @@ add_library(slasim_io
   src/io/comparison_writer.cpp
   src/io/motion_limits.cpp
   src/io/number_text.cpp
+  src/io/loads_reader.cpp
 )
 add_library(slasim::io ALIAS slasim_io)
 set_target_properties(slasim_io PROPERTIES EXPORT_NAME io)

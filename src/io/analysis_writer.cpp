@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "slasim/io/loads_reader.hpp"
+
 namespace slasim::io {
 
 using json = nlohmann::ordered_json;
@@ -273,6 +275,8 @@ json designToJson(const Design& d) {
     }
     out["actuation"] = a;
   }
+  if (!d.tubes.empty()) out["tubes"] = tubesToJson(d);
+  if (!d.loads.empty()) out["loads"] = loadsToJson(d);
   return out;
 }
 
@@ -292,6 +296,11 @@ std::string designFileText(const Design& d) {
                            ++i < value.size() ? "," : "");
       }
       out += "  }";
+    } else if (key == "loads") {
+      out += "  \"loads\": [\n";  // one case per line
+      std::size_t i = 0;
+      for (const auto& c : value) out += "    " + c.dump(-1, ' ', false, json::error_handler_t::replace) + (++i < value.size() ? ",\n" : "\n");
+      out += "  ]";
     } else {
       out += fmt::format("  \"{}\": {}", key, value.dump(-1, ' ', false, json::error_handler_t::replace));
     }

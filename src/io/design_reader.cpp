@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "slasim/io/json_reader.hpp"
+#include "slasim/io/loads_reader.hpp"
 #include "slasim/plausibility.hpp"
 
 namespace slasim::io {
@@ -167,7 +168,8 @@ std::string fieldOf(HardPoint p) {
 }
 
 Design designFrom(const Field& root, const std::string& path) {
-  root.allowOnly({"name", "description", "units", "frame", "side", "hardpoints", "wheel", "vehicle", "analysis", "steering", "actuation"});
+  root.allowOnly({"name", "description", "units", "frame", "side", "hardpoints", "wheel", "vehicle", "analysis", "steering", "actuation",
+                  "tubes", "loads"});
   Design d;
   d.name = root.optional("name") ? root["name"].string() : std::filesystem::path(path).stem().string();
   if (auto s = root.optional("description")) d.description = s->string();
@@ -242,6 +244,9 @@ Design designFrom(const Field& root, const std::string& path) {
     if (auto c = s->optional("c_factor")) st.c_factor = plausibleNumber(*c, kCFactor, d.units);
     d.steering = st;
   }
+  // After the spring linkage and the vehicle, which a load case needs (docs/loads.md).
+  if (auto t = root.optional("tubes")) readTubes(*t, d);
+  if (auto l = root.optional("loads")) readLoads(*l, d);
   // Impossible layouts are errors here; suspicious values are warnings for the caller to show.
   for (const Finding& f : checkPlausibility(d))
     if (f.error) throw InputError(path, f.field, f.message);

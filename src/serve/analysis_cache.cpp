@@ -57,6 +57,28 @@ void eachValue(F&& f, const D&... d) {
     f(d.steering->steps...);
     f(d.steering->c_factor...);
   }
+  const std::size_t cases[] = {d.loads.size()...};
+  bool same_count = true;
+  for (std::size_t n : cases) same_count = same_count && n == cases[0];
+  f(static_cast<int>(d.loads.size())...);
+  if (same_count)
+    for (std::size_t i = 0; i < cases[0]; ++i) {
+      f(d.loads[i].name...);
+      for (int axis = 0; axis < 3; ++axis) {
+        f(d.loads[i].force[axis]...);
+        f(d.loads[i].moment[axis]...);
+      }
+    }
+  for (int m = -1; m < kMemberCount; ++m) {
+    const auto tube = [m](const Design& x) -> const std::optional<Tube>& { return m < 0 ? x.tubes.fallback : x.tubes.own[m]; };
+    f(tube(d).has_value()...);
+    if ((tube(d).has_value() && ...)) {
+      f(tube(d)->od...);
+      f(tube(d)->wall...);
+      f(tube(d)->modulus...);
+      f(tube(d)->yield...);
+    }
+  }
 }
 
 struct Equal {

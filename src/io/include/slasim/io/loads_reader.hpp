@@ -1,0 +1,36 @@
+// The design file's `loads` and `tubes` blocks (docs/loads.md), read into a Design and written
+// back; and a loads file (`slasim loads --loads FILE`) that replaces them. Errors are
+// InputErrors naming the file and the field ("loads[2].force", "tubes.tie_rod.wall").
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "slasim/design.hpp"
+
+namespace slasim::io {
+
+class Field;  // json_reader.hpp
+
+// Reads `loads` (an array of cases) into d.loads, in the slasim frame of the left corner. The
+// design's frame, side, spring linkage and vehicle (brakes, drive) must be read already: a corner
+// without a spring has no equilibrium under a load, and a fore-aft force that the axle cannot
+// react (braking with brakes none, traction with drive none) is refused.
+void readLoads(const Field& loads, Design& d);
+// Reads `tubes` (a default and each member's own) into d.tubes; a member the design does not
+// have as a two-force member (the spring; a leg of the arm that carries the rod) is refused.
+void readTubes(const Field& tubes, Design& d);
+
+// A loads file: {"loads": [...], "tubes": {...}}. Its cases replace the design's, and its tubes
+// (when it has them) the design's; errors name `path`.
+void readLoadsFile(const std::string& path, Design& d);
+
+// The blocks as a design file has them, in the design's frame and side (null when empty).
+nlohmann::ordered_json loadsToJson(const Design& d);
+nlohmann::ordered_json tubesToJson(const Design& d);
+
+// The fore-aft axis of the design's frame in words, for messages: "z (slasim)", "x (iso8855)".
+std::string foreAftAxis(const Design& d);
+
+}  // namespace slasim::io

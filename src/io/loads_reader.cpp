@@ -1,0 +1,164 @@
+#include "slasim/io/loads_reader.hpp"
+
+#include <fmt/format.h>
+
+#include "slasim/geometry.hpp"
+#include "slasim/io/json_reader.hpp"
+#include "slasim/loads_analysis.hpp"
+
+namespace slasim::io {
+
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+// A force turns like a point (mirrored in x for a right corner); a moment is a pseudo-vector:
+// mirrored in the x = 0 plane it becomes (Mx, -My, -Mz) in the slasim frame.
+Vec3<double> mirroredMoment(const Vec3<double>& m) { return {m.x, -m.y, -m.z}; }
+
+Vec3<double> readVector(const Field& f) {
+  const std::size_t n = f.arraySize();
+  if (n != 3) f.fail(fmt::format("must have 3 components [x, y, z], not {}", n));
+  return {f.at(0).number(), f.at(1).number(), f.at(2).number()};
+}
+
+Vec3<double> forceIn(const Design& d, const Vec3<double>& v) {
+  const Vec3<double> s = toSlasim(d.frame, v);
+  return d.side == Side::Right ? mirrored(s) : s;
+}
+
+Vec3<double> momentIn(const Design& d, const Vec3<double>& v) {
+  const Vec3<double> s = toSlasim(d.frame, v);
+  return d.side == Side::Right ? mirroredMoment(s) : s;
+}
+
+ojson vectorJson(const Vec3<double>& v) {
+  const auto n = [](double x) { return x == 0.0 ? 0.0 : x; };
+  return ojson::array({n(v.x), n(v.y), n(v.z)});
+}
+
+const char* forceUnit(Units u) { return u == Units::Inch ? "lbf" : "N"; }
+
+// Which members a design has as two-force members, by the reason one is not.
+std::string notATube(const Design& d, Member m) {
+  const ActuationLayout& al = d.layout.actuation;
+  if (m == Member::Spring) return "the spring is not a tube (its force is the spring's; give the rod's or the links' tubes)";
+  if (m == Member::Rod && al.kind != ActuationKind::Rocker) return "the design has no rod (actuation.rod)";
+  if (m == Member::DropLink && !al.bar) return "the design has no anti-roll bar (actuation.anti_roll_bar)";
+  const bool upper = m == Member::UpperFront || m == Member::UpperRear, lower = m == Member::LowerFront || m == Member::LowerRear;
+  if ((upper && al.body == Body::UpperArm) || (lower && al.body == Body::LowerArm))
+    return fmt::format("the {} arm carries the {}: it is one rigid body, and its legs carry no single axial force",
+                       upper ? "upper" : "lower", al.kind == ActuationKind::Rocker ? "rod" : "spring");
+  return "";
+}
+
+Tube readTube(const Field& f) {
+  f.allowOnly({"od", "wall", "modulus", "yield"});
+  Tube t;
+  t.od = f["od"].positiveNumber();
+  const Field wall = f["wall"];
+  t.wall = wall.positiveNumber();
+  if (!(t.wall < 0.5 * t.od)) wall.fail(fmt::format("must be less than half the outside diameter ({:g}), not {:g}", 0.5 * t.od, t.wall));
+  t.modulus = f["modulus"].positiveNumber();
+  if (auto y = f.optional("yield")) t.yield = y->positiveNumber();
+  return t;
+}
+
+ojson tubeJson(const Tube& t) {
+  ojson j = {{"od", t.od}, {"wall", t.wall}, {"modulus", t.modulus}};
+  if (t.yield) j["yield"] = *t.yield;
+  return j;
+}
+
+void requireSpring(const Field& f, const Design& d) {
+  if (!d.layout.actuation.has()) f.fail(std::string(describe(Equilibrium::NoSpring)));
+}
+
+}  // namespace
+
+std::string foreAftAxis(const Design& d) { return d.frame == Frame::Slasim ? "z" : "x"; }
+
+void readLoads(const Field& loads, Design& d) {
+  requireSpring(loads, d);
+  const std::size_t n = loads.arraySize();
+  if (n == 0) loads.fail("must list at least one load case ({\"name\": ..., \"force\": [x, y, z]})");
+  std::vector<LoadCase> cases;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Field c = loads.at(i);
+    c.requireObject();
+    c.allowOnly({"name", "force", "moment"});
+    LoadCase lc;
+    const Field name = c["name"];
+    lc.name = name.string();
+    if (lc.name.empty()) name.fail("must not be empty");
+    for (std::size_t j = 0; j < cases.size(); ++j)
+      if (cases[j].name == lc.name) name.fail(fmt::format("\"{}\" is the name of loads[{}] too: each case needs its own", lc.name, j));
+    const Field force = c["force"];
+    lc.force = forceIn(d, readVector(force));
+    if (auto m = c.optional("moment")) lc.moment = momentIn(d, readVector(*m));
+    if (!foreAftAtCentre(d.vehicle, lc)) {
+      const bool braking = lc.force.z < 0.0;
+      force.fail(fmt::format("has a {} part ({} {:g} {}) but vehicle.{} is \"none\": the axle cannot react it", braking ? "braking" : "traction",
+                             foreAftAxis(d), lc.force.z, forceUnit(d.units),
+                             braking ? "brakes" : "drive"));
+    }
+    cases.push_back(std::move(lc));
+  }
+  d.loads = std::move(cases);
+}
+
+void readTubes(const Field& tubes, Design& d) {
+  requireSpring(tubes, d);
+  tubes.requireObject();
+  Tubes t;
+  for (const auto& [key, value] : tubes.raw().items()) {
+    (void)value;
+    if (key == "default") continue;
+    const std::optional<Member> m = memberFromName(key);
+    if (!m) {
+      std::string names;
+      for (std::string_view s : kMemberNames)
+        if (s != "spring") names += ", " + std::string(s);
+      tubes[key].fail("unknown member (expected: default" + names + ")");
+    }
+    const std::string why = notATube(d, *m);
+    if (!why.empty()) tubes[key].fail(why);
+    t.own[static_cast<int>(*m)] = readTube(tubes[key]);
+  }
+  if (auto f = tubes.optional("default")) t.fallback = readTube(*f);
+  if (t.empty()) tubes.fail("must give a default tube or a member's ({\"default\": {\"od\": ..., \"wall\": ..., \"modulus\": ...}})");
+  d.tubes = t;
+}
+
+void readLoadsFile(const std::string& path, Design& d) {
+  const json j = parseJsonFile(path);
+  const Field root(path, j);
+  root.requireObject();
+  root.allowOnly({"loads", "tubes"});
+  if (auto t = root.optional("tubes")) readTubes(*t, d);
+  readLoads(root["loads"], d);
+}
+
+ojson loadsToJson(const Design& d) {
+  if (d.loads.empty()) return nullptr;
+  ojson out = ojson::array();
+  for (const LoadCase& c : d.loads) {
+    const Vec3<double> f = fromSlasim(d.frame, d.side == Side::Right ? mirrored(c.force) : c.force);
+    ojson j = {{"name", c.name}, {"force", vectorJson(f)}};
+    if (c.moment.x != 0.0 || c.moment.y != 0.0 || c.moment.z != 0.0)
+      j["moment"] = vectorJson(fromSlasim(d.frame, d.side == Side::Right ? mirroredMoment(c.moment) : c.moment));
+    out.push_back(j);
+  }
+  return out;
+}
+
+ojson tubesToJson(const Design& d) {
+  if (d.tubes.empty()) return nullptr;
+  ojson out = ojson::object();
+  if (d.tubes.fallback) out["default"] = tubeJson(*d.tubes.fallback);
+  for (int i = 0; i < kMemberCount; ++i)
+    if (const auto& t = d.tubes.own[i]) out[std::string(kMemberNames[i])] = tubeJson(*t);
+  return out;
+}
+
+}  // namespace slasim::io
