@@ -101,6 +101,7 @@ add_library(slasim_io
   src/io/motion_limits.cpp
   src/io/number_text.cpp
   src/io/loads_reader.cpp
+  src/io/loads_writer.cpp
 )
 add_library(slasim::io ALIAS slasim_io)
 set_target_properties(slasim_io PROPERTIES EXPORT_NAME io)
@@ -140,6 +141,7 @@ add_executable(slasim
   src/cli/tolerance_command.cpp
   src/cli/scan_command.cpp
   src/cli/compare_command.cpp
+  src/cli/loads_command.cpp
   src/cli/progress.cpp
   src/cli/validators.cpp
   src/cli/design_loading.cpp

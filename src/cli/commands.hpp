@@ -47,5 +47,6 @@ Command addToleranceCommand(CLI::App& app);
 Command addScanCommand(CLI::App& app);
 Command addServeCommand(CLI::App& app);
 Command addCompareCommand(CLI::App& app);
+Command addLoadsCommand(CLI::App& app);
 
 }  // namespace slasim::cli

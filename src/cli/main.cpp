@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "slasim 0.1.0");
   const std::vector<Command> commands = {addAnalyzeCommand(app), addOptimizeCommand(app), addSensitivityCommand(app),
                                          addToleranceCommand(app), addScanCommand(app),
-                                         addCompareCommand(app),  addServeCommand(app)};
+                                         addCompareCommand(app),  addLoadsCommand(app),
+                                         addServeCommand(app)};
 
   try {
     app.parse(argc, argv);

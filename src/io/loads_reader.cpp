@@ -4,6 +4,8 @@
 
 #include "slasim/geometry.hpp"
 #include "slasim/io/json_reader.hpp"
+#include "slasim/io/loads_writer.hpp"
+#include "slasim/io/motion_limits.hpp"
 #include "slasim/loads_analysis.hpp"
 
 namespace slasim::io {
@@ -36,8 +38,6 @@ ojson vectorJson(const Vec3<double>& v) {
   const auto n = [](double x) { return x == 0.0 ? 0.0 : x; };
   return ojson::array({n(v.x), n(v.y), n(v.z)});
 }
-
-const char* forceUnit(Units u) { return u == Units::Inch ? "lbf" : "N"; }
 
 // Which members a design has as two-force members, by the reason one is not.
 std::string notATube(const Design& d, Member m) {
@@ -137,6 +137,17 @@ void readLoadsFile(const std::string& path, Design& d) {
   root.allowOnly({"loads", "tubes"});
   if (auto t = root.optional("tubes")) readTubes(*t, d);
   readLoads(root["loads"], d);
+}
+
+LoadsAnalysis loadsOf(const std::string& file, const Design& d, const Analysis& a) {
+  if (d.loads.empty()) throw InputError(file, "loads", "the design has no load cases: give a loads block (docs/loads.md) or --loads FILE");
+  LoadsResult r = analyzeLoads(d, a.corner, a.heave().sweep, d.loads, d.tubes);
+  if (r.problem) {
+    const LoadsProblem& p = *r.problem;
+    throw InputError(file, fmt::format("loads[{}]", p.load_case),
+                     fmt::format("\"{}\" at {}: {}", d.loads[p.load_case].name, describeTravel(p.travel, d.units), describe(p.why)));
+  }
+  return std::move(r.analysis);
 }
 
 ojson loadsToJson(const Design& d) {

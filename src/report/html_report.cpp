@@ -6,7 +6,9 @@
 
 #include <fmt/format.h>
 
+#include "slasim/io/loads_writer.hpp"
 #include "slasim/io/number_text.hpp"
+#include "slasim/loads_analysis.hpp"
 #include "slasim/report/design_plots.hpp"
 #include "slasim/report/svg_plot.hpp"
 
@@ -416,6 +418,122 @@ std::string toleranceReport(const Design& d, const std::vector<StatisticRef>& st
                   r.failed_by[static_cast<int>(Feasibility::Degenerate)], r.failed_by[static_cast<int>(Feasibility::MetricUndefined)]) +
       t + figures(charts);
   return page(d.name + ": tolerance study", "slasim tolerance report; " + frameNote(d), body);
+}
+
+namespace {
+
+constexpr const char* kCaseColors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+
+// The corner in the front view (slasim x across, y up) at one position of one case: each member a
+// line coloured by its force, its width by its share of the largest.
+Plot loadedCornerPlot(const Design& d, const Analysis& a, const LoadsAnalysis& loads, std::size_t k, std::size_t i) {
+  const Pose<double>& pose = a.heave().sweep.positions[i].pose();
+  const LoadPosition& p = loads.cases[k].positions[i];
+  const auto across = [&](const Vec3<double>& v) { return (d.side == Side::Right ? -v.x : v.x) + 0.0; };
+  double largest = 0.0;
+  for (int m = 0; m < kMemberCount; ++m)
+    if (p.loads.has(static_cast<Member>(m))) largest = std::max(largest, std::abs(p.loads.force[m]));
+  Plot plot;
+  plot.id = fmt::format("loaded-corner-{}", k);
+  plot.title = fmt::format("{}: the corner at {:+.3f} {} (front view)", loads.cases[k].load_case.name, p.travel + 0.0, name(d.units));
+  plot.x_label = axisLabel(d.side == Side::Right ? "across, to the right" : "across, to the left", std::string(name(d.units)));
+  plot.y_label = axisLabel("up", std::string(name(d.units)));
+  plot.equal_aspect = true;
+  const auto line = [&](const std::string& label, const Vec3<double>& x0, const Vec3<double>& x1, const std::string& color, double width, bool dashed) {
+    Series s;
+    s.name = label;
+    s.points = {{across(x0), x0.y + 0.0}, {across(x1), x1.y + 0.0}};
+    s.color = color;
+    s.width = width;
+    s.dashed = dashed;
+    plot.series.push_back(s);
+  };
+  // The knuckle and the wheel, grey, under the members.
+  const auto at = [&](HardPoint h) { return pointAt(a.corner, pose, h); };
+  line("", at(HardPoint::LowerOuter), at(HardPoint::UpperOuter), "#999999", 3.0, false);
+  line("", pose.wheel_center, pose.contact, "#999999", 1.5, true);
+  bool tension_named = false, compression_named = false;
+  for (int m = 0; m < kMemberCount; ++m) {
+    const Member member = static_cast<Member>(m);
+    if (!p.loads.has(member)) continue;
+    const auto [x0, x1] = memberEnds(a.corner, pose, member);
+    const double f = p.loads.force[m];
+    const bool tension = f >= 0.0;
+    std::string label;
+    if (tension && !tension_named) label = "tension", tension_named = true;
+    if (!tension && !compression_named) label = "compression", compression_named = true;
+    line(label, x0, x1, tension ? "#d62728" : "#1f77b4", 1.0 + 4.0 * (largest > 0.0 ? std::abs(f) / largest : 0.0), false);
+  }
+  // An arm that carries the rod is one body: its legs drawn grey.
+  if (p.loads.rigid_arm) {
+    const bool upper = p.loads.arm == Body::UpperArm;
+    const Vec3<double> joint = at(upper ? HardPoint::UpperOuter : HardPoint::LowerOuter);
+    for (HardPoint h : {upper ? HardPoint::UpperFrontInner : HardPoint::LowerFrontInner, upper ? HardPoint::UpperRearInner : HardPoint::LowerRearInner})
+      line("", joint, at(h), "#555555", 2.5, false);
+  }
+  return plot;
+}
+
+}  // namespace
+
+std::string loadsReport(const Design& d, const Analysis& a, const LoadsAnalysis& loads) {
+  const std::string force = io::forceUnit(d.units), len(name(d.units));
+  std::string body = "<p class=\"meta\">" + esc(vehicleNote(d)) + "</p>\n";
+  body += fmt::format("<p>Each load case is the ground's force on the tyre at the contact point, in chassis axes, held at every "
+                      "position of the heave sweep; member forces in {} are positive in tension.</p>\n", force);
+  // The table: member x case, peak tension and compression with where.
+  std::string t = fmt::format("<table class=\"loads\"><tr><th class=\"name\">member</th><th class=\"name\">case</th><th>tension [{0}]</th>"
+                              "<th>at [{1}]</th><th>compression [{0}]</th><th>at [{1}]</th><th>buckling SF</th><th>yield SF</th></tr>\n",
+                              esc(force), len);
+  const auto cell = [](const std::optional<Extreme>& e, int decimals) { return e ? num(e->value, decimals) : std::string("–"); };
+  const auto where = [](const std::optional<Extreme>& e) { return e ? num(e->travel, 3) : std::string(""); };
+  for (int m = 0; m < kMemberCount; ++m) {
+    const Member member = static_cast<Member>(m);
+    if (!loads.has(member)) continue;
+    for (std::size_t k = 0; k < loads.cases.size(); ++k) {
+      const MemberSummary s = loads.caseSummary(k, member);
+      t += fmt::format("<tr><td class=\"name\">{}</td><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                       k == 0 ? std::string(name(member)) : "", esc(loads.cases[k].load_case.name), cell(s.tension, 1), where(s.tension),
+                       cell(s.compression, 1), where(s.compression), cell(s.buckling, 2), cell(s.yield, 2));
+    }
+  }
+  body += "<section><h2>Peak forces</h2>\n" + t + "</table>\n</section>\n";
+
+  std::vector<std::string> charts;
+  for (int m = 0; m < kMemberCount; ++m) {
+    const Member member = static_cast<Member>(m);
+    if (!loads.has(member) || member == Member::DropLink) continue;
+    Plot p;
+    p.id = "force-" + std::string(name(member));
+    p.title = std::string(name(member)) + " force against wheel travel";
+    p.x_label = axisLabel("wheel travel", len);
+    p.y_label = axisLabel(std::string(name(member)) + " force, tension +", force);
+    p.marker_x = 0.0;
+    for (std::size_t k = 0; k < loads.cases.size(); ++k) {
+      Series s;
+      s.name = loads.cases[k].load_case.name;
+      s.color = kCaseColors[k % (sizeof kCaseColors / sizeof kCaseColors[0])];
+      for (const LoadPosition& lp : loads.cases[k].positions) s.points.emplace_back(lp.travel, lp.loads.force[m] + 0.0);
+      p.series.push_back(s);
+    }
+    charts.push_back(renderSvg(p));
+  }
+  for (std::size_t k = 0; k < loads.cases.size(); ++k) {
+    // The position of the case's largest member force.
+    const auto& ps = loads.cases[k].positions;
+    if (ps.empty()) continue;
+    std::size_t worst = 0;
+    double largest = -1.0;
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      for (int m = 0; m < kMemberCount; ++m)
+        if (ps[i].loads.has(static_cast<Member>(m)) && std::abs(ps[i].loads.force[m]) > largest) {
+          largest = std::abs(ps[i].loads.force[m]);
+          worst = i;
+        }
+    charts.push_back(renderSvg(loadedCornerPlot(d, a, loads, k, worst)));
+  }
+  body += "<section><h2>Forces over the travel, and each case at its worst</h2>\n" + figures(charts) + "</section>\n";
+  return page(d.name + ": loads in the members", "slasim loads report; " + frameNote(d), body);
 }
 
 }  // namespace slasim::report

@@ -7,7 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "slasim/analysis.hpp"
 #include "slasim/design.hpp"
+#include "slasim/loads_analysis.hpp"
 
 namespace slasim::io {
 
@@ -25,6 +27,11 @@ void readTubes(const Field& tubes, Design& d);
 // A loads file: {"loads": [...], "tubes": {...}}. Its cases replace the design's, and its tubes
 // (when it has them) the design's; errors name `path`.
 void readLoadsFile(const std::string& path, Design& d);
+
+// The design's load cases at every position of its heave sweep (`analysis`, complete), or an
+// InputError of `file` naming the case and position where the equilibrium fails
+// ("loads[1]: \"cornering\" at +1.200 in of jounce: the knuckle's equilibrium is singular ...").
+LoadsAnalysis loadsOf(const std::string& file, const Design& design, const Analysis& analysis);
 
 // The blocks as a design file has them, in the design's frame and side (null when empty).
 nlohmann::ordered_json loadsToJson(const Design& d);

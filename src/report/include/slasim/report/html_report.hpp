@@ -9,6 +9,10 @@
 #include "slasim/optimize.hpp"
 #include "slasim/studies.hpp"
 
+namespace slasim {
+struct LoadsAnalysis;  // loads_analysis.hpp
+}  // namespace slasim
+
 namespace slasim::report {
 
 std::string analysisReport(const Design& design, const Analysis& analysis);
@@ -21,6 +25,11 @@ std::string compareReport(const Design& a_design, const Analysis& a, const std::
                           const Analysis& b, const std::string& b_label, const Comparison& comparison);
 
 std::string paretoReport(const Problem& problem, const ParetoFront& front);
+
+// The loads in the members (slasim loads): each member's peak force per case, its force against
+// wheel travel with one curve per case, and per case the corner in the front view at the position
+// of its largest member force, each member coloured by tension (red) or compression (blue).
+std::string loadsReport(const Design& design, const Analysis& analysis, const LoadsAnalysis& loads);
 
 std::string sensitivityReport(const Design& design, const Sensitivity& sensitivity);
 
