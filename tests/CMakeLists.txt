@@ -37,6 +37,7 @@ add_executable(slasim_tests
   api_test.cpp
   serve_cache_test.cpp
   loads_test.cpp
+  loads_reader_test.cpp
 )
 find_package(pugixml REQUIRED)  # an XML parser, to check that reports are well-formed
 target_link_libraries(slasim_tests PRIVATE slasim_api slasim_io slasim_report slasim_serve pugixml::pugixml GTest::gtest_main)
@@ -67,6 +68,8 @@ add_test(NAME cli.optimize
 add_test(NAME cli.studies
          COMMAND ${CMAKE_COMMAND} -DSLASIM=${SLASIM_EXE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_studies -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_studies.cmake)
+add_test(NAME cli.loads COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_loads.py ${SLASIM_EXE} ${PROJECT_SOURCE_DIR}
+                                 ${CMAKE_CURRENT_BINARY_DIR}/cli_loads)
 add_test(NAME cli.output_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_output_paths.sh ${SLASIM_EXE} ${PROJECT_SOURCE_DIR})
 
 # The layers: no #include runs up one (core < studies < optimize < io < api, report < serve < cli),
