@@ -9,6 +9,7 @@
 #include "slasim/analysis.hpp"
 #include "slasim/gains.hpp"
 #include "slasim/jet.hpp"
+#include "slasim/loads_analysis.hpp"
 #include "slasim/objective.hpp"
 #include "slasim/optimize.hpp"
 #include "slasim/studies.hpp"
@@ -68,6 +69,39 @@ void BM_HeaveSweep51Actuation(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_HeaveSweep51Actuation)->Unit(benchmark::kMicrosecond);
+
+// The loads of one case (examples/fsae_pushrod.json's 3 g bump) at the 51 positions of a heave
+// sweep solved beforehand: the knuckle's, the lower arm's and the rocker's equilibrium, the tubes'
+// stress and buckling, each member's worst. What `slasim loads` adds to the sweep per case.
+void BM_LoadsOneCase51(benchmark::State& state) {
+  static const Design d = io::readDesign(std::string(SLASIM_SOURCE_DIR) + "/examples/fsae_pushrod.json");
+  const Corner<double> c = makeCorner(d.hardpoints, d.layout);
+  const Sweep s = sweepOf(Motion::Heave, c, d);
+  const std::vector<LoadCase> one = {d.loads.front()};
+  for (auto _ : state) {
+    LoadsResult r = analyzeLoads(d, c, s, one, d.tubes);
+    benchmark::DoNotOptimize(r.analysis.cases.data());
+  }
+}
+BENCHMARK(BM_LoadsOneCase51)->Unit(benchmark::kMicrosecond);
+
+// The equilibrium alone at those 51 positions (solveMemberLoads), nothing stored.
+void BM_MemberLoads51(benchmark::State& state) {
+  static const Design d = io::readDesign(std::string(SLASIM_SOURCE_DIR) + "/examples/fsae_pushrod.json");
+  const Corner<double> c = makeCorner(d.hardpoints, d.layout);
+  const Sweep s = sweepOf(Motion::Heave, c, d);
+  const LoadCase& bump = d.loads.front();
+  for (auto _ : state) {
+    double sum = 0.0;
+    for (const SweepPosition& p : s.positions) {
+      MemberLoads<double> l;
+      solveMemberLoads(c, p.pose(), appliedLoad(p.pose(), bump.force, bump.moment, false), l);
+      sum += l.spring_force;
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK(BM_MemberLoads51)->Unit(benchmark::kMicrosecond);
 
 void BM_SteerSweep41(benchmark::State& state) {
   const Design& d = baseline();

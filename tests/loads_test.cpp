@@ -313,7 +313,7 @@ TEST(Loads, TheAnalysisSolvesEveryCaseAtEveryPositionAndFindsEachMembersWorst) {
       const auto& rod = p.tube[static_cast<int>(Member::Rod)];
       ASSERT_TRUE(rod);
       EXPECT_FALSE(rod->yield_factor);  // its own tube has no yield strength: the default's is not used
-      EXPECT_NEAR(p.length[static_cast<int>(Member::Rod)], s.corner.actuation->rod_length, 1e-9);
+      EXPECT_NEAR(p.loads.length[static_cast<int>(Member::Rod)], s.corner.actuation->rod_length, 1e-9);
       EXPECT_FALSE(p.tube[static_cast<int>(Member::Spring)]);  // the spring is no tube
       most_compressed = std::min(most_compressed, p.loads[Member::Rod]);
     }

@@ -86,7 +86,8 @@ AppliedLoad<T> appliedLoad(const Pose<T>& pose, const Vec3<T>& force, const Vec3
 // Everything the equilibrium gives at one pose under one load.
 template <typename T>
 struct MemberLoads {
-  std::array<T, kMemberCount> force{};  // axial, tension +, of each member present
+  std::array<T, kMemberCount> force{};   // axial, tension +, of each member present
+  std::array<T, kMemberCount> length{};  // its length at the pose
   unsigned present = 0;                 // bit i: member i carries an axial force here
   // Joint forces on the knuckle.
   Vec3<T> upper_outer{}, lower_outer{}, tie_rod_outer{};
@@ -104,24 +105,46 @@ struct MemberLoads {
   const T& operator[](Member m) const { return force[static_cast<int>(m)]; }
 };
 
-// The two ends of a member at a pose: its force on the first end is force * unit(second - first)
-// (a member in tension pulls each end toward the other). The first is the end on the knuckle, an
-// arm or the rocker; the second the chassis's (or the other body's).
+// The two ends of every member at a pose: a member's force on its first end is force *
+// unit(second - first) (a member in tension pulls each end toward the other). The first is the
+// end on the knuckle, an arm or the rocker; the second the chassis's (or the other body's). The
+// spring linkage's members are there only with one.
+template <typename T>
+struct MemberEnds {
+  std::array<Vec3<T>, kMemberCount> first, second;
+};
+
+template <typename T>
+MemberEnds<T> memberEnds(const Corner<T>& c, const Pose<T>& pose) {
+  using P = HardPoint;
+  using M = Member;
+  const auto at = [&](P p) { return pointAt(c, pose, p); };
+  MemberEnds<T> e;
+  const auto set = [&](M m, const Vec3<T>& first, const Vec3<T>& second) {
+    e.first[static_cast<int>(m)] = first;
+    e.second[static_cast<int>(m)] = second;
+  };
+  const Vec3<T> uo = at(P::UpperOuter), lo = at(P::LowerOuter);
+  set(M::UpperFront, uo, at(P::UpperFrontInner));
+  set(M::UpperRear, uo, at(P::UpperRearInner));
+  set(M::LowerFront, lo, at(P::LowerFrontInner));
+  set(M::LowerRear, lo, at(P::LowerRearInner));
+  set(M::TieRod, at(P::TieRodOuter), at(P::TieRodInner));
+  if (c.actuation) {
+    const ActuationPose<T>& a = pose.actuation;
+    const bool rocker = c.actuation->layout.kind == ActuationKind::Rocker;
+    set(M::Rod, a.outer, rocker ? a.rod_inner : a.outer);
+    set(M::Spring, a.spring_end, c.actuation->spring_chassis);
+    set(M::DropLink, a.bar_rocker, c.actuation->layout.bar ? a.bar_arm_end : a.bar_rocker);
+  }
+  return e;
+}
+
+// The two ends of one member at a pose (memberEnds(c, pose) for one).
 template <typename T>
 std::pair<Vec3<T>, Vec3<T>> memberEnds(const Corner<T>& c, const Pose<T>& pose, Member m) {
-  using P = HardPoint;
-  const auto at = [&](P p) { return pointAt(c, pose, p); };
-  switch (m) {
-    case Member::UpperFront: return {at(P::UpperOuter), at(P::UpperFrontInner)};
-    case Member::UpperRear: return {at(P::UpperOuter), at(P::UpperRearInner)};
-    case Member::LowerFront: return {at(P::LowerOuter), at(P::LowerFrontInner)};
-    case Member::LowerRear: return {at(P::LowerOuter), at(P::LowerRearInner)};
-    case Member::TieRod: return {at(P::TieRodOuter), at(P::TieRodInner)};
-    case Member::Rod: return {pose.actuation.outer, pose.actuation.rod_inner};
-    case Member::Spring: return {pose.actuation.spring_end, c.actuation->spring_chassis};
-    case Member::DropLink: return {pose.actuation.bar_rocker, pose.actuation.bar_arm_end};
-  }
-  return {};
+  const MemberEnds<T> e = memberEnds(c, pose);
+  return {e.first[static_cast<int>(m)], e.second[static_cast<int>(m)]};
 }
 
 namespace detail {
@@ -131,15 +154,14 @@ namespace detail {
 // 1 for orthogonal columns, 0 for dependent ones.
 template <typename T, int N>
 double solveLinear(std::array<std::array<T, N>, N>& a, std::array<T, N>& b) {
-  using std::abs;
-  using std::sqrt;
-  double hadamard = 1.0;
+  double norms = 1.0;  // the product of the squared column norms
   for (int j = 0; j < N; ++j) {
-    double s = 0.0;
-    for (int i = 0; i < N; ++i) s += value(a[i][j]) * value(a[i][j]);
-    hadamard *= sqrt(s);
+    double sq = 0.0;
+    for (int i = 0; i < N; ++i) sq += value(a[i][j]) * value(a[i][j]);
+    norms *= sq;
   }
   double det = 1.0;
+  std::array<T, N> inverse;
   for (int k = 0; k < N; ++k) {
     int p = k;
     for (int i = k + 1; i < N; ++i)
@@ -150,9 +172,9 @@ double solveLinear(std::array<std::array<T, N>, N>& a, std::array<T, N>& b) {
     }
     det *= value(a[k][k]);
     if (value(a[k][k]) == 0.0) return 0.0;
-    const T inverse = constant<T>(1) / a[k][k];
+    inverse[k] = constant<T>(1) / a[k][k];
     for (int i = k + 1; i < N; ++i) {
-      const T f = a[i][k] * inverse;
+      const T f = a[i][k] * inverse[k];
       for (int j = k + 1; j < N; ++j) a[i][j] -= f * a[k][j];
       b[i] -= f * b[k];
     }
@@ -160,9 +182,9 @@ double solveLinear(std::array<std::array<T, N>, N>& a, std::array<T, N>& b) {
   for (int k = N - 1; k >= 0; --k) {
     T s = b[k];
     for (int j = k + 1; j < N; ++j) s -= a[k][j] * b[j];
-    b[k] = s / a[k][k];
+    b[k] = s * inverse[k];
   }
-  return hadamard > 0.0 ? std::abs(det) / hadamard : 0.0;
+  return norms > 0.0 ? std::abs(det) / std::sqrt(norms) : 0.0;
 }
 
 }  // namespace detail
@@ -172,122 +194,128 @@ double solveLinear(std::array<std::array<T, N>, N>& a, std::array<T, N>& b) {
 template <typename T>
 Equilibrium solveMemberLoads(const Corner<T>& c, const Pose<T>& pose, const AppliedLoad<T>& load, MemberLoads<T>& out) {
   using P = HardPoint;
-  using std::abs;
+  using M = Member;
   if (!c.actuation) return Equilibrium::NoSpring;
-  const Actuation<T>& act = *c.actuation;
-  const ActuationLayout& al = act.layout;
+  const ActuationLayout& al = c.actuation->layout;
   const bool rocker = al.kind == ActuationKind::Rocker;
-  const Member carried = rocker ? Member::Rod : Member::Spring;  // the member on the rod's body
+  const M carried = rocker ? M::Rod : M::Spring;  // the member on the rod's body
   const bool upper_rigid = al.body == Body::UpperArm, lower_rigid = al.body == Body::LowerArm;
 
-  out = MemberLoads<T>{};
+  out.present = 0;
   out.rigid_arm = upper_rigid || lower_rigid;
   out.arm = al.body;
   out.rocker = rocker;
+  out.upright_joint = al.body == Body::Upright;
 
-  const Vec3<T> uo = pointAt(c, pose, P::UpperOuter), lo = pointAt(c, pose, P::LowerOuter);
-  const Vec3<T> tro = pointAt(c, pose, P::TieRodOuter);
-  const auto unitAlong = [&](Member m) {
-    const auto [first, second] = memberEnds(c, pose, m);
-    return normalized(second - first);
+  // Every member's ends, length and unit vector (first end to second) once.
+  const MemberEnds<T> ends = memberEnds(c, pose);
+  std::array<Vec3<T>, kMemberCount> unit;
+  const auto measure = [&](M m) {
+    const int i = static_cast<int>(m);
+    const Vec3<T> d = ends.second[i] - ends.first[i];
+    out.length[i] = norm(d);
+    unit[i] = d / out.length[i];
+    out.present |= 1u << i;
   };
+  const auto u = [&](M m) -> const Vec3<T>& { return unit[static_cast<int>(m)]; };
+  if (!upper_rigid) measure(M::UpperFront), measure(M::UpperRear);
+  if (!lower_rigid) measure(M::LowerFront), measure(M::LowerRear);
+  measure(M::TieRod);
+  measure(carried);
+  if (rocker) measure(M::Spring);
+  if (al.bar) {
+    measure(M::DropLink);
+    out.force[static_cast<int>(M::DropLink)] = constant<T>(0);  // the bar is not twisted in heave
+  }
+  const Vec3<T>& uo = ends.first[static_cast<int>(M::UpperFront)];
+  const Vec3<T>& lo = ends.first[static_cast<int>(M::LowerFront)];
+  const Vec3<T>& tro = ends.first[static_cast<int>(M::TieRod)];
+  const Vec3<T>& outer = pose.actuation.outer;
 
-  // The knuckle: forces on it as columns (force; moment about the wheel centre / tyre radius),
-  // the load on the right-hand side.
-  const Vec3<T>& o = pose.wheel_center;
-  const T inv_length = constant<T>(1) / c.tyre_radius;
-  std::array<std::array<T, 6>, 6> a;
-  std::array<T, 6> b;
-  int n = 0;
-  const auto column = [&](const Vec3<T>& dir, const Vec3<T>& at) {
-    const Vec3<T> m = cross(at - o, dir) * inv_length;
-    for (int i = 0; i < 3; ++i) {
-      a[i][n] = dir[i];
-      a[i + 3][n] = m[i];
-    }
-    ++n;
-  };
-  const Vec3<T> ex = Vec3<T>::of(1, 0, 0), ey = Vec3<T>::of(0, 1, 0), ez = Vec3<T>::of(0, 0, 1);
-  const int upper_first = n;
-  if (upper_rigid) {
-    column(ex, uo);
-    column(ey, uo);
-    column(ez, uo);
+  // The knuckle. With one arm rigid its ball joint's force is three unknowns, and moments about
+  // that joint leave three scalar ones (the other arm's legs, the tie rod): a 3 x 3 system,
+  // solved by Cramer's rule. Otherwise (a rod or spring on the upright) six scalar unknowns:
+  // forces on the knuckle as columns (force; moment about the wheel centre / tyre radius).
+  if (out.rigid_arm) {
+    const Vec3<T>& ball = upper_rigid ? uo : lo;   // the rigid arm's joint
+    const Vec3<T>& other = upper_rigid ? lo : uo;  // the plain arm's
+    const M leg1 = upper_rigid ? M::LowerFront : M::UpperFront, leg2 = upper_rigid ? M::LowerRear : M::UpperRear;
+    const Vec3<T> r_other = other - ball, r_tie = tro - ball;
+    const Vec3<T> c1 = cross(r_other, u(leg1)), c2 = cross(r_other, u(leg2)), c3 = cross(r_tie, u(M::TieRod));
+    const Vec3<T> rhs = -(cross(load.point - ball, load.force) + load.moment);
+    const Vec3<T> c23 = cross(c2, c3);
+    const T det = dot(c1, c23);
+    const double scale = value(dot(r_other, r_other)) * value(norm(r_tie));
+    if (!(std::abs(value(det)) >= kSingularEquilibrium * scale)) return Equilibrium::KnuckleSingular;
+    const T inv_det = constant<T>(1) / det;
+    const T t1 = dot(rhs, c23) * inv_det, t2 = dot(c1, cross(rhs, c3)) * inv_det, t3 = dot(c1, cross(c2, rhs)) * inv_det;
+    out.force[static_cast<int>(leg1)] = t1;
+    out.force[static_cast<int>(leg2)] = t2;
+    out.force[static_cast<int>(M::TieRod)] = t3;
+    const Vec3<T> plain = u(leg1) * t1 + u(leg2) * t2;
+    out.tie_rod_outer = u(M::TieRod) * t3;
+    const Vec3<T> rigid = -(load.force + plain + out.tie_rod_outer);
+    out.upper_outer = upper_rigid ? rigid : plain;
+    out.lower_outer = upper_rigid ? plain : rigid;
   } else {
-    column(unitAlong(Member::UpperFront), uo);
-    column(unitAlong(Member::UpperRear), uo);
+    const Vec3<T>& o = pose.wheel_center;
+    const T inv_length = constant<T>(1) / c.tyre_radius;
+    std::array<std::array<T, 6>, 6> a;
+    std::array<T, 6> b;
+    int n = 0;
+    const auto column = [&](const Vec3<T>& dir, const Vec3<T>& r) {  // r: from o to the point of action
+      const Vec3<T> m = cross(r, dir) * inv_length;
+      a[0][n] = dir.x, a[1][n] = dir.y, a[2][n] = dir.z;
+      a[3][n] = m.x, a[4][n] = m.y, a[5][n] = m.z;
+      ++n;
+    };
+    column(u(M::UpperFront), uo - o);
+    column(u(M::UpperRear), uo - o);
+    column(u(M::LowerFront), lo - o);
+    column(u(M::LowerRear), lo - o);
+    column(u(M::TieRod), tro - o);
+    column(u(carried), outer - o);
+    const Vec3<T> load_moment = (cross(load.point - o, load.force) + load.moment) * inv_length;
+    b[0] = -load.force.x, b[1] = -load.force.y, b[2] = -load.force.z;
+    b[3] = -load_moment.x, b[4] = -load_moment.y, b[5] = -load_moment.z;
+    if (!(detail::solveLinear<T, 6>(a, b) >= kSingularEquilibrium)) return Equilibrium::KnuckleSingular;
+    const auto set = [&](M m, const T& f) { out.force[static_cast<int>(m)] = f; };
+    set(M::UpperFront, b[0]);
+    set(M::UpperRear, b[1]);
+    set(M::LowerFront, b[2]);
+    set(M::LowerRear, b[3]);
+    set(M::TieRod, b[4]);
+    out.upper_outer = u(M::UpperFront) * b[0] + u(M::UpperRear) * b[1];
+    out.lower_outer = u(M::LowerFront) * b[2] + u(M::LowerRear) * b[3];
+    out.tie_rod_outer = u(M::TieRod) * b[4];
+    out.force[static_cast<int>(carried)] = b[5];
   }
-  const int lower_first = n;
-  if (lower_rigid) {
-    column(ex, lo);
-    column(ey, lo);
-    column(ez, lo);
-  } else {
-    column(unitAlong(Member::LowerFront), lo);
-    column(unitAlong(Member::LowerRear), lo);
-  }
-  const int tie_rod = n;
-  const Vec3<T> u_tie_rod = unitAlong(Member::TieRod);
-  column(u_tie_rod, tro);
-  const int on_upright = n;
-  Vec3<T> u_carried{};
-  if (al.body == Body::Upright) {
-    u_carried = unitAlong(carried);
-    column(u_carried, pose.actuation.outer);
-  }
-  const Vec3<T> load_moment = (cross(load.point - o, load.force) + load.moment) * inv_length;
-  for (int i = 0; i < 3; ++i) {
-    b[i] = -load.force[i];
-    b[i + 3] = -load_moment[i];
-  }
-  if (n != 6) return Equilibrium::NoSpring;  // cannot happen with a spring linkage: 3 + 2 + 1, or 2 + 2 + 1 + 1
-  if (!(detail::solveLinear<T, 6>(a, b) >= kSingularEquilibrium)) return Equilibrium::KnuckleSingular;
-
-  const auto set = [&](Member m, const T& f) {
-    out.force[static_cast<int>(m)] = f;
-    out.present |= 1u << static_cast<int>(m);
-  };
-  if (upper_rigid) {
-    out.upper_outer = {b[upper_first], b[upper_first + 1], b[upper_first + 2]};
-  } else {
-    set(Member::UpperFront, b[upper_first]);
-    set(Member::UpperRear, b[upper_first + 1]);
-    out.upper_outer = unitAlong(Member::UpperFront) * b[upper_first] + unitAlong(Member::UpperRear) * b[upper_first + 1];
-  }
-  if (lower_rigid) {
-    out.lower_outer = {b[lower_first], b[lower_first + 1], b[lower_first + 2]};
-  } else {
-    set(Member::LowerFront, b[lower_first]);
-    set(Member::LowerRear, b[lower_first + 1]);
-    out.lower_outer = unitAlong(Member::LowerFront) * b[lower_first] + unitAlong(Member::LowerRear) * b[lower_first + 1];
-  }
-  set(Member::TieRod, b[tie_rod]);
-  out.tie_rod_outer = u_tie_rod * b[tie_rod];
+  const auto set = [&](M m, const T& f) { out.force[static_cast<int>(m)] = f; };
 
   T carried_force;
-  if (al.body == Body::Upright) {
-    carried_force = b[on_upright];
-    out.upright_joint = true;
-    out.outer = u_carried * carried_force;
+  if (out.upright_joint) {
+    carried_force = out.force[static_cast<int>(carried)];
+    out.outer = u(carried) * carried_force;
   } else {
     // The rigid arm: its moment about its pivot axis (front to rear inner pivot) holds the ball
     // joint's force (the knuckle's on the arm, -F) with the rod's (spring's).
-    const Vec3<T> pf = c.design[upper_rigid ? P::UpperFrontInner : P::LowerFrontInner];
-    const Vec3<T> pr = c.design[upper_rigid ? P::UpperRearInner : P::LowerRearInner];
-    const Vec3<T> joint = upper_rigid ? uo : lo;
+    const Vec3<T> pf = pointAt(c, pose, upper_rigid ? P::UpperFrontInner : P::LowerFrontInner);
+    const Vec3<T> pr = pointAt(c, pose, upper_rigid ? P::UpperRearInner : P::LowerRearInner);
+    const Vec3<T>& ball = upper_rigid ? uo : lo;
     const Vec3<T> on_arm = -(upper_rigid ? out.upper_outer : out.lower_outer);
     const Vec3<T> d = pr - pf;
-    const Vec3<T> axis = normalized(d);
-    const Vec3<T> x = pose.actuation.outer;
-    const Vec3<T> u = unitAlong(carried);
-    const T arm_of_member = dot(axis, cross(x - pf, u));
-    if (!(std::abs(value(arm_of_member)) >= kSingularEquilibrium * value(norm(joint - pf)))) return Equilibrium::ArmSingular;
-    carried_force = -dot(axis, cross(joint - pf, on_arm)) / arm_of_member;
+    const T inv_dd = constant<T>(1) / dot(d, d);
+    const T arm_of_member = dot(d, cross(outer - pf, u(carried)));  // times |d|
+    if (!(std::abs(value(arm_of_member)) >= kSingularEquilibrium * value(norm(ball - pf)) * std::sqrt(value(dot(d, d)))))
+      return Equilibrium::ArmSingular;
+    const Vec3<T> m_ball = cross(ball - pf, on_arm);
+    carried_force = -dot(d, m_ball) / arm_of_member;
     // Pivot reactions: R_f + R_r = -F_ext, (P_r - P_f) x R_r = -M_ext (about P_f), the part of
     // -F_ext along the axis shared equally.
-    const Vec3<T> f_ext = on_arm + u * carried_force;
-    const Vec3<T> m_ext = cross(joint - pf, on_arm) + cross(x - pf, u * carried_force);
-    const Vec3<T> rear = cross(d, m_ext) / dot(d, d) - axis * (dot(f_ext, axis) * constant<T>(0.5));
+    const Vec3<T> f_member = u(carried) * carried_force;
+    const Vec3<T> f_ext = on_arm + f_member;
+    const Vec3<T> m_ext = m_ball + cross(outer - pf, f_member);
+    const Vec3<T> rear = (cross(d, m_ext) - d * (dot(f_ext, d) * constant<T>(0.5))) * inv_dd;
     out.pivot_rear = rear;
     out.pivot_front = -f_ext - rear;
   }
@@ -295,20 +323,20 @@ Equilibrium solveMemberLoads(const Corner<T>& c, const Pose<T>& pose, const Appl
 
   if (rocker) {
     // The rocker: the rod's pull and the spring's about the rocker axis.
-    const Vec3<T> ra = c.design[P::RockerAxisA];
-    const Vec3<T> axis = normalized(c.design[P::RockerAxisB] - ra);
-    const Vec3<T> rod_on_rocker = normalized(pose.actuation.outer - pose.actuation.rod_inner) * carried_force;
-    const Vec3<T> u_spring = unitAlong(Member::Spring);
-    const T rod_moment = dot(axis, cross(pose.actuation.rod_inner - ra, rod_on_rocker));
-    const T spring_arm = dot(axis, cross(pose.actuation.spring_end - ra, u_spring));
-    const double size = value(norm(pose.actuation.rod_inner - ra)) + value(norm(pose.actuation.spring_end - ra));
+    const Vec3<T> ra = pointAt(c, pose, P::RockerAxisA);
+    const Vec3<T> axis = pointAt(c, pose, P::RockerAxisB) - ra;  // not unit: both moments scale alike
+    const Vec3<T>& rod_inner = pose.actuation.rod_inner;
+    const Vec3<T>& spring_end = pose.actuation.spring_end;
+    const Vec3<T> rod_on_rocker = u(M::Rod) * -carried_force;  // the rod's pull on its rocker end
+    const T rod_moment = dot(axis, cross(rod_inner - ra, rod_on_rocker));
+    const T spring_arm = dot(axis, cross(spring_end - ra, u(M::Spring)));
+    const double size = (value(norm(rod_inner - ra)) + value(norm(spring_end - ra))) * value(norm(axis));
     if (!(std::abs(value(spring_arm)) >= kSingularEquilibrium * size)) return Equilibrium::RockerSingular;
     const T spring = -rod_moment / spring_arm;
-    set(Member::Spring, spring);
-    out.rocker_reaction = -(rod_on_rocker + u_spring * spring);
-    if (al.bar) set(Member::DropLink, constant<T>(0));
+    set(M::Spring, spring);
+    out.rocker_reaction = -(rod_on_rocker + u(M::Spring) * spring);
   }
-  out.spring_force = -out[Member::Spring];
+  out.spring_force = -out[M::Spring];
   return Equilibrium::Ok;
 }
 

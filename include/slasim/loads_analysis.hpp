@@ -24,7 +24,6 @@ struct TubeValues {
 struct LoadPosition {
   double travel = 0.0;
   MemberLoads<double> loads;
-  std::array<double, kMemberCount> length{};                    // each member's length at the pose
   std::array<std::optional<TubeValues>, kMemberCount> tube{};   // members with a tube
 };
 

@@ -30,11 +30,38 @@ std::optional<bool> foreAftAtCentre(const Vehicle& vehicle, const LoadCase& load
   return r == Reaction::Inboard;
 }
 
+namespace {
+
+// What a tube's values need of it, worked out once: 1 / A, pi^2 E I, and yield x A.
+struct TubeConstants {
+  double inverse_area = 0.0;
+  double euler = 0.0;
+  std::optional<double> yield_force;
+
+  explicit TubeConstants(const Tube& t)
+      : inverse_area(1.0 / t.area()), euler(kPi * kPi * t.modulus * t.inertia()) {
+    if (t.yield) yield_force = *t.yield * t.area();
+  }
+
+  // Written in place: a TubeValues built aside and copied in was loaded back as 16-byte words
+  // from its 1-byte flags' stores, which cannot be forwarded (half the time of the loads).
+  void fill(TubeValues& v, double force, double length) const {
+    v.stress = force * inverse_area;
+    v.buckling.reset();
+    v.yield_factor.reset();
+    if (force == 0.0) return;
+    // One division for both: 1 / (L^2 |F|).
+    const double l2 = length * length, inverse = 1.0 / (l2 * std::abs(force));
+    if (force < 0.0) v.buckling = euler * inverse;
+    if (yield_force) v.yield_factor = *yield_force * l2 * inverse;
+  }
+};
+
+}  // namespace
+
 TubeValues tubeValues(const Tube& tube, double force, double length) {
   TubeValues v;
-  v.stress = force / tube.area();
-  if (force < 0.0) v.buckling = kPi * kPi * tube.modulus * tube.inertia() / (length * length * -force);
-  if (tube.yield && v.stress != 0.0) v.yield_factor = *tube.yield / std::abs(v.stress);
+  TubeConstants(tube).fill(v, force, length);
   return v;
 }
 
@@ -70,6 +97,10 @@ LoadsResult analyzeLoads(const Design& design, const Corner<double>& corner, con
                          const std::vector<LoadCase>& cases, const Tubes& tubes) {
   LoadsResult result;
   LoadsAnalysis& a = result.analysis;
+  // The tube of each member that has one (the rigid two-force members: not the spring).
+  std::array<std::optional<TubeConstants>, kMemberCount> tube;
+  for (int j = 0; j < kMemberCount; ++j)
+    if (const Tube* t = tubes.of(static_cast<Member>(j)); t && tubular(static_cast<Member>(j))) tube[j].emplace(*t);
   a.cases.reserve(cases.size());
   for (std::size_t k = 0; k < cases.size(); ++k) {
     CaseLoads cl;
@@ -89,14 +120,8 @@ LoadsResult analyzeLoads(const Design& design, const Corner<double>& corner, con
         return result;
       }
       a.present = p.loads.present;
-      for (int j = 0; j < kMemberCount; ++j) {
-        const Member m = static_cast<Member>(j);
-        if (!p.loads.has(m)) continue;
-        const auto [first, second] = memberEnds(corner, sp.pose(), m);
-        p.length[j] = norm(second - first);
-        if (!tubular(m)) continue;
-        if (const Tube* t = tubes.of(m)) p.tube[j] = tubeValues(*t, p.loads[m], p.length[j]);
-      }
+      for (int j = 0; j < kMemberCount; ++j)
+        if (tube[j] && p.loads.has(static_cast<Member>(j))) tube[j]->fill(p.tube[j].emplace(), p.loads.force[j], p.loads.length[j]);
     }
     a.cases.push_back(std::move(cl));
   }

@@ -78,7 +78,7 @@ json loadsToJson(const Design& d, const LoadsAnalysis& a) {
         if (!l.has(m)) continue;
         const auto& t = p.tube[i];
         members[std::string(name(m))] = {{"force", jsonNumber(l[m])},
-                                         {"length", jsonNumber(p.length[i])},
+                                         {"length", jsonNumber(l.length[i])},
                                          {"stress", t ? jsonNumber(t->stress) : json(nullptr)},
                                          {"buckling_safety_factor", t ? jsonNumber(t->buckling) : json(nullptr)},
                                          {"yield_safety_factor", t ? jsonNumber(t->yield_factor) : json(nullptr)}};
