@@ -164,6 +164,8 @@ expect_failure("spring_tube", edited(pushrod, lambda d: d["tubes"].__setitem__("
 expect_failure("rigid_leg_tube", edited(pushrod, lambda d: d["tubes"].__setitem__("lower_front", d["tubes"]["rod"])),
                "tubes.lower_front: the lower arm carries the rod")
 expect_failure("no_loads", baseline, "loads: the design has no load cases")
+expect_failure("huge_force", edited(pushrod, set_case(0, "force", [0, 1e300, 0])), "loads[0].force[1]: 1e+300 lies outside the plausible ±1e+06 lbf")
+expect_failure("huge_tube", edited(pushrod, lambda d: d["tubes"]["default"].__setitem__("od", 1e200)), "tubes.default.od: 1e+200 lies outside")
 # The spring on the tie rod's line: the equilibrium is singular where the spring cannot move (its
 # motion ratio passes through zero), which the sweep finds first, naming the spring and the travel.
 in_line = edited(baseline, lambda d: (d.__setitem__("actuation", {"spring": {"on": "upright", "outer": [24.549, 6.663, 3.287],

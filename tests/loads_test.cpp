@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "slasim/jet.hpp"
 #include "slasim/loads_analysis.hpp"
 #include "test_support.hpp"
 
@@ -328,6 +329,42 @@ TEST(Loads, TheAnalysisSolvesEveryCaseAtEveryPositionAndFindsEachMembersWorst) {
   d.vehicle.brakes = Reaction::None;
   EXPECT_FALSE(foreAftAtCentre(d.vehicle, generalCases()[2]));
   EXPECT_EQ(foreAftAtCentre(d.vehicle, generalCases()[0]), std::optional<bool>(false));  // no fore-aft part
+}
+
+// ---- derivatives ---------------------------------------------------------------------------------
+
+TEST(Loads, TheSolveCarriesExactDerivativesThroughJets) {
+  // Every member force differentiated by a Jet with respect to a hard-point coordinate, at a fixed
+  // lower-arm angle, against central differences (the ground for targets and sensitivities).
+  using J = ceres::Jet<double, 1>;
+  for (const Design& d : {test::example("fsae_pushrod"), test::pullrodCorner(), test::uprightPushrodCorner()}) {
+    SCOPED_TRACE(d.name);
+    for (const auto& [point, axis] : {std::pair{P::UpperOuter, 0}, std::pair{P::RodOuter, 1}, std::pair{P::RockerAxisA, 2}}) {
+      SCOPED_TRACE(std::string(name(point)) + "." + "xyz"[axis]);
+      const auto forces = [&, point = point, axis = axis](auto scalar, double h) {
+        using T = decltype(scalar);
+        HardPoints<T> hp = d.hardpoints.cast<T>();
+        hp.coordinate(point, axis) += constant<T>(h);
+        if constexpr (!std::is_same_v<T, double>) hp.coordinate(point, axis).v[0] = 1.0;
+        const Corner<T> c = makeCorner(hp, d.layout);
+        Pose<T> pose;
+        EXPECT_EQ(poseAt(c, Inputs<T>{constant<T>(0.03), constant<T>(0)}, pose), Assembly::Ok);
+        MemberLoads<T> l;
+        EXPECT_EQ(solveMemberLoads(c, pose, appliedLoad(pose, Vec3<T>::of(-250, 300, -200), Vec3<T>::of(40, -1800, 300), false), l),
+                  Equilibrium::Ok);
+        return l;
+      };
+      const MemberLoads<J> jet = forces(J(0.0), 0.0);
+      const double h = 1e-6;
+      const MemberLoads<double> up = forces(0.0, h), down = forces(0.0, -h);
+      for (int i = 0; i < kMemberCount; ++i) {
+        if (!jet.has(static_cast<Member>(i))) continue;
+        const double fd = (up.force[i] - down.force[i]) / (2 * h);
+        EXPECT_NEAR(jet.force[i].v[0], fd, 1e-5 * (1.0 + std::abs(fd))) << kMemberNames[i];
+        EXPECT_NEAR(jet.force[i].a, forces(0.0, 0.0).force[i], 1e-9) << kMemberNames[i];
+      }
+    }
+  }
 }
 
 // ---- where there is no equilibrium ------------------------------------------------------------------

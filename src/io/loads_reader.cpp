@@ -1,5 +1,7 @@
 #include "slasim/io/loads_reader.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "slasim/geometry.hpp"
@@ -18,10 +20,31 @@ using ojson = nlohmann::ordered_json;
 // mirrored in the x = 0 plane it becomes (Mx, -My, -Mz) in the slasim frame.
 Vec3<double> mirroredMoment(const Vec3<double>& m) { return {m.x, -m.y, -m.z}; }
 
-Vec3<double> readVector(const Field& f) {
+// Far beyond any car, yet far from where the equilibrium's products would overflow: forces to
+// 10^6 lbf (4.4 MN), moments to 10^8 lbf·in; tubes to 100 in across, moduli and strengths to
+// 10^9 psi. Converted to the design's units.
+constexpr double kMostForce = 1e6, kMostMoment = 1e8, kMostSize = 100.0, kMostStress = 1e9;  // lbf, lbf·in, in, psi
+constexpr double kNewtonsPerPound = 4.4482216152605;
+
+double forceScale(Units u) { return u == Units::Inch ? 1.0 : kNewtonsPerPound; }
+double lengthScale(Units u) { return u == Units::Inch ? 1.0 : 25.4; }
+
+Vec3<double> readVector(const Field& f, double most, const std::string& unit) {
   const std::size_t n = f.arraySize();
   if (n != 3) f.fail(fmt::format("must have 3 components [x, y, z], not {}", n));
-  return {f.at(0).number(), f.at(1).number(), f.at(2).number()};
+  Vec3<double> v;
+  for (int i = 0; i < 3; ++i) {
+    const Field c = f.at(i);
+    v[i] = c.number();
+    if (!(std::abs(v[i]) <= most)) c.fail(fmt::format("{:g} lies outside the plausible ±{:g} {}", v[i], most, unit));
+  }
+  return v;
+}
+
+double readSize(const Field& f, double most, const std::string& unit) {
+  const double v = f.positiveNumber();
+  if (!(v <= most)) f.fail(fmt::format("{:g} lies outside the plausible 0 to {:g} {}", v, most, unit));
+  return v;
 }
 
 Vec3<double> forceIn(const Design& d, const Vec3<double>& v) {
@@ -52,15 +75,17 @@ std::string notATube(const Design& d, Member m) {
   return "";
 }
 
-Tube readTube(const Field& f) {
+Tube readTube(const Field& f, Units u) {
   f.allowOnly({"od", "wall", "modulus", "yield"});
+  const std::string length(name(u)), stress = stressUnit(u);
+  const double most_size = kMostSize * lengthScale(u), most_stress = kMostStress * forceScale(u) / (lengthScale(u) * lengthScale(u));
   Tube t;
-  t.od = f["od"].positiveNumber();
+  t.od = readSize(f["od"], most_size, length);
   const Field wall = f["wall"];
-  t.wall = wall.positiveNumber();
+  t.wall = readSize(wall, most_size, length);
   if (!(t.wall < 0.5 * t.od)) wall.fail(fmt::format("must be less than half the outside diameter ({:g}), not {:g}", 0.5 * t.od, t.wall));
-  t.modulus = f["modulus"].positiveNumber();
-  if (auto y = f.optional("yield")) t.yield = y->positiveNumber();
+  t.modulus = readSize(f["modulus"], most_stress, stress);
+  if (auto y = f.optional("yield")) t.yield = readSize(*y, most_stress, stress);
   return t;
 }
 
@@ -94,8 +119,9 @@ void readLoads(const Field& loads, Design& d) {
     for (std::size_t j = 0; j < cases.size(); ++j)
       if (cases[j].name == lc.name) name.fail(fmt::format("\"{}\" is the name of loads[{}] too: each case needs its own", lc.name, j));
     const Field force = c["force"];
-    lc.force = forceIn(d, readVector(force));
-    if (auto m = c.optional("moment")) lc.moment = momentIn(d, readVector(*m));
+    lc.force = forceIn(d, readVector(force, kMostForce * forceScale(d.units), forceUnit(d.units)));
+    if (auto m = c.optional("moment"))
+      lc.moment = momentIn(d, readVector(*m, kMostMoment * forceScale(d.units) * lengthScale(d.units), momentUnit(d.units)));
     if (!foreAftAtCentre(d.vehicle, lc)) {
       const bool braking = lc.force.z < 0.0;
       force.fail(fmt::format("has a {} part ({} {:g} {}) but vehicle.{} is \"none\": the axle cannot react it", braking ? "braking" : "traction",
@@ -123,9 +149,9 @@ void readTubes(const Field& tubes, Design& d) {
     }
     const std::string why = notATube(d, *m);
     if (!why.empty()) tubes[key].fail(why);
-    t.own[static_cast<int>(*m)] = readTube(tubes[key]);
+    t.own[static_cast<int>(*m)] = readTube(tubes[key], d.units);
   }
-  if (auto f = tubes.optional("default")) t.fallback = readTube(*f);
+  if (auto f = tubes.optional("default")) t.fallback = readTube(*f, d.units);
   if (t.empty()) tubes.fail("must give a default tube or a member's ({\"default\": {\"od\": ..., \"wall\": ..., \"modulus\": ...}})");
   d.tubes = t;
 }

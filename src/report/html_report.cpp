@@ -458,7 +458,11 @@ Plot loadedCornerPlot(const Design& d, const Analysis& a, const LoadsAnalysis& l
     if (!p.loads.has(member)) continue;
     const auto [x0, x1] = memberEnds(a.corner, pose, member);
     const double f = p.loads.force[m];
-    const bool tension = f >= 0.0;
+    if (f == 0.0) {  // the drop link in heave: neither
+      line("", x0, x1, "#999999", 1.0, false);
+      continue;
+    }
+    const bool tension = f > 0.0;
     std::string label;
     if (tension && !tension_named) label = "tension", tension_named = true;
     if (!tension && !compression_named) label = "compression", compression_named = true;
