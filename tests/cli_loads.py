@@ -182,6 +182,20 @@ check("--loads file replaces the cases", r.returncode == 0 and "pothole" in r.st
 r = run("loads", baseline_path, "--loads", good_file)
 check("--loads on a corner without a spring", r.returncode == 2 and "good.json: loads: the corner has no spring" in r.stderr, r.stderr)
 
+# --- optimize with targets on the loads: the tie rod held under its rod end's rating -------------
+new_design = os.path.join(WORK, "tie_rod.design.json")
+r = run("optimize", EXAMPLE, os.path.join(SOURCE, "targets", "fsae_tie_rod_load.json"), "--out", new_design, "--json",
+        os.path.join(WORK, "tie_rod.optimize.json"))
+check("optimize with loads targets meets them", r.returncode == 0 and "loads.combined 1 g + 1 g.tie_rod_force.max_abs" in r.stdout, r.stdout + r.stderr)
+if r.returncode == 0:
+    out = os.path.join(WORK, "tie_rod.loads.json")
+    r = run("loads", new_design, "--json", out)
+    check("the optimized design keeps its cases", r.returncode == 0, r.stderr)
+    with open(out) as f:
+        jt = json.load(f)
+    worst = max(abs(q["members"]["tie_rod"]["force"]) for c in jt["loads"] for q in c["positions"])
+    check("the re-analysed tie rod is under 75 lbf in every case", worst <= 75.0, worst)
+
 if failures:
     print("\n".join(failures))
     sys.exit(1)

@@ -208,6 +208,7 @@ TEST(DesignReader, ValuesBeyondAnyCarNameTheirPlausibleRange) {
   // In millimetres the same ranges, converted: N/mm and mm per revolution.
   j = pushrod();
   j["units"] = "mm";
+  j.erase("tubes");  // its moduli are psi: as N/mm² they lie beyond any steel
   j["actuation"]["anti_roll_bar"]["rate"] = 3000.0;  // N·mm/deg: 30 would be below 1 lbf·in/deg
   j["actuation"]["spring"]["rate"] = 20000;
   EXPECT_CONTAINS(errorOf(j.dump()), "actuation.spring.rate: 20000 lies outside the plausible 0.175127 to 17512.7 N/mm");

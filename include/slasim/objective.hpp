@@ -11,6 +11,7 @@
 
 #include "slasim/analysis.hpp"
 #include "slasim/gains.hpp"
+#include "slasim/load_targets.hpp"
 #include "slasim/packaging.hpp"
 #include "slasim/sweep.hpp"
 #include "slasim/targets.hpp"
@@ -80,6 +81,10 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
   for (const Target& t : problem.targets) {
     MotionValues& mv = motions[static_cast<int>(t.motion)];
     mv.used = true;
+    if (t.loads) {  // the loads of a case at every heave position, solved at each lifted pose
+      mv.need_curve = mv.need_states = true;
+      continue;
+    }
     mv.need_curve = mv.need_curve || (t.statistic != Statistic::Static && t.statistic != Statistic::Gain);
     mv.need_gain = mv.need_gain || t.statistic == Statistic::Gain;
     mv.at_ride.add(t.metric);  // every target reports its metric's value at ride height too
@@ -126,6 +131,28 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
   for (std::size_t j = 0; j < problem.targets.size(); ++j) {
     const Target& t = problem.targets[j];
     const MotionValues& mv = motions[static_cast<int>(t.motion)];
+    if (t.loads) {
+      std::vector<CurveSample<T>> samples;
+      std::optional<T> ride;
+      for (std::size_t k = 0; k < mv.sweep.positions.size(); ++k) {
+        T v = constant<T>(0);
+        LoadSample sample;
+        if constexpr (std::is_same_v<T, double>) sample = loadTargetValue(d, corner, mv.sweep.positions[k].state.left, *t.loads, v);
+        else sample = loadTargetValue(d, *corner_t, mv.states[k].left, *t.loads, v);
+        if (sample == LoadSample::NoEquilibrium) return Feasibility::MetricUndefined;
+        if (sample != LoadSample::Defined) continue;
+        samples.push_back({mv.sweep.positions[k].at, v, true});
+        if (k == mv.sweep.ride_index) ride = v;
+      }
+      const std::optional<T> s = loadStatistic(t, samples, ride);
+      if (!s) return Feasibility::MetricUndefined;
+      out.statistics.push_back(*s);
+      out.rides.push_back(ride ? *ride : *s);
+      if (isExtreme(t.statistic))
+        for (const CurveSample<T>& sample : samples)
+          if (!t.window || t.window->contains(sample.at)) out.curves[j].push_back(sample.value);
+      continue;
+    }
     const Metrics<T>& ride = mv.ride();
     const bool needs_ride = t.statistic == Statistic::Static || t.statistic == Statistic::MaxAbsChange;
     if ((needs_ride && !ride.has(t.metric)) || (t.statistic == Statistic::Gain && !mv.gains.has(t.metric)))

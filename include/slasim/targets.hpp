@@ -35,11 +35,31 @@ struct Variable {
 // coordinate: a right-hand corner's lateral coordinates are mirrored.
 inline double inFileFrame(const Design& d, const Variable& v, double x) { return d.side == Side::Right && v.axis == 0 ? -x : x; }
 
-// One statistic of one metric over one motion.
+// What a target on the loads in the members reads ("motion": "loads" in a targets file,
+// docs/loads.md): one member's axial force (tension +; the spring's as `spring_force`,
+// compression +) or its buckling safety factor, under one load case, over the heave sweep.
+enum class LoadQuantity { Force, BucklingSafetyFactor };
+
+struct LoadTarget {
+  std::size_t load_case = 0;  // index into the design's loads
+  std::string case_name;
+  Member member = Member::TieRod;
+  LoadQuantity quantity = LoadQuantity::Force;
+  bool magnitude = false;     // "max_abs": the statistic (max) of |force|
+
+  std::string metricName() const;     // "tie_rod_force", "spring_force", "rod_buckling_safety_factor"
+  std::string statisticName(Statistic s) const;  // "max_abs" for the magnitude's max, else the statistic's
+  bool operator==(const LoadTarget& o) const {
+    return load_case == o.load_case && member == o.member && quantity == o.quantity && magnitude == o.magnitude;
+  }
+};
+
+// One statistic of one metric over one motion (or, with `loads`, of a member's load over heave).
 struct StatisticRef {
   Motion motion = Motion::Heave;
   Metric metric = Metric::Camber;
   Statistic statistic = Statistic::Static;
+  std::optional<LoadTarget> loads = std::nullopt;
   std::string label() const;  // "camber.gain"; other motions lead with theirs: "roll.camber_ground_left.gain"
   std::string unit(Units units) const;  // "deg/in"
   // The unit of its derivative with respect to a hard-point coordinate: "deg/in per in".
@@ -68,8 +88,9 @@ struct Target {
   std::optional<double> max;
   double weight = 1.0;
   std::optional<RobustSpec> robust;
+  std::optional<LoadTarget> loads;  // a target on a member's load (motion stays heave)
 
-  StatisticRef ref() const { return {motion, metric, statistic}; }
+  StatisticRef ref() const { return {motion, metric, statistic, loads}; }
   bool isEquality() const { return value.has_value(); }
   std::string label() const;          // "camber.gain", "toe.max_abs_change [-1, 1]"
   std::string desired() const;        // "-1.5 ± 0.02", "≤ 0.05", "in [1, 2]"

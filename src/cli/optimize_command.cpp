@@ -42,10 +42,12 @@ std::string cell(double v, int decimals = 3) {
 
 void printTables(std::FILE* out, const Problem& p, const OptimizeResult& r) {
   const Units u = p.design.units;
-  fmt::print(out, "\n{:<28} {:>16} {:>10} {:>10}  {:<8} {}\n", "target", "desired", "start", "result", "unit", "met");
+  std::size_t label_width = 28;  // wider for a long label (a target on a load case names the case)
+  for (const Target& t : p.targets) label_width = std::max(label_width, t.label().size());
+  fmt::print(out, "\n{:<{}} {:>16} {:>10} {:>10}  {:<8} {}\n", "target", label_width, "desired", "start", "result", "unit", "met");
   for (std::size_t j = 0; j < p.targets.size(); ++j) {
     const Target& t = p.targets[j];
-    fmt::print(out, "{:<28} {:>16} {:>10} {:>10}  {:<8} {}\n", t.label(), t.desired(), cell(r.start_statistics[j], 4),
+    fmt::print(out, "{:<{}} {:>16} {:>10} {:>10}  {:<8} {}\n", t.label(), label_width, t.desired(), cell(r.start_statistics[j], 4),
                cell(r.result_statistics[j], 4), t.ref().unit(u),
                r.met[j]                                   ? "yes"
                : r.robust[j] && t.met(r.result_statistics[j]) ? "NO (at its quantile: see below)"

@@ -1,5 +1,7 @@
 #include "slasim/loads_analysis.hpp"
 
+#include "slasim/load_targets.hpp"
+
 #include <cmath>
 
 #include "slasim/constants.hpp"
@@ -130,6 +132,24 @@ LoadsResult analyzeLoads(const Design& design, const Corner<double>& corner, con
       for (int j = 0; j < kMemberCount; ++j)
         if (a.has(static_cast<Member>(j))) addToSummary(a.summary[j], p, static_cast<Member>(j), k);
   return result;
+}
+
+std::optional<double> loadTargetStatistic(const Design& d, const Analysis& analysis, const Target& t) {
+  if (!t.loads || t.loads->load_case >= d.loads.size()) return std::nullopt;
+  const Sweep& heave = analysis.heave().sweep;
+  std::vector<CurveSample<double>> samples;
+  samples.reserve(heave.positions.size());
+  std::optional<double> ride;
+  for (std::size_t k = 0; k < heave.positions.size(); ++k) {
+    const SweepPosition& p = heave.positions[k];
+    double v = 0.0;
+    const LoadSample s = loadTargetValue(d, analysis.corner, p.pose(), *t.loads, v);
+    if (s == LoadSample::NoEquilibrium) return std::nullopt;
+    if (s != LoadSample::Defined) continue;
+    samples.push_back({p.at, v, true});
+    if (k == heave.ride_index) ride = v;
+  }
+  return loadStatistic(t, samples, ride);
 }
 
 }  // namespace slasim

@@ -7,12 +7,27 @@
 
 namespace slasim {
 
+std::string LoadTarget::metricName() const {
+  if (quantity == LoadQuantity::BucklingSafetyFactor) return std::string(name(member)) + "_buckling_safety_factor";
+  return std::string(name(member)) + "_force";
+}
+
+std::string LoadTarget::statisticName(Statistic s) const { return magnitude ? "max_abs" : std::string(name(s)); }
+
 std::string StatisticRef::label() const {
+  if (loads) return fmt::format("loads.{}.{}.{}", loads->case_name, loads->metricName(), loads->statisticName(statistic));
   const std::string base = std::string(info(metric).name) + "." + std::string(name(statistic));
   return motion == Motion::Heave ? base : std::string(info(motion).name) + "." + base;
 }
 
-std::string StatisticRef::unit(Units units) const { return statisticUnit(metric, statistic, motion, units); }
+std::string StatisticRef::unit(Units units) const {
+  if (loads) {
+    if (loads->quantity == LoadQuantity::BucklingSafetyFactor) return "";
+    const std::string force = units == Units::Inch ? "lbf" : "N";
+    return statistic == Statistic::Slope ? force + "/" + std::string(name(units)) : force;
+  }
+  return statisticUnit(metric, statistic, motion, units);
+}
 
 std::string StatisticRef::derivativeUnit(Units units) const { return unit(units) + " per " + std::string(name(units)); }
 

@@ -28,9 +28,9 @@ std::string optimizeResultJson(const Problem& p, const OptimizeResult& r, const 
   json targets = json::array();
   for (std::size_t j = 0; j < p.targets.size(); ++j) {
     const Target& t = p.targets[j];
-    json e = {{"motion", std::string(info(t.motion).name)},
-              {"metric", std::string(info(t.metric).name)},
-              {"statistic", std::string(name(t.statistic))},
+    json e = {{"motion", t.loads ? std::string("loads") : std::string(info(t.motion).name)},
+              {"metric", t.loads ? t.loads->metricName() : std::string(info(t.metric).name)},
+              {"statistic", t.loads ? t.loads->statisticName(t.statistic) : std::string(name(t.statistic))},
               {"unit", t.ref().unit(p.design.units)},
               {"desired", t.desired()},
               {"start", number(r.start_statistics[j])},
@@ -38,6 +38,7 @@ std::string optimizeResultJson(const Problem& p, const OptimizeResult& r, const 
               {"met", bool(r.met[j])},
               {"shortfall", number(t.shortfall(r.result_statistics[j]))}};
     if (t.window) e["window"] = {t.window->from, t.window->to};
+    if (t.loads) e["case"] = t.loads->case_name;
     targets.push_back(e);
   }
   out["targets"] = targets;

@@ -166,10 +166,115 @@ Variable variableFrom(const Field& f, const Design& design, const Convention& co
   return v;
 }
 
+// Whether member m carries an axial force in the design's equilibrium (the legs of the arm that
+// carries the rod do not; the rod needs a rocker linkage, the drop link a bar).
+bool carriesAxialForce(const Design& d, Member m) {
+  const ActuationLayout& al = d.layout.actuation;
+  const bool upper = m == Member::UpperFront || m == Member::UpperRear, lower = m == Member::LowerFront || m == Member::LowerRear;
+  if ((upper && al.body == Body::UpperArm) || (lower && al.body == Body::LowerArm)) return false;
+  if (m == Member::Rod) return al.kind == ActuationKind::Rocker;
+  if (m == Member::DropLink) return al.bar;
+  return true;
+}
+
+// A target on the loads in the members (docs/loads.md): "motion": "loads", a case, a member's
+// force or buckling safety factor, over the heave sweep.
+Target loadTargetFrom(const Field& f, const Design& design, const Convention& conv) {
+  f.allowOnly({"motion", "case", "metric", "statistic", "value", "tolerance", "min", "max", "weight", "window", "robust"});
+  if (f.has("robust")) f["robust"].fail("robust targets on the loads are not supported");
+  if (design.loads.empty()) f["motion"].fail("a loads target needs a design with load cases (its loads block, docs/loads.md)");
+  Target t;
+  t.motion = Motion::Heave;
+  LoadTarget lt;
+  const Field which = f["case"];
+  lt.case_name = which.string();
+  std::string cases;
+  bool found = false;
+  for (std::size_t i = 0; i < design.loads.size(); ++i) {
+    cases += (i ? ", \"" : "\"") + design.loads[i].name + "\"";
+    if (design.loads[i].name == lt.case_name) lt.load_case = i, found = true;
+  }
+  if (!found) which.fail(fmt::format("\"{}\" is not a load case of the design (its cases: {})", lt.case_name, cases));
+  const Field metric = f["metric"];
+  const std::string metric_name = metric.string();
+  std::string members;
+  for (int i = 0; i < kMemberCount; ++i)
+    if (carriesAxialForce(design, static_cast<Member>(i))) members += std::string(members.empty() ? "" : ", ") + std::string(kMemberNames[i]) + "_force";
+  const std::string buckling_suffix = "_buckling_safety_factor", force_suffix = "_force";
+  const auto ends = [&](const std::string& suffix) {
+    return metric_name.size() > suffix.size() && metric_name.compare(metric_name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  std::optional<Member> member;
+  if (ends(buckling_suffix)) {
+    lt.quantity = LoadQuantity::BucklingSafetyFactor;
+    member = memberFromName(metric_name.substr(0, metric_name.size() - buckling_suffix.size()));
+  } else if (ends(force_suffix)) {
+    member = memberFromName(metric_name.substr(0, metric_name.size() - force_suffix.size()));
+  }
+  if (!member || !carriesAxialForce(design, *member))
+    metric.fail(fmt::format("unknown loads metric \"{}\" for this design (expected a member's force: {}; or NAME_buckling_safety_factor "
+                            "of a member with a tube)", metric_name, members));
+  lt.member = *member;
+  if (lt.quantity == LoadQuantity::BucklingSafetyFactor && (lt.member == Member::Spring || !design.tubes.of(lt.member)))
+    metric.fail(fmt::format("{} needs a tube for {} (the design's tubes block; the spring has none)", metric_name, name(lt.member)));
+  const Field statistic = f["statistic"];
+  const std::string stat = lt.quantity == LoadQuantity::Force ? statistic.word({"static", "slope", "max_abs_change", "min", "max", "max_abs"})
+                                                             : statistic.word({"static", "min", "max"});
+  lt.magnitude = stat == "max_abs";
+  t.statistic = lt.magnitude ? Statistic::Max : *statisticFromName(stat);
+  t.loads = lt;
+
+  // Forces in the targets file's unit system (lbf with in, N with mm), converted to the design's;
+  // a slope per its length unit; a safety factor has none.
+  const bool factor = lt.quantity == LoadQuantity::BucklingSafetyFactor;
+  const double newtons = 4.4482216152605;
+  const double force_scale = conv.units == design.units ? 1.0 : conv.units == Units::Inch ? newtons : 1.0 / newtons;
+  const double scale = factor ? 1.0 : t.statistic == Statistic::Slope ? force_scale / conv.length : force_scale;
+  const double largest = factor ? 1e6 : 1e6 * (conv.units == Units::Inch ? 1.0 : newtons);  // as a load case's force
+  const std::string unit = t.ref().unit(conv.units);
+  const double finest = kFinestTolerance;
+  auto bound = [&](const Field& b) { return plausible(b, largest, finest, false, unit, t.ref().label()) * scale; };
+  auto tolerance = [&](const Field& b) { return plausible(b, largest, finest, true, unit, "a tolerance on " + t.ref().label()) * scale; };
+  if (auto v = f.optional("value")) {
+    if (f.has("min") || f.has("max")) f.fail("give either value (with tolerance) or min and/or max, not both");
+    t.value = bound(*v);
+    t.tolerance = tolerance(f["tolerance"]);
+  } else {
+    if (auto mn = f.optional("min")) t.min = bound(*mn);
+    if (auto mx = f.optional("max")) t.max = bound(*mx);
+    if (!t.min && !t.max) f.fail("needs value and tolerance, or min and/or max");
+    if (t.min && t.max && *t.min > *t.max) f.fail(fmt::format("min {:g} is greater than max {:g}", *t.min, *t.max));
+    if (auto tol = f.optional("tolerance")) t.tolerance = tolerance(*tol);
+  }
+  if (auto w = f.optional("weight")) {
+    t.weight = w->positiveNumber();
+    if (t.weight > kLargestWeight) w->fail(fmt::format("{:g} lies outside the plausible weights, above 0 up to {:g}", t.weight, kLargestWeight));
+  }
+  if (auto w = f.optional("window")) {
+    const std::vector<double> values = motionValues(Motion::Heave, design);
+    const std::string length(name(design.units));
+    if (w->arraySize() != 2) w->fail(fmt::format("must be [from, to] of the wheel travel ({})", length));
+    t.window = Window{w->at(0).numberIn(conv.length), w->at(1).numberIn(conv.length)};
+    if (t.window->from > t.window->to) w->fail(fmt::format("from {:g} must not be greater than to {:g}", t.window->from, t.window->to));
+    if (t.window->from < values.front() - 1e-9 || t.window->to > values.back() + 1e-9)
+      w->fail(fmt::format("[{:g}, {:g}] lies outside the travel [{:g}, {:g}] {}", t.window->from, t.window->to, values.front(), values.back(), length));
+    if (t.statistic == Statistic::Static) w->fail("a window has no meaning for the static statistic");
+    int in = 0;
+    for (double h : values) in += t.window->contains(h) ? 1 : 0;
+    if (in < (t.statistic == Statistic::Slope ? 2 : 1)) w->fail("holds too few sweep positions");
+  }
+  return t;
+}
+
 Target targetFrom(const Field& f, const Design& design, const Convention& conv) {
+  if (auto m = f.optional("motion"); m && m->raw().is_string() && m->raw().get<std::string>() == "loads") return loadTargetFrom(f, design, conv);
   f.allowOnly({"motion", "metric", "statistic", "value", "tolerance", "min", "max", "weight", "window", "robust"});
   Target t;
-  if (auto m = f.optional("motion")) t.motion = *motionFromName(m->word(motionNames()));
+  if (auto m = f.optional("motion")) {
+    std::vector<std::string_view> names = motionNames();
+    names.push_back("loads");  // read by loadTargetFrom
+    t.motion = *motionFromName(m->word(names));
+  }
   const std::string motion_name(info(t.motion).name);
   if (!hasMotion(t.motion, design))
     f.fail(fmt::format("a {0} target needs a design that has the {0} motion ({1} is not given)", motion_name, info(t.motion).range_field));

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "slasim/analysis.hpp"
+#include "slasim/load_targets.hpp"
 #include "slasim/optimize.hpp"
 #include "slasim/packaging.hpp"
 
@@ -30,7 +31,8 @@ std::vector<double> reanalyseTargets(const Problem& problem, const std::vector<d
   if (assembles) *assembles = true;
   for (std::size_t j = 0; j < problem.targets.size(); ++j) {
     const Target& t = problem.targets[j];
-    if (const std::optional<double> s = a.statistic(t.motion, t.metric, t.statistic, t.window)) out[j] = *s;
+    const std::optional<double> s = t.loads ? loadTargetStatistic(d, a, t) : a.statistic(t.motion, t.metric, t.statistic, t.window);
+    if (s) out[j] = *s;
   }
   return out;
 }

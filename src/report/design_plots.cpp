@@ -110,7 +110,7 @@ void addTargets(Plot& p, const std::vector<Curve>& curves, Motion motion, Metric
   const Sweep* last = curves.empty() ? nullptr : sweepOfCurve(curves.back(), motion);
   const bool has_ride = last && !last->positions.empty() && last->ride().metrics.has(metric);
   for (const Target& t : targets) {
-    if (t.metric != metric || t.motion != motion) continue;
+    if (t.loads || t.metric != metric || t.motion != motion) continue;
     const std::string label = "target " + t.label() + " " + t.desired();
     const double from = t.window ? t.window->from : kNaN, to = t.window ? t.window->to : kNaN;
     if (t.statistic == Statistic::Static || t.statistic == Statistic::Min || t.statistic == Statistic::Max) {

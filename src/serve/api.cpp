@@ -11,6 +11,7 @@
 
 #include "slasim/api.hpp"
 #include "slasim/corner.hpp"
+#include "slasim/load_targets.hpp"
 #include "slasim/io/analysis_writer.hpp"
 #include "slasim/io/design_reader.hpp"
 #include "slasim/io/json_reader.hpp"
@@ -144,8 +145,9 @@ ojson summaryRows(const Design& d, const Analysis& a, const Design& ref_design, 
 ojson targetRows(const Design& d, const std::vector<Target>& targets, const Analysis& a, const Analysis& ref) {
   ojson rows = ojson::array();
   for (const Target& t : targets) {
-    const std::optional<double> v = a.statistic(t.motion, t.metric, t.statistic, t.window);
-    const std::optional<double> r = ref.statistic(t.motion, t.metric, t.statistic, t.window);
+    // A target on the loads reads the design's load cases (the reference's are the same file's).
+    const std::optional<double> v = t.loads ? loadTargetStatistic(d, a, t) : a.statistic(t.motion, t.metric, t.statistic, t.window);
+    const std::optional<double> r = t.loads ? loadTargetStatistic(d, ref, t) : ref.statistic(t.motion, t.metric, t.statistic, t.window);
     rows.push_back({{"label", t.label()},
                     {"desired", t.desired()},
                     {"unit", t.ref().unit(d.units)},
