@@ -10,11 +10,13 @@
 #include <nlohmann/json.hpp>
 
 #include "slasim/io/input_error.hpp"
+#include "slasim/io/study_inputs.hpp"
 #include "slasim/io/targets_reader.hpp"
 #include "slasim/jet.hpp"
 #include "slasim/load_targets.hpp"
 #include "slasim/objective.hpp"
 #include "slasim/optimize.hpp"
+#include "slasim/studies.hpp"
 #include "test_support.hpp"
 
 namespace slasim {
@@ -115,6 +117,36 @@ TEST(LoadTargets, OptimizeKeepsTheTieRodUnderItsRating) {
   EXPECT_TRUE(r.all_met) << r.result_statistics[0] << " " << r.result_statistics[1];
   EXPECT_LE(reanalyseTargets(p, r.x)[0], 75.0 + 1e-9);
   EXPECT_GT(reanalyseTargets(p, p.start())[0], 80.0);
+}
+
+TEST(LoadTargets, SensitivityGivesTheExactDerivativesOfMemberLoads) {
+  // `--metrics loads.CASE.METRIC.STATISTIC` (a case's name may hold dots), every coordinate's
+  // exact derivative against a central difference of the re-analysed loads.
+  const Design d = test::example("fsae_pushrod");
+  const std::vector<StatisticRef> refs =
+      io::parseStatisticList("loads.cornering 1.5 g.tie_rod_force.max_abs,loads.bump 3 g.spring_force.static", d, "--metrics");
+  ASSERT_EQ(refs.size(), 2u);
+  EXPECT_EQ(refs[0].label(), "loads.cornering 1.5 g.tie_rod_force.max_abs");
+  Feasibility why = Feasibility::Ok;
+  const std::optional<Sensitivity> s = sensitivity(d, refs, &why);
+  ASSERT_TRUE(s) << describe(why);
+  const double h = 1e-6;
+  for (std::size_t c = 0; c < s->variables.size(); c += 7) {  // a spread of the 60 coordinates
+    const Variable& v = s->variables[c];
+    for (std::size_t i = 0; i < refs.size(); ++i) {
+      Target t;
+      t.statistic = refs[i].statistic;
+      t.loads = refs[i].loads;
+      const auto at = [&](double dx) {
+        Design moved = d;
+        moved.hardpoints.coordinate(v.point, v.axis) += dx;
+        if (v.point == HardPoint::WheelCenter && v.axis == 2) moved.hardpoints.coordinate(HardPoint::ContactPatch, 2) += dx;
+        return *loadTargetStatistic(moved, analyze(moved, AnalyzeOptions{0.0, kHeave}), t);
+      };
+      const double fd = (at(h) - at(-h)) / (2 * h);
+      EXPECT_NEAR(s->jacobian[i][c], fd, 1e-5 * (1.0 + std::abs(fd))) << refs[i].label() << " d/d " << s->coordinates[c];
+    }
+  }
 }
 
 TEST(LoadTargets, TheyAreRefusedWhereTheyMeanNothing) {

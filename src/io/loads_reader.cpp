@@ -1,5 +1,6 @@
 #include "slasim/io/loads_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -100,6 +101,67 @@ void requireSpring(const Field& f, const Design& d) {
 }
 
 }  // namespace
+
+bool carriesAxialForce(const Design& d, Member m) {
+  const ActuationLayout& al = d.layout.actuation;
+  const bool upper = m == Member::UpperFront || m == Member::UpperRear, lower = m == Member::LowerFront || m == Member::LowerRear;
+  if ((upper && al.body == Body::UpperArm) || (lower && al.body == Body::LowerArm)) return false;
+  if (m == Member::Rod) return al.kind == ActuationKind::Rocker;
+  if (m == Member::DropLink) return al.bar;
+  return true;
+}
+
+std::optional<LoadTarget> loadTargetOf(const Design& d, const std::string& case_name, const std::string& metric,
+                                       const std::string& statistic, Statistic& statistic_out, LoadTargetProblem& why) {
+  LoadTarget lt;
+  lt.case_name = case_name;
+  std::string cases;
+  bool found = false;
+  for (std::size_t i = 0; i < d.loads.size(); ++i) {
+    cases += (i ? ", \"" : "\"") + d.loads[i].name + "\"";
+    if (d.loads[i].name == case_name) lt.load_case = i, found = true;
+  }
+  if (!found) {
+    why = {"case", fmt::format("\"{}\" is not a load case of the design (its cases: {})", case_name, cases)};
+    return std::nullopt;
+  }
+  std::string members;
+  for (int i = 0; i < kMemberCount; ++i)
+    if (carriesAxialForce(d, static_cast<Member>(i))) members += std::string(members.empty() ? "" : ", ") + std::string(kMemberNames[i]) + "_force";
+  const std::string buckling_suffix = "_buckling_safety_factor", force_suffix = "_force";
+  const auto ends = [&](const std::string& suffix) {
+    return metric.size() > suffix.size() && metric.compare(metric.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  std::optional<Member> member;
+  if (ends(buckling_suffix)) {
+    lt.quantity = LoadQuantity::BucklingSafetyFactor;
+    member = memberFromName(metric.substr(0, metric.size() - buckling_suffix.size()));
+  } else if (ends(force_suffix)) {
+    member = memberFromName(metric.substr(0, metric.size() - force_suffix.size()));
+  }
+  if (!member || !carriesAxialForce(d, *member)) {
+    why = {"metric", fmt::format("unknown loads metric \"{}\" for this design (expected a member's force: {}; or "
+                                 "NAME_buckling_safety_factor of a member with a tube)", metric, members)};
+    return std::nullopt;
+  }
+  lt.member = *member;
+  if (lt.quantity == LoadQuantity::BucklingSafetyFactor && (lt.member == Member::Spring || !d.tubes.of(lt.member))) {
+    why = {"metric", fmt::format("{} needs a tube for {} (the design's tubes block; the spring has none)", metric, name(lt.member))};
+    return std::nullopt;
+  }
+  const bool factor = lt.quantity == LoadQuantity::BucklingSafetyFactor;
+  const std::vector<std::string> allowed = factor ? std::vector<std::string>{"static", "min", "max"}
+                                                  : std::vector<std::string>{"static", "slope", "max_abs_change", "min", "max", "max_abs"};
+  if (std::find(allowed.begin(), allowed.end(), statistic) == allowed.end()) {
+    std::string list;
+    for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    why = {"statistic", fmt::format("\"{}\" is not a statistic of {} (expected one of: {})", statistic, metric, list)};
+    return std::nullopt;
+  }
+  lt.magnitude = statistic == "max_abs";
+  statistic_out = lt.magnitude ? Statistic::Max : *statisticFromName(statistic);
+  return lt;
+}
 
 std::string foreAftAxis(const Design& d) { return d.frame == Frame::Slasim ? "z" : "x"; }
 

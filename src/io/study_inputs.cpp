@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "slasim/io/json_reader.hpp"
+#include "slasim/io/loads_reader.hpp"
 
 namespace slasim::io {
 
@@ -13,6 +14,20 @@ std::vector<StatisticRef> parseStatisticList(const std::string& list, const Desi
   std::stringstream in(list);
   std::string item;
   while (std::getline(in, item, ',')) {
+    // loads.CASE.METRIC.STATISTIC: a member's load under one case (the case's name may hold dots).
+    if (item.rfind("loads.", 0) == 0) {
+      const std::size_t last = item.rfind('.'), second = last == std::string::npos || last < 7 ? std::string::npos : item.rfind('.', last - 1);
+      if (second == std::string::npos || second < 6)
+        throw InputError(option, "", fmt::format("\"{}\" is not loads.CASE.METRIC.STATISTIC (e.g. loads.bump 3 g.tie_rod_force.max_abs)", item));
+      StatisticRef ref;
+      LoadTargetProblem why;
+      const std::optional<LoadTarget> lt =
+          loadTargetOf(design, item.substr(6, second - 6), item.substr(second + 1, last - second - 1), item.substr(last + 1), ref.statistic, why);
+      if (!lt) throw InputError(option, "", fmt::format("\"{}\": {}", item, why.message));
+      ref.loads = *lt;
+      out.push_back(ref);
+      continue;
+    }
     // metric.statistic (heave), or motion.metric.statistic.
     std::vector<std::string> parts;
     std::stringstream dots(item);

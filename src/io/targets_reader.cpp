@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "slasim/io/json_reader.hpp"
+#include "slasim/io/loads_reader.hpp"
 #include "slasim/analysis.hpp"
 
 namespace slasim::io {
@@ -166,17 +167,6 @@ Variable variableFrom(const Field& f, const Design& design, const Convention& co
   return v;
 }
 
-// Whether member m carries an axial force in the design's equilibrium (the legs of the arm that
-// carries the rod do not; the rod needs a rocker linkage, the drop link a bar).
-bool carriesAxialForce(const Design& d, Member m) {
-  const ActuationLayout& al = d.layout.actuation;
-  const bool upper = m == Member::UpperFront || m == Member::UpperRear, lower = m == Member::LowerFront || m == Member::LowerRear;
-  if ((upper && al.body == Body::UpperArm) || (lower && al.body == Body::LowerArm)) return false;
-  if (m == Member::Rod) return al.kind == ActuationKind::Rocker;
-  if (m == Member::DropLink) return al.bar;
-  return true;
-}
-
 // A target on the loads in the members (docs/loads.md): "motion": "loads", a case, a member's
 // force or buckling safety factor, over the heave sweep.
 Target loadTargetFrom(const Field& f, const Design& design, const Convention& conv) {
@@ -185,48 +175,15 @@ Target loadTargetFrom(const Field& f, const Design& design, const Convention& co
   if (design.loads.empty()) f["motion"].fail("a loads target needs a design with load cases (its loads block, docs/loads.md)");
   Target t;
   t.motion = Motion::Heave;
-  LoadTarget lt;
-  const Field which = f["case"];
-  lt.case_name = which.string();
-  std::string cases;
-  bool found = false;
-  for (std::size_t i = 0; i < design.loads.size(); ++i) {
-    cases += (i ? ", \"" : "\"") + design.loads[i].name + "\"";
-    if (design.loads[i].name == lt.case_name) lt.load_case = i, found = true;
-  }
-  if (!found) which.fail(fmt::format("\"{}\" is not a load case of the design (its cases: {})", lt.case_name, cases));
-  const Field metric = f["metric"];
-  const std::string metric_name = metric.string();
-  std::string members;
-  for (int i = 0; i < kMemberCount; ++i)
-    if (carriesAxialForce(design, static_cast<Member>(i))) members += std::string(members.empty() ? "" : ", ") + std::string(kMemberNames[i]) + "_force";
-  const std::string buckling_suffix = "_buckling_safety_factor", force_suffix = "_force";
-  const auto ends = [&](const std::string& suffix) {
-    return metric_name.size() > suffix.size() && metric_name.compare(metric_name.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  std::optional<Member> member;
-  if (ends(buckling_suffix)) {
-    lt.quantity = LoadQuantity::BucklingSafetyFactor;
-    member = memberFromName(metric_name.substr(0, metric_name.size() - buckling_suffix.size()));
-  } else if (ends(force_suffix)) {
-    member = memberFromName(metric_name.substr(0, metric_name.size() - force_suffix.size()));
-  }
-  if (!member || !carriesAxialForce(design, *member))
-    metric.fail(fmt::format("unknown loads metric \"{}\" for this design (expected a member's force: {}; or NAME_buckling_safety_factor "
-                            "of a member with a tube)", metric_name, members));
-  lt.member = *member;
-  if (lt.quantity == LoadQuantity::BucklingSafetyFactor && (lt.member == Member::Spring || !design.tubes.of(lt.member)))
-    metric.fail(fmt::format("{} needs a tube for {} (the design's tubes block; the spring has none)", metric_name, name(lt.member)));
-  const Field statistic = f["statistic"];
-  const std::string stat = lt.quantity == LoadQuantity::Force ? statistic.word({"static", "slope", "max_abs_change", "min", "max", "max_abs"})
-                                                             : statistic.word({"static", "min", "max"});
-  lt.magnitude = stat == "max_abs";
-  t.statistic = lt.magnitude ? Statistic::Max : *statisticFromName(stat);
-  t.loads = lt;
+  const Field which = f["case"], metric = f["metric"], statistic = f["statistic"];
+  LoadTargetProblem why;
+  const std::optional<LoadTarget> lt = loadTargetOf(design, which.string(), metric.string(), statistic.string(), t.statistic, why);
+  if (!lt) (why.part == "case" ? which : why.part == "metric" ? metric : statistic).fail(why.message);
+  t.loads = *lt;
 
   // Forces in the targets file's unit system (lbf with in, N with mm), converted to the design's;
   // a slope per its length unit; a safety factor has none.
-  const bool factor = lt.quantity == LoadQuantity::BucklingSafetyFactor;
+  const bool factor = lt->quantity == LoadQuantity::BucklingSafetyFactor;
   const double newtons = 4.4482216152605;
   const double force_scale = conv.units == design.units ? 1.0 : conv.units == Units::Inch ? newtons : 1.0 / newtons;
   const double scale = factor ? 1.0 : t.statistic == Statistic::Slope ? force_scale / conv.length : force_scale;

@@ -54,6 +54,7 @@ Problem studyProblem(const Design& design, const std::vector<Variable>& variable
     t.motion = s.motion;
     t.metric = s.metric;
     t.statistic = s.statistic;
+    t.loads = s.loads;
     t.value = 0.0;
     t.tolerance = 1.0;
     p.targets.push_back(t);

@@ -10,6 +10,7 @@
 #include "slasim/analysis.hpp"
 #include "slasim/design.hpp"
 #include "slasim/loads_analysis.hpp"
+#include "slasim/targets.hpp"
 
 namespace slasim::io {
 
@@ -32,6 +33,21 @@ void readLoadsFile(const std::string& path, Design& d);
 // InputError of `file` naming the case and position where the equilibrium fails
 // ("loads[1]: \"cornering\" at +1.200 in of jounce: the knuckle's equilibrium is singular ...").
 LoadsAnalysis loadsOf(const std::string& file, const Design& design, const Analysis& analysis);
+
+// Whether member m carries an axial force in the design's equilibrium (the legs of the arm that
+// carries the rod do not; the rod needs a rocker linkage, the drop link a bar).
+bool carriesAxialForce(const Design& d, Member m);
+
+// A target on the loads (targets files, --metrics lists): the design's case named `case_name`,
+// `metric` (NAME_force, or NAME_buckling_safety_factor of a member with a tube) and `statistic`
+// (static, slope, max_abs_change, min, max, max_abs; a buckling factor static, min or max). On a
+// problem, `why` names the part at fault ("case", "metric" or "statistic") and says what is wrong.
+struct LoadTargetProblem {
+  std::string part;
+  std::string message;
+};
+std::optional<LoadTarget> loadTargetOf(const Design& d, const std::string& case_name, const std::string& metric,
+                                       const std::string& statistic, Statistic& statistic_out, LoadTargetProblem& why);
 
 // The blocks as a design file has them, in the design's frame and side (null when empty).
 nlohmann::ordered_json loadsToJson(const Design& d);
