@@ -69,6 +69,16 @@ TEST(LoadTargets, ATargetReadsAMembersForceOverTheSweepOfOneCase) {
   // ... as the re-analysis judges it.
   EXPECT_NEAR(reanalyseTargets(p, x)[0], largest, 1e-12);
 
+  // A targets file in millimetres gives its forces in N: 333.6 N is 75 lbf.
+  json mm = targetsWith({{"motion", "loads"}, {"case", "bump 3 g"}, {"metric", "tie_rod_force"}, {"statistic", "min"}, {"min", -333.6166},
+                         {"window", {-25.4, 25.4}}});
+  mm["units"] = "mm";
+  for (auto& v : mm["variables"]) v["range"] = 12.7;
+  const Problem in_mm = io::parseProblem(d, mm.dump(), "mm.json");
+  EXPECT_NEAR(*in_mm.targets[0].min, -75.0, 1e-4);
+  EXPECT_NEAR(in_mm.targets[0].window->to, 1.0, 1e-12);
+  EXPECT_EQ(in_mm.targets[0].ref().unit(Units::Millimetre), "N");
+
   // The spring's force is compression +; the pushrod's buckling factor is its tube's.
   const Problem q = problemWith({{"motion", "loads"}, {"case", "bump 3 g"}, {"metric", "spring_force"}, {"statistic", "static"}, {"min", 0}});
   EXPECT_NEAR(*loadTargetStatistic(d, a, q.targets[0]), r.analysis.cases[0].positions[a.heave().sweep.ride_index].loads.spring_force, 1e-12);
