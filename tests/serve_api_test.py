@@ -193,7 +193,7 @@ def run():
     # --- malformed JSON: 400 naming line and column, on every endpoint that takes a body
     bad_json = b'{\n  "name": "x",\n  "units": \n}'
     for path in ["/api/analyze", "/api/plots", "/api/optimize", "/api/sensitivity", "/api/scan", "/api/design-file",
-                 "/api/report", "/api/csv", "/api/save"]:
+                 "/api/report", "/api/csv", "/api/loads", "/api/save"]:
         s, h, b = request(port, "POST", path, bad_json)
         e = error_of(s, b)
         check(f"malformed JSON on {path}", s == 400 and e and e.get("line") == 4 and e.get("column") == 1
@@ -239,6 +239,18 @@ def run():
 
     page_edit_checks(port)
     drawing_checks(port, baseline)
+
+    # --- loads: exactly `slasim loads --json`; a design without load cases is a 400 naming loads
+    pushrod_path = os.path.join(EXAMPLES, "fsae_pushrod.json")
+    out = os.path.join(WORK, "pushrod.loads.json")
+    r = cli("loads", pushrod_path, "--json", out)
+    with open(pushrod_path, "rb") as f:
+        s, h, b = request(port, "POST", "/api/loads", f.read(), {"Content-Type": "application/json"})
+    with open(out, "rb") as f:
+        check("loads equals loads --json", r.returncode == 0 and s == 200 and b == f.read(), (s, b[:200]))
+    s, h, b = request(port, "POST", "/api/loads", baseline)
+    e = error_of(s, b)
+    check("loads of a design without cases", s == 400 and e and "loads: the design has no load cases" in e["error"], (s, b[:300]))
 
     # --- size, origin, host
     big = b'{"name": "' + b"x" * (1 << 20) + b'"}'

@@ -15,6 +15,8 @@
 #include "slasim/io/analysis_writer.hpp"
 #include "slasim/io/design_reader.hpp"
 #include "slasim/io/json_reader.hpp"
+#include "slasim/io/loads_reader.hpp"
+#include "slasim/io/loads_writer.hpp"
 #include "slasim/io/motion_limits.hpp"
 #include "slasim/io/output_file.hpp"
 #include "slasim/io/study_inputs.hpp"
@@ -550,6 +552,12 @@ Reply Api::csv(const std::string& body) const {
   const std::shared_ptr<const Analysed> kept = complete(design, "");  // held: another request may evict it
   const Analysis& a = kept->analysis;
   return download(io::analysisCsv(design, a), "text/csv; charset=utf-8", fileName(design, ".csv"));
+}
+
+Reply Api::loads(const std::string& body) const {
+  const Design design = readDesign(body, "");
+  const std::shared_ptr<const Analysed> kept = complete(design, "");  // held: another request may evict it
+  return Reply{200, io::loadsJson(design, io::loadsOf("design", design, kept->analysis))};
 }
 
 Reply Api::save(const std::string& body) const {

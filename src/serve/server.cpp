@@ -74,6 +74,7 @@ const PostEndpoint kPostEndpoints[] = {
     {"/api/design-file", [](Api& a, const HttpRequest& r) { return a.designFile(r.body); }},
     {"/api/report", [](Api& a, const HttpRequest& r) { return a.report(r.body); }},
     {"/api/csv", [](Api& a, const HttpRequest& r) { return a.csv(r.body); }},
+    {"/api/loads", [](Api& a, const HttpRequest& r) { return a.loads(r.body); }},
     {"/api/save", [](Api& a, const HttpRequest& r) { return a.save(r.body); }},
 };
 

@@ -57,6 +57,8 @@ class Api {
   Reply designFile(const std::string& body) const;
   Reply report(const std::string& body) const;
   Reply csv(const std::string& body) const;
+  // POST /api/loads: body a design with load cases; reply `slasim loads --json` (docs/loads.md).
+  Reply loads(const std::string& body) const;
   // POST /api/save: body a design, written over the file the server was started with.
   Reply save(const std::string& body) const;
 
