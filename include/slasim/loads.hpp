@@ -8,7 +8,9 @@
 // The bodies and what holds each:
 //   the knuckle   six equations (force and moment), six unknowns: the ball joint of an arm that
 //                 carries the rod as a force vector (3), each leg of a plain A-arm as an axial
-//                 force (2), the tie rod (1), and a rod or direct spring on the upright (1);
+//                 force (2), the tie rod (1), and a rod or direct spring on the upright (1). With
+//                 an arm rigid, moments about its joint leave a 3 x 3 system (Cramer's rule);
+//                 with the rod on the upright it is one 6 x 6 elimination;
 //   a rigid arm   (the one carrying the rod or direct spring) its moment about its pivot axis
 //                 gives the rod's (spring's) force; its other five equations its pivot
 //                 reactions, the part along the pivot axis shared equally by its two pivots;
