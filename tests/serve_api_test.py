@@ -248,6 +248,20 @@ def run():
         s, h, b = request(port, "POST", "/api/loads", f.read(), {"Content-Type": "application/json"})
     with open(out, "rb") as f:
         check("loads equals loads --json", r.returncode == 0 and s == 200 and b == f.read(), (s, b[:200]))
+    # ... and the page's table: each case's member forces at ride height in /api/plots
+    with open(out) as f:
+        cli_loads = json.load(f)
+    s, h, b = request(port, "POST", "/api/plots", {"design": load(pushrod_path)})
+    page_loads = (as_json(b) or {}).get("loads") or []
+    ride = cli_loads["loads"][1]["positions"][25]
+    tie = [m for m in (page_loads[1]["members"] if len(page_loads) > 1 else []) if m["name"] == "tie_rod_force"]
+    check("plots: the member forces at ride height", s == 200 and len(page_loads) == 4 and tie
+          and close_to(tie[0]["force"], ride["members"]["tie_rod"]["force"]), (s, page_loads[:1]))
+    spring = [m for m in (page_loads[0]["members"] if page_loads else []) if m["name"] == "spring_force"]
+    check("plots: the spring force, compression +", spring and close_to(spring[0]["force"], cli_loads["loads"][0]["positions"][25]["spring_force"]),
+          spring)
+    s, h, b = request(port, "POST", "/api/plots", {"design": baseline})
+    check("plots: no loads without load cases", s == 200 and (as_json(b) or {}).get("loads", 0) is None, b[:100])
     s, h, b = request(port, "POST", "/api/loads", baseline)
     e = error_of(s, b)
     check("loads of a design without cases", s == 400 and e and "loads: the design has no load cases" in e["error"], (s, b[:300]))

@@ -525,6 +525,58 @@ function showPlots(reply) {
   valueTable($("static"), reply.static, "at ride height", state.meta.metrics, reply.units);
   valueTable($("summary"), reply.summary, "summary", state.meta.summary, reply.units);
   targetTable($("targets"), reply.targets);
+  loadsTable(reply.loads, reply.units);
+}
+
+// The member forces of the chosen load case at ride height (the design's loads block), beside the
+// start's; hidden for a design without load cases.
+function loadsTable(cases, units) {
+  const panel = $("loads-panel");
+  if (!Array.isArray(cases) || !cases.length) {
+    panel.hidden = true;
+    return;
+  }
+  panel.hidden = false;
+  const select = $("loads-case");
+  const names = cases.map((c) => c.name).join("\n");
+  if (select.dataset.names !== names) {
+    const keep = select.value;
+    select.innerHTML = "";
+    for (const c of cases) {
+      const o = document.createElement("option");
+      o.value = c.name;
+      o.textContent = c.name;
+      select.appendChild(o);
+    }
+    if (cases.some((c) => c.name === keep)) select.value = keep;
+    select.dataset.names = names;
+    select.onchange = () => state.lastGood && loadsTable(state.lastGood.loads, state.lastGood.units);
+  }
+  const chosen = cases.find((c) => c.name === select.value) || cases[0];
+  const table = $("loads");
+  table.innerHTML = "";
+  const h = table.createTHead().insertRow();
+  for (const t of ["member", "force", "start", "unit"]) {
+    const th = document.createElement("th");
+    th.textContent = t;
+    h.appendChild(th);
+  }
+  const body = table.createTBody();
+  const unit = units === "mm" ? "N" : "lbf";
+  for (const m of chosen.members) {
+    const row = body.insertRow();
+    row.dataset.name = m.name;
+    const changed = m.force !== null && m.reference !== null && fmt(m.force, 1) !== fmt(m.reference, 1);
+    [m.label, fmt(m.force, 1), fmt(m.reference, 1), unit].forEach((text, i) => {
+      const c = row.insertCell();
+      c.textContent = text;
+      if (i === 0 || i === 3) c.className = "name";
+      if (i === 1) {
+        c.className = "value" + (changed ? " changed" : "");
+        c.dataset.value = m.force === null ? "" : String(m.force);
+      }
+    });
+  }
 }
 
 // ---- a plot updated in place ----------------------------------------------------------------

@@ -161,6 +161,35 @@ ojson targetRows(const Design& d, const std::vector<Target>& targets, const Anal
   return rows;
 }
 
+// The member forces of each of the design's load cases at ride height, beside the reference's
+// under the same cases (null where it has no equilibrium): what the page's loads table shows.
+ojson rideLoads(const Design& d, const Analysis& a, const Analysis& ref) {
+  if (d.loads.empty() || !a.corner.actuation || a.heave().sweep.positions.empty()) return nullptr;
+  const auto solve = [&](const Analysis& x, const LoadCase& c, MemberLoads<double>& l) {
+    if (!x.corner.actuation || x.heave().sweep.positions.empty()) return false;
+    const Pose<double>& pose = x.heave().sweep.ride().pose();
+    return solveMemberLoads(x.corner, pose, appliedLoad(pose, c.force, c.moment, foreAftAtCentre(d.vehicle, c).value_or(false)), l) ==
+           Equilibrium::Ok;
+  };
+  ojson cases = ojson::array();
+  for (const LoadCase& c : d.loads) {
+    MemberLoads<double> mine, theirs;
+    const bool ok = solve(a, c, mine), ref_ok = solve(ref, c, theirs);
+    ojson members = ojson::array();
+    for (int i = 0; i < kMemberCount && ok; ++i) {
+      const Member m = static_cast<Member>(i);
+      if (!mine.has(m)) continue;
+      const bool spring = m == Member::Spring;  // shown as the spring force, compression +
+      members.push_back({{"name", spring ? std::string("spring_force") : std::string(name(m)) + "_force"},
+                         {"label", spring ? std::string("spring (compression +)") : std::string(name(m))},
+                         {"force", jsonNumber(spring ? mine.spring_force : mine.force[i])},
+                         {"reference", ref_ok && theirs.has(m) ? jsonNumber(spring ? theirs.spring_force : theirs.force[i]) : ojson(nullptr)}});
+    }
+    cases.push_back({{"name", c.name}, {"members", members}});
+  }
+  return cases;
+}
+
 ojson renderedPlots(const std::vector<report::Plot>& plots) {
   ojson out = ojson::array();
   for (const report::Plot& p : plots) out.push_back({{"id", p.id}, {"title", p.title}, {"svg", report::renderSvg(p)}});
@@ -318,6 +347,7 @@ Reply Api::plots(const std::string& body) const {
                {"static", staticRows(design, a, ref->design, ref->analysis)},
                {"summary", summaryRows(design, a, ref->design, ref->analysis)},
                {"targets", targetRows(design, targets, a, ref->analysis)},
+               {"loads", rideLoads(design, a, ref->analysis)},
                {"drawing", drawingJson(design)}};
   out["timing"] = {{"parse_ms", parse_ms}, {"analyze_ms", analyze_ms}, {"plots_ms", plots_ms}, {"server_ms", msSince(start)}};
   // The plots go last, spliced in as text (see appendJsonString).
