@@ -50,6 +50,7 @@ add_library(slasim_core
   src/core/targets.cpp
   src/core/objective.cpp
   src/core/comparison.cpp
+  src/core/loads.cpp
 )
 add_library(slasim::core ALIAS slasim_core)
 target_include_directories(slasim_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -112,6 +113,8 @@ add_library(slasim_io
   src/io/comparison_writer.cpp
   src/io/motion_limits.cpp
   src/io/number_text.cpp
+  src/io/loads_reader.cpp
+  src/io/loads_writer.cpp
 )
 add_library(slasim::io ALIAS slasim_io)
 set_target_properties(slasim_io PROPERTIES EXPORT_NAME io)
@@ -151,6 +154,7 @@ add_executable(slasim
   src/cli/tolerance_command.cpp
   src/cli/scan_command.cpp
   src/cli/compare_command.cpp
+  src/cli/loads_command.cpp
   src/cli/progress.cpp
   src/cli/validators.cpp
   src/cli/design_loading.cpp

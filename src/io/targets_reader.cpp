@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "slasim/io/json_reader.hpp"
+#include "slasim/io/loads_reader.hpp"
 #include "slasim/analysis.hpp"
 
 namespace slasim::io {
@@ -166,10 +167,71 @@ Variable variableFrom(const Field& f, const Design& design, const Convention& co
   return v;
 }
 
+// A target on the loads in the members (docs/loads.md): "motion": "loads", a case, a member's
+// force or buckling safety factor, over the heave sweep.
+Target loadTargetFrom(const Field& f, const Design& design, const Convention& conv) {
+  f.allowOnly({"motion", "case", "metric", "statistic", "value", "tolerance", "min", "max", "weight", "window", "robust"});
+  if (f.has("robust")) f["robust"].fail("robust targets on the loads are not supported");
+  if (design.loads.empty()) f["motion"].fail("a loads target needs a design with load cases (its loads block, docs/loads.md)");
+  Target t;
+  t.motion = Motion::Heave;
+  const Field which = f["case"], metric = f["metric"], statistic = f["statistic"];
+  LoadTargetProblem why;
+  const std::optional<LoadTarget> lt = loadTargetOf(design, which.string(), metric.string(), statistic.string(), t.statistic, why);
+  if (!lt) (why.part == "case" ? which : why.part == "metric" ? metric : statistic).fail(why.message);
+  t.loads = *lt;
+
+  // Forces in the targets file's unit system (lbf with in, N with mm), converted to the design's;
+  // a slope per its length unit; a safety factor has none.
+  const bool factor = lt->quantity == LoadQuantity::BucklingSafetyFactor;
+  const double newtons = 4.4482216152605;
+  const double force_scale = conv.units == design.units ? 1.0 : conv.units == Units::Inch ? newtons : 1.0 / newtons;
+  const double scale = factor ? 1.0 : t.statistic == Statistic::Slope ? force_scale / conv.length : force_scale;
+  const double largest = factor ? 1e6 : 1e6 * (conv.units == Units::Inch ? 1.0 : newtons);  // as a load case's force
+  const std::string unit = t.ref().unit(conv.units);
+  const double finest = kFinestTolerance;
+  auto bound = [&](const Field& b) { return plausible(b, largest, finest, false, unit, t.ref().label()) * scale; };
+  auto tolerance = [&](const Field& b) { return plausible(b, largest, finest, true, unit, "a tolerance on " + t.ref().label()) * scale; };
+  if (auto v = f.optional("value")) {
+    if (f.has("min") || f.has("max")) f.fail("give either value (with tolerance) or min and/or max, not both");
+    t.value = bound(*v);
+    t.tolerance = tolerance(f["tolerance"]);
+  } else {
+    if (auto mn = f.optional("min")) t.min = bound(*mn);
+    if (auto mx = f.optional("max")) t.max = bound(*mx);
+    if (!t.min && !t.max) f.fail("needs value and tolerance, or min and/or max");
+    if (t.min && t.max && *t.min > *t.max) f.fail(fmt::format("min {:g} is greater than max {:g}", *t.min, *t.max));
+    if (auto tol = f.optional("tolerance")) t.tolerance = tolerance(*tol);
+  }
+  if (auto w = f.optional("weight")) {
+    t.weight = w->positiveNumber();
+    if (t.weight > kLargestWeight) w->fail(fmt::format("{:g} lies outside the plausible weights, above 0 up to {:g}", t.weight, kLargestWeight));
+  }
+  if (auto w = f.optional("window")) {
+    const std::vector<double> values = motionValues(Motion::Heave, design);
+    const std::string length(name(design.units));
+    if (w->arraySize() != 2) w->fail(fmt::format("must be [from, to] of the wheel travel ({})", length));
+    t.window = Window{w->at(0).numberIn(conv.length), w->at(1).numberIn(conv.length)};
+    if (t.window->from > t.window->to) w->fail(fmt::format("from {:g} must not be greater than to {:g}", t.window->from, t.window->to));
+    if (t.window->from < values.front() - 1e-9 || t.window->to > values.back() + 1e-9)
+      w->fail(fmt::format("[{:g}, {:g}] lies outside the travel [{:g}, {:g}] {}", t.window->from, t.window->to, values.front(), values.back(), length));
+    if (t.statistic == Statistic::Static) w->fail("a window has no meaning for the static statistic");
+    int in = 0;
+    for (double h : values) in += t.window->contains(h) ? 1 : 0;
+    if (in < (t.statistic == Statistic::Slope ? 2 : 1)) w->fail("holds too few sweep positions");
+  }
+  return t;
+}
+
 Target targetFrom(const Field& f, const Design& design, const Convention& conv) {
+  if (auto m = f.optional("motion"); m && m->raw().is_string() && m->raw().get<std::string>() == "loads") return loadTargetFrom(f, design, conv);
   f.allowOnly({"motion", "metric", "statistic", "value", "tolerance", "min", "max", "weight", "window", "robust"});
   Target t;
-  if (auto m = f.optional("motion")) t.motion = *motionFromName(m->word(motionNames()));
+  if (auto m = f.optional("motion")) {
+    std::vector<std::string_view> names = motionNames();
+    names.push_back("loads");  // read by loadTargetFrom
+    t.motion = *motionFromName(m->word(names));
+  }
   const std::string motion_name(info(t.motion).name);
   if (!hasMotion(t.motion, design))
     f.fail(fmt::format("a {0} target needs a design that has the {0} motion ({1} is not given)", motion_name, info(t.motion).range_field));

@@ -11,9 +11,12 @@
 
 #include "slasim/api.hpp"
 #include "slasim/corner.hpp"
+#include "slasim/load_targets.hpp"
 #include "slasim/io/analysis_writer.hpp"
 #include "slasim/io/design_reader.hpp"
 #include "slasim/io/json_reader.hpp"
+#include "slasim/io/loads_reader.hpp"
+#include "slasim/io/loads_writer.hpp"
 #include "slasim/io/motion_limits.hpp"
 #include "slasim/io/output_file.hpp"
 #include "slasim/io/study_inputs.hpp"
@@ -144,8 +147,9 @@ ojson summaryRows(const Design& d, const Analysis& a, const Design& ref_design, 
 ojson targetRows(const Design& d, const std::vector<Target>& targets, const Analysis& a, const Analysis& ref) {
   ojson rows = ojson::array();
   for (const Target& t : targets) {
-    const std::optional<double> v = a.statistic(t.motion, t.metric, t.statistic, t.window);
-    const std::optional<double> r = ref.statistic(t.motion, t.metric, t.statistic, t.window);
+    // A target on the loads reads the design's load cases (the reference's are the same file's).
+    const std::optional<double> v = t.loads ? loadTargetStatistic(d, a, t) : a.statistic(t.motion, t.metric, t.statistic, t.window);
+    const std::optional<double> r = t.loads ? loadTargetStatistic(d, ref, t) : ref.statistic(t.motion, t.metric, t.statistic, t.window);
     rows.push_back({{"label", t.label()},
                     {"desired", t.desired()},
                     {"unit", t.ref().unit(d.units)},
@@ -155,6 +159,35 @@ ojson targetRows(const Design& d, const std::vector<Target>& targets, const Anal
                     {"shortfall", v ? jsonNumber(t.shortfall(*v)) : ojson(nullptr)}});
   }
   return rows;
+}
+
+// The member forces of each of the design's load cases at ride height, beside the reference's
+// under the same cases (null where it has no equilibrium): what the page's loads table shows.
+ojson rideLoads(const Design& d, const Analysis& a, const Analysis& ref) {
+  if (d.loads.empty() || !a.corner.actuation || a.heave().sweep.positions.empty()) return nullptr;
+  const auto solve = [&](const Analysis& x, const LoadCase& c, MemberLoads<double>& l) {
+    if (!x.corner.actuation || x.heave().sweep.positions.empty()) return false;
+    const Pose<double>& pose = x.heave().sweep.ride().pose();
+    return solveMemberLoads(x.corner, pose, appliedLoad(pose, c.force, c.moment, foreAftAtCentre(d.vehicle, c).value_or(false)), l) ==
+           Equilibrium::Ok;
+  };
+  ojson cases = ojson::array();
+  for (const LoadCase& c : d.loads) {
+    MemberLoads<double> mine, theirs;
+    const bool ok = solve(a, c, mine), ref_ok = solve(ref, c, theirs);
+    ojson members = ojson::array();
+    for (int i = 0; i < kMemberCount && ok; ++i) {
+      const Member m = static_cast<Member>(i);
+      if (!mine.has(m)) continue;
+      const bool spring = m == Member::Spring;  // shown as the spring force, compression +
+      members.push_back({{"name", spring ? std::string("spring_force") : std::string(name(m)) + "_force"},
+                         {"label", spring ? std::string("spring (compression +)") : std::string(name(m))},
+                         {"force", jsonNumber(spring ? mine.spring_force : mine.force[i])},
+                         {"reference", ref_ok && theirs.has(m) ? jsonNumber(spring ? theirs.spring_force : theirs.force[i]) : ojson(nullptr)}});
+    }
+    cases.push_back({{"name", c.name}, {"members", members}});
+  }
+  return cases;
 }
 
 ojson renderedPlots(const std::vector<report::Plot>& plots) {
@@ -314,6 +347,7 @@ Reply Api::plots(const std::string& body) const {
                {"static", staticRows(design, a, ref->design, ref->analysis)},
                {"summary", summaryRows(design, a, ref->design, ref->analysis)},
                {"targets", targetRows(design, targets, a, ref->analysis)},
+               {"loads", rideLoads(design, a, ref->analysis)},
                {"drawing", drawingJson(design)}};
   out["timing"] = {{"parse_ms", parse_ms}, {"analyze_ms", analyze_ms}, {"plots_ms", plots_ms}, {"server_ms", msSince(start)}};
   // The plots go last, spliced in as text (see appendJsonString).
@@ -548,6 +582,12 @@ Reply Api::csv(const std::string& body) const {
   const std::shared_ptr<const Analysed> kept = complete(design, "");  // held: another request may evict it
   const Analysis& a = kept->analysis;
   return download(io::analysisCsv(design, a), "text/csv; charset=utf-8", fileName(design, ".csv"));
+}
+
+Reply Api::loads(const std::string& body) const {
+  const Design design = readDesign(body, "");
+  const std::shared_ptr<const Analysed> kept = complete(design, "");  // held: another request may evict it
+  return Reply{200, io::loadsJson(design, io::loadsOf("design", design, kept->analysis))};
 }
 
 Reply Api::save(const std::string& body) const {

@@ -1,0 +1,155 @@
+#include "slasim/loads_analysis.hpp"
+
+#include "slasim/load_targets.hpp"
+
+#include <cmath>
+
+#include "slasim/constants.hpp"
+
+namespace slasim {
+
+std::optional<Member> memberFromName(std::string_view s) {
+  for (int i = 0; i < kMemberCount; ++i)
+    if (kMemberNames[i] == s) return static_cast<Member>(i);
+  return std::nullopt;
+}
+
+double Tube::area() const {
+  const double id = inner();
+  return kPi * (od * od - id * id) / 4.0;
+}
+
+double Tube::inertia() const {
+  const double id = inner();
+  return kPi * (od * od * od * od - id * id * id * id) / 64.0;
+}
+
+std::optional<bool> foreAftAtCentre(const Vehicle& vehicle, const LoadCase& load_case) {
+  const double fz = load_case.force.z;
+  if (fz == 0.0) return false;
+  const Reaction r = fz < 0.0 ? vehicle.brakes : vehicle.drive;
+  if (r == Reaction::None) return std::nullopt;
+  return r == Reaction::Inboard;
+}
+
+namespace {
+
+// What a tube's values need of it, worked out once: 1 / A, pi^2 E I, and yield x A.
+struct TubeConstants {
+  double inverse_area = 0.0;
+  double euler = 0.0;
+  std::optional<double> yield_force;
+
+  explicit TubeConstants(const Tube& t)
+      : inverse_area(1.0 / t.area()), euler(kPi * kPi * t.modulus * t.inertia()) {
+    if (t.yield) yield_force = *t.yield * t.area();
+  }
+
+  // Written in place: a TubeValues built aside and copied in was loaded back as 16-byte words
+  // from its 1-byte flags' stores, which cannot be forwarded (half the time of the loads).
+  void fill(TubeValues& v, double force, double length) const {
+    v.stress = force * inverse_area;
+    v.buckling.reset();
+    v.yield_factor.reset();
+    if (force == 0.0) return;
+    // One division for both: 1 / (L^2 |F|).
+    const double l2 = length * length, inverse = 1.0 / (l2 * std::abs(force));
+    if (force < 0.0) v.buckling = euler * inverse;
+    if (yield_force) v.yield_factor = *yield_force * l2 * inverse;
+  }
+};
+
+}  // namespace
+
+TubeValues tubeValues(const Tube& tube, double force, double length) {
+  TubeValues v;
+  TubeConstants(tube).fill(v, force, length);
+  return v;
+}
+
+namespace {
+
+// The members that can carry a tube: the rigid two-force members (not the spring).
+bool tubular(Member m) { return m != Member::Spring; }
+
+void keepExtreme(std::optional<Extreme>& e, double value, std::size_t load_case, double travel, bool larger) {
+  if (!e || (larger ? value > e->value : value < e->value)) e = Extreme{value, load_case, travel};
+}
+
+void addToSummary(MemberSummary& s, const LoadPosition& p, Member m, std::size_t load_case) {
+  const double f = p.loads[m];
+  if (f > 0.0) keepExtreme(s.tension, f, load_case, p.travel, true);
+  if (f < 0.0) keepExtreme(s.compression, f, load_case, p.travel, false);
+  if (const auto& t = p.tube[static_cast<int>(m)]) {
+    if (t->buckling) keepExtreme(s.buckling, *t->buckling, load_case, p.travel, false);
+    if (t->yield_factor) keepExtreme(s.yield, *t->yield_factor, load_case, p.travel, false);
+  }
+}
+
+}  // namespace
+
+MemberSummary LoadsAnalysis::caseSummary(std::size_t load_case, Member m) const {
+  MemberSummary s;
+  if (load_case >= cases.size() || !has(m)) return s;
+  for (const LoadPosition& p : cases[load_case].positions) addToSummary(s, p, m, load_case);
+  return s;
+}
+
+LoadsResult analyzeLoads(const Design& design, const Corner<double>& corner, const Sweep& heave,
+                         const std::vector<LoadCase>& cases, const Tubes& tubes) {
+  LoadsResult result;
+  LoadsAnalysis& a = result.analysis;
+  // The tube of each member that has one (the rigid two-force members: not the spring).
+  std::array<std::optional<TubeConstants>, kMemberCount> tube;
+  for (int j = 0; j < kMemberCount; ++j)
+    if (const Tube* t = tubes.of(static_cast<Member>(j)); t && tubular(static_cast<Member>(j))) tube[j].emplace(*t);
+  a.cases.reserve(cases.size());
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    CaseLoads cl;
+    cl.load_case = cases[k];
+    cl.fore_aft_at_centre = foreAftAtCentre(design.vehicle, cases[k]).value_or(false);
+    cl.positions.resize(heave.positions.size());
+    for (std::size_t i = 0; i < heave.positions.size(); ++i) {
+      const SweepPosition& sp = heave.positions[i];
+      LoadPosition& p = cl.positions[i];
+      p.travel = sp.at;
+      const AppliedLoad<double> load = appliedLoad(sp.pose(), cl.load_case.force, cl.load_case.moment, cl.fore_aft_at_centre);
+      const Equilibrium e = solveMemberLoads(corner, sp.pose(), load, p.loads);
+      if (e != Equilibrium::Ok) {
+        result.problem = LoadsProblem{k, sp.at, e};
+        cl.positions.resize(i);
+        a.cases.push_back(std::move(cl));
+        return result;
+      }
+      a.present = p.loads.present;
+      for (int j = 0; j < kMemberCount; ++j)
+        if (tube[j] && p.loads.has(static_cast<Member>(j))) tube[j]->fill(p.tube[j].emplace(), p.loads.force[j], p.loads.length[j]);
+    }
+    a.cases.push_back(std::move(cl));
+  }
+  for (std::size_t k = 0; k < a.cases.size(); ++k)
+    for (const LoadPosition& p : a.cases[k].positions)
+      for (int j = 0; j < kMemberCount; ++j)
+        if (a.has(static_cast<Member>(j))) addToSummary(a.summary[j], p, static_cast<Member>(j), k);
+  return result;
+}
+
+std::optional<double> loadTargetStatistic(const Design& d, const Analysis& analysis, const Target& t) {
+  if (!t.loads || t.loads->load_case >= d.loads.size()) return std::nullopt;
+  const Sweep& heave = analysis.heave().sweep;
+  std::vector<CurveSample<double>> samples;
+  samples.reserve(heave.positions.size());
+  std::optional<double> ride;
+  for (std::size_t k = 0; k < heave.positions.size(); ++k) {
+    const SweepPosition& p = heave.positions[k];
+    double v = 0.0;
+    const LoadSample s = loadTargetValue(d, analysis.corner, p.pose(), *t.loads, v);
+    if (s == LoadSample::NoEquilibrium) return std::nullopt;
+    if (s != LoadSample::Defined) continue;
+    samples.push_back({p.at, v, true});
+    if (k == heave.ride_index) ride = v;
+  }
+  return loadStatistic(t, samples, ride);
+}
+
+}  // namespace slasim
