@@ -164,6 +164,10 @@ expect_failure("spring_tube", edited(pushrod, lambda d: d["tubes"].__setitem__("
 expect_failure("rigid_leg_tube", edited(pushrod, lambda d: d["tubes"].__setitem__("lower_front", d["tubes"]["rod"])),
                "tubes.lower_front: the lower arm carries the rod")
 expect_failure("no_loads", baseline, "loads: the design has no load cases")
+with open(os.path.join(SOURCE, "examples", "macpherson_front.json")) as f:
+    strut = json.load(f)
+expect_failure("strut", edited(strut, lambda d: d.__setitem__("loads", [{"name": "bump", "force": [0, 3000, 0]}])),
+               "loads: the loads in a MacPherson strut's members")
 expect_failure("huge_force", edited(pushrod, set_case(0, "force", [0, 1e300, 0])), "loads[0].force[1]: 1e+300 lies outside the plausible ±1e+06 lbf")
 expect_failure("huge_tube", edited(pushrod, lambda d: d["tubes"]["default"].__setitem__("od", 1e200)), "tubes.default.od: 1e+200 lies outside")
 # The spring on the tie rod's line: the equilibrium is singular where the spring cannot move (its

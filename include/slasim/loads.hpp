@@ -40,6 +40,7 @@ enum class Equilibrium {
   KnuckleSingular,  // the knuckle's members cannot take the load (two of them in line, say)
   ArmSingular,      // the rod (or direct spring) has no moment arm about its arm's pivot axis
   RockerSingular,   // the spring has no moment arm about the rocker's axis
+  Unsupported,      // a MacPherson strut: its members' equilibrium is not modelled yet
 };
 
 constexpr std::string_view describe(Equilibrium e) {
@@ -55,6 +56,9 @@ constexpr std::string_view describe(Equilibrium e) {
       return "the arm's equilibrium is singular: the rod (or spring) on it has no moment arm about its pivot axis";
     case Equilibrium::RockerSingular:
       return "the rocker's equilibrium is singular: the spring has no moment arm about the rocker's axis";
+    case Equilibrium::Unsupported:
+      return "the loads in a MacPherson strut's members (the strut's axial force, the top mount's) are not modelled yet: only a "
+             "double wishbone's";
   }
   return "";
 }
@@ -197,8 +201,10 @@ template <typename T>
 Equilibrium solveMemberLoads(const Corner<T>& c, const Pose<T>& pose, const AppliedLoad<T>& load, MemberLoads<T>& out) {
   using P = HardPoint;
   using M = Member;
+  if (c.layout.suspension != Suspension::DoubleWishbone) return Equilibrium::Unsupported;
   if (!c.actuation) return Equilibrium::NoSpring;
   const ActuationLayout& al = c.actuation->layout;
+  if (al.kind == ActuationKind::Strut) return Equilibrium::Unsupported;
   const bool rocker = al.kind == ActuationKind::Rocker;
   const M carried = rocker ? M::Rod : M::Spring;  // the member on the rod's body
   const bool upper_rigid = al.body == Body::UpperArm, lower_rigid = al.body == Body::LowerArm;

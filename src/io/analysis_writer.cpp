@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -33,9 +34,13 @@ std::vector<Metric> columns(Motion motion, const Design& d) {
   return out;
 }
 
+void addMetricValues(json& out, const Metrics<double>& m, const std::vector<Metric>& which) {
+  for (Metric k : which) out[std::string(info(k).name)] = m.has(k) ? number(m[k]) : json(nullptr);
+}
+
 json metricValues(const Metrics<double>& m, const std::vector<Metric>& which) {
   json out = json::object();
-  for (Metric k : which) out[std::string(info(k).name)] = m.has(k) ? number(m[k]) : json(nullptr);
+  addMetricValues(out, m, which);
   return out;
 }
 
@@ -53,10 +58,12 @@ json svicPoint(const PointWriter& point, const Metrics<double>& m, const Pose<do
 
 json posePoints(const PointWriter& point, const Pose<double>& p, const Corner<double>& c) {
   json out = json::object();
-  for (const auto& [hp, x] : movingPoints(p.linkage)) out[std::string(name(hp))] = point(x);
+  withLinkage(c, p, [&](const auto&, const auto& s) {
+    for (const auto& [hp, x] : movingPoints(s)) out[std::string(name(hp))] = point(x);
+  });
   out["wheel_center"] = point(p.wheel_center);
   out["contact_patch"] = point(p.contact);
-  if (c.actuation) {
+  if (c.actuation && c.actuation->layout.kind != ActuationKind::Strut) {
     const ActuationPose<double>& a = p.actuation;
     const bool rocker = c.actuation->layout.kind == ActuationKind::Rocker;
     out[rocker ? "rod.outer" : "spring.outer"] = point(a.outer);
@@ -91,11 +98,11 @@ json analysisToJson(const Design& design, const Analysis& a) {
   json statics = metricValues(ride.metrics, columns(Motion::Heave, design));
   statics["fvic"] = fvicPoint(point, ride.metrics, ride.pose());
   statics["svic"] = svicPoint(point, ride.metrics, ride.pose());
-  out["static"] = statics;
+  out["static"] = std::move(statics);
 
   json summary = json::object();
   for (const SummaryItem& item : summaryItems(design, a)) summary[item.name] = jsonNumber(item.value);
-  out["summary"] = summary;
+  out["summary"] = std::move(summary);
 
   // Each motion's sweep under its registry key: its variable, its metrics, and what its row
   // says each position writes besides.
@@ -105,16 +112,16 @@ json analysisToJson(const Design& design, const Analysis& a) {
     json list = json::array();
     for (const SweepPosition& p : r.sweep.positions) {
       json entry = {{std::string(mi.variable), number(p.at)}};
-      entry.update(metricValues(p.metrics, which));
+      addMetricValues(entry, p.metrics, which);
       if (mi.writes & kWritesInstantCentres) {
         entry["fvic"] = fvicPoint(point, p.metrics, p.pose());
         entry["svic"] = svicPoint(point, p.metrics, p.pose());
       }
       if (mi.writes & kWritesPoints)
         entry["points"] = posePoints(point, mi.both_wheels && design.side == Side::Right ? p.state.right : p.state.left, a.corner);
-      list.push_back(entry);
+      list.push_back(std::move(entry));
     }
-    out[std::string(mi.json_key)] = list;
+    out[std::string(mi.json_key)] = std::move(list);
   }
 
   json cornering = json::array();
@@ -124,7 +131,7 @@ json analysisToJson(const Design& design, const Analysis& a) {
                          {"lateral", rc.defined ? number(rc.lateral) : json(nullptr)},
                          {"height", rc.defined ? number(rc.height) : json(nullptr)}});
   }
-  out["cornering_roll_center"] = cornering;
+  out["cornering_roll_center"] = std::move(cornering);
   return out;
 }
 
@@ -223,9 +230,9 @@ json metadataToJson() {
 json designToJson(const Design& d) {
   const PointWriter point(d);
   json points = json::object();
-  for (int i = 0; i <= static_cast<int>(HardPoint::Spindle); ++i) {
+  for (int i = 0; i < kHardPointCount; ++i) {
     const HardPoint p = static_cast<HardPoint>(i);
-    if (d.points.has(p)) points[std::string(kHardPointNames[i])] = point(d.hardpoints[p]);
+    if (inHardpointsBlock(p) && d.points.has(p)) points[std::string(kHardPointNames[i])] = point(d.hardpoints[p]);
   }
   json vehicle = {{"axle", std::string(name(d.vehicle.axle))},
                   {"wheelbase", d.vehicle.wheelbase},
@@ -239,6 +246,7 @@ json designToJson(const Design& d) {
   out["units"] = std::string(name(d.units));
   out["frame"] = std::string(name(d.frame));
   if (d.side == Side::Right) out["side"] = "right";
+  if (d.layout.suspension != Suspension::DoubleWishbone) out["suspension"] = std::string(name(d.layout.suspension));
   out["hardpoints"] = points;
   if (d.layout.wheel.form == WheelForm::Angles)
     out["wheel"] = {{"static_camber", d.layout.wheel.static_camber}, {"static_toe", d.layout.wheel.static_toe}};
@@ -257,7 +265,9 @@ json designToJson(const Design& d) {
     const char* body = al.body == Body::LowerArm ? "lower_arm" : al.body == Body::UpperArm ? "upper_arm" : "upright";
     json a;
     json spring;
-    if (al.kind == ActuationKind::Rocker) {
+    if (al.kind == ActuationKind::Strut) {
+      spring = {{"on", "strut"}};
+    } else if (al.kind == ActuationKind::Rocker) {
       a["rod"] = {{"on", body}, {"outer", point(h[P::RodOuter])}, {"inner", point(h[P::RodInner])}};
       a["rocker"] = {{"axis", {point(h[P::RockerAxisA]), point(h[P::RockerAxisB])}}};
       spring = {{"rocker", point(h[P::SpringRocker])}, {"chassis", point(h[P::SpringChassis])}};

@@ -97,6 +97,8 @@ ojson tubeJson(const Tube& t) {
 }
 
 void requireSpring(const Field& f, const Design& d) {
+  if (d.layout.suspension != Suspension::DoubleWishbone || d.layout.actuation.kind == ActuationKind::Strut)
+    f.fail(std::string(describe(Equilibrium::Unsupported)));
   if (!d.layout.actuation.has()) f.fail(std::string(describe(Equilibrium::NoSpring)));
 }
 

@@ -1,0 +1,910 @@
+// slasim's Python module (`import slasim`, docs/python.md): the facade (slasim/api.hpp) and io's
+// readers and JSON writers, with the results handed to Python as the command line's `--json`
+// holds them: the same keys, nesting, units and numbers (the writer's own tree, converted node by
+// node, never a second serialiser), the curves of each motion as numpy arrays.
+//
+// Threads: every computation runs with the GIL released; Python objects are built or read only
+// while it is held. Bad input is slasim.InputError (a ValueError) with the command line's one
+// line; plausibility warnings go through Python's warnings module as slasim.PlausibilityWarning.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <cmath>
+#include <exception>
+#include <optional>
+#include <regex>
+#include <string>
+#include <thread>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "slasim/api.hpp"
+#include "slasim/geometry.hpp"
+#include "slasim/io/analysis_writer.hpp"
+#include "slasim/io/design_reader.hpp"
+#include "slasim/io/input_error.hpp"
+#include "slasim/io/optimize_writer.hpp"
+#include "slasim/io/study_inputs.hpp"
+#include "slasim/io/study_writer.hpp"
+#include "slasim/io/targets_reader.hpp"
+#include "slasim/optimize.hpp"
+#include "slasim/studies.hpp"
+
+namespace py = pybind11;
+using json = nlohmann::ordered_json;
+
+namespace slasim::python {
+
+namespace {
+
+// The module's exception and warning classes (created in PYBIND11_MODULE, alive with it).
+PyObject* g_input_error = nullptr;
+PyObject* g_plausibility_warning = nullptr;
+
+// The label a design given as a dict (or built from one) carries in messages, as the command
+// line names a file.
+const char* const kDictLabel = "design";
+const char* const kTargetsDictLabel = "targets";
+// Deeper than this a Python container is refused (the file readers refuse JSON nested deeper
+// than 64 levels; a dict that contains itself would otherwise recurse for ever).
+constexpr int kMaxDepth = 64;
+
+// ---- errors ---------------------------------------------------------------------------------
+
+// Whether the head of a message names a field ("hardpoints.upper_outer[1]") or a place in a text
+// ("line 3, column 7"): the same rule as the server's error replies (src/serve/api_error.cpp).
+bool isField(const std::string& head) {
+  static const std::regex path(R"([A-Za-z_][A-Za-z0-9_.\[\]+-]*)");
+  static const std::regex place(R"(line [0-9]+, column [0-9]+)");
+  return std::regex_match(head, path) || std::regex_match(head, place);
+}
+
+// Raises slasim.InputError(message) with .file, .field and .problem split from the one line,
+// `labels` being the files (paths or the dict labels) the call was given.
+[[noreturn]] void raiseInputError(const std::string& message, const std::vector<std::string>& labels) {
+  py::object file = py::none(), field = py::none();
+  std::string rest = message;
+  for (const std::string& label : labels)
+    if (!label.empty() && rest.compare(0, label.size() + 2, label + ": ") == 0) {
+      file = py::str(label);
+      rest.erase(0, label.size() + 2);
+      break;
+    }
+  if (file.is_none()) {  // an option named as the file ("options: ...", "metrics: ...")
+    const auto colon = rest.find(": ");
+    if (colon != std::string::npos && isField(rest.substr(0, colon))) {
+      file = py::str(rest.substr(0, colon));
+      rest.erase(0, colon + 2);
+    }
+  }
+  const auto colon = rest.find(": ");
+  if (colon != std::string::npos && isField(rest.substr(0, colon))) {
+    field = py::str(rest.substr(0, colon));
+    rest.erase(0, colon + 2);
+  }
+  py::object cls = py::reinterpret_borrow<py::object>(g_input_error);
+  py::object error = cls(message);
+  error.attr("file") = file;
+  error.attr("field") = field;
+  error.attr("problem") = py::str(rest);
+  PyErr_SetObject(g_input_error, error.ptr());
+  throw py::error_already_set();
+}
+
+// Runs f, turning slasim::InputError into slasim.InputError.
+template <class F>
+auto guarded(const std::vector<std::string>& labels, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    raiseInputError(e.what(), labels);
+  }
+}
+
+// ---- Python -> JSON (designs and targets given as dicts) ------------------------------------
+
+std::string member(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+// A str as UTF-8; one that has none (a lone surrogate) is bad input, not a UnicodeEncodeError.
+std::string utf8(py::handle h, const std::string& label, const std::string& path) {
+  Py_ssize_t size = 0;
+  const char* text = PyUnicode_AsUTF8AndSize(h.ptr(), &size);
+  if (!text) {
+    PyErr_Clear();
+    throw InputError(label, path, "holds a string that is not valid Unicode (a lone surrogate)");
+  }
+  return std::string(text, static_cast<std::size_t>(size));
+}
+
+json toJson(py::handle h, const std::string& label, const std::string& path, int depth) {
+  if (depth > kMaxDepth)
+    throw InputError(label, path, fmt::format("nested deeper than {} levels (does a dict or list contain itself?)", kMaxDepth));
+  if (h.is_none()) return nullptr;
+  if (PyBool_Check(h.ptr())) return h.cast<bool>();
+  if (PyLong_Check(h.ptr())) {
+    // Integers a double holds exactly are numbers; larger ones are refused rather than rounded.
+    const long long v = PyLong_AsLongLong(h.ptr());
+    if (v == -1 && PyErr_Occurred()) {
+      PyErr_Clear();
+      throw InputError(label, path, "is an integer too large for a number of a design file");
+    }
+    return v;
+  }
+  if (PyFloat_Check(h.ptr())) {
+    const double v = PyFloat_AsDouble(h.ptr());
+    if (!std::isfinite(v)) throw InputError(label, path, fmt::format("must be a finite number, not {}", v));
+    return v;
+  }
+  if (PyUnicode_Check(h.ptr())) return utf8(h, label, path);
+  if (PyDict_Check(h.ptr())) {
+    json out = json::object();
+    for (auto item : py::reinterpret_borrow<py::dict>(h)) {
+      if (!PyUnicode_Check(item.first.ptr()))
+        throw InputError(label, path, fmt::format("has a key that is not a string: {}", py::repr(item.first).cast<std::string>()));
+      const std::string key = utf8(item.first, label, path);
+      out[key] = toJson(item.second, label, member(path, key), depth + 1);
+    }
+    return out;
+  }
+  if (PyList_Check(h.ptr()) || PyTuple_Check(h.ptr())) {
+    json out = json::array();
+    std::size_t i = 0;
+    for (py::handle e : py::reinterpret_borrow<py::sequence>(h)) out.push_back(toJson(e, label, fmt::format("{}[{}]", path, i++), depth + 1));
+    return out;
+  }
+  // numpy arrays and scalars (and anything else with tolist()): as the Python values they hold.
+  if (py::hasattr(h, "tolist") && !py::isinstance<py::str>(h)) {
+    py::object value = h.attr("tolist")();
+    if (!value.is(h)) return toJson(value, label, path, depth + 1);
+  }
+  throw InputError(label, path, fmt::format("must be a JSON value (dict, list, str, number, bool or None), not {}",
+                                            py::str(py::type::handle_of(h).attr("__name__")).cast<std::string>()));
+}
+
+// ---- JSON -> Python -------------------------------------------------------------------------
+
+// Builds Python objects from JSON with the C API directly (a result holds thousands: every
+// point of every position is a list of three floats), each key of an object made once per
+// document rather than once per position.
+class PythonBuilder {
+ public:
+  py::object operator()(const json& j) {
+    PyObject* o = build(j);
+    if (!o) throw py::error_already_set();
+    return py::reinterpret_steal<py::object>(o);
+  }
+  py::str key(const std::string& k) { return py::reinterpret_borrow<py::str>(keyObject(k)); }
+
+ private:
+  PyObject* keyObject(const std::string& k) {
+    auto it = keys_.find(k);
+    if (it == keys_.end()) it = keys_.emplace(k, py::str(k)).first;
+    return it->second.ptr();
+  }
+
+  // A new reference, or nullptr with a Python error set (only when memory runs out).
+  PyObject* build(const json& j) {
+    switch (j.type()) {
+      case json::value_t::boolean: return PyBool_FromLong(j.get<bool>() ? 1 : 0);
+      case json::value_t::number_integer: return PyLong_FromLongLong(j.get<long long>());
+      case json::value_t::number_unsigned: return PyLong_FromUnsignedLongLong(j.get<unsigned long long>());
+      case json::value_t::number_float: return PyFloat_FromDouble(j.get<double>());
+      case json::value_t::string: {
+        const std::string& t = j.get_ref<const std::string&>();
+        return PyUnicode_DecodeUTF8(t.data(), static_cast<Py_ssize_t>(t.size()), "replace");
+      }
+      case json::value_t::array: {
+        PyObject* list = PyList_New(static_cast<Py_ssize_t>(j.size()));
+        if (!list) return nullptr;
+        Py_ssize_t i = 0;
+        for (const json& e : j) {
+          PyObject* item = build(e);
+          if (!item) {
+            Py_DECREF(list);
+            return nullptr;
+          }
+          PyList_SET_ITEM(list, i++, item);
+        }
+        return list;
+      }
+      case json::value_t::object: {
+        PyObject* dict = PyDict_New();
+        if (!dict) return nullptr;
+        for (const auto& [k, v] : j.items()) {
+          PyObject* item = build(v);
+          const int failed = item ? PyDict_SetItem(dict, keyObject(k), item) : -1;
+          Py_XDECREF(item);
+          if (failed) {
+            Py_DECREF(dict);
+            return nullptr;
+          }
+        }
+        return dict;
+      }
+      default: Py_INCREF(Py_None); return Py_None;  // null (binary and discarded values are never written)
+    }
+  }
+
+  std::unordered_map<std::string, py::str> keys_;
+};
+
+py::object toPython(const json& j) { return PythonBuilder()(j); }
+
+// A list of numbers and nulls as a float64 array (NaN for null); std::nullopt if it holds
+// anything else.
+std::optional<py::array_t<double>> numericArray(const std::vector<const json*>& values) {
+  for (const json* v : values)
+    if (v && !v->is_number() && !v->is_null()) return std::nullopt;
+  py::array_t<double> out(static_cast<py::ssize_t>(values.size()));
+  double* data = out.mutable_data();
+  for (std::size_t i = 0; i < values.size(); ++i)
+    data[i] = values[i] && values[i]->is_number() ? values[i]->get<double>() : std::nan("");
+  return out;
+}
+
+// One column of a motion: a numeric key's numbers (NaN for null), or the JSON's values.
+struct Column {
+  std::string key;
+  bool numeric = true;
+  std::vector<double> numbers;
+  std::vector<json> values;
+};
+
+// The analysis document with each motion's entries (one object per position) turned into
+// columns, which needs no Python object and so is done without the GIL: `doc` keeps the
+// document's keys in order, a motion's entries replaced by null.
+struct PreparedAnalysis {
+  json doc;
+  std::vector<std::pair<std::string, std::vector<Column>>> motions;
+};
+
+bool isMotionKey(const std::string& key) { return key == "sweep" || key == "steer" || key == "roll"; }
+
+std::vector<Column> toColumns(json& entries) {
+  // The entries share their keys, in one order: each value goes to its column by position, a
+  // key out of that order (or new) by name.
+  std::vector<Column> cols;
+  const std::size_t n = entries.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t j = 0;
+    for (auto& [key, value] : entries[i].items()) {
+      std::size_t c = j;
+      if (c >= cols.size() || cols[c].key != key) {
+        c = 0;
+        while (c < cols.size() && cols[c].key != key) ++c;
+      }
+      if (c == cols.size()) {
+        Column col;
+        col.key = key;
+        col.numeric = key != "points" && key != "fvic" && key != "svic";
+        col.values.resize(n);  // null where an entry lacks the key
+        cols.push_back(std::move(col));
+      }
+      cols[c].values[i] = std::move(value);
+      ++j;
+    }
+  }
+  for (Column& col : cols) {
+    for (const json& v : col.values) col.numeric = col.numeric && (v.is_number() || v.is_null());
+    if (!col.numeric) continue;
+    col.numbers.resize(n);
+    for (std::size_t i = 0; i < n; ++i) col.numbers[i] = col.values[i].is_number() ? col.values[i].get<double>() : std::nan("");
+    col.values.clear();
+  }
+  return cols;
+}
+
+// `points` false leaves each motion's `points` column out (a batch's results are a third the size).
+PreparedAnalysis prepare(json doc, bool points) {
+  PreparedAnalysis p;
+  for (auto& [key, value] : doc.items())
+    if (isMotionKey(key) && value.is_array()) {
+      p.motions.emplace_back(key, toColumns(value));
+      if (!points) {
+        std::vector<Column>& cols = p.motions.back().second;
+        cols.erase(std::remove_if(cols.begin(), cols.end(), [](const Column& c) { return c.key == "points"; }), cols.end());
+      }
+      value = nullptr;
+    }
+  p.doc = std::move(doc);
+  return p;
+}
+
+// Python's cyclic garbage collector paused while a result is built: a result is thousands of
+// lists and dicts, none in a cycle, and each collection they trigger would walk every object
+// alive (every earlier result of a batch too).
+class CollectorPause {
+ public:
+  CollectorPause() : was_enabled_(PyGC_Disable() != 0) {}
+  ~CollectorPause() {
+    if (was_enabled_) PyGC_Enable();
+  }
+  CollectorPause(const CollectorPause&) = delete;
+  CollectorPause& operator=(const CollectorPause&) = delete;
+
+ private:
+  bool was_enabled_;
+};
+
+// A prepared analysis as Python: `sweep`, `steer` and `roll` as dicts of columns, each numeric
+// key a numpy array over the positions (NaN where the JSON has null), `points`, `fvic` and
+// `svic` (and any key that is not numeric) a list of the JSON's values, one per position.
+py::dict analysisToPython(const PreparedAnalysis& p) {
+  CollectorPause no_collections;
+  PythonBuilder python;
+  py::dict out;
+  std::size_t next = 0;
+  for (const auto& [key, value] : p.doc.items()) {
+    if (next < p.motions.size() && p.motions[next].first == key) {
+      py::dict cols;
+      for (const Column& col : p.motions[next].second) {
+        if (col.numeric) {
+          py::array_t<double> a(static_cast<py::ssize_t>(col.numbers.size()));
+          std::copy(col.numbers.begin(), col.numbers.end(), a.mutable_data());
+          cols[python.key(col.key)] = std::move(a);
+        } else {
+          py::list list(col.values.size());
+          for (std::size_t i = 0; i < col.values.size(); ++i) list[i] = python(col.values[i]);
+          cols[python.key(col.key)] = std::move(list);
+        }
+      }
+      out[python.key(key)] = std::move(cols);
+      ++next;
+    } else {
+      out[python.key(key)] = python(value);
+    }
+  }
+  return out;
+}
+
+// Frees a prepared analysis (thousands of small allocations) with the GIL released.
+void release(PreparedAnalysis&& p) {
+  py::gil_scoped_release nogil;
+  PreparedAnalysis gone = std::move(p);
+}
+
+// ---- designs --------------------------------------------------------------------------------
+
+// A design that passed every check of a design file, and the label its messages name: the path
+// it was read from, or "design" for one given as a dict.
+struct PyDesign {
+  Design design;
+  std::vector<Finding> warnings;
+  std::string label;
+};
+
+// Emits each warning as slasim.PlausibilityWarning, or with strict refuses the design at the
+// first, as `--strict` does. A design already loaded (emit false) was warned about then.
+void emitWarnings(const PyDesign& d, bool strict, bool emit = true) {
+  for (const Finding& f : d.warnings) {
+    if (strict) throw InputError(d.label, f.field, f.message + " (a warning, an error with strict=True)");
+    if (!emit) continue;
+    const std::string line = InputError(d.label, f.field, f.message).what();
+    if (PyErr_WarnEx(g_plausibility_warning, line.c_str(), 1) != 0) throw py::error_already_set();  // a filter made it an error
+  }
+}
+
+// What a design argument is before it is read: a path, a dict's JSON text, or a design already read.
+struct DesignSource {
+  std::string path;  // when read from a file
+  std::string text;  // when given as a dict
+  const PyDesign* design = nullptr;
+  std::string label;
+};
+
+bool isPathLike(py::handle h) { return PyUnicode_Check(h.ptr()) || py::hasattr(h, "__fspath__"); }
+
+std::string fspath(py::handle h) {
+  py::object p = py::module_::import("os").attr("fspath")(h);
+  if (!PyUnicode_Check(p.ptr())) throw py::type_error("a design path must be a str or an os.PathLike giving a str");
+  return p.cast<std::string>();
+}
+
+DesignSource sourceOf(py::handle h) {
+  DesignSource s;
+  if (py::isinstance<PyDesign>(h)) {
+    s.design = &h.cast<const PyDesign&>();
+    s.label = s.design->label;
+  } else if (isPathLike(h)) {
+    s.path = fspath(h);
+    s.label = s.path;
+  } else if (PyDict_Check(h.ptr())) {
+    s.label = kDictLabel;
+    s.text = guarded({s.label}, [&] { return toJson(h, s.label, "", 0).dump(); });
+  } else {
+    throw py::type_error(fmt::format("a design must be a path (str or os.PathLike), a dict or a slasim.Design, not {}",
+                                     py::str(py::type::handle_of(h).attr("__name__")).cast<std::string>()));
+  }
+  return s;
+}
+
+// Reads a source (no Python objects touched: may run without the GIL).
+PyDesign readSource(const DesignSource& s) {
+  if (s.design) return *s.design;
+  api::CheckedDesign c = s.path.empty() ? api::parseDesign(s.text, s.label) : api::readDesign(s.path);
+  return {std::move(c.design), std::move(c.warnings), s.label};
+}
+
+// A design argument read and checked, its warnings emitted (a Design given as such warned when it
+// was loaded, and is not warned about again).
+PyDesign load(py::handle h, bool strict) {
+  const DesignSource s = sourceOf(h);
+  if (s.design) {
+    guarded({s.label}, [&] { emitWarnings(*s.design, strict, false); });
+    return *s.design;
+  }
+  PyDesign d = guarded({s.label}, [&] {
+    py::gil_scoped_release nogil;
+    return readSource(s);
+  });
+  guarded({d.label}, [&] { emitWarnings(d, strict); });
+  return d;
+}
+
+// A point in the design file's frame and side (what the file holds).
+Vec3<double> fileFrame(const Design& d, const Vec3<double>& p) {
+  return fromSlasim(d.frame, d.side == Side::Right ? mirrored(p) : p);
+}
+
+HardPoint pointNamed(const PyDesign& d, const std::string& name) {
+  const std::optional<HardPoint> p = hardPointFromName(name);
+  if (!p) throw InputError(d.label, "", fmt::format("unknown hard point \"{}\" (expected one of: {})", name, hardPointList()));
+  if (!d.design.points.has(*p))
+    throw InputError(d.label, io::designField(*p), fmt::format("the design does not give {}", name));
+  return *p;
+}
+
+Vec3<double> vec3(py::handle h, const std::string& label, const std::string& field) {
+  const json j = toJson(h, label, field, 0);
+  if (!j.is_array() || j.size() != 3 || !std::all_of(j.begin(), j.end(), [](const json& c) { return c.is_number(); }))
+    throw InputError(label, field, "must be 3 finite numbers [x, y, z]");
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
+
+// The design with one hard point moved, checked again by the design file's reader; its
+// warnings are emitted as for a design loaded anew.
+PyDesign withPoint(const PyDesign& d, const std::string& name, py::handle xyz, bool strict) {
+  return guarded({d.label}, [&] {
+    const HardPoint p = pointNamed(d, name);
+    const Vec3<double> v = toSlasim(d.design.frame, vec3(xyz, d.label, io::designField(p)));
+    Design moved = d.design;
+    moved.hardpoints[p] = d.design.side == Side::Right ? mirrored(v) : v;
+    api::CheckedDesign c = [&] {
+      py::gil_scoped_release nogil;
+      return api::checkDesign(moved, d.label);
+    }();
+    PyDesign out{std::move(c.design), std::move(c.warnings), d.label};
+    emitWarnings(out, strict);
+    return out;
+  });
+}
+
+// ---- analyses -------------------------------------------------------------------------------
+
+// What `slasim analyze --json` writes, as io's writer builds it, its motions in columns (runs
+// without the GIL).
+PreparedAnalysis analysisDocument(const PyDesign& d, bool points) {
+  const Analysis a = api::analyze(d.design);
+  api::requireWholeMotions(d.label, d.design, a);
+  return prepare(io::analysisToJson(d.design, a), points);
+}
+
+py::dict analyzeOne(py::handle h, bool strict, bool points) {
+  const PyDesign d = load(h, strict);
+  PreparedAnalysis doc = guarded({d.label}, [&] {
+    py::gil_scoped_release nogil;
+    return analysisDocument(d, points);
+  });
+  py::dict out = analysisToPython(doc);
+  release(std::move(doc));
+  return out;
+}
+
+// As `slasim tolerance --threads`: 0 (or None) for every core, at most 256.
+int threadCount(std::optional<int> threads) {
+  if (threads && (*threads < 0 || *threads > 256))
+    throw InputError("threads", "", fmt::format("must be in [0, 256] (0: every core), not {}", *threads));
+  const int all = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return !threads || *threads == 0 ? all : *threads;
+}
+
+// analyze() of every design, in order. Worker threads read and analyse the designs without the
+// GIL while this thread, with it, turns each finished analysis into Python objects and frees
+// it; the workers keep at most kAhead analyses ahead of it, so that a batch of ten thousand
+// never holds ten thousand of io's trees at once.
+py::list analyzeMany(py::iterable designs, std::optional<int> threads, bool strict, bool points) {
+  const int n_threads = guarded({}, [&] { return threadCount(threads); });
+  if (PyUnicode_Check(designs.ptr()) || PyDict_Check(designs.ptr()) || py::hasattr(designs, "__fspath__"))
+    throw py::type_error("analyze_many takes a list of designs (paths, dicts or slasim.Design), not one design");
+  // With the GIL: what each argument is (a dict becomes its JSON text here).
+  std::vector<py::object> keep;  // the Design objects referred to stay alive
+  std::vector<DesignSource> sources;
+  for (py::handle h : designs) {
+    keep.push_back(py::reinterpret_borrow<py::object>(h));
+    sources.push_back(sourceOf(h));
+  }
+  const std::size_t n = sources.size();
+  struct Outcome {
+    std::optional<PyDesign> design;  // read (its warnings are emitted in order afterwards)
+    PreparedAnalysis doc;
+    std::string error;  // an InputError's line
+    std::exception_ptr other;
+    bool done = false;  // guarded by `mutex`
+  };
+  std::vector<Outcome> out(n);
+  const std::size_t ahead = 16 * static_cast<std::size_t>(n_threads);
+  std::mutex mutex;
+  std::condition_variable finished, room;
+  std::size_t converted = 0;  // guarded by `mutex`
+  bool stop = false;          // guarded by `mutex`: the batch raised, the workers leave
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < n;) {
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        room.wait(lock, [&] { return stop || i < converted + ahead; });
+        if (stop) return;
+      }
+      Outcome& o = out[i];
+      try {
+        o.design = readSource(sources[i]);
+        // A design refused by strict is not analysed (its warnings are known once read).
+        if (!(strict && !o.design->warnings.empty())) o.doc = analysisDocument(*o.design, points);
+      } catch (const InputError& e) {
+        o.error = e.what();
+      } catch (...) {
+        o.other = std::current_exception();
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      o.done = true;
+      finished.notify_all();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::min<int>(n_threads, static_cast<int>(n)); ++t) pool.emplace_back(work);
+  // Whichever way this function leaves, the workers stop and are joined first.
+  struct Joiner {
+    std::vector<std::thread>& pool;
+    std::mutex& mutex;
+    bool& stop;
+    std::condition_variable& room;
+    ~Joiner() {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        stop = true;
+      }
+      room.notify_all();
+      py::gil_scoped_release nogil;
+      for (std::thread& t : pool) t.join();
+    }
+  } joiner{pool, mutex, stop, room};
+
+  // In order, as a loop of analyze() would: warnings, then the first failure raises.
+  py::list results(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Outcome& o = out[i];
+    {
+      py::gil_scoped_release nogil;
+      if (i > 0) out[i - 1] = Outcome();  // freed without the GIL
+      std::unique_lock<std::mutex> lock(mutex);
+      finished.wait(lock, [&] { return o.done; });
+    }
+    if (o.design) guarded({sources[i].label}, [&] { emitWarnings(*o.design, strict, !sources[i].design); });
+    if (!o.error.empty()) raiseInputError(o.error, {sources[i].label});
+    if (o.other) std::rethrow_exception(o.other);
+    results[i] = analysisToPython(o.doc);
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      converted = i + 1;
+    }
+    room.notify_all();
+  }
+  return results;
+}
+
+// ---- optimize, sensitivity, tolerance -------------------------------------------------------
+
+// The label of targets given as a path or a dict.
+std::string targetsLabel(py::handle targets) {
+  if (isPathLike(targets)) return fspath(targets);
+  if (PyDict_Check(targets.ptr())) return kTargetsDictLabel;
+  throw py::type_error("targets must be a path (str or os.PathLike) or a dict");
+}
+
+// Targets given as a path or a dict, read against the design.
+Problem readTargets(const PyDesign& d, py::handle targets, const std::string& label) {
+  if (PyDict_Check(targets.ptr())) return io::parseProblem(d.design, toJson(targets, label, "", 0).dump(), label);
+  py::gil_scoped_release nogil;
+  return io::readProblem(d.design, label);
+}
+
+py::dict optimizeCall(py::handle design, py::handle targets, const std::string& mode, unsigned seed, int max_evals, bool strict) {
+  const PyDesign d = load(design, strict);
+  const std::string targets_label = targetsLabel(targets);
+  const std::vector<std::string> labels = {d.label, targets_label};
+  OptimizeResult result;
+  Problem problem = guarded(labels, [&] { return readTargets(d, targets, targets_label); });
+  std::atomic<bool> interrupted{false};
+  guarded(labels, [&] {
+    if (mode != "smallest-change" && mode != "least-squares")
+      throw InputError("mode", "", fmt::format("must be \"smallest-change\" or \"least-squares\", not \"{}\"", mode));
+    OptimizeOptions options;
+    options.mode = mode == "least-squares" ? OptimizeMode::LeastSquares : OptimizeMode::SmallestChange;
+    options.seed = seed;
+    options.max_evaluations = max_evals;
+    std::string invalid;
+    if (!options.isValid(&invalid)) throw InputError("options", "", invalid);
+    // Ctrl+C: the search polls Python's signal handlers now and then, with the GIL taken only
+    // for that.
+    std::atomic<int> polls{0};
+    options.should_stop = [&] {
+      if (interrupted) return true;
+      if (++polls % 512 != 0) return false;
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) interrupted = true;  // the handler's exception stays set
+      return interrupted.load();
+    };
+    py::gil_scoped_release nogil;
+    // The start must be measurable, as `slasim optimize` requires.
+    bool assembles = false;
+    const std::vector<double> at_start = reanalyseTargets(problem, problem.start(), &assembles);
+    if (!assembles)
+      throw InputError(d.label, "", "the start design cannot be analysed over the travel of the targeted motions "
+                                    "(`slasim analyze` says where it binds)");
+    for (std::size_t j = 0; j < at_start.size(); ++j)
+      if (!std::isfinite(at_start[j]))
+        throw InputError(targets_label, fmt::format("targets[{}]", j),
+                         fmt::format("{} has no finite value for the start design", problem.targets[j].label()));
+    result = optimize(problem, options);
+  });
+  if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt the handler raised
+  py::dict out = toPython(json::parse(io::optimizeResultJson(problem, result, mode, seed)));
+  // The design `--out` writes, as a slasim.Design (result["design"].to_dict() is that file).
+  Design moved = problem.designAt(result.x);
+  moved.name = d.design.name + " (optimized by slasim)";
+  PyDesign nd = guarded({d.label}, [&] {
+    api::CheckedDesign c = api::checkDesign(moved, d.label);
+    return PyDesign{std::move(c.design), std::move(c.warnings), d.label};
+  });
+  out["design"] = py::cast(std::move(nd));
+  return out;
+}
+
+std::vector<StatisticRef> statisticsOf(const PyDesign& d, py::handle metrics) {
+  if (metrics.is_none()) return defaultStatistics(d.design.vehicle);
+  std::string list;
+  if (PyUnicode_Check(metrics.ptr())) {
+    list = metrics.cast<std::string>();
+  } else {
+    for (py::handle m : metrics.cast<py::iterable>()) list += (list.empty() ? "" : ",") + m.cast<std::string>();
+  }
+  return io::parseStatisticList(list, d.design, "metrics");
+}
+
+py::dict sensitivityCall(py::handle design, py::handle metrics, bool strict) {
+  const PyDesign d = load(design, strict);
+  return guarded({d.label}, [&] {
+    const std::vector<StatisticRef> statistics = statisticsOf(d, metrics);
+    std::string text;
+    {
+      py::gil_scoped_release nogil;
+      Feasibility why = Feasibility::Ok;
+      const std::optional<Sensitivity> s = sensitivity(d.design, statistics, &why);
+      if (!s) throw InputError(d.label, "", std::string("cannot evaluate the design: ") + std::string(describe(why)));
+      text = io::sensitivityJson(d.design, *s);
+    }
+    const json doc = json::parse(text);
+    py::dict out = toPython(doc);
+    // The Jacobian as a 2-D array (rows: statistics, columns: coordinates), the values as 1-D.
+    const std::size_t rows = doc["jacobian"].size(), cols = doc["coordinates"].size();
+    py::array_t<double> jac({static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(cols)});
+    auto m = jac.mutable_unchecked<2>();
+    for (std::size_t i = 0; i < rows; ++i)
+      for (std::size_t k = 0; k < cols; ++k) {
+        const json& v = doc["jacobian"][i][k];
+        m(i, k) = v.is_number() ? v.get<double>() : std::nan("");
+      }
+    out["jacobian"] = jac;
+    std::vector<const json*> values;
+    for (const json& v : doc["values"]) values.push_back(&v);
+    out["values"] = *numericArray(values);
+    return out;
+  });
+}
+
+py::dict toleranceCall(py::handle design, double tolerance, py::handle per_point, const std::string& distribution, int samples,
+                       std::uint64_t seed, int threads, py::handle metrics, bool strict) {
+  const PyDesign d = load(design, strict);
+  std::vector<std::string> labels = {d.label};
+  std::string per_point_path;
+  if (!per_point.is_none()) {
+    if (!isPathLike(per_point)) throw py::type_error("per_point must be a path (str or os.PathLike) of a per-point tolerance file");
+    per_point_path = fspath(per_point);
+    labels.push_back(per_point_path);
+  }
+  return guarded(labels, [&] {
+    // The command line's option checks, with the keywords' names.
+    if (!(std::isfinite(tolerance) && tolerance > 0.0))
+      throw InputError("tolerance", "", fmt::format("must be a positive finite number, not {}", tolerance));
+    if (distribution != "uniform" && distribution != "normal")
+      throw InputError("distribution", "", fmt::format("must be \"uniform\" or \"normal\", not \"{}\"", distribution));
+    if (samples < 1 || samples > 10000000) throw InputError("samples", "", fmt::format("must be in [1, 10000000], not {}", samples));
+    if (threads < 0 || threads > 256) throw InputError("threads", "", fmt::format("must be in [0, 256], not {}", threads));
+    const std::vector<StatisticRef> statistics = statisticsOf(d, metrics);
+    const double radius = makeCorner(d.design.hardpoints, d.design.layout).tyre_radius;
+    if (tolerance > radius)
+      throw InputError("tolerance", "", fmt::format("{:g} {} is larger than the wheel itself (its loaded radius is {:g} {})", tolerance,
+                                                    name(d.design.units), radius, name(d.design.units)));
+    ToleranceSpec spec;
+    spec.distribution = distribution == "normal" ? Distribution::Normal : Distribution::Uniform;
+    spec.samples = samples;
+    spec.seed = seed;
+    spec.threads = threads;
+    std::string text;
+    {
+      py::gil_scoped_release nogil;
+      spec.tolerance = io::readTolerances(tolerance, per_point_path, radius);
+      ToleranceResult r;
+      try {
+        r = toleranceStudy(d.design, statistics, spec);
+      } catch (const InputError&) {
+        throw;
+      } catch (const std::runtime_error& e) {
+        throw InputError(d.label, "", e.what());
+      }
+      for (std::size_t i = 0; i < statistics.size(); ++i) {
+        const StatisticSummary& st = r.statistics[i];
+        for (double v : {st.nominal, st.mean, st.std, st.linear_std, st.min, st.max, st.p05, st.p95})
+          if (!std::isfinite(v))
+            throw InputError(d.label, "", fmt::format("{} has no finite spread at this tolerance", statistics[i].label()));
+      }
+      text = io::toleranceJson(d.design, statistics, spec, tolerance, r);
+    }
+    return py::dict(toPython(json::parse(text)));
+  });
+}
+
+// Where the time of analyze() goes, for the benchmark of docs/python.md: the mean seconds of
+// the core's analysis, of io's writer building the JSON tree (and its motions' columns), of
+// turning it into Python objects, of freeing both, and of api::analysisJson (the text `--json`
+// writes), over n calls.
+py::dict profileAnalyze(py::handle h, int n) {
+  const PyDesign d = load(h, false);
+  using clock = std::chrono::steady_clock;
+  double t_analyze = 0, t_tree = 0, t_python = 0, t_free = 0, t_text = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto t0 = clock::now();
+    const Analysis a = api::analyze(d.design);
+    const auto t1 = clock::now();
+    PreparedAnalysis doc = prepare(io::analysisToJson(d.design, a), true);
+    const auto t2 = clock::now();
+    py::dict out = analysisToPython(doc);
+    const auto t2b = clock::now();
+    release(std::move(doc));
+    out = py::dict();
+    const auto t3 = clock::now();
+    const std::string text = api::analysisJson(d.design, a);
+    const auto t4 = clock::now();
+    t_analyze += std::chrono::duration<double>(t1 - t0).count();
+    t_tree += std::chrono::duration<double>(t2 - t1).count();
+    t_python += std::chrono::duration<double>(t2b - t2).count();
+    t_free += std::chrono::duration<double>(t3 - t2b).count();
+    t_text += std::chrono::duration<double>(t4 - t3).count();
+  }
+  py::dict r;
+  r["analysis"] = t_analyze / n;
+  r["json_tree"] = t_tree / n;
+  r["to_python"] = t_python / n;
+  r["free"] = t_free / n;
+  r["json_text"] = t_text / n;
+  return r;
+}
+
+}  // namespace
+
+}  // namespace slasim::python
+
+PYBIND11_MODULE(_slasim, m) {
+  using namespace slasim;
+  using namespace slasim::python;
+  m.doc() = "slasim: exact suspension kinematics (docs/python.md)";
+
+  g_input_error = PyErr_NewExceptionWithDoc(
+      "slasim.InputError",
+      "Bad input: the command line's one line (FILE: FIELD: problem). Attributes: file, field (None when the message names no field) "
+      "and problem.",
+      PyExc_ValueError, nullptr);
+  m.add_object("InputError", py::handle(g_input_error));
+  g_plausibility_warning = PyErr_NewExceptionWithDoc(
+      "slasim.PlausibilityWarning",
+      "A value that is possible but looks like a mistake (the command line's warning line); never changes a number.",
+      PyExc_UserWarning, nullptr);
+  m.add_object("PlausibilityWarning", py::handle(g_plausibility_warning));
+
+  py::class_<PyDesign>(m, "Design", "A design that passed every check of a design file (slasim.load_design).")
+      .def_property_readonly("name", [](const PyDesign& d) { return d.design.name; })
+      .def_property_readonly("units", [](const PyDesign& d) { return std::string(name(d.design.units)); })
+      .def_property_readonly("frame", [](const PyDesign& d) { return std::string(name(d.design.frame)); })
+      .def_property_readonly("side", [](const PyDesign& d) { return std::string(name(d.design.side)); })
+      .def_property_readonly("label", [](const PyDesign& d) { return d.label; }, "the file the design's messages name")
+      .def_property_readonly(
+          "warnings",
+          [](const PyDesign& d) {
+            std::vector<std::string> out;
+            for (const Finding& f : d.warnings) out.push_back(InputError(d.label, f.field, f.message).what());
+            return out;
+          },
+          "its plausibility warnings, each the command line's line")
+      .def_property_readonly(
+          "points",
+          [](const PyDesign& d) {
+            std::vector<std::string> out;
+            for (int i = 0; i < kHardPointCount; ++i)
+              if (d.design.points.has(static_cast<HardPoint>(i))) out.emplace_back(name(static_cast<HardPoint>(i)));
+            return out;
+          },
+          "the names of the hard points the design gives")
+      .def(
+          "point",
+          [](const PyDesign& d, const std::string& point) {
+            const Vec3<double> v = guarded({d.label}, [&] { return fileFrame(d.design, d.design.hardpoints[pointNamed(d, point)]); });
+            py::array_t<double> out(3);
+            out.mutable_at(0) = v.x + 0.0;
+            out.mutable_at(1) = v.y + 0.0;
+            out.mutable_at(2) = v.z + 0.0;
+            return out;
+          },
+          py::arg("name"), "a hard point [x, y, z] in the design file's frame, unit and side")
+      .def(
+          "with_point",
+          [](const PyDesign& d, const std::string& point, py::handle xyz, bool strict) { return withPoint(d, point, xyz, strict); },
+          py::arg("name"), py::arg("xyz"), py::kw_only(), py::arg("strict") = false,
+          "a new design with one hard point moved (the file's frame, unit and side), checked like a design file")
+      .def(
+          "to_dict", [](const PyDesign& d) { return toPython(io::designToJson(d.design)); },
+          "the design in the design-file format (what `slasim optimize --out` writes)")
+      // Pickled as its design-file form and label (multiprocessing, copy.deepcopy): read back by
+      // the same reader, its warnings kept but not emitted again.
+      .def(py::pickle([](const PyDesign& d) { return py::make_tuple(io::designFileText(d.design), d.label); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 2) throw py::value_error("a pickled slasim.Design is (design-file text, label)");
+                        const std::string text = t[0].cast<std::string>(), label = t[1].cast<std::string>();
+                        return guarded({label}, [&] {
+                          api::CheckedDesign c = api::parseDesign(text, label);
+                          return PyDesign{std::move(c.design), std::move(c.warnings), label};
+                        });
+                      }))
+      .def("__repr__", [](const PyDesign& d) {
+        return fmt::format("<slasim.Design '{}' ({}, {}, {} corner)>", d.design.name, name(d.design.units), name(d.design.frame),
+                           name(d.design.side));
+      });
+
+  m.def(
+      "load_design", [](py::handle design, bool strict) { return load(design, strict); }, py::arg("design"), py::kw_only(),
+      py::arg("strict") = false, "Reads and checks a design file (a path) or a design given as a dict.");
+  m.def("analyze", &analyzeOne, py::arg("design"), py::kw_only(), py::arg("strict") = false, py::arg("points") = true,
+        "Every motion of a design, as `slasim analyze --json` writes it, the curves as numpy arrays (points=False: without "
+        "each motion's `points`).");
+  m.def("analyze_many", &analyzeMany, py::arg("designs"), py::kw_only(), py::arg("threads") = py::none(), py::arg("strict") = false,
+        py::arg("points") = true, "analyze() of each design on `threads` threads (None or 0: every core), the results in order.");
+  m.def("_profile_analyze", &profileAnalyze, py::arg("design"), py::arg("n") = 100);
+  m.def("optimize", &optimizeCall, py::arg("design"), py::arg("targets"), py::kw_only(), py::arg("mode") = "smallest-change",
+        py::arg("seed") = 1u, py::arg("max_evals") = 3000, py::arg("strict") = false,
+        "`slasim optimize`: the result as `--json` writes it, and the new design under \"design\".");
+  m.def("sensitivity", &sensitivityCall, py::arg("design"), py::kw_only(), py::arg("metrics") = py::none(), py::arg("strict") = false,
+        "`slasim sensitivity`: exact derivatives of the statistics in every hard-point coordinate, as `--json` writes them.");
+  m.def("tolerance", &toleranceCall, py::arg("design"), py::arg("tolerance"), py::kw_only(), py::arg("per_point") = py::none(),
+        py::arg("distribution") = "uniform", py::arg("samples") = 10000, py::arg("seed") = 1u, py::arg("threads") = 0,
+        py::arg("metrics") = py::none(), py::arg("strict") = false,
+        "`slasim tolerance`: Monte Carlo of manufacturing tolerances beside the linear prediction, as `--json` writes it.");
+}
