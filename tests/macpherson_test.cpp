@@ -209,6 +209,10 @@ json inSlasimInches(const json& iso_mm) {
   j["actuation"]["spring"]["rate"] = j["actuation"]["spring"]["rate"].get<double>() * 25.4 / lbf;
   j["actuation"]["spring"]["preload"] = j["actuation"]["spring"]["preload"].get<double>() / lbf;
   for (const char* key : {"wheelbase", "cg_height"}) j["vehicle"][key] = j["vehicle"][key].get<double>() / 25.4;
+  for (auto& c : j["loads"]) {  // forces into slasim axes and lbf
+    const json f = c["force"];
+    c["force"] = json::array({f[1].get<double>() / lbf, f[2].get<double>() / lbf, f[0].get<double>() / lbf});
+  }
   j["analysis"]["travel"] = j["analysis"]["travel"].get<double>() / 25.4;
   j["steering"]["rack_travel"] = j["steering"]["rack_travel"].get<double>() / 25.4;
   j["steering"]["c_factor"] = j["steering"]["c_factor"].get<double>() / 25.4;

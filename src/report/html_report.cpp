@@ -450,7 +450,8 @@ Plot loadedCornerPlot(const Design& d, const Analysis& a, const LoadsAnalysis& l
   };
   // The knuckle and the wheel, grey, under the members.
   const auto at = [&](HardPoint h) { return pointAt(a.corner, pose, h); };
-  line("", at(HardPoint::LowerOuter), at(HardPoint::UpperOuter), "#999999", 3.0, false);
+  const bool strut = a.corner.layout.suspension == Suspension::MacPherson;  // its knuckle up to strut_lower
+  line("", at(HardPoint::LowerOuter), at(strut ? HardPoint::StrutLower : HardPoint::UpperOuter), "#999999", 3.0, false);
   line("", pose.wheel_center, pose.contact, "#999999", 1.5, true);
   bool tension_named = false, compression_named = false;
   for (int m = 0; m < kMemberCount; ++m) {
