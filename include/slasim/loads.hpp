@@ -205,6 +205,37 @@ double solveLinear(std::array<std::array<T, N>, N>& a, std::array<T, N>& b) {
   return norms > 0.0 ? std::abs(det) / std::sqrt(norms) : 0.0;
 }
 
+// Member m's length and unit vector (first end to second) at the pose, marked present.
+template <typename T>
+void measureMember(const MemberEnds<T>& ends, Member m, MemberLoads<T>& out, std::array<Vec3<T>, kMemberCount>& unit) {
+  const int i = static_cast<int>(m);
+  const Vec3<T> d = ends.second[i] - ends.first[i];
+  out.length[i] = norm(d);
+  unit[i] = d / out.length[i];
+  out.present |= 1u << i;
+}
+
+// The axial forces of two legs meeting at `legs` (unit directions a1, a2) and of the tie rod at
+// `tie` (unit a3) whose moments about `joint` balance the load's: three scalar unknowns once the
+// force at the joint is left out, a 3 x 3 system solved by Cramer's rule. False where the three
+// cannot take the load (singular).
+template <typename T>
+bool axialForcesAbout(const Vec3<T>& joint, const Vec3<T>& legs, const Vec3<T>& a1, const Vec3<T>& a2, const Vec3<T>& tie,
+                      const Vec3<T>& a3, const AppliedLoad<T>& load, T& t1, T& t2, T& t3) {
+  const Vec3<T> r_legs = legs - joint, r_tie = tie - joint;
+  const Vec3<T> c1 = cross(r_legs, a1), c2 = cross(r_legs, a2), c3 = cross(r_tie, a3);
+  const Vec3<T> rhs = -(cross(load.point - joint, load.force) + load.moment);
+  const Vec3<T> c23 = cross(c2, c3);
+  const T det = dot(c1, c23);
+  const double scale = value(dot(r_legs, r_legs)) * value(norm(r_tie));
+  if (!(std::abs(value(det)) >= kSingularEquilibrium * scale)) return false;
+  const T inv_det = constant<T>(1) / det;
+  t1 = dot(rhs, c23) * inv_det;
+  t2 = dot(c1, cross(rhs, c3)) * inv_det;
+  t3 = dot(c1, cross(c2, rhs)) * inv_det;
+  return true;
+}
+
 // A MacPherson strut's knuckle (with the strut's body fixed to it): the lower arm's two legs
 // and the tie rod (axial forces) and the top mount's force (three components: the strut's axial
 // force, which is its spring's, and the force across the strut). Moments about the top mount
@@ -220,26 +251,14 @@ Equilibrium solveStrutLoads(const Corner<T>& c, const Pose<T>& pose, const Appli
   out.strut = true;
   const MemberEnds<T> ends = memberEnds(c, pose);
   std::array<Vec3<T>, kMemberCount> unit;
-  for (M m : {M::LowerFront, M::LowerRear, M::TieRod, M::Spring}) {
-    const int i = static_cast<int>(m);
-    const Vec3<T> d = ends.second[i] - ends.first[i];
-    out.length[i] = norm(d);
-    unit[i] = d / out.length[i];
-    out.present |= 1u << i;
-  }
+  for (M m : {M::LowerFront, M::LowerRear, M::TieRod, M::Spring}) measureMember(ends, m, out, unit);
   const auto u = [&](M m) -> const Vec3<T>& { return unit[static_cast<int>(m)]; };
   const Vec3<T>& top = ends.second[static_cast<int>(M::Spring)];
   const Vec3<T>& lo = ends.first[static_cast<int>(M::LowerFront)];
   const Vec3<T>& tro = ends.first[static_cast<int>(M::TieRod)];
-  const Vec3<T> r_lower = lo - top, r_tie = tro - top;
-  const Vec3<T> c1 = cross(r_lower, u(M::LowerFront)), c2 = cross(r_lower, u(M::LowerRear)), c3 = cross(r_tie, u(M::TieRod));
-  const Vec3<T> rhs = -(cross(load.point - top, load.force) + load.moment);
-  const Vec3<T> c23 = cross(c2, c3);
-  const T det = dot(c1, c23);
-  const double scale = value(dot(r_lower, r_lower)) * value(norm(r_tie));
-  if (!(std::abs(value(det)) >= kSingularEquilibrium * scale)) return Equilibrium::KnuckleSingular;
-  const T inv_det = constant<T>(1) / det;
-  const T t1 = dot(rhs, c23) * inv_det, t2 = dot(c1, cross(rhs, c3)) * inv_det, t3 = dot(c1, cross(c2, rhs)) * inv_det;
+  T t1, t2, t3;
+  if (!axialForcesAbout(top, lo, u(M::LowerFront), u(M::LowerRear), tro, u(M::TieRod), load, t1, t2, t3))
+    return Equilibrium::KnuckleSingular;
   out.force[static_cast<int>(M::LowerFront)] = t1;
   out.force[static_cast<int>(M::LowerRear)] = t2;
   out.force[static_cast<int>(M::TieRod)] = t3;
@@ -278,13 +297,7 @@ Equilibrium solveMemberLoads(const Corner<T>& c, const Pose<T>& pose, const Appl
   // Every member's ends, length and unit vector (first end to second) once.
   const MemberEnds<T> ends = memberEnds(c, pose);
   std::array<Vec3<T>, kMemberCount> unit;
-  const auto measure = [&](M m) {
-    const int i = static_cast<int>(m);
-    const Vec3<T> d = ends.second[i] - ends.first[i];
-    out.length[i] = norm(d);
-    unit[i] = d / out.length[i];
-    out.present |= 1u << i;
-  };
+  const auto measure = [&](M m) { detail::measureMember(ends, m, out, unit); };
   const auto u = [&](M m) -> const Vec3<T>& { return unit[static_cast<int>(m)]; };
   if (!upper_rigid) measure(M::UpperFront), measure(M::UpperRear);
   if (!lower_rigid) measure(M::LowerFront), measure(M::LowerRear);
@@ -308,15 +321,9 @@ Equilibrium solveMemberLoads(const Corner<T>& c, const Pose<T>& pose, const Appl
     const Vec3<T>& ball = upper_rigid ? uo : lo;   // the rigid arm's joint
     const Vec3<T>& other = upper_rigid ? lo : uo;  // the plain arm's
     const M leg1 = upper_rigid ? M::LowerFront : M::UpperFront, leg2 = upper_rigid ? M::LowerRear : M::UpperRear;
-    const Vec3<T> r_other = other - ball, r_tie = tro - ball;
-    const Vec3<T> c1 = cross(r_other, u(leg1)), c2 = cross(r_other, u(leg2)), c3 = cross(r_tie, u(M::TieRod));
-    const Vec3<T> rhs = -(cross(load.point - ball, load.force) + load.moment);
-    const Vec3<T> c23 = cross(c2, c3);
-    const T det = dot(c1, c23);
-    const double scale = value(dot(r_other, r_other)) * value(norm(r_tie));
-    if (!(std::abs(value(det)) >= kSingularEquilibrium * scale)) return Equilibrium::KnuckleSingular;
-    const T inv_det = constant<T>(1) / det;
-    const T t1 = dot(rhs, c23) * inv_det, t2 = dot(c1, cross(rhs, c3)) * inv_det, t3 = dot(c1, cross(c2, rhs)) * inv_det;
+    T t1, t2, t3;
+    if (!detail::axialForcesAbout(ball, other, u(leg1), u(leg2), tro, u(M::TieRod), load, t1, t2, t3))
+      return Equilibrium::KnuckleSingular;
     out.force[static_cast<int>(leg1)] = t1;
     out.force[static_cast<int>(leg2)] = t2;
     out.force[static_cast<int>(M::TieRod)] = t3;

@@ -167,6 +167,27 @@ Variable variableFrom(const Field& f, const Design& design, const Convention& co
   return v;
 }
 
+// A target's goal: its value with a tolerance, or a min and/or max (with an optional
+// tolerance), and its weight. `bound` and `tolerance` read one number each in the target's unit.
+template <typename Bound, typename Tolerance>
+void readGoal(const Field& f, Target& t, const Bound& bound, const Tolerance& tolerance) {
+  if (auto v = f.optional("value")) {
+    if (f.has("min") || f.has("max")) f.fail("give either value (with tolerance) or min and/or max, not both");
+    t.value = bound(*v);
+    t.tolerance = tolerance(f["tolerance"]);
+  } else {
+    if (auto mn = f.optional("min")) t.min = bound(*mn);
+    if (auto mx = f.optional("max")) t.max = bound(*mx);
+    if (!t.min && !t.max) f.fail("needs value and tolerance, or min and/or max");
+    if (t.min && t.max && *t.min > *t.max) f.fail(fmt::format("min {:g} is greater than max {:g}", *t.min, *t.max));
+    if (auto tol = f.optional("tolerance")) t.tolerance = tolerance(*tol);
+  }
+  if (auto w = f.optional("weight")) {
+    t.weight = w->positiveNumber();
+    if (t.weight > kLargestWeight) w->fail(fmt::format("{:g} lies outside the plausible weights, above 0 up to {:g}", t.weight, kLargestWeight));
+  }
+}
+
 // A target on the loads in the members (docs/loads.md): "motion": "loads", a case, a member's
 // force or buckling safety factor, over the heave sweep.
 Target loadTargetFrom(const Field& f, const Design& design, const Convention& conv) {
@@ -192,21 +213,7 @@ Target loadTargetFrom(const Field& f, const Design& design, const Convention& co
   const double finest = kFinestTolerance;
   auto bound = [&](const Field& b) { return plausible(b, largest, finest, false, unit, t.ref().label()) * scale; };
   auto tolerance = [&](const Field& b) { return plausible(b, largest, finest, true, unit, "a tolerance on " + t.ref().label()) * scale; };
-  if (auto v = f.optional("value")) {
-    if (f.has("min") || f.has("max")) f.fail("give either value (with tolerance) or min and/or max, not both");
-    t.value = bound(*v);
-    t.tolerance = tolerance(f["tolerance"]);
-  } else {
-    if (auto mn = f.optional("min")) t.min = bound(*mn);
-    if (auto mx = f.optional("max")) t.max = bound(*mx);
-    if (!t.min && !t.max) f.fail("needs value and tolerance, or min and/or max");
-    if (t.min && t.max && *t.min > *t.max) f.fail(fmt::format("min {:g} is greater than max {:g}", *t.min, *t.max));
-    if (auto tol = f.optional("tolerance")) t.tolerance = tolerance(*tol);
-  }
-  if (auto w = f.optional("weight")) {
-    t.weight = w->positiveNumber();
-    if (t.weight > kLargestWeight) w->fail(fmt::format("{:g} lies outside the plausible weights, above 0 up to {:g}", t.weight, kLargestWeight));
-  }
+  readGoal(f, t, bound, tolerance);
   if (auto w = f.optional("window")) {
     const std::vector<double> values = motionValues(Motion::Heave, design);
     const std::string length(name(design.units));
@@ -259,21 +266,7 @@ Target targetFrom(const Field& f, const Design& design, const Convention& conv) 
   auto tolerance = [&](const Field& b) {
     return plausible(b, largest, finest, true, statistic_unit, "a tolerance on " + t.ref().label()) * scale;
   };
-  if (auto v = f.optional("value")) {
-    if (f.has("min") || f.has("max")) f.fail("give either value (with tolerance) or min and/or max, not both");
-    t.value = bound(*v);
-    t.tolerance = tolerance(f["tolerance"]);
-  } else {
-    if (auto mn = f.optional("min")) t.min = bound(*mn);
-    if (auto mx = f.optional("max")) t.max = bound(*mx);
-    if (!t.min && !t.max) f.fail("needs value and tolerance, or min and/or max");
-    if (t.min && t.max && *t.min > *t.max) f.fail(fmt::format("min {:g} is greater than max {:g}", *t.min, *t.max));
-    if (auto tol = f.optional("tolerance")) t.tolerance = tolerance(*tol);
-  }
-  if (auto w = f.optional("weight")) {
-    t.weight = w->positiveNumber();
-    if (t.weight > kLargestWeight) w->fail(fmt::format("{:g} lies outside the plausible weights, above 0 up to {:g}", t.weight, kLargestWeight));
-  }
+  readGoal(f, t, bound, tolerance);
   const std::vector<double> values = motionValues(t.motion, design);
   const std::string variable(info(t.motion).variable);
   const std::string unit = unitName(info(t.motion).quantity, design.units);
