@@ -32,13 +32,12 @@ void requireFinitePoint(const Vec3<double>& p, const std::string& where) {
 
 // The points the JSON writer lists at each position (analysis_writer.cpp, posePoints).
 void requireFinitePose(const Pose<double>& p, const Corner<double>& c, const std::string& where) {
-  requireFinitePoint(p.linkage.upper_outer, where + " upper_outer");
-  requireFinitePoint(p.linkage.lower_outer, where + " lower_outer");
-  requireFinitePoint(p.linkage.tie_rod_outer, where + " tie_rod_outer");
-  requireFinitePoint(p.linkage.tie_rod_inner, where + " tie_rod_inner");
+  withLinkage(c, p, [&](const auto&, const auto& s) {
+    for (const auto& [point, x] : movingPoints(s)) requireFinitePoint(x, where + " " + std::string(name(point)));
+  });
   requireFinitePoint(p.wheel_center, where + " wheel_center");
   requireFinitePoint(p.contact, where + " contact_patch");
-  if (!c.actuation) return;
+  if (!c.actuation || c.actuation->layout.kind == ActuationKind::Strut) return;
   requireFinitePoint(p.actuation.outer, where + " actuation outer");
   if (c.actuation->layout.kind != ActuationKind::Rocker) return;
   requireFinitePoint(p.actuation.rod_inner, where + " rod.inner");
