@@ -135,8 +135,9 @@ Vec3<T> rideSpinAxis(const HardPoints<T>& hp, const WheelSetting& wheel) {
 inline std::vector<LinkageSegment> cornerSegments(const CornerLayout& layout) {
   using P = HardPoint;
   using K = SegmentKind;
-  const SegmentList linkage = layout.suspension == Suspension::MacPherson ? segments(MacPherson<double>{}) : segments(DoubleWishbone<double>{});
-  std::vector<LinkageSegment> s(linkage.begin(), linkage.end());
+  std::vector<LinkageSegment> s;
+  if (layout.suspension == Suspension::MacPherson) s.assign(kMacPhersonSegments.begin(), kMacPhersonSegments.end());
+  else s.assign(kDoubleWishboneSegments.begin(), kDoubleWishboneSegments.end());
   if (layout.wheel.form == WheelForm::Spindle) s.push_back({P::WheelCenter, P::Spindle, K::Wheel});
   const ActuationLayout& a = layout.actuation;
   if (a.kind == ActuationKind::Rocker) {

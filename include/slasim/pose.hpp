@@ -87,7 +87,6 @@ template <typename T>
 Vec3<T> pointAt(const Corner<T>& c, const Pose<T>& pose, HardPoint p) {
   if (p == HardPoint::WheelCenter) return pose.wheel_center;
   if (p == HardPoint::ContactPatch) return pose.contact;
-  if (p == HardPoint::StrutTop) return c.design[p];
   return withLinkage(c, pose, [&](const auto&, const auto& s) {
     for (const auto& [name, x] : movingPoints(s))
       if (name == p) return x;

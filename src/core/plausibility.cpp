@@ -32,10 +32,8 @@ std::vector<Finding> checkPlausibility(const Design& d) {
   const P top = strut ? P::StrutTop : P::UpperOuter;
   const V& upper = h[top];
   const V& lower = h[P::LowerOuter];
-  if (strut && upper.y <= lower.y)
-    error(field(top), fmt::format("lies {:g} {} below lower_outer: a strut's top mount must be above the lower ball joint",
-                                  lower.y - upper.y, unit));
-  else if (upper.y <= lower.y)
+  // (A strut's top mount below the ball joint is refused by the geometry check, design_check.cpp.)
+  if (!strut && upper.y <= lower.y)
     error(field(top), fmt::format("lies {:g} {} below lower_outer: the upper and lower outer joints look swapped",
                                   lower.y - upper.y, unit));
   // strut_lower is on the knuckle, between the ball joint and the top mount (the damper body's
