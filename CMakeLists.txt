@@ -51,6 +51,8 @@ add_library(slasim_core
   src/core/objective.cpp
   src/core/comparison.cpp
   src/core/loads.cpp
+  src/core/body_motion.cpp
+  src/core/vehicle_analysis.cpp
 )
 add_library(slasim::core ALIAS slasim_core)
 target_include_directories(slasim_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -115,6 +117,7 @@ add_library(slasim_io
   src/io/number_text.cpp
   src/io/loads_reader.cpp
   src/io/loads_writer.cpp
+  src/io/vehicle_reader.cpp
 )
 add_library(slasim::io ALIAS slasim_io)
 set_target_properties(slasim_io PROPERTIES EXPORT_NAME io)

@@ -11,6 +11,7 @@
 #include "slasim/metrics.hpp"
 #include "slasim/statistics.hpp"
 #include "slasim/vehicle.hpp"
+#include "slasim/vehicle_values.hpp"
 
 namespace slasim {
 
@@ -145,5 +146,22 @@ bool applies(Metric m, const Design& d) { return applies(info(m).needs, d) && ap
 bool hasMotion(Motion motion, const Design& d) { return info(motion).range(d).has_value(); }
 
 bool applies(Metric m, Motion motion, const Design& d) { return belongsTo(m, motion) && hasMotion(motion, d) && applies(m, d); }
+
+std::optional<VehicleValue> vehicleValueFromName(std::string_view key) {
+  for (const VehicleValueInfo& v : kVehicleValueInfo)
+    if (v.key == key) return v.value;
+  return std::nullopt;
+}
+
+std::string unitName(VehicleValue v, Units units) {
+  const VehicleValueInfo& i = info(v);
+  switch (i.unit) {
+    case VehicleUnit::Quantity: return unitName(i.quantity, units);
+    case VehicleUnit::Hertz: return "Hz";
+    case VehicleUnit::DegreesPerG: return "deg/g";
+    case VehicleUnit::MomentPerRadian: return units == Units::Inch ? "lbf·in/rad" : "N·mm/rad";
+  }
+  return "";
+}
 
 }  // namespace slasim

@@ -190,7 +190,9 @@ std::string fieldOf(HardPoint p) {
   return "actuation." + std::string(name(p));
 }
 
-Design designFrom(const Field& root, const std::string& path) {
+Design designFrom(const Field& root, const std::string& path, const CarValues* car = nullptr) {
+  // The field path of a check made on the whole design: under the axle's key in a vehicle file.
+  auto at = [&](const std::string& field) { return root.path().empty() ? field : root.path() + "." + field; };
   root.allowOnly({"name", "description", "units", "frame", "side", "suspension", "hardpoints", "wheel", "vehicle", "analysis", "steering",
                   "actuation", "tubes", "loads"});
   Design d;
@@ -236,22 +238,36 @@ Design designFrom(const Field& root, const std::string& path) {
   if (d.hardpoints[P::WheelCenter].x <= 0.0) {
     const char* expected = d.side == Side::Left ? "left" : "right";
     const char* where = d.frame == Frame::Slasim ? (d.side == Side::Left ? "x > 0" : "x < 0") : (d.side == Side::Left ? "y > 0" : "y < 0");
-    throw InputError(path, "hardpoints.wheel_center",
+    throw InputError(path, at("hardpoints.wheel_center"),
                      fmt::format("lies on the wrong side of the centreline for side \"{}\" (a {} corner has its wheel at {} in the "
                                  "{} frame); set \"side\" to the corner the file describes",
                                  expected, expected, where, name(d.frame)));
   }
   readWheel(root, points, read, d);
   if (auto a = root.optional("actuation")) readActuation(*a, read, d);
-  if (const auto problem = checkGeometry(d.hardpoints, d.layout)) throw InputError(path, fieldOf(problem->point), problem->message);
+  if (const auto problem = checkGeometry(d.hardpoints, d.layout)) throw InputError(path, at(fieldOf(problem->point)), problem->message);
   deriveContact(points, d, path);
 
   const Field v = root["vehicle"];
   v.allowOnly({"axle", "wheelbase", "cg_height", "brake_bias_front", "brakes", "drive", "rim_radius"});
   d.vehicle.axle = *axleFromName(v["axle"].word({"front", "rear"}));
-  d.vehicle.wheelbase = v["wheelbase"].positiveNumber();
-  d.vehicle.cg_height = v["cg_height"].positiveNumber();
+  // In a vehicle file the car gives these; an axle may repeat them, but only with the same value.
+  auto carValue = [&](std::string_view key, std::optional<double> of_car) {
+    const std::optional<Field> f = v.optional(key);
+    if (!f) return of_car ? *of_car : v[key].positiveNumber();  // (the required field's error)
+    const double value = f->positiveNumber();
+    if (of_car && std::abs(value - *of_car) > 1e-9 * std::max(1.0, std::abs(*of_car)))
+      f->fail(fmt::format("is {:g} but the vehicle file's vehicle.{} is {:g} ({}): give it once, in the vehicle file", value, key,
+                          *of_car, car->file));
+    return value;
+  };
+  d.vehicle.wheelbase = carValue("wheelbase", car ? std::optional<double>(car->wheelbase) : std::nullopt);
+  d.vehicle.cg_height = carValue("cg_height", car ? std::optional<double>(car->cg_height) : std::nullopt);
+  if (car && car->brake_bias_front) d.vehicle.brake_bias_front = *car->brake_bias_front;
   if (auto b = v.optional("brake_bias_front")) {
+    if (car && car->brake_bias_front && std::abs(b->number() - *car->brake_bias_front) > 1e-9)
+      b->fail(fmt::format("is {:g} but the vehicle file's vehicle.brake_bias_front is {:g} ({}): give it once, in the vehicle file",
+                          b->number(), *car->brake_bias_front, car->file));
     d.vehicle.brake_bias_front = b->number();
     if (d.vehicle.brake_bias_front < 0.0 || d.vehicle.brake_bias_front > 100.0)
       b->fail(fmt::format("is a percentage and must lie in 0-100, not {:g}", d.vehicle.brake_bias_front));
@@ -288,7 +304,7 @@ Design designFrom(const Field& root, const std::string& path) {
   if (auto l = root.optional("loads")) readLoads(*l, d);
   // Impossible layouts are errors here; suspicious values are warnings for the caller to show.
   for (const Finding& f : checkPlausibility(d))
-    if (f.error) throw InputError(path, f.field, f.message);
+    if (f.error) throw InputError(path, at(f.field), f.message);
   return d;
 }
 
@@ -304,6 +320,10 @@ Design parseDesign(const std::string& text, const std::string& path) {
 }
 
 Design designFromJson(const json& j, const std::string& label) { return designFrom(Field(label, j), label); }
+
+Design axleDesignFrom(const json& j, const std::string& file, const std::string& root_path, const CarValues& car) {
+  return designFrom(Field(file, j, root_path), file, &car);
+}
 
 Design readDesign(const std::string& path) {
   const json j = parseJsonFile(path);
