@@ -53,6 +53,7 @@ add_library(slasim_core
   src/core/loads.cpp
   src/core/body_motion.cpp
   src/core/vehicle_analysis.cpp
+  src/core/vehicle_plausibility.cpp
 )
 add_library(slasim::core ALIAS slasim_core)
 target_include_directories(slasim_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -118,6 +119,7 @@ add_library(slasim_io
   src/io/loads_reader.cpp
   src/io/loads_writer.cpp
   src/io/vehicle_reader.cpp
+  src/io/vehicle_writer.cpp
 )
 add_library(slasim::io ALIAS slasim_io)
 set_target_properties(slasim_io PROPERTIES EXPORT_NAME io)
@@ -162,6 +164,7 @@ add_executable(slasim
   src/cli/validators.cpp
   src/cli/design_loading.cpp
   src/cli/summary_printer.cpp
+  src/cli/vehicle_analyze.cpp
 )
 target_link_libraries(slasim PRIVATE slasim_api slasim_io slasim_report CLI11::CLI11 fmt::fmt)
 # The command line's files are compiled in two batches (one per core) rather than one by one:

@@ -22,4 +22,20 @@ struct Finding {
 // design's unit.
 std::vector<Finding> checkPlausibility(const Design& design);
 
+// A finding of a whole car, in whichever file holds the field (an axle's own, or the vehicle file).
+struct VehicleFinding {
+  std::string file;
+  std::string field;
+  std::string message;
+};
+
+struct VehicleDesign;
+template <typename T>
+struct VehicleValues;
+
+// The car's values that look like a unit mistake: a ride frequency outside 0.5-6 Hz (naming that
+// axle's spring rate and the weight), a roll gradient outside 0.1-5 deg/g (naming the weight
+// and the rates). Warnings: they never change a number.
+std::vector<VehicleFinding> checkVehiclePlausibility(const VehicleDesign& v, const VehicleValues<double>& values);
+
 }  // namespace slasim

@@ -92,7 +92,7 @@ struct VehicleAnalysis {
   std::optional<VehicleValues<double>> values;  // empty when an axle lacks a value they need (problem)
   std::optional<AxleRideProblem> problem;
   std::array<BodyMotionResult, 3> body;  // heave, pitch, roll
-  std::vector<BodyMotionResult> motions; // the named schedules, in the file's order
+  std::vector<BodyMotionResult> motions; // the named schedules, by name (JSON objects keep no order)
 };
 
 // One motion of the body: the steps in order, each wheel solved from its solution at the step

@@ -48,18 +48,26 @@ struct BodyMotionSettings {
   std::vector<NamedMotion> motions;
 };
 
+// Where an axle's design was read: its own file, or the vehicle file under the axle's key.
+struct AxleSource {
+  std::string file;    // the file its fields are in
+  std::string prefix;  // "" for a file of its own, "front." or "rear." inline
+  std::string given;   // as the vehicle file gives it: the path, or "inline"
+};
+
 struct VehicleDesign {
   std::string name;
   std::string description;
+  std::string vehicle_file;  // the vehicle file's path (or label), named in its findings
   Units units = Units::Inch;
   Design front;  // each axle in its own file frame; vehicle.wheelbase, cg_height and the brake bias are the car's
   Design rear;
-  std::string front_source;  // where each axle came from: its file's path, or "inline"
-  std::string rear_source;
+  AxleSource front_source, rear_source;
   VehicleParameters vehicle;
   BodyMotionSettings analysis;
 
   const Design& axle(Axle a) const { return a == Axle::Front ? front : rear; }
+  const AxleSource& source(Axle a) const { return a == Axle::Front ? front_source : rear_source; }
 };
 
 // Standard gravity in the design's length unit per second squared.

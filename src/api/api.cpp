@@ -3,6 +3,8 @@
 #include "slasim/io/analysis_writer.hpp"
 #include "slasim/io/design_reader.hpp"
 #include "slasim/io/motion_limits.hpp"
+#include "slasim/io/vehicle_reader.hpp"
+#include "slasim/io/vehicle_writer.hpp"
 
 namespace slasim::api {
 
@@ -35,5 +37,30 @@ void requireWholeMotions(const std::string& label, const Design& design, const A
 }
 
 std::string analysisJson(const Design& design, const Analysis& analysis) { return io::analysisJson(design, analysis); }
+
+bool isVehicleFile(const std::string& path) { return io::isVehicleFile(path); }
+
+CheckedVehicle readVehicle(const std::string& path) {
+  CheckedVehicle out{io::readVehicle(path), {}};
+  for (Axle axle : {Axle::Front, Axle::Rear}) {
+    const AxleSource& source = out.vehicle.source(axle);
+    for (Finding& f : checkPlausibility(out.vehicle.axle(axle)))
+      if (!f.error) out.warnings.push_back({source.file, source.prefix + f.field, std::move(f.message)});
+  }
+  return out;
+}
+
+VehicleAnalysis analyzeVehicle(const VehicleDesign& vehicle) { return slasim::analyzeVehicle(vehicle); }
+
+std::vector<VehicleFinding> vehicleWarnings(const VehicleDesign& vehicle, const VehicleAnalysis& analysis) {
+  if (!analysis.values) return {};
+  return checkVehiclePlausibility(vehicle, *analysis.values);
+}
+
+void requireWholeBodyMotions(const VehicleDesign& vehicle, const VehicleAnalysis& analysis) {
+  io::requireWholeBodyMotions(vehicle, analysis);
+}
+
+std::string vehicleJson(const VehicleDesign& vehicle, const VehicleAnalysis& analysis) { return io::vehicleJson(vehicle, analysis); }
 
 }  // namespace slasim::api

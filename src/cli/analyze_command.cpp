@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "design_loading.hpp"
 #include "summary_printer.hpp"
+#include "vehicle_analyze.hpp"
 #include "slasim/api.hpp"
 #include "slasim/io/analysis_writer.hpp"
 #include "slasim/io/output_file.hpp"
@@ -39,6 +40,15 @@ void requireComplete(const AnalyzeArgs& o, const CLI::App& sub, const Design& de
 }
 
 int runAnalyze(const AnalyzeArgs& o, const CLI::App& sub) {
+  if (api::isVehicleFile(o.design)) {
+    // A car: the outputs that apply to it; the design-only options name themselves.
+    for (const char* option : {"--steps", "--travel", "--rack"})
+      if (sub.count(option)) throw io::InputError(option, "", "applies to a design file; a vehicle file sets its motions in its analysis block");
+    for (const MotionInfo& row : kMotionInfo)
+      if (row.motion != Motion::Heave && !o.csv[static_cast<int>(row.motion)].empty())
+        throw io::InputError(std::string(row.csv_option), "", "applies to a design file; a vehicle file's --csv holds every body motion");
+    return analyzeVehicleFile(o.design, {o.json, o.csv[static_cast<int>(Motion::Heave)], o.report}, o.strict);
+  }
   std::vector<DesignOverride> overrides;
   if (sub.count("--steps")) overrides.push_back({"analysis.steps", "--steps", [&o](Design& d) { d.analysis.steps = o.steps; }});
   if (sub.count("--travel")) overrides.push_back({"analysis.travel", "--travel", [&o](Design& d) { d.analysis.travel = o.travel; }});
@@ -86,8 +96,10 @@ Command addAnalyzeCommand(CLI::App& app) {
       "analyze",
       "Sweep a design through rebound and jounce, roll its axle and (with a steering block) steer it, and\n"
       "report every metric at every position (docs/metrics.md): static values, exact gains, the roll and\n"
-      "steering coefficients, the sweep table and the cornering roll centre.");
-  sub->add_option("DESIGN", o->design, "design file (JSON, docs/design-file.md; see examples/)")->required();
+      "steering coefficients, the sweep table and the cornering roll centre.\n"
+      "Given a vehicle file (docs/vehicle.md), both axles, the car's ride and roll rates and balance, and the\n"
+      "body's heave, pitch and roll with all four wheels.");
+  sub->add_option("DESIGN", o->design, "design file (JSON, docs/design-file.md; see examples/) or vehicle file (docs/vehicle.md)")->required();
   addOutputOption(*sub, "--json", o->json, "write the full results (docs/output-files.md, full precision) to this file; - for standard output");
   for (const MotionInfo& row : kMotionInfo)
     addOutputOption(*sub, std::string(row.csv_option), o->csv[static_cast<int>(row.motion)],

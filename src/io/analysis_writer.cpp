@@ -158,6 +158,8 @@ std::string motionCsv(const Design& design, const MotionResult& r) {
 
 std::string analysisCsv(const Design& design, const Analysis& a) { return motionCsv(design, a.heave()); }
 
+std::vector<Metric> motionColumns(Motion motion, const Design& design) { return columns(motion, design); }
+
 namespace {
 
 json unitsOf(const std::function<std::string(Units)>& unit) {

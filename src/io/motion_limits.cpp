@@ -26,6 +26,8 @@ std::string blamedField(const Sweep& sweep, const Design& design, const std::str
   return range;
 }
 
+}  // namespace
+
 std::string describeReach(Reach r) {
   switch (r) {
     case Reach::UpperArmCannotReach: return "the upper arm cannot reach the knuckle";
@@ -40,7 +42,6 @@ std::string describeReach(Reach r) {
   return "";
 }
 
-}  // namespace
 
 std::string describeTravel(double travel, Units units) { return describePosition(Motion::Heave, travel, units); }
 
@@ -76,6 +77,31 @@ std::optional<MotionLimit> firstMotionLimit(const Design& design, const Analysis
 
 void requireWholeMotions(const std::string& file, const Design& design, const Analysis& analysis, const std::string& heave_range) {
   if (const auto limit = firstMotionLimit(design, analysis, heave_range)) throw io::InputError(file, limit->field, limit->problem);
+}
+
+void requireWholeBodyMotions(const VehicleDesign& v, const VehicleAnalysis& a) {
+  for (Axle axle : {Axle::Front, Axle::Rear}) {
+    const AxleSource& source = v.source(axle);
+    const Design& d = v.axle(axle);
+    const Analysis& analysis = axle == Axle::Front ? a.front : a.rear;
+    if (const std::optional<MotionLimit> limit = firstMotionLimit(d, analysis, "analysis.travel"))
+      throw InputError(source.file, source.prefix + limit->field, limit->problem);
+  }
+  if (a.problem)
+    throw InputError(v.source(a.problem->axle).file, v.source(a.problem->axle).prefix + "actuation",
+                     fmt::format("the {} axle has no {}: the car's rates need it", name(a.problem->axle), a.problem->what));
+  std::vector<const BodyMotionResult*> motions;
+  for (const BodyMotionResult& r : a.body) motions.push_back(&r);
+  for (const BodyMotionResult& r : a.motions) motions.push_back(&r);
+  for (const BodyMotionResult* r : motions) {
+    if (r->complete()) continue;
+    const BodyLimit& l = *r->limit;
+    const std::string field = r->kind == BodyMotionKind::Schedule ? "analysis.motions." + r->name : "analysis." + r->name;
+    throw InputError(v.vehicle_file, field,
+                     fmt::format("the {} wheel cannot reach the ground at heave {:g} {}, pitch {:g} deg, roll {:g} deg, rack {:g} {}: {}",
+                                 name(l.wheel), l.step.heave, name(v.units), l.step.pitch, l.step.roll, l.step.rack, name(v.units),
+                                 describeReach(l.reach)));
+  }
 }
 
 }  // namespace slasim::io

@@ -30,7 +30,7 @@ double angleBelow45(const Field& f) {
 // One axle: a path to its design file or the design inline. Errors in an axle file name that
 // file; a missing file, an axle of the other end, or another unit names the vehicle file's key.
 Design readAxle(const Field& root, std::string_view key, Axle axle, Units units, const std::string& base_dir, const CarValues& car,
-                std::string& source) {
+                AxleSource& source) {
   const Field f = root[key];
   Design d;
   std::string file = f.file(), path = f.path();
@@ -43,12 +43,12 @@ Design readAxle(const Field& root, std::string_view key, Axle axle, Units units,
       f.fail(fmt::format("names the design file \"{}\", which cannot be read ({})", given,
                          fs::exists(resolved, ec) ? "not a readable file" : "no such file"));
     file = resolved.string();
-    source = given;
+    source = {file, "", given};
     const json j = parseJsonFile(file);
     d = axleDesignFrom(j, file, "", car);
     path.clear();
   } else if (f.raw().is_object()) {
-    source = "inline";
+    source = {f.file(), std::string(key) + ".", "inline"};
     d = axleDesignFrom(f.raw(), f.file(), std::string(key), car);
   } else {
     f.fail(fmt::format("must be a design file's path or an inline design, not {}", typeName(f.raw())));
@@ -126,6 +126,7 @@ VehicleDesign vehicleFromJson(const json& j, const std::string& label, const std
   const Field root(label, j);
   root.allowOnly({"name", "description", "units", "front", "rear", "vehicle", "analysis"});
   VehicleDesign v;
+  v.vehicle_file = label;
   v.name = root.optional("name") ? root["name"].string() : fs::path(label).stem().string();
   if (auto d = root.optional("description")) v.description = d->string();
   v.units = *unitsFromName(root["units"].word({"in", "mm"}));

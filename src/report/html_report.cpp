@@ -11,6 +11,7 @@
 #include "slasim/loads_analysis.hpp"
 #include "slasim/report/design_plots.hpp"
 #include "slasim/report/svg_plot.hpp"
+#include "slasim/vehicle_analysis.hpp"
 
 namespace slasim::report {
 
@@ -539,6 +540,81 @@ std::string loadsReport(const Design& d, const Analysis& a, const LoadsAnalysis&
   }
   body += "<section><h2>Forces over the travel, and each case at its worst</h2>\n" + figures(charts) + "</section>\n";
   return page(d.name + ": loads in the members", "slasim loads report; " + frameNote(d), body);
+}
+
+std::string vehicleReport(const VehicleDesign& v, const VehicleAnalysis& a) {
+  const std::string len(name(v.units));
+  const VehicleParameters& p = v.vehicle;
+  std::string body = fmt::format(
+      "<p class=\"meta\">front axle: {}; rear axle: {}; wheelbase {:g} {}, weight {:g} {}, {:g} % front, CG {:g} {} high; tyres {}.</p>\n",
+      esc(v.source(Axle::Front).given), esc(v.source(Axle::Rear).given), p.wheelbase, len, p.weight, v.units == Units::Inch ? "lbf" : "N",
+      p.weight_front, p.cg_height, len,
+      p.tyre_rate ? fmt::format("{:g} {}", *p.tyre_rate, unitName(Quantity::Stiffness, v.units)) : std::string("rigid"));
+  std::string t = "<table><tr><th class=\"name\">vehicle value</th><th>value</th><th class=\"name\">unit</th></tr>\n";
+  for (const VehicleValueInfo& i : kVehicleValueInfo) {
+    const std::optional<double> x = a.values ? a.values->get(i.value) : std::nullopt;
+    t += fmt::format("<tr><td class=\"name\">{}</td><td>{}</td><td class=\"name\">{}</td></tr>\n", esc(std::string(i.label)),
+                     x ? num(*x, i.decimals) : std::string("–"), esc(unitName(i.value, v.units)));
+  }
+  body += "<section><h2>The car at ride height</h2>\n" + t + "</table>\n</section>\n";
+
+  // Both axles' heave curves on one plot each.
+  std::vector<std::string> charts;
+  for (Metric m : {Metric::Camber, Metric::Toe, Metric::KinematicRollCenterHeight, Metric::MotionRatio, Metric::WheelRate, Metric::TrackChange}) {
+    Plot plot;
+    plot.id = "axles-" + std::string(info(m).name);
+    plot.title = std::string(info(m).label) + ", front and rear";
+    plot.x_label = axisLabel("wheel travel", len);
+    plot.y_label = axisLabel(std::string(info(m).label), unitName(info(m).quantity, v.units));
+    plot.marker_x = 0.0;
+    for (Axle axle : {Axle::Front, Axle::Rear}) {
+      Series s;
+      s.name = std::string(name(axle));
+      s.color = paletteColor(axle == Axle::Front ? 0 : 1);
+      s.dashed = axle == Axle::Rear;
+      for (const SweepPosition& q : (axle == Axle::Front ? a.front : a.rear).heave().sweep.positions)
+        s.points.emplace_back(q.at, q.metrics.has(m) ? q.metrics[m] : std::nan(""));
+      plot.series.push_back(std::move(s));
+    }
+    charts.push_back(renderSvg(plot));
+  }
+  body += "<section><h2>Both axles in heave</h2>\n" + figures(charts) + "</section>\n";
+
+  // The body's motions: each wheel's travel, and its camber relative to the body.
+  charts.clear();
+  for (const BodyMotionResult& r : a.body) {
+    for (Metric m : {Metric::Camber, Metric::Toe}) {
+      for (bool travel : {true, false}) {
+        if (!travel && m == Metric::Toe && r.kind == BodyMotionKind::Heave) continue;
+        if (travel && m == Metric::Toe) continue;
+        Plot plot;
+        plot.id = fmt::format("body-{}-{}", r.name, travel ? "travel" : info(m).name);
+        const std::string what = travel ? "wheel travel" : std::string(info(m).label);
+        plot.title = fmt::format("{} in body {}", what, r.name);
+        plot.x_label = axisLabel("body " + r.name, r.kind == BodyMotionKind::Heave ? len : "deg");
+        plot.y_label = axisLabel(what, travel ? len : unitName(info(m).quantity, v.units));
+        plot.marker_x = 0.0;
+        plot.marker_label = "ride";
+        for (Wheel w : kWheels) {
+          Series s;
+          s.name = std::string(name(w));
+          s.color = paletteColor(static_cast<std::size_t>(w));
+          s.dashed = isRight(w);
+          for (const BodyPosition& q : r.positions) {
+            const WheelPosition& wp = q.wheels[static_cast<int>(w)];
+            s.points.emplace_back(q.at, travel ? wp.travel : wp.metrics.has(m) ? wp.metrics[m] : std::nan(""));
+          }
+          plot.series.push_back(std::move(s));
+        }
+        charts.push_back(renderSvg(plot));
+      }
+    }
+  }
+  body += "<section><h2>The body's heave, pitch and roll</h2>\n<p>Heave is positive with the body toward the ground, pitch with the "
+          "nose down, roll with the left side up (ISO 8855); each wheel's travel is relative to the body, positive in jounce; "
+          "camber and toe are relative to the body.</p>\n" +
+          figures(charts) + "</section>\n";
+  return page(v.name + ": the whole car", fmt::format("slasim vehicle report; lengths in {}", len), body);
 }
 
 }  // namespace slasim::report

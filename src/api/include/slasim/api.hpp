@@ -17,6 +17,7 @@
 #include "slasim/design.hpp"
 #include "slasim/io/input_error.hpp"
 #include "slasim/plausibility.hpp"
+#include "slasim/vehicle_analysis.hpp"
 
 namespace slasim::api {
 
@@ -54,5 +55,31 @@ void requireWholeMotions(const std::string& label, const Design& design, const A
 // The analysis as `slasim analyze --json` writes it (docs/output-files.md): every number at full
 // precision, in the design's own frame, unit and side.
 std::string analysisJson(const Design& design, const Analysis& analysis);
+
+// ---- the whole car ----------------------------------------------------------------------
+
+// Whether a file is a vehicle file (it has `front` or `rear`) rather than a design file.
+bool isVehicleFile(const std::string& path);
+
+// A vehicle file that passed every check, with its axles' plausibility warnings (each naming the
+// file its field is in).
+struct CheckedVehicle {
+  VehicleDesign vehicle;
+  std::vector<VehicleFinding> warnings;
+};
+CheckedVehicle readVehicle(const std::string& path);
+
+// Each axle's analysis, the vehicle values and the body motions (slasim::analyzeVehicle).
+VehicleAnalysis analyzeVehicle(const VehicleDesign& vehicle);
+
+// The car's own warnings, which need its values (a ride frequency or roll gradient that looks
+// like a unit mistake).
+std::vector<VehicleFinding> vehicleWarnings(const VehicleDesign& vehicle, const VehicleAnalysis& analysis);
+
+// Refuses a car any motion of which binds, or whose values are undefined (io::requireWholeBodyMotions).
+void requireWholeBodyMotions(const VehicleDesign& vehicle, const VehicleAnalysis& analysis);
+
+// The analysis as `slasim analyze CAR.json --json` writes it.
+std::string vehicleJson(const VehicleDesign& vehicle, const VehicleAnalysis& analysis);
 
 }  // namespace slasim::api

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -37,6 +38,8 @@ std::string analysisJson(const Design& design, const Analysis& analysis);
 // metric it has, with units in the header.
 std::string analysisCsv(const Design& design, const Analysis& analysis);
 std::string motionCsv(const Design& design, const MotionResult& motion);
+// The metrics a motion's entries list for a design (the JSON keys and CSV columns of its sweep).
+std::vector<Metric> motionColumns(Motion motion, const Design& design);
 
 // The registry as JSON for the page (GET /api/metadata): every quantity with its unit in each
 // design unit, every motion, metric and summary value with its words, unit kind and units, in

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "slasim/analysis.hpp"
+#include "slasim/vehicle_analysis.hpp"
 
 namespace slasim::io {
 
@@ -27,6 +28,13 @@ void requireWholeMotions(const std::string& file, const Design& design, const An
 // One line explaining why a sweep stopped short (naming the value at which it binds and, for
 // the axle, which side), or empty when it is complete.
 std::string describeSweepLimits(const Sweep& sweep, Units units);
+
+// Why a linkage cannot reach a position, in a few words.
+std::string describeReach(Reach r);
+
+// Every motion of a car (each axle's own, then the body's) must reach its whole range, and the
+// vehicle values must be defined: else an InputError naming the file and field to blame.
+void requireWholeBodyMotions(const VehicleDesign& v, const VehicleAnalysis& a);
 
 // "+2.000 in of jounce" / "-1.500 in of rebound".
 std::string describeTravel(double travel, Units units);

@@ -11,6 +11,8 @@
 
 namespace slasim {
 struct LoadsAnalysis;  // loads_analysis.hpp
+struct VehicleDesign;  // vehicle_design.hpp
+struct VehicleAnalysis;  // vehicle_analysis.hpp
 }  // namespace slasim
 
 namespace slasim::report {
@@ -30,6 +32,10 @@ std::string paretoReport(const Problem& problem, const ParetoFront& front);
 // wheel travel with one curve per case, and per case the corner in the front view at the position
 // of its largest member force, each member coloured by tension (red) or compression (blue).
 std::string loadsReport(const Design& design, const Analysis& analysis, const LoadsAnalysis& loads);
+
+// The whole car: its values at ride height, both axles' heave curves overlaid, and each wheel's
+// travel, camber and toe through the body's heave, pitch and roll.
+std::string vehicleReport(const VehicleDesign& vehicle, const VehicleAnalysis& analysis);
 
 std::string sensitivityReport(const Design& design, const Sensitivity& sensitivity);
 
