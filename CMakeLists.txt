@@ -97,6 +97,7 @@ add_library(slasim_studies
   src/studies/sensitivity.cpp
   src/studies/tolerance.cpp
   src/studies/scan.cpp
+  src/studies/vehicle_sensitivity.cpp
 )
 add_library(slasim::studies ALIAS slasim_studies)
 set_target_properties(slasim_studies PROPERTIES EXPORT_NAME studies)

@@ -40,6 +40,7 @@ add_executable(slasim_tests
   loads_test.cpp
   loads_reader_test.cpp
   load_targets_test.cpp
+  vehicle_test.cpp
 )
 find_package(pugixml REQUIRED)  # an XML parser, to check that reports are well-formed
 target_link_libraries(slasim_tests PRIVATE slasim_api slasim_io slasim_report slasim_serve pugixml::pugixml GTest::gtest_main)

@@ -27,6 +27,17 @@ double angleBelow45(const Field& f) {
   return v;
 }
 
+// The axle's unit, before its design is read (whose sizes are checked in it): the car's, or an error.
+void requireUnits(const Field& axle_root, Units units, const std::string& vehicle_file) {
+  if (!axle_root.raw().is_object()) return;  // the design reader says what it must be
+  const std::optional<Field> u = axle_root.optional("units");
+  const Units given = u ? *unitsFromName(u->word({"in", "mm"})) : Units::Inch;
+  if (given != units)
+    (u ? *u : axle_root)
+        .fail(fmt::format("{} \"{}\" but the vehicle file ({}) is in \"{}\": both axles must use the car's unit",
+                          u ? "is" : "leaves the unit at its default", name(given), vehicle_file, name(units)));
+}
+
 // One axle: a path to its design file or the design inline. Errors in an axle file name that
 // file; a missing file, an axle of the other end, or another unit names the vehicle file's key.
 Design readAxle(const Field& root, std::string_view key, Axle axle, Units units, const std::string& base_dir, const CarValues& car,
@@ -45,10 +56,12 @@ Design readAxle(const Field& root, std::string_view key, Axle axle, Units units,
     file = resolved.string();
     source = {file, "", given};
     const json j = parseJsonFile(file);
+    requireUnits(Field(file, j), units, car.file);
     d = axleDesignFrom(j, file, "", car);
     path.clear();
   } else if (f.raw().is_object()) {
     source = {f.file(), std::string(key) + ".", "inline"};
+    requireUnits(f, units, car.file);
     d = axleDesignFrom(f.raw(), f.file(), std::string(key), car);
   } else {
     f.fail(fmt::format("must be a design file's path or an inline design, not {}", typeName(f.raw())));
@@ -58,10 +71,6 @@ Design readAxle(const Field& root, std::string_view key, Axle axle, Units units,
     throw InputError(file, prefix + "vehicle.axle",
                      fmt::format("is \"{}\" but the vehicle file ({}) joins this design as its {} axle", name(d.vehicle.axle),
                                  car.file, name(axle)));
-  if (d.units != units)
-    throw InputError(file, prefix + "units",
-                     fmt::format("is \"{}\" but the vehicle file ({}) is in \"{}\": both axles must use the car's unit", name(d.units),
-                                 car.file, name(units)));
   if (!d.layout.actuation.rate)
     throw InputError(file, prefix + "actuation",
                      fmt::format("the {} axle needs a spring (actuation.spring.rate) for the car's ride and roll rates", name(axle)));
