@@ -14,6 +14,8 @@
 #include "slasim/optimize.hpp"
 #include "slasim/studies.hpp"
 #include "slasim/io/targets_reader.hpp"
+#include "slasim/io/vehicle_reader.hpp"
+#include "slasim/vehicle_analysis.hpp"
 
 namespace {
 
@@ -138,6 +140,48 @@ void BM_RollSweep21(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RollSweep21)->Unit(benchmark::kMicrosecond);
+
+// The whole car (examples/fsae_car.json): its body's 21-position roll, four wheels each solved on
+// the ground with every heave metric and spring value, against one axle's own 21-position roll
+// sweep (the car's front axle, its spring linkage and bar included).
+const VehicleDesign& car() {
+  static const VehicleDesign v = io::readVehicle(std::string(SLASIM_SOURCE_DIR) + "/examples/fsae_car.json");
+  return v;
+}
+
+void BM_CarRollSweep21(benchmark::State& state) {
+  const VehicleDesign& v = car();
+  const Corner<double> front = makeCorner(v.front.hardpoints, v.front.layout), rear = makeCorner(v.rear.hardpoints, v.rear.layout);
+  for (auto _ : state) {
+    BodyMotionResult r = runBodyMotion(v, front, rear, BodyMotionKind::Roll, 3.0, 10);
+    benchmark::DoNotOptimize(r.positions.data());
+  }
+}
+BENCHMARK(BM_CarRollSweep21)->Unit(benchmark::kMicrosecond);
+
+void BM_CarAxleRollSweep21(benchmark::State& state) {
+  const Design& d = car().front;
+  const Corner<double> c = makeCorner(d.hardpoints, d.layout);
+  for (auto _ : state) {
+    Sweep s = sweepOf(Motion::Roll, c, d);
+    benchmark::DoNotOptimize(s.positions.data());
+  }
+}
+BENCHMARK(BM_CarAxleRollSweep21)->Unit(benchmark::kMicrosecond);
+
+// The vehicle values from the two axles' ride-height contributions (their analyses done).
+void BM_VehicleValues(benchmark::State& state) {
+  const VehicleDesign& v = car();
+  const Analysis front = analyze(v.front), rear = analyze(v.rear);
+  for (auto _ : state) {
+    AxleRide<double> f, r;
+    axleRide(v.front, front, f);
+    axleRide(v.rear, rear, r);
+    VehicleValues<double> values = vehicleValues(contribution(f, v.front), contribution(r, v.rear), v.vehicle, v.units);
+    benchmark::DoNotOptimize(values.values.data());
+  }
+}
+BENCHMARK(BM_VehicleValues)->Unit(benchmark::kMicrosecond);
 
 void BM_RideHeightGains(benchmark::State& state) {
   const Design& d = baseline();
