@@ -54,6 +54,7 @@ add_library(slasim_core
   src/core/body_motion.cpp
   src/core/vehicle_analysis.cpp
   src/core/vehicle_plausibility.cpp
+  src/core/vehicle_problem.cpp
 )
 add_library(slasim::core ALIAS slasim_core)
 target_include_directories(slasim_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -78,6 +79,7 @@ add_library(slasim_optimize
   src/optimize/robust.cpp
   src/optimize/pareto.cpp
   src/optimize/optimize.cpp
+  src/optimize/vehicle_optimize.cpp
 )
 add_library(slasim::optimize ALIAS slasim_optimize)
 # Its public header is slasim/optimize.hpp; its private ones sit beside its sources.
@@ -166,6 +168,7 @@ add_executable(slasim
   src/cli/design_loading.cpp
   src/cli/summary_printer.cpp
   src/cli/vehicle_analyze.cpp
+  src/cli/vehicle_optimize.cpp
 )
 target_link_libraries(slasim PRIVATE slasim_api slasim_io slasim_report CLI11::CLI11 fmt::fmt)
 # The command line's files are compiled in two batches (one per core) rather than one by one:

@@ -12,6 +12,8 @@
 #include "design_loading.hpp"
 #include "progress.hpp"
 #include "summary_printer.hpp"
+#include "vehicle_optimize.hpp"
+#include "slasim/api.hpp"
 #include "slasim/io/analysis_writer.hpp"
 #include "slasim/io/design_reader.hpp"
 #include "slasim/io/input_error.hpp"
@@ -160,6 +162,12 @@ int runPareto(const OptimizeArgs& a, const Design& design, const Problem& proble
 }
 
 int runOptimize(const OptimizeArgs& a) {
+  if (api::isVehicleFile(a.design)) {
+    if (!a.pareto.empty() || !a.report.empty() || !a.csv.empty())
+      throw io::InputError(!a.pareto.empty() ? "--pareto" : !a.report.empty() ? "--report" : "--csv", "",
+                           "applies to a design file; a car is optimized with --out and --json");
+    return optimizeVehicleFile({a.design, a.targets, a.out, a.json, a.max_evals, a.strict});
+  }
   const Design design = loadDesign(a.design, a.strict);
   const Problem problem = io::readProblem(design, a.targets);
   if (a.pareto.empty() && a.out.empty()) throw io::InputError("--out", "", "is required (the new design is written there)");
@@ -243,7 +251,7 @@ Command addOptimizeCommand(CLI::App& app) {
       "to each variable's allowed range). least-squares: minimise the weighted, tolerance-scaled misses.\n"
       "Stages: NLopt GN_CRS2_LM global search, NLopt LD_SLSQP with exact gradients, Ceres refinement.\n"
       "Exit status 0 only when every target is met by re-analysis of the result.");
-  sub->add_option("DESIGN", a->design, "starting design file (docs/design-file.md)")->required();
+  sub->add_option("DESIGN", a->design, "starting design file (docs/design-file.md), or vehicle file (docs/vehicle.md) with targets on the car")->required();
   sub->add_option("TARGETS", a->targets, "targets file (docs/targets-file.md; see targets/)")->required();
   addOutputOption(*sub, "--out", a->out, "write the new design here (design-file format; with --pareto, the front's best point)");
   addOutputOption(*sub, "--json", a->json, "write the result (targets, movement) as JSON here");

@@ -9,6 +9,7 @@
 #include "slasim/io/json_reader.hpp"
 #include "slasim/io/loads_reader.hpp"
 #include "slasim/analysis.hpp"
+#include "slasim/vehicle_problem.hpp"
 
 namespace slasim::io {
 
@@ -232,11 +233,14 @@ Target loadTargetFrom(const Field& f, const Design& design, const Convention& co
 
 Target targetFrom(const Field& f, const Design& design, const Convention& conv) {
   if (auto m = f.optional("motion"); m && m->raw().is_string() && m->raw().get<std::string>() == "loads") return loadTargetFrom(f, design, conv);
+  if (auto m = f.optional("motion"); m && m->raw().is_string() && m->raw().get<std::string>() == "vehicle")
+    m->fail("is a target on the whole car: it needs a vehicle file (docs/vehicle.md), not a design file");
   f.allowOnly({"motion", "metric", "statistic", "value", "tolerance", "min", "max", "weight", "window", "robust"});
   Target t;
   if (auto m = f.optional("motion")) {
     std::vector<std::string_view> names = motionNames();
-    names.push_back("loads");  // read by loadTargetFrom
+    names.push_back("loads");    // read by loadTargetFrom
+    names.push_back("vehicle");  // refused above: a vehicle file's
     t.motion = *motionFromName(m->word(names));
   }
   const std::string motion_name(info(t.motion).name);
@@ -427,7 +431,78 @@ Problem problemFrom(const Design& design, const Field& root) {
   return p;
 }
 
+// A target on the car: "motion": "vehicle", "metric" a vehicle value, its band; in the car's unit
+// (a quantity of the registry converted from the targets file's).
+VehicleTarget vehicleTargetFrom(const Field& f, const VehicleDesign& v, const Convention& conv) {
+  f.allowOnly({"motion", "metric", "statistic", "value", "tolerance", "min", "max", "weight"});
+  if (f["motion"].string() != "vehicle")
+    f["motion"].fail("a vehicle targets file's targets are on the car (\"motion\": \"vehicle\"); an axle's own targets go in a "
+                     "targets file for its design file");
+  const Field metric = f["metric"];
+  const std::optional<VehicleValue> value = vehicleValueFromName(metric.string());
+  if (!value) {
+    std::string names;
+    for (const VehicleValueInfo& i : kVehicleValueInfo) names += (names.empty() ? "" : ", ") + std::string(i.key);
+    metric.fail(fmt::format("\"{}\" is not a vehicle value (expected one of: {})", metric.string(), names));
+  }
+  if (auto s = f.optional("statistic")) s->word({"static"});
+  VehicleTarget t;
+  t.value = *value;
+  const VehicleValueInfo& i = info(*value);
+  double scale = 1.0;  // the targets file's unit in the car's
+  if (i.unit == VehicleUnit::Quantity) scale = unitScale(i.quantity, conv.units, v.units);
+  else if (i.unit == VehicleUnit::MomentPerRadian) scale = unitScale(Quantity::RollStiffness, conv.units, v.units);
+  const auto bound = [&](const Field& x) { return x.numberIn(scale); };
+  const auto tolerance = [&](const Field& x) {
+    const double t = x.numberIn(scale);
+    if (!(t >= 0.0)) x.fail(fmt::format("must not be negative, not {:g}", t));
+    return t;
+  };
+  readGoal(f, t.goal, bound, tolerance);
+  if (t.value == VehicleValue::AntiDive || t.value == VehicleValue::AntiSquat || t.value == VehicleValue::AntiLift) {
+    const Design& axle = t.value == VehicleValue::AntiDive ? v.front : v.rear;
+    const Metric m = t.value == VehicleValue::AntiDive ? Metric::AntiDive : t.value == VehicleValue::AntiSquat ? Metric::AntiSquat : Metric::AntiLift;
+    if (!applies(m, axle)) metric.fail(fmt::format("does not apply to this car's {} axle (its brakes or drive)", name(axle.vehicle.axle)));
+  }
+  return t;
+}
+
+VehicleProblem vehicleProblemFrom(const VehicleDesign& v, const Field& root) {
+  root.allowOnly({"description", "units", "frame", "variables", "targets"});
+  if (auto d = root.optional("description")) d->string();
+  VehicleProblem p;
+  p.vehicle = v;
+  const Field vars = root["variables"];
+  const std::size_t nv = vars.arraySize();
+  if (nv == 0) vars.fail("lists no variables");
+  for (std::size_t k = 0; k < nv; ++k) {
+    const Field f = vars.at(k);
+    f.requireObject();
+    const Axle axle = *axleFromName(f["axle"].word({"front", "rear"}));
+    const int a = axle == Axle::Front ? 0 : 1;
+    const Design& d = v.axle(axle);
+    // The variable as a corner's targets file gives it, without the axle it belongs to.
+    json without_axle = f.raw();
+    without_axle.erase("axle");
+    const Field corner_field(f.file(), without_axle, f.path());
+    Variable var = variableFrom(corner_field, d, conventionOf(root, d), p.variables[a]);
+    var.label = std::string(name(axle)) + "." + var.label;
+    p.variables[a].push_back(std::move(var));
+  }
+  const Convention conv = conventionOf(root, v.front);
+  const Field targets = root["targets"];
+  const std::size_t nt = targets.arraySize();
+  if (nt == 0) targets.fail("lists no targets");
+  for (std::size_t k = 0; k < nt; ++k) p.targets.push_back(vehicleTargetFrom(targets.at(k), v, conv));
+  return p;
+}
+
 }  // namespace
+
+VehicleProblem readVehicleProblem(const VehicleDesign& vehicle, const std::string& path) {
+  const json j = parseJsonFile(path);
+  return vehicleProblemFrom(vehicle, Field(path, j));
+}
 
 Problem parseProblem(const Design& design, const std::string& text, const std::string& path) {
   const json j = parseJsonText(text, path);

@@ -106,4 +106,63 @@ std::string vehicleCsv(const VehicleDesign& v, const VehicleAnalysis& a) {
   return out;
 }
 
+std::string vehicleFileText(const VehicleDesign& v) {
+  json out;
+  out["name"] = v.name;
+  if (!v.description.empty()) out["description"] = v.description;
+  out["units"] = std::string(name(v.units));
+  out["front"] = designToJson(v.front);
+  out["rear"] = designToJson(v.rear);
+  const VehicleParameters& p = v.vehicle;
+  json car = {{"wheelbase", p.wheelbase}, {"weight", p.weight}, {"weight_front", p.weight_front}, {"cg_height", p.cg_height}};
+  if (p.tyre_rate) car["tyre_rate"] = *p.tyre_rate;
+  if (p.brake_bias_front) car["brake_bias_front"] = *p.brake_bias_front;
+  out["vehicle"] = std::move(car);
+  const BodyMotionSettings& s = v.analysis;
+  json analysis = {{"heave", s.heave}, {"pitch", s.pitch}, {"roll", s.roll}, {"steps", s.steps}};
+  if (!s.motions.empty()) {
+    json motions = json::object();
+    for (const NamedMotion& m : s.motions) {
+      json steps = json::array();
+      for (const BodyStep& b : m.steps) steps.push_back({{"heave", b.heave}, {"pitch", b.pitch}, {"roll", b.roll}, {"rack", b.rack}});
+      motions[m.name] = std::move(steps);
+    }
+    analysis["motions"] = std::move(motions);
+  }
+  out["analysis"] = std::move(analysis);
+  return jsonText(out);
+}
+
+std::string vehicleOptimizeJson(const VehicleProblem& p, const VehicleOptimizeResult& r) {
+  json out;
+  json targets = json::array();
+  for (std::size_t j = 0; j < p.targets.size(); ++j) {
+    const VehicleTarget& t = p.targets[j];
+    targets.push_back({{"label", t.label()},
+                       {"desired", t.goal.desired()},
+                       {"unit", unitName(t.value, p.vehicle.units)},
+                       {"start", jsonNumber(j < r.start_values.size() ? r.start_values[j] : NAN)},
+                       {"result", jsonNumber(j < r.result_values.size() ? r.result_values[j] : NAN)},
+                       {"met", j < r.met.size() && r.met[j]}});
+  }
+  out["targets"] = std::move(targets);
+  json variables = json::array();
+  std::size_t k = 0;
+  for (int a = 0; a < 2; ++a) {
+    const Design& d = a == 0 ? p.vehicle.front : p.vehicle.rear;
+    for (const Variable& v : p.variables[a]) {
+      variables.push_back({{"label", v.label},
+                           {"start", jsonNumber(inFileFrame(d, v, r.start[k]))},
+                           {"result", jsonNumber(inFileFrame(d, v, r.x[k]))}});
+      ++k;
+    }
+  }
+  out["variables"] = std::move(variables);
+  out["all_met"] = r.all_met;
+  out["termination"] = r.termination;
+  out["evaluations"] = r.evaluations;
+  out["seconds"] = r.seconds;
+  return jsonText(out);
+}
+
 }  // namespace slasim::io

@@ -8,11 +8,19 @@
 #include <nlohmann/json.hpp>
 
 #include "slasim/vehicle_analysis.hpp"
+#include "slasim/vehicle_optimize.hpp"
 
 namespace slasim::io {
 
 nlohmann::ordered_json vehicleToJson(const VehicleDesign& v, const VehicleAnalysis& a);
 std::string vehicleJson(const VehicleDesign& v, const VehicleAnalysis& a);
 std::string vehicleCsv(const VehicleDesign& v, const VehicleAnalysis& a);
+
+// The car as a vehicle file, both axles inline (each in its own frame and side): what
+// `optimize CAR.json --out NEW.json` writes, read back by the vehicle reader to the same car.
+std::string vehicleFileText(const VehicleDesign& v);
+
+// The result of optimizing a car: each target's start and result, each variable's, why it stopped.
+std::string vehicleOptimizeJson(const VehicleProblem& p, const VehicleOptimizeResult& r);
 
 }  // namespace slasim::io
