@@ -73,6 +73,8 @@ add_test(NAME cli.studies
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_studies -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_studies.cmake)
 add_test(NAME cli.loads COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_loads.py ${SLASIM_EXE} ${PROJECT_SOURCE_DIR}
                                  ${CMAKE_CURRENT_BINARY_DIR}/cli_loads)
+add_test(NAME cli.vehicle COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_vehicle.py ${SLASIM_EXE} ${PROJECT_SOURCE_DIR}
+                                   ${CMAKE_CURRENT_BINARY_DIR}/cli_vehicle)
 add_test(NAME cli.output_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_output_paths.sh ${SLASIM_EXE} ${PROJECT_SOURCE_DIR})
 
 # The layers: no #include runs up one (core < studies < optimize < io < api, report < serve < cli),
