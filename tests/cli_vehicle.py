@@ -106,6 +106,20 @@ for t in res["targets"]:
     check(f"optimized car reads back to {t['label']}", abs(again[t["label"]] - t["result"]) <= 1e-9 * max(1.0, abs(t["result"])),
           (again[t["label"]], t["result"]))
 
+# --- sensitivity of the car's values -------------------------------------------------------
+out_sens = os.path.join(WORK, "car_sensitivity.json")
+r = run("sensitivity", CAR, "--json", out_sens)
+check("car sensitivity runs", r.returncode == 0, r.stderr)
+with open(out_sens) as f:
+    sens = json.load(f)
+rows = {row["value"]: row for row in sens["derivatives"]}
+check("sensitivity: every defined value", "roll_stiffness_distribution" in rows and "lltd_front" in rows, list(rows))
+rsd = rows["roll_stiffness_distribution"]
+# Stiffening the front (its spring's rocker point up) raises the front share; the rear's lowers it.
+check("sensitivity: front and rear act oppositely on the split",
+      rsd["front"]["spring.rocker.y"] * rsd["rear"]["spring.rocker.y"] < 0, (rsd["front"]["spring.rocker.y"], rsd["rear"]["spring.rocker.y"]))
+check("sensitivity: console names the axle", "front.rod.inner.y" in r.stdout, r.stdout[:300])
+
 # --- bad input: one line, the file and the field, exit 2, nothing written ---------------------
 
 

@@ -15,6 +15,10 @@
 #include "slasim/io/study_inputs.hpp"
 #include "slasim/io/study_writer.hpp"
 #include "slasim/report/html_report.hpp"
+#include "slasim/api.hpp"
+#include "slasim/io/number_text.hpp"
+#include "slasim/io/vehicle_writer.hpp"
+#include "slasim/vehicle_sensitivity.hpp"
 
 namespace slasim::cli {
 
@@ -26,7 +30,49 @@ struct SensitivityArgs {
   bool strict = false;
 };
 
+// A car: each value's largest influences among both axles' coordinates.
+int runVehicleSensitivity(const SensitivityArgs& a) {
+  if (!a.metrics.empty() || !a.csv.empty() || !a.report.empty())
+    throw io::InputError(!a.metrics.empty() ? "--metrics" : !a.csv.empty() ? "--csv" : "--report", "",
+                         "applies to a design file; a car's sensitivity covers every vehicle value (--json, --top)");
+  api::CheckedVehicle read = api::readVehicle(a.design);
+  for (const VehicleFinding& f : read.warnings) {
+    if (a.strict) throw io::InputError(f.file, f.field, f.message + " (a warning, an error with --strict)");
+    fmt::print(stderr, "warning: {}\n", io::InputError(f.file, f.field, f.message).what());
+  }
+  const VehicleDesign& v = read.vehicle;
+  io::checkOutputs(givenOutputs({&a.json}), {a.design});
+  Feasibility why = Feasibility::Ok;
+  const std::optional<VehicleSensitivity> s = vehicleSensitivity(v, &why);
+  if (!s) throw io::InputError(a.design, "", std::string("cannot evaluate the car: ") + std::string(describe(why)));
+  io::Outputs outputs;
+  if (!a.json.empty()) outputs.emplace_back(a.json, io::vehicleSensitivityJson(v, *s));
+  io::writeOutputs(outputs, {a.design});
+  std::FILE* console = io::writesToStdout(outputs) ? stderr : stdout;
+  fmt::print(console, "Exact derivatives of the car's values (per {} of each coordinate, file frames), the {} largest of both axles:\n",
+             name(v.units), a.top);
+  for (std::size_t r = 0; r < s->rows.size(); ++r) {
+    struct Entry {
+      double d;
+      std::string label;
+    };
+    std::vector<Entry> entries;
+    for (int axle = 0; axle < 2; ++axle)
+      for (std::size_t i = 0; i < s->coordinates[axle].size(); ++i)
+        if (s->jacobian[axle][r][i] != 0.0) entries.push_back({s->jacobian[axle][r][i], std::string(axle == 0 ? "front." : "rear.") + s->coordinates[axle][i].label});
+    std::sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) { return std::abs(x.d) > std::abs(y.d); });
+    const VehicleValue value = s->rows[r];
+    fmt::print(console, "\n  {} = {} {}\n", info(value).key, io::fixedText(s->values[r], info(value).decimals), unitName(value, v.units));
+    for (std::size_t k = 0; k < entries.size() && static_cast<int>(k) < a.top; ++k)
+      fmt::print(console, "    {:<40} {:>12} {}/{}\n", entries[k].label, io::fixedText(entries[k].d, 3),
+                 unitName(value, v.units), name(v.units));
+  }
+  printWritten(console, outputs);
+  return kExitOk;
+}
+
 int runSensitivity(const SensitivityArgs& a) {
+  if (api::isVehicleFile(a.design)) return runVehicleSensitivity(a);
   const Design design = loadDesign(a.design, a.strict);
   const std::vector<StatisticRef> statistics =
       a.metrics.empty() ? defaultStatistics(design.vehicle) : io::parseStatisticList(a.metrics, design, "--metrics");

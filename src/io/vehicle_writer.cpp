@@ -165,4 +165,22 @@ std::string vehicleOptimizeJson(const VehicleProblem& p, const VehicleOptimizeRe
   return jsonText(out);
 }
 
+std::string vehicleSensitivityJson(const VehicleDesign& v, const VehicleSensitivity& s) {
+  json rows = json::array();
+  for (std::size_t r = 0; r < s.rows.size(); ++r) {
+    json row = {{"value", std::string(info(s.rows[r]).key)}, {"at_design", jsonNumber(s.values[r])}, {"unit", unitName(s.rows[r], v.units)}};
+    for (int a = 0; a < 2; ++a) {
+      json by = json::object();
+      for (std::size_t i = 0; i < s.coordinates[a].size(); ++i) by[s.coordinates[a][i].label] = jsonNumber(s.jacobian[a][r][i]);
+      row[a == 0 ? "front" : "rear"] = std::move(by);
+    }
+    rows.push_back(std::move(row));
+  }
+  json out;
+  out["name"] = v.name;
+  out["units"] = std::string(name(v.units));
+  out["derivatives"] = std::move(rows);
+  return jsonText(out);
+}
+
 }  // namespace slasim::io
