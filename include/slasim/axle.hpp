@@ -1,12 +1,9 @@
-// AxleModel<T> and VehicleModel<T>: the model above one corner.
+// AxleModel<T>: the model above one corner.
 //
 // An axle is two corners and the rack between them. The core works on left-hand corner models:
 // the right corner enters as a left-hand model too (mirrored in X), the same object as the left
-// for a symmetric axle. A vehicle is a front and a rear axle and the body's pose, the body's own
-// generalised coordinates (heave, pitch, roll), which the whole-car motions drive.
+// for a symmetric axle. The car above the axles is vehicle_design.hpp and body_motion.hpp.
 #pragma once
-
-#include <optional>
 
 #include "slasim/corner.hpp"
 
@@ -24,21 +21,6 @@ struct AxleModel {
   AxleModel(const Corner<T>& l, const Corner<T>& r) : left(&l), right(&r) {}
 
   bool symmetric() const { return left == right; }
-};
-
-// The body's generalised coordinates relative to the ground: heave (length unit, up), pitch
-// and roll (deg, ISO 8855 signs), about the ground point under the centre of gravity.
-struct BodyPose {
-  double heave = 0.0;
-  double pitch = 0.0;
-  double roll = 0.0;
-};
-
-// The car's kinematic model: either axle may be absent while only one is designed.
-template <typename T>
-struct VehicleModel {
-  std::optional<AxleModel<T>> front, rear;
-  BodyPose body;
 };
 
 }  // namespace slasim
