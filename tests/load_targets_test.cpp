@@ -116,6 +116,72 @@ TEST(LoadTargets, TheirJetsCarryExactDerivatives) {
   }
 }
 
+// The example with its cornering case also on the steer and the roll sweep.
+Design withSteerAndRollCases() {
+  Design d = test::example("fsae_pushrod");
+  LoadCase steered = d.loads[1], rolled = d.loads[1];
+  steered.name = "cornering, steered";
+  steered.motion = Motion::Steer;
+  rolled.name = "cornering, rolled";
+  rolled.motion = Motion::Roll;
+  d.loads.push_back(steered);
+  d.loads.push_back(rolled);
+  return d;
+}
+
+TEST(LoadTargets, ATargetOnASteerOrRollCaseReadsThatSweepWithExactDerivatives) {
+  const Design d = withSteerAndRollCases();
+  const Analysis a = analyze(d);
+  LoadSweeps sweeps{};
+  for (const MotionResult& m : a.motions) sweeps[static_cast<int>(m.motion())] = &m.sweep;
+  const LoadsResult r = analyzeLoads(d, a.corner, sweeps, d.loads, d.tubes);
+  ASSERT_FALSE(r.problem);
+  // Over the steer sweep: the largest |tie-rod force| of the steered case, at every rack.
+  const Problem steer = problemWith({{"motion", "loads"}, {"case", "cornering, steered"}, {"metric", "tie_rod_force"}, {"statistic", "max_abs"},
+                                     {"max", 100}},
+                                    d);
+  EXPECT_EQ(steer.targets[0].motion, Motion::Steer);
+  double largest = 0.0;
+  for (const LoadPosition& lp : r.analysis.cases[4].positions) largest = std::max(largest, std::abs(lp.loads[Member::TieRod]));
+  ASSERT_EQ(r.analysis.cases[4].positions.size(), a.result(Motion::Steer)->sweep.positions.size());
+  EXPECT_NEAR(*loadTargetStatistic(d, a, steer.targets[0]), largest, 1e-12);
+  TargetValues<double> v;
+  const std::vector<double> x = steer.start();
+  ASSERT_EQ(evaluateTargets(steer, x.data(), v), Feasibility::Ok);
+  EXPECT_NEAR(v.statistics[0], largest, 1e-12);
+  EXPECT_GT(largest, 80.0);  // the steered wheel's tie rod carries more than the heave case's 53.8 lbf
+  // Over the roll sweep: the drop link's slope per degree in a window of roll angle.
+  const Problem roll = problemWith({{"motion", "loads"}, {"case", "cornering, rolled"}, {"metric", "drop_link_force"}, {"statistic", "slope"},
+                                    {"max", 0}, {"window", {-1, 1}}},
+                                   d);
+  EXPECT_EQ(roll.targets[0].ref().unit(d.units), "lbf/deg");
+  EXPECT_EQ(roll.targets[0].window->to, 1.0);
+  EXPECT_CONTAINS(refusal({{"motion", "loads"}, {"case", "cornering, rolled"}, {"metric", "drop_link_force"}, {"statistic", "max"},
+                           {"max", 0}, {"window", {-4, 1}}},
+                          d),
+                  "targets[0].window: [-4, 1] lies outside the roll angle [-3, 3] deg");
+  for (const Problem* p : {&steer, &roll}) {
+    SCOPED_TRACE(p->targets[0].label());
+    const std::vector<double> x0 = p->start();
+    using J = ceres::Jet<double, 3>;
+    std::vector<J> xj(x0.size());
+    for (std::size_t i = 0; i < x0.size(); ++i) xj[i] = J(x0[i], static_cast<int>(i));
+    TargetValues<J> vj;
+    ASSERT_EQ(evaluateTargets(*p, xj.data(), vj), Feasibility::Ok);
+    const double h = 1e-6;
+    for (std::size_t i = 0; i < x0.size(); ++i) {
+      std::vector<double> up = x0, down = x0;
+      up[i] += h;
+      down[i] -= h;
+      TargetValues<double> vu, vd;
+      ASSERT_EQ(evaluateTargets(*p, up.data(), vu), Feasibility::Ok);
+      ASSERT_EQ(evaluateTargets(*p, down.data(), vd), Feasibility::Ok);
+      const double fd = (vu.statistics[0] - vd.statistics[0]) / (2 * h);
+      EXPECT_NEAR(vj.statistics[0].v[static_cast<int>(i)], fd, 1e-5 * (1.0 + std::abs(fd))) << p->variables[i].label;
+    }
+  }
+}
+
 TEST(LoadTargets, OptimizeKeepsTheTieRodUnderItsRating) {
   // The tie rod's largest load in the combined case (82.5 lbf) held under 75 lbf while the camber
   // gain stays where it is: met, and judged so by the re-analysis.
@@ -170,7 +236,8 @@ TEST(LoadTargets, TheyAreRefusedWhereTheyMeanNothing) {
   EXPECT_CONTAINS(refusal(with("metric", "lower_front_force")), "t.json: targets[0].metric: unknown loads metric \"lower_front_force\"");
   EXPECT_CONTAINS(refusal(with("metric", "spring_buckling_safety_factor")), "targets[0].metric: spring_buckling_safety_factor needs a tube");
   EXPECT_CONTAINS(refusal(with("statistic", "gain")), "t.json: targets[0].statistic: ");
-  EXPECT_CONTAINS(refusal(with("robust", json{{"tolerance", 0.01}})), "targets[0].robust: robust targets on the loads are not supported");
+  EXPECT_CONTAINS(refusal(with("robust", json{{"tolerance", 0.01}, {"quantile", 1.5}})),
+                  "targets[0].robust.quantile: must lie strictly between 0 and 1, not 1.5");
   EXPECT_CONTAINS(refusal(with("max", 1e9)), "targets[0].max: 1e+09 lbf lies outside the plausible");
   EXPECT_CONTAINS(refusal(with("window", {-3, 1})), "targets[0].window: [-3, 1] lies outside the travel [-2, 2] in");
   Design no_cases = test::example("fsae_pushrod");

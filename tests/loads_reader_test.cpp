@@ -105,5 +105,36 @@ TEST(LoadsReader, TubesAndLoadsAreCheckedAgainstTheDesign) {
   refused(t, "d: tubes.default.od: must be positive");
 }
 
+TEST(LoadsReader, ACaseNamesTheSweepItIsAppliedOver) {
+  nlohmann::json j = pushrodFile();
+  j["loads"].push_back({{"name", "steered"}, {"force", {-390, 260, 0}}, {"motion", "steer"}});
+  j["loads"].push_back({{"name", "rolled"}, {"force", {-390, 260, 0}}, {"motion", "roll"}});
+  const Design d = io::designFromJson(j, "d");
+  EXPECT_EQ(d.loads[0].motion, Motion::Heave);  // by default
+  EXPECT_EQ(d.loads[4].motion, Motion::Steer);
+  EXPECT_EQ(d.loads[5].motion, Motion::Roll);
+  EXPECT_EQ(nlohmann::json::parse(io::loadsToJson(d).dump()), j["loads"]);  // written back only where not heave
+  const auto refused = [](const nlohmann::json& design, const std::string& part) {
+    try {
+      io::designFromJson(design, "d");
+    } catch (const InputError& e) {
+      EXPECT_CONTAINS(e.what(), part);
+      return;
+    }
+    ADD_FAILURE() << "accepted: " << part;
+  };
+  nlohmann::json t = j;
+  t.erase("steering");
+  refused(t, "d: loads[4].motion: a steer case needs a design that steers (its steering block");
+  t = j;
+  t["actuation"]["anti_roll_bar"].erase("rate");
+  refused(t, "d: loads[4].motion: a steer case twists the anti-roll bar: give its rate (actuation.anti_roll_bar.rate)");
+  t["loads"].erase(4);
+  refused(t, "d: loads[4].motion: a roll case twists the anti-roll bar");
+  t = j;
+  t["loads"][0]["motion"] = "pitch";
+  refused(t, "d: loads[0].motion: \"pitch\" is not one of \"heave\", \"steer\", \"roll\"");
+}
+
 }  // namespace
 }  // namespace slasim

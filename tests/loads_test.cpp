@@ -1,7 +1,9 @@
 // The equilibrium of the members (loads.hpp, loads_analysis.hpp) against independent checks:
 // statics by hand, every body's residuals, virtual work, superposition, signs, Euler by hand.
 #include <cmath>
+#include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -51,9 +53,26 @@ struct Wrench {
   }
 };
 
+// The angle (rad) the anti-roll bar's arm has turned at `pose` from its design position, right-handed
+// about bar_axis[0] -> [1], from the points alone.
+double barArmAngle(const Solved& s, const Pose<double>& pose) {
+  const Vec3<double> a = s.design.hardpoints[P::BarAxisA], u = normalized(s.design.hardpoints[P::BarAxisB] - a);
+  const auto radial = [&](const Vec3<double>& p) { return (p - a) - u * dot(p - a, u); };
+  const Vec3<double> r0 = radial(s.design.hardpoints[P::BarArmEnd]), r = radial(pose.actuation.bar_arm_end);
+  return std::atan2(dot(u, cross(r0, r)), dot(r0, r));
+}
+
+// The bar's moment on the corner's arm at `self`, the other wheel at `other` (poses of the left-hand
+// model): a torsion spring resisting the arms' turn apart, -rate x twist in degrees.
+double barMomentOf(const Solved& s, const Pose<double>& self, const Pose<double>& other) {
+  return -*s.design.layout.actuation.bar_rate * (barArmAngle(s, self) - barArmAngle(s, other)) * 180.0 / kPi;
+}
+
 // Each body's force and moment residuals, worked out from what the solve reports, as fractions
-// of the load: |force residual| / |F| and |moment residual| / (|F| r + |M|).
-void expectEquilibrium(const Solved& s, const Pose<double>& pose, const AppliedLoad<double>& load, const MemberLoads<double>& l) {
+// of the load: |force residual| / |F| and |moment residual| / (|F| r + |M|). `bar_moment`: the
+// twisted bar's moment on the bar arm (steer, roll); without it the drop link carries nothing.
+void expectEquilibrium(const Solved& s, const Pose<double>& pose, const AppliedLoad<double>& load, const MemberLoads<double>& l,
+                       std::optional<double> bar_moment = std::nullopt) {
   const ActuationLayout& al = s.design.layout.actuation;
   const double f_scale = norm(load.force) + norm(load.moment) / s.corner.tyre_radius;
   const double m_scale = f_scale * s.corner.tyre_radius;
@@ -132,17 +151,25 @@ void expectEquilibrium(const Solved& s, const Pose<double>& pose, const AppliedL
     Wrench rocker;
     rocker.add(rod_on_rocker, pose.actuation.rod_inner);
     rocker.add(onFirstEnd(s, pose, l, Member::Spring), pose.actuation.spring_end);
-    rocker.add(l.rocker_reaction, s.design.hardpoints[P::RockerAxisA]);
-    EXPECT_LE(norm(rocker.force), tol) << "rocker";
     const Vec3<double> a = s.design.hardpoints[P::RockerAxisA];
     const Vec3<double> axis = normalized(s.design.hardpoints[P::RockerAxisB] - a);
-    const double about_axis = dot(axis, cross(pose.actuation.rod_inner - a, rod_on_rocker)) +
-                              dot(axis, cross(pose.actuation.spring_end - a, onFirstEnd(s, pose, l, Member::Spring)));
-    EXPECT_LE(std::abs(about_axis), 1e-9 * m_scale) << "rocker about its axis";
-    if (al.bar) {
+    double about_axis = dot(axis, cross(pose.actuation.rod_inner - a, rod_on_rocker)) +
+                        dot(axis, cross(pose.actuation.spring_end - a, onFirstEnd(s, pose, l, Member::Spring)));
+    if (al.bar && bar_moment) {
+      // The drop link pulls the rocker, and its other end holds the bar arm against the bar's moment.
+      const Vec3<double> link_on_rocker = onFirstEnd(s, pose, l, Member::DropLink);
+      rocker.add(link_on_rocker, pose.actuation.bar_rocker);
+      about_axis += dot(axis, cross(pose.actuation.bar_rocker - a, link_on_rocker));
+      const Vec3<double> b = s.design.hardpoints[P::BarAxisA], bar_axis = normalized(s.design.hardpoints[P::BarAxisB] - b);
+      const double bar_arm = dot(bar_axis, cross(pose.actuation.bar_arm_end - b, -link_on_rocker)) + *bar_moment;
+      EXPECT_LE(std::abs(bar_arm), 1e-9 * m_scale) << "bar arm about the bar's axis";
+    } else if (al.bar) {
       EXPECT_TRUE(l.has(Member::DropLink));
       EXPECT_EQ(l[Member::DropLink], 0.0);
     }
+    rocker.add(l.rocker_reaction, s.design.hardpoints[P::RockerAxisA]);
+    EXPECT_LE(norm(rocker.force), tol) << "rocker";
+    EXPECT_LE(std::abs(about_axis), 1e-9 * m_scale) << "rocker about its axis";
   }
   EXPECT_EQ(l.spring_force, -l[Member::Spring]);
 }
@@ -266,6 +293,186 @@ INSTANTIATE_TEST_SUITE_P(Designs, LoadsOf,
                          ::testing::Values("fsae_pushrod", "parallelogram_with_spring", "pullrod", "upright_spring", "upright_pushrod",
                                            "macpherson_front"),
                          test::ExampleName());
+
+// ---- on the steer and roll sweeps -----------------------------------------------------------------
+
+// The design's corner at a position of a steer or roll sweep and the other wheel (left-hand designs).
+struct UnderLoad {
+  const Pose<double>* self;
+  const Pose<double>* other;
+  Vec3<double> contact;
+};
+
+UnderLoad underLoad(const Solved& s, Motion motion, const SweepPosition& p) {
+  if (motion == Motion::Roll) {
+    // The lowest point of the wheel on the rolled ground, normal (sin phi, cos phi, 0).
+    const double phi = p.at * kPi / 180.0;
+    const Vec3<double> n{std::sin(phi), std::cos(phi), 0.0}, spin = p.state.left.spin_axis;
+    const Vec3<double> down = normalized(spin * dot(n, spin) - n);
+    return {&p.state.left, &p.state.right, p.state.left.wheel_center + down * s.corner.tyre_radius};
+  }
+  return {&p.state.left, &p.state.right, p.state.left.contact};
+}
+
+TEST_P(LoadsOf, EveryBodyIsInEquilibriumAtEverySteerAndRollPosition) {
+  const Design d = design();
+  const Solved s = solved(d);
+  const Analysis a = analyze(d);
+  std::vector<LoadCase> cases = generalCases();
+  cases.insert(cases.end(), d.loads.begin(), d.loads.end());
+  for (Motion motion : {Motion::Steer, Motion::Roll}) {
+    const MotionResult* r = a.result(motion);
+    if (!r) continue;  // no steering block
+    SCOPED_TRACE(std::string(info(motion).name));
+    ASSERT_TRUE(r->complete());
+    for (const LoadCase& c : cases) {
+      SCOPED_TRACE(c.name);
+      for (const SweepPosition& p : r->sweep.positions) {
+        SCOPED_TRACE(p.at);
+        const UnderLoad u = underLoad(s, motion, p);
+        const CornerUnderLoad<double> under = cornerUnderLoad(s.corner, motion, p.state, p.at, false);
+        ASSERT_EQ(under.pose, u.self);
+        EXPECT_TRUE(test::near(under.contact, u.contact, 1e-12));
+        MemberLoads<double> l;
+        ASSERT_EQ(solveCornerLoads(s.corner, under, c.force, c.moment, false, l), Equilibrium::Ok);
+        std::optional<double> bar;
+        if (d.layout.actuation.bar) bar = barMomentOf(s, *u.self, *u.other);
+        expectEquilibrium(s, *u.self, AppliedLoad<double>{c.force, u.contact, c.moment}, l, bar);
+      }
+    }
+  }
+}
+
+TEST_P(LoadsOf, AtRackCentredAndWithoutRollTheLoadsAreTheHeaveCasesAtRideHeight) {
+  const Design d = design();
+  const Solved s = solved(d);
+  const Analysis a = analyze(d);
+  const SweepPosition& ride = s.heave.ride();
+  for (Motion motion : {Motion::Steer, Motion::Roll}) {
+    const MotionResult* r = a.result(motion);
+    if (!r) continue;
+    SCOPED_TRACE(std::string(info(motion).name));
+    const SweepPosition& zero = r->sweep.ride();
+    ASSERT_EQ(zero.at, 0.0);
+    for (const LoadCase& c : generalCases()) {
+      SCOPED_TRACE(c.name);
+      const double scale = 1e-9 * (norm(c.force) + norm(c.moment) / s.corner.tyre_radius);
+      const MemberLoads<double> heave = loadsAt(s, ride, atContact(ride.pose(), c.force, c.moment));
+      MemberLoads<double> l;
+      ASSERT_EQ(solveCornerLoads(s.corner, cornerUnderLoad(s.corner, motion, zero.state, 0.0, false), c.force, c.moment, false, l),
+                Equilibrium::Ok);
+      ASSERT_EQ(l.present, heave.present);
+      for (int i = 0; i < kMemberCount; ++i) {
+        if (heave.has(static_cast<Member>(i))) {
+          EXPECT_NEAR(l.force[i], heave.force[i], scale) << kMemberNames[i];
+        }
+      }
+      EXPECT_TRUE(test::near(l.lower_outer, heave.lower_outer, scale));
+      EXPECT_TRUE(test::near(l.tie_rod_outer, heave.tie_rod_outer, scale));
+      EXPECT_NEAR(l.spring_force, heave.spring_force, scale);
+    }
+  }
+}
+
+TEST(Loads, VirtualWorkHoldsAtEverySteerAndRollPositionWithTheBarTwisted) {
+  // The design's corner moved alone by its arm angle (rack and the other wheel held): a vertical
+  // load W at the contact point, the spring's compression C and the bar's moment M on its arm do
+  // no work together, W dy + C dL + M dphi = 0 (dL the spring's lengthening, dphi the bar arm's
+  // turn), by central differences of the poses: the whole chain of knuckle, arm, rod, rocker, drop
+  // link and bar against energy alone.
+  const Design d = test::example("fsae_pushrod");
+  ASSERT_TRUE(d.layout.actuation.bar && d.layout.actuation.bar_rate);
+  const Solved s = solved(d);
+  const Analysis a = analyze(d);
+  const double w = 450.0, h = 1e-6;
+  double largest_link = 0.0;
+  for (Motion motion : {Motion::Steer, Motion::Roll}) {
+    SCOPED_TRACE(std::string(info(motion).name));
+    for (const SweepPosition& p : a.result(motion)->sweep.positions) {
+      SCOPED_TRACE(p.at);
+      const UnderLoad u = underLoad(s, motion, p);
+      MemberLoads<double> l;
+      ASSERT_EQ(solveCornerLoads(s.corner, cornerUnderLoad(s.corner, motion, p.state, p.at, false), Vec3<double>{0, w, 0},
+                                 Vec3<double>{0, 0, 0}, false, l),
+                Equilibrium::Ok);
+      const Vec3<double> contact_local = u.self->frame.toLocal(u.contact);
+      const auto moved = [&](double by) {
+        Pose<double> q;
+        EXPECT_EQ(poseAt(s.corner, Inputs<double>{u.self->inputs.arm_angle + by, u.self->inputs.rack}, q), Assembly::Ok);
+        return std::tuple{q.frame.pointFromLocal(contact_local).y, q.spring_length, barArmAngle(s, q)};
+      };
+      const auto [y1, l1, phi1] = moved(h);
+      const auto [y0, l0, phi0] = moved(-h);
+      const double m = barMomentOf(s, *u.self, *u.other);
+      const double work = w * (y1 - y0) + l.spring_force * (l1 - l0) + m * (phi1 - phi0);
+      EXPECT_LE(std::abs(work), 1e-6 * w * std::abs(y1 - y0)) << "W dy " << w * (y1 - y0) << ", M dphi " << m * (phi1 - phi0);
+      largest_link = std::max(largest_link, std::abs(l[Member::DropLink]));
+    }
+  }
+  EXPECT_GT(largest_link, 10.0);  // the bar is really twisted: tens of lbf through the drop link in roll
+}
+
+TEST(Loads, TheBarHoldsTheJouncedWheelUpInRoll) {
+  // Rolled toward the corner (its wheel in jounce, the other in rebound), the twisted bar pushes the
+  // wheel down as well as the spring does: under the same vertical load the spring carries less than
+  // with no bar, and the rolled-away corner's more; at no roll, the same.
+  Design d = test::example("fsae_pushrod");
+  const Solved s = solved(d);
+  d.layout.actuation.bar_rate = 1e-12;  // the same linkage, the bar all but free
+  const Solved free_bar = solved(d);
+  const Analysis a = analyze(s.design);
+  for (const SweepPosition& p : a.result(Motion::Roll)->sweep.positions) {
+    SCOPED_TRACE(p.at);
+    MemberLoads<double> with, without;
+    ASSERT_EQ(solveCornerLoads(s.corner, cornerUnderLoad(s.corner, Motion::Roll, p.state, p.at, false), Vec3<double>{0, 450, 0},
+                               Vec3<double>{0, 0, 0}, false, with),
+              Equilibrium::Ok);
+    ASSERT_EQ(solveCornerLoads(free_bar.corner, cornerUnderLoad(free_bar.corner, Motion::Roll, p.state, p.at, false),
+                               Vec3<double>{0, 450, 0}, Vec3<double>{0, 0, 0}, false, without),
+              Equilibrium::Ok);
+    const double travel = p.state.left.travel;
+    if (travel > 1e-3) {
+      EXPECT_LT(with.spring_force, without.spring_force - 1.0);
+    } else if (travel < -1e-3) {
+      EXPECT_GT(with.spring_force, without.spring_force + 1.0);
+    } else if (p.at == 0.0) {
+      EXPECT_NEAR(with.spring_force, without.spring_force, 1e-9 * 450);
+    }
+  }
+}
+
+TEST(Loads, TheAnalysisTakesEachCaseOverTheSweepItNames) {
+  Design d = test::example("fsae_pushrod");
+  const Analysis a = analyze(d);
+  std::vector<LoadCase> cases = {generalCases()[1], generalCases()[1], generalCases()[1]};
+  cases[1].motion = Motion::Steer;
+  cases[2].motion = Motion::Roll;
+  LoadSweeps sweeps{};
+  for (const MotionResult& m : a.motions) sweeps[static_cast<int>(m.motion())] = &m.sweep;
+  const LoadsResult r = analyzeLoads(d, a.corner, sweeps, cases, d.tubes);
+  ASSERT_FALSE(r.problem);
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const Sweep& sweep = a.result(cases[k].motion)->sweep;
+    const CaseLoads& c = r.analysis.cases[k];
+    ASSERT_EQ(c.positions.size(), sweep.positions.size());
+    for (std::size_t i = 0; i < sweep.positions.size(); ++i) {
+      EXPECT_EQ(c.positions[i].at, sweep.positions[i].at);
+      EXPECT_EQ(c.positions[i].travel, k == 0 ? sweep.positions[i].at : sweep.positions[i].state.left.travel);
+    }
+  }
+  // The cornering case's tie rod changes with the rack, and the drop link pulls one way rolled left
+  // and the other rolled right.
+  const auto& steer = r.analysis.cases[1].positions;
+  EXPECT_GT(std::abs(steer.front().loads[Member::TieRod] - steer.back().loads[Member::TieRod]), 1.0);
+  const auto& roll = r.analysis.cases[2].positions;
+  EXPECT_LT(roll.front().loads[Member::DropLink] * roll.back().loads[Member::DropLink], -1.0);
+  // Without its sweep, a case is a problem, not a guess.
+  sweeps[static_cast<int>(Motion::Steer)] = nullptr;
+  const LoadsResult missing = analyzeLoads(d, a.corner, sweeps, cases, d.tubes);
+  ASSERT_TRUE(missing.problem);
+  EXPECT_EQ(missing.problem->load_case, 1u);
+  EXPECT_EQ(missing.problem->why, Equilibrium::NoMotion);
+}
 
 // ---- signs -------------------------------------------------------------------------------------
 

@@ -2,7 +2,8 @@
 // loads.hpp, the reading of the design file's `loads` and `tubes` blocks in src/io).
 //
 // A load case is the force (and optionally the moment) on the tyre from the ground at the
-// contact point, in chassis axes: it turns with nothing while the wheel moves. Like the hard
+// contact point, in chassis axes: it turns with nothing while the wheel moves. It is applied at
+// every position of one motion's sweep: heave (the default), steer or roll. Like the hard
 // points it is held in the slasim frame for the left corner (a right corner's case is mirrored
 // in on reading: a force like a point, a moment as the pseudo-vector it is).
 #pragma once
@@ -13,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "slasim/metric_info.hpp"
 #include "slasim/vec3.hpp"
 
 namespace slasim {
@@ -39,6 +41,7 @@ struct LoadCase {
   std::string name;
   Vec3<double> force{0.0, 0.0, 0.0};   // on the tyre from the ground, force unit (lbf | N)
   Vec3<double> moment{0.0, 0.0, 0.0};  // about the contact point, force x length unit
+  Motion motion = Motion::Heave;       // the sweep it is applied over (the design's own corner)
 };
 
 // A round tube: outside diameter and wall (length unit), Young's modulus and yield strength

@@ -3,7 +3,8 @@
 // forces on the knuckle, the inner-pivot reactions of an arm that carries the rod (or a direct
 // spring), the spring force and the rocker pivot's reaction. Templated on the scalar like the
 // rest of the core; no I/O. docs/loads.md gives the conventions; src/core/loads.cpp runs it over
-// the heave sweep for each load case of a design.
+// the sweep of each load case of a design (heave, steer or roll: cornerUnderLoad below picks the
+// design's corner out of a motion's state, with its contact point and the bar's twist).
 //
 // The bodies and what holds each:
 //   the knuckle   six equations (force and moment), six unknowns: the ball joint of an arm that
@@ -14,8 +15,11 @@
 //   a rigid arm   (the one carrying the rod or direct spring) its moment about its pivot axis
 //                 gives the rod's (spring's) force; its other five equations its pivot
 //                 reactions, the part along the pivot axis shared equally by its two pivots;
-//   the rocker    its moment about its axis gives the spring's force (the drop link carries
-//                 nothing in heave: the bar is not twisted); its bearings take the resultant.
+//   the rocker    its moment about its axis gives the spring's force; its bearings take the
+//                 resultant. The drop link carries nothing in heave (the bar is not twisted);
+//                 in steer and roll the bar's twist (the two wheels' bar arms turned apart) times
+//                 its rate is a moment on the bar arm, which the drop link holds: its force
+//                 joins the rod's on the rocker.
 // A corner without a spring has only five members on the knuckle: it has no static equilibrium
 // under a vertical load (Equilibrium::NoSpring).
 //
@@ -31,6 +35,7 @@
 #include <variant>
 
 #include "slasim/load_case.hpp"
+#include "slasim/motions.hpp"
 #include "slasim/pose.hpp"
 
 namespace slasim {
@@ -41,6 +46,9 @@ enum class Equilibrium {
   KnuckleSingular,  // the knuckle's members cannot take the load (two of them in line, say)
   ArmSingular,      // the rod (or direct spring) has no moment arm about its arm's pivot axis
   RockerSingular,   // the spring has no moment arm about the rocker's axis
+  BarSingular,      // the drop link has no moment arm about the anti-roll bar's axis
+  NoBarRate,        // the bar is twisted (steer, roll) but has no rate: the drop link's force is unknown
+  NoMotion,         // the case's motion is not among the sweeps given (steer without a steering block)
 };
 
 constexpr std::string_view describe(Equilibrium e) {
@@ -56,6 +64,12 @@ constexpr std::string_view describe(Equilibrium e) {
       return "the arm's equilibrium is singular: the rod (or spring) on it has no moment arm about its pivot axis";
     case Equilibrium::RockerSingular:
       return "the rocker's equilibrium is singular: the spring has no moment arm about the rocker's axis";
+    case Equilibrium::BarSingular:
+      return "the anti-roll bar's equilibrium is singular: the drop link has no moment arm about the bar's axis";
+    case Equilibrium::NoBarRate:
+      return "the anti-roll bar is twisted in this motion but has no rate (actuation.anti_roll_bar.rate): the drop link's force "
+             "is unknown";
+    case Equilibrium::NoMotion: return "the design does not have this case's motion (steer needs a steering block)";
   }
   return "";
 }
@@ -77,13 +91,20 @@ struct AppliedLoad {
 // the wheel centre instead when the chassis reacts it (inboard brakes, inboard drive): moved
 // there, it adds (W - C) x F_z to the moment about the contact point.
 template <typename T>
-AppliedLoad<T> appliedLoad(const Pose<T>& pose, const Vec3<T>& force, const Vec3<T>& moment, bool fore_aft_at_centre) {
-  AppliedLoad<T> a{force, pose.contact, moment};
+AppliedLoad<T> appliedLoad(const Pose<T>& pose, const Vec3<T>& contact, const Vec3<T>& force, const Vec3<T>& moment,
+                           bool fore_aft_at_centre) {
+  AppliedLoad<T> a{force, contact, moment};
   if (fore_aft_at_centre) {
     const Vec3<T> fore_aft{constant<T>(0), constant<T>(0), force.z};
-    a.moment += cross(pose.wheel_center - pose.contact, fore_aft);
+    a.moment += cross(pose.wheel_center - contact, fore_aft);
   }
   return a;
+}
+
+// The same at the pose's own contact point (the lowest point on the level ground: heave, steer).
+template <typename T>
+AppliedLoad<T> appliedLoad(const Pose<T>& pose, const Vec3<T>& force, const Vec3<T>& moment, bool fore_aft_at_centre) {
+  return appliedLoad(pose, pose.contact, force, moment, fore_aft_at_centre);
 }
 
 // Everything the equilibrium gives at one pose under one load.
@@ -275,10 +296,14 @@ Equilibrium solveStrutLoads(const Corner<T>& c, const Pose<T>& pose, const Appli
 
 }  // namespace detail
 
-// The equilibrium of the corner at `pose` under `load`. On anything but Ok, `out` is left
-// partly written and must not be read.
+// The equilibrium of the corner at `pose` under `load`. `bar_moment`, when given, is the anti-roll
+// bar's moment on this corner's bar arm about the bar's axis (bar_axis[0] to [1], right-handed):
+// the twisted bar of a steer or roll position (barMoment); without it the bar is untwisted (heave)
+// and the drop link carries nothing. On anything but Ok, `out` is left partly written and must
+// not be read.
 template <typename T>
-Equilibrium solveMemberLoads(const Corner<T>& c, const Pose<T>& pose, const AppliedLoad<T>& load, MemberLoads<T>& out) {
+Equilibrium solveMemberLoads(const Corner<T>& c, const Pose<T>& pose, const AppliedLoad<T>& load, MemberLoads<T>& out,
+                             const T* bar_moment = nullptr) {
   using P = HardPoint;
   using M = Member;
   if (!c.actuation) return Equilibrium::NoSpring;
@@ -407,12 +432,86 @@ Equilibrium solveMemberLoads(const Corner<T>& c, const Pose<T>& pose, const Appl
     const T spring_arm = dot(axis, cross(spring_end - ra, u(M::Spring)));
     const double size = (value(norm(rod_inner - ra)) + value(norm(spring_end - ra))) * value(norm(axis));
     if (!(std::abs(value(spring_arm)) >= kSingularEquilibrium * size)) return Equilibrium::RockerSingular;
-    const T spring = -rod_moment / spring_arm;
-    set(M::Spring, spring);
-    out.rocker_reaction = -(rod_on_rocker + u(M::Spring) * spring);
+    if (al.bar && bar_moment) {
+      // The bar arm: the drop link's pull on its end balances the bar's moment about its axis;
+      // the link's pull on the rocker then joins the rod's.
+      const Vec3<T> ba = pointAt(c, pose, P::BarAxisA);
+      const Vec3<T> bar_axis = pointAt(c, pose, P::BarAxisB) - ba;  // not unit: its length divides out
+      const Vec3<T>& arm_end = pose.actuation.bar_arm_end;
+      const T lever = dot(bar_axis, cross(arm_end - ba, -u(M::DropLink)));  // the link's moment per unit tension, times |axis|
+      if (!(std::abs(value(lever)) >= kSingularEquilibrium * value(norm(arm_end - ba)) * value(norm(bar_axis))))
+        return Equilibrium::BarSingular;
+      const T drop = -*bar_moment * norm(bar_axis) / lever;
+      set(M::DropLink, drop);
+      const Vec3<T> drop_on_rocker = u(M::DropLink) * drop;
+      const T drop_moment = dot(axis, cross(pose.actuation.bar_rocker - ra, drop_on_rocker));
+      const T spring = -(rod_moment + drop_moment) / spring_arm;
+      set(M::Spring, spring);
+      out.rocker_reaction = -(rod_on_rocker + u(M::Spring) * spring + drop_on_rocker);
+    } else {
+      const T spring = -rod_moment / spring_arm;
+      set(M::Spring, spring);
+      out.rocker_reaction = -(rod_on_rocker + u(M::Spring) * spring);
+    }
   }
   out.spring_force = -out[M::Spring];
   return Equilibrium::Ok;
+}
+
+// The anti-roll bar's moment on the bar arm of the corner at `self` about the bar's axis (as
+// solveMemberLoads takes it), the other wheel at `other` (both poses of the left-hand model, as
+// steer and roll solve them): the bar resists its twist, the two bar arms' angles apart, with its
+// rate (moment per degree). Zero when both wheels sit alike (heave, no roll).
+template <typename T>
+T barMoment(const Corner<T>& c, const Pose<T>& self, const Pose<T>& other) {
+  using std::atan2;
+  const T twist = detail::degrees(atan2(self.actuation.bar_sin, self.actuation.bar_cos) -
+                                  atan2(other.actuation.bar_sin, other.actuation.bar_cos));
+  return -constant<T>(*c.actuation->layout.bar_rate) * twist;
+}
+
+// The design's corner at a position of a motion's sweep, as a load case sees it: its pose (in
+// heave the corner; in steer and roll the left wheel, or the right one of a right-hand design, a
+// pose of the left-hand model), the contact point where the ground meets it (on the rolled
+// ground in roll), and in steer and roll the bar's moment, the other wheel at `other`.
+template <typename T>
+struct CornerUnderLoad {
+  const Pose<T>* pose = nullptr;
+  Vec3<T> contact{};
+  bool twisted = false;  // the bar turns apart from its other end (steer, roll, with a bar)
+  T bar_moment{};        // with a rate
+};
+
+// `at` is the position's motion variable (the roll angle in degrees for roll); `right_side`
+// whether the design's corner is the right wheel of steer and roll (a right-hand design).
+template <typename T>
+CornerUnderLoad<T> cornerUnderLoad(const Corner<T>& c, Motion motion, const AxleState<T>& s, double at, bool right_side) {
+  CornerUnderLoad<T> u;
+  if (motion == Motion::Heave) {
+    u.pose = &s.left;
+    u.contact = s.left.contact;
+    return u;
+  }
+  const Pose<T>& self = right_side ? s.right : s.left;
+  const Pose<T>& other = right_side ? s.left : s.right;
+  u.pose = &self;
+  u.contact = motion == Motion::Roll ? lowestPoint(self.wheel_center, self.spin_axis, c.tyre_radius, groundNormal(constant<T>(at), right_side))
+                                     : self.contact;
+  if (c.actuation && c.actuation->layout.bar) {
+    u.twisted = true;
+    if (c.actuation->layout.bar_rate) u.bar_moment = barMoment(c, self, other);
+  }
+  return u;
+}
+
+// A load case's equilibrium at the corner under load: its force and moment at the contact point
+// (the fore-aft part at the wheel centre when the chassis reacts it).
+template <typename T>
+Equilibrium solveCornerLoads(const Corner<T>& c, const CornerUnderLoad<T>& under, const Vec3<T>& force, const Vec3<T>& moment,
+                             bool fore_aft_at_centre, MemberLoads<T>& out) {
+  if (under.twisted && c.actuation && !c.actuation->layout.bar_rate) return Equilibrium::NoBarRate;
+  const AppliedLoad<T> load = appliedLoad(*under.pose, under.contact, force, moment, fore_aft_at_centre);
+  return solveMemberLoads(c, *under.pose, load, out, under.twisted ? &under.bar_moment : nullptr);
 }
 
 }  // namespace slasim

@@ -1,6 +1,7 @@
-// The loads of a design: each load case's equilibrium (loads.hpp) at every position of the heave
-// sweep, each member's stress and buckling safety factor in its tube, and the worst case and
-// position of each member. docs/loads.md gives the definitions and signs.
+// The loads of a design: each load case's equilibrium (loads.hpp) at every position of its
+// motion's sweep (heave, steer or roll), each member's stress and buckling safety factor in its
+// tube, and the worst case and position of each member. docs/loads.md gives the definitions and
+// signs.
 #pragma once
 
 #include <array>
@@ -22,7 +23,8 @@ struct TubeValues {
 };
 
 struct LoadPosition {
-  double travel = 0.0;
+  double at = 0.0;      // the motion variable: wheel travel (heave), rack (steer), roll angle in deg (roll)
+  double travel = 0.0;  // the corner's wheel travel there (heave: `at`)
   MemberLoads<double> loads;
   std::array<std::optional<TubeValues>, kMemberCount> tube{};   // members with a tube
 };
@@ -30,14 +32,16 @@ struct LoadPosition {
 struct CaseLoads {
   LoadCase load_case;           // slasim frame, left corner (as the design holds it)
   bool fore_aft_at_centre = false;  // its fore-aft part acts at the wheel centre (inboard reaction)
-  std::vector<LoadPosition> positions;  // the heave sweep's, rebound first
+  std::vector<LoadPosition> positions;  // its motion's sweep's, in the order of the motion variable
+
+  Motion motion() const { return load_case.motion; }
 };
 
 // Where a member's value is at its worst: which case, which position.
 struct Extreme {
   double value = 0.0;
   std::size_t load_case = 0;
-  double travel = 0.0;
+  double at = 0.0;  // the position's motion variable, of that case's motion
 };
 
 struct MemberSummary {
@@ -57,12 +61,15 @@ struct LoadsAnalysis {
   MemberSummary caseSummary(std::size_t load_case, Member m) const;
 };
 
-// Where the equilibrium fails: the case, the position and why.
+// Where the equilibrium fails: the case, the position (its motion's variable) and why.
 struct LoadsProblem {
   std::size_t load_case = 0;
-  double travel = 0.0;
+  double at = 0.0;
   Equilibrium why = Equilibrium::Ok;
 };
+
+// The sweeps a design's cases are taken over, by motion (null where the motion was not run).
+using LoadSweeps = std::array<const Sweep*, kMotionCount>;
 
 // Whether a case's fore-aft part (slasim z) acts at the wheel centre: braking (z < 0) follows
 // `vehicle.brakes`, traction (z > 0) `vehicle.drive`; `inboard` moves it to the wheel centre.
@@ -72,14 +79,21 @@ std::optional<bool> foreAftAtCentre(const Vehicle& vehicle, const LoadCase& load
 // The stress and safety factors of a member of `tube` carrying `force` at `length`.
 TubeValues tubeValues(const Tube& tube, double force, double length);
 
-// The cases at every position of `heave` (the design's heave sweep of `corner`). On a problem the
-// result holds the cases up to it and `problem` says where; a case whose fore-aft part the axle
-// cannot react is taken at the contact point (the readers refuse it first).
+// The cases at every position of their motions' sweeps of `corner` (the design's). On a problem
+// the result holds the cases up to it and `problem` says where; a case whose fore-aft part the
+// axle cannot react is taken at the contact point (the readers refuse it first), one whose
+// motion has no sweep is a problem (Equilibrium::NoMotion).
 struct LoadsResult {
   LoadsAnalysis analysis;
   std::optional<LoadsProblem> problem;
 };
+LoadsResult analyzeLoads(const Design& design, const Corner<double>& corner, const LoadSweeps& sweeps,
+                         const std::vector<LoadCase>& cases, const Tubes& tubes);
+// Heave alone (cases of the other motions are problems).
 LoadsResult analyzeLoads(const Design& design, const Corner<double>& corner, const Sweep& heave,
                          const std::vector<LoadCase>& cases, const Tubes& tubes);
+
+// The design's corner is the right wheel of its steer and roll sweeps (a right-hand design).
+bool loadsOnRightWheel(const Design& design, Motion motion);
 
 }  // namespace slasim

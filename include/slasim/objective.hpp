@@ -79,9 +79,9 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
   };
   std::array<MotionValues, kMotionCount> motions;
   for (const Target& t : problem.targets) {
-    MotionValues& mv = motions[static_cast<int>(t.motion)];
+    MotionValues& mv = motions[static_cast<int>(sweptMotion(t))];
     mv.used = true;
-    if (t.loads) {  // the loads of a case at every heave position, solved at each lifted pose
+    if (t.loads) {  // the loads of a case at every position of its sweep, solved at each lifted pose
       mv.need_curve = mv.need_states = true;
       continue;
     }
@@ -130,15 +130,19 @@ Feasibility evaluateTargets(const Problem& problem, const T* x, TargetValues<T>&
   out.curves.assign(problem.targets.size(), {});
   for (std::size_t j = 0; j < problem.targets.size(); ++j) {
     const Target& t = problem.targets[j];
-    const MotionValues& mv = motions[static_cast<int>(t.motion)];
+    const MotionValues& mv = motions[static_cast<int>(sweptMotion(t))];
     if (t.loads) {
       std::vector<CurveSample<T>> samples;
       std::optional<T> ride;
+      const Motion motion = sweptMotion(t);
+      const bool right = loadsOnRightWheel(d, motion);
       for (std::size_t k = 0; k < mv.sweep.positions.size(); ++k) {
         T v = constant<T>(0);
         LoadSample sample;
-        if constexpr (std::is_same_v<T, double>) sample = loadTargetValue(d, corner, mv.sweep.positions[k].state.left, *t.loads, v);
-        else sample = loadTargetValue(d, *corner_t, mv.states[k].left, *t.loads, v);
+        const double at = mv.sweep.positions[k].at;
+        if constexpr (std::is_same_v<T, double>)
+          sample = loadTargetValue(d, corner, cornerUnderLoad(corner, motion, mv.sweep.positions[k].state, at, right), *t.loads, v);
+        else sample = loadTargetValue(d, *corner_t, cornerUnderLoad(*corner_t, motion, mv.states[k], at, right), *t.loads, v);
         if (sample == LoadSample::NoEquilibrium) return Feasibility::MetricUndefined;
         if (sample != LoadSample::Defined) continue;
         samples.push_back({mv.sweep.positions[k].at, v, true});

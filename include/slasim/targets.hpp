@@ -37,7 +37,8 @@ inline double inFileFrame(const Design& d, const Variable& v, double x) { return
 
 // What a target on the loads in the members reads ("motion": "loads" in a targets file,
 // docs/loads.md): one member's axial force (tension +; the spring's as `spring_force`,
-// compression +) or its buckling safety factor, under one load case, over the heave sweep.
+// compression +) or its buckling safety factor, under one load case, over the sweep of that
+// case's motion (heave unless the case names steer or roll).
 enum class LoadQuantity { Force, BucklingSafetyFactor };
 
 struct LoadTarget {
@@ -46,11 +47,12 @@ struct LoadTarget {
   Member member = Member::TieRod;
   LoadQuantity quantity = LoadQuantity::Force;
   bool magnitude = false;     // "max_abs": the statistic (max) of |force|
+  Motion motion = Motion::Heave;  // its case's: the sweep its statistic is taken over
 
   std::string metricName() const;     // "tie_rod_force", "spring_force", "rod_buckling_safety_factor"
   std::string statisticName(Statistic s) const;  // "max_abs" for the magnitude's max, else the statistic's
   bool operator==(const LoadTarget& o) const {
-    return load_case == o.load_case && member == o.member && quantity == o.quantity && magnitude == o.magnitude;
+    return load_case == o.load_case && member == o.member && quantity == o.quantity && magnitude == o.magnitude && motion == o.motion;
   }
 };
 
@@ -88,7 +90,7 @@ struct Target {
   std::optional<double> max;
   double weight = 1.0;
   std::optional<RobustSpec> robust;
-  std::optional<LoadTarget> loads;  // a target on a member's load (motion stays heave)
+  std::optional<LoadTarget> loads;  // a target on a member's load (over its case's motion: sweptMotion)
 
   StatisticRef ref() const { return {motion, metric, statistic, loads}; }
   bool isEquality() const { return value.has_value(); }
@@ -98,6 +100,9 @@ struct Target {
   // How far outside its band `achieved` lies (0 when met), in the statistic's unit.
   double shortfall(double achieved) const;
 };
+
+// The motion whose sweep a target's statistic is taken over: its own, or its load case's.
+inline Motion sweptMotion(const Target& t) { return t.loads ? t.loads->motion : t.motion; }
 
 // Packaging: what a buildable design must satisfy besides its targets.
 enum class ConstraintType {

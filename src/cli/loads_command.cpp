@@ -27,7 +27,7 @@ struct LoadsArgs {
 
 // A force for the table: one decimal, "-" when there is none.
 std::string forceCell(const std::optional<Extreme>& e) { return e ? formatNumber(e->value, 1) : std::string("-"); }
-std::string travelCell(const std::optional<Extreme>& e) { return e ? fmt::format("{:+.3f}", e->travel + 0.0) : std::string(""); }
+std::string travelCell(const std::optional<Extreme>& e) { return e ? fmt::format("{:+.3f}", e->at + 0.0) : std::string(""); }
 std::string factorCell(const std::optional<Extreme>& e) { return e ? formatNumber(e->value, 2) : std::string("-"); }
 
 std::string trimmed(std::string s) {
@@ -40,13 +40,35 @@ std::string vectorText(const Design& d, const Vec3<double>& slasim_force) {
   return fmt::format("[{:g}, {:g}, {:g}]", v.x + 0.0, v.y + 0.0, v.z + 0.0);
 }
 
-void printLoadsTables(std::FILE* out, const Design& d, const LoadsAnalysis& a, const Sweep& heave) {
+// A case's name in the tables: with its motion when that is not heave.
+std::string caseLabel(const CaseLoads& c) {
+  return c.motion() == Motion::Heave ? c.load_case.name : fmt::format("{} ({})", c.load_case.name, info(c.motion()).name);
+}
+
+void printLoadsTables(std::FILE* out, const Design& d, const LoadsAnalysis& a, const Analysis& analysis) {
   const std::string len(name(d.units)), force = io::forceUnit(d.units);
+  const Sweep& heave = analysis.heave().sweep;
+  std::array<bool, kMotionCount> used{};
+  for (const CaseLoads& c : a.cases) used[static_cast<int>(c.motion())] = true;
   fmt::print(out, "{}\n", d.name);
   fmt::print(out, "{} axle, brakes {}, drive {}; frame {}, {} corner; forces in {}, lengths in {}\n", name(d.vehicle.axle),
              name(d.vehicle.brakes), name(d.vehicle.drive), name(d.frame), name(d.side), force, len);
-  fmt::print(out, "each case at {} positions of the heave sweep, {:+g} {} (rebound) to {:+g} {} (jounce)\n\n", heave.positions.size(),
-             heave.positions.front().at + 0.0, len, heave.positions.back().at + 0.0, len);
+  if (used[static_cast<int>(Motion::Steer)] || used[static_cast<int>(Motion::Roll)]) {
+    fmt::print(out, "each heave case at {} positions of the heave sweep, {:+g} {} (rebound) to {:+g} {} (jounce)\n", heave.positions.size(),
+               heave.positions.front().at + 0.0, len, heave.positions.back().at + 0.0, len);
+    for (Motion m : {Motion::Steer, Motion::Roll}) {
+      if (!used[static_cast<int>(m)]) continue;
+      const Sweep& sw = analysis.result(m)->sweep;
+      const std::string unit = unitName(info(m).quantity, d.units);
+      fmt::print(out, "each {} case at {} positions of the {} sweep, {} {:+g} {} to {:+g} {}, on the {} wheel (the design's corner)\n",
+                 info(m).name, sw.positions.size(), info(m).name, info(m).label, sw.positions.front().at + 0.0, unit,
+                 sw.positions.back().at + 0.0, unit, loadsOnRightWheel(d, m) ? "right" : "left");
+    }
+    fmt::print(out, "(the 'at' columns give each case's own variable: wheel travel, rack or roll angle)\n\n");
+  } else {
+    fmt::print(out, "each case at {} positions of the heave sweep, {:+g} {} (rebound) to {:+g} {} (jounce)\n\n", heave.positions.size(),
+               heave.positions.front().at + 0.0, len, heave.positions.back().at + 0.0, len);
+  }
 
   fmt::print(out, "Load cases (the ground's force on the tyre at the contact point, chassis axes)\n");
   for (const CaseLoads& c : a.cases) {
@@ -56,7 +78,7 @@ void printLoadsTables(std::FILE* out, const Design& d, const LoadsAnalysis& a, c
       where = c.fore_aft_at_centre ? "; fore-aft part at the wheel centre (reacted inboard)" : "; fore-aft part at the contact point";
     const Vec3<double> m = c.load_case.moment;
     const Vec3<double> m_out = fromSlasim(d.frame, d.side == Side::Right ? Vec3<double>{m.x, -m.y, -m.z} : m);
-    fmt::print(out, "  {:<28} force {} {}{}{}\n", c.load_case.name, vectorText(d, c.load_case.force), force,
+    fmt::print(out, "  {:<28} force {} {}{}{}\n", caseLabel(c), vectorText(d, c.load_case.force), force,
                moment ? fmt::format(", moment [{:g}, {:g}, {:g}] {}", m_out.x + 0.0, m_out.y + 0.0, m_out.z + 0.0, io::momentUnit(d.units)) : "",
                where);
   }
@@ -72,7 +94,7 @@ void printLoadsTables(std::FILE* out, const Design& d, const LoadsAnalysis& a, c
     if (!a.has(m)) continue;
     for (std::size_t k = 0; k < a.cases.size(); ++k) {
       const MemberSummary s = a.caseSummary(k, m);
-      std::string row = fmt::format("{:<12} {:<28} {:>10} {:>8} {:>12} {:>8}", k == 0 ? std::string(name(m)) : "", a.cases[k].load_case.name,
+      std::string row = fmt::format("{:<12} {:<28} {:>10} {:>8} {:>12} {:>8}", k == 0 ? std::string(name(m)) : "", caseLabel(a.cases[k]),
                                     forceCell(s.tension), travelCell(s.tension), forceCell(s.compression), travelCell(s.compression));
       if (tubes) row += fmt::format(" {:>11} {:>8} {:>9}", factorCell(s.buckling), travelCell(s.buckling), factorCell(s.yield));
       fmt::print(out, "{}\n", trimmed(row));
@@ -82,7 +104,10 @@ void printLoadsTables(std::FILE* out, const Design& d, const LoadsAnalysis& a, c
   fmt::print(out, "\nWorst of all cases\n");
   fmt::print(out, "{:<12} {:>10}  {:<36} {:>12}  {}\n", "member", "tension", "case, travel", "compression", "case, travel");
   const auto where = [&](const std::optional<Extreme>& e) {
-    return e ? fmt::format("{}, {:+.3f} {}", a.cases[e->load_case].load_case.name, e->travel + 0.0, len) : std::string();
+    if (!e) return std::string();
+    const CaseLoads& c = a.cases[e->load_case];
+    if (c.motion() == Motion::Heave) return fmt::format("{}, {:+.3f} {}", c.load_case.name, e->at + 0.0, len);
+    return fmt::format("{}, {}", c.load_case.name, describePosition(c.motion(), e->at, d.units));
   };
   for (int i = 0; i < kMemberCount; ++i) {
     const Member m = static_cast<Member>(i);
@@ -108,9 +133,10 @@ void printLoadsTables(std::FILE* out, const Design& d, const LoadsAnalysis& a, c
     const auto [lo, hi] = std::minmax_element(c.positions.begin(), c.positions.end(), [](const LoadPosition& x, const LoadPosition& y) {
       return x.loads.spring_force < y.loads.spring_force;
     });
-    const LoadPosition& ride = c.positions[heave.ride_index < c.positions.size() ? heave.ride_index : 0];
-    fmt::print(out, "  {:<28} {:>9} at ride height, {} to {}\n", c.load_case.name, formatNumber(ride.loads.spring_force, 1),
-               formatNumber(lo->loads.spring_force, 1), formatNumber(hi->loads.spring_force, 1));
+    const std::size_t ride_index = analysis.result(c.motion())->sweep.ride_index;
+    const LoadPosition& ride = c.positions[ride_index < c.positions.size() ? ride_index : 0];
+    fmt::print(out, "  {:<28} {:>9} at {}, {} to {}\n", caseLabel(c), formatNumber(ride.loads.spring_force, 1),
+               info(c.motion()).zero, formatNumber(lo->loads.spring_force, 1), formatNumber(hi->loads.spring_force, 1));
   }
 }
 
@@ -125,7 +151,8 @@ int runLoads(const LoadsArgs& o) {
   io::checkOutputs(givenOutputs({&o.json, &o.csv, &o.report}), inputs);
 
   AnalyzeOptions options;
-  options.motions = kHeave;
+  options.motions = kHeave;  // and the sweeps the cases name
+  for (const LoadCase& c : design.loads) options.motions |= bitOf(c.motion);
   const Analysis analysis = api::analyze(design, options);
   api::requireWholeMotions(o.design, design, analysis);
   const LoadsAnalysis loads = io::loadsOf(cases_file, design, analysis);
@@ -136,7 +163,7 @@ int runLoads(const LoadsArgs& o) {
   if (!o.report.empty()) outputs.emplace_back(o.report, report::loadsReport(design, analysis, loads));
   io::writeOutputs(outputs, inputs);
   std::FILE* console = io::writesToStdout(outputs) ? stderr : stdout;
-  printLoadsTables(console, design, loads, analysis.heave().sweep);
+  printLoadsTables(console, design, loads, analysis);
   printWritten(console, outputs);
   return kExitOk;
 }
@@ -148,7 +175,8 @@ Command addLoadsCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "loads",
       "Forces in the members under the design's load cases (its loads block, or --loads FILE): the static\n"
-      "equilibrium at every position of the heave sweep, each member's axial force (tension +), the ball\n"
+      "equilibrium at every position of the heave sweep (or the steer or roll sweep a case names), each\n"
+      "member's axial force (tension +), the ball\n"
       "joints' forces on the knuckle, the pivot reactions of the arm that carries the rod, the spring force,\n"
       "and with a tubes block each member's stress and Euler buckling safety factor (docs/loads.md).");
   sub->add_option("DESIGN", o->design, "design file (docs/design-file.md) with a spring linkage (actuation)")->required();

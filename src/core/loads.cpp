@@ -78,11 +78,11 @@ void keepExtreme(std::optional<Extreme>& e, double value, std::size_t load_case,
 
 void addToSummary(MemberSummary& s, const LoadPosition& p, Member m, std::size_t load_case) {
   const double f = p.loads[m];
-  if (f > 0.0) keepExtreme(s.tension, f, load_case, p.travel, true);
-  if (f < 0.0) keepExtreme(s.compression, f, load_case, p.travel, false);
+  if (f > 0.0) keepExtreme(s.tension, f, load_case, p.at, true);
+  if (f < 0.0) keepExtreme(s.compression, f, load_case, p.at, false);
   if (const auto& t = p.tube[static_cast<int>(m)]) {
-    if (t->buckling) keepExtreme(s.buckling, *t->buckling, load_case, p.travel, false);
-    if (t->yield_factor) keepExtreme(s.yield, *t->yield_factor, load_case, p.travel, false);
+    if (t->buckling) keepExtreme(s.buckling, *t->buckling, load_case, p.at, false);
+    if (t->yield_factor) keepExtreme(s.yield, *t->yield_factor, load_case, p.at, false);
   }
 }
 
@@ -95,7 +95,16 @@ MemberSummary LoadsAnalysis::caseSummary(std::size_t load_case, Member m) const 
   return s;
 }
 
+bool loadsOnRightWheel(const Design& design, Motion motion) { return info(motion).both_wheels && design.side == Side::Right; }
+
 LoadsResult analyzeLoads(const Design& design, const Corner<double>& corner, const Sweep& heave,
+                         const std::vector<LoadCase>& cases, const Tubes& tubes) {
+  LoadSweeps sweeps{};
+  sweeps[static_cast<int>(Motion::Heave)] = &heave;
+  return analyzeLoads(design, corner, sweeps, cases, tubes);
+}
+
+LoadsResult analyzeLoads(const Design& design, const Corner<double>& corner, const LoadSweeps& sweeps,
                          const std::vector<LoadCase>& cases, const Tubes& tubes) {
   LoadsResult result;
   LoadsAnalysis& a = result.analysis;
@@ -108,13 +117,22 @@ LoadsResult analyzeLoads(const Design& design, const Corner<double>& corner, con
     CaseLoads cl;
     cl.load_case = cases[k];
     cl.fore_aft_at_centre = foreAftAtCentre(design.vehicle, cases[k]).value_or(false);
-    cl.positions.resize(heave.positions.size());
-    for (std::size_t i = 0; i < heave.positions.size(); ++i) {
-      const SweepPosition& sp = heave.positions[i];
+    const Motion motion = cases[k].motion;
+    const Sweep* sweep = sweeps[static_cast<int>(motion)];
+    if (!sweep || sweep->positions.empty()) {
+      result.problem = LoadsProblem{k, 0.0, Equilibrium::NoMotion};
+      a.cases.push_back(std::move(cl));
+      return result;
+    }
+    const bool right = loadsOnRightWheel(design, motion);
+    cl.positions.resize(sweep->positions.size());
+    for (std::size_t i = 0; i < sweep->positions.size(); ++i) {
+      const SweepPosition& sp = sweep->positions[i];
       LoadPosition& p = cl.positions[i];
-      p.travel = sp.at;
-      const AppliedLoad<double> load = appliedLoad(sp.pose(), cl.load_case.force, cl.load_case.moment, cl.fore_aft_at_centre);
-      const Equilibrium e = solveMemberLoads(corner, sp.pose(), load, p.loads);
+      const CornerUnderLoad<double> under = cornerUnderLoad(corner, motion, sp.state, sp.at, right);
+      p.at = sp.at;
+      p.travel = motion == Motion::Heave ? sp.at : under.pose->travel;
+      const Equilibrium e = solveCornerLoads(corner, under, cl.load_case.force, cl.load_case.moment, cl.fore_aft_at_centre, p.loads);
       if (e != Equilibrium::Ok) {
         result.problem = LoadsProblem{k, sp.at, e};
         cl.positions.resize(i);
@@ -136,18 +154,22 @@ LoadsResult analyzeLoads(const Design& design, const Corner<double>& corner, con
 
 std::optional<double> loadTargetStatistic(const Design& d, const Analysis& analysis, const Target& t) {
   if (!t.loads || t.loads->load_case >= d.loads.size()) return std::nullopt;
-  const Sweep& heave = analysis.heave().sweep;
+  const Motion motion = d.loads[t.loads->load_case].motion;
+  const MotionResult* r = analysis.result(motion);
+  if (!r) return std::nullopt;
+  const Sweep& sweep = r->sweep;
+  const bool right = loadsOnRightWheel(d, motion);
   std::vector<CurveSample<double>> samples;
-  samples.reserve(heave.positions.size());
+  samples.reserve(sweep.positions.size());
   std::optional<double> ride;
-  for (std::size_t k = 0; k < heave.positions.size(); ++k) {
-    const SweepPosition& p = heave.positions[k];
+  for (std::size_t k = 0; k < sweep.positions.size(); ++k) {
+    const SweepPosition& p = sweep.positions[k];
     double v = 0.0;
-    const LoadSample s = loadTargetValue(d, analysis.corner, p.pose(), *t.loads, v);
+    const LoadSample s = loadTargetValue(d, analysis.corner, cornerUnderLoad(analysis.corner, motion, p.state, p.at, right), *t.loads, v);
     if (s == LoadSample::NoEquilibrium) return std::nullopt;
     if (s != LoadSample::Defined) continue;
     samples.push_back({p.at, v, true});
-    if (k == heave.ride_index) ride = v;
+    if (k == sweep.ride_index) ride = v;
   }
   return loadStatistic(t, samples, ride);
 }

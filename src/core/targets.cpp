@@ -24,7 +24,7 @@ std::string StatisticRef::unit(Units units) const {
   if (loads) {
     if (loads->quantity == LoadQuantity::BucklingSafetyFactor) return "";
     const std::string force = units == Units::Inch ? "lbf" : "N";
-    return statistic == Statistic::Slope ? force + "/" + std::string(name(units)) : force;
+    return statistic == Statistic::Slope ? force + "/" + unitName(info(loads->motion).quantity, units) : force;
   }
   return statisticUnit(metric, statistic, motion, units);
 }

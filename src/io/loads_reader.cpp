@@ -119,7 +119,7 @@ std::optional<LoadTarget> loadTargetOf(const Design& d, const std::string& case_
   bool found = false;
   for (std::size_t i = 0; i < d.loads.size(); ++i) {
     cases += (i ? ", \"" : "\"") + d.loads[i].name + "\"";
-    if (d.loads[i].name == case_name) lt.load_case = i, found = true;
+    if (d.loads[i].name == case_name) lt.load_case = i, lt.motion = d.loads[i].motion, found = true;
   }
   if (!found) {
     why = {"case", fmt::format("\"{}\" is not a load case of the design (its cases: {})", case_name, cases)};
@@ -173,7 +173,7 @@ void readLoads(const Field& loads, Design& d) {
   for (std::size_t i = 0; i < n; ++i) {
     const Field c = loads.at(i);
     c.requireObject();
-    c.allowOnly({"name", "force", "moment"});
+    c.allowOnly({"name", "force", "moment", "motion"});
     LoadCase lc;
     const Field name = c["name"];
     lc.name = name.string();
@@ -184,6 +184,15 @@ void readLoads(const Field& loads, Design& d) {
     lc.force = forceIn(d, readVector(force, kMostForce * forceScale(d.units), forceUnit(d.units)));
     if (auto m = c.optional("moment"))
       lc.moment = momentIn(d, readVector(*m, kMostMoment * forceScale(d.units) * lengthScale(d.units), momentUnit(d.units)));
+    if (auto m = c.optional("motion")) {
+      lc.motion = *motionFromName(m->word({"heave", "steer", "roll"}));
+      if (lc.motion == Motion::Steer && !d.steering)
+        m->fail("a steer case needs a design that steers (its steering block: rack_travel, steps)");
+      const ActuationLayout& al = d.layout.actuation;
+      if (lc.motion != Motion::Heave && al.bar && !al.bar_rate)
+        m->fail(fmt::format("a {} case twists the anti-roll bar: give its rate (actuation.anti_roll_bar.rate), which sets the drop "
+                            "link's force", info(lc.motion).name));
+    }
     if (!foreAftAtCentre(d.vehicle, lc)) {
       const bool braking = lc.force.z < 0.0;
       force.fail(fmt::format("has a {} part ({} {:g} {}) but vehicle.{} is \"none\": the axle cannot react it", braking ? "braking" : "traction",
@@ -229,11 +238,16 @@ void readLoadsFile(const std::string& path, Design& d) {
 
 LoadsAnalysis loadsOf(const std::string& file, const Design& d, const Analysis& a) {
   if (d.loads.empty()) throw InputError(file, "loads", "the design has no load cases: give a loads block (docs/loads.md) or --loads FILE");
-  LoadsResult r = analyzeLoads(d, a.corner, a.heave().sweep, d.loads, d.tubes);
+  LoadSweeps sweeps{};
+  for (const MotionResult& m : a.motions) sweeps[static_cast<int>(m.motion())] = &m.sweep;
+  LoadsResult r = analyzeLoads(d, a.corner, sweeps, d.loads, d.tubes);
   if (r.problem) {
     const LoadsProblem& p = *r.problem;
+    const LoadCase& c = d.loads[p.load_case];
+    if (p.why == Equilibrium::NoMotion)
+      throw InputError(file, fmt::format("loads[{}].motion", p.load_case), fmt::format("\"{}\": {}", c.name, describe(p.why)));
     throw InputError(file, fmt::format("loads[{}]", p.load_case),
-                     fmt::format("\"{}\" at {}: {}", d.loads[p.load_case].name, describeTravel(p.travel, d.units), describe(p.why)));
+                     fmt::format("\"{}\" at {}: {}", c.name, describePosition(c.motion, p.at, d.units), describe(p.why)));
   }
   return std::move(r.analysis);
 }
@@ -246,6 +260,7 @@ ojson loadsToJson(const Design& d) {
     ojson j = {{"name", c.name}, {"force", vectorJson(f)}};
     if (c.moment.x != 0.0 || c.moment.y != 0.0 || c.moment.z != 0.0)
       j["moment"] = vectorJson(fromSlasim(d.frame, d.side == Side::Right ? mirroredMoment(c.moment) : c.moment));
+    if (c.motion != Motion::Heave) j["motion"] = std::string(info(c.motion).name);
     out.push_back(j);
   }
   return out;

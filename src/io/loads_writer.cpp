@@ -28,9 +28,12 @@ std::string csvText(const std::string& s) {
   return out + "\"";
 }
 
+// Where a member is at its worst: the value, the case and the position in that case's motion
+// variable ("travel", "rack" or "roll_angle").
 json extremeJson(const std::optional<Extreme>& e, const LoadsAnalysis& a, const char* key) {
   if (!e) return nullptr;
-  return {{key, jsonNumber(e->value)}, {"case", a.cases[e->load_case].load_case.name}, {"travel", jsonNumber(e->travel)}};
+  const CaseLoads& c = a.cases[e->load_case];
+  return {{key, jsonNumber(e->value)}, {"case", c.load_case.name}, {std::string(info(c.motion()).variable), jsonNumber(e->at)}};
 }
 
 // The joints of a position, by name: on the knuckle.
@@ -94,14 +97,18 @@ json loadsToJson(const Design& d, const LoadsAnalysis& a) {
         pivots[pivotName(a, l, true)] = vector(l.pivot_front);
         pivots[pivotName(a, l, false)] = vector(l.pivot_rear);
       }
-      positions.push_back({{"travel", jsonNumber(p.travel)},
-                           {"members", members},
-                           {"joints", joints},
-                           {"pivot_reactions", pivots},
-                           {"spring_force", jsonNumber(l.spring_force)},
-                           {"rocker_reaction", l.rocker ? vector(l.rocker_reaction) : json(nullptr)}});
+      json position = json::object();
+      position[std::string(info(c.motion()).variable)] = jsonNumber(p.at);
+      if (c.motion() != Motion::Heave) position["travel"] = jsonNumber(p.travel);  // the corner's wheel travel there
+      position["members"] = std::move(members);
+      position["joints"] = std::move(joints);
+      position["pivot_reactions"] = std::move(pivots);
+      position["spring_force"] = jsonNumber(l.spring_force);
+      position["rocker_reaction"] = l.rocker ? vector(l.rocker_reaction) : json(nullptr);
+      positions.push_back(std::move(position));
     }
     cases.push_back({{"name", c.load_case.name},
+                     {"motion", std::string(info(c.motion()).name)},
                      {"force", vec(forceOut(d, c.load_case.force))},
                      {"moment", vec(momentOut(d, c.load_case.moment))},
                      {"fore_aft_at", c.fore_aft_at_centre ? "wheel_center" : "contact_patch"},
@@ -133,7 +140,15 @@ std::string loadsCsv(const Design& d, const LoadsAnalysis& a) {
       first = &c.positions.front();
       break;
     }
-  std::string out = fmt::format("case,travel [{}]", name(d.units));
+  // With cases on the steer or roll sweep, each row names its motion and has the variable of its
+  // motion in that motion's column (rack, roll angle), beside the corner's wheel travel.
+  std::array<bool, kMotionCount> other{};
+  bool mixed = false;
+  for (const CaseLoads& c : a.cases)
+    if (c.motion() != Motion::Heave) other[static_cast<int>(c.motion())] = mixed = true;
+  std::string out = fmt::format(mixed ? "case,motion,travel [{}]" : "case,travel [{}]", name(d.units));
+  for (int m = 0; m < kMotionCount; ++m)
+    if (other[m]) out += fmt::format(",{} [{}]", info(static_cast<Motion>(m)).variable, unitName(info(static_cast<Motion>(m)).quantity, d.units));
   // The spring's axial force is the column spring_force (compression +), not a member column.
   const auto memberColumn = [&](int i) { return a.has(static_cast<Member>(i)) && static_cast<Member>(i) != Member::Spring; };
   for (int i = 0; i < kMemberCount && first; ++i) {
@@ -162,7 +177,11 @@ std::string loadsCsv(const Design& d, const LoadsAnalysis& a) {
   };
   for (const CaseLoads& c : a.cases)
     for (const LoadPosition& p : c.positions) {
-      std::string row = csvText(c.load_case.name) + "," + csvNumber(p.travel);
+      std::string row = csvText(c.load_case.name);
+      if (mixed) row += "," + std::string(info(c.motion()).name);
+      row += "," + csvNumber(p.travel);
+      for (int m = 0; m < kMotionCount; ++m)
+        if (other[m]) row += "," + (static_cast<int>(c.motion()) == m ? csvNumber(p.at) : std::string());
       for (int i = 0; i < kMemberCount; ++i) {
         if (!memberColumn(i)) continue;
         row += "," + csvNumber(p.loads.force[i]);

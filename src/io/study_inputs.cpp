@@ -25,6 +25,7 @@ std::vector<StatisticRef> parseStatisticList(const std::string& list, const Desi
           loadTargetOf(design, item.substr(6, second - 6), item.substr(second + 1, last - second - 1), item.substr(last + 1), ref.statistic, why);
       if (!lt) throw InputError(option, "", fmt::format("\"{}\": {}", item, why.message));
       ref.loads = *lt;
+      ref.motion = lt->motion;
       out.push_back(ref);
       continue;
     }

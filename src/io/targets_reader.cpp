@@ -188,40 +188,62 @@ void readGoal(const Field& f, Target& t, const Bound& bound, const Tolerance& to
   }
 }
 
+// A target's `robust` block: the manufacturing tolerance of every hard-point coordinate, its
+// distribution and the share of cars that must meet the target.
+RobustSpec readRobust(const Field& r, const Design& design, const Convention& conv) {
+  r.allowOnly({"tolerance", "distribution", "quantile"});
+  RobustSpec spec;
+  // A manufacturing tolerance: a small fraction of the corner, at most the wheel's own radius
+  // (as `slasim tolerance --tolerance`).
+  const double radius = makeCorner(design.hardpoints, design.layout).tyre_radius / conv.length;
+  const std::string length_unit(name(conv.units));
+  spec.tolerance = plausible(r["tolerance"], radius, kFinestTolerance * unitScale(Quantity::Length, Units::Inch, conv.units), true,
+                             length_unit, "a manufacturing tolerance (up to the tyre's loaded radius)") *
+                   conv.length;
+  if (auto d = r.optional("distribution")) spec.distribution = d->word({"uniform", "normal"}) == "normal" ? Distribution::Normal : Distribution::Uniform;
+  if (auto q = r.optional("quantile")) {
+    spec.quantile = q->number();
+    if (!(spec.quantile > 0.0 && spec.quantile < 1.0)) q->fail(fmt::format("must lie strictly between 0 and 1, not {:g}", spec.quantile));
+  }
+  return spec;
+}
+
 // A target on the loads in the members (docs/loads.md): "motion": "loads", a case, a member's
-// force or buckling safety factor, over the heave sweep.
+// force or buckling safety factor, over the sweep of the case's motion.
 Target loadTargetFrom(const Field& f, const Design& design, const Convention& conv) {
   f.allowOnly({"motion", "case", "metric", "statistic", "value", "tolerance", "min", "max", "weight", "window", "robust"});
-  if (f.has("robust")) f["robust"].fail("robust targets on the loads are not supported");
   if (design.loads.empty()) f["motion"].fail("a loads target needs a design with load cases (its loads block, docs/loads.md)");
   Target t;
-  t.motion = Motion::Heave;
   const Field which = f["case"], metric = f["metric"], statistic = f["statistic"];
   LoadTargetProblem why;
   const std::optional<LoadTarget> lt = loadTargetOf(design, which.string(), metric.string(), statistic.string(), t.statistic, why);
   if (!lt) (why.part == "case" ? which : why.part == "metric" ? metric : statistic).fail(why.message);
   t.loads = *lt;
+  t.motion = lt->motion;
 
   // Forces in the targets file's unit system (lbf with in, N with mm), converted to the design's;
   // a slope per its length unit; a safety factor has none.
   const bool factor = lt->quantity == LoadQuantity::BucklingSafetyFactor;
   const double newtons = 4.4482216152605;
   const double force_scale = conv.units == design.units ? 1.0 : conv.units == Units::Inch ? newtons : 1.0 / newtons;
-  const double scale = factor ? 1.0 : t.statistic == Statistic::Slope ? force_scale / conv.length : force_scale;
+  const double per_motion = info(t.motion).quantity == Quantity::Length ? conv.length : 1.0;  // a unit of the motion variable
+  const double scale = factor ? 1.0 : t.statistic == Statistic::Slope ? force_scale / per_motion : force_scale;
   const double largest = factor ? 1e6 : 1e6 * (conv.units == Units::Inch ? 1.0 : newtons);  // as a load case's force
   const std::string unit = t.ref().unit(conv.units);
   const double finest = kFinestTolerance;
   auto bound = [&](const Field& b) { return plausible(b, largest, finest, false, unit, t.ref().label()) * scale; };
   auto tolerance = [&](const Field& b) { return plausible(b, largest, finest, true, unit, "a tolerance on " + t.ref().label()) * scale; };
   readGoal(f, t, bound, tolerance);
+  if (auto r = f.optional("robust")) t.robust = readRobust(*r, design, conv);
   if (auto w = f.optional("window")) {
-    const std::vector<double> values = motionValues(Motion::Heave, design);
-    const std::string length(name(design.units));
-    if (w->arraySize() != 2) w->fail(fmt::format("must be [from, to] of the wheel travel ({})", length));
-    t.window = Window{w->at(0).numberIn(conv.length), w->at(1).numberIn(conv.length)};
+    const std::vector<double> values = motionValues(t.motion, design);
+    const std::string length = unitName(info(t.motion).quantity, design.units);
+    if (w->arraySize() != 2) w->fail(fmt::format("must be [from, to] of the {} ({})", info(t.motion).label, length));
+    t.window = Window{w->at(0).numberIn(per_motion), w->at(1).numberIn(per_motion)};
     if (t.window->from > t.window->to) w->fail(fmt::format("from {:g} must not be greater than to {:g}", t.window->from, t.window->to));
     if (t.window->from < values.front() - 1e-9 || t.window->to > values.back() + 1e-9)
-      w->fail(fmt::format("[{:g}, {:g}] lies outside the travel [{:g}, {:g}] {}", t.window->from, t.window->to, values.front(), values.back(), length));
+      w->fail(fmt::format("[{:g}, {:g}] lies outside the {} [{:g}, {:g}] {}", t.window->from, t.window->to,
+                          t.motion == Motion::Heave ? std::string("travel") : std::string(info(t.motion).label), values.front(), values.back(), length));
     if (t.statistic == Statistic::Static) w->fail("a window has no meaning for the static statistic");
     int in = 0;
     for (double h : values) in += t.window->contains(h) ? 1 : 0;
@@ -284,23 +306,7 @@ Target targetFrom(const Field& f, const Design& design, const Convention& conv) 
     for (double h : values) in += t.window->contains(h) ? 1 : 0;
     if (in < (t.statistic == Statistic::Slope ? 2 : 1)) w->fail("holds too few sweep positions");
   }
-  if (auto r = f.optional("robust")) {
-    r->allowOnly({"tolerance", "distribution", "quantile"});
-    RobustSpec spec;
-    // A manufacturing tolerance: a small fraction of the corner, at most the wheel's own radius
-    // (as `slasim tolerance --tolerance`).
-    const double radius = makeCorner(design.hardpoints, design.layout).tyre_radius / conv.length;
-    const std::string length_unit(name(conv.units));
-    spec.tolerance = plausible((*r)["tolerance"], radius, kFinestTolerance * unitScale(Quantity::Length, Units::Inch, conv.units), true,
-                               length_unit, "a manufacturing tolerance (up to the tyre's loaded radius)") *
-                     conv.length;
-    if (auto d = r->optional("distribution")) spec.distribution = d->word({"uniform", "normal"}) == "normal" ? Distribution::Normal : Distribution::Uniform;
-    if (auto q = r->optional("quantile")) {
-      spec.quantile = q->number();
-      if (!(spec.quantile > 0.0 && spec.quantile < 1.0)) q->fail(fmt::format("must lie strictly between 0 and 1, not {:g}", spec.quantile));
-    }
-    t.robust = spec;
-  }
+  if (auto r = f.optional("robust")) t.robust = readRobust(*r, design, conv);
   // Ackermann is undefined without steer (rack 0): its statistics need a window that leaves it out.
   if (t.metric == Metric::Ackermann || t.metric == Metric::AckermannError) {
     const bool includes_centre = t.statistic == Statistic::Static || t.statistic == Statistic::Gain ||

@@ -427,7 +427,10 @@ constexpr const char* kCaseColors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd
 // The corner in the front view (slasim x across, y up) at one position of one case: each member a
 // line coloured by its force, its width by its share of the largest.
 Plot loadedCornerPlot(const Design& d, const Analysis& a, const LoadsAnalysis& loads, std::size_t k, std::size_t i) {
-  const Pose<double>& pose = a.heave().sweep.positions[i].pose();
+  const Motion motion = loads.cases[k].motion();
+  const SweepPosition& sp = a.result(motion)->sweep.positions[i];
+  const CornerUnderLoad<double> under = cornerUnderLoad(a.corner, motion, sp.state, sp.at, loadsOnRightWheel(d, motion));
+  const Pose<double>& pose = *under.pose;
   const LoadPosition& p = loads.cases[k].positions[i];
   const auto across = [&](const Vec3<double>& v) { return (d.side == Side::Right ? -v.x : v.x) + 0.0; };
   double largest = 0.0;
@@ -435,7 +438,9 @@ Plot loadedCornerPlot(const Design& d, const Analysis& a, const LoadsAnalysis& l
     if (p.loads.has(static_cast<Member>(m))) largest = std::max(largest, std::abs(p.loads.force[m]));
   Plot plot;
   plot.id = fmt::format("loaded-corner-{}", k);
-  plot.title = fmt::format("{}: the corner at {:+.3f} {} (front view)", loads.cases[k].load_case.name, p.travel + 0.0, name(d.units));
+  plot.title = motion == Motion::Heave
+                   ? fmt::format("{}: the corner at {:+.3f} {} (front view)", loads.cases[k].load_case.name, p.travel + 0.0, name(d.units))
+                   : fmt::format("{}: the corner at {} (front view)", loads.cases[k].load_case.name, describePosition(motion, p.at, d.units));
   plot.x_label = axisLabel(d.side == Side::Right ? "across, to the right" : "across, to the left", std::string(name(d.units)));
   plot.y_label = axisLabel("up", std::string(name(d.units)));
   plot.equal_aspect = true;
@@ -452,14 +457,14 @@ Plot loadedCornerPlot(const Design& d, const Analysis& a, const LoadsAnalysis& l
   const auto at = [&](HardPoint h) { return pointAt(a.corner, pose, h); };
   const bool strut = a.corner.layout.suspension == Suspension::MacPherson;  // its knuckle up to strut_lower
   line("", at(HardPoint::LowerOuter), at(strut ? HardPoint::StrutLower : HardPoint::UpperOuter), "#999999", 3.0, false);
-  line("", pose.wheel_center, pose.contact, "#999999", 1.5, true);
+  line("", pose.wheel_center, under.contact, "#999999", 1.5, true);
   bool tension_named = false, compression_named = false;
   for (int m = 0; m < kMemberCount; ++m) {
     const Member member = static_cast<Member>(m);
     if (!p.loads.has(member)) continue;
     const auto [x0, x1] = memberEnds(a.corner, pose, member);
     const double f = p.loads.force[m];
-    if (f == 0.0) {  // the drop link in heave: neither
+    if (f == 0.0) {  // the drop link in heave (the bar untwisted): neither
       line("", x0, x1, "#999999", 1.0, false);
       continue;
     }
@@ -484,44 +489,69 @@ Plot loadedCornerPlot(const Design& d, const Analysis& a, const LoadsAnalysis& l
 std::string loadsReport(const Design& d, const Analysis& a, const LoadsAnalysis& loads) {
   const std::string force = io::forceUnit(d.units), len(name(d.units));
   std::string body = "<p class=\"meta\">" + esc(vehicleNote(d)) + "</p>\n";
+  bool other_motions = false;
+  for (const CaseLoads& c : loads.cases) other_motions = other_motions || c.motion() != Motion::Heave;
   body += fmt::format("<p>Each load case is the ground's force on the tyre at the contact point, in chassis axes, held at every "
-                      "position of the heave sweep; member forces in {} are positive in tension.</p>\n", force);
+                      "position of the heave sweep{}; member forces in {} are positive in tension.</p>\n",
+                      other_motions ? " (or of the steer or roll sweep its case names; there the position is given in that motion's variable)" : "",
+                      force);
   // The table: member x case, peak tension and compression with where.
   std::string t = fmt::format("<table class=\"loads\"><tr><th class=\"name\">member</th><th class=\"name\">case</th><th>tension [{0}]</th>"
                               "<th>at [{1}]</th><th>compression [{0}]</th><th>at [{1}]</th><th>buckling SF</th><th>yield SF</th></tr>\n",
                               esc(force), len);
   const auto cell = [](const std::optional<Extreme>& e, int decimals) { return e ? num(e->value, decimals) : std::string("–"); };
-  const auto where = [](const std::optional<Extreme>& e) { return e ? num(e->travel, 3) : std::string(""); };
+  const auto where = [&](const std::optional<Extreme>& e, Motion motion) {
+    if (!e) return std::string("");
+    if (motion == Motion::Heave) return num(e->at, 3);
+    return fmt::format("{} {} {}", info(motion).variable == "rack" ? "rack" : "roll", num(e->at, 3), unitName(info(motion).quantity, d.units));
+  };
   for (int m = 0; m < kMemberCount; ++m) {
     const Member member = static_cast<Member>(m);
     if (!loads.has(member)) continue;
     for (std::size_t k = 0; k < loads.cases.size(); ++k) {
       const MemberSummary s = loads.caseSummary(k, member);
+      const Motion motion = loads.cases[k].motion();
       t += fmt::format("<tr><td class=\"name\">{}</td><td class=\"name\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-                       k == 0 ? std::string(name(member)) : "", esc(loads.cases[k].load_case.name), cell(s.tension, 1), where(s.tension),
-                       cell(s.compression, 1), where(s.compression), cell(s.buckling, 2), cell(s.yield, 2));
+                       k == 0 ? std::string(name(member)) : "", esc(loads.cases[k].load_case.name), cell(s.tension, 1), where(s.tension, motion),
+                       cell(s.compression, 1), where(s.compression, motion), cell(s.buckling, 2), cell(s.yield, 2));
     }
   }
   body += "<section><h2>Peak forces</h2>\n" + t + "</table>\n</section>\n";
 
   std::vector<std::string> charts;
-  for (int m = 0; m < kMemberCount; ++m) {
-    const Member member = static_cast<Member>(m);
-    if (!loads.has(member) || member == Member::DropLink) continue;
-    Plot p;
-    p.id = "force-" + std::string(name(member));
-    p.title = std::string(name(member)) + " force against wheel travel";
-    p.x_label = axisLabel("wheel travel", len);
-    p.y_label = axisLabel(std::string(name(member)) + " force, tension +", force);
-    p.marker_x = 0.0;
-    for (std::size_t k = 0; k < loads.cases.size(); ++k) {
-      Series s;
-      s.name = loads.cases[k].load_case.name;
-      s.color = kCaseColors[k % (sizeof kCaseColors / sizeof kCaseColors[0])];
-      for (const LoadPosition& lp : loads.cases[k].positions) s.points.emplace_back(lp.travel, lp.loads.force[m] + 0.0);
-      p.series.push_back(s);
+  // Each member's force against its cases' motion variable: wheel travel for the heave cases,
+  // then the rack and the roll angle for the cases on those sweeps.
+  for (int mi = 0; mi < kMotionCount; ++mi) {
+    const Motion motion = static_cast<Motion>(mi);
+    bool any = false;
+    for (const CaseLoads& c : loads.cases) any = any || c.motion() == motion;
+    if (!any) continue;
+    for (int m = 0; m < kMemberCount; ++m) {
+      const Member member = static_cast<Member>(m);
+      // The drop link carries nothing in heave; in steer and roll it holds the twisted bar.
+      if (!loads.has(member) || (member == Member::DropLink && motion == Motion::Heave)) continue;
+      Plot p;
+      if (motion == Motion::Heave) {
+        p.id = "force-" + std::string(name(member));
+        p.title = std::string(name(member)) + " force against wheel travel";
+        p.x_label = axisLabel("wheel travel", len);
+      } else {
+        p.id = fmt::format("force-{}-{}", info(motion).name, name(member));
+        p.title = fmt::format("{} force against {}", name(member), info(motion).label);
+        p.x_label = axisLabel(std::string(info(motion).axis), unitName(info(motion).quantity, d.units));
+      }
+      p.y_label = axisLabel(std::string(name(member)) + " force, tension +", force);
+      p.marker_x = 0.0;
+      for (std::size_t k = 0; k < loads.cases.size(); ++k) {
+        if (loads.cases[k].motion() != motion) continue;
+        Series s;
+        s.name = loads.cases[k].load_case.name;
+        s.color = kCaseColors[k % (sizeof kCaseColors / sizeof kCaseColors[0])];
+        for (const LoadPosition& lp : loads.cases[k].positions) s.points.emplace_back(lp.at, lp.loads.force[m] + 0.0);
+        p.series.push_back(s);
+      }
+      charts.push_back(renderSvg(p));
     }
-    charts.push_back(renderSvg(p));
   }
   for (std::size_t k = 0; k < loads.cases.size(); ++k) {
     // The position of the case's largest member force.

@@ -162,7 +162,9 @@ ojson targetRows(const Design& d, const std::vector<Target>& targets, const Anal
 }
 
 // The member forces of each of the design's load cases at ride height, beside the reference's
-// under the same cases (null where it has no equilibrium): what the page's loads table shows.
+// under the same cases (null where it has no equilibrium): what the page's loads table shows. A
+// steer or roll case at its zero position (rack centred, no roll) is the corner at ride height,
+// the bar untwisted, so every case is solved there on the heave sweep's ride position.
 ojson rideLoads(const Design& d, const Analysis& a, const Analysis& ref) {
   if (d.loads.empty() || !a.corner.actuation || a.heave().sweep.positions.empty()) return nullptr;
   const auto solve = [&](const Analysis& x, const LoadCase& c, MemberLoads<double>& l) {
