@@ -3,10 +3,12 @@
 // differences; the Monte Carlo check against the exact quantile of the distribution it samples;
 // the shortfall of a check; and a robust optimum checked by an independent Monte Carlo.
 #include <cmath>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "slasim/io/targets_reader.hpp"
 #include "optimize/constraint_plan.hpp"
@@ -238,6 +240,42 @@ TEST(RobustOptimum, TheResultMeetsItsQuantileByAnIndependentMonteCarlo) {
   // The plain optimum does not hold it (0.070 deg at the 95th percentile).
   const ToleranceResult plain = toleranceStudy(test::example("fsae_optimized"), {{Motion::Heave, Metric::Toe, Statistic::MaxAbsChange}}, spec);
   EXPECT_GT(plain.statistics[0].p95, 0.06);
+}
+
+TEST(RobustOptimum, ATieRodLoadIsHeldUnderItsRatingAtTheQuantile) {
+  // targets/fsae_tie_rod_load.json with its combined case's tie-rod limit (75 lbf) made robust: 95 %
+  // of cars built to +-0.02 in must hold it. Each sample's loads are solved like its metrics, so the
+  // search tightens the bound by z sigma of the tie rod's force (sigma from its exact Jacobian) and
+  // the Monte Carlo judges the result; an independent Monte Carlo of the written design agrees.
+  nlohmann::json file;
+  {
+    std::ifstream f(test::sourcePath("targets/fsae_tie_rod_load.json"));
+    file = nlohmann::json::parse(f);
+  }
+  file["targets"][0]["robust"] = {{"tolerance", 0.02}};
+  const Design d = test::example("fsae_pushrod");
+  const Problem p = io::parseProblem(d, file.dump(), "robust_tie_rod.json");
+  ASSERT_TRUE(p.targets[0].loads && p.targets[0].robust);
+  const OptimizeResult r = optimize(p, {});
+  ASSERT_TRUE(r.all_met);
+  ASSERT_TRUE(r.robust[0]);
+  EXPECT_EQ(r.robust[0]->failed, 0);
+  EXPECT_LE(r.robust[0]->monte_carlo, 75.0);
+  EXPECT_GT(r.robust[0]->monte_carlo, r.result_statistics[0] + 2.0);  // the spread is real: some 3.6 lbf at the 95th percentile
+  EXPECT_NEAR(r.robust[0]->linear, r.robust[0]->monte_carlo, 0.2);      // the linear estimate from the exact Jacobian agrees
+  ToleranceSpec spec;
+  spec.tolerance.fill(0.02);
+  spec.samples = 20000;
+  spec.seed = 987;
+  StatisticRef tie_rod;
+  tie_rod.motion = p.targets[0].motion;
+  tie_rod.statistic = p.targets[0].statistic;
+  tie_rod.loads = p.targets[0].loads;
+  const ToleranceResult t = toleranceStudy(p.designAt(r.x), {tie_rod}, spec);
+  EXPECT_EQ(t.failed, 0);
+  EXPECT_LE(t.statistics[0].p95, 75.0 + 3.0 * r.robust[0]->standard_error) << "p95 " << t.statistics[0].p95;
+  // The start is far from it.
+  EXPECT_GT(toleranceStudy(d, {tie_rod}, spec).statistics[0].p95, 80.0);
 }
 
 }  // namespace
