@@ -6,6 +6,7 @@
 #include "slasim/io/analysis_writer.hpp"
 #include "slasim/io/design_reader.hpp"
 #include "slasim/io/input_error.hpp"
+#include "slasim/io/loads_reader.hpp"
 #include "slasim/studies.hpp"
 #include "test_support.hpp"
 
@@ -91,6 +92,39 @@ TEST(Side, SteerMetricsOfARightHandDesignAreItsOwnCorners) {
   const Analysis rb = analyze(io::parseDesign(mirroredFile("fsae_baseline").dump(), "right.json"), AnalyzeOptions{0.5});
   const Analysis ra = analyze(test::example("fsae_baseline"), AnalyzeOptions{-0.5});
   EXPECT_NEAR(rb.ride()[Metric::Toe], ra.ride()[Metric::Toe], 1e-12);
+}
+
+TEST(Side, LoadsOnTheSteerAndRollSweepsOfARightHandDesignAreItsOwnCorners) {
+  // The mirrored example under the mirrored cases: its corner is the right wheel of the steer and
+  // roll sweeps, which at rack q (roll phi) sits as the left-hand design's corner does at -q (-phi):
+  // the same member forces with the positions in reverse order.
+  json l = json::parse(io::designFileText(test::example("fsae_pushrod")));
+  json r = mirroredFile("fsae_pushrod");
+  l["loads"] = {{{"name", "steered"}, {"force", {-390, 260, -100}}, {"moment", {10, -200, 30}}, {"motion", "steer"}},
+                {{"name", "rolled"}, {"force", {-390, 260, 0}}, {"motion", "roll"}}};
+  r["loads"] = {{{"name", "steered"}, {"force", {390, 260, -100}}, {"moment", {10, 200, -30}}, {"motion", "steer"}},
+                {{"name", "rolled"}, {"force", {390, 260, 0}}, {"motion", "roll"}}};
+  const Design left = io::parseDesign(l.dump(), "left.json"), right = io::parseDesign(r.dump(), "right.json");
+  const LoadsAnalysis a = io::loadsOf("left.json", left, analyze(left)), b = io::loadsOf("right.json", right, analyze(right));
+  ASSERT_EQ(a.cases.size(), 2u);
+  ASSERT_EQ(a.present, b.present);
+  for (std::size_t k = 0; k < a.cases.size(); ++k) {
+    const auto& pa = a.cases[k].positions;
+    const auto& pb = b.cases[k].positions;
+    ASSERT_EQ(pa.size(), pb.size());
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+      const LoadPosition& x = pa[i];
+      const LoadPosition& y = pb[pb.size() - 1 - i];
+      EXPECT_NEAR(y.at, -x.at, 1e-12);
+      EXPECT_NEAR(y.travel, x.travel, 1e-9);
+      for (int m = 0; m < kMemberCount; ++m) {
+        if (a.has(static_cast<Member>(m))) {
+          EXPECT_NEAR(y.loads.force[m], x.loads.force[m], 1e-9 * 450) << kMemberNames[m] << " at " << x.at;
+        }
+      }
+    }
+  }
+  EXPECT_GT(std::abs(a.cases[1].positions.front().loads[Member::DropLink]), 100.0);  // the bar is twisted at full roll
 }
 
 TEST(Side, ACornerOnTheWrongSideIsAnError) {
