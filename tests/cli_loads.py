@@ -182,6 +182,39 @@ check("--loads file replaces the cases", r.returncode == 0 and "pothole" in r.st
 r = run("loads", baseline_path, "--loads", good_file)
 check("--loads on a corner without a spring", r.returncode == 2 and "good.json: loads: the corner has no spring" in r.stderr, r.stderr)
 
+# --- cases on the steer and roll sweeps ------------------------------------------------------------
+swept_file = write("swept.json", {"loads": [{"name": "cornering", "force": [-390, 260, 0]},
+                                            {"name": "cornering, steered", "force": [-390, 260, 0], "motion": "steer"},
+                                            {"name": "cornering, rolled", "force": [-390, 260, 0], "motion": "roll"}]})
+sj, sc, sh = (os.path.join(WORK, n) for n in ("swept.json.out", "swept.csv", "swept.html"))
+r = run("loads", EXAMPLE, "--loads", swept_file, "--json", sj, "--csv", sc, "--report", sh)
+check("steer and roll cases run", r.returncode == 0, r.stderr)
+check("console: each sweep named", "each steer case at 41 positions of the steer sweep" in r.stdout
+      and "each roll case at 21 positions of the roll sweep" in r.stdout and "cornering, rolled (roll)" in r.stdout, r.stdout[:800])
+if r.returncode == 0:
+    with open(sj) as f:
+        js = json.load(f)
+    motions = [(c["motion"], len(c["positions"]), list(c["positions"][0])[0]) for c in js["loads"]]
+    check("json: each case on its sweep", motions == [("heave", 51, "travel"), ("steer", 41, "rack"), ("roll", 21, "roll_angle")], motions)
+    heave_ride, steer_zero, roll_zero = js["loads"][0]["positions"][25], js["loads"][1]["positions"][20], js["loads"][2]["positions"][10]
+    check("json: the zeros of steer and roll are the heave case at ride height",
+          all(abs(q["members"][m]["force"] - heave_ride["members"][m]["force"]) < 1e-6
+              for q in (steer_zero, roll_zero) for m in heave_ride["members"]), (steer_zero["members"], heave_ride["members"]))
+    check("json: the twisted bar loads the drop link in roll", abs(js["loads"][2]["positions"][0]["members"]["drop_link"]["force"]) > 100)
+    with open(sc) as f:
+        rows = list(csv.reader(f))
+    check("csv: motion and variable columns", rows[0][:5] == ["case", "motion", "travel [in]", "rack [in]", "roll_angle [deg]"], rows[0][:5])
+    check("csv: one row per case and position", len(rows) == 1 + 51 + 41 + 21, len(rows))
+    with open(sh) as f:
+        html = f.read()
+    check("report: force against the rack and the roll angle", "force against rack travel" in html and "force against roll angle" in html)
+no_steer = dict(pushrod)
+del no_steer["steering"]
+no_steer_path = write("no_steer.json", no_steer)
+r = run("loads", no_steer_path, "--loads", swept_file)
+check("a steer case on a design that does not steer", r.returncode == 2 and "swept.json: loads[1].motion: a steer case needs a design that steers"
+      in r.stderr, r.stderr)
+
 # --- optimize with targets on the loads: the tie rod held under its rod end's rating -------------
 new_design = os.path.join(WORK, "tie_rod.design.json")
 r = run("optimize", EXAMPLE, os.path.join(SOURCE, "targets", "fsae_tie_rod_load.json"), "--out", new_design, "--json",
