@@ -176,9 +176,9 @@ Command addLoadsCommand(CLI::App& app) {
       "loads",
       "Forces in the members under the design's load cases (its loads block, or --loads FILE): the static\n"
       "equilibrium at every position of the heave sweep (or the steer or roll sweep a case names), each\n"
-      "member's axial force (tension +), the ball\n"
-      "joints' forces on the knuckle, the pivot reactions of the arm that carries the rod, the spring force,\n"
-      "and with a tubes block each member's stress and Euler buckling safety factor (docs/loads.md).");
+      "member's axial force (tension +), the ball joints' forces on the knuckle, the pivot reactions of the\n"
+      "arm that carries the rod, the spring force, and with a tubes block each member's stress and Euler\n"
+      "buckling safety factor (docs/loads.md).");
   sub->add_option("DESIGN", o->design, "design file (docs/design-file.md) with a spring linkage (actuation)")->required();
   sub->add_option("--loads", o->loads,
                   "load cases from this file instead of the design's: {\"loads\": [{\"name\": ..., \"force\": [x, y, z]}], \"tubes\": {...}}");

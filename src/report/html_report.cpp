@@ -503,7 +503,7 @@ std::string loadsReport(const Design& d, const Analysis& a, const LoadsAnalysis&
   const auto where = [&](const std::optional<Extreme>& e, Motion motion) {
     if (!e) return std::string("");
     if (motion == Motion::Heave) return num(e->at, 3);
-    return fmt::format("{} {} {}", info(motion).variable == "rack" ? "rack" : "roll", num(e->at, 3), unitName(info(motion).quantity, d.units));
+    return describePosition(motion, e->at, d.units);  // "rack +0.500 in", "+2.000 deg of roll"
   };
   for (int m = 0; m < kMemberCount; ++m) {
     const Member member = static_cast<Member>(m);
