@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "slasim/corner.hpp"
@@ -66,6 +67,9 @@ struct SummaryItem {
 // Every summary value of an analysis, in the order of kSummaryInfo: each row whose motion was
 // analysed (with positions) and that applies to the design, a gain for each heave metric that does.
 std::vector<SummaryItem> summaryItems(const Design& design, const Analysis& analysis);
+// The same values without their words: each item's JSON key and value (what the JSON writers
+// need, at a fraction of the cost).
+std::vector<std::pair<std::string, std::optional<double>>> summaryValues(const Design& design, const Analysis& analysis);
 
 // The JSON key and the labels of a summary row for a metric ("{metric}" in them replaced).
 std::string summaryKey(Summary s, Metric m);

@@ -97,25 +97,42 @@ std::string summaryUnit(Summary s, Metric m, Units units) {
   return row.quantity ? unitName(*row.quantity, units) : statisticUnit(m, row.statistic, row.motion, units);
 }
 
-std::vector<SummaryItem> summaryItems(const Design& d, const Analysis& a) {
-  std::vector<SummaryItem> items;
+namespace {
+
+// Calls f(row, metric, its motion's result) for every summary item, in summaryItems' order.
+template <typename F>
+void eachSummaryItem(const Design& d, const Analysis& a, F&& f) {
   for (const SummaryInfo& row : kSummaryInfo) {
     const MotionResult* r = a.result(row.motion);
     if (!r || r->sweep.positions.empty() || !applies(row.needs, d)) continue;
-    auto add = [&](Metric m) {
-      const std::string unit = summaryUnit(row.summary, m, d.units);
-      const std::optional<Quantity> customary = row.quantity && customaryUnit(*row.quantity, d.units) ? row.quantity : std::nullopt;
-      items.push_back({summaryKey(row.summary, m), summaryLabel(row.summary, m), unit, summaryValue(row, m, d, a, *r), customary,
-                       row.summary, m, summaryShortLabel(row.summary, m)});
-    };
     if (row.summary != Summary::Gain) {
-      add(row.metric);
+      f(row, row.metric, *r);
       continue;
     }
     for (const MetricInfo& m : kMetricInfo)
-      if (applies(m.metric, row.motion, d)) add(m.metric);
+      if (applies(m.metric, row.motion, d)) f(row, m.metric, *r);
   }
+}
+
+}  // namespace
+
+std::vector<SummaryItem> summaryItems(const Design& d, const Analysis& a) {
+  std::vector<SummaryItem> items;
+  eachSummaryItem(d, a, [&](const SummaryInfo& row, Metric m, const MotionResult& r) {
+    const std::string unit = summaryUnit(row.summary, m, d.units);
+    const std::optional<Quantity> customary = row.quantity && customaryUnit(*row.quantity, d.units) ? row.quantity : std::nullopt;
+    items.push_back({summaryKey(row.summary, m), summaryLabel(row.summary, m), unit, summaryValue(row, m, d, a, r), customary,
+                     row.summary, m, summaryShortLabel(row.summary, m)});
+  });
   return items;
+}
+
+std::vector<std::pair<std::string, std::optional<double>>> summaryValues(const Design& d, const Analysis& a) {
+  std::vector<std::pair<std::string, std::optional<double>>> out;
+  eachSummaryItem(d, a, [&](const SummaryInfo& row, Metric m, const MotionResult& r) {
+    out.emplace_back(summaryKey(row.summary, m), summaryValue(row, m, d, a, r));
+  });
+  return out;
 }
 
 Analysis analyze(const Design& design, const AnalyzeOptions& options) {
