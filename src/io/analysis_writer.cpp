@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 #include <utility>
 
 #include <fmt/format.h>
@@ -34,49 +35,58 @@ std::vector<Metric> columns(Motion motion, const Design& d) {
   return out;
 }
 
-void addMetricValues(json& out, const Metrics<double>& m, const std::vector<Metric>& which) {
-  for (Metric k : which) out[std::string(info(k).name)] = m.has(k) ? number(m[k]) : json(nullptr);
+// The JSON's number: -0 as 0, NaN (null) where it is not finite.
+double tableNumber(double x) { return std::isfinite(x) ? (x == 0.0 ? 0.0 : x) : std::nan(""); }
+
+// A point in the design's frame and side, as PointWriter writes it.
+Vec3<double> filePoint(const Design& d, const Vec3<double>& slasim_point) {
+  return fromSlasim(d.frame, d.side == Side::Right ? mirrored(slasim_point) : slasim_point);
 }
 
-json metricValues(const Metrics<double>& m, const std::vector<Metric>& which) {
-  json out = json::object();
-  addMetricValues(out, m, which);
-  return out;
+void push(PointColumn& c, const Design& d, const std::optional<Vec3<double>>& slasim_point) {
+  c.defined.push_back(slasim_point ? 1 : 0);
+  const Vec3<double> p = slasim_point ? filePoint(d, *slasim_point) : Vec3<double>{std::nan(""), std::nan(""), std::nan("")};
+  for (double x : {p.x, p.y, p.z}) c.xyz.push_back(tableNumber(x));
 }
 
-// Front-view instant centre as a 3D point (in the plane z = C.z), null at infinity.
-json fvicPoint(const PointWriter& point, const Metrics<double>& m, const Pose<double>& pose) {
-  if (isFarOrInfinite(m.fvic, kFarAway)) return nullptr;
-  return point({m.fvic.x / m.fvic.w, m.fvic.y / m.fvic.w, pose.contact.z});
+// Front-view instant centre as a 3D point (in the plane z = C.z), none at infinity.
+std::optional<Vec3<double>> fvicPoint(const Metrics<double>& m, const Pose<double>& pose) {
+  if (isFarOrInfinite(m.fvic, kFarAway)) return std::nullopt;
+  return Vec3<double>{m.fvic.x / m.fvic.w, m.fvic.y / m.fvic.w, pose.contact.z};
 }
 
-// Side-view instant centre (coordinates z, y in the plane x = C.x), null at infinity.
-json svicPoint(const PointWriter& point, const Metrics<double>& m, const Pose<double>& pose) {
-  if (isFarOrInfinite(m.svic, kFarAway)) return nullptr;
-  return point({pose.contact.x, m.svic.y / m.svic.w, m.svic.x / m.svic.w});
+// Side-view instant centre (coordinates z, y in the plane x = C.x), none at infinity.
+std::optional<Vec3<double>> svicPoint(const Metrics<double>& m, const Pose<double>& pose) {
+  if (isFarOrInfinite(m.svic, kFarAway)) return std::nullopt;
+  return Vec3<double>{pose.contact.x, m.svic.y / m.svic.w, m.svic.x / m.svic.w};
 }
 
-json posePoints(const PointWriter& point, const Pose<double>& p, const Corner<double>& c) {
-  json out = json::object();
+// Calls f(name, slasim point) for each point a position writes under "points".
+template <typename F>
+void eachPosePoint(const Pose<double>& p, const Corner<double>& c, F&& f) {
   withLinkage(c, p, [&](const auto&, const auto& s) {
-    for (const auto& [hp, x] : movingPoints(s)) out[std::string(name(hp))] = point(x);
+    for (const auto& [hp, x] : movingPoints(s)) f(name(hp), x);
   });
-  out["wheel_center"] = point(p.wheel_center);
-  out["contact_patch"] = point(p.contact);
+  f("wheel_center", p.wheel_center);
+  f("contact_patch", p.contact);
   if (c.actuation && c.actuation->layout.kind != ActuationKind::Strut) {
     const ActuationPose<double>& a = p.actuation;
     const bool rocker = c.actuation->layout.kind == ActuationKind::Rocker;
-    out[rocker ? "rod.outer" : "spring.outer"] = point(a.outer);
+    f(rocker ? "rod.outer" : "spring.outer", a.outer);
     if (rocker) {
-      out["rod.inner"] = point(a.rod_inner);
-      out["spring.rocker"] = point(a.spring_end);
+      f("rod.inner", a.rod_inner);
+      f("spring.rocker", a.spring_end);
       if (c.actuation->layout.bar) {
-        out["anti_roll_bar.rocker"] = point(a.bar_rocker);
-        out["anti_roll_bar.arm_end"] = point(a.bar_arm_end);
+        f("anti_roll_bar.rocker", a.bar_rocker);
+        f("anti_roll_bar.arm_end", a.bar_arm_end);
       }
     }
   }
-  return out;
+}
+
+json pointJson(const PointColumn& c, std::size_t i) {
+  if (!c.defined[i]) return nullptr;
+  return json::array({jsonNumber(c.xyz[3 * i]), jsonNumber(c.xyz[3 * i + 1]), jsonNumber(c.xyz[3 * i + 2])});
 }
 
 }  // namespace
@@ -86,54 +96,125 @@ json PointWriter::operator()(const Vec3<double>& slasim_point) const {
   return json::array({number(p.x), number(p.y), number(p.z)});
 }
 
-json analysisToJson(const Design& design, const Analysis& a) {
-  const PointWriter point(design);
-  json out;
-  out["name"] = design.name;
-  out["units"] = std::string(name(design.units));
-  out["frame"] = std::string(name(design.frame));
-  out["side"] = std::string(name(design.side));
+AnalysisColumns analysisColumns(const Design& design, const Analysis& a, bool points) {
+  AnalysisColumns out;
+  out.name = design.name;
+  out.units = name(design.units);
+  out.frame = name(design.frame);
+  out.side = name(design.side);
 
   const SweepPosition& ride = a.heave().sweep.ride();
-  json statics = metricValues(ride.metrics, columns(Motion::Heave, design));
-  statics["fvic"] = fvicPoint(point, ride.metrics, ride.pose());
-  statics["svic"] = svicPoint(point, ride.metrics, ride.pose());
-  out["static"] = std::move(statics);
+  for (Metric k : columns(Motion::Heave, design))
+    out.statics.push_back({info(k).name, ride.metrics.has(k) ? tableNumber(ride.metrics[k]) : std::nan("")});
+  push(out.static_fvic, design, fvicPoint(ride.metrics, ride.pose()));
+  push(out.static_svic, design, svicPoint(ride.metrics, ride.pose()));
 
-  json summary = json::object();
-  for (const SummaryItem& item : summaryItems(design, a)) summary[item.name] = jsonNumber(item.value);
-  out["summary"] = std::move(summary);
+  for (auto& [key, value] : summaryValues(design, a)) out.summary.emplace_back(std::move(key), value ? tableNumber(*value) : std::nan(""));
 
   // Each motion's sweep under its registry key: its variable, its metrics, and what its row
   // says each position writes besides.
   for (const MotionResult& r : a.motions) {
     const MotionInfo& mi = info(r.motion());
     const std::vector<Metric> which = columns(r.motion(), design);
-    json list = json::array();
-    for (const SweepPosition& p : r.sweep.positions) {
-      json entry = {{std::string(mi.variable), number(p.at)}};
-      addMetricValues(entry, p.metrics, which);
-      if (mi.writes & kWritesInstantCentres) {
-        entry["fvic"] = fvicPoint(point, p.metrics, p.pose());
-        entry["svic"] = svicPoint(point, p.metrics, p.pose());
+    MotionColumns m;
+    m.key = mi.json_key;
+    m.size = r.sweep.positions.size();
+    m.names.push_back(mi.variable);
+    for (Metric k : which) m.names.push_back(info(k).name);
+    m.values.resize(m.names.size() * m.size);
+    if (m.instant_centres)
+      for (PointColumn* c : {&m.fvic, &m.svic}) {
+        c->xyz.reserve(3 * m.size);
+        c->defined.reserve(m.size);
       }
-      if (mi.writes & kWritesPoints)
-        entry["points"] = posePoints(point, mi.both_wheels && design.side == Side::Right ? p.state.right : p.state.left, a.corner);
+    m.instant_centres = (mi.writes & kWritesInstantCentres) != 0;
+    m.points = points && (mi.writes & kWritesPoints) != 0;
+    for (std::size_t i = 0; i < m.size; ++i) {
+      const SweepPosition& p = r.sweep.positions[i];
+      m.values[i] = tableNumber(p.at);
+      for (std::size_t j = 0; j < which.size(); ++j)
+        m.values[(j + 1) * m.size + i] = p.metrics.has(which[j]) ? tableNumber(p.metrics[which[j]]) : std::nan("");
+      if (m.instant_centres) {
+        push(m.fvic, design, fvicPoint(p.metrics, p.pose()));
+        push(m.svic, design, svicPoint(p.metrics, p.pose()));
+      }
+      if (m.points) {
+        std::size_t k = 0;
+        eachPosePoint(mi.both_wheels && design.side == Side::Right ? p.state.right : p.state.left, a.corner,
+                      [&](std::string_view n, const Vec3<double>& x) {
+                        if (i == 0) {
+                          m.point_names.push_back(n);
+                          m.point_xyz.reserve(m.size * 3 * 16);
+                        }
+                        else if (k >= m.point_names.size() || m.point_names[k] != n)
+                          throw std::logic_error("analysisColumns: a position's moving points differ from the first's");
+                        ++k;
+                        const Vec3<double> q = filePoint(design, x);
+                        for (double c : {q.x, q.y, q.z}) m.point_xyz.push_back(tableNumber(c));
+                      });
+        if (k != m.point_names.size()) throw std::logic_error("analysisColumns: a position's moving points differ from the first's");
+      }
+    }
+    out.motions.push_back(std::move(m));
+  }
+
+  for (const CorneringRollCenter& rc : a.cornering)
+    out.cornering_roll_center.push_back({tableNumber(rc.travel), tableNumber(rc.roll_angle), rc.defined ? tableNumber(rc.lateral) : std::nan(""),
+                                         rc.defined ? tableNumber(rc.height) : std::nan("")});
+  return out;
+}
+
+json analysisToJson(const AnalysisColumns& t) {
+  json out;
+  out["name"] = t.name;
+  out["units"] = std::string(t.units);
+  out["frame"] = std::string(t.frame);
+  out["side"] = std::string(t.side);
+
+  json statics = json::object();
+  for (const NamedValue& v : t.statics) statics[std::string(v.name)] = jsonNumber(v.value);
+  statics["fvic"] = pointJson(t.static_fvic, 0);
+  statics["svic"] = pointJson(t.static_svic, 0);
+  out["static"] = std::move(statics);
+
+  json summary = json::object();
+  for (const auto& [key, value] : t.summary) summary[key] = jsonNumber(value);
+  out["summary"] = std::move(summary);
+
+  for (const MotionColumns& m : t.motions) {
+    json list = json::array();
+    const std::size_t n_points = m.point_names.size();
+    for (std::size_t i = 0; i < m.size; ++i) {
+      json entry = json::object();
+      for (std::size_t j = 0; j < m.names.size(); ++j) entry[std::string(m.names[j])] = jsonNumber(m.values[j * m.size + i]);
+      if (m.instant_centres) {
+        entry["fvic"] = pointJson(m.fvic, i);
+        entry["svic"] = pointJson(m.svic, i);
+      }
+      if (m.points) {
+        json pts = json::object();
+        for (std::size_t k = 0; k < n_points; ++k) {
+          const double* x = &m.point_xyz[3 * (i * n_points + k)];
+          pts[std::string(m.point_names[k])] = json::array({jsonNumber(x[0]), jsonNumber(x[1]), jsonNumber(x[2])});
+        }
+        entry["points"] = std::move(pts);
+      }
       list.push_back(std::move(entry));
     }
-    out[std::string(mi.json_key)] = std::move(list);
+    out[std::string(m.key)] = std::move(list);
   }
 
   json cornering = json::array();
-  for (const CorneringRollCenter& rc : a.cornering) {
-    cornering.push_back({{"travel", number(rc.travel)},
-                         {"roll_angle", number(rc.roll_angle)},
-                         {"lateral", rc.defined ? number(rc.lateral) : json(nullptr)},
-                         {"height", rc.defined ? number(rc.height) : json(nullptr)}});
-  }
+  for (const CorneringColumns& rc : t.cornering_roll_center)
+    cornering.push_back({{"travel", jsonNumber(rc.travel)},
+                         {"roll_angle", jsonNumber(rc.roll_angle)},
+                         {"lateral", jsonNumber(rc.lateral)},
+                         {"height", jsonNumber(rc.height)}});
   out["cornering_roll_center"] = std::move(cornering);
   return out;
 }
+
+json analysisToJson(const Design& design, const Analysis& a) { return analysisToJson(analysisColumns(design, a)); }
 
 json jsonNumber(double x) { return std::isfinite(x) ? json(x == 0.0 ? 0.0 : x) : json(nullptr); }
 json jsonNumber(const std::optional<double>& x) { return x ? jsonNumber(*x) : json(nullptr); }
