@@ -2,6 +2,7 @@
 
 #include "slasim/io/analysis_writer.hpp"
 #include "slasim/io/design_reader.hpp"
+#include "slasim/io/loads_reader.hpp"
 #include "slasim/io/motion_limits.hpp"
 
 namespace slasim::api {
@@ -35,5 +36,23 @@ void requireWholeMotions(const std::string& label, const Design& design, const A
 }
 
 std::string analysisJson(const Design& design, const Analysis& analysis) { return io::analysisJson(design, analysis); }
+
+void readLoadsFile(const std::string& path, Design& design) { io::readLoadsFile(path, design); }
+
+void parseLoadsFile(std::string_view text, const std::string& label, Design& design) {
+  io::parseLoadsFile(std::string(text), label, design);
+}
+
+MemberLoadsResult loads(const Design& design, const std::string& label, const std::string& cases_label) {
+  if (design.loads.empty())
+    throw InputError(label, "loads", "the design has no load cases: give a loads block (docs/loads.md) or --loads FILE");
+  AnalyzeOptions options;
+  options.motions = kHeave;
+  MemberLoadsResult r;
+  r.analysis = api::analyze(design, options);
+  requireWholeMotions(label, design, r.analysis);
+  r.loads = io::loadsOf(cases_label, design, r.analysis);
+  return r;
+}
 
 }  // namespace slasim::api

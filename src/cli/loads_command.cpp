@@ -117,18 +117,16 @@ void printLoadsTables(std::FILE* out, const Design& d, const LoadsAnalysis& a, c
 int runLoads(const LoadsArgs& o) {
   Design design = loadDesign(o.design, o.strict);
   const std::string cases_file = o.loads.empty() ? o.design : o.loads;
-  if (!o.loads.empty()) io::readLoadsFile(o.loads, design);
-  if (design.loads.empty())
+  if (!o.loads.empty()) api::readLoadsFile(o.loads, design);
+  if (design.loads.empty())  // before the outputs are checked, as before
     throw io::InputError(o.design, "loads", "the design has no load cases: give a loads block (docs/loads.md) or --loads FILE");
   std::vector<std::string> inputs = {o.design};
   if (!o.loads.empty()) inputs.push_back(o.loads);
   io::checkOutputs(givenOutputs({&o.json, &o.csv, &o.report}), inputs);
 
-  AnalyzeOptions options;
-  options.motions = kHeave;
-  const Analysis analysis = api::analyze(design, options);
-  api::requireWholeMotions(o.design, design, analysis);
-  const LoadsAnalysis loads = io::loadsOf(cases_file, design, analysis);
+  const api::MemberLoadsResult result = api::loads(design, o.design, cases_file);
+  const Analysis& analysis = result.analysis;
+  const LoadsAnalysis& loads = result.loads;
 
   io::Outputs outputs;
   if (!o.json.empty()) outputs.emplace_back(o.json, io::loadsJson(design, loads));

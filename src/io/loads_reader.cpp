@@ -218,14 +218,21 @@ void readTubes(const Field& tubes, Design& d) {
   d.tubes = t;
 }
 
-void readLoadsFile(const std::string& path, Design& d) {
-  const json j = parseJsonFile(path);
+namespace {
+
+void loadsFileFromJson(const json& j, const std::string& path, Design& d) {
   const Field root(path, j);
   root.requireObject();
   root.allowOnly({"loads", "tubes"});
   if (auto t = root.optional("tubes")) readTubes(*t, d);
   readLoads(root["loads"], d);
 }
+
+}  // namespace
+
+void readLoadsFile(const std::string& path, Design& d) { loadsFileFromJson(parseJsonFile(path), path, d); }
+
+void parseLoadsFile(const std::string& text, const std::string& label, Design& d) { loadsFileFromJson(parseJsonText(text, label), label, d); }
 
 LoadsAnalysis loadsOf(const std::string& file, const Design& d, const Analysis& a) {
   if (d.loads.empty()) throw InputError(file, "loads", "the design has no load cases: give a loads block (docs/loads.md) or --loads FILE");

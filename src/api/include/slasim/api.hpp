@@ -16,6 +16,7 @@
 #include "slasim/analysis.hpp"
 #include "slasim/design.hpp"
 #include "slasim/io/input_error.hpp"
+#include "slasim/loads_analysis.hpp"
 #include "slasim/plausibility.hpp"
 
 namespace slasim::api {
@@ -54,5 +55,21 @@ void requireWholeMotions(const std::string& label, const Design& design, const A
 // The analysis as `slasim analyze --json` writes it (docs/output-files.md): every number at full
 // precision, in the design's own frame, unit and side.
 std::string analysisJson(const Design& design, const Analysis& analysis);
+
+// A loads file (`slasim loads --loads FILE`, docs/loads.md) by its path, or its content as JSON
+// text labelled `label`: its load cases replace the design's, and its tubes (when it has them)
+// the design's. Errors name the path or the label.
+void readLoadsFile(const std::string& path, Design& design);
+void parseLoadsFile(std::string_view text, const std::string& label, Design& design);
+
+// The member loads of a checked design, as `slasim loads` computes them: the heave sweep (refused
+// as `analyze` refuses one that binds) and each load case's equilibrium at each of its positions.
+// A design without load cases, or one that binds, is an InputError of `label`; a case whose
+// equilibrium fails, of `cases_label` (the file the cases came from) naming the case.
+struct MemberLoadsResult {
+  Analysis analysis;   // the heave sweep only
+  LoadsAnalysis loads;
+};
+MemberLoadsResult loads(const Design& design, const std::string& label, const std::string& cases_label);
 
 }  // namespace slasim::api

@@ -28,6 +28,8 @@ void readTubes(const Field& tubes, Design& d);
 // A loads file: {"loads": [...], "tubes": {...}}. Its cases replace the design's, and its tubes
 // (when it has them) the design's; errors name `path`.
 void readLoadsFile(const std::string& path, Design& d);
+// The same from a loads file's content; errors name `label` as the file.
+void parseLoadsFile(const std::string& text, const std::string& label, Design& d);
 
 // The design's load cases at every position of its heave sweep (`analysis`, complete), or an
 // InputError of `file` naming the case and position where the equilibrium fails
