@@ -55,15 +55,28 @@ def main():
     repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 5
     print(f"load average {os.getloadavg()[0]:.1f}, {os.cpu_count()} cores")
     design = slasim.load_design(BASELINE)
-    slasim.analyze(design)
-    calls = 200
-    per_call = median_time(lambda: [slasim.analyze(design) for _ in range(calls)], repeats) / calls
-    parts = [_slasim._profile_analyze(design, calls) for _ in range(repeats)]
+    for _ in range(200):
+        slasim.analyze(design)
+    # Rounds of 1000 calls timed one by one in Python, each round followed by 1000 analyses timed
+    # in C++ (api::analyze alone, then io's columns and the Python objects made from them).
+    calls = 1000
+    totals, parts = [], []
+    for _ in range(repeats):
+        ts = []
+        for _ in range(calls):
+            t0 = time.perf_counter()
+            slasim.analyze(design)
+            ts.append(time.perf_counter() - t0)
+        totals.append(statistics.median(ts))
+        parts.append(_slasim._profile_analyze(design, calls))
+    per_call = statistics.median(totals)
     part = {k: statistics.median(p[k] for p in parts) for k in parts[0]}
-    print(f"slasim.analyze(baseline): {per_call * 1e6:.0f} us per call")
-    print("  of which " + ", ".join(f"{k} {v * 1e6:.0f} us" for k, v in part.items() if k != "json_text"))
-    print(f"  overhead over the C++ analysis: {(per_call - part['analysis']) * 1e6:.0f} us"
-          f" (api::analysisJson, the text --json writes, takes {part['json_text'] * 1e6:.0f} us)")
+    overheads = [t - p["analysis"] for t, p in zip(totals, parts)]
+    print(f"slasim.analyze(baseline): median {per_call * 1e6:.1f} us per call ({calls} calls x {repeats} rounds)")
+    print("  in C++ (medians): " + ", ".join(f"{k} {v * 1e6:.1f} us" for k, v in part.items() if k != "json_text"))
+    print(f"  overhead over the C++ analysis: median {statistics.median(overheads) * 1e6:.1f} us"
+          f" (rounds {min(overheads) * 1e6:.1f} to {max(overheads) * 1e6:.1f} us;"
+          f" api::analysisJson, the text --json writes, takes {part['json_text'] * 1e6:.0f} us)")
     t0 = time.perf_counter()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")

@@ -1,6 +1,6 @@
 # Type stubs of the slasim package (docs/python.md has the reference and the mapping to --json).
 import os
-from typing import Any, Iterable, Literal, Optional, Sequence, Union
+from typing import Any, Iterable, Iterator, Literal, Optional, Sequence, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -43,17 +43,57 @@ class Design:
     def with_point(self, name: str, xyz: Point, *, strict: bool = False) -> "Design": ...
     def to_dict(self) -> dict[str, Any]: ...
 
+class PointColumn:
+    """A motion's fvic or svic: one [x, y, z] list (None at infinity) per position, as the
+    JSON's entries hold it, kept as one array."""
+
+    def __len__(self) -> int: ...
+    @overload
+    def __getitem__(self, i: int) -> Optional[list[float]]: ...
+    @overload
+    def __getitem__(self, i: slice) -> list[Optional[list[float]]]: ...
+    def __iter__(self) -> Iterator[Optional[list[float]]]: ...
+    def tolist(self) -> list[Optional[list[float]]]: ...
+    @property
+    def array(self) -> npt.NDArray[np.float64]: ...  # (n, 3), NaN rows where the JSON has null; read-only
+
+class PointsColumn:
+    """A motion's points: one dict {name: [x, y, z]} per position, as the JSON's entries hold
+    it, kept as one array."""
+
+    def __len__(self) -> int: ...
+    @overload
+    def __getitem__(self, i: int) -> dict[str, list[float]]: ...
+    @overload
+    def __getitem__(self, i: slice) -> list[dict[str, list[float]]]: ...
+    def __iter__(self) -> Iterator[dict[str, list[float]]]: ...
+    def tolist(self) -> list[dict[str, list[float]]]: ...
+    @property
+    def names(self) -> tuple[str, ...]: ...
+    @property
+    def array(self) -> npt.NDArray[np.float64]: ...  # (n, k, 3): position, point (as names), x y z; read-only
+
 # The result of analyze(): the keys of `slasim analyze --json` (name, units, frame, side, static,
 # summary, sweep, steer, roll, cornering_roll_center); sweep, steer and roll as dicts of columns,
-# each numeric column a float64 array over the positions (NaN where the JSON has null), points,
-# fvic and svic a list with one JSON value per position.
+# each numeric column a float64 array over the positions (NaN where the JSON has null), points a
+# PointsColumn and fvic and svic PointColumns (each reading as the JSON's list, one value per
+# position).
 Analysis = dict[str, Any]
+
+# The result of loads(): the keys of `slasim loads --json` (name, units, force_unit, moment_unit,
+# stress_unit, frame, side, loads, summary); each case's positions a dict of the same nesting as
+# one position, each per-position value a float64 array over the positions ((n,) for a number,
+# (n, 3) for a vector; NaN where the JSON has null).
+Loads = dict[str, Any]
 
 def load_design(design: DesignLike, *, strict: bool = False) -> Design: ...
 def analyze(design: DesignLike, *, strict: bool = False, points: bool = True) -> Analysis: ...
 def analyze_many(
     designs: Iterable[DesignLike], *, threads: Optional[int] = None, strict: bool = False, points: bool = True
 ) -> list[Analysis]: ...
+def loads(
+    design: DesignLike, loads: Union[None, PathLike, dict[str, Any]] = None, *, strict: bool = False
+) -> Loads: ...
 def optimize(
     design: DesignLike,
     targets: Union[PathLike, dict[str, Any]],

@@ -16,6 +16,9 @@
 #include <condition_variable>
 #include <mutex>
 #include <cmath>
+#include <cstring>
+#include <initializer_list>
+#include <string_view>
 #include <exception>
 #include <optional>
 #include <regex>
@@ -33,6 +36,7 @@
 #include "slasim/io/analysis_writer.hpp"
 #include "slasim/io/design_reader.hpp"
 #include "slasim/io/input_error.hpp"
+#include "slasim/io/loads_writer.hpp"
 #include "slasim/io/optimize_writer.hpp"
 #include "slasim/io/study_inputs.hpp"
 #include "slasim/io/study_writer.hpp"
@@ -55,6 +59,7 @@ PyObject* g_plausibility_warning = nullptr;
 // line names a file.
 const char* const kDictLabel = "design";
 const char* const kTargetsDictLabel = "targets";
+const char* const kLoadsDictLabel = "loads";
 // Deeper than this a Python container is refused (the file readers refuse JSON nested deeper
 // than 64 levels; a dict that contains itself would otherwise recurse for ever).
 constexpr int kMaxDepth = 64;
@@ -252,77 +257,9 @@ std::optional<py::array_t<double>> numericArray(const std::vector<const json*>& 
   return out;
 }
 
-// One column of a motion: a numeric key's numbers (NaN for null), or the JSON's values.
-struct Column {
-  std::string key;
-  bool numeric = true;
-  std::vector<double> numbers;
-  std::vector<json> values;
-};
-
-// The analysis document with each motion's entries (one object per position) turned into
-// columns, which needs no Python object and so is done without the GIL: `doc` keeps the
-// document's keys in order, a motion's entries replaced by null.
-struct PreparedAnalysis {
-  json doc;
-  std::vector<std::pair<std::string, std::vector<Column>>> motions;
-};
-
-bool isMotionKey(const std::string& key) { return key == "sweep" || key == "steer" || key == "roll"; }
-
-std::vector<Column> toColumns(json& entries) {
-  // The entries share their keys, in one order: each value goes to its column by position, a
-  // key out of that order (or new) by name.
-  std::vector<Column> cols;
-  const std::size_t n = entries.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t j = 0;
-    for (auto& [key, value] : entries[i].items()) {
-      std::size_t c = j;
-      if (c >= cols.size() || cols[c].key != key) {
-        c = 0;
-        while (c < cols.size() && cols[c].key != key) ++c;
-      }
-      if (c == cols.size()) {
-        Column col;
-        col.key = key;
-        col.numeric = key != "points" && key != "fvic" && key != "svic";
-        col.values.resize(n);  // null where an entry lacks the key
-        cols.push_back(std::move(col));
-      }
-      cols[c].values[i] = std::move(value);
-      ++j;
-    }
-  }
-  for (Column& col : cols) {
-    for (const json& v : col.values) col.numeric = col.numeric && (v.is_number() || v.is_null());
-    if (!col.numeric) continue;
-    col.numbers.resize(n);
-    for (std::size_t i = 0; i < n; ++i) col.numbers[i] = col.values[i].is_number() ? col.values[i].get<double>() : std::nan("");
-    col.values.clear();
-  }
-  return cols;
-}
-
-// `points` false leaves each motion's `points` column out (a batch's results are a third the size).
-PreparedAnalysis prepare(json doc, bool points) {
-  PreparedAnalysis p;
-  for (auto& [key, value] : doc.items())
-    if (isMotionKey(key) && value.is_array()) {
-      p.motions.emplace_back(key, toColumns(value));
-      if (!points) {
-        std::vector<Column>& cols = p.motions.back().second;
-        cols.erase(std::remove_if(cols.begin(), cols.end(), [](const Column& c) { return c.key == "points"; }), cols.end());
-      }
-      value = nullptr;
-    }
-  p.doc = std::move(doc);
-  return p;
-}
-
-// Python's cyclic garbage collector paused while a result is built: a result is thousands of
-// lists and dicts, none in a cycle, and each collection they trigger would walk every object
-// alive (every earlier result of a batch too).
+// Python's cyclic garbage collector paused while a result is built: a result is hundreds of
+// objects, none in a cycle, and each collection they trigger would walk every object alive
+// (every earlier result of a batch too).
 class CollectorPause {
  public:
   CollectorPause() : was_enabled_(PyGC_Disable() != 0) {}
@@ -336,41 +273,181 @@ class CollectorPause {
   bool was_enabled_;
 };
 
-// A prepared analysis as Python: `sweep`, `steer` and `roll` as dicts of columns, each numeric
-// key a numpy array over the positions (NaN where the JSON has null), `points`, `fvic` and
-// `svic` (and any key that is not numeric) a list of the JSON's values, one per position.
-py::dict analysisToPython(const PreparedAnalysis& p) {
-  CollectorPause no_collections;
-  PythonBuilder python;
-  py::dict out;
-  std::size_t next = 0;
-  for (const auto& [key, value] : p.doc.items()) {
-    if (next < p.motions.size() && p.motions[next].first == key) {
-      py::dict cols;
-      for (const Column& col : p.motions[next].second) {
-        if (col.numeric) {
-          py::array_t<double> a(static_cast<py::ssize_t>(col.numbers.size()));
-          std::copy(col.numbers.begin(), col.numbers.end(), a.mutable_data());
-          cols[python.key(col.key)] = std::move(a);
-        } else {
-          py::list list(col.values.size());
-          for (std::size_t i = 0; i < col.values.size(); ++i) list[i] = python(col.values[i]);
-          cols[python.key(col.key)] = std::move(list);
-        }
-      }
-      out[python.key(key)] = std::move(cols);
-      ++next;
-    } else {
-      out[python.key(key)] = python(value);
-    }
-  }
-  return out;
+// ---- analyses as Python ---------------------------------------------------------------------
+
+// The keys of results, each made once for the module's life (the registry's names are a
+// bounded set): the names io gives as views into static storage by their address, the others by
+// their text. Used only with the GIL held.
+PyObject* keyOf(std::string_view k) {
+  static std::unordered_map<const char*, std::vector<std::pair<std::size_t, PyObject*>>> by_address;
+  auto& slot = by_address[k.data()];
+  for (const auto& [size, o] : slot)
+    if (size == k.size()) return o;
+  PyObject* o = PyUnicode_FromStringAndSize(k.data(), static_cast<Py_ssize_t>(k.size()));
+  if (!o) throw py::error_already_set();
+  PyUnicode_InternInPlace(&o);
+  slot.emplace_back(k.size(), o);
+  return o;
 }
 
-// Frees a prepared analysis (thousands of small allocations) with the GIL released.
-void release(PreparedAnalysis&& p) {
-  py::gil_scoped_release nogil;
-  PreparedAnalysis gone = std::move(p);
+PyObject* keyOf(const std::string& k) {
+  static std::unordered_map<std::string, PyObject*> by_text;
+  auto it = by_text.find(k);
+  if (it != by_text.end()) return it->second;
+  PyObject* o = PyUnicode_FromStringAndSize(k.data(), static_cast<Py_ssize_t>(k.size()));
+  if (!o) throw py::error_already_set();
+  PyUnicode_InternInPlace(&o);
+  by_text.emplace(k, o);
+  return o;
+}
+
+// d[key] = value, stealing value.
+void setItem(PyObject* d, PyObject* key, PyObject* value) {
+  if (!value) throw py::error_already_set();
+  const int failed = PyDict_SetItem(d, key, value);
+  Py_DECREF(value);
+  if (failed) throw py::error_already_set();
+}
+
+// The JSON's number: NaN (the JSON's null) as None.
+PyObject* number(double x) {
+  if (std::isnan(x)) Py_RETURN_NONE;
+  return PyFloat_FromDouble(x);
+}
+
+// A new float64 array of `shape` (at most 3 dimensions), a copy of `data` (contiguous,
+// row-major). Made with numpy's own call (through pybind11's table of it), not array_t's
+// constructor: a result has a hundred arrays, and the constructor's shape and stride vectors
+// cost as much as the array.
+py::array_t<double> arrayOf(const double* data, std::initializer_list<py::ssize_t> shape) {
+  auto& api = py::detail::npy_api::get();
+  Py_intptr_t dims[3] = {0, 0, 0};
+  int nd = 0;
+  std::size_t size = 1;
+  for (py::ssize_t d : shape) {
+    dims[nd++] = static_cast<Py_intptr_t>(d);
+    size *= static_cast<std::size_t>(d);
+  }
+  PyObject* descr = api.PyArray_DescrFromType_(py::detail::npy_api::NPY_DOUBLE_);  // stolen below
+  if (!descr) throw py::error_already_set();
+  PyObject* a = api.PyArray_NewFromDescr_(api.PyArray_Type_, descr, nd, dims, nullptr, nullptr, 0, nullptr);
+  if (!a) throw py::error_already_set();
+  if (size > 0) std::memcpy(py::detail::array_proxy(a)->data, data, size * sizeof(double));
+  return py::reinterpret_steal<py::array_t<double>>(a);
+}
+
+// The array, its data marked read-only (a sequence's array is what its positions read).
+py::array_t<double> readOnly(py::array_t<double> a) {
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
+// [x, y, z] as the JSON has it (null coordinates, which the core never writes, as None).
+PyObject* xyzList(const double* x) {
+  PyObject* list = PyList_New(3);
+  if (!list) throw py::error_already_set();
+  for (int c = 0; c < 3; ++c) {
+    PyObject* v = number(x[c]);
+    if (!v) {
+      Py_DECREF(list);
+      throw py::error_already_set();
+    }
+    PyList_SET_ITEM(list, c, v);
+  }
+  return list;
+}
+
+// A motion's `fvic` or `svic`: one [x, y, z] list or None per position, as the JSON's entries
+// hold them, kept as one (n, 3) array (NaN rows where the JSON has null) and made into Python
+// lists only when a position is read.
+struct PointColumnPy {
+  py::array_t<double> xyz;  // (n, 3)
+  std::vector<unsigned char> defined;
+
+  std::size_t size() const { return defined.size(); }
+  py::object at(std::size_t i) const {
+    if (!defined[i]) return py::none();
+    return py::reinterpret_steal<py::object>(xyzList(xyz.data() + 3 * i));
+  }
+};
+
+// A motion's `points`: one dict {name: [x, y, z]} per position, as the JSON's entries hold
+// them, kept as one (n, k, 3) array with the k names and made into Python only when a position
+// is read.
+struct PointsColumnPy {
+  py::tuple names;          // k str
+  py::array_t<double> xyz;  // (n, k, 3)
+
+  std::size_t size() const { return static_cast<std::size_t>(xyz.shape(0)); }
+  py::object at(std::size_t i) const {
+    const std::size_t k = names.size();
+    py::dict out;
+    for (std::size_t j = 0; j < k; ++j) setItem(out.ptr(), names[j].ptr(), xyzList(xyz.data() + 3 * (i * k + j)));
+    return std::move(out);
+  }
+};
+
+// Position i of a column of points as the JSON has it: [x, y, z] or None.
+PyObject* pointOrNone(const io::PointColumn& c, std::size_t i) {
+  if (!c.defined[i]) Py_RETURN_NONE;
+  return xyzList(c.xyz.data() + 3 * i);
+}
+
+PointColumnPy pointColumn(const io::PointColumn& c) {
+  return {readOnly(arrayOf(c.xyz.data(), {static_cast<py::ssize_t>(c.defined.size()), 3})), c.defined};
+}
+
+// The analysis as Python: the keys of `analyze --json` in its order; `sweep`, `steer` and `roll`
+// as dicts of columns, each numeric key a float64 array over the positions (NaN where the JSON
+// has null), `points`, `fvic` and `svic` the sequences above.
+py::dict analysisToPython(const io::AnalysisColumns& t) {
+  CollectorPause no_collections;
+  py::dict out;
+  setItem(out.ptr(), keyOf(std::string_view("name")), PyUnicode_DecodeUTF8(t.name.data(), static_cast<Py_ssize_t>(t.name.size()), "replace"));
+  for (const auto& [k, v] : {std::pair<std::string_view, std::string_view>{"units", t.units}, {"frame", t.frame}, {"side", t.side}})
+    setItem(out.ptr(), keyOf(k), PyUnicode_FromStringAndSize(v.data(), static_cast<Py_ssize_t>(v.size())));
+
+  py::dict statics;
+  for (const io::NamedValue& v : t.statics) setItem(statics.ptr(), keyOf(v.name), number(v.value));
+  setItem(statics.ptr(), keyOf(std::string_view("fvic")), pointOrNone(t.static_fvic, 0));
+  setItem(statics.ptr(), keyOf(std::string_view("svic")), pointOrNone(t.static_svic, 0));
+  setItem(out.ptr(), keyOf(std::string_view("static")), statics.release().ptr());
+
+  py::dict summary;
+  for (const auto& [k, v] : t.summary) setItem(summary.ptr(), keyOf(k), number(v));
+  setItem(out.ptr(), keyOf(std::string_view("summary")), summary.release().ptr());
+
+  for (const io::MotionColumns& m : t.motions) {
+    py::dict cols;
+    const auto n = static_cast<py::ssize_t>(m.size);
+    for (std::size_t j = 0; j < m.names.size(); ++j) setItem(cols.ptr(), keyOf(m.names[j]), arrayOf(m.values.data() + j * m.size, {n}).release().ptr());
+    if (m.instant_centres) {
+      setItem(cols.ptr(), keyOf(std::string_view("fvic")), py::cast(pointColumn(m.fvic)).release().ptr());
+      setItem(cols.ptr(), keyOf(std::string_view("svic")), py::cast(pointColumn(m.svic)).release().ptr());
+    }
+    if (m.points) {
+      py::tuple names(m.point_names.size());
+      for (std::size_t k = 0; k < m.point_names.size(); ++k) names[k] = py::reinterpret_borrow<py::object>(keyOf(m.point_names[k]));
+      PointsColumnPy p{names, readOnly(arrayOf(m.point_xyz.data(), {n, static_cast<py::ssize_t>(m.point_names.size()), 3}))};
+      setItem(cols.ptr(), keyOf(std::string_view("points")), py::cast(std::move(p)).release().ptr());
+    }
+    setItem(out.ptr(), keyOf(m.key), cols.release().ptr());
+  }
+
+  PyObject* cornering = PyList_New(static_cast<Py_ssize_t>(t.cornering_roll_center.size()));
+  if (!cornering) throw py::error_already_set();
+  setItem(out.ptr(), keyOf(std::string_view("cornering_roll_center")), cornering);  // out holds it now
+  for (std::size_t i = 0; i < t.cornering_roll_center.size(); ++i) {
+    const io::CorneringColumns& rc = t.cornering_roll_center[i];
+    PyObject* e = PyDict_New();
+    if (!e) throw py::error_already_set();
+    PyList_SET_ITEM(cornering, static_cast<Py_ssize_t>(i), e);
+    setItem(e, keyOf(std::string_view("travel")), number(rc.travel));
+    setItem(e, keyOf(std::string_view("roll_angle")), number(rc.roll_angle));
+    setItem(e, keyOf(std::string_view("lateral")), number(rc.lateral));
+    setItem(e, keyOf(std::string_view("height")), number(rc.height));
+  }
+  return out;
 }
 
 // ---- designs --------------------------------------------------------------------------------
@@ -437,18 +514,26 @@ PyDesign readSource(const DesignSource& s) {
 
 // A design argument read and checked, its warnings emitted (a Design given as such warned when it
 // was loaded, and is not warned about again).
-PyDesign load(py::handle h, bool strict) {
+// loadInto() refers to a Design given as such (alive with the argument) and reads any other
+// into `read`.
+const PyDesign& loadInto(py::handle h, bool strict, std::optional<PyDesign>& read) {
   const DesignSource s = sourceOf(h);
   if (s.design) {
     guarded({s.label}, [&] { emitWarnings(*s.design, strict, false); });
     return *s.design;
   }
-  PyDesign d = guarded({s.label}, [&] {
+  read = guarded({s.label}, [&] {
     py::gil_scoped_release nogil;
     return readSource(s);
   });
-  guarded({d.label}, [&] { emitWarnings(d, strict); });
-  return d;
+  guarded({read->label}, [&] { emitWarnings(*read, strict); });
+  return *read;
+}
+
+PyDesign load(py::handle h, bool strict) {
+  std::optional<PyDesign> read;
+  const PyDesign& d = loadInto(h, strict, read);
+  return read ? std::move(*read) : d;
 }
 
 // A point in the design file's frame and side (what the file holds).
@@ -491,23 +576,21 @@ PyDesign withPoint(const PyDesign& d, const std::string& name, py::handle xyz, b
 
 // ---- analyses -------------------------------------------------------------------------------
 
-// What `slasim analyze --json` writes, as io's writer builds it, its motions in columns (runs
-// without the GIL).
-PreparedAnalysis analysisDocument(const PyDesign& d, bool points) {
+// What `slasim analyze --json` writes, in io's columns (runs without the GIL).
+io::AnalysisColumns analysisColumns(const PyDesign& d, bool points) {
   const Analysis a = api::analyze(d.design);
   api::requireWholeMotions(d.label, d.design, a);
-  return prepare(io::analysisToJson(d.design, a), points);
+  return io::analysisColumns(d.design, a, points);
 }
 
 py::dict analyzeOne(py::handle h, bool strict, bool points) {
-  const PyDesign d = load(h, strict);
-  PreparedAnalysis doc = guarded({d.label}, [&] {
+  std::optional<PyDesign> read;
+  const PyDesign& d = loadInto(h, strict, read);
+  const io::AnalysisColumns columns = guarded({d.label}, [&] {
     py::gil_scoped_release nogil;
-    return analysisDocument(d, points);
+    return analysisColumns(d, points);
   });
-  py::dict out = analysisToPython(doc);
-  release(std::move(doc));
-  return out;
+  return analysisToPython(columns);
 }
 
 // As `slasim tolerance --threads`: 0 (or None) for every core, at most 256.
@@ -521,7 +604,7 @@ int threadCount(std::optional<int> threads) {
 // analyze() of every design, in order. Worker threads read and analyse the designs without the
 // GIL while this thread, with it, turns each finished analysis into Python objects and frees
 // it; the workers keep at most kAhead analyses ahead of it, so that a batch of ten thousand
-// never holds ten thousand of io's trees at once.
+// never holds ten thousand analyses at once.
 py::list analyzeMany(py::iterable designs, std::optional<int> threads, bool strict, bool points) {
   const int n_threads = guarded({}, [&] { return threadCount(threads); });
   if (PyUnicode_Check(designs.ptr()) || PyDict_Check(designs.ptr()) || py::hasattr(designs, "__fspath__"))
@@ -536,7 +619,7 @@ py::list analyzeMany(py::iterable designs, std::optional<int> threads, bool stri
   const std::size_t n = sources.size();
   struct Outcome {
     std::optional<PyDesign> design;  // read (its warnings are emitted in order afterwards)
-    PreparedAnalysis doc;
+    io::AnalysisColumns columns;
     std::string error;  // an InputError's line
     std::exception_ptr other;
     bool done = false;  // guarded by `mutex`
@@ -559,7 +642,7 @@ py::list analyzeMany(py::iterable designs, std::optional<int> threads, bool stri
       try {
         o.design = readSource(sources[i]);
         // A design refused by strict is not analysed (its warnings are known once read).
-        if (!(strict && !o.design->warnings.empty())) o.doc = analysisDocument(*o.design, points);
+        if (!(strict && !o.design->warnings.empty())) o.columns = analysisColumns(*o.design, points);
       } catch (const InputError& e) {
         o.error = e.what();
       } catch (...) {
@@ -602,7 +685,7 @@ py::list analyzeMany(py::iterable designs, std::optional<int> threads, bool stri
     if (o.design) guarded({sources[i].label}, [&] { emitWarnings(*o.design, strict, !sources[i].design); });
     if (!o.error.empty()) raiseInputError(o.error, {sources[i].label});
     if (o.other) std::rethrow_exception(o.other);
-    results[i] = analysisToPython(o.doc);
+    results[i] = analysisToPython(o.columns);
     {
       std::lock_guard<std::mutex> lock(mutex);
       converted = i + 1;
@@ -774,39 +857,144 @@ py::dict toleranceCall(py::handle design, double tolerance, py::handle per_point
   });
 }
 
-// Where the time of analyze() goes, for the benchmark of docs/python.md: the mean seconds of
-// the core's analysis, of io's writer building the JSON tree (and its motions' columns), of
-// turning it into Python objects, of freeing both, and of api::analysisJson (the text `--json`
-// writes), over n calls.
+// ---- loads ----------------------------------------------------------------------------------
+
+// Entries that share one nesting (the positions of a load case) as one dict of that nesting
+// whose leaves are arrays over the entries: a leaf that is [x, y, z] at some entry an (n, 3)
+// array (NaN rows where it is null), one that is a number or null an (n,) array (NaN for
+// null), any other a list of the JSON's values.
+py::object columnsOf(const std::vector<const json*>& entries, PythonBuilder& python) {
+  const std::size_t n = entries.size();
+  const json* first = nullptr;
+  for (const json* e : entries)
+    if (e && !e->is_null()) {
+      first = e;
+      break;
+    }
+  if (first && first->is_object()) {
+    py::dict out;
+    for (const auto& [key, ignored] : first->items()) {
+      std::vector<const json*> column(n, nullptr);
+      for (std::size_t i = 0; i < n; ++i)
+        if (entries[i] && entries[i]->is_object()) {
+          const auto it = entries[i]->find(key);
+          if (it != entries[i]->end()) column[i] = &*it;
+        }
+      out[python.key(key)] = columnsOf(column, python);
+    }
+    return std::move(out);
+  }
+  const auto isNumber = [](const json* v) { return !v || v->is_null() || v->is_number(); };
+  const auto isVector = [&](const json* v) { return v && v->is_array() && v->size() == 3 && std::all_of(v->begin(), v->end(), [](const json& c) { return c.is_number() || c.is_null(); }); };
+  if (std::all_of(entries.begin(), entries.end(), isNumber)) {
+    py::array_t<double> a(static_cast<py::ssize_t>(n));
+    double* x = a.mutable_data();
+    for (std::size_t i = 0; i < n; ++i) x[i] = entries[i] && entries[i]->is_number() ? entries[i]->get<double>() : std::nan("");
+    return std::move(a);
+  }
+  if (std::all_of(entries.begin(), entries.end(), [&](const json* v) { return !v || v->is_null() || isVector(v); })) {
+    py::array_t<double> a({static_cast<py::ssize_t>(n), py::ssize_t{3}});
+    double* x = a.mutable_data();
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t c = 0; c < 3; ++c) {
+        const json* v = entries[i] && entries[i]->is_array() ? &(*entries[i])[c] : nullptr;
+        x[3 * i + c] = v && v->is_number() ? v->get<double>() : std::nan("");
+      }
+    return std::move(a);
+  }
+  py::list out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = entries[i] ? python(*entries[i]) : py::none();
+  return std::move(out);
+}
+
+// `slasim loads` of a design: the load cases of `loads` (a loads file's path or its content as a
+// dict) or, when None, the design's own; the result as `--json` writes it, each case's
+// `positions` a dict of columns over the positions of the heave sweep.
+py::dict loadsCall(py::handle design, py::handle loads, bool strict) {
+  PyDesign d = load(design, strict);
+  std::vector<std::string> labels = {d.label};
+  std::string cases_label = d.label, path, text;
+  if (!loads.is_none()) {
+    if (isPathLike(loads)) {
+      path = fspath(loads);
+      cases_label = path;
+    } else if (PyDict_Check(loads.ptr())) {
+      cases_label = kLoadsDictLabel;
+      text = guarded({cases_label}, [&] { return toJson(loads, cases_label, "", 0).dump(); });
+    } else {
+      throw py::type_error("loads must be a path (str or os.PathLike) of a loads file, a dict with its content, or None");
+    }
+    labels.push_back(cases_label);
+  }
+  return guarded(labels, [&] {
+    json doc;
+    {
+      py::gil_scoped_release nogil;
+      if (!path.empty()) api::readLoadsFile(path, d.design);
+      if (!text.empty()) api::parseLoadsFile(text, cases_label, d.design);
+      const api::MemberLoadsResult r = api::loads(d.design, d.label, cases_label);
+      doc = io::loadsToJson(d.design, r.loads);
+    }
+    PythonBuilder python;
+    py::dict out;
+    for (const auto& [key, value] : doc.items()) {
+      if (key != "loads") {
+        out[python.key(key)] = python(value);
+        continue;
+      }
+      py::list cases;
+      for (const json& c : value) {
+        py::dict one;
+        for (const auto& [k, v] : c.items()) {
+          if (k != "positions") {
+            one[python.key(k)] = python(v);
+            continue;
+          }
+          std::vector<const json*> entries;
+          for (const json& e : v) entries.push_back(&e);
+          one[python.key(k)] = columnsOf(entries, python);
+        }
+        cases.append(std::move(one));
+      }
+      out[python.key(key)] = std::move(cases);
+    }
+    return out;
+  });
+}
+
+// Where the time of analyze() goes, for the benchmark (python/bench/bench.py): the median
+// seconds of each step over n calls, each step timed in a loop of its own (so that one step
+// does not leave the next a cold cache or a fragmented heap that a real call would not): the
+// core's analysis (api::analyze and the check that every motion is whole), io's columns (and
+// the summary values among them), the Python objects made from the columns (made and freed),
+// and, for comparison, api::analysisJson (the text `--json` writes).
 py::dict profileAnalyze(py::handle h, int n) {
   const PyDesign d = load(h, false);
   using clock = std::chrono::steady_clock;
-  double t_analyze = 0, t_tree = 0, t_python = 0, t_free = 0, t_text = 0;
-  for (int i = 0; i < n; ++i) {
-    const auto t0 = clock::now();
-    const Analysis a = api::analyze(d.design);
-    const auto t1 = clock::now();
-    PreparedAnalysis doc = prepare(io::analysisToJson(d.design, a), true);
-    const auto t2 = clock::now();
-    py::dict out = analysisToPython(doc);
-    const auto t2b = clock::now();
-    release(std::move(doc));
-    out = py::dict();
-    const auto t3 = clock::now();
-    const std::string text = api::analysisJson(d.design, a);
-    const auto t4 = clock::now();
-    t_analyze += std::chrono::duration<double>(t1 - t0).count();
-    t_tree += std::chrono::duration<double>(t2 - t1).count();
-    t_python += std::chrono::duration<double>(t2b - t2).count();
-    t_free += std::chrono::duration<double>(t3 - t2b).count();
-    t_text += std::chrono::duration<double>(t4 - t3).count();
-  }
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+  };
+  const Analysis a = api::analyze(d.design);
+  const io::AnalysisColumns columns = io::analysisColumns(d.design, a, true);
+  const auto timed = [&](auto&& step) {
+    std::vector<double> t;
+    for (int i = 0; i < n; ++i) {
+      const auto t0 = clock::now();
+      step();
+      t.push_back(std::chrono::duration<double>(clock::now() - t0).count());
+    }
+    return median(std::move(t));
+  };
   py::dict r;
-  r["analysis"] = t_analyze / n;
-  r["json_tree"] = t_tree / n;
-  r["to_python"] = t_python / n;
-  r["free"] = t_free / n;
-  r["json_text"] = t_text / n;
+  r["analysis"] = timed([&] {
+    const Analysis x = api::analyze(d.design);
+    api::requireWholeMotions(d.label, d.design, x);
+  });
+  r["columns"] = timed([&] { io::analysisColumns(d.design, a, true); });
+  r["of_which_summary"] = timed([&] { summaryValues(d.design, a); });
+  r["to_python"] = timed([&] { analysisToPython(columns); });
+  r["json_text"] = timed([&] { api::analysisJson(d.design, a); });
   return r;
 }
 
@@ -830,6 +1018,81 @@ PYBIND11_MODULE(_slasim, m) {
       "A value that is possible but looks like a mistake (the command line's warning line); never changes a number.",
       PyExc_UserWarning, nullptr);
   m.add_object("PlausibilityWarning", py::handle(g_plausibility_warning));
+
+  // The per-position points of a motion: sequences that read as the JSON's list (one value per
+  // position), made from one array each.
+  const auto index = [](std::size_t n, py::ssize_t i) {
+    if (i < 0) i += static_cast<py::ssize_t>(n);
+    if (i < 0 || i >= static_cast<py::ssize_t>(n)) throw py::index_error("position index out of range");
+    return static_cast<std::size_t>(i);
+  };
+  py::class_<PointColumnPy>(m, "PointColumn",
+                            "A motion's fvic or svic: one [x, y, z] list (or None at infinity) per position, as the JSON's entries "
+                            "hold it; .array is the (n, 3) float64 array, NaN rows where the JSON has null.")
+      .def("__len__", &PointColumnPy::size)
+      .def("__getitem__", [index](const PointColumnPy& c, py::ssize_t i) { return c.at(index(c.size(), i)); })
+      .def("__getitem__",
+           [](const PointColumnPy& c, const py::slice& sl) {
+             py::list out;
+             std::size_t start = 0, stop = 0, step = 0, n = 0;
+             if (!sl.compute(c.size(), &start, &stop, &step, &n)) throw py::error_already_set();
+             for (std::size_t k = 0; k < n; ++k, start += step) out.append(c.at(start));
+             return out;
+           })
+      .def("tolist",
+           [](const PointColumnPy& c) {
+             py::list out(c.size());
+             for (std::size_t i = 0; i < c.size(); ++i) out[i] = c.at(i);
+             return out;
+           },
+           "the JSON's list: [x, y, z] or None per position")
+      .def("__iter__", [](py::object self) { return py::iter(self.attr("tolist")()); })
+      .def("__eq__", [](py::object self, py::object other) { return py::bool_(self.attr("tolist")().equal(py::hasattr(other, "tolist") ? other.attr("tolist")() : other)); })
+      .def_property_readonly("array", [](const PointColumnPy& c) { return c.xyz; }, "(n, 3) float64, NaN rows where the JSON has null (read-only)")
+      .def("__repr__", [](const PointColumnPy& c) { return fmt::format("<slasim.PointColumn of {} positions>", c.size()); })
+      .def(py::pickle([](const PointColumnPy& c) { return py::make_tuple(c.xyz, py::bytes(reinterpret_cast<const char*>(c.defined.data()), c.defined.size())); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 2) throw py::value_error("a pickled slasim.PointColumn is (array, defined)");
+                        const std::string defined = t[1].cast<std::string>();
+                        PointColumnPy c{readOnly(t[0].cast<py::array_t<double>>()), std::vector<unsigned char>(defined.begin(), defined.end())};
+                        if (c.xyz.ndim() != 2 || c.xyz.shape(1) != 3 || static_cast<std::size_t>(c.xyz.shape(0)) != c.defined.size())
+                          throw py::value_error("a pickled slasim.PointColumn's array is (n, 3) for n positions");
+                        return c;
+                      }));
+  py::class_<PointsColumnPy>(m, "PointsColumn",
+                             "A motion's points: one dict {name: [x, y, z]} per position, as the JSON's entries hold it; .names are "
+                             "the k names and .array the (n, k, 3) float64 array.")
+      .def("__len__", &PointsColumnPy::size)
+      .def("__getitem__", [index](const PointsColumnPy& c, py::ssize_t i) { return c.at(index(c.size(), i)); })
+      .def("__getitem__",
+           [](const PointsColumnPy& c, const py::slice& sl) {
+             py::list out;
+             std::size_t start = 0, stop = 0, step = 0, n = 0;
+             if (!sl.compute(c.size(), &start, &stop, &step, &n)) throw py::error_already_set();
+             for (std::size_t k = 0; k < n; ++k, start += step) out.append(c.at(start));
+             return out;
+           })
+      .def("tolist",
+           [](const PointsColumnPy& c) {
+             py::list out(c.size());
+             for (std::size_t i = 0; i < c.size(); ++i) out[i] = c.at(i);
+             return out;
+           },
+           "the JSON's list: a dict {name: [x, y, z]} per position")
+      .def("__iter__", [](py::object self) { return py::iter(self.attr("tolist")()); })
+      .def("__eq__", [](py::object self, py::object other) { return py::bool_(self.attr("tolist")().equal(py::hasattr(other, "tolist") ? other.attr("tolist")() : other)); })
+      .def_property_readonly("names", [](const PointsColumnPy& c) { return c.names; }, "the moving points' names, in the JSON's order")
+      .def_property_readonly("array", [](const PointsColumnPy& c) { return c.xyz; }, "(n, k, 3) float64: position, point (as names), x y z (read-only)")
+      .def("__repr__",
+           [](const PointsColumnPy& c) { return fmt::format("<slasim.PointsColumn of {} positions x {} points>", c.size(), c.names.size()); })
+      .def(py::pickle([](const PointsColumnPy& c) { return py::make_tuple(c.names, c.xyz); },
+                      [](const py::tuple& t) {
+                        if (t.size() != 2) throw py::value_error("a pickled slasim.PointsColumn is (names, array)");
+                        PointsColumnPy c{py::tuple(t[0]), readOnly(t[1].cast<py::array_t<double>>())};
+                        if (c.xyz.ndim() != 3 || c.xyz.shape(2) != 3 || static_cast<std::size_t>(c.xyz.shape(1)) != c.names.size())
+                          throw py::value_error("a pickled slasim.PointsColumn's array is (n, k, 3) for k names");
+                        return c;
+                      }));
 
   py::class_<PyDesign>(m, "Design", "A design that passed every check of a design file (slasim.load_design).")
       .def_property_readonly("name", [](const PyDesign& d) { return d.design.name; })
@@ -898,6 +1161,9 @@ PYBIND11_MODULE(_slasim, m) {
   m.def("analyze_many", &analyzeMany, py::arg("designs"), py::kw_only(), py::arg("threads") = py::none(), py::arg("strict") = false,
         py::arg("points") = true, "analyze() of each design on `threads` threads (None or 0: every core), the results in order.");
   m.def("_profile_analyze", &profileAnalyze, py::arg("design"), py::arg("n") = 100);
+  m.def("loads", &loadsCall, py::arg("design"), py::arg("loads") = py::none(), py::kw_only(), py::arg("strict") = false,
+        "`slasim loads`: the forces in the members under the design's load cases (or those of `loads`, a loads file's path or "
+        "content), as `--json` writes them, each case's positions as columns of numpy arrays.");
   m.def("optimize", &optimizeCall, py::arg("design"), py::arg("targets"), py::kw_only(), py::arg("mode") = "smallest-change",
         py::arg("seed") = 1u, py::arg("max_evals") = 3000, py::arg("strict") = false,
         "`slasim optimize`: the result as `--json` writes it, and the new design under \"design\".");

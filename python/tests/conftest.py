@@ -9,6 +9,8 @@ import subprocess
 import numpy as np
 import pytest
 
+import slasim
+
 SOURCE = pathlib.Path(os.environ.get("SLASIM_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
 EXE = os.environ.get("SLASIM_EXE", str(SOURCE / "build" / "slasim"))
 EXAMPLES = sorted((SOURCE / "examples").glob("*.json"))
@@ -91,20 +93,49 @@ def compare(got, want, tol=1e-12, path="", out=None):
     return out
 
 
+def json_value(v):
+    """A value read from a column as the JSON's: NaN as None, numpy floats and arrays as Python's."""
+    if isinstance(v, np.ndarray):
+        return [json_value(x) for x in v]
+    if isinstance(v, dict):
+        return {k: json_value(x) for k, x in v.items()}
+    if isinstance(v, (float, np.floating)):
+        return None if math.isnan(v) else float(v)
+    return v
+
+
 def as_entries(columns):
-    """A motion's dict of columns back as the JSON's list of entries."""
-    keys = list(columns)
-    n = len(columns[keys[0]]) if keys else 0
-    entries = []
-    for i in range(n):
-        e = {}
-        for k in keys:
-            v = columns[k][i]
-            if isinstance(v, (float, np.floating)):
-                v = None if math.isnan(v) else float(v)
-            e[k] = v
-        entries.append(e)
-    return entries
+    """A dict of columns (nested dicts whose leaves are sequences over the positions) back as the
+    JSON's list of entries, one per position."""
+    def length(c):
+        return length(next(iter(c.values()))) if isinstance(c, dict) else len(c)
+
+    def at(c, i):
+        return {k: at(v, i) for k, v in c.items()} if isinstance(c, dict) else json_value(c[i])
+
+    n = length(columns) if columns else 0
+    return [at(columns, i) for i in range(n)]
+
+
+def check_point_columns(m, k, v):
+    """A motion's points, fvic or svic: a sequence reading as the JSON's list, whose array holds
+    the same numbers."""
+    kind = slasim.PointsColumn if k == "points" else slasim.PointColumn
+    assert isinstance(v, kind), f"{m}.{k} is a {kind.__name__}"
+    whole = v.tolist()
+    assert len(whole) == len(v) and list(v) == whole and v[-1] == whole[-1]
+    a = v.array
+    assert a.dtype == np.float64 and not a.flags.writeable and a.shape[0] == len(v)
+    for i, entry in enumerate(whole):
+        if k == "points":
+            assert list(entry) == list(v.names)
+            rows = [entry[name] for name in v.names]
+            assert a.shape[1:] == (len(v.names), 3)
+            assert json_value(a[i]) == rows
+        elif entry is None:
+            assert np.isnan(a[i]).all()
+        else:
+            assert json_value(a[i]) == entry
 
 
 def compare_analysis(result, want, tol=1e-12):
@@ -113,8 +144,8 @@ def compare_analysis(result, want, tol=1e-12):
         if m in got:
             for k, v in got[m].items():
                 if k in ("points", "fvic", "svic"):
-                    assert isinstance(v, list), f"{m}.{k} is one JSON value per position"
+                    check_point_columns(m, k, v)
                 else:
-                    assert isinstance(v, np.ndarray) and v.dtype == np.float64, f"{m}.{k} is a float64 array"
+                    assert isinstance(v, np.ndarray) and v.dtype == np.float64 and v.ndim == 1, f"{m}.{k} is a float64 array"
             got[m] = as_entries(got[m])
     return compare(got, want, tol)

@@ -61,3 +61,22 @@ def test_a_design_that_binds_is_refused_as_the_command_line_refuses_it(tmp_path)
         slasim.analyze(path)  # warned first (a travel larger than the tyre), as the command line warns
     assert str(e.value) == line
     assert e.value.field == "analysis.travel"
+
+
+def test_the_points_read_as_the_json_and_hold_one_array():
+    import copy
+    import pickle
+    r = slasim.analyze(BASELINE)
+    pts, fvic = r["sweep"]["points"], r["sweep"]["fvic"]
+    assert isinstance(pts, slasim.PointsColumn) and isinstance(fvic, slasim.PointColumn)
+    assert pts.names == tuple(pts[0]) and pts.array.shape == (51, len(pts.names), 3)
+    i = pts.names.index("upper_outer")
+    assert pts[7]["upper_outer"] == pts.array[7, i].tolist() and pts[-1] == pts[50] and pts[2:4] == pts.tolist()[2:4]
+    assert fvic.array.shape == (51, 3) and fvic[0] == fvic.array[0].tolist()
+    with pytest.raises(IndexError):
+        pts[51]
+    with pytest.raises(ValueError):
+        pts.array[0, 0, 0] = 1.0  # read-only: it is what the positions read
+    for copied in (pickle.loads(pickle.dumps(r)), copy.deepcopy(r)):
+        assert copied["sweep"]["points"] == pts and copied["sweep"]["fvic"] == fvic
+        assert copied["sweep"]["points"].names == pts.names

@@ -29,6 +29,8 @@ def same(a, b):
             return [plain(v) for v in x]
         if isinstance(x, np.ndarray):
             return [None if np.isnan(v) else float(v) for v in x]
+        if isinstance(x, (slasim.PointColumn, slasim.PointsColumn)):
+            return x.tolist()
         return x
     return compare(plain(a), plain(b), tol=0.0) == []
 

@@ -36,12 +36,17 @@ def module_parameters(obj):
 
 def test_every_public_call_has_its_stub_with_the_same_parameters():
     stubs = stub_functions()
-    for name in ["load_design", "analyze", "analyze_many", "optimize", "sensitivity", "tolerance"]:
+    for name in ["load_design", "analyze", "analyze_many", "loads", "optimize", "sensitivity", "tolerance"]:
         assert name in slasim.__all__ and name in stubs, name
         assert parameters(stubs[name]) == module_parameters(getattr(slasim, name)), name
     for name in ["point", "with_point", "to_dict"]:
         assert parameters(stubs[f"Design.{name}"]) == module_parameters(getattr(slasim.Design, name)), name
     for name in ["name", "units", "frame", "side", "label", "warnings", "points"]:
         assert f"Design.{name}" in stubs and isinstance(getattr(slasim.Design, name), property), name
+    for cls in ("PointColumn", "PointsColumn"):
+        for name in ["tolist"]:
+            assert parameters(stubs[f"{cls}.{name}"]) == module_parameters(getattr(getattr(slasim, cls), name)), (cls, name)
+        for name in ["array"] + (["names"] if cls == "PointsColumn" else []):
+            assert f"{cls}.{name}" in stubs and isinstance(getattr(getattr(slasim, cls), name), property), (cls, name)
     assert set(slasim.__all__) <= set(dir(slasim))
     assert STUBS.with_name("py.typed").exists()
