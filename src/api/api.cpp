@@ -2,6 +2,7 @@
 
 #include "slasim/io/analysis_writer.hpp"
 #include "slasim/io/design_reader.hpp"
+#include "slasim/io/loads_reader.hpp"
 #include "slasim/io/motion_limits.hpp"
 #include "slasim/io/vehicle_reader.hpp"
 #include "slasim/io/vehicle_writer.hpp"
@@ -37,6 +38,25 @@ void requireWholeMotions(const std::string& label, const Design& design, const A
 }
 
 std::string analysisJson(const Design& design, const Analysis& analysis) { return io::analysisJson(design, analysis); }
+
+void readLoadsFile(const std::string& path, Design& design) { io::readLoadsFile(path, design); }
+
+void parseLoadsFile(std::string_view text, const std::string& label, Design& design) {
+  io::parseLoadsFile(std::string(text), label, design);
+}
+
+MemberLoadsResult loads(const Design& design, const std::string& label, const std::string& cases_label) {
+  if (design.loads.empty())
+    throw InputError(label, "loads", "the design has no load cases: give a loads block (docs/loads.md) or --loads FILE");
+  AnalyzeOptions options;
+  options.motions = kHeave;  // and the sweeps the cases name
+  for (const LoadCase& c : design.loads) options.motions |= bitOf(c.motion);
+  MemberLoadsResult r;
+  r.analysis = api::analyze(design, options);
+  requireWholeMotions(label, design, r.analysis);
+  r.loads = io::loadsOf(cases_label, design, r.analysis);
+  return r;
+}
 
 bool isVehicleFile(const std::string& path) { return io::isVehicleFile(path); }
 
