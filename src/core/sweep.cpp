@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <variant>
 
 namespace slasim {
 
@@ -82,13 +83,25 @@ std::optional<SweepLimit> continueMotion(double half, int steps, int sign, int& 
 
 // ---- Heave ------------------------------------------------------------------------------
 
-// Fills a heave position in place (positions are large: no copies).
-void fillHeave(SweepPosition& p, const HeaveSystem<double>& system, double travel, const TravelSolution& s,
-               const PoseRates<double>& rates) {
+// Fills a heave position in place (positions are large: no copies). For a strut it returns the
+// exact d2 travel / d angle2 there (the wheel rate's, else worked out here); 0 otherwise.
+double fillHeave(SweepPosition& p, const HeaveSystem<double>& system, double travel, const TravelSolution& s,
+                 const PoseRates<double>& rates) {
   p.at = travel;
   p.x[0] = s.angle;
   p.jacobian[0] = s.slope;
-  cornerMetricsInto(system.corner, system.params.vehicle, p.state.left, rates, p.metrics);
+  const Corner<double>& c = system.corner;
+  if (!std::holds_alternative<MacPherson<double>>(c.linkage)) {
+    cornerMetricsInto(c, system.params.vehicle, p.state.left, rates, p.metrics);
+    return 0.0;
+  }
+  // cornerMetricsInto(pose, rates) spelled out, to keep the travel's second derivative.
+  const Pose<double>& pose = p.state.left;
+  const MetricSet wanted{};
+  const InstantAxis<double> axis = needsInstantAxis(wanted) ? instantAxisOf(c, pose) : InstantAxis<double>{};
+  const KnuckleRates<double> k = knuckleRates(c, pose, rates, wanted);
+  cornerMetricsInto(c, system.params.vehicle, static_cast<const KnuckleState<double>&>(pose), axis, k, p.metrics, wanted);
+  return k.second_order ? k.travel_acceleration : armAccelerations(c, pose, rates).travel_acceleration;
 }
 
 // Where the spring's motion ratio passes through zero between two solved angles (its sign at
@@ -109,20 +122,59 @@ double overCentreTravel(const Corner<double>& c, double rack, double good, doubl
 // The heave knot of a travel solution: the angle, and its tangent d angle / d travel.
 Knot<1> heaveKnot(const TravelSolution& s) { return {s.travel, {s.angle}, {1.0 / s.slope}}; }
 
+// A strut's heave knot also carries the exact d2 angle / d travel2 = -h'' / h'^3 (h the travel
+// as a function of the angle).
+struct StrutKnot {
+  Knot<1> knot;
+  double curvature = 0.0;
+};
+
+StrutKnot strutKnot(const TravelSolution& s, double travel_acceleration) {
+  return {heaveKnot(s), -travel_acceleration / (s.slope * s.slope * s.slope)};
+}
+
+// The strut's predicted angle at `at`: a Taylor series from the last knot with its exact tangent
+// and curvature, and (from the knot before) the curvature's change as the third derivative. The
+// tangent predicted at `at` goes to `tangent_at`. In examples/macpherson_front.json's 51-position
+// sweep it lands 1e-8 to 2e-6 mm from the target, where predictInputs' (from the tangents alone)
+// lands 1.5e-4 mm off: the travel solver's first Newton step from it then leaves about 1e-12 mm,
+// within its tolerance (1e-11), instead of 2e-8 mm and a second step. The double wishbone keeps
+// predictInputs: its outputs are promised unchanged to the last digit. A predicted tangent that
+// disagrees with the last one in sign or by more than a factor of 4 (near a binding) falls back
+// to predictInputs.
+double predictStrutAngle(const StrutKnot& last, const StrutKnot* before, double at, double& tangent_at) {
+  const double d = at - last.knot.at;
+  const double t = last.knot.tangent[0];
+  const double third = before ? (last.curvature - before->curvature) / (last.knot.at - before->knot.at) : 0.0;
+  const double predicted = t + last.curvature * d + 0.5 * third * d * d;
+  if (std::isfinite(predicted) && predicted * t > 0.0 && std::abs(predicted) < 4.0 * std::abs(t) && 4.0 * std::abs(predicted) > std::abs(t)) {
+    tangent_at = predicted;
+    return last.knot.x[0] + d * (t + d * (0.5 * last.curvature + d * third / 6.0));
+  }
+  std::array<double, 1> tangent;
+  const double x = predictInputs(last.knot, before ? &before->knot : nullptr, at, tangent)[0];
+  tangent_at = tangent[0];
+  return x;
+}
+
 // One direction of heave (sign +1 jounce, -1 rebound) from ride height. Position k goes to
 // slot steps + sign k of `out` (sized 2 steps + 1, ride in the middle). The travel solver
 // corrects each prediction and, where the linkage binds, finds the binding on the lower-arm
 // angle (where it is exact); the spring going over centre is located along the continuation.
+// A strut's knots carry their exact curvature (ride_acceleration: d2 travel / d angle2 at ride).
 std::optional<SweepLimit> heaveDirection(const TravelSolver& solver, const HeaveSystem<double>& system,
-                                         const TravelSolution& ride, double half_travel, int steps, int sign,
-                                         std::vector<SweepPosition>& out, int& solved, double spring_sign) {
+                                         const TravelSolution& ride, double ride_acceleration, double half_travel, int steps,
+                                         int sign, std::vector<SweepPosition>& out, int& solved, double spring_sign) {
+  const bool strut = std::holds_alternative<MacPherson<double>>(system.corner.linkage);
   Knot<1> previous = heaveKnot(ride), before;
+  StrutKnot strut_previous = strutKnot(ride, ride_acceleration), strut_before;
   TravelSolution last = ride;
   PoseRates<double> rates;
   SweepLimit limit{sign * half_travel, 0.0, Reach::Ok, false};
   auto advance = [&](int k, double target) {
     std::array<double, 1> tangent;
-    const double guess = predictInputs(previous, k >= 2 ? &before : static_cast<const Knot<1>*>(nullptr), target, tangent)[0];
+    const double guess = strut ? predictStrutAngle(strut_previous, k >= 2 ? &strut_before : nullptr, target, tangent[0])
+                               : predictInputs(previous, k >= 2 ? &before : static_cast<const Knot<1>*>(nullptr), target, tangent)[0];
     TravelSolution from = last;
     from.slope = 1.0 / tangent[0];  // the slope predicted near the target
     SweepPosition& p = out[steps + sign * k];
@@ -137,9 +189,13 @@ std::optional<SweepLimit> heaveDirection(const TravelSolver& solver, const Heave
       limit.reach = Reach::SpringOverCentre;
       return false;
     }
-    fillHeave(p, system, target, s, rates);
+    const double travel_acceleration = fillHeave(p, system, target, s, rates);
     before = previous;
     previous = heaveKnot(s);
+    if (strut) {
+      strut_before = strut_previous;
+      strut_previous = strutKnot(s, travel_acceleration);
+    }
     last = s;
     return true;
   };
@@ -360,13 +416,13 @@ Sweep runHeaveSweep(const Corner<double>& corner, const MotionParams& params, do
     return sweep;
   }
   const PoseRates<double> ride_rates = armRates(corner, ride.state.left);
-  fillHeave(ride, system, 0.0, ride_solution, ride_rates);
+  const double ride_acceleration = fillHeave(ride, system, 0.0, ride_solution, ride_rates);
   // The spring must keep moving one way: its rate's sign at ride height holds over the travel.
   const double spring_sign = !corner.actuation ? 0.0 : ride_rates.spring_rate < 0.0 ? -1.0 : 1.0;
   const double half = 0.5 * total_travel;
   int rebound = 0, jounce = 0;
-  sweep.low_limit = heaveDirection(solver, system, ride_solution, half, steps, -1, positions, rebound, spring_sign);
-  sweep.high_limit = heaveDirection(solver, system, ride_solution, half, steps, +1, positions, jounce, spring_sign);
+  sweep.low_limit = heaveDirection(solver, system, ride_solution, ride_acceleration, half, steps, -1, positions, rebound, spring_sign);
+  sweep.high_limit = heaveDirection(solver, system, ride_solution, ride_acceleration, half, steps, +1, positions, jounce, spring_sign);
   positions.erase(positions.begin() + steps + jounce + 1, positions.end());
   positions.erase(positions.begin(), positions.begin() + (steps - rebound));
   sweep.ride_index = static_cast<std::size_t>(rebound);
