@@ -140,8 +140,9 @@ const T& steeringAxisLength(const MacPherson<T>& l) {
 // outer joint on its circle about the steering axis (the design's branch), the knuckle's frame
 // from the two triads. Writes the frame, the steering axis and the strut's length into `k`.
 // The tie rod's circle needs only scalars of a ((T - P) . a from constants) and its squared
-// radius: the square roots of the knuckle's own direction and of that radius run beside the
-// circle-sphere solve, not before it (this is the sweeps' hottest path).
+// radius: the knuckle's own direction is worked out beside the circle-sphere solve, not before
+// it, and the rotation needs only the inverse of the squared radius, not its root (this is the
+// sweeps' hottest path).
 template <typename T>
 SLASIM_ALWAYS_INLINE Assembly solveLinkage(const MacPherson<T>& l, const Inputs<T>& inputs, MacPhersonState<T>& s, KnuckleState<T>& k) {
   using std::cos;
@@ -164,19 +165,21 @@ SLASIM_ALWAYS_INLINE Assembly solveLinkage(const MacPherson<T>& l, const Inputs<
   s.tie_rod_inner.x += inputs.rack;
   if (!circleSphere(centre, e, radius_sq, s.tie_rod_inner, l.tie_rod_length, l.tie_rod_branch, s.tie_rod_outer))
     return Assembly::TieRodCannotReach;
-  const T inverse_radius = constant<T>(1) / sqrt(radius_sq);
+  const T inverse_radius_sq = constant<T>(1) / radius_sq;
   const Vec3<T> a = (l.strut_axis_local * h - l.offset_local) * inverse_rho;  // P toward S, knuckle axes
+  // Rotation R = [e b c] [a b_l c_l]^T: frame.e_i = R's column i. With the radial vectors
+  // B = T - centre and B_l = (T - P) - a along (both of the radius's length r) and C = e x B,
+  // C_l = a x B_l, b = B / r and so on: R = e a^T + (B B_l^T + C C_l^T) / r^2, no root of r^2.
+  const Vec3<T> radial = s.tie_rod_outer - centre;
   const Vec3<T> radial_local = l.tie_rod_local - a * along;
-  // Rotation R = [e b c] [a b_l c_l]^T: frame.e_i = R's column i.
-  const Vec3<T> b = (s.tie_rod_outer - centre) * inverse_radius;
-  const Vec3<T> c = cross(e, b);
-  const Vec3<T> b_l = radial_local * inverse_radius;
+  const Vec3<T> c = cross(e, radial);
+  const Vec3<T> b_l = radial_local * inverse_radius_sq;
   const Vec3<T> c_l = cross(a, b_l);
   KnuckleFrame<T>& frame = k.frame;
   frame.origin = p;
-  frame.e1 = e * a.x + b * b_l.x + c * c_l.x;
-  frame.e2 = e * a.y + b * b_l.y + c * c_l.y;
-  frame.e3 = e * a.z + b * b_l.z + c * c_l.z;
+  frame.e1 = e * a.x + radial * b_l.x + c * c_l.x;
+  frame.e2 = e * a.y + radial * b_l.y + c * c_l.y;
+  frame.e3 = e * a.z + radial * b_l.z + c * c_l.z;
   s.strut_axis = frame.directionFromLocal(l.strut_axis_local);
   k.strut_length = h - l.strut_lower_along;  // S and L both on the axis: S at h from the foot
   s.strut_lower = l.strut_top - s.strut_axis * k.strut_length;
@@ -256,16 +259,20 @@ LinkageAccelerations<T> linkageAccelerations(const MacPherson<T>& l, const MacPh
   const Vec3<T>& u = s.strut_axis;
   const Vec3<T> axis = l.strut_top - p;
   acc.origin_acceleration = l.lower_circle.centre - p;  // P turns at a steady unit rate
-  const Vec3<T> known = -acc.origin_acceleration - cross(omega, cross(omega, axis)) - cross(omega, u) * (constant<T>(2) * r.strut_rate);
-  acc.strut_acceleration = dot(known, axis) / dot(u, axis);
-  const Vec3<T> epsilon_across = cross(axis, known - u * acc.strut_acceleration) / squaredNorm(axis);
-  // The tie rod keeps its length: |T'|^2 + g . T'' = 0 fixes epsilon along the axis.
   const Vec3<T> d = s.tie_rod_outer - p;
   const Vec3<T> g = s.tie_rod_outer - s.tie_rod_inner;
+  // The three divisors inverted side by side: the solve below then does not wait on them in turn.
+  const T inverse_along = constant<T>(1) / dot(u, axis);
+  const T inverse_sq = constant<T>(1) / squaredNorm(axis);
+  const T inverse_tie_rod = constant<T>(1) / dot(g, cross(axis, d));
+  const Vec3<T> known = -acc.origin_acceleration - cross(omega, cross(omega, axis)) - cross(omega, u) * (constant<T>(2) * r.strut_rate);
+  acc.strut_acceleration = dot(known, axis) * inverse_along;
+  const Vec3<T> epsilon_across = cross(axis, known - u * acc.strut_acceleration) * inverse_sq;
+  // The tie rod keeps its length: |T'|^2 + g . T'' = 0 fixes epsilon along the axis.
   const Vec3<T> d_rate = cross(omega, d);
   const Vec3<T> t_rate = r.twist.origin_velocity + d_rate;
   const Vec3<T> t_known = acc.origin_acceleration + cross(epsilon_across, d) + cross(omega, d_rate);
-  acc.epsilon = epsilon_across + axis * (-(dot(t_rate, t_rate) + dot(g, t_known)) / dot(g, cross(axis, d)));
+  acc.epsilon = epsilon_across + axis * (-(dot(t_rate, t_rate) + dot(g, t_known)) * inverse_tie_rod);
   return acc;
 }
 
