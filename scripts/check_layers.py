@@ -7,9 +7,9 @@ Usage: check_layers.py [SOURCE_DIR]
 The layers, each allowed to include itself and those it names in ALLOWED, and where their
 public headers are included from (each layer's include root, which only a target linking the
 layer has on its include path):
-  core      include/slasim/*.hpp (but optimize.hpp, studies.hpp), src/core: the kinematics, no I/O
-  studies   include/slasim/studies.hpp, src/studies: sensitivities, tolerances, scans
-  optimize  include/slasim/optimize.hpp, src/optimize (uses studies for robust targets)
+  core      include/slasim/*.hpp (but the three below), src/core: the kinematics, no I/O
+  studies   include/slasim/studies.hpp, vehicle_sensitivity.hpp, src/studies: sensitivities, tolerances, scans
+  optimize  include/slasim/optimize.hpp, vehicle_optimize.hpp, src/optimize (uses studies for robust targets)
   io        src/io; public headers src/io/include/slasim/io/*.hpp ("slasim/io/X.hpp")
   api       src/api: the facade; its header src/api/include/slasim/api.hpp ("slasim/api.hpp")
   report    src/report; public headers src/report/include/slasim/report/*.hpp
@@ -43,6 +43,8 @@ SOURCES = {"python": "python/src"}
 PUBLIC_NOT_CORE = {
     "slasim/optimize.hpp": ("optimize", "include"),
     "slasim/studies.hpp": ("studies", "include"),
+    "slasim/vehicle_sensitivity.hpp": ("studies", "include"),
+    "slasim/vehicle_optimize.hpp": ("optimize", "include"),
     "slasim/api.hpp": ("api", "src/api/include"),
 }
 # Layers whose public headers are slasim/LAYER/*.hpp under src/LAYER/include.

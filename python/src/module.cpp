@@ -907,6 +907,33 @@ py::object columnsOf(const std::vector<const json*>& entries, PythonBuilder& pyt
   return std::move(out);
 }
 
+// `slasim analyze CAR.json` of a vehicle file by its path: what `--json` writes, with each axle's
+// and each body motion's lists as they are there (dicts of plain numbers; the car's lists are
+// short). Warnings go through Python's warnings, as a design's do.
+py::object analyzeVehicleCall(py::handle path_like, bool strict) {
+  if (!isPathLike(path_like)) throw py::type_error("a vehicle file must be given by its path (str or os.PathLike)");
+  const std::string path = fspath(path_like);
+  return guarded({path}, [&] {
+    std::string text;
+    std::vector<VehicleFinding> warnings;
+    {
+      py::gil_scoped_release nogil;
+      api::CheckedVehicle read = api::readVehicle(path);
+      const VehicleAnalysis analysis = api::analyzeVehicle(read.vehicle);
+      api::requireWholeBodyMotions(read.vehicle, analysis);
+      warnings = std::move(read.warnings);
+      for (VehicleFinding& f : api::vehicleWarnings(read.vehicle, analysis)) warnings.push_back(std::move(f));
+      text = api::vehicleJson(read.vehicle, analysis);
+    }
+    for (const VehicleFinding& f : warnings) {
+      if (strict) throw InputError(f.file, f.field, f.message + " (a warning, an error with strict=True)");
+      const std::string line = InputError(f.file, f.field, f.message).what();
+      if (PyErr_WarnEx(g_plausibility_warning, line.c_str(), 1) != 0) throw py::error_already_set();
+    }
+    return py::module_::import("json").attr("loads")(text);
+  });
+}
+
 // `slasim loads` of a design: the load cases of `loads` (a loads file's path or its content as a
 // dict) or, when None, the design's own; the result as `--json` writes it, each case's
 // `positions` a dict of columns over the positions of the heave sweep.
@@ -1161,6 +1188,8 @@ PYBIND11_MODULE(_slasim, m) {
   m.def("analyze_many", &analyzeMany, py::arg("designs"), py::kw_only(), py::arg("threads") = py::none(), py::arg("strict") = false,
         py::arg("points") = true, "analyze() of each design on `threads` threads (None or 0: every core), the results in order.");
   m.def("_profile_analyze", &profileAnalyze, py::arg("design"), py::arg("n") = 100);
+  m.def("analyze_vehicle", &analyzeVehicleCall, py::arg("path"), py::kw_only(), py::arg("strict") = false,
+        "A vehicle file's analysis (docs/vehicle.md) as `slasim analyze CAR.json --json` writes it: front, rear, vehicle.");
   m.def("loads", &loadsCall, py::arg("design"), py::arg("loads") = py::none(), py::kw_only(), py::arg("strict") = false,
         "`slasim loads`: the forces in the members under the design's load cases (or those of `loads`, a loads file's path or "
         "content), as `--json` writes them, each case's positions as columns of numpy arrays.");

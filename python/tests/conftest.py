@@ -13,7 +13,8 @@ import slasim
 
 SOURCE = pathlib.Path(os.environ.get("SLASIM_SOURCE_DIR", pathlib.Path(__file__).resolve().parents[2]))
 EXE = os.environ.get("SLASIM_EXE", str(SOURCE / "build" / "slasim"))
-EXAMPLES = sorted((SOURCE / "examples").glob("*.json"))
+# The design files among the examples (a vehicle file joins two of them: slasim.analyze_vehicle).
+EXAMPLES = sorted(p for p in (SOURCE / "examples").glob("*.json") if not {"front", "rear"} & set(json.loads(p.read_text())))
 BASELINE = SOURCE / "examples" / "fsae_baseline.json"
 MOTIONS = ("sweep", "steer", "roll")
 
