@@ -4,45 +4,16 @@ input fails with one line naming the file and the field (or the case and positio
 written. Run by ctest: cli_loads.py SLASIM SOURCE_DIR WORK_DIR."""
 import csv
 import json
-import math
 import os
-import shutil
-import subprocess
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_support import CliChecks, finite_everywhere  # noqa: E402
 
 SLASIM, SOURCE, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 EXAMPLE = os.path.join(SOURCE, "examples", "fsae_pushrod.json")
-failures = []
-
-
-def check(name, ok, detail=""):
-    if not ok:
-        failures.append(f"{name}: {detail}")
-
-
-def run(*args):
-    return subprocess.run([SLASIM, *args], capture_output=True, text=True)
-
-
-def write(name, obj):
-    path = os.path.join(WORK, name)
-    with open(path, "w") as f:
-        f.write(obj if isinstance(obj, str) else json.dumps(obj))
-    return path
-
-
-def finite_everywhere(j):
-    if isinstance(j, float):
-        return math.isfinite(j)
-    if isinstance(j, dict):
-        return all(finite_everywhere(v) for v in j.values())
-    if isinstance(j, list):
-        return all(finite_everywhere(v) for v in j)
-    return True
-
-
-shutil.rmtree(WORK, ignore_errors=True)
-os.makedirs(WORK)
+checks = CliChecks(SLASIM, WORK)
+check, run, write = checks.check, checks.run, checks.write
 with open(EXAMPLE) as f:
     pushrod = json.load(f)
 
@@ -229,7 +200,4 @@ if r.returncode == 0:
     worst = max(abs(q["members"]["tie_rod"]["force"]) for c in jt["loads"] for q in c["positions"])
     check("the re-analysed tie rod is under 75 lbf in every case", worst <= 75.0, worst)
 
-if failures:
-    print("\n".join(failures))
-    sys.exit(1)
-print("ok")
+checks.finish("cli_loads")

@@ -4,48 +4,20 @@ reads back to the values it reports; every bad input fails with one line naming 
 field, exit 2, nothing written. Run by ctest: cli_vehicle.py SLASIM SOURCE_DIR WORK_DIR."""
 import csv
 import json
-import math
 import os
-import shutil
-import subprocess
 import sys
 import xml.dom.minidom
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_support import CliChecks, finite_everywhere  # noqa: E402
+
 
 SLASIM, SOURCE, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 EXAMPLES = os.path.join(SOURCE, "examples")
 CAR = os.path.join(EXAMPLES, "fsae_car.json")
 TARGETS = os.path.join(SOURCE, "targets", "fsae_car_balance.json")
-failures = []
-
-
-def check(name, ok, detail=""):
-    if not ok:
-        failures.append(f"{name}: {detail}")
-
-
-def run(*args):
-    return subprocess.run([SLASIM, *args], capture_output=True, text=True)
-
-
-def write(name, obj):
-    path = os.path.join(WORK, name)
-    with open(path, "w") as f:
-        f.write(obj if isinstance(obj, str) else json.dumps(obj))
-    return path
-
-
-def finite_everywhere(j):
-    if isinstance(j, float):
-        return math.isfinite(j)
-    if isinstance(j, dict):
-        return all(finite_everywhere(v) for v in j.values())
-    if isinstance(j, list):
-        return all(finite_everywhere(v) for v in j)
-    return True
-
-
-shutil.rmtree(WORK, ignore_errors=True)
-os.makedirs(WORK)
+checks = CliChecks(SLASIM, WORK)
+check, run, write = checks.check, checks.run, checks.write
 with open(CAR) as f:
     car = json.load(f)
 # The shipped car with its axle files by absolute path, so that edits written elsewhere find them.
@@ -167,7 +139,4 @@ check("unit-mistake warning names the spring rate", r.returncode == 0 and "actua
 r = run("analyze", write("light_strict.json", heavy), "--strict")
 check("unit-mistake warning is an error with --strict", r.returncode == 2, r.stderr)
 
-if failures:
-    print("\n".join(failures))
-    sys.exit(1)
-print("cli_vehicle: all checks passed")
+checks.finish("cli_vehicle")

@@ -1029,6 +1029,38 @@ py::dict profileAnalyze(py::handle h, int n) {
 
 }  // namespace slasim::python
 
+// The sequence protocol of a per-position column class C (its size() and at(i)): len, an index
+// (negative from the end) or a slice, tolist, iteration and == with its list.
+template <typename C>
+void addSequence(py::class_<C>& cls, const char* tolist_doc) {
+  const auto index = [](std::size_t n, py::ssize_t i) {
+    if (i < 0) i += static_cast<py::ssize_t>(n);
+    if (i < 0 || i >= static_cast<py::ssize_t>(n)) throw py::index_error("position index out of range");
+    return static_cast<std::size_t>(i);
+  };
+  cls.def("__len__", &C::size)
+      .def("__getitem__", [index](const C& c, py::ssize_t i) { return c.at(index(c.size(), i)); })
+      .def("__getitem__",
+           [](const C& c, const py::slice& sl) {
+             py::list out;
+             std::size_t start = 0, stop = 0, step = 0, n = 0;
+             if (!sl.compute(c.size(), &start, &stop, &step, &n)) throw py::error_already_set();
+             for (std::size_t k = 0; k < n; ++k, start += step) out.append(c.at(start));
+             return out;
+           })
+      .def("tolist",
+           [](const C& c) {
+             py::list out(c.size());
+             for (std::size_t i = 0; i < c.size(); ++i) out[i] = c.at(i);
+             return out;
+           },
+           tolist_doc)
+      .def("__iter__", [](py::object self) { return py::iter(self.attr("tolist")()); })
+      .def("__eq__", [](py::object self, py::object other) {
+        return py::bool_(self.attr("tolist")().equal(py::hasattr(other, "tolist") ? other.attr("tolist")() : other));
+      });
+}
+
 PYBIND11_MODULE(_slasim, m) {
   using namespace slasim;
   using namespace slasim::python;
@@ -1048,33 +1080,9 @@ PYBIND11_MODULE(_slasim, m) {
 
   // The per-position points of a motion: sequences that read as the JSON's list (one value per
   // position), made from one array each.
-  const auto index = [](std::size_t n, py::ssize_t i) {
-    if (i < 0) i += static_cast<py::ssize_t>(n);
-    if (i < 0 || i >= static_cast<py::ssize_t>(n)) throw py::index_error("position index out of range");
-    return static_cast<std::size_t>(i);
-  };
-  py::class_<PointColumnPy>(m, "PointColumn",
+  auto pointColumn = py::class_<PointColumnPy>(m, "PointColumn",
                             "A motion's fvic or svic: one [x, y, z] list (or None at infinity) per position, as the JSON's entries "
                             "hold it; .array is the (n, 3) float64 array, NaN rows where the JSON has null.")
-      .def("__len__", &PointColumnPy::size)
-      .def("__getitem__", [index](const PointColumnPy& c, py::ssize_t i) { return c.at(index(c.size(), i)); })
-      .def("__getitem__",
-           [](const PointColumnPy& c, const py::slice& sl) {
-             py::list out;
-             std::size_t start = 0, stop = 0, step = 0, n = 0;
-             if (!sl.compute(c.size(), &start, &stop, &step, &n)) throw py::error_already_set();
-             for (std::size_t k = 0; k < n; ++k, start += step) out.append(c.at(start));
-             return out;
-           })
-      .def("tolist",
-           [](const PointColumnPy& c) {
-             py::list out(c.size());
-             for (std::size_t i = 0; i < c.size(); ++i) out[i] = c.at(i);
-             return out;
-           },
-           "the JSON's list: [x, y, z] or None per position")
-      .def("__iter__", [](py::object self) { return py::iter(self.attr("tolist")()); })
-      .def("__eq__", [](py::object self, py::object other) { return py::bool_(self.attr("tolist")().equal(py::hasattr(other, "tolist") ? other.attr("tolist")() : other)); })
       .def_property_readonly("array", [](const PointColumnPy& c) { return c.xyz; }, "(n, 3) float64, NaN rows where the JSON has null (read-only)")
       .def("__repr__", [](const PointColumnPy& c) { return fmt::format("<slasim.PointColumn of {} positions>", c.size()); })
       .def(py::pickle([](const PointColumnPy& c) { return py::make_tuple(c.xyz, py::bytes(reinterpret_cast<const char*>(c.defined.data()), c.defined.size())); },
@@ -1086,28 +1094,10 @@ PYBIND11_MODULE(_slasim, m) {
                           throw py::value_error("a pickled slasim.PointColumn's array is (n, 3) for n positions");
                         return c;
                       }));
-  py::class_<PointsColumnPy>(m, "PointsColumn",
+  addSequence(pointColumn, "the JSON's list: [x, y, z] or None per position");
+  auto pointsColumn = py::class_<PointsColumnPy>(m, "PointsColumn",
                              "A motion's points: one dict {name: [x, y, z]} per position, as the JSON's entries hold it; .names are "
                              "the k names and .array the (n, k, 3) float64 array.")
-      .def("__len__", &PointsColumnPy::size)
-      .def("__getitem__", [index](const PointsColumnPy& c, py::ssize_t i) { return c.at(index(c.size(), i)); })
-      .def("__getitem__",
-           [](const PointsColumnPy& c, const py::slice& sl) {
-             py::list out;
-             std::size_t start = 0, stop = 0, step = 0, n = 0;
-             if (!sl.compute(c.size(), &start, &stop, &step, &n)) throw py::error_already_set();
-             for (std::size_t k = 0; k < n; ++k, start += step) out.append(c.at(start));
-             return out;
-           })
-      .def("tolist",
-           [](const PointsColumnPy& c) {
-             py::list out(c.size());
-             for (std::size_t i = 0; i < c.size(); ++i) out[i] = c.at(i);
-             return out;
-           },
-           "the JSON's list: a dict {name: [x, y, z]} per position")
-      .def("__iter__", [](py::object self) { return py::iter(self.attr("tolist")()); })
-      .def("__eq__", [](py::object self, py::object other) { return py::bool_(self.attr("tolist")().equal(py::hasattr(other, "tolist") ? other.attr("tolist")() : other)); })
       .def_property_readonly("names", [](const PointsColumnPy& c) { return c.names; }, "the moving points' names, in the JSON's order")
       .def_property_readonly("array", [](const PointsColumnPy& c) { return c.xyz; }, "(n, k, 3) float64: position, point (as names), x y z (read-only)")
       .def("__repr__",
@@ -1120,6 +1110,7 @@ PYBIND11_MODULE(_slasim, m) {
                           throw py::value_error("a pickled slasim.PointsColumn's array is (n, k, 3) for k names");
                         return c;
                       }));
+  addSequence(pointsColumn, "the JSON's list: a dict {name: [x, y, z]} per position");
 
   py::class_<PyDesign>(m, "Design", "A design that passed every check of a design file (slasim.load_design).")
       .def_property_readonly("name", [](const PyDesign& d) { return d.design.name; })

@@ -11,6 +11,16 @@ from conftest import EXE, SOURCE
 CAR = SOURCE / "examples" / "fsae_car.json"
 
 
+def edited_car(tmp_path, name, edit):
+    """The shipped car with `edit` applied to its JSON, written to tmp_path (its axles by absolute path)."""
+    car = json.loads(CAR.read_text())
+    car["front"], car["rear"] = str(SOURCE / "examples" / car["front"]), str(SOURCE / "examples" / car["rear"])
+    edit(car)
+    path = tmp_path / name
+    path.write_text(json.dumps(car))
+    return path
+
+
 def test_the_car_equals_the_command_line(tmp_path):
     out = tmp_path / "car.json"
     subprocess.run([EXE, "analyze", str(CAR), "--json", str(out)], check=True, capture_output=True)
@@ -24,22 +34,14 @@ def test_the_cars_values_are_there():
 
 
 def test_bad_input_raises_input_error(tmp_path):
-    bad = json.loads(CAR.read_text())
-    bad["vehicle"]["weight_front"] = 120
-    bad["front"], bad["rear"] = str(SOURCE / "examples" / bad["front"]), str(SOURCE / "examples" / bad["rear"])
-    path = tmp_path / "bad_car.json"
-    path.write_text(json.dumps(bad))
+    path = edited_car(tmp_path, "bad_car.json", lambda c: c["vehicle"].__setitem__("weight_front", 120))
     with pytest.raises(slasim.InputError) as e:
         slasim.analyze_vehicle(path)
     assert "vehicle.weight_front" in str(e.value)
 
 
 def test_a_unit_mistake_warns(tmp_path):
-    light = json.loads(CAR.read_text())
-    light["vehicle"]["weight"] = 60.0
-    light["front"], light["rear"] = str(SOURCE / "examples" / light["front"]), str(SOURCE / "examples" / light["rear"])
-    path = tmp_path / "light.json"
-    path.write_text(json.dumps(light))
+    path = edited_car(tmp_path, "light.json", lambda c: c["vehicle"].__setitem__("weight", 60.0))
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         slasim.analyze_vehicle(path)
