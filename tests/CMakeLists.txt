@@ -94,7 +94,7 @@ set_tests_properties(browser.npm_install PROPERTIES FIXTURES_SETUP browser_deps 
 add_test(NAME browser.serve
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh test ${SLASIM_EXE} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/browser ${CMAKE_CURRENT_BINARY_DIR}/browser/serve.png)
-set_tests_properties(browser.serve PROPERTIES FIXTURES_REQUIRED browser_deps TIMEOUT 90 RUN_SERIAL TRUE)
+set_tests_properties(browser.serve PROPERTIES FIXTURES_REQUIRED browser_deps TIMEOUT 120 RUN_SERIAL TRUE)
 
 # The installed package (docs/library.md): `cmake --install` into a fresh prefix under the build
 # tree, then a consumer project outside the tree finds slasim, links its libraries, checks the

@@ -17,6 +17,7 @@ const state = {
   result: null,        // {design, start, job, point?}: an optimization result (or a front's point) shown over its start
   front: null,         // {result, start, job}: the last trade-off front traced
   lastGood: null,      // the last successful /api/plots reply
+  vehicle: null,       // serve CAR.json: {active: "front" | "rear", front, rear, start}: both axles, one edited at a time
   meta: null,          // GET /api/metadata: the words and units of every metric and summary value, by name
 };
 
@@ -85,6 +86,7 @@ async function sendUpdate() {
     if (r.ok) {
       showPlots(r.payload);
       clearError();
+      if (state.session.vehicle) updateVehicle();
       const swappedAt = performance.now();
       // Every plot is in the document now; the next frame lays it out and paints it, and a task
       // queued from that frame's callback runs once the paint is done.
@@ -1037,6 +1039,60 @@ async function save() {
   else showError(r.payload);
 }
 
+// ---- the whole car (slasim serve CAR.json) --------------------------------------------------
+
+// Both axles as the page holds them: the one being edited is state.design.
+function vehicleAxles() {
+  const v = state.vehicle;
+  return { front: v.active === "front" ? state.design : v.front, rear: v.active === "rear" ? state.design : v.rear };
+}
+
+// The car's values for the current axles, beside the start's, in the left column.
+async function updateVehicle() {
+  const r = await api("/api/vehicle", vehicleAxles());
+  if (!r.ok) return;  // the design's own error is shown by the plots' reply
+  if (!state.vehicle.start) state.vehicle.start = r.payload.values;
+  const start = new Map(state.vehicle.start.map((v) => [v.key, v.value]));
+  const table = $("vehicle");
+  table.innerHTML = "";
+  const h = table.createTHead().insertRow();
+  for (const t of ["value", "now", "start", "unit"]) {
+    const th = document.createElement("th");
+    th.textContent = t;
+    h.appendChild(th);
+  }
+  const body = table.createTBody();
+  for (const v of r.payload.values) {
+    const row = body.insertRow();
+    row.dataset.key = v.key;
+    const was = start.get(v.key);
+    const changed = v.value !== null && was !== undefined && was !== null && fmt(v.value, v.decimals) !== fmt(was, v.decimals);
+    [v.label, fmt(v.value, v.decimals), was === undefined ? "" : fmt(was, v.decimals), v.unit].forEach((text, i) => {
+      const c = row.insertCell();
+      c.textContent = text;
+      if (i === 0 || i === 3) c.className = "name";
+      if (i === 1) c.className = "value" + (changed ? " changed" : "");
+    });
+  }
+  $("vehicle-panel").hidden = false;
+}
+
+// Edit the other axle: the one left keeps its edits; undo starts afresh for the axle taken up.
+function switchAxle(to) {
+  const v = state.vehicle;
+  if (to === v.active) return;
+  v[v.active] = state.design;
+  v.active = to;
+  state.design = JSON.parse(JSON.stringify(v[to]));
+  state.reference = JSON.parse(JSON.stringify(state.session.vehicle[to]));
+  state.past = [];
+  state.future = [];
+  views.segments = state.session.vehicle[to + "_drawing"];
+  $("design-name").textContent = `${state.session.vehicle.name}: ${to} axle (${state.session.vehicle[to + "_file"]})`;
+  refresh();
+  scheduleUpdate();
+}
+
 // ---- start -------------------------------------------------------------------------------
 
 function refresh() {
@@ -1064,9 +1120,10 @@ async function start() {
   state.fields = s.points.map((p) => p.field);
   $("design-name").textContent = s.design.name;
   document.title = `slasim: ${s.design.name}`;
-  $("design-meta").textContent = (s.file ? `file ${s.file}` : "the built-in seed baseline (no file: Save is off)") +
+  $("design-meta").textContent = (s.file ? `file ${s.file}` : s.vehicle ? `a car: front ${s.vehicle.front_file}, rear ${s.vehicle.rear_file}` :
+    "the built-in seed baseline (no file: Save is off)") +
     ` · ${s.version} · the design in its own frame and units`;
-  $("status-text").textContent = s.can_save ? `editing ${s.file}` : "editing the built-in baseline";
+  $("status-text").textContent = s.can_save ? `editing ${s.file}` : s.vehicle ? `editing the car ${s.vehicle.name} (Save is off: download each axle's design)` : "editing the built-in baseline";
   for (const stat of s.statistics) $("stat-list").appendChild(new Option(stat, stat));
   for (const p of s.points) $("scan-point").appendChild(new Option(p.name, p.name));
   $("scan-point").value = "upper_outer";
@@ -1094,6 +1151,12 @@ async function start() {
   else updateJobButtons();
   refresh();
 
+  if (s.vehicle) {
+    state.vehicle = { active: "front", front: state.design, rear: JSON.parse(JSON.stringify(s.vehicle.rear)) };
+    $("design-name").textContent = `${s.vehicle.name}: front axle (${s.vehicle.front_file})`;
+    $("axle-switch").hidden = false;
+    $("axle").onchange = () => switchAxle($("axle").value);
+  }
   $("undo").onclick = undo;
   $("redo").onclick = redo;
   $("save").onclick = save;

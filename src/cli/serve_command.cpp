@@ -28,8 +28,19 @@ int runServe(const ServeArgs& a, const CLI::App& sub) {
   serve::Session session;
   const std::string label = a.design.empty() ? "fsae_baseline.json (built in)" : a.design;
   // A design file is read as every command reads it, its plausibility warnings on stderr.
-  session.design = a.design.empty() ? api::parseDesign(serve::seedDesignText(), label).design : loadDesign(a.design, false);
-  session.design_path = a.design;
+  if (!a.design.empty() && api::isVehicleFile(a.design)) {
+    // A car: the page edits its axles one at a time, the front first, and shows the car's values.
+    // Save writes design files only; a car's edits are downloaded (or optimized with `optimize`).
+    api::CheckedVehicle read = api::readVehicle(a.design);
+    for (const VehicleFinding& f : read.warnings) fmt::print(stderr, "warning: {}\n", io::InputError(f.file, f.field, f.message).what());
+    const VehicleAnalysis car = api::analyzeVehicle(read.vehicle);
+    api::requireWholeBodyMotions(read.vehicle, car);
+    session.design = read.vehicle.front;
+    session.vehicle = std::move(read.vehicle);
+  } else {
+    session.design = a.design.empty() ? api::parseDesign(serve::seedDesignText(), label).design : loadDesign(a.design, false);
+    session.design_path = a.design;
+  }
   // The start design is every plot's reference: it must analyse, as for `analyze`.
   const Analysis start = api::analyze(session.design);
   api::requireWholeMotions(label, session.design, start, "analysis.travel");
@@ -62,7 +73,7 @@ Command addServeCommand(CLI::App& app) {
       "in front, side and top views to drag, every plot redrawn as you edit (the start design in grey),\n"
       "targets, optimize, sensitivity and scans. Listens on 127.0.0.1 only, unless --host says otherwise.\n"
       "Save writes back to DESIGN only when asked; without DESIGN the seed baseline opens.");
-  sub->add_option("DESIGN", a->design, "design file to open (docs/design-file.md); default: the built-in examples/fsae_baseline.json");
+  sub->add_option("DESIGN", a->design, "design file to open (docs/design-file.md), or a vehicle file (docs/vehicle.md: the page edits its axles one at a time); default: the built-in examples/fsae_baseline.json");
   sub->add_option("--targets", a->targets, "targets file to show and optimize against (docs/targets-file.md; see targets/)");
   sub->add_option("--port", a->port, "TCP port (default 8765); 0 picks a free one (the URL line says which)")
       ->check(CLI::Range(0, 65535));

@@ -27,6 +27,7 @@
 #include "api_error.hpp"
 #include "slasim/serve/request_checks.hpp"
 #include "slasim/studies.hpp"
+#include "slasim/vehicle_analysis.hpp"
 
 namespace slasim::serve {
 
@@ -269,6 +270,24 @@ std::string serverTiming(const std::vector<std::pair<const char*, double>>& phas
   return s;
 }
 
+// What the page needs of a car: both axles in their design-file form (it edits one at a time) and
+// the car's own values.
+ojson vehicleSessionJson(const VehicleDesign& v) {
+  const VehicleParameters& p = v.vehicle;
+  return {{"name", v.name},
+          {"front", io::designToJson(v.front)},
+          {"rear", io::designToJson(v.rear)},
+          {"front_drawing", drawingJson(v.front)},
+          {"rear_drawing", drawingJson(v.rear)},
+          {"front_file", v.front_source.given},
+          {"rear_file", v.rear_source.given},
+          {"wheelbase", p.wheelbase},
+          {"weight", p.weight},
+          {"weight_front", p.weight_front},
+          {"cg_height", p.cg_height},
+          {"tyre_rate", jsonNumber(p.tyre_rate)}};
+}
+
 }  // namespace
 
 Api::Api(Session session) : session_(std::move(session)) {}
@@ -297,7 +316,8 @@ Reply Api::session() const {
                     {"targets", session_.targets ? ojson(*session_.targets) : ojson(nullptr)},
                     {"points", points},
                     {"drawing", drawingJson(d)},
-                    {"statistics", statistics}});
+                    {"statistics", statistics},
+                    {"vehicle", session_.vehicle ? vehicleSessionJson(*session_.vehicle) : ojson(nullptr)}});
 }
 
 Reply Api::metadata() const {
@@ -590,6 +610,38 @@ Reply Api::loads(const std::string& body) const {
   const Design design = readDesign(body, "");
   const std::shared_ptr<const Analysed> kept = complete(design, "");  // held: another request may evict it
   return Reply{200, io::loadsJson(design, io::loadsOf("design", design, kept->analysis))};
+}
+
+Reply Api::vehicle(const std::string& body) const {
+  if (!session_.vehicle) throw ApiError(409, "", "the server was started with a design file, not a vehicle file: there is no car");
+  const nlohmann::json j = parseBody(body);
+  const io::Field root(kRequest, j);
+  checked([&] {
+    root.allowOnly({"front", "rear"});
+    return 0;
+  });
+  VehicleDesign car = *session_.vehicle;
+  for (Axle axle : {Axle::Front, Axle::Rear}) {
+    const std::string key(name(axle));
+    Design d = designMember(root, key.c_str());
+    if (d.vehicle.axle != axle) throw ApiError(400, key + ".vehicle.axle", "must be \"" + key + "\": the car's " + key + " axle");
+    // The car's own values, as the vehicle file gives them to its axles.
+    d.vehicle.wheelbase = car.vehicle.wheelbase;
+    d.vehicle.cg_height = car.vehicle.cg_height;
+    if (car.vehicle.brake_bias_front) d.vehicle.brake_bias_front = *car.vehicle.brake_bias_front;
+    (axle == Axle::Front ? car.front : car.rear) = std::move(d);
+  }
+  const std::shared_ptr<const Analysed> front = complete(car.front, "front"), rear = complete(car.rear, "rear");
+  AxleRide<double> f, r;
+  for (const auto& [ride, design, kept, key] : {std::tuple{&f, &car.front, front.get(), "front"}, std::tuple{&r, &car.rear, rear.get(), "rear"}})
+    if (const auto problem = axleRide(*design, kept->analysis, *ride)) throw ApiError(400, key, "has no " + problem->what + ": the car's rates need it");
+  const VehicleValues<double> v = vehicleValues(contribution(f, car.front), contribution(r, car.rear), car.vehicle, car.units);
+  ojson values = ojson::array();
+  for (const VehicleValueInfo& i : kVehicleValueInfo)
+    if (v.has(i.value) || (i.value != VehicleValue::AntiDive && i.value != VehicleValue::AntiSquat && i.value != VehicleValue::AntiLift))
+      values.push_back({{"key", std::string(i.key)}, {"label", std::string(i.label)}, {"value", jsonNumber(v.get(i.value))},
+                        {"unit", unitName(i.value, car.units)}, {"decimals", i.decimals}});
+  return jsonReply({{"values", values}});
 }
 
 Reply Api::save(const std::string& body) const {

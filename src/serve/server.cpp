@@ -76,6 +76,7 @@ const PostEndpoint kPostEndpoints[] = {
     {"/api/csv", [](Api& a, const HttpRequest& r) { return a.csv(r.body); }},
     {"/api/loads", [](Api& a, const HttpRequest& r) { return a.loads(r.body); }},
     {"/api/save", [](Api& a, const HttpRequest& r) { return a.save(r.body); }},
+    {"/api/vehicle", [](Api& a, const HttpRequest& r) { return a.vehicle(r.body); }},
 };
 
 const PostEndpoint* postEndpoint(const std::string& path) {

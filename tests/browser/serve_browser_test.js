@@ -120,6 +120,61 @@ async function setInput(page, selector, value) {
   await page.keyboard.press("Tab");
 }
 
+// slasim serve CAR.json: the page shows the car's values (the CLI's), edits the rear axle after the
+// switch (the car's values follow, the front's edit kept), and the design-file Save is off.
+async function runCar(browser) {
+  const car = path.join(SOURCE, "examples", "fsae_car.json");
+  const cliCar = path.join(WORK, "car.analysis.json");
+  execFileSync(SLASIM, ["analyze", car, "--json", cliCar], { stdio: "pipe" });
+  const expected = JSON.parse(fs.readFileSync(cliCar, "utf8")).vehicle;
+  const { proc: server, url } = await startServer([car]);
+  const page = await browser.newPage();
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  try {
+    await page.goto(url, { waitUntil: "load" });
+    await page.waitForFunction(() => !document.getElementById("vehicle-panel").hidden, { timeout: 10000 });
+    const value = (key) => page.$eval(`#vehicle tr[data-key="${key}"] td.value`, (td) => Number(td.textContent));
+    const rsd = await value("roll_stiffness_distribution");
+    check("car: the page's roll stiffness distribution is the CLI's", Math.abs(rsd - expected.roll_stiffness_distribution) < 0.051,
+          [rsd, expected.roll_stiffness_distribution]);
+    check("car: Save is off", await page.$eval("#save", (b) => b.disabled), "enabled");
+    check("car: the axle switch shows", await page.$eval("#axle-switch", (l) => !l.hidden), "hidden");
+    // Stiffen the front spring's rocker point, then switch to the rear and stiffen its spring too.
+    let n = await updates(page);
+    const frontY = await page.$eval('input[data-point="actuation.spring.rocker"][data-axis="1"]', (i) => Number(i.value));
+    await setInput(page, 'input[data-point="actuation.spring.rocker"][data-axis="1"]', frontY + 0.2);
+    await waitUpdates(page, n);
+    await page.waitForFunction((was) => {
+      const td = document.querySelector('#vehicle tr[data-key="roll_stiffness_distribution"] td.value');
+      return td && Number(td.textContent) > was + 0.05;
+    }, { timeout: 10000 }, rsd);
+    const afterFront = await value("roll_stiffness_distribution");
+    n = await updates(page);
+    await page.select("#axle", "rear");
+    await waitUpdates(page, n);
+    check("car: the rear axle is shown", /rear axle/.test(await page.$eval("#design-name", (e) => e.textContent)), "");
+    const rearY = await page.$eval('input[data-point="actuation.spring.rocker"][data-axis="1"]', (i) => Number(i.value));
+    check("car: the rear's own points are in the table", Math.abs(rearY - 17.3) < 1e-9, rearY);
+    n = await updates(page);
+    await setInput(page, 'input[data-point="actuation.spring.rocker"][data-axis="1"]', rearY + 0.2);
+    await waitUpdates(page, n);
+    await page.waitForFunction((was) => {
+      const td = document.querySelector('#vehicle tr[data-key="roll_stiffness_distribution"] td.value');
+      return td && Number(td.textContent) < was - 0.05;
+    }, { timeout: 10000 }, afterFront);
+    n = await updates(page);
+    await page.select("#axle", "front");
+    await waitUpdates(page, n);
+    const keptY = await page.$eval('input[data-point="actuation.spring.rocker"][data-axis="1"]', (i) => Number(i.value));
+    check("car: the front's edit is kept across the switch", Math.abs(keptY - (frontY + 0.2)) < 1e-9, [keptY, frontY]);
+    check("car: no error in the page's console", errors.length === 0, errors);
+  } finally {
+    await page.close();
+    server.kill("SIGTERM");
+  }
+}
+
 async function run() {
   fs.mkdirSync(WORK, { recursive: true });
   const designPath = path.join(WORK, "design.json");
@@ -507,6 +562,7 @@ async function run() {
 
     check("no error in the page's console", errors.length === 0, errors);
     check("the server still runs", server.exitCode === null, server.exitCode);
+    await runCar(browser);
   } finally {
     await browser.close();
     fs.rmSync(profile, { recursive: true, force: true });
@@ -514,7 +570,7 @@ async function run() {
   }
 }
 
-const guard = setTimeout(() => fatal("the browser test took longer than 55 s"), 55000);
+const guard = setTimeout(() => fatal("the browser test took longer than 75 s"), 75000);
 run().catch((e) => { failed += 1; console.log("FAIL " + (e.stack || e)); }).finally(() => {
   clearTimeout(guard);
   console.log(`${passed} passed, ${failed} failed`);

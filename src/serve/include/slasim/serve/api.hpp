@@ -17,6 +17,7 @@
 #include "slasim/serve/optimize_jobs.hpp"
 #include "slasim/analysis.hpp"
 #include "slasim/design.hpp"
+#include "slasim/vehicle_design.hpp"
 
 namespace slasim::serve {
 
@@ -24,9 +25,10 @@ using Reply = HttpReply;  // status, body, content type, headers
 
 // What the server was started with.
 struct Session {
-  Design design;                        // the design opened at start (the page's reference)
+  Design design;                        // the design opened at start (the page's reference); a car's front axle
   std::string design_path;              // its file, the only one Save writes; empty: the built-in seed
   std::optional<nlohmann::json> targets;  // the --targets file, if given
+  std::optional<VehicleDesign> vehicle;   // a vehicle file opened at start: the page edits its axles one at a time
 };
 
 class Api {
@@ -61,6 +63,9 @@ class Api {
   Reply loads(const std::string& body) const;
   // POST /api/save: body a design, written over the file the server was started with.
   Reply save(const std::string& body) const;
+  // POST /api/vehicle: {"front": design, "rear": design} of the car the server was started with:
+  // its values at ride height (docs/vehicle.md), each with its key, label and unit.
+  Reply vehicle(const std::string& body) const;
 
   // The analyses made and those answered from the cache (for the tests).
   const AnalysisCache& analyses() const { return cache_; }
