@@ -25,6 +25,8 @@
 #include "slasim/serve/request_checks.hpp"
 #include "slasim/serve/server.hpp"
 #include "slasim/studies.hpp"
+#include "slasim/io/vehicle_reader.hpp"
+#include "slasim/vehicle_analysis.hpp"
 #include "test_support.hpp"
 
 namespace slasim {
@@ -674,6 +676,46 @@ TEST(HandleRequest, RoutesEachEndpointAndTurnsRefusalsIntoJson) {
   EXPECT_EQ(page.content_type.rfind("text/html", 0), 0u);
   ASSERT_FALSE(page.headers.empty());
   EXPECT_EQ(page.headers[0].first, "Content-Security-Policy");
+}
+
+// ---- /api/vehicle (slasim serve CAR.json) ----------------------------------------------------
+
+TEST(ServeVehicle, TheValuesAreTheCarsAndFollowAnEditedAxle) {
+  const VehicleDesign car = io::readVehicle(test::examplePath("fsae_car"));
+  serve::Session session{car.front, "", std::nullopt};
+  session.vehicle = car;
+  const Api api(std::move(session));
+  const json s = bodyOf(api.session());
+  EXPECT_FALSE(s["can_save"].get<bool>());
+  ASSERT_TRUE(s["vehicle"].is_object());
+  const VehicleAnalysis a = analyzeVehicle(car);
+  auto valueOf = [](const json& reply, const std::string& key) {
+    for (const json& v : reply["values"])
+      if (v["key"] == key) return v["value"].get<double>();
+    ADD_FAILURE() << "no " << key;
+    return 0.0;
+  };
+  const json at_start = bodyOf(api.vehicle(json{{"front", s["vehicle"]["front"]}, {"rear", s["vehicle"]["rear"]}}.dump()));
+  for (const VehicleValueInfo& i : kVehicleValueInfo)
+    if (a.values->has(i.value)) EXPECT_NEAR(valueOf(at_start, std::string(i.key)), (*a.values)[i.value], 1e-9) << i.key;
+  // A stiffer rear spring moves the roll stiffness toward the rear.
+  json rear = s["vehicle"]["rear"];
+  rear["actuation"]["spring"]["rate"] = 400.0;
+  const json stiffer = bodyOf(api.vehicle(json{{"front", s["vehicle"]["front"]}, {"rear", rear}}.dump()));
+  EXPECT_LT(valueOf(stiffer, "roll_stiffness_distribution"), valueOf(at_start, "roll_stiffness_distribution") - 1.0);
+  // Errors name the axle's field; an axle in the other slot is refused.
+  rear["hardpoints"]["upper_outer"] = "up";
+  const Refusal bad = refusal([&] { return api.vehicle(json{{"front", s["vehicle"]["front"]}, {"rear", rear}}.dump()); });
+  EXPECT_EQ(bad.status, 400);
+  EXPECT_EQ(bad.field, "rear.hardpoints.upper_outer");
+  const Refusal swapped = refusal([&] { return api.vehicle(json{{"front", s["vehicle"]["rear"]}, {"rear", s["vehicle"]["rear"]}}.dump()); });
+  EXPECT_EQ(swapped.field, "front.vehicle.axle");
+}
+
+TEST(ServeVehicle, AServerOfADesignHasNoCar) {
+  const Api api = baselineApi();
+  EXPECT_TRUE(bodyOf(api.session())["vehicle"].is_null());
+  EXPECT_EQ(refusal([&] { return api.vehicle("{}"); }).status, 409);
 }
 
 }  // namespace
