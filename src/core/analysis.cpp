@@ -1,5 +1,7 @@
 #include "slasim/analysis.hpp"
 
+#include <array>
+
 #include "slasim/gains.hpp"
 
 namespace slasim {
@@ -79,7 +81,16 @@ Sweep sweepOf(Motion motion, const Corner<double>& corner, const Design& d, doub
   return none;
 }
 
-std::string summaryKey(Summary s, Metric m) { return withMetric(info(s).key, info(m).name); }
+std::string summaryKey(Summary s, Metric m) {
+  // Made once: every analysis' summary names some forty of them.
+  static const std::array<std::array<std::string, kMetricCount>, kSummaryCount> keys = [] {
+    std::array<std::array<std::string, kMetricCount>, kSummaryCount> k;
+    for (int i = 0; i < kSummaryCount; ++i)
+      for (int j = 0; j < kMetricCount; ++j) k[i][j] = withMetric(kSummaryInfo[i].key, kMetricInfo[j].name);
+    return k;
+  }();
+  return keys[static_cast<int>(s)][static_cast<int>(m)];
+}
 std::string summaryLabel(Summary s, Metric m) { return withMetric(info(s).label, info(m).label); }
 std::string summaryShortLabel(Summary s, Metric m) {
   if (s == Summary::Gain && !info(m).wording.gain_label.empty()) return std::string(info(m).wording.gain_label);

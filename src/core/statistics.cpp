@@ -28,6 +28,10 @@ std::optional<double> statistic(const Sweep& sweep, const Metrics<double>& gains
   const Metrics<double>& ride = sweep.ride().metrics;
   if ((statistic == Statistic::Static || statistic == Statistic::MaxAbsChange) && !ride.has(metric)) return std::nullopt;
   if (statistic == Statistic::Gain && !gains.has(metric)) return std::nullopt;
+  // The ride value and the gain need no curve: gathering one reads the metric from every position,
+  // each in a cache line of its own, which was most of the cost of an analysis' summary values.
+  if (statistic == Statistic::Static) return ride[metric];
+  if (statistic == Statistic::Gain) return gains[metric];
   return curveStatistic(statistic, curveOf(sweep, metric), ride[metric], gains[metric], window);
 }
 
