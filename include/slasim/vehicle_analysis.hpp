@@ -26,7 +26,7 @@ struct AxleRide {
   std::optional<T> anti_dive, anti_squat, anti_lift;
 };
 
-// The axle's contribution: its springs' roll stiffness 2 k_w (dtravel/dphi)^2 (per degree) and
+// The axle's contribution: its springs' roll stiffness 2 k_w (dtravel/dphi)^2 (180/pi), per degree with phi in degrees, and
 // its bar's k_bar (dtwist/dphi)^2, as the axle's own summary computes them.
 template <typename T>
 AxleContribution<T> contribution(const AxleRide<T>& r, const Design& d) {

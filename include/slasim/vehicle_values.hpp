@@ -66,7 +66,7 @@ inline constexpr std::array<VehicleValueInfo, kVehicleValueCount> kVehicleValueI
     {VehicleValue::RollAxisHeight, "roll_axis_height", "roll-axis height under the CG", VehicleUnit::Quantity, Quantity::Length, 3,
      "The line through the two axles' kinematic roll centres, at the CG's station."},
     {VehicleValue::RollGradient, "roll_gradient", "roll gradient", VehicleUnit::DegreesPerG, Quantity::Ratio, 3,
-     "Body roll per g of lateral acceleration: W H / (K_front + K_rear - W H), H the CG above the roll axis."},
+     "Body roll per g of lateral acceleration: (180/pi) W H / (K_front + K_rear - W H), K per radian, H the CG above the roll axis (negative with the CG below it)."},
     {VehicleValue::LltdFront, "lltd_front", "lateral load transfer distribution (front)", VehicleUnit::Quantity, Quantity::Percent, 1,
      "The front axle's share of the lateral load transfer: elastic through the roll stiffness, geometric through the roll centres."},
     {VehicleValue::PitchStiffness, "pitch_stiffness", "pitch stiffness", VehicleUnit::MomentPerRadian, Quantity::Ratio, 0,
