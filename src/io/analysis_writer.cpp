@@ -36,7 +36,8 @@ std::vector<Metric> columns(Motion motion, const Design& d) {
 }
 
 // The JSON's number: -0 as 0, NaN (null) where it is not finite.
-double tableNumber(double x) { return std::isfinite(x) ? (x == 0.0 ? 0.0 : x) : std::nan(""); }
+// Adding +0 turns -0 into 0 and leaves every other number as it is, without a branch on the value.
+double tableNumber(double x) { return std::isfinite(x) ? x + 0.0 : std::nan(""); }
 
 // A point in the design's frame and side, as PointWriter writes it.
 Vec3<double> filePoint(const Design& d, const Vec3<double>& slasim_point) {
@@ -122,18 +123,23 @@ AnalysisColumns analysisColumns(const Design& design, const Analysis& a, bool po
     m.names.push_back(mi.variable);
     for (Metric k : which) m.names.push_back(info(k).name);
     m.values.resize(m.names.size() * m.size);
+    m.instant_centres = (mi.writes & kWritesInstantCentres) != 0;
+    m.points = points && (mi.writes & kWritesPoints) != 0;
     if (m.instant_centres)
       for (PointColumn* c : {&m.fvic, &m.svic}) {
         c->xyz.reserve(3 * m.size);
         c->defined.reserve(m.size);
       }
-    m.instant_centres = (mi.writes & kWritesInstantCentres) != 0;
-    m.points = points && (mi.writes & kWritesPoints) != 0;
+    double* const values = m.values.data();
     for (std::size_t i = 0; i < m.size; ++i) {
       const SweepPosition& p = r.sweep.positions[i];
-      m.values[i] = tableNumber(p.at);
-      for (std::size_t j = 0; j < which.size(); ++j)
-        m.values[(j + 1) * m.size + i] = p.metrics.has(which[j]) ? tableNumber(p.metrics[which[j]]) : std::nan("");
+      values[i] = tableNumber(p.at);
+      const double* metric = p.metrics.values.data();
+      const bool* defined = p.metrics.defined.data();
+      for (std::size_t j = 0; j < which.size(); ++j) {
+        const int k = static_cast<int>(which[j]);
+        values[(j + 1) * m.size + i] = defined[k] ? tableNumber(metric[k]) : std::nan("");
+      }
       if (m.instant_centres) {
         push(m.fvic, design, fvicPoint(p.metrics, p.pose()));
         push(m.svic, design, svicPoint(p.metrics, p.pose()));
@@ -146,7 +152,9 @@ AnalysisColumns analysisColumns(const Design& design, const Analysis& a, bool po
                           m.point_names.push_back(n);
                           m.point_xyz.reserve(m.size * 3 * 16);
                         }
-                        else if (k >= m.point_names.size() || m.point_names[k] != n)
+                        // The same name is the same registry string at every position: its pointer
+                        // answers without comparing the text (a memcmp per point per position).
+                        else if (k >= m.point_names.size() || (m.point_names[k].data() != n.data() && m.point_names[k] != n))
                           throw std::logic_error("analysisColumns: a position's moving points differ from the first's");
                         ++k;
                         const Vec3<double> q = filePoint(design, x);
