@@ -92,6 +92,23 @@ check("sensitivity: front and rear act oppositely on the split",
       rsd["front"]["spring.rocker.y"] * rsd["rear"]["spring.rocker.y"] < 0, (rsd["front"]["spring.rocker.y"], rsd["rear"]["spring.rocker.y"]))
 check("sensitivity: console names the axle", "front.rod.inner.y" in r.stdout, r.stdout[:300])
 
+# --- no output overwrites an axle file the car is read from ------------------------------------
+own = os.path.join(WORK, "own")
+os.makedirs(own)
+for name in ("fsae_pushrod.json", "fsae_rear_pushrod.json"):
+    with open(os.path.join(EXAMPLES, name)) as src, open(os.path.join(own, name), "w") as dst:
+        dst.write(src.read())
+own_car = write("own/car.json", dict(car, front="fsae_pushrod.json", rear="fsae_rear_pushrod.json"))
+front_file = os.path.join(own, "fsae_pushrod.json")
+with open(front_file) as f:
+    front_text = f.read()
+for command in (["analyze", own_car, "--json", front_file], ["sensitivity", own_car, "--json", front_file],
+                ["optimize", own_car, TARGETS, "--out", front_file]):
+    r = run(*command)
+    check(f"{command[0]} refuses to write over the car's front axle file", r.returncode == 2 and "fsae_pushrod.json" in r.stderr, r.stderr)
+with open(front_file) as f:
+    check("the front axle file is untouched", f.read() == front_text)
+
 # --- bad input: one line, the file and the field, exit 2, nothing written ---------------------
 
 

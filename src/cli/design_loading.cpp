@@ -37,4 +37,24 @@ Design loadDesign(const std::string& path, bool strict, const std::vector<Design
   return d;
 }
 
+void printVehicleWarnings(const std::vector<VehicleFinding>& findings, bool strict) {
+  for (const VehicleFinding& f : findings) {
+    if (strict) throw io::InputError(f.file, f.field, f.message + " (a warning, an error with --strict)");
+    fmt::print(stderr, "warning: {}\n", io::InputError(f.file, f.field, f.message).what());
+  }
+}
+
+VehicleDesign loadVehicle(const std::string& path, bool strict) {
+  api::CheckedVehicle read = api::readVehicle(path);
+  printVehicleWarnings(read.warnings, strict);
+  return std::move(read.vehicle);
+}
+
+std::vector<std::string> vehicleInputs(const std::string& path, const VehicleDesign& v) {
+  std::vector<std::string> inputs = {path};
+  for (Axle axle : {Axle::Front, Axle::Rear})
+    if (v.source(axle).prefix.empty()) inputs.push_back(v.source(axle).file);
+  return inputs;
+}
+
 }  // namespace slasim::cli

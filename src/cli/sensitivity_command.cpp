@@ -35,19 +35,15 @@ int runVehicleSensitivity(const SensitivityArgs& a) {
   if (!a.metrics.empty() || !a.csv.empty() || !a.report.empty())
     throw io::InputError(!a.metrics.empty() ? "--metrics" : !a.csv.empty() ? "--csv" : "--report", "",
                          "applies to a design file; a car's sensitivity covers every vehicle value (--json, --top)");
-  api::CheckedVehicle read = api::readVehicle(a.design);
-  for (const VehicleFinding& f : read.warnings) {
-    if (a.strict) throw io::InputError(f.file, f.field, f.message + " (a warning, an error with --strict)");
-    fmt::print(stderr, "warning: {}\n", io::InputError(f.file, f.field, f.message).what());
-  }
-  const VehicleDesign& v = read.vehicle;
-  io::checkOutputs(givenOutputs({&a.json}), {a.design});
+  const VehicleDesign v = loadVehicle(a.design, a.strict);
+  const std::vector<std::string> inputs = vehicleInputs(a.design, v);  // an axle file is never overwritten either
+  io::checkOutputs(givenOutputs({&a.json}), inputs);
   Feasibility why = Feasibility::Ok;
   const std::optional<VehicleSensitivity> s = vehicleSensitivity(v, &why);
   if (!s) throw io::InputError(a.design, "", std::string("cannot evaluate the car: ") + std::string(describe(why)));
   io::Outputs outputs;
   if (!a.json.empty()) outputs.emplace_back(a.json, io::vehicleSensitivityJson(v, *s));
-  io::writeOutputs(outputs, {a.design});
+  io::writeOutputs(outputs, inputs);
   std::FILE* console = io::writesToStdout(outputs) ? stderr : stdout;
   fmt::print(console, "Exact derivatives of the car's values (per {} of each coordinate, file frames), the {} largest of both axles:\n",
              name(v.units), a.top);

@@ -31,12 +31,10 @@ int runServe(const ServeArgs& a, const CLI::App& sub) {
   if (!a.design.empty() && api::isVehicleFile(a.design)) {
     // A car: the page edits its axles one at a time, the front first, and shows the car's values.
     // Save writes design files only; a car's edits are downloaded (or optimized with `optimize`).
-    api::CheckedVehicle read = api::readVehicle(a.design);
-    for (const VehicleFinding& f : read.warnings) fmt::print(stderr, "warning: {}\n", io::InputError(f.file, f.field, f.message).what());
-    const VehicleAnalysis car = api::analyzeVehicle(read.vehicle);
-    api::requireWholeBodyMotions(read.vehicle, car);
-    session.design = read.vehicle.front;
-    session.vehicle = std::move(read.vehicle);
+    VehicleDesign vehicle = loadVehicle(a.design, false);
+    api::requireWholeBodyMotions(vehicle, api::analyzeVehicle(vehicle));
+    session.design = vehicle.front;
+    session.vehicle = std::move(vehicle);
   } else {
     session.design = a.design.empty() ? api::parseDesign(serve::seedDesignText(), label).design : loadDesign(a.design, false);
     session.design_path = a.design;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "design_loading.hpp"
 #include "summary_printer.hpp"
 #include "slasim/api.hpp"
 #include "slasim/io/number_text.hpp"
@@ -15,13 +16,6 @@
 namespace slasim::cli {
 
 namespace {
-
-void printWarnings(const std::vector<VehicleFinding>& findings, bool strict) {
-  for (const VehicleFinding& f : findings) {
-    if (strict) throw io::InputError(f.file, f.field, f.message + " (a warning, an error with --strict)");
-    fmt::print(stderr, "warning: {}\n", io::InputError(f.file, f.field, f.message).what());
-  }
-}
 
 // The car's values, one per line with its unit.
 void printVehicleValues(std::FILE* out, const VehicleDesign& v, const VehicleAnalysis& a) {
@@ -71,16 +65,12 @@ void printBodyMotions(std::FILE* out, const VehicleDesign& v, const VehicleAnaly
 }  // namespace
 
 int analyzeVehicleFile(const std::string& path, const VehicleOutputs& o, bool strict) {
-  api::CheckedVehicle read = api::readVehicle(path);
-  printWarnings(read.warnings, strict);
-  const VehicleDesign& v = read.vehicle;
-  std::vector<std::string> inputs = {path};
-  for (Axle axle : {Axle::Front, Axle::Rear})
-    if (v.source(axle).prefix.empty()) inputs.push_back(v.source(axle).file);
+  const VehicleDesign v = loadVehicle(path, strict);
+  const std::vector<std::string> inputs = vehicleInputs(path, v);
   io::checkOutputs(givenOutputs({&o.json, &o.csv, &o.report}), inputs);
   const VehicleAnalysis analysis = api::analyzeVehicle(v);
   api::requireWholeBodyMotions(v, analysis);
-  printWarnings(api::vehicleWarnings(v, analysis), strict);
+  printVehicleWarnings(api::vehicleWarnings(v, analysis), strict);
 
   io::Outputs outputs;
   if (!o.json.empty()) outputs.emplace_back(o.json, api::vehicleJson(v, analysis));
