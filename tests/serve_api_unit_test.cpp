@@ -708,6 +708,10 @@ TEST(ServeVehicle, TheValuesAreTheCarsAndFollowAnEditedAxle) {
   const Refusal bad = refusal([&] { return api.vehicle(json{{"front", s["vehicle"]["front"]}, {"rear", rear}}.dump()); });
   EXPECT_EQ(bad.status, 400);
   EXPECT_EQ(bad.field, "rear.hardpoints.upper_outer");
+  json longer = s["vehicle"]["front"];
+  longer["vehicle"]["wheelbase"] = 80.0;
+  const Refusal wheelbase = refusal([&] { return api.vehicle(json{{"front", longer}, {"rear", s["vehicle"]["rear"]}}.dump()); });
+  EXPECT_EQ(wheelbase.field, "front.vehicle.wheelbase");
   const Refusal swapped = refusal([&] { return api.vehicle(json{{"front", s["vehicle"]["rear"]}, {"rear", s["vehicle"]["rear"]}}.dump()); });
   EXPECT_EQ(swapped.field, "front.vehicle.axle");
 }

@@ -625,10 +625,15 @@ Reply Api::vehicle(const std::string& body) const {
     const std::string key(name(axle));
     Design d = designMember(root, key.c_str());
     if (d.vehicle.axle != axle) throw ApiError(400, key + ".vehicle.axle", "must be \"" + key + "\": the car's " + key + " axle");
-    // The car's own values, as the vehicle file gives them to its axles.
-    d.vehicle.wheelbase = car.vehicle.wheelbase;
-    d.vehicle.cg_height = car.vehicle.cg_height;
-    if (car.vehicle.brake_bias_front) d.vehicle.brake_bias_front = *car.vehicle.brake_bias_front;
+    // The car's own values are the vehicle file's: an axle edited to another is refused, as the
+    // reader refuses an axle file that differs (the page shows the error; nothing is overridden).
+    const VehicleParameters& p = car.vehicle;
+    for (const auto& [field, given, of_car] : {std::tuple{"wheelbase", d.vehicle.wheelbase, p.wheelbase},
+                                               std::tuple{"cg_height", d.vehicle.cg_height, p.cg_height},
+                                               std::tuple{"brake_bias_front", d.vehicle.brake_bias_front, p.brake_bias_front.value_or(d.vehicle.brake_bias_front)}})
+      if (std::abs(given - of_car) > 1e-9 * std::max(1.0, std::abs(of_car)))
+        throw ApiError(400, key + ".vehicle." + field,
+                       fmt::format("is {:g} but the car's vehicle.{} is {:g}: the car's values are the vehicle file's", given, field, of_car));
     (axle == Axle::Front ? car.front : car.rear) = std::move(d);
   }
   const std::shared_ptr<const Analysed> front = complete(car.front, "front"), rear = complete(car.rear, "rear");
