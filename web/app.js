@@ -1050,7 +1050,10 @@ function vehicleAxles() {
 // The car's values for the current axles, beside the start's, in the left column.
 async function updateVehicle() {
   const r = await api("/api/vehicle", vehicleAxles());
-  if (!r.ok) return;  // the design's own error is shown by the plots' reply
+  if (!r.ok) {
+    showError(r.payload);  // the axle's own errors come with the plots' reply; this one is the car's (a wheelbase edited away from it)
+    return;
+  }
   if (!state.vehicle.start) state.vehicle.start = r.payload.values;
   const start = new Map(state.vehicle.start.map((v) => [v.key, v.value]));
   const table = $("vehicle");

@@ -169,6 +169,7 @@ async function runCar(browser) {
     const keptY = await page.$eval('input[data-point="actuation.spring.rocker"][data-axis="1"]', (i) => Number(i.value));
     check("car: the front's edit is kept across the switch", Math.abs(keptY - (frontY + 0.2)) < 1e-9, [keptY, frontY]);
     check("car: no error in the page's console", errors.length === 0, errors);
+    console.log(`the car: its values, both axles edited and the switch checked (roll stiffness front share ${rsd} -> ${afterFront} % and back down)`);
   } finally {
     await page.close();
     server.kill("SIGTERM");
