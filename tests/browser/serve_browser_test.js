@@ -184,12 +184,22 @@ async function run() {
   const { proc: server, url } = await startServer([designPath]);
 
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), "slasim-chromium-"));
+  // The latency is measured as a user's browser has it, without two costs of the harness (a trace
+  // of 25 edits on this machine showed both):
+  // - DevTools' network monitoring (puppeteer's default) copies every reply to the driver, which
+  //   added about 6 ms to each exchange of the page's 120 kB plots reply; nothing here needs
+  //   puppeteer's request events, so it is off;
+  // - headless Chromium loads its omnibox popup's WebUI (chrome://omnibox-popup.top-chrome) in a
+  //   renderer of its own some seconds after start, 1.7-2.5 s of CPU on a 2-core machine while the
+  //   edits were timed; a user's browser has long loaded it.
   const browser = await puppeteer.launch({
     executablePath: CHROMIUM,
     ignoreDefaultArgs: true,
     args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
-           "--disable-component-update", "--disable-sync", `--user-data-dir=${profile}`, "--window-size=1860,1180", "about:blank"],
+           "--disable-component-update", "--disable-sync", "--disable-features=WebUIOmniboxAimPopup,WebUIOmniboxPopup,WebUIOmniboxFullPopup",
+           `--user-data-dir=${profile}`, "--window-size=1860,1180", "about:blank"],
     defaultViewport: { width: 1860, height: 1180 },
+    networkEnabled: false,
     protocolTimeout: 30000,
   });
   try {
