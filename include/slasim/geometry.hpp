@@ -10,10 +10,13 @@
 #include "slasim/vec3.hpp"
 
 // Forces a function inline (see circleSphere).
+// The same for a lambda (after its parameter list): [&](int i) SLASIM_ALWAYS_INLINE_LAMBDA { ... }.
 #if defined(__GNUC__) || defined(__clang__)
 #define SLASIM_ALWAYS_INLINE __attribute__((always_inline)) inline
+#define SLASIM_ALWAYS_INLINE_LAMBDA __attribute__((always_inline))
 #else
 #define SLASIM_ALWAYS_INLINE inline
+#define SLASIM_ALWAYS_INLINE_LAMBDA
 #endif
 
 namespace slasim {

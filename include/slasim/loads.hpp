@@ -146,7 +146,7 @@ template <typename T>
 MemberEnds<T> memberEnds(const Corner<T>& c, const Pose<T>& pose) {
   using P = HardPoint;
   using M = Member;
-  const auto at = [&](P p) { return pointAt(c, pose, p); };
+  const auto at = [&](P p) SLASIM_ALWAYS_INLINE_LAMBDA { return pointAt(c, pose, p); };
   MemberEnds<T> e;
   const auto set = [&](M m, const Vec3<T>& first, const Vec3<T>& second) {
     e.first[static_cast<int>(m)] = first;

@@ -82,12 +82,14 @@ SegmentList linkageSegments(const Corner<T>& c) {
 }
 
 // Where hard point `p` is at `pose`: one of the linkage's moving points, the wheel's centre or
-// contact point, else a chassis point, where it was designed.
+// contact point, else a chassis point, where it was designed. Always inlined: called with a
+// point known where it is written (the loads ask for a dozen at every position), the search
+// over the moving points folds to one load; out of line it was a fifth of the loads' time.
 template <typename T>
-Vec3<T> pointAt(const Corner<T>& c, const Pose<T>& pose, HardPoint p) {
+SLASIM_ALWAYS_INLINE Vec3<T> pointAt(const Corner<T>& c, const Pose<T>& pose, HardPoint p) {
   if (p == HardPoint::WheelCenter) return pose.wheel_center;
   if (p == HardPoint::ContactPatch) return pose.contact;
-  return withLinkage(c, pose, [&](const auto&, const auto& s) {
+  return withLinkage(c, pose, [&](const auto&, const auto& s) SLASIM_ALWAYS_INLINE_LAMBDA {
     for (const auto& [name, x] : movingPoints(s))
       if (name == p) return x;
     return c.design[p];
