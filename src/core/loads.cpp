@@ -86,6 +86,19 @@ void addToSummary(MemberSummary& s, const LoadPosition& p, Member m, std::size_t
   }
 }
 
+// The members of a `present` mask, in order.
+struct MemberList {
+  std::array<int, kMemberCount> index{};
+  int count = 0;
+};
+
+MemberList presentMembers(unsigned present) {
+  MemberList l;
+  for (int j = 0; j < kMemberCount; ++j)
+    if ((present >> j) & 1u) l.index[l.count++] = j;
+  return l;
+}
+
 }  // namespace
 
 MemberSummary LoadsAnalysis::caseSummary(std::size_t load_case, Member m) const {
@@ -112,6 +125,13 @@ LoadsResult analyzeLoads(const Design& design, const Corner<double>& corner, con
   std::array<std::optional<TubeConstants>, kMemberCount> tube;
   for (int j = 0; j < kMemberCount; ++j)
     if (const Tube* t = tubes.of(static_cast<Member>(j)); t && tubular(static_cast<Member>(j))) tube[j].emplace(*t);
+  MemberList members;
+  // On a problem the summary is left empty (it is of complete cases only).
+  const auto fail = [&](CaseLoads&& cl, std::size_t k, double at, Equilibrium why) {
+    result.problem = LoadsProblem{k, at, why};
+    a.cases.push_back(std::move(cl));
+    a.summary = {};
+  };
   a.cases.reserve(cases.size());
   for (std::size_t k = 0; k < cases.size(); ++k) {
     CaseLoads cl;
@@ -120,35 +140,38 @@ LoadsResult analyzeLoads(const Design& design, const Corner<double>& corner, con
     const Motion motion = cases[k].motion;
     const Sweep* sweep = sweeps[static_cast<int>(motion)];
     if (!sweep || sweep->positions.empty()) {
-      result.problem = LoadsProblem{k, 0.0, Equilibrium::NoMotion};
-      a.cases.push_back(std::move(cl));
+      fail(std::move(cl), k, 0.0, Equilibrium::NoMotion);
       return result;
     }
     const bool right = loadsOnRightWheel(design, motion);
-    cl.positions.resize(sweep->positions.size());
-    for (std::size_t i = 0; i < sweep->positions.size(); ++i) {
-      const SweepPosition& sp = sweep->positions[i];
-      LoadPosition& p = cl.positions[i];
+    // Each position is built where it is solved, its tubes filled and the summary taken from
+    // it there, one pass over the positions: a resize would zero them all first (40 kB for 51,
+    // more than L1 holds) and a separate summary pass read them back, each pass a cache miss a
+    // line (a third of the loads' time beside the equilibrium).
+    cl.positions.reserve(sweep->positions.size());
+    for (const SweepPosition& sp : sweep->positions) {
+      LoadPosition& p = cl.positions.emplace_back();
       const CornerUnderLoad<double> under = cornerUnderLoad(corner, motion, sp.state, sp.at, right);
       p.at = sp.at;
       p.travel = motion == Motion::Heave ? sp.at : under.pose->travel;
       const Equilibrium e = solveCornerLoads(corner, under, cl.load_case.force, cl.load_case.moment, cl.fore_aft_at_centre, p.loads);
       if (e != Equilibrium::Ok) {
-        result.problem = LoadsProblem{k, sp.at, e};
-        cl.positions.resize(i);
-        a.cases.push_back(std::move(cl));
+        cl.positions.pop_back();
+        fail(std::move(cl), k, sp.at, e);
         return result;
       }
+      // The members present, listed again only where they change (they do not: the corner's
+      // layout decides them), so that each position visits its own members only.
+      if (p.loads.present != a.present || members.count == 0) members = presentMembers(p.loads.present);
       a.present = p.loads.present;
-      for (int j = 0; j < kMemberCount; ++j)
-        if (tube[j] && p.loads.has(static_cast<Member>(j))) tube[j]->fill(p.tube[j].emplace(), p.loads.force[j], p.loads.length[j]);
+      for (int n = 0; n < members.count; ++n) {
+        const int j = members.index[n];
+        if (tube[j]) tube[j]->fill(p.tube[j].emplace(), p.loads.force[j], p.loads.length[j]);
+        addToSummary(a.summary[j], p, static_cast<Member>(j), k);
+      }
     }
     a.cases.push_back(std::move(cl));
   }
-  for (std::size_t k = 0; k < a.cases.size(); ++k)
-    for (const LoadPosition& p : a.cases[k].positions)
-      for (int j = 0; j < kMemberCount; ++j)
-        if (a.has(static_cast<Member>(j))) addToSummary(a.summary[j], p, static_cast<Member>(j), k);
   return result;
 }
 
