@@ -625,6 +625,38 @@ TEST(Loads, TwoMembersInLineAreSingular) {
   EXPECT_EQ(solveMemberLoads(off, pose, atContact(pose, {0, 450, 0}), l), Equilibrium::Ok);
 }
 
+TEST(Loads, ALegThroughTheRigidArmsJointIsSingular) {
+  // With an arm rigid, moments about its ball joint leave the other arm's legs and the tie rod
+  // (axialForcesAbout). A leg whose line passes through that joint has no moment about it. (On a
+  // corner that geometry does not assemble: the kinematics is singular where the statics is, so
+  // the check is of the system alone, in inches.)
+  const Vec3<double> joint{0, 0, 0}, legs{0, 10, 0}, tie{3, 1, 0};
+  const Vec3<double> along = normalized(legs - joint), other = normalized(Vec3<double>{0.3, 0.2, 1.0});
+  const Vec3<double> a3 = normalized(Vec3<double>{0.1, 0.2, 1.0});
+  const AppliedLoad<double> load{{0, 450, 0}, {2, -10, 1}, {0, 0, 0}};
+  double t1 = 0, t2 = 0, t3 = 0;
+  EXPECT_FALSE(detail::axialForcesAbout(joint, legs, along, other, tie, a3, load, t1, t2, t3));
+  // Off the line by a thousandth of a radian, it is not, and its three forces hold the moment.
+  const Vec3<double> off = normalized(along + Vec3<double>{0, 0, 1e-3});
+  ASSERT_TRUE(detail::axialForcesAbout(joint, legs, off, other, tie, a3, load, t1, t2, t3));
+  const Vec3<double> m = cross(legs - joint, off * t1 + other * t2) + cross(tie - joint, a3 * t3) + cross(load.point - joint, load.force);
+  EXPECT_LT(norm(m), 1e-9 * norm(load.force) * norm(load.point - joint));
+}
+
+TEST(Loads, ARodThroughItsArmsPivotAxisIsSingular) {
+  Design d = test::example("fsae_pushrod");
+  // The rod's rocker end on the line from its arm end through lower_front_inner: the rod has no
+  // moment about the lower arm's pivot axis.
+  const Vec3<double> outer = d.hardpoints[P::RodOuter];
+  const double length = norm(d.hardpoints[P::RodInner] - outer);
+  d.hardpoints[P::RodInner] = outer + normalized(d.hardpoints[P::LowerFrontInner] - outer) * length;
+  const Corner<double> c = makeCorner(d.hardpoints, d.layout);
+  Pose<double> pose;
+  ASSERT_EQ(poseAt(c, Inputs<double>{0.0, 0.0}, pose), Assembly::Ok);
+  MemberLoads<double> l;
+  EXPECT_EQ(solveMemberLoads(c, pose, atContact(pose, {0, 450, 0}), l), Equilibrium::ArmSingular);
+}
+
 TEST(Loads, ASpringThroughTheRockerAxisIsSingular) {
   Design d = test::example("fsae_pushrod");
   // The spring's chassis end on the line from its rocker end through axis[0]: no moment arm.

@@ -79,6 +79,17 @@ constexpr std::string_view describe(Equilibrium e) {
 // give round-off (1e-16); a knuckle of any car is above 1e-4.
 inline constexpr double kSingularEquilibrium = 1e-9;
 
+namespace detail {
+
+// |x| >= kSingularEquilibrium * scale, compared squared (x^2 against scale_sq, the scale's square)
+// so that the scale's norms need no square roots: those were a third of the equilibrium's, which
+// wait on the divider with its divisions. False for a NaN, as the comparison unsquared.
+inline bool awayFromSingular(double x, double scale_sq) {
+  return x * x >= kSingularEquilibrium * kSingularEquilibrium * scale_sq;
+}
+
+}  // namespace detail
+
 // The load on the knuckle: a force through `point` and a moment (about `point`).
 template <typename T>
 struct AppliedLoad {
@@ -241,15 +252,15 @@ void measureMember(const MemberEnds<T>& ends, Member m, MemberLoads<T>& out, std
 // force at the joint is left out, a 3 x 3 system solved by Cramer's rule. False where the three
 // cannot take the load (singular).
 template <typename T>
-bool axialForcesAbout(const Vec3<T>& joint, const Vec3<T>& legs, const Vec3<T>& a1, const Vec3<T>& a2, const Vec3<T>& tie,
+SLASIM_ALWAYS_INLINE bool axialForcesAbout(const Vec3<T>& joint, const Vec3<T>& legs, const Vec3<T>& a1, const Vec3<T>& a2, const Vec3<T>& tie,
                       const Vec3<T>& a3, const AppliedLoad<T>& load, T& t1, T& t2, T& t3) {
   const Vec3<T> r_legs = legs - joint, r_tie = tie - joint;
   const Vec3<T> c1 = cross(r_legs, a1), c2 = cross(r_legs, a2), c3 = cross(r_tie, a3);
   const Vec3<T> rhs = -(cross(load.point - joint, load.force) + load.moment);
   const Vec3<T> c23 = cross(c2, c3);
   const T det = dot(c1, c23);
-  const double scale = value(dot(r_legs, r_legs)) * value(norm(r_tie));
-  if (!(std::abs(value(det)) >= kSingularEquilibrium * scale)) return false;
+  const double legs_sq = value(dot(r_legs, r_legs));  // the scale: |r_legs|^2 |r_tie|
+  if (!awayFromSingular(value(det), legs_sq * legs_sq * value(dot(r_tie, r_tie)))) return false;
   const T inv_det = constant<T>(1) / det;
   t1 = dot(rhs, c23) * inv_det;
   t2 = dot(c1, cross(rhs, c3)) * inv_det;
@@ -406,7 +417,8 @@ Equilibrium solveMemberLoads(const Corner<T>& c, const Pose<T>& pose, const Appl
     const Vec3<T> d = pr - pf;
     const T inv_dd = constant<T>(1) / dot(d, d);
     const T arm_of_member = dot(d, cross(outer - pf, u(carried)));  // times |d|
-    if (!(std::abs(value(arm_of_member)) >= kSingularEquilibrium * value(norm(ball - pf)) * std::sqrt(value(dot(d, d)))))
+    const Vec3<T> ball_arm = ball - pf;  // the scale: |ball - pf| |d|
+    if (!detail::awayFromSingular(value(arm_of_member), value(dot(ball_arm, ball_arm)) * value(dot(d, d))))
       return Equilibrium::ArmSingular;
     const Vec3<T> m_ball = cross(ball - pf, on_arm);
     carried_force = -dot(d, m_ball) / arm_of_member;
@@ -430,8 +442,12 @@ Equilibrium solveMemberLoads(const Corner<T>& c, const Pose<T>& pose, const Appl
     const Vec3<T> rod_on_rocker = u(M::Rod) * -carried_force;  // the rod's pull on its rocker end
     const T rod_moment = dot(axis, cross(rod_inner - ra, rod_on_rocker));
     const T spring_arm = dot(axis, cross(spring_end - ra, u(M::Spring)));
-    const double size = (value(norm(rod_inner - ra)) + value(norm(spring_end - ra))) * value(norm(axis));
-    if (!(std::abs(value(spring_arm)) >= kSingularEquilibrium * size)) return Equilibrium::RockerSingular;
+    // The scale (|rod_inner - ra| + |spring_end - ra|) |axis|, squared: one square root, of the
+    // product of the two ends' squares, where their norms took three.
+    const Vec3<T> rod_end = rod_inner - ra, spring_lever = spring_end - ra;
+    const double rod_sq = value(dot(rod_end, rod_end)), spring_sq = value(dot(spring_lever, spring_lever));
+    const double size_sq = (rod_sq + spring_sq + 2.0 * std::sqrt(rod_sq * spring_sq)) * value(dot(axis, axis));
+    if (!detail::awayFromSingular(value(spring_arm), size_sq)) return Equilibrium::RockerSingular;
     if (al.bar && bar_moment) {
       // The bar arm: the drop link's pull on its end balances the bar's moment about its axis;
       // the link's pull on the rocker then joins the rod's.
@@ -439,7 +455,8 @@ Equilibrium solveMemberLoads(const Corner<T>& c, const Pose<T>& pose, const Appl
       const Vec3<T> bar_axis = pointAt(c, pose, P::BarAxisB) - ba;  // not unit: its length divides out
       const Vec3<T>& arm_end = pose.actuation.bar_arm_end;
       const T lever = dot(bar_axis, cross(arm_end - ba, -u(M::DropLink)));  // the link's moment per unit tension, times |axis|
-      if (!(std::abs(value(lever)) >= kSingularEquilibrium * value(norm(arm_end - ba)) * value(norm(bar_axis))))
+      const Vec3<T> bar_arm = arm_end - ba;  // the scale: |arm_end - ba| |axis|
+      if (!detail::awayFromSingular(value(lever), value(dot(bar_arm, bar_arm)) * value(dot(bar_axis, bar_axis))))
         return Equilibrium::BarSingular;
       const T drop = -*bar_moment * norm(bar_axis) / lever;
       set(M::DropLink, drop);
