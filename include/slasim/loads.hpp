@@ -147,14 +147,15 @@ struct MemberLoads {
 // The two ends of every member at a pose: a member's force on its first end is force *
 // unit(second - first) (a member in tension pulls each end toward the other). The first is the
 // end on the knuckle, an arm or the rocker; the second the chassis's (or the other body's). The
-// spring linkage's members are there only with one.
+// spring linkage's members are there only with one. Always inlined: the equilibrium reads the
+// ends where they are worked out instead of from a copy.
 template <typename T>
 struct MemberEnds {
   std::array<Vec3<T>, kMemberCount> first, second;
 };
 
 template <typename T>
-MemberEnds<T> memberEnds(const Corner<T>& c, const Pose<T>& pose) {
+SLASIM_ALWAYS_INLINE MemberEnds<T> memberEnds(const Corner<T>& c, const Pose<T>& pose) {
   using P = HardPoint;
   using M = Member;
   const auto at = [&](P p) SLASIM_ALWAYS_INLINE_LAMBDA { return pointAt(c, pose, p); };
