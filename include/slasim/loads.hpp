@@ -82,8 +82,8 @@ inline constexpr double kSingularEquilibrium = 1e-9;
 namespace detail {
 
 // |x| >= kSingularEquilibrium * scale, compared squared (x^2 against scale_sq, the scale's square)
-// so that the scale's norms need no square roots: those were a third of the equilibrium's, which
-// wait on the divider with its divisions. False for a NaN, as the comparison unsquared.
+// so that the scale's norms need no square roots: they were five of the equilibrium's twelve a
+// position, which queue at the divider with its divisions. False for a NaN, as unsquared.
 inline bool awayFromSingular(double x, double scale_sq) {
   return x * x >= kSingularEquilibrium * kSingularEquilibrium * scale_sq;
 }
@@ -253,8 +253,8 @@ void measureMember(const MemberEnds<T>& ends, Member m, MemberLoads<T>& out, std
 // force at the joint is left out, a 3 x 3 system solved by Cramer's rule. False where the three
 // cannot take the load (singular).
 template <typename T>
-SLASIM_ALWAYS_INLINE bool axialForcesAbout(const Vec3<T>& joint, const Vec3<T>& legs, const Vec3<T>& a1, const Vec3<T>& a2, const Vec3<T>& tie,
-                      const Vec3<T>& a3, const AppliedLoad<T>& load, T& t1, T& t2, T& t3) {
+SLASIM_ALWAYS_INLINE bool axialForcesAbout(const Vec3<T>& joint, const Vec3<T>& legs, const Vec3<T>& a1, const Vec3<T>& a2,
+                                           const Vec3<T>& tie, const Vec3<T>& a3, const AppliedLoad<T>& load, T& t1, T& t2, T& t3) {
   const Vec3<T> r_legs = legs - joint, r_tie = tie - joint;
   const Vec3<T> c1 = cross(r_legs, a1), c2 = cross(r_legs, a2), c3 = cross(r_tie, a3);
   const Vec3<T> rhs = -(cross(load.point - joint, load.force) + load.moment);
