@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -68,11 +69,13 @@ struct SummaryItem {
 // analysed (with positions) and that applies to the design, a gain for each heave metric that does.
 std::vector<SummaryItem> summaryItems(const Design& design, const Analysis& analysis);
 // The same values without their words: each item's JSON key and value (what the JSON writers
-// need, at a fraction of the cost).
-std::vector<std::pair<std::string, std::optional<double>>> summaryValues(const Design& design, const Analysis& analysis);
+// need, at a fraction of the cost). The keys view summaryKey's static storage, so that no key is
+// copied per analysis.
+std::vector<std::pair<std::string_view, std::optional<double>>> summaryValues(const Design& design, const Analysis& analysis);
 
-// The JSON key and the labels of a summary row for a metric ("{metric}" in them replaced).
-std::string summaryKey(Summary s, Metric m);
+// The JSON key and the labels of a summary row for a metric ("{metric}" in them replaced). The
+// key is made once for the program's life (a reference to it stays valid).
+const std::string& summaryKey(Summary s, Metric m);
 std::string summaryLabel(Summary s, Metric m);
 std::string summaryShortLabel(Summary s, Metric m);
 // The unit kind of a summary row's value for a metric: its row's, else its metric's where the

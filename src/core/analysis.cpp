@@ -81,7 +81,7 @@ Sweep sweepOf(Motion motion, const Corner<double>& corner, const Design& d, doub
   return none;
 }
 
-std::string summaryKey(Summary s, Metric m) {
+const std::string& summaryKey(Summary s, Metric m) {
   // Made once: every analysis' summary names some forty of them.
   static const std::array<std::array<std::string, kMetricCount>, kSummaryCount> keys = [] {
     std::array<std::array<std::string, kMetricCount>, kSummaryCount> k;
@@ -138,8 +138,9 @@ std::vector<SummaryItem> summaryItems(const Design& d, const Analysis& a) {
   return items;
 }
 
-std::vector<std::pair<std::string, std::optional<double>>> summaryValues(const Design& d, const Analysis& a) {
-  std::vector<std::pair<std::string, std::optional<double>>> out;
+std::vector<std::pair<std::string_view, std::optional<double>>> summaryValues(const Design& d, const Analysis& a) {
+  std::vector<std::pair<std::string_view, std::optional<double>>> out;
+  out.reserve(kSummaryCount + kMetricCount);  // at most each row once and a gain per metric: no reallocation
   eachSummaryItem(d, a, [&](const SummaryInfo& row, Metric m, const MotionResult& r) {
     out.emplace_back(summaryKey(row.summary, m), summaryValue(row, m, d, a, r));
   });

@@ -24,6 +24,7 @@ json number(double x) { return jsonNumber(x); }
 // same spring keys.
 std::vector<Metric> columns(Motion motion, const Design& d) {
   std::vector<Metric> out;
+  out.reserve(kMetricCount);
   for (int i = 0; i < kMetricCount; ++i) {
     const Metric m = static_cast<Metric>(i);
     if (!belongsTo(m, motion)) continue;
@@ -104,22 +105,30 @@ AnalysisColumns analysisColumns(const Design& design, const Analysis& a, bool po
   out.frame = name(design.frame);
   out.side = name(design.side);
 
+  // Each vector reserved at its size: a result's some twenty vectors grown one element at a time
+  // cost a fifth of these columns' time in reallocations.
   const SweepPosition& ride = a.heave().sweep.ride();
-  for (Metric k : columns(Motion::Heave, design))
+  const std::vector<Metric> heave = columns(Motion::Heave, design);
+  out.statics.reserve(heave.size());
+  for (Metric k : heave)
     out.statics.push_back({info(k).name, ride.metrics.has(k) ? tableNumber(ride.metrics[k]) : std::nan("")});
   push(out.static_fvic, design, fvicPoint(ride.metrics, ride.pose()));
   push(out.static_svic, design, svicPoint(ride.metrics, ride.pose()));
 
-  for (auto& [key, value] : summaryValues(design, a)) out.summary.emplace_back(std::move(key), value ? tableNumber(*value) : std::nan(""));
+  const auto summary = summaryValues(design, a);
+  out.summary.reserve(summary.size());
+  for (const auto& [key, value] : summary) out.summary.push_back({key, value ? tableNumber(*value) : std::nan("")});
 
   // Each motion's sweep under its registry key: its variable, its metrics, and what its row
   // says each position writes besides.
+  out.motions.reserve(a.motions.size());
   for (const MotionResult& r : a.motions) {
     const MotionInfo& mi = info(r.motion());
     const std::vector<Metric> which = columns(r.motion(), design);
     MotionColumns m;
     m.key = mi.json_key;
     m.size = r.sweep.positions.size();
+    m.names.reserve(which.size() + 1);
     m.names.push_back(mi.variable);
     for (Metric k : which) m.names.push_back(info(k).name);
     m.values.resize(m.names.size() * m.size);
@@ -131,27 +140,35 @@ AnalysisColumns analysisColumns(const Design& design, const Analysis& a, bool po
         c->defined.reserve(m.size);
       }
     double* const values = m.values.data();
+    const double nan = std::nan("");
     for (std::size_t i = 0; i < m.size; ++i) {
       const SweepPosition& p = r.sweep.positions[i];
       values[i] = tableNumber(p.at);
       const double* metric = p.metrics.values.data();
       const bool* defined = p.metrics.defined.data();
+      // tableNumber's rule with no branch on the value (a metric's values are set, 0 where
+      // undefined): this loop is a position's every number, and the branches were most of its time.
       for (std::size_t j = 0; j < which.size(); ++j) {
         const int k = static_cast<int>(which[j]);
-        values[(j + 1) * m.size + i] = defined[k] ? tableNumber(metric[k]) : std::nan("");
+        const double x = metric[k] + 0.0;
+        values[(j + 1) * m.size + i] = (defined[k] & std::isfinite(x)) ? x : nan;
       }
       if (m.instant_centres) {
         push(m.fvic, design, fvicPoint(p.metrics, p.pose()));
         push(m.svic, design, svicPoint(p.metrics, p.pose()));
       }
       if (m.points) {
+        const Pose<double>& pose = mi.both_wheels && design.side == Side::Right ? p.state.right : p.state.left;
+        if (i == 0) {  // every position's points at once, and no more (the Python module's arrays keep this memory)
+          std::size_t count = 0;
+          eachPosePoint(pose, a.corner, [&](std::string_view, const Vec3<double>&) { ++count; });
+          m.point_names.reserve(count);
+          m.point_xyz.reserve(m.size * 3 * count);
+        }
         std::size_t k = 0;
-        eachPosePoint(mi.both_wheels && design.side == Side::Right ? p.state.right : p.state.left, a.corner,
+        eachPosePoint(pose, a.corner,
                       [&](std::string_view n, const Vec3<double>& x) {
-                        if (i == 0) {
-                          m.point_names.push_back(n);
-                          m.point_xyz.reserve(m.size * 3 * 16);
-                        }
+                        if (i == 0) m.point_names.push_back(n);
                         // The same name is the same registry string at every position: its pointer
                         // answers without comparing the text (a memcmp per point per position).
                         else if (k >= m.point_names.size() || (m.point_names[k].data() != n.data() && m.point_names[k] != n))
@@ -166,6 +183,7 @@ AnalysisColumns analysisColumns(const Design& design, const Analysis& a, bool po
     out.motions.push_back(std::move(m));
   }
 
+  out.cornering_roll_center.reserve(a.cornering.size());
   for (const CorneringRollCenter& rc : a.cornering)
     out.cornering_roll_center.push_back({tableNumber(rc.travel), tableNumber(rc.roll_angle), rc.defined ? tableNumber(rc.lateral) : std::nan(""),
                                          rc.defined ? tableNumber(rc.height) : std::nan("")});
@@ -186,7 +204,7 @@ json analysisToJson(const AnalysisColumns& t) {
   out["static"] = std::move(statics);
 
   json summary = json::object();
-  for (const auto& [key, value] : t.summary) summary[key] = jsonNumber(value);
+  for (const NamedValue& v : t.summary) summary[std::string(v.name)] = jsonNumber(v.value);
   out["summary"] = std::move(summary);
 
   for (const MotionColumns& m : t.motions) {

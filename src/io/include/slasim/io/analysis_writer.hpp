@@ -40,7 +40,7 @@ std::string jsonText(const nlohmann::ordered_json& j);
 // is the JSON's: in the design's frame, unit and side, -0 as 0, NaN where the JSON has null. The
 // names are the JSON's keys, in its order.
 struct NamedValue {
-  std::string_view name;  // static storage (the registry's names)
+  std::string_view name;  // static storage (the registry's names, summaryKey's keys)
   double value;
 };
 
@@ -75,7 +75,7 @@ struct AnalysisColumns {
   std::string_view units, frame, side;
   std::vector<NamedValue> statics;
   PointColumn static_fvic, static_svic;  // one position
-  std::vector<std::pair<std::string, double>> summary;
+  std::vector<NamedValue> summary;  // the names summaryKey's static storage
   std::vector<MotionColumns> motions;  // in the analysis's order
   std::vector<CorneringColumns> cornering_roll_center;
 };
