@@ -11,12 +11,15 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <memory>
 #include <initializer_list>
 #include <string_view>
 #include <exception>
@@ -106,7 +109,18 @@ bool isField(const std::string& head) {
   throw py::error_already_set();
 }
 
-// Runs f, turning slasim::InputError into slasim.InputError.
+// Runs f, turning slasim::InputError into slasim.InputError. The labels as views, copied only
+// when f throws: every call of analyze() passes through here twice, and a list of strings made
+// each time cost an allocation per label.
+template <class F>
+auto guarded(std::initializer_list<std::string_view> labels, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    raiseInputError(e.what(), std::vector<std::string>(labels.begin(), labels.end()));
+  }
+}
+
 template <class F>
 auto guarded(const std::vector<std::string>& labels, F&& f) -> decltype(f()) {
   try {
@@ -276,28 +290,43 @@ class CollectorPause {
 // ---- analyses as Python ---------------------------------------------------------------------
 
 // The keys of results, each made once for the module's life (the registry's names are a
-// bounded set): the names io gives as views into static storage by their address, the others by
-// their text. Used only with the GIL held.
+// bounded set) and found by the address and length of the static text io gives them as, in an
+// open-addressing table that holds every key made: a result looks up some 250 keys, and a map's
+// hash and bucket walk took 2 us of a call. Used only with the GIL held.
 PyObject* keyOf(std::string_view k) {
-  static std::unordered_map<const char*, std::vector<std::pair<std::size_t, PyObject*>>> by_address;
-  auto& slot = by_address[k.data()];
-  for (const auto& [size, o] : slot)
-    if (size == k.size()) return o;
+  struct Slot {
+    const char* data = nullptr;
+    std::size_t size = 0;
+    PyObject* key = nullptr;  // a reference held for the module's life
+  };
+  static std::vector<Slot> slots(1024);  // a power of two, at most half full
+  static std::size_t used = 0;
+  const auto home = [](const Slot& s, std::size_t mask) {
+    // Fibonacci hashing: the literals' addresses differ in their low bits only.
+    return static_cast<std::size_t>((reinterpret_cast<std::uintptr_t>(s.data) + s.size) * 0x9E3779B97F4A7C15ull >> 32) & mask;
+  };
+  const Slot wanted{k.data(), k.size(), nullptr};
+  std::size_t mask = slots.size() - 1, i = home(wanted, mask);
+  for (; slots[i].data; i = (i + 1) & mask)
+    if (slots[i].data == k.data() && slots[i].size == k.size()) return slots[i].key;
   PyObject* o = PyUnicode_FromStringAndSize(k.data(), static_cast<Py_ssize_t>(k.size()));
   if (!o) throw py::error_already_set();
   PyUnicode_InternInPlace(&o);
-  slot.emplace_back(k.size(), o);
-  return o;
-}
-
-PyObject* keyOf(const std::string& k) {
-  static std::unordered_map<std::string, PyObject*> by_text;
-  auto it = by_text.find(k);
-  if (it != by_text.end()) return it->second;
-  PyObject* o = PyUnicode_FromStringAndSize(k.data(), static_cast<Py_ssize_t>(k.size()));
-  if (!o) throw py::error_already_set();
-  PyUnicode_InternInPlace(&o);
-  by_text.emplace(k, o);
+  if (2 * (used + 1) > slots.size()) {  // grow: every key to its place in a table twice the size
+    std::vector<Slot> bigger(2 * slots.size());
+    mask = bigger.size() - 1;
+    for (const Slot& s : slots)
+      if (s.data) {
+        std::size_t j = home(s, mask);
+        while (bigger[j].data) j = (j + 1) & mask;
+        bigger[j] = s;
+      }
+    slots.swap(bigger);
+    for (i = home(wanted, mask); slots[i].data; i = (i + 1) & mask) {
+    }
+  }
+  slots[i] = {k.data(), k.size(), o};
+  ++used;
   return o;
 }
 
@@ -315,25 +344,35 @@ PyObject* number(double x) {
   return PyFloat_FromDouble(x);
 }
 
-// A new float64 array of `shape` (at most 3 dimensions), a copy of `data` (contiguous,
-// row-major). Made with numpy's own call (through pybind11's table of it), not array_t's
-// constructor: a result has a hundred arrays, and the constructor's shape and stride vectors
-// cost as much as the array.
-py::array_t<double> arrayOf(const double* data, std::initializer_list<py::ssize_t> shape) {
+// A motion's columns, moved into a capsule that is the base of every array made of them: the
+// arrays are views of io's numbers (no copy and no allocation of their own; they were a third of
+// a call's Python objects' time), and the columns are freed when the last of those arrays is.
+py::capsule ownerOf(io::MotionColumns&& m) {
+  auto held = std::make_unique<io::MotionColumns>(std::move(m));
+  py::capsule owner(held.get(), [](void* p) { delete static_cast<io::MotionColumns*>(p); });
+  held.release();  // the capsule's now
+  return owner;
+}
+
+// A float64 array of `shape` (at most 3 dimensions) over `data` (contiguous, row-major) in
+// memory that `owner` keeps alive, its base; writeable or read-only. Made with numpy's own calls
+// (through pybind11's table of them), not array_t's constructor: a result has sixty arrays, and
+// the constructor's shape and stride vectors cost as much as the array.
+py::array_t<double> viewOf(const double* data, std::initializer_list<py::ssize_t> shape, const py::capsule& owner, bool writeable) {
   auto& api = py::detail::npy_api::get();
   Py_intptr_t dims[3] = {0, 0, 0};
   int nd = 0;
-  std::size_t size = 1;
-  for (py::ssize_t d : shape) {
-    dims[nd++] = static_cast<Py_intptr_t>(d);
-    size *= static_cast<std::size_t>(d);
-  }
+  for (py::ssize_t d : shape) dims[nd++] = static_cast<Py_intptr_t>(d);
   PyObject* descr = api.PyArray_DescrFromType_(py::detail::npy_api::NPY_DOUBLE_);  // stolen below
   if (!descr) throw py::error_already_set();
-  PyObject* a = api.PyArray_NewFromDescr_(api.PyArray_Type_, descr, nd, dims, nullptr, nullptr, 0, nullptr);
+  // A column of no positions may have no storage: numpy then allocates its (empty) own.
+  const int flags = py::detail::npy_api::NPY_ARRAY_C_CONTIGUOUS_ | py::detail::npy_api::NPY_ARRAY_ALIGNED_ |
+                    (writeable ? py::detail::npy_api::NPY_ARRAY_WRITEABLE_ : 0);
+  PyObject* a = api.PyArray_NewFromDescr_(api.PyArray_Type_, descr, nd, dims, nullptr, const_cast<double*>(data), flags, nullptr);
   if (!a) throw py::error_already_set();
-  if (size > 0) std::memcpy(py::detail::array_proxy(a)->data, data, size * sizeof(double));
-  return py::reinterpret_steal<py::array_t<double>>(a);
+  auto out = py::reinterpret_steal<py::array_t<double>>(a);
+  if (data && api.PyArray_SetBaseObject_(a, owner.inc_ref().ptr()) != 0) throw py::error_already_set();  // steals the reference
+  return out;
 }
 
 // The array, its data marked read-only (a sequence's array is what its positions read).
@@ -393,14 +432,19 @@ PyObject* pointOrNone(const io::PointColumn& c, std::size_t i) {
   return xyzList(c.xyz.data() + 3 * i);
 }
 
-PointColumnPy pointColumn(const io::PointColumn& c) {
-  return {readOnly(arrayOf(c.xyz.data(), {static_cast<py::ssize_t>(c.defined.size()), 3})), c.defined};
+// A motion's fvic or svic, its array a read-only view of the column's numbers in `owner`; the
+// flags per position move out of the column (nothing reads them there any more).
+PointColumnPy pointColumn(io::PointColumn& c, const py::capsule& owner) {
+  const auto n = static_cast<py::ssize_t>(c.defined.size());
+  return {viewOf(c.xyz.data(), {n, 3}, owner, false), std::move(c.defined)};
 }
 
 // The analysis as Python: the keys of `analyze --json` in its order; `sweep`, `steer` and `roll`
 // as dicts of columns, each numeric key a float64 array over the positions (NaN where the JSON
-// has null), `points`, `fvic` and `svic` the sequences above.
-py::dict analysisToPython(const io::AnalysisColumns& t) {
+// has null), `points`, `fvic` and `svic` the sequences above. Each motion's columns move into
+// the arrays' owner (ownerOf); the numeric arrays are writeable as fresh arrays would be (each
+// result's memory is its own), the sequences' arrays read-only.
+py::dict analysisToPython(io::AnalysisColumns&& t) {
   CollectorPause no_collections;
   py::dict out;
   setItem(out.ptr(), keyOf(std::string_view("name")), PyUnicode_DecodeUTF8(t.name.data(), static_cast<Py_ssize_t>(t.name.size()), "replace"));
@@ -414,21 +458,24 @@ py::dict analysisToPython(const io::AnalysisColumns& t) {
   setItem(out.ptr(), keyOf(std::string_view("static")), statics.release().ptr());
 
   py::dict summary;
-  for (const auto& [k, v] : t.summary) setItem(summary.ptr(), keyOf(k), number(v));
+  for (const io::NamedValue& v : t.summary) setItem(summary.ptr(), keyOf(v.name), number(v.value));
   setItem(out.ptr(), keyOf(std::string_view("summary")), summary.release().ptr());
 
-  for (const io::MotionColumns& m : t.motions) {
+  for (io::MotionColumns& motion : t.motions) {
+    const py::capsule owner = ownerOf(std::move(motion));
+    io::MotionColumns& m = *static_cast<io::MotionColumns*>(owner.get_pointer());
     py::dict cols;
     const auto n = static_cast<py::ssize_t>(m.size);
-    for (std::size_t j = 0; j < m.names.size(); ++j) setItem(cols.ptr(), keyOf(m.names[j]), arrayOf(m.values.data() + j * m.size, {n}).release().ptr());
+    for (std::size_t j = 0; j < m.names.size(); ++j)
+      setItem(cols.ptr(), keyOf(m.names[j]), viewOf(m.values.data() + j * m.size, {n}, owner, true).release().ptr());
     if (m.instant_centres) {
-      setItem(cols.ptr(), keyOf(std::string_view("fvic")), py::cast(pointColumn(m.fvic)).release().ptr());
-      setItem(cols.ptr(), keyOf(std::string_view("svic")), py::cast(pointColumn(m.svic)).release().ptr());
+      setItem(cols.ptr(), keyOf(std::string_view("fvic")), py::cast(pointColumn(m.fvic, owner)).release().ptr());
+      setItem(cols.ptr(), keyOf(std::string_view("svic")), py::cast(pointColumn(m.svic, owner)).release().ptr());
     }
     if (m.points) {
       py::tuple names(m.point_names.size());
       for (std::size_t k = 0; k < m.point_names.size(); ++k) names[k] = py::reinterpret_borrow<py::object>(keyOf(m.point_names[k]));
-      PointsColumnPy p{names, readOnly(arrayOf(m.point_xyz.data(), {n, static_cast<py::ssize_t>(m.point_names.size()), 3}))};
+      PointsColumnPy p{names, viewOf(m.point_xyz.data(), {n, static_cast<py::ssize_t>(m.point_names.size()), 3}, owner, false)};
       setItem(cols.ptr(), keyOf(std::string_view("points")), py::cast(std::move(p)).release().ptr());
     }
     setItem(out.ptr(), keyOf(m.key), cols.release().ptr());
@@ -517,11 +564,12 @@ PyDesign readSource(const DesignSource& s) {
 // loadInto() refers to a Design given as such (alive with the argument) and reads any other
 // into `read`.
 const PyDesign& loadInto(py::handle h, bool strict, std::optional<PyDesign>& read) {
-  const DesignSource s = sourceOf(h);
-  if (s.design) {
-    guarded({s.label}, [&] { emitWarnings(*s.design, strict, false); });
-    return *s.design;
+  if (py::isinstance<PyDesign>(h)) {  // without sourceOf's copy of its label
+    const PyDesign& given = h.cast<const PyDesign&>();
+    guarded({given.label}, [&] { emitWarnings(given, strict, false); });
+    return given;
   }
+  const DesignSource s = sourceOf(h);
   read = guarded({s.label}, [&] {
     py::gil_scoped_release nogil;
     return readSource(s);
@@ -586,11 +634,11 @@ io::AnalysisColumns analysisColumns(const PyDesign& d, bool points) {
 py::dict analyzeOne(py::handle h, bool strict, bool points) {
   std::optional<PyDesign> read;
   const PyDesign& d = loadInto(h, strict, read);
-  const io::AnalysisColumns columns = guarded({d.label}, [&] {
+  io::AnalysisColumns columns = guarded({d.label}, [&] {
     py::gil_scoped_release nogil;
     return analysisColumns(d, points);
   });
-  return analysisToPython(columns);
+  return analysisToPython(std::move(columns));
 }
 
 // As `slasim tolerance --threads`: 0 (or None) for every core, at most 256.
@@ -685,7 +733,7 @@ py::list analyzeMany(py::iterable designs, std::optional<int> threads, bool stri
     if (o.design) guarded({sources[i].label}, [&] { emitWarnings(*o.design, strict, !sources[i].design); });
     if (!o.error.empty()) raiseInputError(o.error, {sources[i].label});
     if (o.other) std::rethrow_exception(o.other);
-    results[i] = analysisToPython(o.columns);
+    results[i] = analysisToPython(std::move(o.columns));
     {
       std::lock_guard<std::mutex> lock(mutex);
       converted = i + 1;
@@ -1004,14 +1052,19 @@ py::dict profileAnalyze(py::handle h, int n) {
   };
   const Analysis a = api::analyze(d.design);
   const io::AnalysisColumns columns = io::analysisColumns(d.design, a, true);
-  const auto timed = [&](auto&& step) {
+  // step(what prepare() made), prepare() run before the clock starts.
+  const auto timedWith = [&](auto&& prepare, auto&& step) {
     std::vector<double> t;
     for (int i = 0; i < n; ++i) {
+      auto prepared = prepare();
       const auto t0 = clock::now();
-      step();
+      step(prepared);
       t.push_back(std::chrono::duration<double>(clock::now() - t0).count());
     }
     return median(std::move(t));
+  };
+  const auto timed = [&](auto&& step) {
+    return timedWith([] { return 0; }, [&](int) { step(); });
   };
   py::dict r;
   r["analysis"] = timed([&] {
@@ -1020,7 +1073,9 @@ py::dict profileAnalyze(py::handle h, int n) {
   });
   r["columns"] = timed([&] { io::analysisColumns(d.design, a, true); });
   r["of_which_summary"] = timed([&] { summaryValues(d.design, a); });
-  r["to_python"] = timed([&] { analysisToPython(columns); });
+  // The Python objects take the columns over (analysisToPython moves them into the arrays' owners):
+  // each call is given a copy made before its clock starts.
+  r["to_python"] = timedWith([&] { return columns; }, [&](io::AnalysisColumns& c) { analysisToPython(std::move(c)); });
   r["json_text"] = timed([&] { api::analysisJson(d.design, a); });
   return r;
 }

@@ -47,6 +47,38 @@ def test_the_baseline_curves_are_arrays_over_the_positions():
     assert isinstance(r["cornering_roll_center"], list)
 
 
+def test_the_curves_outlive_their_result_and_each_is_its_own():
+    """A motion's arrays are views of its columns, which their base keeps alive: a curve kept after
+    its result is gone reads the same numbers, and a write to one changes no other curve."""
+    import gc
+    want = slasim.analyze(BASELINE)
+    r = slasim.analyze(BASELINE)
+    camber, points, fvic = r["sweep"]["camber"], r["sweep"]["points"], r["sweep"]["fvic"]
+    del r
+    gc.collect()
+    for _ in range(20):  # new results would take the columns' memory, were it freed
+        slasim.analyze(BASELINE)
+    assert np.array_equal(camber, want["sweep"]["camber"])
+    assert np.array_equal(points.array, want["sweep"]["points"].array)
+    assert fvic.tolist() == want["sweep"]["fvic"].tolist()
+    assert camber.dtype == np.float64 and camber.flags.c_contiguous and camber.flags.writeable
+    r = slasim.analyze(BASELINE)
+    r["sweep"]["camber"][:] = 0.0
+    assert np.array_equal(r["sweep"]["toe"], want["sweep"]["toe"])
+    assert np.array_equal(r["sweep"]["travel"], want["sweep"]["travel"])
+    assert not np.array_equal(want["sweep"]["camber"], r["sweep"]["camber"])
+    with pytest.raises(ValueError):
+        r["sweep"]["points"].array[0, 0, 0] = 1.0
+    with pytest.raises(ValueError):
+        r["sweep"]["fvic"].array[0, 0] = 1.0
+    batch = slasim.analyze_many([BASELINE] * 3, threads=2)
+    curves = [b["steer"]["toe"] for b in batch]
+    del batch
+    gc.collect()
+    for c in curves:
+        assert np.array_equal(c, want["steer"]["toe"])
+
+
 def test_os_pathlike_and_str_paths(tmp_path):
     assert slasim.analyze(os.fspath(BASELINE))["static"] == slasim.analyze(BASELINE)["static"]
 
