@@ -105,8 +105,8 @@ AnalysisColumns analysisColumns(const Design& design, const Analysis& a, bool po
   out.frame = name(design.frame);
   out.side = name(design.side);
 
-  // Each vector reserved at its size: a result's some twenty vectors grown one element at a time
-  // cost a fifth of these columns' time in reallocations.
+  // Each vector reserved at its size: grown one element at a time, a result's twenty-odd vectors
+  // took about 1 us of these columns' 9 us in reallocations (perf, the baseline).
   const SweepPosition& ride = a.heave().sweep.ride();
   const std::vector<Metric> heave = columns(Motion::Heave, design);
   out.statics.reserve(heave.size());
@@ -140,18 +140,14 @@ AnalysisColumns analysisColumns(const Design& design, const Analysis& a, bool po
         c->defined.reserve(m.size);
       }
     double* const values = m.values.data();
-    const double nan = std::nan("");
     for (std::size_t i = 0; i < m.size; ++i) {
       const SweepPosition& p = r.sweep.positions[i];
       values[i] = tableNumber(p.at);
       const double* metric = p.metrics.values.data();
       const bool* defined = p.metrics.defined.data();
-      // tableNumber's rule with no branch on the value (a metric's values are set, 0 where
-      // undefined): this loop is a position's every number, and the branches were most of its time.
       for (std::size_t j = 0; j < which.size(); ++j) {
         const int k = static_cast<int>(which[j]);
-        const double x = metric[k] + 0.0;
-        values[(j + 1) * m.size + i] = (defined[k] & std::isfinite(x)) ? x : nan;
+        values[(j + 1) * m.size + i] = defined[k] ? tableNumber(metric[k]) : std::nan("");
       }
       if (m.instant_centres) {
         push(m.fvic, design, fvicPoint(p.metrics, p.pose()));
