@@ -338,6 +338,21 @@ void setItem(PyObject* d, PyObject* key, PyObject* value) {
   if (failed) throw py::error_already_set();
 }
 
+// A new dict made at the size of its n items: a result's dicts of twenty-odd items (its static
+// values, summary and motions) would otherwise grow three times each, every item moved each
+// time. _PyDict_NewPresized is CPython's own (what a dict display's bytecode used), exported but
+// private, so only the versions that have it as in 3.11 use it; others get PyDict_New.
+py::dict newDict(std::size_t n) {
+#if PY_VERSION_HEX >= 0x030B0000 && PY_VERSION_HEX < 0x030D0000 && !defined(PYPY_VERSION)
+  PyObject* d = _PyDict_NewPresized(static_cast<Py_ssize_t>(n));
+#else
+  (void)n;
+  PyObject* d = PyDict_New();
+#endif
+  if (!d) throw py::error_already_set();
+  return py::reinterpret_steal<py::dict>(d);
+}
+
 // The JSON's number: NaN (the JSON's null) as None.
 PyObject* number(double x) {
   if (std::isnan(x)) Py_RETURN_NONE;
@@ -446,25 +461,25 @@ PointColumnPy pointColumn(io::PointColumn& c, const py::capsule& owner) {
 // result's memory is its own), the sequences' arrays read-only.
 py::dict analysisToPython(io::AnalysisColumns&& t) {
   CollectorPause no_collections;
-  py::dict out;
+  py::dict out = newDict(6 + t.motions.size());  // name, units, frame, side, static, summary, the motions, cornering_roll_center
   setItem(out.ptr(), keyOf(std::string_view("name")), PyUnicode_DecodeUTF8(t.name.data(), static_cast<Py_ssize_t>(t.name.size()), "replace"));
   for (const auto& [k, v] : {std::pair<std::string_view, std::string_view>{"units", t.units}, {"frame", t.frame}, {"side", t.side}})
     setItem(out.ptr(), keyOf(k), PyUnicode_FromStringAndSize(v.data(), static_cast<Py_ssize_t>(v.size())));
 
-  py::dict statics;
+  py::dict statics = newDict(t.statics.size() + 2);
   for (const io::NamedValue& v : t.statics) setItem(statics.ptr(), keyOf(v.name), number(v.value));
   setItem(statics.ptr(), keyOf(std::string_view("fvic")), pointOrNone(t.static_fvic, 0));
   setItem(statics.ptr(), keyOf(std::string_view("svic")), pointOrNone(t.static_svic, 0));
   setItem(out.ptr(), keyOf(std::string_view("static")), statics.release().ptr());
 
-  py::dict summary;
+  py::dict summary = newDict(t.summary.size());
   for (const io::NamedValue& v : t.summary) setItem(summary.ptr(), keyOf(v.name), number(v.value));
   setItem(out.ptr(), keyOf(std::string_view("summary")), summary.release().ptr());
 
   for (io::MotionColumns& motion : t.motions) {
     const py::capsule owner = ownerOf(std::move(motion));
     io::MotionColumns& m = *static_cast<io::MotionColumns*>(owner.get_pointer());
-    py::dict cols;
+    py::dict cols = newDict(m.names.size() + 3);  // and fvic, svic, points
     const auto n = static_cast<py::ssize_t>(m.size);
     for (std::size_t j = 0; j < m.names.size(); ++j)
       setItem(cols.ptr(), keyOf(m.names[j]), viewOf(m.values.data() + j * m.size, {n}, owner, true).release().ptr());
