@@ -499,15 +499,20 @@ py::dict analysisToPython(io::AnalysisColumns&& t) {
   PyObject* cornering = PyList_New(static_cast<Py_ssize_t>(t.cornering_roll_center.size()));
   if (!cornering) throw py::error_already_set();
   setItem(out.ptr(), keyOf(std::string_view("cornering_roll_center")), cornering);  // out holds it now
+  // The entries' four keys found once for the list's hundred items.
+  PyObject* const travel = keyOf(std::string_view("travel"));
+  PyObject* const roll_angle = keyOf(std::string_view("roll_angle"));
+  PyObject* const lateral = keyOf(std::string_view("lateral"));
+  PyObject* const height = keyOf(std::string_view("height"));
   for (std::size_t i = 0; i < t.cornering_roll_center.size(); ++i) {
     const io::CorneringColumns& rc = t.cornering_roll_center[i];
     PyObject* e = PyDict_New();
     if (!e) throw py::error_already_set();
     PyList_SET_ITEM(cornering, static_cast<Py_ssize_t>(i), e);
-    setItem(e, keyOf(std::string_view("travel")), number(rc.travel));
-    setItem(e, keyOf(std::string_view("roll_angle")), number(rc.roll_angle));
-    setItem(e, keyOf(std::string_view("lateral")), number(rc.lateral));
-    setItem(e, keyOf(std::string_view("height")), number(rc.height));
+    setItem(e, travel, number(rc.travel));
+    setItem(e, roll_angle, number(rc.roll_angle));
+    setItem(e, lateral, number(rc.lateral));
+    setItem(e, height, number(rc.height));
   }
   return out;
 }
