@@ -75,9 +75,9 @@ class PointsColumn:
 
 # The result of analyze(): the keys of `slasim analyze --json` (name, units, frame, side, static,
 # summary, sweep, steer, roll, cornering_roll_center); sweep, steer and roll as dicts of columns,
-# each numeric column a float64 array over the positions (NaN where the JSON has null), points a
-# PointsColumn and fvic and svic PointColumns (each reading as the JSON's list, one value per
-# position).
+# each numeric column a float64 array over the positions (NaN where the JSON has null; writeable, a
+# view of its motion's numbers, which its .base keeps alive), points a PointsColumn and fvic and
+# svic PointColumns (each reading as the JSON's list, one value per position).
 Analysis = dict[str, Any]
 
 # The result of loads(): the keys of `slasim loads --json` (name, units, force_unit, moment_unit,
