@@ -55,6 +55,7 @@ std::optional<T> curveStatistic(Statistic statistic, const std::vector<CurveSamp
   if (statistic == Statistic::Static) return ride;
   if (statistic == Statistic::Gain) return gain;
   std::vector<const CurveSample<T>*> in;
+  in.reserve(samples.size());  // one allocation, not one per doubling (7 for a sweep of 51)
   for (const CurveSample<T>& s : samples) {
     if (window && !window->contains(s.at)) continue;
     if (!s.defined) return std::nullopt;
