@@ -135,16 +135,27 @@ const T& steeringAxisLength(const MacPherson<T>& l) {
   return l.steering_axis_length;
 }
 
-// Solves the strut exactly at `inputs` (see the head of this file): the lower outer joint on
-// its circle, the knuckle's direction toward the top mount from the strut's length, the tie rod
-// outer joint on its circle about the steering axis (the design's branch), the knuckle's frame
-// from the two triads. Writes the frame, the steering axis and the strut's length into `k`.
+namespace detail {
+
+// What the strut's solve and its heights alone (below) share: the knuckle's rotation
+// R = e a^T + (B B_l^T + C C_l^T) / r^2 in pieces (see solveLinkage), and the strut's h.
+template <typename T>
+struct StrutRotation {
+  Vec3<T> e;       // P toward S, world axes
+  Vec3<T> a;       // P toward S, knuckle axes
+  Vec3<T> radial;  // B = T - centre
+  Vec3<T> b_l;     // B_l / r^2
+  Vec3<T> c_l;     // a x B_l / r^2
+  T h;
+};
+
+// The lower outer joint, the tie rod outer joint and the rotation's pieces at `inputs`.
 // The tie rod's circle needs only scalars of a ((T - P) . a from constants) and its squared
 // radius: the knuckle's own direction is worked out beside the circle-sphere solve, not before
 // it, and the rotation needs only the inverse of the squared radius, not its root (this is the
 // sweeps' hottest path).
 template <typename T>
-SLASIM_ALWAYS_INLINE Assembly solveLinkage(const MacPherson<T>& l, const Inputs<T>& inputs, MacPhersonState<T>& s, KnuckleState<T>& k) {
+SLASIM_ALWAYS_INLINE Assembly placeStrut(const MacPherson<T>& l, const Inputs<T>& inputs, MacPhersonState<T>& s, StrutRotation<T>& r) {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -156,35 +167,74 @@ SLASIM_ALWAYS_INLINE Assembly solveLinkage(const MacPherson<T>& l, const Inputs<
   const T h_sq = rho_sq - l.offset_sq;
   if (!(value(h_sq) > 0.0)) return Assembly::StrutCannotReach;  // S nearer P than the strut's offset
   const T inverse_rho = constant<T>(1) / sqrt(rho_sq);
-  const T h = sqrt(h_sq);
-  const Vec3<T> e = to_top * inverse_rho;  // P toward S, world axes
-  const T along = (l.tie_rod_along_strut * h - l.tie_rod_along_offset) * inverse_rho;  // (T - P) . a
+  r.h = sqrt(h_sq);
+  r.e = to_top * inverse_rho;
+  const T along = (l.tie_rod_along_strut * r.h - l.tie_rod_along_offset) * inverse_rho;  // (T - P) . a
   const T radius_sq = l.tie_rod_local_sq - along * along;
-  const Vec3<T> centre = p + e * along;
+  const Vec3<T> centre = p + r.e * along;
   s.tie_rod_inner = l.tie_rod_inner;
   s.tie_rod_inner.x += inputs.rack;
-  if (!circleSphere(centre, e, radius_sq, s.tie_rod_inner, l.tie_rod_length, l.tie_rod_branch, s.tie_rod_outer))
+  if (!circleSphere(centre, r.e, radius_sq, s.tie_rod_inner, l.tie_rod_length, l.tie_rod_branch, s.tie_rod_outer))
     return Assembly::TieRodCannotReach;
   const T inverse_radius_sq = constant<T>(1) / radius_sq;
-  const Vec3<T> a = (l.strut_axis_local * h - l.offset_local) * inverse_rho;  // P toward S, knuckle axes
-  // Rotation R = [e b c] [a b_l c_l]^T: frame.e_i = R's column i. With the radial vectors
-  // B = T - centre and B_l = (T - P) - a along (both of the radius's length r) and C = e x B,
-  // C_l = a x B_l, b = B / r and so on: R = e a^T + (B B_l^T + C C_l^T) / r^2, no root of r^2.
-  const Vec3<T> radial = s.tie_rod_outer - centre;
-  const Vec3<T> radial_local = l.tie_rod_local - a * along;
-  const Vec3<T> c = cross(e, radial);
-  const Vec3<T> b_l = radial_local * inverse_radius_sq;
-  const Vec3<T> c_l = cross(a, b_l);
+  r.a = (l.strut_axis_local * r.h - l.offset_local) * inverse_rho;
+  // With the radial vectors B = T - centre and B_l = (T - P) - a along (both of the radius's
+  // length) and C = e x B, C_l = a x B_l: b_l = B_l / r^2, c_l = C_l / r^2.
+  r.radial = s.tie_rod_outer - centre;
+  r.b_l = (l.tie_rod_local - r.a * along) * inverse_radius_sq;
+  r.c_l = cross(r.a, r.b_l);
+  return Assembly::Ok;
+}
+
+}  // namespace detail
+
+// Solves the strut exactly at `inputs` (see the head of this file): the lower outer joint on
+// its circle, the knuckle's direction toward the top mount from the strut's length, the tie rod
+// outer joint on its circle about the steering axis (the design's branch), the knuckle's frame
+// from the two triads (detail::placeStrut). Writes the frame, the steering axis and the strut's
+// length into `k`.
+template <typename T>
+SLASIM_ALWAYS_INLINE Assembly solveLinkage(const MacPherson<T>& l, const Inputs<T>& inputs, MacPhersonState<T>& s, KnuckleState<T>& k) {
+  detail::StrutRotation<T> r;
+  const Assembly placed = detail::placeStrut(l, inputs, s, r);
+  if (placed != Assembly::Ok) return placed;
+  // Rotation R = [e b c] [a b_l c_l]^T: frame.e_i = R's column i, C = e x B (b = B / r, and so
+  // on: no root of r^2).
+  const Vec3<T>& e = r.e;
+  const Vec3<T>& a = r.a;
+  const Vec3<T> c = cross(e, r.radial);
   KnuckleFrame<T>& frame = k.frame;
-  frame.origin = p;
-  frame.e1 = e * a.x + radial * b_l.x + c * c_l.x;
-  frame.e2 = e * a.y + radial * b_l.y + c * c_l.y;
-  frame.e3 = e * a.z + radial * b_l.z + c * c_l.z;
+  frame.origin = s.lower_outer;
+  frame.e1 = e * a.x + r.radial * r.b_l.x + c * r.c_l.x;
+  frame.e2 = e * a.y + r.radial * r.b_l.y + c * r.c_l.y;
+  frame.e3 = e * a.z + r.radial * r.b_l.z + c * r.c_l.z;
   s.strut_axis = frame.directionFromLocal(l.strut_axis_local);
-  k.strut_length = h - l.strut_lower_along;  // S and L both on the axis: S at h from the foot
+  k.strut_length = r.h - l.strut_lower_along;  // S and L both on the axis: S at h from the foot
   s.strut_lower = l.strut_top - s.strut_axis * k.strut_length;
-  k.axis_lower = p;
+  k.axis_lower = s.lower_outer;
   k.axis_upper = l.strut_top;
+  return Assembly::Ok;
+}
+
+// The heights (y) alone of the knuckle's point at `point_local` and of its direction
+// `direction_local` (its own axes) at `inputs`: the frame's vertical row, not the frame, with
+// every operation of solveLinkage's and KnuckleFrame's in the same order, so the two give the
+// same values to the bit. All that a travel solver's trial step needs (the wheel's centre and
+// spin axis give the travel); the state is left part solved.
+template <typename T>
+SLASIM_ALWAYS_INLINE Assembly knuckleHeights(const MacPherson<T>& l, const Inputs<T>& inputs, MacPhersonState<T>& s,
+                                             const Vec3<T>& point_local, const Vec3<T>& direction_local, T& point_y, T& direction_y) {
+  detail::StrutRotation<T> r;
+  const Assembly placed = detail::placeStrut(l, inputs, s, r);
+  if (placed != Assembly::Ok) return placed;
+  const Vec3<T>& e = r.e;
+  const Vec3<T>& a = r.a;
+  const T c_y = e.z * r.radial.x - e.x * r.radial.z;  // cross(e, radial).y
+  const T e1_y = e.y * a.x + r.radial.y * r.b_l.x + c_y * r.c_l.x;
+  const T e2_y = e.y * a.y + r.radial.y * r.b_l.y + c_y * r.c_l.y;
+  const T e3_y = e.y * a.z + r.radial.y * r.b_l.z + c_y * r.c_l.z;
+  point_y = s.lower_outer.y + e1_y * point_local.x + e2_y * point_local.y + e3_y * point_local.z;
+  direction_y = e1_y * direction_local.x + e2_y * direction_local.y + e3_y * direction_local.z;
   return Assembly::Ok;
 }
 

@@ -124,10 +124,11 @@ TravelSolution TravelSolver::solve(double target, const TravelSolution& from, do
   Pose<double>& p = pose ? *pose : local;
   for (int iteration = 0; iteration < 400; ++iteration) {
     // The first step from a predicted guess is a trial (it never moves `good`): it needs only
-    // the travel, so the spring linkage is solved only if it lands on the target.
+    // the travel, so the rest of the pose is solved only if it lands on the target.
     const bool trial = iteration == 0 && from.slope * slope_sign > 0.0;
-    Assembly assembled = poseAt(corner_, Inputs<double>{x, rack_}, p, trial ? PoseParts::Wheel : PoseParts::All);
-    if (trial && assembled == Assembly::Ok && std::abs(p.travel - target) <= kSolveTolerance) assembled = completePose(corner_, p);
+    Assembly assembled = poseAt(corner_, Inputs<double>{x, rack_}, p, trial ? PoseParts::Travel : PoseParts::All);
+    if (trial && assembled == Assembly::Ok && std::abs(p.travel - target) <= kSolveTolerance)
+      assembled = completePose(corner_, p, PoseParts::Travel);
     if (assembled != Assembly::Ok || !std::isfinite(p.travel)) {
       bad = x;
       if (sameAngle(*bad, good)) return bindingBetween(good, *bad);
