@@ -154,13 +154,28 @@ struct StrutRotation {
 // radius: the knuckle's own direction is worked out beside the circle-sphere solve, not before
 // it, and the rotation needs only the inverse of the squared radius, not its root (this is the
 // sweeps' hottest path).
+// With `turned_by`, the state holds the cosine and sine of the angle *turned_by short of the
+// inputs' (|*turned_by| <= 1e-5: a travel solver's Newton step, poseNear in pose.hpp), and they
+// are turned by it, cos(x + d) = cos x cos d - sin x sin d with cos d = 1 - d^2/2 and
+// sin d = d - d^3/6: exact to the rounding (the next terms, d^4/24 and d^5/120, are below
+// 1e-21), without the library's sincos on the path the sweep waits on.
 template <typename T>
-SLASIM_ALWAYS_INLINE Assembly placeStrut(const MacPherson<T>& l, const Inputs<T>& inputs, MacPhersonState<T>& s, StrutRotation<T>& r) {
+SLASIM_ALWAYS_INLINE Assembly placeStrut(const MacPherson<T>& l, const Inputs<T>& inputs, MacPhersonState<T>& s, StrutRotation<T>& r,
+                                         const T* turned_by = nullptr) {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  s.arm_cos = cos(inputs.arm_angle);
-  s.arm_sin = sin(inputs.arm_angle);
+  if (turned_by) {
+    const T& d = *turned_by;
+    const T cos_d = constant<T>(1) - constant<T>(0.5) * d * d;
+    const T sin_d = d - d * d * d * constant<T>(1.0 / 6.0);
+    const T c = s.arm_cos, sn = s.arm_sin;
+    s.arm_cos = c * cos_d - sn * sin_d;
+    s.arm_sin = sn * cos_d + c * sin_d;
+  } else {
+    s.arm_cos = cos(inputs.arm_angle);
+    s.arm_sin = sin(inputs.arm_angle);
+  }
   const Vec3<T>& p = s.lower_outer = l.lower_circle.atCosSin(s.arm_cos, s.arm_sin);
   const Vec3<T> to_top = l.strut_top - p;
   const T rho_sq = squaredNorm(to_top);
@@ -193,10 +208,12 @@ SLASIM_ALWAYS_INLINE Assembly placeStrut(const MacPherson<T>& l, const Inputs<T>
 // outer joint on its circle about the steering axis (the design's branch), the knuckle's frame
 // from the two triads (detail::placeStrut). Writes the frame, the steering axis and the strut's
 // length into `k`.
+// (`turned_by`: see detail::placeStrut.)
 template <typename T>
-SLASIM_ALWAYS_INLINE Assembly solveLinkage(const MacPherson<T>& l, const Inputs<T>& inputs, MacPhersonState<T>& s, KnuckleState<T>& k) {
+SLASIM_ALWAYS_INLINE Assembly solveLinkage(const MacPherson<T>& l, const Inputs<T>& inputs, MacPhersonState<T>& s, KnuckleState<T>& k,
+                                           const T* turned_by = nullptr) {
   detail::StrutRotation<T> r;
-  const Assembly placed = detail::placeStrut(l, inputs, s, r);
+  const Assembly placed = detail::placeStrut(l, inputs, s, r, turned_by);
   if (placed != Assembly::Ok) return placed;
   // Rotation R = [e b c] [a b_l c_l]^T: frame.e_i = R's column i, C = e x B (b = B / r, and so
   // on: no root of r^2).

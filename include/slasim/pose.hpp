@@ -180,6 +180,15 @@ enum class PoseParts {
 template <typename T>
 Assembly poseAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose, PoseParts parts = PoseParts::All);
 
+// The wheel on the knuckle's frame of a pose: its centre, spin axis, lowest point and travel.
+template <typename T>
+void placeWheel(const Corner<T>& c, Pose<T>& pose) {
+  pose.wheel_center = pose.frame.pointFromLocal(c.wheel_center_local);
+  pose.spin_axis = pose.frame.directionFromLocal(c.spin_axis_local);
+  pose.contact = lowestPointOnLevelGround(pose.wheel_center, pose.spin_axis, c.tyre_radius);
+  pose.travel = pose.contact.y - c.ride_contact.y;
+}
+
 // Completes a pose solved with PoseParts::Travel or ::Wheel at its inputs. A strut's travel
 // alone skips most of its knuckle's frame (knuckleHeights): it is solved anew.
 template <typename T>
@@ -219,12 +228,32 @@ Assembly poseAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose, Pose
     return solveLinkage(l, inputs, *s, pose);
   });
   if (placed != Assembly::Ok) return placed;
-  pose.wheel_center = pose.frame.pointFromLocal(c.wheel_center_local);
-  pose.spin_axis = pose.frame.directionFromLocal(c.spin_axis_local);
-  pose.contact = lowestPointOnLevelGround(pose.wheel_center, pose.spin_axis, c.tyre_radius);
-  pose.travel = pose.contact.y - c.ride_contact.y;
+  placeWheel(c, pose);
   if (parts == PoseParts::All) return completePose(c, pose);
   return Assembly::Ok;
+}
+
+// poseAt at `inputs` for a pose last solved (with any parts) at the same rack and an arm angle
+// within 1e-5 rad of the inputs': a travel solver's Newton step from its trial. A strut turns
+// the state's cosine and sine of the arm angle by the difference (detail::placeStrut) instead
+// of working them out anew; the same pose to the rounding. Double only: a Jet's carried
+// derivative parts would be the last angle's.
+template <typename T>
+Assembly poseNear(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose) {
+  using std::abs;
+  if constexpr (std::is_same_v<T, double>) {
+    const MacPherson<T>* strut = std::get_if<MacPherson<T>>(&c.linkage);
+    MacPhersonState<T>* s = std::get_if<MacPhersonState<T>>(&pose.linkage);
+    const T turned_by = inputs.arm_angle - pose.inputs.arm_angle;
+    if (strut && s && inputs.rack == pose.inputs.rack && abs(turned_by) <= 1e-5) {
+      pose.inputs = inputs;
+      const Assembly placed = solveLinkage(*strut, inputs, *s, pose, &turned_by);
+      if (placed != Assembly::Ok) return placed;
+      placeWheel(c, pose);
+      return completePose(c, pose);
+    }
+  }
+  return poseAt(c, inputs, pose);
 }
 
 // The pose at a lower-arm angle with the rack centred.

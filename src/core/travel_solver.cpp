@@ -126,7 +126,9 @@ TravelSolution TravelSolver::solve(double target, const TravelSolution& from, do
     // The first step from a predicted guess is a trial (it never moves `good`): it needs only
     // the travel, so the rest of the pose is solved only if it lands on the target.
     const bool trial = iteration == 0 && from.slope * slope_sign > 0.0;
-    Assembly assembled = poseAt(corner_, Inputs<double>{x, rack_}, p, trial ? PoseParts::Travel : PoseParts::All);
+    // Later steps are from the step before (poseNear: a strut turns its arm's cosine and sine).
+    Assembly assembled = iteration == 0 ? poseAt(corner_, Inputs<double>{x, rack_}, p, trial ? PoseParts::Travel : PoseParts::All)
+                                        : poseNear(corner_, Inputs<double>{x, rack_}, p);
     if (trial && assembled == Assembly::Ok && std::abs(p.travel - target) <= kSolveTolerance)
       assembled = completePose(corner_, p, PoseParts::Travel);
     if (assembled != Assembly::Ok || !std::isfinite(p.travel)) {
