@@ -105,14 +105,16 @@ inline bool needsRates(const MetricSet& wanted) {
 // What the metrics need of the linkage's motion at a pose (knuckle_state.hpp), from the pose's
 // rates for a unit lower-arm angle with the rack held (armRates). The second derivatives are
 // worked out only where the wheel rate needs them (a spring with a rate).
+// `travel_rate`, when the caller has it (a travel solver's exact slope), is travelRate's.
 template <typename T>
-KnuckleRates<T> knuckleRates(const Corner<T>& c, const Pose<T>& pose, const PoseRates<T>& rates, const MetricSet& wanted = {}) {
+KnuckleRates<T> knuckleRates(const Corner<T>& c, const Pose<T>& pose, const PoseRates<T>& rates, const MetricSet& wanted = {},
+                             const T* travel_rate = nullptr) {
   KnuckleRates<T> k;
   k.twist = rates;
   k.spring_rate = rates.spring_rate;
   // Only the spring's metrics read the travel's rates (the heave sweep's hottest path has none).
   const bool spring = c.actuation && wanted.hasAny({Metric::MotionRatio, Metric::WheelRate});
-  k.travel_rate = spring ? travelRate(c, pose, rates) : constant<T>(0);
+  k.travel_rate = !spring ? constant<T>(0) : travel_rate ? *travel_rate : travelRate(c, pose, rates);
   if (spring && c.actuation->layout.rate && wanted.has(Metric::WheelRate)) {
     const PoseAccelerations<T> acc = armAccelerations(c, pose, rates);
     k.second_order = true;

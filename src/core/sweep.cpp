@@ -99,7 +99,8 @@ double fillHeave(SweepPosition& p, const HeaveSystem<double>& system, double tra
   const Pose<double>& pose = p.state.left;
   const MetricSet wanted{};
   const InstantAxis<double> axis = needsInstantAxis(wanted) ? instantAxisOf(c, pose) : InstantAxis<double>{};
-  const KnuckleRates<double> k = knuckleRates(c, pose, rates, wanted);
+  // The solver's exact slope is travelRate(c, pose, rates), to the bit (0 where not finite).
+  const KnuckleRates<double> k = knuckleRates(c, pose, rates, wanted, std::isfinite(s.slope) && s.slope != 0.0 ? &s.slope : nullptr);
   cornerMetricsInto(c, system.params.vehicle, static_cast<const KnuckleState<double>&>(pose), axis, k, p.metrics, wanted);
   return k.second_order ? k.travel_acceleration : armAccelerations(c, pose, rates).travel_acceleration;
 }

@@ -146,9 +146,10 @@ TravelSolution TravelSolver::solve(double target, const TravelSolution& from, do
     const bool exact = iteration > 0 || std::abs(residual) <= kSolveTolerance || !(from.slope * slope_sign > 0.0);
     double slope = from.slope;
     if (exact) {
-      const PoseRates<double> r = armRates(corner_, p);
+      PoseRates<double> local_rates;
+      PoseRates<double>& r = rates ? *rates : local_rates;  // written where the caller reads them
+      r = armRates(corner_, p);
       slope = travelRate(corner_, p, r);
-      if (rates) *rates = r;
       if (!std::isfinite(slope)) slope = 0.0;
     }
     if (std::abs(residual) <= kSolveTolerance) return {Reach::Ok, x, slope, h};
