@@ -169,31 +169,45 @@ Assembly completePose(const Corner<T>& c, Pose<T>& pose) {
   return c.actuation ? detail::solveActuation(c, pose) : Assembly::Ok;
 }
 
-// Which parts of the linkage a solve places: the travel alone (all a travel solver's trial step
-// needs), the wheel, or everything, the spring linkage included.
-enum class PoseParts {
-  Travel,  // pose.travel; the rest of the pose may be left part solved (completePose below)
-  Wheel,
-  All,
-};
+// Which parts of the linkage a solve places: the wheel alone (all a travel solver's trial step
+// needs: the travel) or everything, the spring linkage included.
+enum class PoseParts { Wheel, All };
 
 template <typename T>
 Assembly poseAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose, PoseParts parts = PoseParts::All);
 
 // The wheel on the knuckle's frame of a pose: its centre, spin axis, lowest point and travel.
 template <typename T>
-void placeWheel(const Corner<T>& c, Pose<T>& pose) {
+SLASIM_ALWAYS_INLINE void placeWheel(const Corner<T>& c, Pose<T>& pose) {
   pose.wheel_center = pose.frame.pointFromLocal(c.wheel_center_local);
   pose.spin_axis = pose.frame.directionFromLocal(c.spin_axis_local);
   pose.contact = lowestPointOnLevelGround(pose.wheel_center, pose.spin_axis, c.tyre_radius);
   pose.travel = pose.contact.y - c.ride_contact.y;
 }
 
-// Completes a pose solved with PoseParts::Travel or ::Wheel at its inputs. A strut's travel
-// alone skips most of its knuckle's frame (knuckleHeights): it is solved anew.
+// The travel alone at `inputs` (all a travel solver's trial step needs), to the same bits as
+// poseAt's: a strut works out only the heights of the wheel's centre and spin axis
+// (knuckleHeights) and leaves the rest of the pose part solved; the double wishbone places its
+// wheel (PoseParts::Wheel). completeTravelPose below completes either.
 template <typename T>
-Assembly completePose(const Corner<T>& c, Pose<T>& pose, PoseParts solved) {
-  if (solved == PoseParts::Travel && std::holds_alternative<MacPherson<T>>(c.linkage)) {
+Assembly travelAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose) {
+  const MacPherson<T>* strut = std::get_if<MacPherson<T>>(&c.linkage);
+  if (!strut) return poseAt(c, inputs, pose, PoseParts::Wheel);
+  pose.inputs = inputs;
+  MacPhersonState<T>* s = std::get_if<MacPhersonState<T>>(&pose.linkage);
+  if (!s) s = &pose.linkage.template emplace<MacPhersonState<T>>();
+  T wheel_y, spin_y;
+  const Assembly placed = knuckleHeights(*strut, inputs, *s, c.wheel_center_local, c.spin_axis_local, wheel_y, spin_y);
+  if (placed != Assembly::Ok) return placed;
+  using std::sqrt;
+  pose.travel = wheel_y - c.tyre_radius * sqrt(constant<T>(1) - spin_y * spin_y) - c.ride_contact.y;  // lowestPointOnLevelGround's
+  return Assembly::Ok;
+}
+
+// Completes a pose solved by travelAt at its inputs: a strut's is solved anew.
+template <typename T>
+Assembly completeTravelPose(const Corner<T>& c, Pose<T>& pose) {
+  if (std::holds_alternative<MacPherson<T>>(c.linkage)) {
     const Inputs<T> inputs = pose.inputs;
     return poseAt(c, inputs, pose);
   }
@@ -201,26 +215,10 @@ Assembly completePose(const Corner<T>& c, Pose<T>& pose, PoseParts solved) {
 }
 
 // Solves the corner exactly at `inputs`: the linkage places the knuckle, the wheel follows the
-// knuckle's rigid frame, and (PoseParts::All) the spring linkage follows. With PoseParts::Travel
-// a strut works out only the heights of the wheel's centre and spin axis, which give the
-// travel, to the same bits as the whole solve's (the double wishbone places its wheel).
+// knuckle's rigid frame, and (PoseParts::All) the spring linkage follows.
 template <typename T>
 Assembly poseAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose, PoseParts parts) {
   pose.inputs = inputs;
-  if (parts == PoseParts::Travel) {
-    if (const auto* strut = std::get_if<MacPherson<T>>(&c.linkage)) {
-      MacPhersonState<T>* s = std::get_if<MacPhersonState<T>>(&pose.linkage);
-      if (!s) s = &pose.linkage.template emplace<MacPhersonState<T>>();
-      T wheel_y, spin_y;
-      const Assembly placed = knuckleHeights(*strut, inputs, *s, c.wheel_center_local, c.spin_axis_local, wheel_y, spin_y);
-      if (placed != Assembly::Ok) return placed;
-      using std::sqrt;
-      // lowestPointOnLevelGround's height
-      pose.travel = wheel_y - c.tyre_radius * sqrt(constant<T>(1) - spin_y * spin_y) - c.ride_contact.y;
-      return Assembly::Ok;
-    }
-    parts = PoseParts::Wheel;
-  }
   const Assembly placed = withLinkage(c, [&](const auto& l) {
     using State = typename StateOf<std::decay_t<decltype(l)>>::type;
     State* s = std::get_if<State>(&pose.linkage);
@@ -239,7 +237,7 @@ Assembly poseAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose, Pose
 // of working them out anew; the same pose to the rounding. Double only: a Jet's carried
 // derivative parts would be the last angle's.
 template <typename T>
-Assembly poseNear(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose) {
+SLASIM_ALWAYS_INLINE Assembly poseNear(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose) {
   using std::abs;
   if constexpr (std::is_same_v<T, double>) {
     const MacPherson<T>* strut = std::get_if<MacPherson<T>>(&c.linkage);

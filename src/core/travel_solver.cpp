@@ -127,10 +127,9 @@ TravelSolution TravelSolver::solve(double target, const TravelSolution& from, do
     // the travel, so the rest of the pose is solved only if it lands on the target.
     const bool trial = iteration == 0 && from.slope * slope_sign > 0.0;
     // Later steps are from the step before (poseNear: a strut turns its arm's cosine and sine).
-    Assembly assembled = iteration == 0 ? poseAt(corner_, Inputs<double>{x, rack_}, p, trial ? PoseParts::Travel : PoseParts::All)
-                                        : poseNear(corner_, Inputs<double>{x, rack_}, p);
-    if (trial && assembled == Assembly::Ok && std::abs(p.travel - target) <= kSolveTolerance)
-      assembled = completePose(corner_, p, PoseParts::Travel);
+    const Inputs<double> at{x, rack_};
+    Assembly assembled = trial ? travelAt(corner_, at, p) : iteration == 0 ? poseAt(corner_, at, p) : poseNear(corner_, at, p);
+    if (trial && assembled == Assembly::Ok && std::abs(p.travel - target) <= kSolveTolerance) assembled = completeTravelPose(corner_, p);
     if (assembled != Assembly::Ok || !std::isfinite(p.travel)) {
       bad = x;
       if (sameAngle(*bad, good)) return bindingBetween(good, *bad);
