@@ -124,10 +124,12 @@ TravelSolution TravelSolver::solve(double target, const TravelSolution& from, do
   Pose<double>& p = pose ? *pose : local;
   for (int iteration = 0; iteration < 400; ++iteration) {
     // The first step from a predicted guess is a trial (it never moves `good`): it needs only
-    // the travel, so the spring linkage is solved only if it lands on the target.
+    // the travel, so the rest of the pose is solved only if it lands on the target.
     const bool trial = iteration == 0 && from.slope * slope_sign > 0.0;
-    Assembly assembled = poseAt(corner_, Inputs<double>{x, rack_}, p, trial ? PoseParts::Wheel : PoseParts::All);
-    if (trial && assembled == Assembly::Ok && std::abs(p.travel - target) <= kSolveTolerance) assembled = completePose(corner_, p);
+    // Later steps are from the step before (poseNear: a strut turns its arm's cosine and sine).
+    const Inputs<double> at{x, rack_};
+    Assembly assembled = trial ? travelAt(corner_, at, p) : iteration == 0 ? poseAt(corner_, at, p) : poseNear(corner_, at, p);
+    if (trial && assembled == Assembly::Ok && std::abs(p.travel - target) <= kSolveTolerance) assembled = completeTravelPose(corner_, p);
     if (assembled != Assembly::Ok || !std::isfinite(p.travel)) {
       bad = x;
       if (sameAngle(*bad, good)) return bindingBetween(good, *bad);
@@ -143,9 +145,10 @@ TravelSolution TravelSolver::solve(double target, const TravelSolution& from, do
     const bool exact = iteration > 0 || std::abs(residual) <= kSolveTolerance || !(from.slope * slope_sign > 0.0);
     double slope = from.slope;
     if (exact) {
-      const PoseRates<double> r = armRates(corner_, p);
+      PoseRates<double> local_rates;
+      PoseRates<double>& r = rates ? *rates : local_rates;  // written where the caller reads them
+      r = armRates(corner_, p);
       slope = travelRate(corner_, p, r);
-      if (rates) *rates = r;
       if (!std::isfinite(slope)) slope = 0.0;
     }
     if (std::abs(residual) <= kSolveTolerance) return {Reach::Ok, x, slope, h};
