@@ -203,17 +203,22 @@ function presentFields() {
   return state.fields.filter((f) => Array.isArray(designPath.get(shown, f)));
 }
 
+// A table's head row of `headings`.
+function tableHead(table, headings) {
+  const row = table.createTHead().insertRow();
+  for (const text of headings) {
+    const th = document.createElement("th");
+    th.textContent = text;
+    row.appendChild(th);
+  }
+}
+
 function buildHardpointTable() {
   const t = $("hardpoints");
   t.innerHTML = "";
   const fields = presentFields();
   t.dataset.fields = fields.join();
-  const head = t.createTHead().insertRow();
-  for (const h of ["hard point"].concat(axisHeads(state.design))) {
-    const th = document.createElement("th");
-    th.textContent = h;
-    head.appendChild(th);
-  }
+  tableHead(t, ["hard point"].concat(axisHeads(state.design)));
   const body = t.createTBody();
   for (const field of fields) {
     const row = body.insertRow();
@@ -557,12 +562,7 @@ function loadsTable(cases, units) {
   const chosen = cases.find((c) => c.name === select.value) || cases[0];
   const table = $("loads");
   table.innerHTML = "";
-  const h = table.createTHead().insertRow();
-  for (const t of ["member", "force", "start", "unit"]) {
-    const th = document.createElement("th");
-    th.textContent = t;
-    h.appendChild(th);
-  }
+  tableHead(table, ["member", "force", "start", "unit"]);
   const body = table.createTBody();
   const unit = units === "mm" ? "N" : "lbf";
   for (const m of chosen.members) {
@@ -653,12 +653,7 @@ function valueTable(table, rows, head, entries, units) {
   }
   table.dataset.rows = key;
   table.innerHTML = "";
-  const h = table.createTHead().insertRow();
-  for (const t of [head, "value", "start", "unit"]) {
-    const th = document.createElement("th");
-    th.textContent = t;
-    h.appendChild(th);
-  }
+  tableHead(table, [head, "value", "start", "unit"]);
   const body = table.createTBody();
   for (const r of rows) {
     const row = body.insertRow();
@@ -689,12 +684,7 @@ function targetTable(table, rows) {
     c.className = "name";
     return;
   }
-  const h = table.createTHead().insertRow();
-  for (const t of ["target", "desired", "value", "start", "unit", "met"]) {
-    const th = document.createElement("th");
-    th.textContent = t;
-    h.appendChild(th);
-  }
+  tableHead(table, ["target", "desired", "value", "start", "unit", "met"]);
   const body = table.createTBody();
   let met = 0;
   for (const r of rows) {
@@ -891,12 +881,7 @@ function showCandidate(candidate, verdict, ok, rows) {
   $("result-verdict").className = "verdict " + (ok ? "yes" : "no");
   const t = $("result-targets");
   t.innerHTML = "";
-  const h = t.createTHead().insertRow();
-  for (const c of ["target", "desired", "start", "result", "unit", "met"]) {
-    const th = document.createElement("th");
-    th.textContent = c;
-    h.appendChild(th);
-  }
+  tableHead(t, ["target", "desired", "start", "result", "unit", "met"]);
   for (const r of rows) {
     const row = t.insertRow();
     row.className = r.met ? "met" : "unmet";
@@ -999,12 +984,7 @@ async function runScan() {
     return;
   }
   const s = r.payload;
-  const h = t.createTHead().insertRow();
-  for (const c of [`${s.coordinate} [${s.unit}]`, `${s.statistics[0]} [${s.statistic_units[0]}]`]) {
-    const th = document.createElement("th");
-    th.textContent = c;
-    h.appendChild(th);
-  }
+  tableHead(t, [`${s.coordinate} [${s.unit}]`, `${s.statistics[0]} [${s.statistic_units[0]}]`]);
   for (const row of s.rows) {
     const tr = t.insertRow();
     tr.insertCell().textContent = fmt(row.value, 4);
@@ -1058,12 +1038,7 @@ async function updateVehicle() {
   const start = new Map(state.vehicle.start.map((v) => [v.key, v.value]));
   const table = $("vehicle");
   table.innerHTML = "";
-  const h = table.createTHead().insertRow();
-  for (const t of ["value", "now", "start", "unit"]) {
-    const th = document.createElement("th");
-    th.textContent = t;
-    h.appendChild(th);
-  }
+  tableHead(table, ["value", "now", "start", "unit"]);
   const body = table.createTBody();
   for (const v of r.payload.values) {
     const row = body.insertRow();
