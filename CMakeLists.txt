@@ -201,6 +201,7 @@ add_library(slasim_serve
   src/serve/http_request.cpp
   src/serve/http_server.cpp
   src/serve/optimize_jobs.cpp
+  src/serve/plots_history.cpp
   src/serve/request_checks.cpp
   src/serve/server.cpp
   src/serve/stop_signal.cpp

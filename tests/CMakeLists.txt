@@ -37,6 +37,7 @@ add_executable(slasim_tests
   serve_api_unit_test.cpp
   api_test.cpp
   serve_cache_test.cpp
+  plots_history_test.cpp
   loads_test.cpp
   loads_reader_test.cpp
   load_targets_test.cpp

@@ -334,6 +334,32 @@ TEST(SvgPlot, OneSidedBandsRunToThePlotsEdge) {
   EXPECT_GT(a.y_min, -1.0);
 }
 
+TEST(SvgPlot, AxesEndOnAQuarterTickStepAndStayWhenACurveMovesALittle) {
+  // A curve from -2.2 to 2.2 in x and 0 to 1.3 in y: padded 5 % and 8 % ([-2.42, 2.42] and
+  // [-0.104, 1.404]), then out to a quarter of the tick step (1 in x, 0.5 in y): [-2.5, 2.5] and
+  // [-0.125, 1.5].
+  report::Plot plot;
+  plot.id = "p";
+  plot.series.push_back({"curve", {{-2.2, 0.0}, {0.0, 0.9}, {2.2, 1.3}}});
+  const report::Axes a = report::axesOf(plot);
+  EXPECT_DOUBLE_EQ(a.x_min, -2.5);
+  EXPECT_DOUBLE_EQ(a.x_max, 2.5);
+  EXPECT_DOUBLE_EQ(a.y_min, -0.125);
+  EXPECT_DOUBLE_EQ(a.y_max, 1.5);
+  // The same curve a thousandth higher: the axes, and every line of the SVG but the curve's, as
+  // they were.
+  report::Plot moved = plot;
+  for (auto& point : moved.series[0].points) point.second += 1e-3;
+  const report::Axes b = report::axesOf(moved);
+  EXPECT_EQ(b.y_min, a.y_min);
+  EXPECT_EQ(b.y_max, a.y_max);
+  std::istringstream before(report::renderSvg(plot)), after(report::renderSvg(moved));
+  int changed = 0, lines = 0;
+  for (std::string x, y; std::getline(before, x) && std::getline(after, y); ++lines) changed += x != y;
+  EXPECT_GT(lines, 20);
+  EXPECT_EQ(changed, 1);
+}
+
 TEST(SvgPlot, AxesStayFiniteWhateverTheBandsAndPoints) {
   // A max of 1e308 once gave data-y-min="-inf" and "-nan" points.
   report::Plot plot;

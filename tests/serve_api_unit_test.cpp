@@ -10,6 +10,8 @@
 #include <functional>
 #include <sstream>
 #include <string>
+#include <vector>
+#include <map>
 #include <thread>
 #include <unistd.h>
 
@@ -342,6 +344,53 @@ TEST(ServePlots, WithoutAReferenceTheStartDesignIsTheReference) {
     EXPECT_GT(std::abs(row["value"].get<double>() - row["reference"].get<double>()), 0.1);
   }
   EXPECT_TRUE(j["targets"].empty());
+}
+
+// The text of each plot of a reply, by id: its "svg", or its "lines" made in the text of the same
+// plot in `shown` (the reply the request named as "since").
+std::map<std::string, std::string> plotTexts(const json& reply, const std::map<std::string, std::string>& shown) {
+  std::map<std::string, std::string> out;
+  for (const json& p : reply["plots"]) {
+    const std::string id = p["id"];
+    if (p.contains("svg")) {
+      out[id] = p["svg"];
+      continue;
+    }
+    std::vector<std::string> lines;
+    std::istringstream text(shown.at(id));
+    for (std::string line; std::getline(text, line, '\n');) lines.push_back(line);
+    if (!shown.at(id).empty() && shown.at(id).back() == '\n') lines.emplace_back();
+    for (const json& change : p["lines"]) lines.at(change[0].get<std::size_t>()) = change[1].get<std::string>();
+    std::string joined;
+    for (std::size_t i = 0; i < lines.size(); ++i) joined += (i ? "\n" : "") + lines[i];
+    out[id] = joined;
+  }
+  return out;
+}
+
+TEST(ServePlots, SinceAReplyEachPlotIsItsChangedLinesAndTheyMakeTheWholePlot) {
+  const Api api = baselineApi();
+  const json first = bodyOf(api.plots(plotsBody(designJson(baseline())).dump()));
+  const std::map<std::string, std::string> shown = plotTexts(first, {});
+  Design moved = baseline();
+  moved.hardpoints[HardPoint::UpperOuter].y += 0.01;
+  const json whole = bodyOf(api.plots(plotsBody(designJson(moved)).dump()));
+  json body = plotsBody(designJson(moved));
+  body["since"] = first["plots_id"];
+  const Reply delta = api.plots(body.dump());
+  const json changes = bodyOf(delta);
+  // The same plots, text for text, as the whole reply has them.
+  EXPECT_EQ(plotTexts(changes, shown), plotTexts(whole, {}));
+  int as_lines = 0;
+  for (const json& p : changes["plots"]) as_lines += p.contains("lines");
+  EXPECT_GE(as_lines, 15);  // of 21: a flat curve's axes move, and a plot with another line count is sent whole
+  EXPECT_LT(delta.body.size(), api.plots(plotsBody(designJson(moved)).dump()).body.size() / 2);
+  // Each reply has its own id; one the server never gave, or a number, gets whole plots or a refusal.
+  EXPECT_NE(changes["plots_id"], first["plots_id"]);
+  body["since"] = "0-1";
+  for (const json& p : bodyOf(api.plots(body.dump()))["plots"]) EXPECT_TRUE(p.contains("svg")) << p["id"];
+  body["since"] = 7;
+  EXPECT_EQ(refusal([&] { return api.plots(body.dump()); }).field, "since");
 }
 
 TEST(ServePlots, RefusalsNameTheMemberAndTheFieldInIt) {

@@ -19,6 +19,7 @@ const state = {
   lastGood: null,      // the last successful /api/plots reply
   vehicle: null,       // serve CAR.json: {active: "front" | "rear", front, rear, start}: both axles, one edited at a time
   meta: null,          // GET /api/metadata: the words and units of every metric and summary value, by name
+  plotsId: null,       // the /api/plots reply whose plots are shown: the next reply sends what changed since
 };
 
 // ---- talking to the server -------------------------------------------------------------
@@ -78,6 +79,7 @@ async function sendUpdate() {
   const reference = state.result ? state.result.start : state.reference;
   const body = { design: shown, reference };
   if (state.targets && !state.targetsRejected) body.targets = state.targets;
+  if (state.plotsId) body.since = state.plotsId;  // the plots come as what changed since the ones shown
   const sentAt = performance.now();
   try {
     const r = await api("/api/plots", body);
@@ -511,23 +513,32 @@ function showPlots(reply) {
     if (!fig) {
       fig = document.createElement("figure");
       fig.id = id;
+      // The SVG text the plot shows (the browser test compares the plot with it).
+      Object.defineProperty(fig, "svgText", { get() { return (this.svgLines || []).join("\n"); } });
       box.appendChild(fig);
     }
     // Our own renderer's SVG (no scripts), from our own server; a plot the edit did not change
     // (the anti-dive curve when the rack moves, say) is not touched, and one that changed only
-    // in some of its elements has only those elements updated.
-    if (fig.svgText !== p.svg) {
-      if (patchSvg(fig, p.svg)) {
-        timing.patched += 1;
-      } else {
-        fig.innerHTML = p.svg;
-        fig.svgLines = p.svg.split("\n");
-        fig.lineElements = lineElements(fig.firstElementChild, fig.svgLines);
-        timing.replaced += 1;
-      }
+    // in some of its elements has only those elements updated. The server sends a plot as the
+    // lines that changed since the reply the page shows (p.lines), or whole (p.svg).
+    if (p.lines && !fig.svgLines) {  // changes to a plot the page does not have: ask for the whole plots again
+      state.plotsId = null;
+      scheduleUpdate();
+      return;
     }
-    fig.svgText = p.svg;
+    const changes = p.lines || changedLines(fig.svgLines, p.svg);
+    if (changes && !changes.length) continue;
+    if (changes && patchSvg(fig, changes)) {
+      timing.patched += 1;
+    } else {
+      const text = p.svg !== undefined ? p.svg : withLines(fig.svgLines, p.lines).join("\n");
+      fig.innerHTML = text;
+      fig.svgLines = text.split("\n");
+      fig.lineElements = lineElements(fig.firstElementChild, fig.svgLines);
+      timing.replaced += 1;
+    }
   }
+  state.plotsId = reply.plots_id;
   for (const fig of Array.from(box.children)) if (!wanted.has(fig.id)) fig.remove();
   valueTable($("static"), reply.static, "at ride height", state.meta.metrics, reply.units);
   valueTable($("summary"), reply.summary, "summary", state.meta.summary, reply.units);
@@ -607,21 +618,38 @@ function lineElements(svg, lines) {
   return next === all.length ? out : null;
 }
 
-// Updates fig's SVG to `text` element by element; false (nothing changed) when the two differ in
-// their lines' elements, and the SVG must be replaced whole.
-function patchSvg(fig, text) {
-  const old = fig.svgLines, els = fig.lineElements;
+// The lines of `text` that differ from `old`'s, as [index, line] pairs; null when the two have
+// not as many lines.
+function changedLines(old, text) {
   const lines = text.split("\n");
-  if (!old || !els || old.length !== lines.length) return false;
+  if (!old || old.length !== lines.length) return null;
   const changes = [];
-  for (let i = 0; i < lines.length; ++i) {
-    if (lines[i] === old[i]) continue;
-    const tags = Array.from(lines[i].matchAll(START_TAG));
+  lines.forEach((line, i) => line !== old[i] && changes.push([i, line]));
+  return changes;
+}
+
+// `lines` with the [index, line] changes made.
+function withLines(lines, changes) {
+  const out = lines.slice();
+  for (const [i, line] of changes) out[i] = line;
+  return out;
+}
+
+// Updates fig's SVG by the [index, line] changes of its lines, element by element; false
+// (nothing changed) when a changed line has other elements than the one it replaces, and the SVG
+// must be replaced whole.
+function patchSvg(fig, lineChanges) {
+  const old = fig.svgLines, els = fig.lineElements;
+  if (!old || !els) return false;
+  const changes = [];
+  for (const [i, line] of lineChanges) {
+    if (!(i < old.length)) return false;
+    const tags = Array.from(line.matchAll(START_TAG));
     if (tags.length !== els[i].length || !tags.every((t, k) => t[1] === els[i][k].tagName)) return false;
-    if ((lines[i].match(/<[a-zA-Z]/g) || []).length !== tags.length) return false;
-    changes.push([i, tags]);
+    if ((line.match(/<[a-zA-Z]/g) || []).length !== tags.length) return false;
+    changes.push([i, line, tags]);
   }
-  for (const [i, tags] of changes) {
+  for (const [i, line, tags] of changes) {
     tags.forEach((t, k) => {
       const el = els[i][k];
       const attrs = new Map(Array.from(t[2].matchAll(ATTRIBUTE), (a) => [a[1], decoded(a[2])]));
@@ -632,7 +660,7 @@ function patchSvg(fig, text) {
         if (el.textContent !== words) el.textContent = words;
       }
     });
-    old[i] = lines[i];
+    old[i] = line;
   }
   return true;
 }

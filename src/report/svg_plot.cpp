@@ -121,16 +121,17 @@ const std::string& paletteColor(std::size_t i) {
   return kColors[i % kColors.size()];
 }
 
-std::vector<double> niceTicks(double lo, double hi, int target) {
-  const double span = hi - lo;
-  const double raw = span / std::max(1, target);
+// The tick step for about `target` ticks over [lo, hi]: 1, 2, 2.5 or 5 times a power of ten.
+double niceStep(double lo, double hi, int target) {
+  const double raw = (hi - lo) / std::max(1, target);
   const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = magnitude;
-  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
-    if (m * magnitude >= raw) {
-      step = m * magnitude;
-      break;
-    }
+  for (double m : {1.0, 2.0, 2.5, 5.0})
+    if (m * magnitude >= raw) return m * magnitude;
+  return 10.0 * magnitude;
+}
+
+std::vector<double> niceTicks(double lo, double hi, int target) {
+  const double step = niceStep(lo, hi, target);
   std::vector<double> ticks;
   for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step) ticks.push_back(t);
   return ticks;
@@ -167,6 +168,22 @@ Axes axesOf(const Plot& plot) {
   a.x_max = x_hi + px;
   a.y_min = y_lo - py;
   a.y_max = y_hi + py;
+  if (!plot.equal_aspect) {
+    // Each end moved out to a quarter of the tick step, so that a curve moved a little (an edit
+    // in `slasim serve`) leaves the axes, ticks and grid as they were: only the moved curve's
+    // line of the SVG changes, and the page's update is that line. Padding grows by at most a
+    // quarter step (about 5 % of the range).
+    const auto snap = [](double& lo, double& hi, int ticks) {
+      const double quarter = 0.25 * niceStep(lo, hi, ticks);
+      const double snapped_lo = std::floor(lo / quarter) * quarter, snapped_hi = std::ceil(hi / quarter) * quarter;
+      if (std::isfinite(snapped_lo) && std::isfinite(snapped_hi) && snapped_hi > snapped_lo) {
+        lo = snapped_lo;
+        hi = snapped_hi;
+      }
+    };
+    snap(a.x_min, a.x_max, 6);
+    snap(a.y_min, a.y_max, 6);
+  }
   if (plot.equal_aspect) {
     const double per_px = std::max((a.x_max - a.x_min) / a.width, (a.y_max - a.y_min) / a.height);
     const double cx = 0.5 * (a.x_min + a.x_max), cy = 0.5 * (a.y_min + a.y_max);

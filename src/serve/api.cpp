@@ -23,6 +23,7 @@
 #include "slasim/io/study_writer.hpp"
 #include "slasim/io/targets_reader.hpp"
 #include "slasim/report/design_plots.hpp"
+#include "slasim/serve/plots_history.hpp"
 #include "slasim/report/html_report.hpp"
 #include "api_error.hpp"
 #include "slasim/serve/request_checks.hpp"
@@ -221,13 +222,13 @@ void appendJsonString(std::string& out, std::string_view s) {
   out += '"';
 }
 
-// The plots as the JSON array [{"id", "title", "svg"}, ...], one per line. Drawing is most of
-// the server's time for a page update, and each plot is drawn on its own: every other one is
-// drawn on a second thread, so a two-core machine answers in about half the time.
-std::string plotsJson(const std::vector<report::Plot>& plots) {
-  std::vector<std::string> svgs(plots.size());
+// Each plot's SVG. Drawing is most of the server's time for a page update, and each plot is
+// drawn on its own: every other one is drawn on a second thread, so a two-core machine answers in
+// about half the time.
+std::vector<PlotText> drawnPlots(const std::vector<report::Plot>& plots) {
+  std::vector<PlotText> drawn(plots.size());
   auto draw = [&](std::size_t first) {
-    for (std::size_t i = first; i < plots.size(); i += 2) svgs[i] = report::renderSvg(plots[i]);
+    for (std::size_t i = first; i < plots.size(); i += 2) drawn[i] = {plots[i].id, report::renderSvg(plots[i])};
   };
   std::future<void> odd;
   try {
@@ -237,8 +238,25 @@ std::string plotsJson(const std::vector<report::Plot>& plots) {
   }
   draw(0);
   if (odd.valid()) odd.get();
+  return drawn;
+}
+
+// The plot of id `id` among `plots`, or null.
+const PlotText* plotWithId(const std::vector<PlotText>* plots, const std::string& id) {
+  if (plots)
+    for (const PlotText& p : *plots)
+      if (p.id == id) return &p;
+  return nullptr;
+}
+
+// The plots as the JSON array, one per line: [{"id", "title", "svg"}, ...], or, for a plot that
+// `since` (the plots of the reply the page shows) has with as many lines, {"id", "title",
+// "lines": [[index, "text"], ...]} with the lines that changed (none for a plot the edit left
+// as it was).
+std::string plotsJson(const std::vector<report::Plot>& plots, const std::vector<PlotText>& drawn,
+                      const std::vector<PlotText>* since) {
   std::size_t bytes = 16;
-  for (const std::string& svg : svgs) bytes += svg.size() + svg.size() / 8 + 64;  // quotes and newlines escaped
+  for (const PlotText& p : drawn) bytes += p.svg.size() + p.svg.size() / 8 + 64;  // quotes and newlines escaped
   std::string out;
   out.reserve(bytes);
   out += "[\n";
@@ -247,8 +265,22 @@ std::string plotsJson(const std::vector<report::Plot>& plots) {
     appendJsonString(out, plots[i].id);
     out += ", \"title\": ";
     appendJsonString(out, plots[i].title);
-    out += ", \"svg\": ";
-    appendJsonString(out, svgs[i]);
+    const PlotText* before = plotWithId(since, plots[i].id);
+    const auto changed = before ? changedLines(before->svg, drawn[i].svg) : std::nullopt;
+    if (changed) {
+      out += ", \"lines\": [";
+      for (std::size_t k = 0; k < changed->size(); ++k) {
+        out += k ? ", [" : "[";
+        out += std::to_string((*changed)[k].first);
+        out += ", ";
+        appendJsonString(out, (*changed)[k].second);
+        out += ']';
+      }
+      out += ']';
+    } else {
+      out += ", \"svg\": ";
+      appendJsonString(out, drawn[i].svg);
+    }
     out += i + 1 < plots.size() ? "},\n" : "}\n";
   }
   out += "  ]";
@@ -340,10 +372,15 @@ Reply Api::plots(const std::string& body) const {
   const nlohmann::json j = parseBody(body);
   const io::Field root(kRequest, j);
   checked([&] {
-    root.allowOnly({"design", "reference", "targets"});
+    root.allowOnly({"design", "reference", "targets", "since"});
     if (root.has("reference")) root["reference"].requireObject();
     if (root.has("targets")) root["targets"].requireObject();
     return 0;
+  });
+  // The reply whose plots the page shows (its "plots_id"): the plots are sent as their changes.
+  const std::optional<std::string> since = checked([&] {
+    const auto f = root.optional("since");
+    return f ? std::optional<std::string>(f->string()) : std::nullopt;
   });
   const Design design = designMember(root, "design");
   // Without a reference the start design is the grey curve.
@@ -359,8 +396,12 @@ Reply Api::plots(const std::string& body) const {
   const double analyze_ms = msSince(analysed);
 
   const Clock::time_point drawn = Clock::now();
-  const std::string plots = plotsJson(report::designPlots(
-      design, {{"reference", &ref->analysis, "#8a8a8a", true}, {"design", &a, "#1f77b4", false}}, targets));
+  const std::vector<report::Plot> plotted =
+      report::designPlots(design, {{"reference", &ref->analysis, "#8a8a8a", true}, {"design", &a, "#1f77b4", false}}, targets);
+  std::vector<PlotText> svgs = drawnPlots(plotted);
+  const auto shown = since ? history_.find(*since) : nullptr;
+  const std::string plots = plotsJson(plotted, svgs, shown.get());
+  const std::string plots_id = history_.keep(std::move(svgs));
   const double plots_ms = msSince(drawn);
 
   ojson out = {{"name", design.name},
@@ -370,7 +411,8 @@ Reply Api::plots(const std::string& body) const {
                {"summary", summaryRows(design, a, ref->design, ref->analysis)},
                {"targets", targetRows(design, targets, a, ref->analysis)},
                {"loads", rideLoads(design, a, ref->analysis)},
-               {"drawing", drawingJson(design)}};
+               {"drawing", drawingJson(design)},
+               {"plots_id", plots_id}};
   out["timing"] = {{"parse_ms", parse_ms}, {"analyze_ms", analyze_ms}, {"plots_ms", plots_ms}, {"server_ms", msSince(start)}};
   // The plots go last, spliced in as text (see appendJsonString).
   std::string text = io::jsonText(out);

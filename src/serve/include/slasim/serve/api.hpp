@@ -15,6 +15,7 @@
 #include "slasim/serve/analysis_cache.hpp"
 #include "slasim/serve/http_server.hpp"
 #include "slasim/serve/optimize_jobs.hpp"
+#include "slasim/serve/plots_history.hpp"
 #include "slasim/analysis.hpp"
 #include "slasim/design.hpp"
 #include "slasim/vehicle_design.hpp"
@@ -43,9 +44,11 @@ class Api {
   // POST /api/analyze: body a design; the analysis as `analyze --json` writes it (with_plots:
   // plus "plots": [{"id", "title", "svg"}] of the design alone).
   Reply analyze(const std::string& body, bool with_plots) const;
-  // POST /api/plots: {"design", "reference"?, "targets"?}: every plot with the reference as the
-  // grey curve, the static values, gains and targets of both, and the time the server took. The
-  // page sends the same reference with every edit: its analysis is kept, as the design's is.
+  // POST /api/plots: {"design", "reference"?, "targets"?, "since"?}: every plot with the reference
+  // as the grey curve, the static values, gains and targets of both, and the time the server
+  // took. The page sends the same reference with every edit: its analysis is kept, as the
+  // design's is. Each reply is numbered ("plots_id"); a request naming the one the page shows
+  // ("since") is sent each plot as the lines that changed (PlotsHistory).
   Reply plots(const std::string& body) const;
   // POST /api/optimize, GET and DELETE /api/optimize/ID.
   Reply startOptimize(const std::string& body);
@@ -78,6 +81,7 @@ class Api {
   Session session_;
   OptimizeJobs jobs_;
   AnalysisCache cache_;
+  mutable PlotsHistory history_;
 };
 
 }  // namespace slasim::serve
