@@ -435,8 +435,8 @@ TEST(Report, AWindowedTargetsBandCoversItsWindowOnly) {
   const auto x = bandSpans(root, "x");
   const auto y = bandSpans(root);
   ASSERT_EQ(x.size(), 2u);
-  EXPECT_NEAR(x[0].first, axes.left + axes.width * 1.2 / 4.4, 0.01);
-  EXPECT_NEAR(x[0].second, axes.left + axes.width * 3.2 / 4.4, 0.01);
+  EXPECT_NEAR(x[0].first, axes.left + axes.width * (-1.0 - axes.x_min) / (axes.x_max - axes.x_min), 0.01);
+  EXPECT_NEAR(x[0].second, axes.left + axes.width * (1.0 - axes.x_min) / (axes.x_max - axes.x_min), 0.01);
   EXPECT_NEAR(x[0].second - x[0].first, axes.px(1.0) - axes.px(-1.0), 0.01);
   EXPECT_NEAR(x[1].first, axes.left, 0.01);  // no window: the whole travel
   EXPECT_NEAR(x[1].second, axes.left + axes.width, 0.01);

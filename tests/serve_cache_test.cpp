@@ -201,6 +201,7 @@ TEST(ServeCache, RepeatedRequestsForTheSameDesignSkipTheAnalysis) {
   const auto without_timing = [](const std::string& reply) {
     json j = json::parse(reply);
     j.erase("timing");
+    j.erase("plots_id");  // each reply's own
     return j;
   };
   const serve::Reply first = server.plots(body);
