@@ -53,7 +53,7 @@ function resourceTiming() {
 
 // ---- the update loop ---------------------------------------------------------------------
 
-const loop = { inFlight: false, dirty: false, frame: false, editAt: 0 };
+const loop = { inFlight: false, dirty: false, frame: false, editAt: 0, refresh: null };
 const timing = { samples: [], last: null, patched: 0, replaced: 0 };  // plots updated in place, plots replaced
 window.slasimTiming = timing;  // read by the browser test
 let updateCount = 0;
@@ -67,6 +67,22 @@ function scheduleUpdate() {
     loop.frame = true;
     queueMicrotask(sendUpdate);
   }
+}
+
+// A typed edit's views and table are drawn with the plots its update brings, in the same frame,
+// rather than at once: a frame of its own, while the update is in flight, took the main thread
+// and the two cores (layout, paint and raster, 10-30 ms in a trace) just when the reply came
+// in, and the plots waited for it. The field typed in already shows the value. A drag draws its
+// views at once: the point follows the pointer. Drawn at the latest 100 ms after the edit.
+function refreshWithPlots() {
+  if (!loop.refresh) loop.refresh = setTimeout(refreshPending, 100);
+}
+
+function refreshPending() {
+  if (!loop.refresh) return;
+  clearTimeout(loop.refresh);
+  loop.refresh = null;
+  refresh();
 }
 
 async function sendUpdate() {
@@ -85,6 +101,7 @@ async function sendUpdate() {
     const r = await api("/api/plots", body);
     const receivedAt = performance.now();
     const net = resourceTiming();
+    refreshPending();
     if (r.ok) {
       showPlots(r.payload);
       clearError();
@@ -120,6 +137,7 @@ async function sendUpdate() {
       document.body.dataset.updates = String(++updateCount);
     }
   } catch (e) {
+    refreshPending();
     showError({ error: "the server does not answer (" + e.message + ")", field: "" });
   } finally {
     loop.inFlight = false;
@@ -252,6 +270,12 @@ function buildHardpointTable() {
 
 // The shown design's points (an optimization's result while it is shown), each coordinate that
 // differs from the grey reference marked.
+// An input's text set only when it differs: setting it at all makes the browser lay the field out
+// again, and an edit refills every field of the page.
+function setValue(input, text) {
+  if (input.value !== text) input.value = text;
+}
+
 function fillHardpointTable() {
   const shown = state.result ? state.result.design : state.design;
   const reference = state.result ? state.result.start : state.reference;
@@ -260,7 +284,7 @@ function fillHardpointTable() {
     const p = designPath.get(shown, input.dataset.point), r = designPath.get(reference, input.dataset.point);
     input.classList.toggle("moved", !!(p && r && p[axis] !== r[axis]));
     if (document.activeElement === input) continue;  // do not fight the user's typing
-    input.value = p ? String(p[axis]) : "";
+    setValue(input, p ? String(p[axis]) : "");
   }
 }
 
@@ -282,7 +306,7 @@ function editable(input, apply) {
     }
     input.classList.remove("invalid");
     if (before !== JSON.stringify(state.design)) pushHistory(before);
-    refresh();
+    refreshWithPlots();
     scheduleUpdate();
   };
   input.addEventListener("change", commit);
@@ -437,7 +461,7 @@ function fillWheel() {
     const input = document.querySelector(`[data-setting="wheel.${key}"]`);
     if (!input || document.activeElement === input) continue;
     const r = rows.find((x) => x.name === name);
-    input.value = shown.wheel ? String(shown.wheel[key] === undefined ? 0 : shown.wheel[key]) : r ? fmt(r.value, 4) : "";
+    setValue(input, shown.wheel ? String(shown.wheel[key] === undefined ? 0 : shown.wheel[key]) : r ? fmt(r.value, 4) : "");
     input.classList.toggle("derived", !shown.wheel);
   }
 }
@@ -447,7 +471,7 @@ function fillSettings() {
     if (document.activeElement === input) continue;
     if (input.dataset.setting.startsWith("wheel.")) continue;
     const v = designPath.get(state.design, input.dataset.setting);
-    input.value = v === undefined ? "" : String(v);
+    setValue(input, v === undefined ? "" : String(v));
   }
   fillWheel();
 }
@@ -698,13 +722,24 @@ function fillValueRow(row, r, d) {
   const digits = d.decimals;
   const changed = r.value !== null && r.reference !== null && fmt(r.value, digits) !== fmt(r.reference, digits);
   const value = row.cells[1];
-  value.textContent = fmt(r.value, digits);
-  value.className = "value" + (changed ? " changed" : "");
+  setText(value, fmt(r.value, digits));
+  const cls = "value" + (changed ? " changed" : "");
+  if (value.className !== cls) value.className = cls;
   value.dataset.value = r.value === null ? "" : String(r.value);
-  row.cells[2].textContent = fmt(r.reference, digits);
+  setText(row.cells[2], fmt(r.reference, digits));
+}
+
+// A cell's text set only when it differs: a new text node is laid out again, and most of an
+// update's numbers are the same as before (the start's column always).
+function setText(el, text) {
+  if (el.textContent !== text) el.textContent = text;
 }
 
 function targetTable(table, rows) {
+  // The same rows, or the same "no targets" line, as last time: nothing is built again.
+  const key = rows.length ? JSON.stringify(rows) : state.targets ? "none" : "no file";
+  if (table.dataset.shown === key) return;
+  table.dataset.shown = key;
   table.innerHTML = "";
   if (!rows.length) {
     const c = table.insertRow().insertCell();

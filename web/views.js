@@ -60,6 +60,41 @@ function svgEl(name, attrs, parent) {
   return el;
 }
 
+// Draws into `svg` the elements `put` is called for, in order, reusing the element already in each
+// place when it has the same tag and setting only the attributes and text that differ: a redraw
+// after an edit changes a few coordinates, and building the view's hundred elements anew made the
+// frame that shows the edit the page's largest cost while its update was in flight.
+class SvgWriter {
+  constructor(svg) {
+    this.svg = svg;
+    this.at = 0;
+  }
+
+  // The element drawn next, with exactly `attrs` and, if given, `text`; created true when new.
+  put(name, attrs, text) {
+    let el = this.svg.children[this.at];
+    let created = false;
+    if (!el || el.tagName !== name) {
+      el = document.createElementNS(SVG_NS, name);
+      this.svg.insertBefore(el, this.svg.children[this.at] || null);
+      created = true;
+    }
+    for (const a of Array.from(el.attributes)) if (!(a.name in attrs)) el.removeAttribute(a.name);
+    for (const [k, v] of Object.entries(attrs)) {
+      const value = String(v);
+      if (el.getAttribute(k) !== value) el.setAttribute(k, value);
+    }
+    if (text !== undefined && el.textContent !== text) el.textContent = text;
+    this.at += 1;
+    return { el, created };
+  }
+
+  // Removes what the last drawing had beyond this one's elements.
+  finish() {
+    while (this.svg.children.length > this.at) this.svg.lastElementChild.remove();
+  }
+}
+
 // One view: an SVG of the current design's points and links over the reference's in grey.
 class CornerView {
   constructor(container, spec, owner) {
@@ -106,19 +141,17 @@ class CornerView {
   }
 
   draw(points, reference, units, marked, segments) {
-    const svg = this.svg;
-    while (svg.firstChild) svg.removeChild(svg.firstChild);
-    svgEl("rect", { x: 0, y: 0, width: this.width, height: this.height, fill: "#ffffff" }, svg);
-    const title = svgEl("text", { x: 8, y: 16, class: "view-title" }, svg);
-    title.textContent = this.spec.title;
-    const axes = svgEl("text", { x: this.width - 8, y: this.height - 8, class: "view-axes", "text-anchor": "end" }, svg);
+    const out = new SvgWriter(this.svg);
+    out.put("rect", { x: 0, y: 0, width: this.width, height: this.height, fill: "#ffffff" });
+    out.put("text", { x: 8, y: 16, class: "view-title" }, this.spec.title);
     const hName = AXIS_NAMES[this.spec.h], vName = AXIS_NAMES[this.spec.v];
-    axes.textContent = `${this.spec.hs < 0 ? "−" : ""}${hName} (${this.spec.hs < 0 ? "back" : this.spec.hWord}) → · ` +
-                       `${vName} (${this.spec.vWord}) ↑ [${units}]`;
+    out.put("text", { x: this.width - 8, y: this.height - 8, class: "view-axes", "text-anchor": "end" },
+            `${this.spec.hs < 0 ? "−" : ""}${hName} (${this.spec.hs < 0 ? "back" : this.spec.hWord}) → · ` +
+            `${vName} (${this.spec.vWord}) ↑ [${units}]`);
     // The ground in the views that show height.
     if (this.spec.id !== "top") {
       const ground = this.px([0, 0, 0]);  // the ground is height 0 in both frames
-      svgEl("line", { x1: 0, y1: ground[1], x2: this.width, y2: ground[1], class: "ground" }, svg);
+      out.put("line", { x1: 0, y1: ground[1], x2: this.width, y2: ground[1], class: "ground" });
     }
     // The corner's segments as the server describes its linkage (GET /api/session "drawing"):
     // each joins two points by their design-file fields; one whose point the design does not
@@ -127,21 +160,24 @@ class CornerView {
       for (const { a, b, kind } of segments) {
         if (!pts[a] || !pts[b]) continue;
         const pa = this.px(pts[a]), pb = this.px(pts[b]);
-        svgEl("line", { x1: pa[0], y1: pa[1], x2: pb[0], y2: pb[1], class: `link ${kind} ${cls}`, "data-a": a, "data-b": b }, svg);
+        out.put("line", { x1: pa[0], y1: pa[1], x2: pb[0], y2: pb[1], class: `link ${kind} ${cls}`, "data-a": a, "data-b": b });
       }
     };
     drawLinks(reference, "reference");
     drawLinks(points, "current");
     for (const [field, p] of Object.entries(points)) {
       const [x, y] = this.px(p);
-      const c = svgEl("circle", {
+      const { el: c, created } = out.put("circle", {
         cx: x, cy: y, r: 5, class: "point" + (marked && marked === field ? " bad" : ""),
         "data-field": field, tabindex: -1,
-      }, svg);
-      const tip = svgEl("title", {}, c);
-      tip.textContent = `${field.replace(/^(hardpoints|actuation)\./, "")}: [${p.map((v) => v.toFixed(3)).join(", ")}] ${units}`;
-      c.addEventListener("pointerdown", (ev) => this.owner.beginDrag(this, field, ev));
+      });
+      // The point a press drags is the one the circle shows when pressed (a circle is reused).
+      if (created) c.addEventListener("pointerdown", (ev) => this.owner.beginDrag(this, c.dataset.field, ev));
+      const tip = c.firstElementChild || svgEl("title", {}, c);
+      const words = `${field.replace(/^(hardpoints|actuation)\./, "")}: [${p.map((v) => v.toFixed(3)).join(", ")}] ${units}`;
+      if (tip.textContent !== words) tip.textContent = words;
     }
+    out.finish();
   }
 }
 
