@@ -135,8 +135,12 @@ KnuckleFrame<T> designKnuckleFrame(const DoubleWishbone<T>&, const HardPoints<T>
 // circle about the steering axis, the tie rod's sphere about its rack-displaced inner joint).
 // Writes the knuckle's frame and steering axis into `k`. Inlined into the pose's solve (the
 // sweeps' hottest call): called, it stores the frame only to load it again (5-8 % of a sweep).
+// The arm's cosine and sine are worked out anew even when the state holds them `turned_by`
+// short of the inputs' angle (poseNear in pose.hpp; a strut turns them): the double wishbone's
+// outputs are kept to the last digit.
 template <typename T>
-SLASIM_ALWAYS_INLINE Assembly solveLinkage(const DoubleWishbone<T>& l, const Inputs<T>& inputs, DoubleWishboneState<T>& s, KnuckleState<T>& k) {
+SLASIM_ALWAYS_INLINE Assembly solveLinkage(const DoubleWishbone<T>& l, const Inputs<T>& inputs, DoubleWishboneState<T>& s, KnuckleState<T>& k,
+                                           const T* /*turned_by*/ = nullptr) {
   using std::cos;
   using std::sin;
   s.arm_cos = cos(inputs.arm_angle);

@@ -137,8 +137,8 @@ const T& steeringAxisLength(const MacPherson<T>& l) {
 
 namespace detail {
 
-// What the strut's solve and its heights alone (below) share: the knuckle's rotation
-// R = e a^T + (B B_l^T + C C_l^T) / r^2 in pieces (see solveLinkage), and the strut's h.
+// The knuckle's rotation R = e a^T + (B B_l^T + C C_l^T) / r^2 in pieces (see solveLinkage),
+// and the strut's h.
 template <typename T>
 struct StrutRotation {
   Vec3<T> e;       // P toward S, world axes
@@ -230,28 +230,6 @@ SLASIM_ALWAYS_INLINE Assembly solveLinkage(const MacPherson<T>& l, const Inputs<
   s.strut_lower = l.strut_top - s.strut_axis * k.strut_length;
   k.axis_lower = s.lower_outer;
   k.axis_upper = l.strut_top;
-  return Assembly::Ok;
-}
-
-// The heights (y) alone of the knuckle's point at `point_local` and of its direction
-// `direction_local` (its own axes) at `inputs`: the frame's vertical row, not the frame, with
-// every operation of solveLinkage's and KnuckleFrame's in the same order, so the two give the
-// same values to the bit. All that a travel solver's trial step needs (the wheel's centre and
-// spin axis give the travel); the state is left part solved.
-template <typename T>
-SLASIM_ALWAYS_INLINE Assembly knuckleHeights(const MacPherson<T>& l, const Inputs<T>& inputs, MacPhersonState<T>& s,
-                                             const Vec3<T>& point_local, const Vec3<T>& direction_local, T& point_y, T& direction_y) {
-  detail::StrutRotation<T> r;
-  const Assembly placed = detail::placeStrut(l, inputs, s, r);
-  if (placed != Assembly::Ok) return placed;
-  const Vec3<T>& e = r.e;
-  const Vec3<T>& a = r.a;
-  const T c_y = e.z * r.radial.x - e.x * r.radial.z;  // cross(e, radial).y
-  const T e1_y = e.y * a.x + r.radial.y * r.b_l.x + c_y * r.c_l.x;
-  const T e2_y = e.y * a.y + r.radial.y * r.b_l.y + c_y * r.c_l.y;
-  const T e3_y = e.y * a.z + r.radial.y * r.b_l.z + c_y * r.c_l.z;
-  point_y = s.lower_outer.y + e1_y * point_local.x + e2_y * point_local.y + e3_y * point_local.z;
-  direction_y = e1_y * direction_local.x + e2_y * direction_local.y + e3_y * direction_local.z;
   return Assembly::Ok;
 }
 

@@ -187,45 +187,21 @@ SLASIM_ALWAYS_INLINE void placeWheel(const Corner<T>& c, Pose<T>& pose) {
   pose.travel = pose.contact.y - c.ride_contact.y;
 }
 
-// The travel alone at `inputs` (all a travel solver's trial step needs), to the same bits as
-// poseAt's: a strut works out only the heights of the wheel's centre and spin axis
-// (knuckleHeights) and leaves the rest of the pose part solved; the double wishbone places its
-// wheel (PoseParts::Wheel). completeTravelPose below completes either.
-template <typename T>
-Assembly travelAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose) {
-  const MacPherson<T>* strut = std::get_if<MacPherson<T>>(&c.linkage);
-  if (!strut) return poseAt(c, inputs, pose, PoseParts::Wheel);
-  pose.inputs = inputs;
-  MacPhersonState<T>* s = std::get_if<MacPhersonState<T>>(&pose.linkage);
-  if (!s) s = &pose.linkage.template emplace<MacPhersonState<T>>();
-  T wheel_y, spin_y;
-  const Assembly placed = knuckleHeights(*strut, inputs, *s, c.wheel_center_local, c.spin_axis_local, wheel_y, spin_y);
-  if (placed != Assembly::Ok) return placed;
-  using std::sqrt;
-  pose.travel = wheel_y - c.tyre_radius * sqrt(constant<T>(1) - spin_y * spin_y) - c.ride_contact.y;  // lowestPointOnLevelGround's
-  return Assembly::Ok;
-}
+namespace detail {
 
-// Completes a pose solved by travelAt at its inputs: a strut's is solved anew.
+// poseAt's solve, with `turned_by` passed to the linkage's solve (see poseNear): ignored for a
+// state new to the pose.
 template <typename T>
-Assembly completeTravelPose(const Corner<T>& c, Pose<T>& pose) {
-  if (std::holds_alternative<MacPherson<T>>(c.linkage)) {
-    const Inputs<T> inputs = pose.inputs;
-    return poseAt(c, inputs, pose);
-  }
-  return completePose(c, pose);
-}
-
-// Solves the corner exactly at `inputs`: the linkage places the knuckle, the wheel follows the
-// knuckle's rigid frame, and (PoseParts::All) the spring linkage follows.
-template <typename T>
-Assembly poseAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose, PoseParts parts) {
+SLASIM_ALWAYS_INLINE Assembly solvePose(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose, PoseParts parts, const T* turned_by) {
   pose.inputs = inputs;
-  const Assembly placed = withLinkage(c, [&](const auto& l) {
+  const Assembly placed = withLinkage(c, [&](const auto& l) SLASIM_ALWAYS_INLINE_LAMBDA {
     using State = typename StateOf<std::decay_t<decltype(l)>>::type;
     State* s = std::get_if<State>(&pose.linkage);
-    if (!s) s = &pose.linkage.template emplace<State>();
-    return solveLinkage(l, inputs, *s, pose);
+    if (!s) {
+      s = &pose.linkage.template emplace<State>();
+      turned_by = nullptr;
+    }
+    return solveLinkage(l, inputs, *s, pose, turned_by);
   });
   if (placed != Assembly::Ok) return placed;
   placeWheel(c, pose);
@@ -233,25 +209,27 @@ Assembly poseAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose, Pose
   return Assembly::Ok;
 }
 
+}  // namespace detail
+
+// Solves the corner exactly at `inputs`: the linkage places the knuckle, the wheel follows the
+// knuckle's rigid frame, and (PoseParts::All) the spring linkage follows.
+template <typename T>
+Assembly poseAt(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose, PoseParts parts) {
+  return detail::solvePose(c, inputs, pose, parts, static_cast<const T*>(nullptr));
+}
+
 // poseAt at `inputs` for a pose last solved (with any parts) at the same rack and an arm angle
-// within 1e-5 rad of the inputs': a travel solver's Newton step from its trial. A strut turns
-// the state's cosine and sine of the arm angle by the difference (detail::placeStrut) instead
-// of working them out anew; the same pose to the rounding. Double only: a Jet's carried
+// within 1e-5 rad of the inputs': a travel solver's Newton step from its trial. The linkage's
+// solve is told the turn since (solveLinkage's `turned_by`): a strut turns the state's cosine and
+// sine of the arm angle by it (detail::placeStrut) instead of working them out anew, the same
+// pose to the rounding; the double wishbone works them out anew. Double only: a Jet's carried
 // derivative parts would be the last angle's.
 template <typename T>
 SLASIM_ALWAYS_INLINE Assembly poseNear(const Corner<T>& c, const Inputs<T>& inputs, Pose<T>& pose) {
   using std::abs;
   if constexpr (std::is_same_v<T, double>) {
-    const MacPherson<T>* strut = std::get_if<MacPherson<T>>(&c.linkage);
-    MacPhersonState<T>* s = std::get_if<MacPhersonState<T>>(&pose.linkage);
     const T turned_by = inputs.arm_angle - pose.inputs.arm_angle;
-    if (strut && s && inputs.rack == pose.inputs.rack && abs(turned_by) <= 1e-5) {
-      pose.inputs = inputs;
-      const Assembly placed = solveLinkage(*strut, inputs, *s, pose, &turned_by);
-      if (placed != Assembly::Ok) return placed;
-      placeWheel(c, pose);
-      return completePose(c, pose);
-    }
+    if (inputs.rack == pose.inputs.rack && abs(turned_by) <= 1e-5) return detail::solvePose(c, inputs, pose, PoseParts::All, &turned_by);
   }
   return poseAt(c, inputs, pose);
 }

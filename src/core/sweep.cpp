@@ -134,23 +134,75 @@ StrutKnot strutKnot(const TravelSolution& s, double travel_acceleration) {
   return {heaveKnot(s), -travel_acceleration / (s.slope * s.slope * s.slope)};
 }
 
-// The strut's predicted angle at `at`: a Taylor series from the last knot with its exact tangent
-// and curvature, and (from the knot before) the curvature's change as the third derivative. The
-// tangent predicted at `at` goes to `tangent_at`. In examples/macpherson_front.json's 51-position
-// sweep it lands 1e-8 to 2e-6 mm from the target, where predictInputs' (from the tangents alone)
-// lands 1.5e-4 mm off: the travel solver's first Newton step from it then leaves about 1e-12 mm,
-// within its tolerance (1e-11), instead of 2e-8 mm and a second step. The double wishbone keeps
+// A strut's last knots along the continuation, newest first (up to four), each one step of
+// travel from the next. A direction starts from ride height's; the jounce direction has the
+// rebound's first three behind it (the travel is one smooth function of the angle through ride
+// height), so that its first position already has four.
+struct StrutKnots {
+  std::array<StrutKnot, 4> k;
+  int count = 0;
+
+  void push(const StrutKnot& newest) {
+    k[3] = k[2];
+    k[2] = k[1];
+    k[1] = k[0];
+    k[0] = newest;
+    count = std::min(count + 1, 4);
+  }
+};
+
+// The angle one step (`step`, signed) beyond the newest of three or four knots, a step apart:
+// the newest knot's angle plus the integral over the step of the polynomial through the knots'
+// tangents and curvatures (Hermite interpolation of d angle / d travel). The weights are that
+// integral's, worked out once in exact fractions for knots at 0, -1, -2 (-3) steps. The knots'
+// own angles enter only through the newest one: an extrapolation through the angles multiplies
+// their travels' rounding (some 1e-13 mm) by 60 or more, through the derivatives (exact from the
+// velocity analysis to 1e-15 of themselves) only by their few units. The newest knot's angle is
+// moved to its node along its tangent first: the solver left its travel up to 1e-11 off it.
+// In examples/macpherson_front.json's 51-position sweeps (101.6 and 160 mm, steps of 2 and 3.2
+// mm) the four knots' lands at most 2e-13 mm from the target, within the travel solver's
+// tolerance (1e-11) with a wide margin: the solver's trial at it is the solution, one solve a
+// position (47 of the 50, all but the rebound's first two, with fewer knots). The three knots'
+// (the rebound's third position only) lands 3e-12 mm off there, but up to 5e-11 mm farther out
+// at 3.2 mm steps: the fourth knot's derivatives make the error 15 times smaller.
+double hermiteStrutAngle(const StrutKnots& knots, double step, double at) {
+  const std::array<StrutKnot, 4>& k = knots.k;
+  const double base = k[0].knot.x[0] + k[0].knot.tangent[0] * (at - step - k[0].knot.at);
+  const double step_sq = step * step;
+  if (knots.count == 3)
+    return base + step * (-949.0 / 240 * k[0].knot.tangent[0] + 38.0 / 15 * k[1].knot.tangent[0] + 581.0 / 240 * k[2].knot.tangent[0]) +
+           step_sq * (637.0 / 240 * k[0].curvature + 4.5 * k[1].curvature + 173.0 / 240 * k[2].curvature);
+  return base +
+         step * (-169325.0 / 18144 * k[0].knot.tangent[0] - 4825.0 / 672 * k[1].knot.tangent[0] + 9511.0 / 672 * k[2].knot.tangent[0] +
+                 60947.0 / 18144 * k[3].knot.tangent[0]) +
+         step_sq * (126467.0 / 30240 * k[0].curvature + 54541.0 / 3360 * k[1].curvature + 35059.0 / 3360 * k[2].curvature +
+                    25853.0 / 30240 * k[3].curvature);
+}
+
+// The strut's predicted angle at `at` (one step `step` beyond the newest knot): a Taylor series
+// from the newest knot with its exact tangent and curvature, and (from the knot before) the
+// curvature's change as the third derivative; with three knots or more the Hermite prediction
+// (hermiteStrutAngle) instead, unless the two disagree by more than a thousandth of the step's
+// change (near a binding; they agree to a millionth of it). The Taylor series alone lands 1e-8 to
+// 2e-6 mm from the target in examples/macpherson_front.json's sweeps, where predictInputs' (from
+// the tangents alone) lands 1.5e-4 mm off. The tangent predicted at `at` (the Taylor series') goes
+// to `tangent_at`: the slope for a Newton step should the trial miss. The double wishbone keeps
 // predictInputs: its outputs are promised unchanged to the last digit. A predicted tangent that
 // disagrees with the last one in sign or by more than a factor of 4 (near a binding) falls back
 // to predictInputs.
-double predictStrutAngle(const StrutKnot& last, const StrutKnot* before, double at, double& tangent_at) {
+double predictStrutAngle(const StrutKnots& knots, double step, double at, double& tangent_at) {
+  const StrutKnot& last = knots.k[0];
+  const StrutKnot* before = knots.count >= 2 ? &knots.k[1] : nullptr;
   const double d = at - last.knot.at;
   const double t = last.knot.tangent[0];
   const double third = before ? (last.curvature - before->curvature) / (last.knot.at - before->knot.at) : 0.0;
   const double predicted = t + last.curvature * d + 0.5 * third * d * d;
   if (std::isfinite(predicted) && predicted * t > 0.0 && std::abs(predicted) < 4.0 * std::abs(t) && 4.0 * std::abs(predicted) > std::abs(t)) {
     tangent_at = predicted;
-    return last.knot.x[0] + d * (t + d * (0.5 * last.curvature + d * third / 6.0));
+    const double taylor = last.knot.x[0] + d * (t + d * (0.5 * last.curvature + d * third / 6.0));
+    if (knots.count < 3) return taylor;
+    const double hermite = hermiteStrutAngle(knots, step, at);
+    return std::abs(hermite - taylor) <= 1e-3 * std::abs(taylor - last.knot.x[0]) ? hermite : taylor;
   }
   std::array<double, 1> tangent;
   const double x = predictInputs(last.knot, before ? &before->knot : nullptr, at, tangent)[0];
@@ -162,19 +214,23 @@ double predictStrutAngle(const StrutKnot& last, const StrutKnot* before, double 
 // slot steps + sign k of `out` (sized 2 steps + 1, ride in the middle). The travel solver
 // corrects each prediction and, where the linkage binds, finds the binding on the lower-arm
 // angle (where it is exact); the spring going over centre is located along the continuation.
-// A strut's knots carry their exact curvature (ride_acceleration: d2 travel / d angle2 at ride).
+// A strut's knots carry their exact curvature; `strut_knots` holds the ones the direction starts
+// from (ride height's newest), and `opening`, when given, receives ride height's and the
+// direction's first three, newest first for the other direction (ride height, then outward).
 std::optional<SweepLimit> heaveDirection(const TravelSolver& solver, const HeaveSystem<double>& system,
-                                         const TravelSolution& ride, double ride_acceleration, double half_travel, int steps,
-                                         int sign, std::vector<SweepPosition>& out, int& solved, double spring_sign) {
+                                         const TravelSolution& ride, StrutKnots strut_knots, double half_travel, int steps,
+                                         int sign, std::vector<SweepPosition>& out, int& solved, double spring_sign,
+                                         StrutKnots* opening = nullptr) {
   const bool strut = std::holds_alternative<MacPherson<double>>(system.corner.linkage);
   Knot<1> previous = heaveKnot(ride), before;
-  StrutKnot strut_previous = strutKnot(ride, ride_acceleration), strut_before;
+  if (opening) *opening = strut_knots;
+  const double step = sign * half_travel / steps;
   TravelSolution last = ride;
   PoseRates<double> rates;
   SweepLimit limit{sign * half_travel, 0.0, Reach::Ok, false};
   auto advance = [&](int k, double target) {
     std::array<double, 1> tangent;
-    const double guess = strut ? predictStrutAngle(strut_previous, k >= 2 ? &strut_before : nullptr, target, tangent[0])
+    const double guess = strut ? predictStrutAngle(strut_knots, step, target, tangent[0])
                                : predictInputs(previous, k >= 2 ? &before : static_cast<const Knot<1>*>(nullptr), target, tangent)[0];
     TravelSolution from = last;
     from.slope = 1.0 / tangent[0];  // the slope predicted near the target
@@ -194,8 +250,12 @@ std::optional<SweepLimit> heaveDirection(const TravelSolver& solver, const Heave
     before = previous;
     previous = heaveKnot(s);
     if (strut) {
-      strut_before = strut_previous;
-      strut_previous = strutKnot(s, travel_acceleration);
+      const StrutKnot knot = strutKnot(s, travel_acceleration);
+      strut_knots.push(knot);
+      if (opening && k <= 3) {  // in the order the other direction meets them
+        opening->k[k] = knot;
+        opening->count = k + 1;
+      }
     }
     last = s;
     return true;
@@ -422,8 +482,10 @@ Sweep runHeaveSweep(const Corner<double>& corner, const MotionParams& params, do
   const double spring_sign = !corner.actuation ? 0.0 : ride_rates.spring_rate < 0.0 ? -1.0 : 1.0;
   const double half = 0.5 * total_travel;
   int rebound = 0, jounce = 0;
-  sweep.low_limit = heaveDirection(solver, system, ride_solution, ride_acceleration, half, steps, -1, positions, rebound, spring_sign);
-  sweep.high_limit = heaveDirection(solver, system, ride_solution, ride_acceleration, half, steps, +1, positions, jounce, spring_sign);
+  StrutKnots from_ride, through_ride;
+  from_ride.push(strutKnot(ride_solution, ride_acceleration));
+  sweep.low_limit = heaveDirection(solver, system, ride_solution, from_ride, half, steps, -1, positions, rebound, spring_sign, &through_ride);
+  sweep.high_limit = heaveDirection(solver, system, ride_solution, through_ride, half, steps, +1, positions, jounce, spring_sign);
   positions.erase(positions.begin() + steps + jounce + 1, positions.end());
   positions.erase(positions.begin(), positions.begin() + (steps - rebound));
   sweep.ride_index = static_cast<std::size_t>(rebound);

@@ -124,12 +124,13 @@ TravelSolution TravelSolver::solve(double target, const TravelSolution& from, do
   Pose<double>& p = pose ? *pose : local;
   for (int iteration = 0; iteration < 400; ++iteration) {
     // The first step from a predicted guess is a trial (it never moves `good`): it needs only
-    // the travel, so the rest of the pose is solved only if it lands on the target.
+    // the travel, so the spring linkage is solved only if it lands on the target (a strut's
+    // prediction lands there: the trial is then the solution).
     const bool trial = iteration == 0 && from.slope * slope_sign > 0.0;
     // Later steps are from the step before (poseNear: a strut turns its arm's cosine and sine).
     const Inputs<double> at{x, rack_};
-    Assembly assembled = trial ? travelAt(corner_, at, p) : iteration == 0 ? poseAt(corner_, at, p) : poseNear(corner_, at, p);
-    if (trial && assembled == Assembly::Ok && std::abs(p.travel - target) <= kSolveTolerance) assembled = completeTravelPose(corner_, p);
+    Assembly assembled = iteration == 0 ? poseAt(corner_, at, p, trial ? PoseParts::Wheel : PoseParts::All) : poseNear(corner_, at, p);
+    if (trial && assembled == Assembly::Ok && std::abs(p.travel - target) <= kSolveTolerance) assembled = completePose(corner_, p);
     if (assembled != Assembly::Ok || !std::isfinite(p.travel)) {
       bad = x;
       if (sameAngle(*bad, good)) return bindingBetween(good, *bad);
