@@ -330,6 +330,28 @@ PyObject* keyOf(std::string_view k) {
   return o;
 }
 
+// The moving points' names as a tuple of their keys, made once for each list of names (as
+// keyOf, by the address and length of each name's static text) and shared by every result with
+// those points: a tuple made per result was 2 MB of a 10,000-design batch's results. Used only
+// with the GIL held.
+py::tuple pointNames(const std::vector<std::string_view>& names) {
+  struct Made {
+    std::vector<std::string_view> names;
+    PyObject* tuple;  // a reference held for the module's life
+  };
+  static std::vector<Made> made;  // a few: one per kind of corner and motion
+  const auto same = [&](const Made& m) {
+    return std::equal(m.names.begin(), m.names.end(), names.begin(), names.end(),
+                      [](std::string_view a, std::string_view b) { return a.data() == b.data() && a.size() == b.size(); });
+  };
+  for (const Made& m : made)
+    if (same(m)) return py::reinterpret_borrow<py::tuple>(m.tuple);
+  py::tuple t(names.size());
+  for (std::size_t k = 0; k < names.size(); ++k) t[k] = py::reinterpret_borrow<py::object>(keyOf(names[k]));
+  made.push_back({names, t.inc_ref().ptr()});
+  return t;
+}
+
 // d[key] = value, stealing value.
 void setItem(PyObject* d, PyObject* key, PyObject* value) {
   if (!value) throw py::error_already_set();
@@ -359,12 +381,36 @@ PyObject* number(double x) {
   return PyFloat_FromDouble(x);
 }
 
-// A motion's columns, moved into a capsule that is the base of every array made of them: the
-// arrays are views of io's numbers (no copy and no allocation of their own; they were a third of
-// a call's Python objects' time), and the columns are freed when the last of those arrays is.
-py::capsule ownerOf(io::MotionColumns&& m) {
-  auto held = std::make_unique<io::MotionColumns>(std::move(m));
-  py::capsule owner(held.get(), [](void* p) { delete static_cast<io::MotionColumns*>(p); });
+// Which thread made the columns a result is built from: this one (analyze), or one of
+// analyze_many's workers, whose memory the result must not keep (keptCopy).
+enum class MadeBy { this_thread, a_worker };
+
+// A vector of the columns that a result keeps: the vector itself, or, when a worker made it, a
+// copy in this thread's memory. glibc's malloc gives each thread an arena of its own, and a
+// batch whose results kept the workers' vectors had some 360 MB of them in the workers' arenas,
+// between each analysis's scratch: grown a page at a time (55,000 mprotect calls a batch against
+// 1,300-1,500 with the copies, strace -c), and, once freed, of no use to this thread (a loop of
+// analyze() after the bench's batches took 450 MB anew: peak memory 1100-1180 MB against 640).
+// The copies, 35 kB a design, leave the workers' arenas only the scratch, freed as each design
+// is converted.
+template <class T>
+std::vector<T> keptCopy(std::vector<T>& v, MadeBy made_by) {
+  return made_by == MadeBy::a_worker ? std::vector<T>(std::as_const(v)) : std::move(v);
+}
+
+// The numbers a motion's arrays are views of; the rest of its columns (names, flags) is read
+// while the result is built and freed with the columns, not kept with the arrays.
+struct MotionNumbers {
+  std::vector<double> values, fvic, svic, points;
+};
+
+// A motion's numbers in a capsule that is the base of every array made of them: the arrays are
+// views of io's numbers (no allocation of their own; they were a third of a call's Python
+// objects' time), and the numbers are freed when the last of those arrays is.
+py::capsule ownerOf(io::MotionColumns& m, MadeBy made_by) {
+  auto held = std::make_unique<MotionNumbers>(MotionNumbers{keptCopy(m.values, made_by), keptCopy(m.fvic.xyz, made_by),
+                                                            keptCopy(m.svic.xyz, made_by), keptCopy(m.point_xyz, made_by)});
+  py::capsule owner(held.get(), [](void* p) { delete static_cast<MotionNumbers*>(p); });
   held.release();  // the capsule's now
   return owner;
 }
@@ -447,19 +493,19 @@ PyObject* pointOrNone(const io::PointColumn& c, std::size_t i) {
   return xyzList(c.xyz.data() + 3 * i);
 }
 
-// A motion's fvic or svic, its array a read-only view of the column's numbers in `owner`; the
-// flags per position move out of the column (nothing reads them there any more).
-PointColumnPy pointColumn(io::PointColumn& c, const py::capsule& owner) {
+// A motion's fvic or svic: a read-only view of `xyz`, its numbers in `owner`, and the column's
+// flags per position (nothing reads them in the column any more).
+PointColumnPy pointColumn(io::PointColumn& c, const std::vector<double>& xyz, const py::capsule& owner, MadeBy made_by) {
   const auto n = static_cast<py::ssize_t>(c.defined.size());
-  return {viewOf(c.xyz.data(), {n, 3}, owner, false), std::move(c.defined)};
+  return {viewOf(xyz.data(), {n, 3}, owner, false), keptCopy(c.defined, made_by)};
 }
 
 // The analysis as Python: the keys of `analyze --json` in its order; `sweep`, `steer` and `roll`
 // as dicts of columns, each numeric key a float64 array over the positions (NaN where the JSON
-// has null), `points`, `fvic` and `svic` the sequences above. Each motion's columns move into
-// the arrays' owner (ownerOf); the numeric arrays are writeable as fresh arrays would be (each
-// result's memory is its own), the sequences' arrays read-only.
-py::dict analysisToPython(io::AnalysisColumns&& t) {
+// has null), `points`, `fvic` and `svic` the sequences above. Each motion's columns move (or are
+// copied) into the arrays' owner (ownerOf); the numeric arrays are writeable as fresh arrays
+// would be (each result's memory is its own), the sequences' arrays read-only.
+py::dict analysisToPython(io::AnalysisColumns&& t, MadeBy made_by) {
   CollectorPause no_collections;
   py::dict out = newDict(6 + t.motions.size());  // name, units, frame, side, static, summary, the motions, cornering_roll_center
   setItem(out.ptr(), keyOf(std::string_view("name")), PyUnicode_DecodeUTF8(t.name.data(), static_cast<Py_ssize_t>(t.name.size()), "replace"));
@@ -476,21 +522,19 @@ py::dict analysisToPython(io::AnalysisColumns&& t) {
   for (const io::NamedValue& v : t.summary) setItem(summary.ptr(), keyOf(v.name), number(v.value));
   setItem(out.ptr(), keyOf(std::string_view("summary")), summary.release().ptr());
 
-  for (io::MotionColumns& motion : t.motions) {
-    const py::capsule owner = ownerOf(std::move(motion));
-    io::MotionColumns& m = *static_cast<io::MotionColumns*>(owner.get_pointer());
+  for (io::MotionColumns& m : t.motions) {
+    const py::capsule owner = ownerOf(m, made_by);
+    const MotionNumbers& x = *static_cast<const MotionNumbers*>(owner.get_pointer());
     py::dict cols = newDict(m.names.size() + 3);  // and fvic, svic, points
     const auto n = static_cast<py::ssize_t>(m.size);
     for (std::size_t j = 0; j < m.names.size(); ++j)
-      setItem(cols.ptr(), keyOf(m.names[j]), viewOf(m.values.data() + j * m.size, {n}, owner, true).release().ptr());
+      setItem(cols.ptr(), keyOf(m.names[j]), viewOf(x.values.data() + j * m.size, {n}, owner, true).release().ptr());
     if (m.instant_centres) {
-      setItem(cols.ptr(), keyOf(std::string_view("fvic")), py::cast(pointColumn(m.fvic, owner)).release().ptr());
-      setItem(cols.ptr(), keyOf(std::string_view("svic")), py::cast(pointColumn(m.svic, owner)).release().ptr());
+      setItem(cols.ptr(), keyOf(std::string_view("fvic")), py::cast(pointColumn(m.fvic, x.fvic, owner, made_by)).release().ptr());
+      setItem(cols.ptr(), keyOf(std::string_view("svic")), py::cast(pointColumn(m.svic, x.svic, owner, made_by)).release().ptr());
     }
     if (m.points) {
-      py::tuple names(m.point_names.size());
-      for (std::size_t k = 0; k < m.point_names.size(); ++k) names[k] = py::reinterpret_borrow<py::object>(keyOf(m.point_names[k]));
-      PointsColumnPy p{names, viewOf(m.point_xyz.data(), {n, static_cast<py::ssize_t>(m.point_names.size()), 3}, owner, false)};
+      PointsColumnPy p{pointNames(m.point_names), viewOf(x.points.data(), {n, static_cast<py::ssize_t>(m.point_names.size()), 3}, owner, false)};
       setItem(cols.ptr(), keyOf(std::string_view("points")), py::cast(std::move(p)).release().ptr());
     }
     setItem(out.ptr(), keyOf(m.key), cols.release().ptr());
@@ -658,7 +702,7 @@ py::dict analyzeOne(py::handle h, bool strict, bool points) {
     py::gil_scoped_release nogil;
     return analysisColumns(d, points);
   });
-  return analysisToPython(std::move(columns));
+  return analysisToPython(std::move(columns), MadeBy::this_thread);
 }
 
 // As `slasim tolerance --threads`: 0 (or None) for every core, at most 256.
@@ -753,7 +797,7 @@ py::list analyzeMany(py::iterable designs, std::optional<int> threads, bool stri
     if (o.design) guarded({sources[i].label}, [&] { emitWarnings(*o.design, strict, !sources[i].design); });
     if (!o.error.empty()) raiseInputError(o.error, {sources[i].label});
     if (o.other) std::rethrow_exception(o.other);
-    results[i] = analysisToPython(std::move(o.columns));
+    results[i] = analysisToPython(std::move(o.columns), MadeBy::a_worker);
     {
       std::lock_guard<std::mutex> lock(mutex);
       converted = i + 1;
@@ -1095,7 +1139,7 @@ py::dict profileAnalyze(py::handle h, int n) {
   r["of_which_summary"] = timed([&] { summaryValues(d.design, a); });
   // The Python objects take the columns over (analysisToPython moves them into the arrays' owners):
   // each call is given a copy made before its clock starts.
-  r["to_python"] = timedWith([&] { return columns; }, [&](io::AnalysisColumns& c) { analysisToPython(std::move(c)); });
+  r["to_python"] = timedWith([&] { return columns; }, [&](io::AnalysisColumns& c) { analysisToPython(std::move(c), MadeBy::this_thread); });
   r["json_text"] = timed([&] { api::analysisJson(d.design, a); });
   return r;
 }

@@ -71,12 +71,16 @@ def test_the_curves_outlive_their_result_and_each_is_its_own():
         r["sweep"]["points"].array[0, 0, 0] = 1.0
     with pytest.raises(ValueError):
         r["sweep"]["fvic"].array[0, 0] = 1.0
+    # A batch's results are built from columns its workers made (and copied from them).
     batch = slasim.analyze_many([BASELINE] * 3, threads=2)
-    curves = [b["steer"]["toe"] for b in batch]
+    curves = [(b["steer"]["toe"], b["sweep"]["points"], b["sweep"]["svic"]) for b in batch]
     del batch
     gc.collect()
-    for c in curves:
-        assert np.array_equal(c, want["steer"]["toe"])
+    slasim.analyze_many([BASELINE] * 3, threads=2)
+    for toe, points, svic in curves:
+        assert np.array_equal(toe, want["steer"]["toe"])
+        assert np.array_equal(points.array, want["sweep"]["points"].array) and points.names == want["sweep"]["points"].names
+        assert svic.tolist() == want["sweep"]["svic"].tolist()
 
 
 def test_os_pathlike_and_str_paths(tmp_path):
