@@ -270,6 +270,9 @@ async function run() {
     await setInput(page, 'input[data-point="hardpoints.upper_outer"][data-axis="1"]', y);
     await settle(page);
     check("the edit was sent", (await updates(page)) > n, "");
+    // The views show a typed edit with its plots (drawn in the same frame as the reply's).
+    const tip = await page.$eval('#view-front circle[data-field="hardpoints.upper_outer"] title', (t) => t.textContent);
+    check("the views show the typed edit", tip.includes(`, ${y.toFixed(3)}, `), tip);
     const gain = await summaryValue(page, "camber_gain");
     check("camber gain after the edit is analyze's", gain === cli1.summary.camber_gain, [gain, cli1.summary.camber_gain]);
     check("camber gain changed", gain !== cli0.summary.camber_gain, gain);
