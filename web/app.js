@@ -268,14 +268,14 @@ function buildHardpointTable() {
   $("frame-note").textContent = `frame ${state.design.frame || "slasim"}, ${state.design.units || "in"}`;
 }
 
-// The shown design's points (an optimization's result while it is shown), each coordinate that
-// differs from the grey reference marked.
 // An input's text set only when it differs: setting it at all makes the browser lay the field out
 // again, and an edit refills every field of the page.
 function setValue(input, text) {
   if (input.value !== text) input.value = text;
 }
 
+// The shown design's points (an optimization's result while it is shown), each coordinate that
+// differs from the grey reference marked.
 function fillHardpointTable() {
   const shown = state.result ? state.result.design : state.design;
   const reference = state.result ? state.result.start : state.reference;
@@ -679,10 +679,7 @@ function patchSvg(fig, lineChanges) {
       const attrs = new Map(Array.from(t[2].matchAll(ATTRIBUTE), (a) => [a[1], decoded(a[2])]));
       for (const a of Array.from(el.attributes)) if (!attrs.has(a.name)) el.removeAttribute(a.name);
       for (const [name, value] of attrs) if (el.getAttribute(name) !== value) el.setAttribute(name, value);
-      if (el.tagName === "text") {
-        const words = decoded(t[4]);
-        if (el.textContent !== words) el.textContent = words;
-      }
+      if (el.tagName === "text") setText(el, decoded(t[4]));
     });
     old[i] = line;
   }

@@ -183,8 +183,7 @@ Axes axesOf(const Plot& plot) {
     };
     snap(a.x_min, a.x_max, 6);
     snap(a.y_min, a.y_max, 6);
-  }
-  if (plot.equal_aspect) {
+  } else {
     const double per_px = std::max((a.x_max - a.x_min) / a.width, (a.y_max - a.y_min) / a.height);
     const double cx = 0.5 * (a.x_min + a.x_max), cy = 0.5 * (a.y_min + a.y_max);
     a.x_min = cx - 0.5 * per_px * a.width;

@@ -1,7 +1,7 @@
 // The plots of the last replies to POST /api/plots, so that the page, which names the reply it
 // shows, is sent only the lines of each plot that changed since. The renderer writes one
-// element per line, and an edit moves one curve: a whole reply is some 120 kB of SVG, the lines
-// that changed a fifth of it or less, and reading the reply is most of what the page waits for.
+// element per line, and an edit moves a curve: the baseline's whole reply is 124 kB, the one
+// with the lines a 0.01 in edit changed 55 kB, and the page reads it sooner.
 #pragma once
 
 #include <cstddef>
@@ -19,7 +19,7 @@ namespace slasim::serve {
 
 struct PlotText {
   std::string id;   // the plot's id ("plot-camber")
-  std::string svg;  // its SVG text, as the reply sent it (or the page rebuilt it)
+  std::string svg;  // its whole SVG text, as drawn for that reply (sent whole or as changed lines)
 };
 
 class PlotsHistory {
