@@ -426,12 +426,15 @@ py::array_t<double> viewOf(const double* data, std::initializer_list<py::ssize_t
   for (py::ssize_t d : shape) dims[nd++] = static_cast<Py_intptr_t>(d);
   PyObject* descr = api.PyArray_DescrFromType_(py::detail::npy_api::NPY_DOUBLE_);  // stolen below
   if (!descr) throw py::error_already_set();
-  // A column of no positions may have no storage: numpy then allocates its (empty) own.
+  // A column of no positions may have no storage: numpy then allocates its (empty) own, and
+  // reads non-zero flags as a request for Fortran order, so it gets none and read-only is set
+  // after.
   const int flags = py::detail::npy_api::NPY_ARRAY_C_CONTIGUOUS_ | py::detail::npy_api::NPY_ARRAY_ALIGNED_ |
                     (writeable ? py::detail::npy_api::NPY_ARRAY_WRITEABLE_ : 0);
-  PyObject* a = api.PyArray_NewFromDescr_(api.PyArray_Type_, descr, nd, dims, nullptr, const_cast<double*>(data), flags, nullptr);
+  PyObject* a = api.PyArray_NewFromDescr_(api.PyArray_Type_, descr, nd, dims, nullptr, const_cast<double*>(data), data ? flags : 0, nullptr);
   if (!a) throw py::error_already_set();
   auto out = py::reinterpret_steal<py::array_t<double>>(a);
+  if (!data && !writeable) py::detail::array_proxy(a)->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   if (data && api.PyArray_SetBaseObject_(a, owner.inc_ref().ptr()) != 0) throw py::error_already_set();  // steals the reference
   return out;
 }
@@ -507,7 +510,7 @@ PointColumnPy pointColumn(io::PointColumn& c, const std::vector<double>& xyz, co
 // would be (each result's memory is its own), the sequences' arrays read-only.
 py::dict analysisToPython(io::AnalysisColumns&& t, MadeBy made_by) {
   CollectorPause no_collections;
-  py::dict out = newDict(6 + t.motions.size());  // name, units, frame, side, static, summary, the motions, cornering_roll_center
+  py::dict out = newDict(7 + t.motions.size());  // name, units, frame, side, static, summary, cornering_roll_center, the motions
   setItem(out.ptr(), keyOf(std::string_view("name")), PyUnicode_DecodeUTF8(t.name.data(), static_cast<Py_ssize_t>(t.name.size()), "replace"));
   for (const auto& [k, v] : {std::pair<std::string_view, std::string_view>{"units", t.units}, {"frame", t.frame}, {"side", t.side}})
     setItem(out.ptr(), keyOf(k), PyUnicode_FromStringAndSize(v.data(), static_cast<Py_ssize_t>(v.size())));

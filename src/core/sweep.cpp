@@ -157,8 +157,9 @@ struct StrutKnots {
 // integral's, worked out once in exact fractions for knots at 0, -1, -2 (-3) steps. The knots'
 // own angles enter only through the newest one: an extrapolation through the angles multiplies
 // their travels' rounding (some 1e-13 mm) by 60 or more, through the derivatives (exact from the
-// velocity analysis to 1e-15 of themselves) only by their few units. The newest knot's angle is
-// moved to its node along its tangent first: the solver left its travel up to 1e-11 off it.
+// velocity analysis to 1e-15 of themselves) only by their weights' sums, 8-9 for three knots and
+// 32-34 for four. The newest knot's angle is moved to its node along its tangent first: the
+// solver left its travel up to 1e-11 off it.
 // In examples/macpherson_front.json's 51-position sweeps (101.6 and 160 mm, steps of 2 and 3.2
 // mm) the four knots' lands at most 2e-13 mm from the target, within the travel solver's
 // tolerance (1e-11) with a wide margin: the solver's trial at it is the solution, one solve a
